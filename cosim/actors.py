@@ -1,0 +1,48 @@
+"""Scripted actors of a scenario, placed into the session before the first step."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from cosim.geometry import heading_at_s, point_at_s
+from cosim.roadmap import RoadMap
+from cosim.route import EgoRoute
+from cosim.scenario import Variation
+from cosim.session import Session
+
+
+class ActorError(ValueError):
+    pass
+
+
+def _lane(roadmap: RoadMap, edge: str, lane_index: int, actor: str):
+    lanes = roadmap.edge_lanes.get(edge)
+    if lanes is None:
+        raise ActorError(f"actor {actor}: unknown edge {edge!r}")
+    if not 0 <= lane_index < len(lanes):
+        raise ActorError(f"actor {actor}: edge {edge!r} has lanes 0..{len(lanes) - 1}")
+    return roadmap.lanes[lanes[lane_index]]
+
+
+def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route: EgoRoute) -> None:
+    for i, actor in enumerate(variation.scenario.actor):
+        actor_id = actor.id or f"{actor.kind}_{i}"
+        if actor.kind == "parked":
+            edge = actor.edge or actor.edges[0]
+            lane = _lane(roadmap, edge, actor.lane, actor_id)
+            s = min(max(actor.pos_m, 0.0), lane.s_m[-1])
+            heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
+            left = np.array([-math.sin(heading), math.cos(heading)])
+            centre = point_at_s(lane.centerline_m, lane.s_m, s) + actor.lateral_m * left
+            session.add_parked_vehicle(actor_id, edge, actor.lane, s, centre, heading,
+                                       actor.length_m, actor.width_m)
+        elif actor.kind == "slow_vehicle":
+            edges = actor.edges or route.remaining_edges(actor.edge) or (actor.edge,)
+            _lane(roadmap, edges[0], actor.lane, actor_id)
+            session.add_constant_speed_vehicle(actor_id, tuple(edges), actor.lane, actor.pos_m,
+                                               actor.speed_mps)
+        elif actor.kind == "pedestrian":
+            session.add_pedestrian(actor_id, actor.from_edge, actor.to_edge, actor.pos_m,
+                                   actor.depart_s, actor.speed_mps or 1.2)

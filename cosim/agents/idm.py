@@ -1,0 +1,171 @@
+"""The rule-based reference driver.
+
+Follows the route's lane centreline; the Intelligent Driver Model sets its speed against the
+nearest constraint ahead: a leader in its path, a pedestrian on its path, a red light (or an
+amber it can stop for comfortably), or a stop sign it has not yet served (full stop, then go
+when the junction is clear).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.agents.path import N_WAYPOINTS, trajectory_along_route
+from cosim.geometry import wrap_angle
+from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
+from cosim.world import ActorKind
+
+STOP_LETTERS = frozenset("ru")  # red, red+amber
+YIELD_STOP_LETTERS = frozenset("sO")  # right-on-red "stop then go", signal off: treat as a stop sign
+
+
+@dataclass(frozen=True)
+class IdmParams:
+    max_accel_mps2: float = 1.5
+    comfort_decel_mps2: float = 3.0
+    min_gap_m: float = 2.0
+    headway_s: float = 1.2
+    exponent: float = 4.0
+    max_lateral_accel_mps2: float = 2.0
+    look_ahead_m: float = 70.0
+    path_half_width_m: float = 1.6  # an actor whose centre is this close to the path blocks it
+    stop_line_margin_m: float = 0.5  # stop with the front bumper this far before the line
+    line_min_gap_m: float = 0.3  # IDM standstill gap to a stop line (min_gap_m is for cars)
+    stop_sign_wait_s: float = 1.0
+    junction_clear_radius_m: float = 12.0
+
+
+class IdmAgent:
+    name = "idm"
+    drives_itself = False
+
+    def __init__(self, params: IdmParams | None = None) -> None:
+        self.params = params or IdmParams()
+        self._context: ScenarioContext | None = None
+        self._s_hint: float | None = None
+        self._stop_served: set[int] = set()  # indices into route.links already stopped for
+        self._stopped_since_s: float | None = None
+        self._time_s = 0.0
+
+    def reset(self, context: ScenarioContext) -> None:
+        self._context = context
+        self._s_hint = None
+        self._stop_served = set()
+        self._stopped_since_s = None
+        self._time_s = 0.0
+
+    # ---- constraints ahead ----------------------------------------------------------
+    def _desired_speed(self, s_m: float) -> float:
+        """The speed limit, lowered to what the path's curvature ahead allows."""
+        route = self._context.route
+        v0 = route.speed_limit_at(s_m)
+        for ds in (5.0, 10.0, 20.0, 30.0):
+            a, b = min(s_m + ds - 2.5, route.length_m), min(s_m + ds + 2.5, route.length_m)
+            if b - a < 1.0:
+                break
+            kappa = abs(wrap_angle(route.heading_at(b) - route.heading_at(a))) / (b - a)
+            if kappa > 1e-4:
+                v_curve = np.sqrt(self.params.max_lateral_accel_mps2 / kappa)
+                # allow braking down to the curve speed over the distance ds
+                v_allowed = np.sqrt(v_curve**2 + 2 * self.params.comfort_decel_mps2 * ds)
+                v0 = min(v0, v_allowed)
+        return max(v0, 1.0)
+
+    def _leader_gap(self, obs: Observation, s_front_m: float) -> tuple[float, float]:
+        """(gap to the nearest actor in the path ahead, its speed along the path)."""
+        route = self._context.route
+        actors = obs.snapshot.actors
+        best = (np.inf, 0.0)
+        if len(actors) == 0:
+            return best
+        near = np.linalg.norm(actors.xy_m - obs.ego.xy_m, axis=1) < self.params.look_ahead_m + 10
+        for i in np.flatnonzero(near):
+            s_a, lat_a, path_heading = route.project(actors.xy_m[i], s_hint=s_front_m)
+            half = actors.width_m[i] / 2 if actors.kind[i] != ActorKind.PEDESTRIAN else 0.5
+            if abs(lat_a) > self.params.path_half_width_m + half:
+                continue
+            rear_of_actor = s_a - actors.length_m[i] / 2
+            gap = rear_of_actor - s_front_m
+            if -actors.length_m[i] < gap < best[0]:
+                along = actors.speed_mps[i] * np.cos(actors.heading_rad[i] - path_heading)
+                best = (max(gap, 0.0), max(along, 0.0))
+        return best
+
+    def _junction_clear(self, obs: Observation, junction_xy_m: np.ndarray) -> bool:
+        actors = obs.snapshot.actors
+        if len(actors) == 0:
+            return True
+        d = np.linalg.norm(actors.xy_m - junction_xy_m, axis=1)
+        moving_near = (d < self.params.junction_clear_radius_m) & (actors.speed_mps > 0.3)
+        return not bool(np.any(moving_near))
+
+    def _stop_line_gap(self, obs: Observation, s_front_m: float) -> float:
+        """Gap to the first stop line the ego must stop at (inf if none)."""
+        p = self.params
+        route = self._context.route
+        v = obs.ego.speed_mps
+        for idx, (s_line, link) in enumerate(route.links):
+            dist = s_line - s_front_m
+            if dist < -0.5 or dist > p.look_ahead_m:
+                continue
+            letter = obs.snapshot.lights.letter(link.tls_id, link.link_index) if link.tls_id else ""
+            gap = max(dist - p.stop_line_margin_m, 0.0)
+            if letter in STOP_LETTERS:
+                return gap
+            if letter == "y" and v * v / (2 * p.comfort_decel_mps2) <= dist:
+                return gap
+            if (link.is_stop_sign or letter in YIELD_STOP_LETTERS) and idx not in self._stop_served:
+                if dist < p.stop_line_margin_m + 2.0 and v < 0.1:
+                    since = self._stopped_since_s if self._stopped_since_s is not None else self._time_s
+                    if self._time_s - since >= p.stop_sign_wait_s and self._junction_clear(
+                            obs, link.stop_xy_m):
+                        self._stop_served.add(idx)
+                        continue
+                return gap
+        return np.inf
+
+    # ---- the model ------------------------------------------------------------------
+    def _idm_accel(self, v: float, v0: float, gap: float, v_lead: float, min_gap: float) -> float:
+        p = self.params
+        s_star = min_gap + max(0.0, v * p.headway_s + v * (v - v_lead) / (
+            2 * np.sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)))
+        free = 1.0 - (v / v0) ** p.exponent
+        interaction = (s_star / max(gap, 0.1)) ** 2 if np.isfinite(gap) else 0.0
+        return p.max_accel_mps2 * (free - interaction)
+
+    def act(self, observation: Observation) -> Trajectory:
+        assert self._context is not None, "reset() first"
+        self._time_s = observation.snapshot.time_s
+        ego = observation.ego
+        route = self._context.route
+        s, lateral, _ = route.project(ego.xy_m, s_hint=self._s_hint)
+        self._s_hint = s
+        s_front = s + float(self._context.options.get("ego_length_m", 4.5)) / 2
+        if ego.speed_mps < 0.1:
+            if self._stopped_since_s is None:
+                self._stopped_since_s = self._time_s
+        else:
+            self._stopped_since_s = None
+
+        v0 = self._desired_speed(s)
+        lead_gap, lead_v = self._leader_gap(observation, s_front)
+        line_gap = self._stop_line_gap(observation, s_front)
+        if lead_gap <= line_gap:
+            gap, v_lead, min_gap = lead_gap, lead_v, self.params.min_gap_m
+        else:
+            gap, v_lead, min_gap = line_gap, 0.0, self.params.line_min_gap_m
+        # Integrate the IDM forward over the horizon, the constraint moving at its own speed.
+        speeds = np.empty(N_WAYPOINTS)
+        v = float(ego.speed_mps)
+        for k in range(N_WAYPOINTS):
+            a = self._idm_accel(v, v0, gap, v_lead, min_gap)
+            a = float(np.clip(a, -8.0, self.params.max_accel_mps2))
+            v_next = max(v + a * TICK_S, 0.0)
+            gap += (v_lead - 0.5 * (v + v_next)) * TICK_S
+            v = v_next
+            speeds[k] = v
+        if np.isfinite(line_gap) and line_gap <= 0.3 and lead_gap > line_gap:
+            speeds[:] = 0.0  # hold at the line
+        return trajectory_along_route(route, s, lateral, speeds)

@@ -1,0 +1,72 @@
+"""The `cosim` command line."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+
+def _add_run(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("run", help="run a scenario suite in closed loop")
+    p.add_argument("scenarios", type=Path, help="scenario file (TOML)")
+    p.add_argument("--only", action="append", default=[], metavar="GLOB",
+                   help="run only variations whose name matches (repeatable)")
+    p.add_argument("--agent", default=None, metavar="NAME[:WEIGHTS][,NAME...]",
+                   help="agent(s) overriding the file's (comma separated)")
+    p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
+    p.add_argument("--seed", type=int, default=None, help="override every variation's seed")
+    p.add_argument("--workers", type=int, default=1, help="parallel worker processes")
+    p.add_argument("--resume", action="store_true", help="skip variations already complete")
+    p.add_argument("--video", action="store_true", help="write an mp4 per variation")
+    p.add_argument("--baseline", type=Path, default=None, help="compare with an older results.json")
+    p.add_argument("--junit", type=Path, default=None, help="write JUnit XML here")
+    p.add_argument("--no-report", action="store_true", help="skip the HTML report")
+
+
+def _add_bench(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="benchmarks: loop, raster, model")
+    p.add_argument("what", choices=["loop", "raster", "model"])
+    p.add_argument("--json", action="store_true", help="end with one JSON line")
+    p.add_argument("--ticks", type=int, default=300)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="cosim", description=__doc__)
+    sub = parser.add_subparsers(dest="command", required=True)
+    _add_run(sub)
+    _add_bench(sub)
+    from cosim import cli_extra
+
+    cli_extra.add_commands(sub)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    from cosim.tomlschema import ConfigError
+
+    try:
+        if args.command == "run":
+            from cosim.suite import run_suite_command
+
+            return run_suite_command(args)
+        if args.command == "bench":
+            from cosim.bench import bench_command
+
+            return bench_command(args)
+        from cosim import cli_extra
+
+        return cli_extra.dispatch(args)
+    except ConfigError as exc:
+        print(f"cosim: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("cosim: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

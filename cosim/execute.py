@@ -1,0 +1,118 @@
+"""Run one (variation, agent) pair into a JSON-ready record; never raises for a bad run.
+
+A failing run becomes an `error` record with the cause and the tail of SUMO's log, so nothing
+already computed by other runs is lost.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+import traceback
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from cosim.agents import AgentSpec, make_policy
+from cosim.metrics import check_expectations, evaluate
+from cosim.metrics.registry import clean
+from cosim.runner import ClosedLoop, Episode
+from cosim.scenario import Variation
+from cosim.session import sumo_version
+
+
+@dataclass(frozen=True)
+class Job:
+    """One unit of work: a variation driven by one agent."""
+
+    variation: Variation
+    agent: AgentSpec
+    out_root: Path
+    seed: int | None = None
+
+    @property
+    def key(self) -> str:
+        return f"{self.variation.name}@{self.agent.label}"
+
+    @property
+    def run_dir(self) -> Path:
+        agent_dir = re.sub(r"[^A-Za-z0-9_.-]+", "_", self.agent.label)
+        return self.out_root / "runs" / agent_dir / self.variation.name
+
+
+def _base_record(job: Job) -> dict[str, Any]:
+    s = job.variation.scenario
+    return {
+        "name": job.variation.name,
+        "scenario": s.name.split("__")[0],
+        "family": s.family or s.name.split("__")[0],
+        "agent": job.agent.label,
+        "parameters": clean(job.variation.parameters),
+        "seed": s.seed if job.seed is None else job.seed,
+        "net": str(job.variation.net_path),
+    }
+
+
+def _sumo_log_tail(run_dir: Path, n_lines: int = 10) -> list[str]:
+    try:
+        lines = (run_dir / "sumo.log").read_text(errors="replace").splitlines()
+    except OSError:
+        return []
+    return [ln for ln in lines if ln.strip()][-n_lines:]
+
+
+def record_from_episode(job: Job, episode: Episode, wall_time_s: float) -> dict[str, Any]:
+    result = evaluate(episode.log)
+    expect = job.variation.scenario.expect
+    wanted: dict[str, Any] = {"metrics": expect.metrics}
+    if expect.outcomes():
+        wanted["outcome"] = list(expect.outcomes())
+    failures = check_expectations(result, wanted)
+    return {
+        **_base_record(job),
+        "outcome": result.outcome,
+        "expectations_met": not failures,
+        "expectation_failures": failures,
+        "ended_by": episode.ended_by,
+        "duration_s": clean(episode.log.ticks[-1].time_s if episode.log.ticks else 0.0),
+        "metrics": result.metrics,
+        "events": [e.to_dict() for e in result.events],
+        "sumo": {"version": sumo_version(), "command": _portable(episode.sumo_command, job)},
+        "wall_time_s": round(wall_time_s, 3),
+    }
+
+
+def _portable(command: list[str], job: Job) -> list[str]:
+    """SUMO's command line with the run folder written relative, so results are comparable."""
+    root = str(job.out_root.resolve())
+    return [c.replace(root, "$OUT") for c in command]
+
+
+def error_record(job: Job, cause: str, wall_time_s: float) -> dict[str, Any]:
+    failures = [f"error: {cause}"]
+    return {
+        **_base_record(job),
+        "outcome": "error",
+        "expectations_met": "error" in job.variation.scenario.expect.outcomes(),
+        "expectation_failures": [] if "error" in job.variation.scenario.expect.outcomes()
+        else failures,
+        "error": cause,
+        "sumo_log_tail": _sumo_log_tail(job.run_dir),
+        "metrics": {},
+        "events": [],
+        "wall_time_s": round(wall_time_s, 3),
+    }
+
+
+def run_job(job: Job) -> dict[str, Any]:
+    t0 = time.perf_counter()
+    try:
+        policy = make_policy(job.agent)
+        episode = ClosedLoop(job.variation, policy, job.run_dir.resolve(), seed=job.seed).run()
+        return record_from_episode(job, episode, time.perf_counter() - t0)
+    except KeyboardInterrupt:
+        raise
+    except Exception as exc:  # noqa: BLE001 - any failure of one run is that run's error
+        last = traceback.extract_tb(exc.__traceback__)[-1] if exc.__traceback__ else None
+        where = f" (at {Path(last.filename).name}:{last.lineno})" if last else ""
+        return error_record(job, f"{type(exc).__name__}: {exc}{where}", time.perf_counter() - t0)

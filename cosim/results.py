@@ -1,0 +1,71 @@
+"""results.json: one record per (variation, agent), written atomically after each one.
+
+Records are sorted by (name, agent) so a run's document does not depend on the order in
+which workers finished. Only fields named `wall_time_s` hold timings.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import cosim
+
+RESULTS_FILE = "results.json"
+SCHEMA = "cosim.results/1"
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    """Write via a temporary file in the same folder and rename: never a half-written file."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def summary_of(records: list[dict[str, Any]]) -> dict[str, Any]:
+    outcomes: dict[str, int] = {}
+    for r in records:
+        outcomes[r["outcome"]] = outcomes.get(r["outcome"], 0) + 1
+    failed = sum(1 for r in records if not r["expectations_met"])
+    return {"variations": len(records), "outcomes": dict(sorted(outcomes.items())),
+            "expectations_failed": failed}
+
+
+def results_document(records: list[dict[str, Any]], header: dict[str, Any]) -> dict[str, Any]:
+    ordered = sorted(records, key=lambda r: (r["name"], r["agent"]))
+    return {"schema": SCHEMA, "cosim_version": cosim.__version__, **header,
+            "summary": summary_of(ordered), "results": ordered}
+
+
+def write_results(out_dir: Path, records: list[dict[str, Any]], header: dict[str, Any]) -> Path:
+    path = out_dir / RESULTS_FILE
+    text = json.dumps(results_document(records, header), indent=2, sort_keys=False) + "\n"
+    atomic_write_text(path, text)
+    return path
+
+
+def load_results(path: Path) -> dict[str, Any]:
+    doc = json.loads(Path(path).read_text())
+    if doc.get("schema") != SCHEMA:
+        raise ValueError(f"{path}: not a cosim results file (schema {doc.get('schema')!r})")
+    return doc
+
+
+def strip_timing(value: Any) -> Any:
+    """A copy without timing fields, for comparing two runs."""
+    if isinstance(value, dict):
+        return {k: strip_timing(v) for k, v in value.items() if k != "wall_time_s"}
+    if isinstance(value, list):
+        return [strip_timing(v) for v in value]
+    return value

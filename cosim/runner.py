@@ -1,0 +1,195 @@
+"""The closed loop: the one place that holds both a SUMO session and a policy.
+
+Each 0.2 s tick: snapshot -> (perception) -> policy -> tracker -> bicycle model -> SUMO.
+Every tick is recorded in an EpisodeLog; metrics and the outcome are derived from it after.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from controllers import bicycle
+from controllers.tracker import TrajectoryTracker
+from controllers.vehicle import VehicleParams, VehicleState
+from cosim.actors import place_actors
+from cosim.agents import AgentSpec, make_policy
+from cosim.demand import random_trips
+from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
+from cosim.policy import TICK_S, Observation, Policy, ScenarioContext
+from cosim.roadmap import RoadMap
+from cosim.route import EgoRoute, resolve_route
+from cosim.scenario import Variation
+from cosim.session import EgoSpec, Session, SessionConfig
+from cosim.world import EgoState, Snapshot
+
+ROUTE_END_MARGIN_M = 1.0
+
+
+@dataclass
+class StageTimes:
+    """Wall time per stage of the loop, per tick (s), for `cosim bench loop`."""
+
+    sumo_step: list[float] = field(default_factory=list)
+    snapshot: list[float] = field(default_factory=list)
+    agent: list[float] = field(default_factory=list)
+    controller: list[float] = field(default_factory=list)
+
+
+@dataclass
+class Episode:
+    """What one run produced: the log, SUMO's command line, and the loop's own timings."""
+
+    log: EpisodeLog
+    sumo_command: list[str]
+    sumo_log: Path
+    stage_times: StageTimes
+    ended_by: str  # duration | route_complete | ego_lost
+
+
+TickHook = Callable[[int, Snapshot, EgoState], None]
+
+
+def route_for(variation: Variation, roadmap: RoadMap) -> EgoRoute:
+    ego = variation.scenario.ego
+    if ego.edges is not None:
+        return resolve_route(roadmap, edges=list(ego.edges))
+    return resolve_route(roadmap, from_edge=ego.from_edge, to_edge=ego.to_edge)
+
+
+def initial_ego(route: EgoRoute, variation: Variation) -> EgoState:
+    """Box centre at depart_pos_m along the route, shifted and turned by the scenario's offsets."""
+    ego = variation.scenario.ego
+    s = min(ego.depart_pos_m, route.length_m - 1.0)
+    heading = route.heading_at(s)
+    left = np.array([-math.sin(heading), math.cos(heading)])
+    xy = route.point_at(s) + ego.lateral_offset_m * left
+    return EgoState(xy_m=xy, heading_rad=heading + ego.heading_offset_rad,
+                    speed_mps=ego.depart_speed_mps)
+
+
+def _to_vehicle(ego: EgoState) -> VehicleState:
+    return VehicleState(float(ego.xy_m[0]), float(ego.xy_m[1]), float(ego.heading_rad),
+                        float(ego.speed_mps), float(ego.steer_rad), float(ego.accel_mps2))
+
+
+def _to_ego(state: VehicleState, previous: EgoState, dt_s: float) -> EgoState:
+    yaw_rate = math.remainder(state.heading_rad - previous.heading_rad, 2 * math.pi) / dt_s
+    return EgoState(np.array([state.x_m, state.y_m]), state.heading_rad, state.speed_mps,
+                    state.accel_mps2, state.steer_rad, yaw_rate)
+
+
+class ClosedLoop:
+    """Runs one variation with one policy in one SUMO session."""
+
+    def __init__(self, variation: Variation, policy: Policy, out_dir: Path,
+                 seed: int | None = None, vehicle: VehicleParams | None = None,
+                 on_tick: TickHook | None = None) -> None:
+        self.variation = variation
+        self.policy = policy
+        self.out_dir = out_dir
+        self.seed = variation.scenario.seed if seed is None else seed
+        self.vehicle = vehicle or VehicleParams()
+        self.on_tick = on_tick
+
+    def _route_files(self) -> tuple[Path, ...]:
+        traffic = self.variation.scenario.traffic
+        files = [self.variation.resolve(f) for f in traffic.route_files]
+        if traffic.random is not None:
+            files.append(random_trips(self.variation.net_path, traffic.random, self.out_dir))
+        return tuple(files)
+
+    def run(self) -> Episode:
+        v = self.variation
+        roadmap = RoadMap.load(v.net_path)
+        route = route_for(v, roadmap)
+        dims = EgoDimensions(self.vehicle.length_m, self.vehicle.width_m)
+        log = EpisodeLog(v.name, roadmap, route, dims, TICK_S,
+                         stuck_after_s=v.scenario.stuck_after_s)
+        config = SessionConfig(
+            net_path=v.net_path, out_dir=self.out_dir, route_files=self._route_files(),
+            seed=self.seed, ego=EgoSpec(self.vehicle.length_m, self.vehicle.width_m))
+        times = StageTimes()
+        context = ScenarioContext(v.name, roadmap, route, self.seed,
+                                  options={"ego_length_m": self.vehicle.length_m,
+                                           "ablation": v.scenario.ablation})
+        tracker = TrajectoryTracker(self.vehicle, TICK_S)
+        with Session(config) as session:
+            ego = initial_ego(route, v)
+            first_lane = roadmap.lanes[route.lane_ids[0]]
+            session.insert_ego(
+                route.edges, depart_pos_m=min(v.scenario.ego.depart_pos_m + dims.length_m / 2,
+                                              first_lane.length_m - 0.1),
+                depart_lane=first_lane.index, depart_speed_mps=ego.speed_mps,
+                pose=None if self.policy.drives_itself else ego,
+                sumo_drives=self.policy.drives_itself)
+            place_actors(session, v, roadmap, route)
+            self.policy.reset(context)
+            health = session.step()
+            if self.policy.drives_itself:
+                ego = session.read_ego_from_sumo() if session.ego_present() else ego
+            n_ticks = int(round(v.scenario.duration_s / TICK_S))
+            ended_by = "duration"
+            s_hint: float | None = None
+            for tick in range(n_ticks + 1):
+                t0 = time.perf_counter()
+                snap = session.snapshot(tick)
+                times.snapshot.append(time.perf_counter() - t0)
+                log.ticks.append(TickRecord(tick, tick * TICK_S, ego, snap.actors, snap.lights,
+                                            snap.sumo_ego, health))
+                if self.on_tick is not None:
+                    self.on_tick(tick, snap, ego)
+                s, lateral, _ = route.project(ego.xy_m, s_hint=s_hint)
+                s_hint = s
+                if s + dims.length_m / 2 >= route.length_m - ROUTE_END_MARGIN_M:
+                    ended_by = "route_complete"
+                    break
+                if tick == n_ticks:
+                    break
+                if not session.ego_present():
+                    ended_by = "ego_lost"
+                    break
+                t1 = time.perf_counter()
+                trajectory = self.policy.act(Observation(snap, ego))
+                t2 = time.perf_counter()
+                times.agent.append(t2 - t1)
+                if not self.policy.drives_itself:
+                    if trajectory is None:
+                        raise RuntimeError(f"agent {self.policy.name} returned no trajectory")
+                    trajectory.validate()
+                    state = _to_vehicle(ego)
+                    command = tracker.command(state, trajectory.xy_m, trajectory.heading_rad,
+                                              trajectory.speed_mps, trajectory.dt_s)
+                    ego = _to_ego(bicycle.step(state, command, self.vehicle, TICK_S), ego,
+                                  TICK_S)
+                    _, lateral, _ = route.project(ego.xy_m, s_hint=s_hint)
+                    edge = route.edge_at(s_hint)
+                    session.move_ego(ego, "" if edge.startswith(":") else edge, lateral)
+                times.controller.append(time.perf_counter() - t2)
+                t3 = time.perf_counter()
+                health = session.step()
+                times.sumo_step.append(time.perf_counter() - t3)
+                if self.policy.drives_itself:
+                    if not session.ego_present():
+                        ended_by = "route_complete" if s + 15.0 >= route.length_m else "ego_lost"
+                        break
+                    previous = ego
+                    ego = session.read_ego_from_sumo()
+                    ego = EgoState(ego.xy_m, ego.heading_rad, ego.speed_mps, ego.accel_mps2, 0.0,
+                                   math.remainder(ego.heading_rad - previous.heading_rad,
+                                                  2 * math.pi) / TICK_S)
+                else:
+                    session.restore_ego_route()
+            command_line = list(session.command)
+        return Episode(log, command_line, config.log_path, times, ended_by)
+
+
+def run_episode(variation: Variation, agent: AgentSpec | Policy, out_dir: Path,
+                seed: int | None = None) -> Episode:
+    policy = make_policy(agent) if isinstance(agent, AgentSpec) else agent
+    return ClosedLoop(variation, policy, out_dir, seed=seed).run()

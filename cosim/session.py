@@ -1,0 +1,407 @@
+"""The SUMO session: the only module that imports libsumo.
+
+One simulation per process (libsumo holds a single global simulation). The session starts SUMO
+with safe options, inserts the ego and scripted actors, moves the ego where the harness says,
+reads snapshots, and always closes, whatever happens.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import libsumo
+import numpy as np
+
+from cosim.episode import SumoHealth
+from cosim.geometry import compass_deg_from_heading_rad, heading_rad_from_compass_deg
+from cosim.sumo_home import sumo_binary
+from cosim.world import Actors, ActorKind, EgoState, LightStates, Snapshot, SumoEgoView
+
+EGO_ID = "ego"
+EGO_TYPE_ID = "cosim_ego"
+TICK_S = 0.2
+_LOST = -1e9  # libsumo answers -1073741824 for an unknown vehicle's getters: anything below is "lost"
+_CYCLIST_CLASSES = {"bicycle", "moped", "motorcycle"}
+
+
+class SessionError(RuntimeError):
+    """SUMO refused to start or failed mid-run; the message names the cause from SUMO's log."""
+
+
+@dataclass(frozen=True)
+class EgoSpec:
+    """The ego's geometry and SUMO's view of it. SUMO's position is the front bumper."""
+
+    length_m: float = 4.5
+    width_m: float = 1.8
+    # SUMO caps the speed of a moved vehicle at lane limit x speedFactor: keep it high enough
+    # that SUMO never "corrects" the harness's speed (SUMO_NOTES: <= 2.5 keeps traffic intact).
+    speed_factor: float = 2.0
+
+
+@dataclass(frozen=True)
+class SessionConfig:
+    net_path: Path
+    out_dir: Path
+    route_files: tuple[Path, ...] = ()
+    additional_files: tuple[Path, ...] = ()
+    seed: int = 42
+    step_s: float = TICK_S
+    background_teleport_s: float = 120.0
+    extra_args: tuple[str, ...] = ()
+    ego: EgoSpec = field(default_factory=EgoSpec)
+
+    @property
+    def log_path(self) -> Path:
+        return self.out_dir / "sumo.log"
+
+
+def sumo_version() -> str:
+    return ".".join(str(p) for p in libsumo.getVersion()[1:2]) or str(libsumo.getVersion())
+
+
+class Session:
+    """A running SUMO simulation. Use as a context manager so it closes on every exit path."""
+
+    def __init__(self, config: SessionConfig) -> None:
+        self.config = config
+        self.command: list[str] = []
+        self._running = False
+        self._static: dict[str, tuple[float, float, int]] = {}  # id -> (length, width, kind)
+        self._parked: set[str] = set()
+        self._ego_route: tuple[str, ...] = ()
+        self._teleports_total = 0
+
+    # ---- life cycle -------------------------------------------------------------------
+    def build_command(self) -> list[str]:
+        c = self.config
+        cmd = [
+            str(sumo_binary("sumo")),
+            "--net-file", str(c.net_path),
+            "--step-length", f"{c.step_s}",
+            "--seed", str(c.seed),
+            "--collision.action", "warn",
+            "--collision.mingap-factor", "0",
+            "--collision.check-junctions", "true",
+            # Jammed background cars are removed rather than re-inserted elsewhere: bounded.
+            "--time-to-teleport", f"{c.background_teleport_s}",
+            "--time-to-teleport.remove", "true",
+            "--log", str(c.log_path),
+            "--no-step-log", "true",
+            "--duration-log.disable", "true",
+            "--begin", "0",
+        ]
+        if c.route_files:
+            cmd += ["--route-files", ",".join(str(p) for p in c.route_files)]
+        additional = [self.config.out_dir / "ego_vtype.add.xml", *c.additional_files]
+        cmd += ["--additional-files", ",".join(str(p) for p in additional)]
+        cmd += list(c.extra_args)
+        return cmd
+
+    def start(self) -> None:
+        for path in (self.config.net_path, *self.config.route_files, *self.config.additional_files):
+            if not Path(path).is_file():
+                raise SessionError(f"SUMO input file not found: {path}")
+        self.config.out_dir.mkdir(parents=True, exist_ok=True)
+        self._write_ego_type()
+        self.command = self.build_command()
+        try:
+            libsumo.start(self.command)
+        except libsumo.TraCIException as exc:
+            raise SessionError(f"SUMO did not start: {exc}; {self.log_tail()}") from exc
+        self._running = True
+
+    def close(self) -> None:
+        if self._running:
+            self._running = False
+            try:
+                libsumo.close()
+            except Exception:  # noqa: BLE001 - closing must never mask the original error
+                pass
+
+    def __enter__(self) -> Session:
+        self.start()
+        return self
+
+    def __exit__(self, *exc_info: object) -> None:
+        self.close()
+
+    def log_tail(self, n_lines: int = 12) -> str:
+        try:
+            lines = self.config.log_path.read_text(errors="replace").splitlines()
+        except OSError:
+            return "(no SUMO log)"
+        tail = [ln for ln in lines if ln.strip()][-n_lines:]
+        return "SUMO log: " + " | ".join(tail) if tail else "SUMO log is empty"
+
+    # ---- ego --------------------------------------------------------------------------
+    def _write_ego_type(self) -> Path:
+        """The ego's own vType: exact speeds (no deviation), never teleported (SUMO_NOTES.md)."""
+        e = self.config.ego
+        path = self.config.out_dir / "ego_vtype.add.xml"
+        path.write_text(
+            "<additional>\n"
+            f'  <vType id="{EGO_TYPE_ID}" length="{e.length_m}" width="{e.width_m}" minGap="2.0"'
+            f' speedFactor="{e.speed_factor}" speedDev="0" sigma="0" timeToTeleport="-1"'
+            ' color="1,0,0"/>\n'
+            "</additional>\n"
+        )
+        return path
+
+    def insert_ego(
+        self, route_edges: tuple[str, ...], depart_pos_m: float, depart_lane: int,
+        depart_speed_mps: float, pose: EgoState | None, sumo_drives: bool,
+    ) -> None:
+        """Add the ego before the first step; place it at `pose` when the harness drives it."""
+        self._ego_route = tuple(route_edges)
+        libsumo.route.add("cosim_ego_route", list(route_edges))
+        libsumo.vehicle.add(
+            EGO_ID, "cosim_ego_route", typeID=EGO_TYPE_ID, depart="now",
+            departLane=str(depart_lane), departPos=f"{depart_pos_m}", departSpeed=f"{depart_speed_mps}",
+        )
+        if sumo_drives:
+            libsumo.vehicle.setSpeedMode(EGO_ID, 31)
+            return
+        libsumo.vehicle.setSpeedMode(EGO_ID, 0)
+        libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
+        assert pose is not None
+        self.move_ego(pose, route_edges[0], lateral_m=0.0)
+
+    def move_ego(self, ego: EgoState, edge_hint: str, lateral_m: float) -> None:
+        """Put SUMO's ego exactly at the harness's pose for the next step.
+
+        keepRoute=3 (exact pose, match route edges) while the ego is near its route, so SUMO
+        keeps its route and background traffic keeps yielding; keepRoute=2 (exact pose, any
+        edge) when it is far off, where route matching would snap it (SUMO_NOTES.md).
+        """
+        length = self.config.ego.length_m
+        front = ego.xy_m + 0.5 * length * np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
+        keep_route = 3 if abs(lateral_m) <= 4.0 else 2
+        libsumo.vehicle.moveToXY(
+            EGO_ID, edge_hint, -1, float(front[0]), float(front[1]),
+            compass_deg_from_heading_rad(ego.heading_rad), keep_route,
+        )
+        libsumo.vehicle.setPreviousSpeed(EGO_ID, float(ego.speed_mps))
+
+    def restore_ego_route(self) -> None:
+        """After a move SUMO may cut the ego's route to one edge: give back the remaining route."""
+        if not self._ego_exists():
+            return
+        edge = libsumo.vehicle.getRoadID(EGO_ID)
+        if not edge or edge.startswith(":") or edge not in self._ego_route:
+            return
+        remaining = list(self._ego_route[self._ego_route.index(edge):])
+        if list(libsumo.vehicle.getRoute(EGO_ID)[libsumo.vehicle.getRouteIndex(EGO_ID):]) != remaining:
+            try:
+                libsumo.vehicle.setRoute(EGO_ID, remaining)
+            except libsumo.TraCIException:
+                pass  # SUMO refuses when the ego sits on an edge it considers unconnected; retry next tick
+
+    def _ego_exists(self) -> bool:
+        return EGO_ID in libsumo.vehicle.getIDList()
+
+    def read_ego_from_sumo(self) -> EgoState:
+        """The ego as SUMO drives it (expert agent only)."""
+        x, y = libsumo.vehicle.getPosition(EGO_ID)
+        heading = heading_rad_from_compass_deg(libsumo.vehicle.getAngle(EGO_ID))
+        centre = np.array([x, y]) - 0.5 * self.config.ego.length_m * np.array(
+            [math.cos(heading), math.sin(heading)])
+        return EgoState(
+            xy_m=centre, heading_rad=heading, speed_mps=libsumo.vehicle.getSpeed(EGO_ID),
+            accel_mps2=libsumo.vehicle.getAcceleration(EGO_ID),
+        )
+
+    def ego_present(self) -> bool:
+        return self._ego_exists()
+
+    # ---- stepping and reading ---------------------------------------------------------
+    def step(self) -> SumoHealth:
+        try:
+            libsumo.simulationStep()
+        except libsumo.TraCIException as exc:
+            raise SessionError(f"SUMO step failed: {exc}; {self.log_tail()}") from exc
+        teleported = tuple(libsumo.simulation.getStartingTeleportIDList())
+        braking = tuple(libsumo.simulation.getEmergencyStoppingVehiclesIDList())
+        collisions = tuple((c.collider, c.victim) for c in libsumo.simulation.getCollisions())
+        return SumoHealth(teleported, braking, collisions)
+
+    def time_s(self) -> float:
+        return libsumo.simulation.getTime()
+
+    def snapshot(self, tick: int) -> Snapshot:
+        return Snapshot(
+            time_s=self.time_s(), tick=tick, actors=self._read_actors(),
+            lights=self._read_lights(), sumo_ego=self._read_sumo_ego(),
+        )
+
+    def _read_actors(self) -> Actors:
+        vehicles = [v for v in libsumo.vehicle.getIDList() if v != EGO_ID]
+        persons = list(libsumo.person.getIDList())
+        n = len(vehicles) + len(persons)
+        if n == 0:
+            return Actors.empty()
+        xy = np.empty((n, 2))
+        heading = np.empty(n)
+        speed = np.empty(n)
+        length = np.empty(n)
+        width = np.empty(n)
+        kind = np.empty(n, dtype=np.int8)
+        parked = np.zeros(n, dtype=bool)
+        for i, vid in enumerate(vehicles):
+            static = self._static.get(vid)
+            if static is None:
+                cls = libsumo.vehicle.getVehicleClass(vid)
+                k = ActorKind.CYCLIST if cls in _CYCLIST_CLASSES else ActorKind.VEHICLE
+                static = (libsumo.vehicle.getLength(vid), libsumo.vehicle.getWidth(vid), int(k))
+                self._static[vid] = static
+            length[i], width[i], kind[i] = static
+            h = heading_rad_from_compass_deg(libsumo.vehicle.getAngle(vid))
+            fx, fy = libsumo.vehicle.getPosition(vid)
+            xy[i] = (fx - 0.5 * length[i] * math.cos(h), fy - 0.5 * length[i] * math.sin(h))
+            heading[i] = h
+            speed[i] = libsumo.vehicle.getSpeed(vid)
+            parked[i] = vid in self._parked
+        base = len(vehicles)
+        for j, pid in enumerate(persons):
+            i = base + j
+            static = self._static.get(pid)
+            if static is None:
+                static = (libsumo.person.getLength(pid), libsumo.person.getWidth(pid),
+                          int(ActorKind.PEDESTRIAN))
+                self._static[pid] = static
+            length[i], width[i], kind[i] = static
+            h = heading_rad_from_compass_deg(libsumo.person.getAngle(pid))
+            fx, fy = libsumo.person.getPosition(pid)
+            xy[i] = (fx - 0.5 * length[i] * math.cos(h), fy - 0.5 * length[i] * math.sin(h))
+            heading[i] = h
+            speed[i] = libsumo.person.getSpeed(pid)
+        ids = np.array(vehicles + persons, dtype=object)
+        return Actors(ids, kind, xy, heading, speed, length, width, parked)
+
+    def _read_lights(self) -> LightStates:
+        return LightStates({t: libsumo.trafficlight.getRedYellowGreenState(t)
+                            for t in libsumo.trafficlight.getIDList()})
+
+    def _read_sumo_ego(self) -> SumoEgoView:
+        if not self._ego_exists():
+            return SumoEgoView(False, np.full(2, np.nan), "", 0.0)
+        fx, fy = libsumo.vehicle.getPosition(EGO_ID)
+        if fx < _LOST:
+            return SumoEgoView(False, np.full(2, np.nan), "", 0.0)
+        h = heading_rad_from_compass_deg(libsumo.vehicle.getAngle(EGO_ID))
+        half = 0.5 * self.config.ego.length_m
+        centre = np.array([fx - half * math.cos(h), fy - half * math.sin(h)])
+        return SumoEgoView(True, centre, libsumo.vehicle.getLaneID(EGO_ID),
+                           libsumo.vehicle.getSpeed(EGO_ID))
+
+    # ---- scripted actors --------------------------------------------------------------
+    def add_parked_vehicle(
+        self, actor_id: str, edge: str, lane_index: int, pos_m: float,
+        centre_xy_m: np.ndarray, heading_rad: float, length_m: float = 4.5, width_m: float = 1.8,
+    ) -> None:
+        """A stationary car at an exact pose (e.g. on the shoulder), kept ON its lane.
+
+        (A `parking` stop would take it off the lane and followers would drive through it.)
+        """
+        type_id = f"{actor_id}_type"
+        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
+        libsumo.vehicletype.setLength(type_id, length_m)
+        libsumo.vehicletype.setWidth(type_id, width_m)
+        route_id = f"{actor_id}_route"
+        libsumo.route.add(route_id, [edge])
+        # departPos is the front bumper: put the box centre at pos_m.
+        libsumo.vehicle.add(actor_id, route_id, typeID=type_id, depart="now",
+                            departLane=str(lane_index), departPos=f"{pos_m + length_m / 2}",
+                            departSpeed="0")
+        libsumo.vehicle.setSpeedMode(actor_id, 0)
+        libsumo.vehicle.setLaneChangeMode(actor_id, 0)
+        libsumo.vehicle.setSpeed(actor_id, 0.0)
+        front = np.asarray(centre_xy_m) + 0.5 * length_m * np.array(
+            [math.cos(heading_rad), math.sin(heading_rad)])
+        libsumo.vehicle.moveToXY(actor_id, edge, lane_index, float(front[0]), float(front[1]),
+                                 compass_deg_from_heading_rad(heading_rad), 3)
+        self._parked.add(actor_id)
+
+    def add_constant_speed_vehicle(
+        self, actor_id: str, edges: tuple[str, ...], lane_index: int, pos_m: float,
+        speed_mps: float,
+    ) -> None:
+        """A lead car that holds one speed: no speed deviation, no driver imperfection."""
+        type_id = f"{actor_id}_type"
+        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
+        libsumo.vehicletype.setSpeedDeviation(type_id, 0.0)
+        libsumo.vehicletype.setImperfection(type_id, 0.0)
+        route_id = f"{actor_id}_route"
+        libsumo.route.add(route_id, list(edges))
+        libsumo.vehicle.add(actor_id, route_id, typeID=type_id, depart="now",
+                            departLane=str(lane_index), departPos=f"{pos_m + 2.5}",
+                            departSpeed=f"{speed_mps}")
+        libsumo.vehicle.setLaneChangeMode(actor_id, 0)
+        libsumo.vehicle.setMaxSpeed(actor_id, max(speed_mps, 0.01))
+        libsumo.vehicle.setSpeed(actor_id, speed_mps)
+
+    def add_pedestrian(
+        self, actor_id: str, from_edge: str, to_edge: str, pos_m: float, depart_s: float,
+        speed_mps: float = 1.2,
+    ) -> None:
+        """A person who walks from one edge to another, routed by SUMO over crossings."""
+        libsumo.person.add(actor_id, from_edge, pos_m, depart=depart_s)
+        stages = libsumo.simulation.findIntermodalRoute(from_edge, to_edge, modes="")
+        if not stages:
+            raise SessionError(f"pedestrian {actor_id}: no walking route {from_edge} -> {to_edge}")
+        for stage in stages:
+            libsumo.person.appendStage(actor_id, stage)
+        libsumo.person.setSpeed(actor_id, speed_mps)
+
+    # ---- traffic lights -----------------------------------------------------------------
+    def light_ids(self) -> tuple[str, ...]:
+        return tuple(libsumo.trafficlight.getIDList())
+
+    def light_state(self, tls_id: str) -> str:
+        return libsumo.trafficlight.getRedYellowGreenState(tls_id)
+
+    def set_light_state(self, tls_id: str, state: str) -> None:
+        """Freeze a light at `state` (validated: SUMO accepts a wrong one silently)."""
+        current = libsumo.trafficlight.getRedYellowGreenState(tls_id)
+        if len(state) != len(current) or set(state) - set("rygGsuoO"):
+            raise SessionError(
+                f"light {tls_id}: state {state!r} must be {len(current)} letters of rygGsuoO")
+        libsumo.trafficlight.setRedYellowGreenState(tls_id, state)
+
+    def resume_light_program(self, tls_id: str, program_id: str = "0") -> None:
+        libsumo.trafficlight.setProgram(tls_id, program_id)
+
+    def light_program(self, tls_id: str) -> list:
+        """The current program's phases as (duration_s, state) pairs."""
+        logic = libsumo.trafficlight.getAllProgramLogics(tls_id)
+        program = libsumo.trafficlight.getProgram(tls_id)
+        for lg in logic:
+            if lg.programID == program:
+                return [(p.duration, p.state) for p in lg.phases]
+        return [(p.duration, p.state) for p in logic[0].phases]
+
+    def set_light_program(self, tls_id: str, phases: list[tuple[float, str]], offset_s: float = 0.0,
+                          program_id: str = "cosim") -> None:
+        """Install and run a custom fixed-time program (phase durations and states)."""
+        sumo_phases = [libsumo.trafficlight.Phase(d, s) for d, s in phases]
+        logic = libsumo.trafficlight.Logic(program_id, 0, 0, sumo_phases)
+        libsumo.trafficlight.setProgramLogic(tls_id, logic)
+        libsumo.trafficlight.setProgram(tls_id, program_id)
+        if offset_s:
+            total = sum(d for d, _ in phases)
+            t = (offset_s % total) if total > 0 else 0.0
+            for i, (d, _) in enumerate(phases):
+                if t < d:
+                    libsumo.trafficlight.setPhase(tls_id, i)
+                    libsumo.trafficlight.setPhaseDuration(tls_id, d - t)
+                    break
+                t -= d
+
+    def ego_next_light(self) -> tuple[str, int, float, str] | None:
+        """(tls id, link index, distance to the stop line from the front, state) from SUMO."""
+        if not self._ego_exists():
+            return None
+        nxt = libsumo.vehicle.getNextTLS(EGO_ID)
+        return tuple(nxt[0]) if nxt else None

@@ -1,0 +1,58 @@
+"""Check every variation before anything is simulated: one clear message, nothing half-done."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from cosim.agents import AGENTS, AgentSpec
+from cosim.roadmap import RoadMap
+from cosim.route import RouteError
+from cosim.runner import route_for
+from cosim.scenario import Variation
+from cosim.tomlschema import ConfigError
+
+
+def _net(variation: Variation, source: Path) -> RoadMap:
+    path = variation.net_path
+    if not path.is_file():
+        raise ConfigError(f"{source}: scenario {variation.name!r}: net: file not found: {path}")
+    try:
+        return RoadMap.load(path)
+    except Exception as exc:  # noqa: BLE001 - sumolib raises many kinds for a bad file
+        raise ConfigError(
+            f"{source}: scenario {variation.name!r}: net: {path} is not a readable SUMO "
+            f"network ({type(exc).__name__}: {exc})") from exc
+
+
+def validate_variation(variation: Variation, agents: list[AgentSpec], source: Path) -> None:
+    where = f"{source}: scenario {variation.name!r}"
+    roadmap = _net(variation, source)
+    try:
+        route = route_for(variation, roadmap)
+    except RouteError as exc:
+        raise ConfigError(f"{where}: ego: {exc}") from exc
+    if variation.scenario.ego.depart_pos_m >= route.length_m:
+        raise ConfigError(f"{where}: ego.depart_pos_m: {variation.scenario.ego.depart_pos_m} m "
+                          f"is beyond the route's length ({route.length_m:.1f} m)")
+    for f in variation.scenario.traffic.route_files:
+        p = variation.resolve(f)
+        if not p.is_file():
+            raise ConfigError(f"{where}: traffic.route_files: file not found: {p}")
+    for i, actor in enumerate(variation.scenario.actor):
+        for key in ("edge", "from_edge", "to_edge"):
+            edge = getattr(actor, key)
+            if edge and edge not in roadmap.edge_lanes and edge not in _all_edges(roadmap):
+                raise ConfigError(f"{where}: actor[{i}].{key}: unknown edge {edge!r}")
+        for edge in actor.edges or ():
+            if edge not in roadmap.edge_lanes:
+                raise ConfigError(f"{where}: actor[{i}].edges: unknown edge {edge!r}")
+    for spec in agents:
+        if spec.name not in AGENTS:
+            raise ConfigError(f"{where}: agent: unknown agent {spec.name!r} "
+                              f"(expected one of: {', '.join(sorted(AGENTS))})")
+        if spec.weights is not None and not variation.resolve(spec.weights).is_file():
+            raise ConfigError(f"{where}: weights: file not found: {variation.resolve(spec.weights)}")
+
+
+def _all_edges(roadmap: RoadMap) -> set[str]:
+    return {e.getID() for e in roadmap.net.getEdges(withInternal=False)}

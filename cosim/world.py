@@ -1,0 +1,129 @@
+"""World snapshot types: what the session reads from SUMO at one tick.
+
+Conventions (used everywhere in cosim):
+- Positions are SUMO network coordinates in metres (x east, y north).
+- Headings are radians, mathematical convention: 0 = +x (east), counter-clockwise positive.
+  (SUMO's compass degrees are converted once, in the session.)
+- An actor's pose is the centre of its bounding box, not SUMO's front bumper.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import IntEnum
+
+import numpy as np
+
+
+class ActorKind(IntEnum):
+    """Kind of a dynamic object; the value is also its raster code."""
+
+    VEHICLE = 1
+    CYCLIST = 2
+    PEDESTRIAN = 3
+
+
+@dataclass(frozen=True)
+class Actors:
+    """All non-ego dynamic objects at one tick.
+
+    ids: (N,) str; kind: (N,) int8 ActorKind values; xy_m: (N, 2) box centres;
+    heading_rad: (N,); speed_mps: (N,); length_m, width_m: (N,) box sizes;
+    parked: (N,) bool, True for scripted stationary obstacles.
+    """
+
+    ids: np.ndarray
+    kind: np.ndarray
+    xy_m: np.ndarray
+    heading_rad: np.ndarray
+    speed_mps: np.ndarray
+    length_m: np.ndarray
+    width_m: np.ndarray
+    parked: np.ndarray
+
+    @staticmethod
+    def empty() -> Actors:
+        return Actors(
+            ids=np.zeros(0, dtype=object),
+            kind=np.zeros(0, dtype=np.int8),
+            xy_m=np.zeros((0, 2)),
+            heading_rad=np.zeros(0),
+            speed_mps=np.zeros(0),
+            length_m=np.zeros(0),
+            width_m=np.zeros(0),
+            parked=np.zeros(0, dtype=bool),
+        )
+
+    def __len__(self) -> int:
+        return len(self.ids)
+
+    def validate(self) -> None:
+        n = len(self.ids)
+        for name in ("kind", "heading_rad", "speed_mps", "length_m", "width_m", "parked"):
+            if getattr(self, name).shape != (n,):
+                raise ValueError(f"Actors.{name} must have shape ({n},)")
+        if self.xy_m.shape != (n, 2):
+            raise ValueError(f"Actors.xy_m must have shape ({n}, 2)")
+
+    def select(self, mask: np.ndarray) -> Actors:
+        """The subset of actors where mask (N,) bool is True."""
+        return Actors(
+            ids=self.ids[mask],
+            kind=self.kind[mask],
+            xy_m=self.xy_m[mask],
+            heading_rad=self.heading_rad[mask],
+            speed_mps=self.speed_mps[mask],
+            length_m=self.length_m[mask],
+            width_m=self.width_m[mask],
+            parked=self.parked[mask],
+        )
+
+
+@dataclass(frozen=True)
+class EgoState:
+    """The ego at one tick, as the harness holds it (the bicycle model's state).
+
+    Pose is the box centre; accel_mps2 and steer_rad are the last applied commands.
+    """
+
+    xy_m: np.ndarray  # (2,)
+    heading_rad: float
+    speed_mps: float
+    accel_mps2: float = 0.0
+    steer_rad: float = 0.0
+    yaw_rate_radps: float = 0.0
+
+
+@dataclass(frozen=True)
+class LightStates:
+    """Signal state of every traffic-light controlled link at one tick.
+
+    states maps a tls id to its SUMO state string (one letter per link index).
+    """
+
+    states: dict[str, str] = field(default_factory=dict)
+
+    def letter(self, tls_id: str, link_index: int) -> str:
+        s = self.states.get(tls_id, "")
+        return s[link_index] if 0 <= link_index < len(s) else "O"
+
+
+@dataclass(frozen=True)
+class SumoEgoView:
+    """The ego as SUMO sees it, for health checks only (never for scoring)."""
+
+    exists: bool
+    xy_m: np.ndarray  # (2,) box centre as SUMO places it
+    lane_id: str
+    speed_mps: float
+
+
+@dataclass(frozen=True)
+class Snapshot:
+    """Everything the harness reads from SUMO at one tick."""
+
+    time_s: float
+    tick: int
+    actors: Actors
+    lights: LightStates
+    sumo_ego: SumoEgoView
