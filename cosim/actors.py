@@ -36,13 +36,31 @@ def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route
             heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
             left = np.array([-math.sin(heading), math.cos(heading)])
             centre = point_at_s(lane.centerline_m, lane.s_m, s) + actor.lateral_m * left
-            session.add_parked_vehicle(actor_id, edge, actor.lane, s, centre, heading,
-                                       actor.length_m, actor.width_m)
+            session.add_parked_vehicle(
+                actor_id, edge, actor.lane, s, centre, heading, actor.length_m, actor.width_m
+            )
         elif actor.kind == "slow_vehicle":
             edges = actor.edges or route.remaining_edges(actor.edge) or (actor.edge,)
             _lane(roadmap, edges[0], actor.lane, actor_id)
-            session.add_constant_speed_vehicle(actor_id, tuple(edges), actor.lane, actor.pos_m,
-                                               actor.speed_mps)
+            session.add_constant_speed_vehicle(
+                actor_id, tuple(edges), actor.lane, actor.pos_m, actor.speed_mps
+            )
+        elif actor.kind == "crossing_pedestrian":
+            edge = actor.edge or actor.edges[0]
+            lane = _lane(roadmap, edge, actor.lane, actor_id)
+            s = min(max(actor.pos_m, 0.0), lane.s_m[-1])
+            heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
+            left = np.array([-math.sin(heading), math.cos(heading)])
+            centre = point_at_s(lane.centerline_m, lane.s_m, s)
+            session.add_crossing_pedestrian(
+                actor_id, edge, centre + actor.lateral_m * left, centre + actor.to_lateral_m * left,
+                actor.depart_s, actor.speed_mps or 1.2)
         elif actor.kind == "pedestrian":
-            session.add_pedestrian(actor_id, actor.from_edge, actor.to_edge, actor.pos_m,
-                                   actor.depart_s, actor.speed_mps or 1.2)
+            session.add_pedestrian(
+                actor_id,
+                actor.from_edge,
+                actor.to_edge,
+                actor.pos_m,
+                actor.depart_s,
+                actor.speed_mps or 1.2,
+            )

@@ -11,10 +11,19 @@ from pathlib import Path
 def _add_run(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="run a scenario suite in closed loop")
     p.add_argument("scenarios", type=Path, help="scenario file (TOML)")
-    p.add_argument("--only", action="append", default=[], metavar="GLOB",
-                   help="run only variations whose name matches (repeatable)")
-    p.add_argument("--agent", default=None, metavar="NAME[:WEIGHTS][,NAME...]",
-                   help="agent(s) overriding the file's (comma separated)")
+    p.add_argument(
+        "--only",
+        action="append",
+        default=[],
+        metavar="GLOB",
+        help="run only variations whose name matches (repeatable)",
+    )
+    p.add_argument(
+        "--agent",
+        default=None,
+        metavar="NAME[:WEIGHTS][,NAME...]",
+        help="agent(s) overriding the file's (comma separated)",
+    )
     p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
     p.add_argument("--seed", type=int, default=None, help="override every variation's seed")
     p.add_argument("--workers", type=int, default=1, help="parallel worker processes")

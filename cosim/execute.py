@@ -94,7 +94,8 @@ def error_record(job: Job, cause: str, wall_time_s: float) -> dict[str, Any]:
         **_base_record(job),
         "outcome": "error",
         "expectations_met": "error" in job.variation.scenario.expect.outcomes(),
-        "expectation_failures": [] if "error" in job.variation.scenario.expect.outcomes()
+        "expectation_failures": []
+        if "error" in job.variation.scenario.expect.outcomes()
         else failures,
         "error": cause,
         "sumo_log_tail": _sumo_log_tail(job.run_dir),

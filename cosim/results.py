@@ -38,14 +38,22 @@ def summary_of(records: list[dict[str, Any]]) -> dict[str, Any]:
     for r in records:
         outcomes[r["outcome"]] = outcomes.get(r["outcome"], 0) + 1
     failed = sum(1 for r in records if not r["expectations_met"])
-    return {"variations": len(records), "outcomes": dict(sorted(outcomes.items())),
-            "expectations_failed": failed}
+    return {
+        "variations": len(records),
+        "outcomes": dict(sorted(outcomes.items())),
+        "expectations_failed": failed,
+    }
 
 
 def results_document(records: list[dict[str, Any]], header: dict[str, Any]) -> dict[str, Any]:
     ordered = sorted(records, key=lambda r: (r["name"], r["agent"]))
-    return {"schema": SCHEMA, "cosim_version": cosim.__version__, **header,
-            "summary": summary_of(ordered), "results": ordered}
+    return {
+        "schema": SCHEMA,
+        "cosim_version": cosim.__version__,
+        **header,
+        "summary": summary_of(ordered),
+        "results": ordered,
+    }
 
 
 def write_results(out_dir: Path, records: list[dict[str, Any]], header: dict[str, Any]) -> Path:

@@ -21,6 +21,7 @@ from cosim.actors import place_actors
 from cosim.agents import AgentSpec, make_policy
 from cosim.demand import random_trips
 from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
+from cosim.lights import LightsController
 from cosim.policy import TICK_S, Observation, Policy, ScenarioContext
 from cosim.roadmap import RoadMap
 from cosim.route import EgoRoute, resolve_route
@@ -69,27 +70,54 @@ def initial_ego(route: EgoRoute, variation: Variation) -> EgoState:
     heading = route.heading_at(s)
     left = np.array([-math.sin(heading), math.cos(heading)])
     xy = route.point_at(s) + ego.lateral_offset_m * left
-    return EgoState(xy_m=xy, heading_rad=heading + ego.heading_offset_rad,
-                    speed_mps=ego.depart_speed_mps)
+    return EgoState(
+        xy_m=xy, heading_rad=heading + ego.heading_offset_rad, speed_mps=ego.depart_speed_mps
+    )
 
 
 def _to_vehicle(ego: EgoState) -> VehicleState:
-    return VehicleState(float(ego.xy_m[0]), float(ego.xy_m[1]), float(ego.heading_rad),
-                        float(ego.speed_mps), float(ego.steer_rad), float(ego.accel_mps2))
+    return VehicleState(
+        float(ego.xy_m[0]),
+        float(ego.xy_m[1]),
+        float(ego.heading_rad),
+        float(ego.speed_mps),
+        float(ego.steer_rad),
+        float(ego.accel_mps2),
+    )
 
 
 def _to_ego(state: VehicleState, previous: EgoState, dt_s: float) -> EgoState:
     yaw_rate = math.remainder(state.heading_rad - previous.heading_rad, 2 * math.pi) / dt_s
-    return EgoState(np.array([state.x_m, state.y_m]), state.heading_rad, state.speed_mps,
-                    state.accel_mps2, state.steer_rad, yaw_rate)
+    return EgoState(
+        np.array([state.x_m, state.y_m]),
+        state.heading_rad,
+        state.speed_mps,
+        state.accel_mps2,
+        state.steer_rad,
+        yaw_rate,
+    )
+
+
+def next_light(route: EgoRoute, front_s_m: float, speed_mps: float) -> tuple[str, float] | None:
+    """(tls id, time to its stop line at the current speed) of the next signal on the route."""
+    for s_line, link in route.links:
+        if link.tls_id and s_line >= front_s_m:
+            return link.tls_id, (s_line - front_s_m) / max(speed_mps, 0.1)
+    return None
 
 
 class ClosedLoop:
     """Runs one variation with one policy in one SUMO session."""
 
-    def __init__(self, variation: Variation, policy: Policy, out_dir: Path,
-                 seed: int | None = None, vehicle: VehicleParams | None = None,
-                 on_tick: TickHook | None = None) -> None:
+    def __init__(
+        self,
+        variation: Variation,
+        policy: Policy,
+        out_dir: Path,
+        seed: int | None = None,
+        vehicle: VehicleParams | None = None,
+        on_tick: TickHook | None = None,
+    ) -> None:
         self.variation = variation
         self.policy = policy
         self.out_dir = out_dir
@@ -109,26 +137,45 @@ class ClosedLoop:
         roadmap = RoadMap.load(v.net_path)
         route = route_for(v, roadmap)
         dims = EgoDimensions(self.vehicle.length_m, self.vehicle.width_m)
-        log = EpisodeLog(v.name, roadmap, route, dims, TICK_S,
-                         stuck_after_s=v.scenario.stuck_after_s)
+        log = EpisodeLog(
+            v.name, roadmap, route, dims, TICK_S, stuck_after_s=v.scenario.stuck_after_s
+        )
         config = SessionConfig(
-            net_path=v.net_path, out_dir=self.out_dir, route_files=self._route_files(),
-            seed=self.seed, ego=EgoSpec(self.vehicle.length_m, self.vehicle.width_m))
+            net_path=v.net_path,
+            out_dir=self.out_dir,
+            route_files=self._route_files(),
+            seed=self.seed,
+            ego=EgoSpec(self.vehicle.length_m, self.vehicle.width_m),
+        )
         times = StageTimes()
-        context = ScenarioContext(v.name, roadmap, route, self.seed,
-                                  options={"ego_length_m": self.vehicle.length_m,
-                                           "ablation": v.scenario.ablation})
+        context = ScenarioContext(
+            v.name,
+            roadmap,
+            route,
+            self.seed,
+            options={"ego_length_m": self.vehicle.length_m, "ablation": v.scenario.ablation},
+        )
         tracker = TrajectoryTracker(self.vehicle, TICK_S)
         with Session(config) as session:
+            for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
+                session.step()
             ego = initial_ego(route, v)
             first_lane = roadmap.lanes[route.lane_ids[0]]
             session.insert_ego(
-                route.edges, depart_pos_m=min(v.scenario.ego.depart_pos_m + dims.length_m / 2,
-                                              first_lane.length_m - 0.1),
-                depart_lane=first_lane.index, depart_speed_mps=ego.speed_mps,
+                route.edges,
+                depart_pos_m=min(
+                    v.scenario.ego.depart_pos_m + dims.length_m / 2, first_lane.length_m - 0.1
+                ),
+                depart_lane=first_lane.index,
+                depart_speed_mps=ego.speed_mps,
                 pose=None if self.policy.drives_itself else ego,
-                sumo_drives=self.policy.drives_itself)
+                sumo_drives=self.policy.drives_itself,
+            )
             place_actors(session, v, roadmap, route)
+            lights = None
+            if v.scenario.lights is not None:
+                lights = LightsController(v.scenario.lights, session, self.seed, TICK_S)
+                lights.start()
             self.policy.reset(context)
             health = session.step()
             if self.policy.drives_itself:
@@ -140,12 +187,18 @@ class ClosedLoop:
                 t0 = time.perf_counter()
                 snap = session.snapshot(tick)
                 times.snapshot.append(time.perf_counter() - t0)
-                log.ticks.append(TickRecord(tick, tick * TICK_S, ego, snap.actors, snap.lights,
-                                            snap.sumo_ego, health))
+                log.ticks.append(
+                    TickRecord(
+                        tick, tick * TICK_S, ego, snap.actors, snap.lights, snap.sumo_ego, health
+                    )
+                )
                 if self.on_tick is not None:
                     self.on_tick(tick, snap, ego)
                 s, lateral, _ = route.project(ego.xy_m, s_hint=s_hint)
                 s_hint = s
+                if lights is not None:
+                    lights.on_tick(tick * TICK_S, tick,
+                                   next_light(route, s + dims.length_m / 2, ego.speed_mps))
                 if s + dims.length_m / 2 >= route.length_m - ROUTE_END_MARGIN_M:
                     ended_by = "route_complete"
                     break
@@ -163,10 +216,14 @@ class ClosedLoop:
                         raise RuntimeError(f"agent {self.policy.name} returned no trajectory")
                     trajectory.validate()
                     state = _to_vehicle(ego)
-                    command = tracker.command(state, trajectory.xy_m, trajectory.heading_rad,
-                                              trajectory.speed_mps, trajectory.dt_s)
-                    ego = _to_ego(bicycle.step(state, command, self.vehicle, TICK_S), ego,
-                                  TICK_S)
+                    command = tracker.command(
+                        state,
+                        trajectory.xy_m,
+                        trajectory.heading_rad,
+                        trajectory.speed_mps,
+                        trajectory.dt_s,
+                    )
+                    ego = _to_ego(bicycle.step(state, command, self.vehicle, TICK_S), ego, TICK_S)
                     _, lateral, _ = route.project(ego.xy_m, s_hint=s_hint)
                     edge = route.edge_at(s_hint)
                     session.move_ego(ego, "" if edge.startswith(":") else edge, lateral)
@@ -180,16 +237,23 @@ class ClosedLoop:
                         break
                     previous = ego
                     ego = session.read_ego_from_sumo()
-                    ego = EgoState(ego.xy_m, ego.heading_rad, ego.speed_mps, ego.accel_mps2, 0.0,
-                                   math.remainder(ego.heading_rad - previous.heading_rad,
-                                                  2 * math.pi) / TICK_S)
+                    ego = EgoState(
+                        ego.xy_m,
+                        ego.heading_rad,
+                        ego.speed_mps,
+                        ego.accel_mps2,
+                        0.0,
+                        math.remainder(ego.heading_rad - previous.heading_rad, 2 * math.pi)
+                        / TICK_S,
+                    )
                 else:
                     session.restore_ego_route()
             command_line = list(session.command)
         return Episode(log, command_line, config.log_path, times, ended_by)
 
 
-def run_episode(variation: Variation, agent: AgentSpec | Policy, out_dir: Path,
-                seed: int | None = None) -> Episode:
+def run_episode(
+    variation: Variation, agent: AgentSpec | Policy, out_dir: Path, seed: int | None = None
+) -> Episode:
     policy = make_policy(agent) if isinstance(agent, AgentSpec) else agent
     return ClosedLoop(variation, policy, out_dir, seed=seed).run()

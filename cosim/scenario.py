@@ -17,9 +17,19 @@ from typing import Any
 
 from cosim.tomlschema import ConfigError, Where, from_table
 
-ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian")
-OUTCOMES = ("passes", "collides", "off_road", "ran_red_light", "ran_stop_sign", "stuck",
-            "timeout", "error", "recovers", "slows_down")
+ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian", "crossing_pedestrian")
+OUTCOMES = (
+    "passes",
+    "collides",
+    "off_road",
+    "ran_red_light",
+    "ran_stop_sign",
+    "stuck",
+    "timeout",
+    "error",
+    "recovers",
+    "slows_down",
+)
 
 
 @dataclass(frozen=True)
@@ -72,8 +82,14 @@ class TrafficConfig:
 
 @dataclass(frozen=True)
 class ActorConfig:
-    """A scripted actor. parked: edge, lane, pos_m, lateral_m. slow_vehicle: edge (or edges),
-    lane, pos_m, speed_mps. pedestrian: from_edge, to_edge, pos_m, depart_s, speed_mps."""
+    """A scripted actor.
+
+    parked: edge, lane, pos_m, lateral_m. slow_vehicle: edge (or edges), lane, pos_m,
+    speed_mps. pedestrian (routed by SUMO over sidewalks and crossings): from_edge, to_edge,
+    pos_m, depart_s, speed_mps. crossing_pedestrian (walks straight across the lane at pos_m of
+    edge/lane, from lateral_m to to_lateral_m, left-positive): edge, lane, pos_m, lateral_m,
+    to_lateral_m, depart_s, speed_mps.
+    """
 
     kind: str
     id: str | None = None
@@ -86,13 +102,15 @@ class ActorConfig:
     from_edge: str | None = None
     to_edge: str | None = None
     depart_s: float = 0.0
+    to_lateral_m: float = 5.0
     length_m: float = 4.5
     width_m: float = 1.8
 
     def check(self) -> tuple[str, str] | None:
         if self.kind not in ACTOR_KINDS:
             return "kind", f"expected one of {', '.join(ACTOR_KINDS)}"
-        if self.kind in ("parked", "slow_vehicle") and not (self.edge or self.edges):
+        if self.kind in ("parked", "slow_vehicle", "crossing_pedestrian") and not (
+                self.edge or self.edges):
             return "edge", f"a {self.kind} actor needs 'edge' (or 'edges')"
         if self.kind == "pedestrian" and not (self.from_edge and self.to_edge):
             return "from_edge", "a pedestrian needs 'from_edge' and 'to_edge'"
@@ -190,6 +208,7 @@ class ScenarioConfig:
     net: str
     ego: EgoConfig
     duration_s: float = 30.0
+    warmup_s: float = 0.0  # SUMO runs this long before the ego is inserted (traffic fills in)
     seed: int = 1
     agent: str = "idm"
     weights: str | None = None
@@ -208,6 +227,8 @@ class ScenarioConfig:
             return "name", "expected letters, digits, '_', '-' or '.' only"
         if self.duration_s <= 0:
             return "duration_s", "expected a duration > 0 s"
+        if self.warmup_s < 0:
+            return "warmup_s", "expected a duration >= 0 s"
         for a in self.ablation:
             if a not in ("stop_signs", "vehicles"):
                 return "ablation", "expected a list of 'stop_signs' and/or 'vehicles'"
@@ -253,7 +274,9 @@ def _set_dotted(table: dict, dotted: str, value: Any, where: Where) -> None:
         if part.isdigit():
             idx = int(part)
             if not isinstance(node, list) or idx >= len(node):
-                raise where.error(dotted, f"vary key: no item {idx} at '{'.'.join(parts[:i + 1])}'")
+                raise where.error(
+                    dotted, f"vary key: no item {idx} at '{'.'.join(parts[: i + 1])}'"
+                )
             node = node[idx]
             continue
         if part not in node:
@@ -273,7 +296,9 @@ def _value_label(value: Any) -> str:
 
 
 def _header_lines(text: str) -> list[int]:
-    return [i + 1 for i, ln in enumerate(text.splitlines()) if re.match(r"^\s*\[\[scenario\]\]", ln)]
+    return [
+        i + 1 for i, ln in enumerate(text.splitlines()) if re.match(r"^\s*\[\[scenario\]\]", ln)
+    ]
 
 
 def load_scenarios(path: str | Path) -> list[Variation]:
@@ -325,6 +350,7 @@ def _expand(base: ScenarioConfig, merged: dict, where: Where, base_dir: Path) ->
             _set_dotted(table, k, v, where.child("vary"))
         label = "__".join(f"{k.split('.')[-1]}-{_value_label(v)}" for k, v in params.items())
         table["name"] = f"{base.name}__{label}"
-        out.append(Variation(table["name"], from_table(ScenarioConfig, table, where), params,
-                             base_dir))
+        out.append(
+            Variation(table["name"], from_table(ScenarioConfig, table, where), params, base_dir)
+        )
     return out

@@ -22,7 +22,9 @@ from cosim.world import Actors, ActorKind, EgoState, LightStates, Snapshot, Sumo
 EGO_ID = "ego"
 EGO_TYPE_ID = "cosim_ego"
 TICK_S = 0.2
-_LOST = -1e9  # libsumo answers -1073741824 for an unknown vehicle's getters: anything below is "lost"
+_LOST = (
+    -1e9
+)  # libsumo answers -1073741824 for an unknown vehicle's getters: anything below is "lost"
 _CYCLIST_CLASSES = {"bicycle", "moped", "motorcycle"}
 
 
@@ -62,6 +64,18 @@ def sumo_version() -> str:
     return ".".join(str(p) for p in libsumo.getVersion()[1:2]) or str(libsumo.getVersion())
 
 
+@dataclass(frozen=True)
+class _Walker:
+    """A scripted pedestrian crossing in a straight line, moved by the session every step."""
+
+    person_id: str
+    edge: str
+    start_xy_m: np.ndarray
+    end_xy_m: np.ndarray
+    depart_s: float
+    speed_mps: float
+
+
 class Session:
     """A running SUMO simulation. Use as a context manager so it closes on every exit path."""
 
@@ -72,26 +86,38 @@ class Session:
         self._static: dict[str, tuple[float, float, int]] = {}  # id -> (length, width, kind)
         self._parked: set[str] = set()
         self._ego_route: tuple[str, ...] = ()
-        self._teleports_total = 0
+        self._walkers: list[_Walker] = []
 
     # ---- life cycle -------------------------------------------------------------------
     def build_command(self) -> list[str]:
         c = self.config
         cmd = [
             str(sumo_binary("sumo")),
-            "--net-file", str(c.net_path),
-            "--step-length", f"{c.step_s}",
-            "--seed", str(c.seed),
-            "--collision.action", "warn",
-            "--collision.mingap-factor", "0",
-            "--collision.check-junctions", "true",
+            "--net-file",
+            str(c.net_path),
+            "--step-length",
+            f"{c.step_s}",
+            "--seed",
+            str(c.seed),
+            "--collision.action",
+            "warn",
+            "--collision.mingap-factor",
+            "0",
+            "--collision.check-junctions",
+            "true",
             # Jammed background cars are removed rather than re-inserted elsewhere: bounded.
-            "--time-to-teleport", f"{c.background_teleport_s}",
-            "--time-to-teleport.remove", "true",
-            "--log", str(c.log_path),
-            "--no-step-log", "true",
-            "--duration-log.disable", "true",
-            "--begin", "0",
+            "--time-to-teleport",
+            f"{c.background_teleport_s}",
+            "--time-to-teleport.remove",
+            "true",
+            "--log",
+            str(c.log_path),
+            "--no-step-log",
+            "true",
+            "--duration-log.disable",
+            "true",
+            "--begin",
+            "0",
         ]
         if c.route_files:
             cmd += ["--route-files", ",".join(str(p) for p in c.route_files)]
@@ -151,15 +177,25 @@ class Session:
         return path
 
     def insert_ego(
-        self, route_edges: tuple[str, ...], depart_pos_m: float, depart_lane: int,
-        depart_speed_mps: float, pose: EgoState | None, sumo_drives: bool,
+        self,
+        route_edges: tuple[str, ...],
+        depart_pos_m: float,
+        depart_lane: int,
+        depart_speed_mps: float,
+        pose: EgoState | None,
+        sumo_drives: bool,
     ) -> None:
         """Add the ego before the first step; place it at `pose` when the harness drives it."""
         self._ego_route = tuple(route_edges)
         libsumo.route.add("cosim_ego_route", list(route_edges))
         libsumo.vehicle.add(
-            EGO_ID, "cosim_ego_route", typeID=EGO_TYPE_ID, depart="now",
-            departLane=str(depart_lane), departPos=f"{depart_pos_m}", departSpeed=f"{depart_speed_mps}",
+            EGO_ID,
+            "cosim_ego_route",
+            typeID=EGO_TYPE_ID,
+            depart="now",
+            departLane=str(depart_lane),
+            departPos=f"{depart_pos_m}",
+            departSpeed=f"{depart_speed_mps}",
         )
         if sumo_drives:
             libsumo.vehicle.setSpeedMode(EGO_ID, 31)
@@ -177,11 +213,18 @@ class Session:
         edge) when it is far off, where route matching would snap it (SUMO_NOTES.md).
         """
         length = self.config.ego.length_m
-        front = ego.xy_m + 0.5 * length * np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
+        front = ego.xy_m + 0.5 * length * np.array(
+            [math.cos(ego.heading_rad), math.sin(ego.heading_rad)]
+        )
         keep_route = 3 if abs(lateral_m) <= 4.0 else 2
         libsumo.vehicle.moveToXY(
-            EGO_ID, edge_hint, -1, float(front[0]), float(front[1]),
-            compass_deg_from_heading_rad(ego.heading_rad), keep_route,
+            EGO_ID,
+            edge_hint,
+            -1,
+            float(front[0]),
+            float(front[1]),
+            compass_deg_from_heading_rad(ego.heading_rad),
+            keep_route,
         )
         libsumo.vehicle.setPreviousSpeed(EGO_ID, float(ego.speed_mps))
 
@@ -192,8 +235,11 @@ class Session:
         edge = libsumo.vehicle.getRoadID(EGO_ID)
         if not edge or edge.startswith(":") or edge not in self._ego_route:
             return
-        remaining = list(self._ego_route[self._ego_route.index(edge):])
-        if list(libsumo.vehicle.getRoute(EGO_ID)[libsumo.vehicle.getRouteIndex(EGO_ID):]) != remaining:
+        remaining = list(self._ego_route[self._ego_route.index(edge) :])
+        if (
+            list(libsumo.vehicle.getRoute(EGO_ID)[libsumo.vehicle.getRouteIndex(EGO_ID) :])
+            != remaining
+        ):
             try:
                 libsumo.vehicle.setRoute(EGO_ID, remaining)
             except libsumo.TraCIException:
@@ -207,9 +253,12 @@ class Session:
         x, y = libsumo.vehicle.getPosition(EGO_ID)
         heading = heading_rad_from_compass_deg(libsumo.vehicle.getAngle(EGO_ID))
         centre = np.array([x, y]) - 0.5 * self.config.ego.length_m * np.array(
-            [math.cos(heading), math.sin(heading)])
+            [math.cos(heading), math.sin(heading)]
+        )
         return EgoState(
-            xy_m=centre, heading_rad=heading, speed_mps=libsumo.vehicle.getSpeed(EGO_ID),
+            xy_m=centre,
+            heading_rad=heading,
+            speed_mps=libsumo.vehicle.getSpeed(EGO_ID),
             accel_mps2=libsumo.vehicle.getAcceleration(EGO_ID),
         )
 
@@ -218,10 +267,12 @@ class Session:
 
     # ---- stepping and reading ---------------------------------------------------------
     def step(self) -> SumoHealth:
+        self._move_walkers()
         try:
             libsumo.simulationStep()
         except libsumo.TraCIException as exc:
             raise SessionError(f"SUMO step failed: {exc}; {self.log_tail()}") from exc
+        self._subscribe_new()
         teleported = tuple(libsumo.simulation.getStartingTeleportIDList())
         braking = tuple(libsumo.simulation.getEmergencyStoppingVehiclesIDList())
         collisions = tuple((c.collider, c.victim) for c in libsumo.simulation.getCollisions())
@@ -232,57 +283,67 @@ class Session:
 
     def snapshot(self, tick: int) -> Snapshot:
         return Snapshot(
-            time_s=self.time_s(), tick=tick, actors=self._read_actors(),
-            lights=self._read_lights(), sumo_ego=self._read_sumo_ego(),
+            time_s=self.time_s(),
+            tick=tick,
+            actors=self._read_actors(),
+            lights=self._read_lights(),
+            sumo_ego=self._read_sumo_ego(),
         )
 
-    def _read_actors(self) -> Actors:
-        vehicles = [v for v in libsumo.vehicle.getIDList() if v != EGO_ID]
-        persons = list(libsumo.person.getIDList())
-        n = len(vehicles) + len(persons)
-        if n == 0:
-            return Actors.empty()
-        xy = np.empty((n, 2))
-        heading = np.empty(n)
-        speed = np.empty(n)
-        length = np.empty(n)
-        width = np.empty(n)
-        kind = np.empty(n, dtype=np.int8)
-        parked = np.zeros(n, dtype=bool)
-        for i, vid in enumerate(vehicles):
-            static = self._static.get(vid)
-            if static is None:
+    def _subscribe_new(self) -> None:
+        """Subscribe each newly departed vehicle/person once: one bulk read per tick after."""
+        tc = libsumo.constants
+        for vid in libsumo.simulation.getDepartedIDList():
+            if vid != EGO_ID:
+                libsumo.vehicle.subscribe(vid, (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED))
                 cls = libsumo.vehicle.getVehicleClass(vid)
                 k = ActorKind.CYCLIST if cls in _CYCLIST_CLASSES else ActorKind.VEHICLE
-                static = (libsumo.vehicle.getLength(vid), libsumo.vehicle.getWidth(vid), int(k))
-                self._static[vid] = static
-            length[i], width[i], kind[i] = static
-            h = heading_rad_from_compass_deg(libsumo.vehicle.getAngle(vid))
-            fx, fy = libsumo.vehicle.getPosition(vid)
-            xy[i] = (fx - 0.5 * length[i] * math.cos(h), fy - 0.5 * length[i] * math.sin(h))
-            heading[i] = h
-            speed[i] = libsumo.vehicle.getSpeed(vid)
-            parked[i] = vid in self._parked
-        base = len(vehicles)
-        for j, pid in enumerate(persons):
-            i = base + j
-            static = self._static.get(pid)
-            if static is None:
-                static = (libsumo.person.getLength(pid), libsumo.person.getWidth(pid),
-                          int(ActorKind.PEDESTRIAN))
-                self._static[pid] = static
-            length[i], width[i], kind[i] = static
-            h = heading_rad_from_compass_deg(libsumo.person.getAngle(pid))
-            fx, fy = libsumo.person.getPosition(pid)
-            xy[i] = (fx - 0.5 * length[i] * math.cos(h), fy - 0.5 * length[i] * math.sin(h))
-            heading[i] = h
-            speed[i] = libsumo.person.getSpeed(pid)
-        ids = np.array(vehicles + persons, dtype=object)
-        return Actors(ids, kind, xy, heading, speed, length, width, parked)
+                self._static[vid] = (
+                    libsumo.vehicle.getLength(vid),
+                    libsumo.vehicle.getWidth(vid),
+                    int(k),
+                )
+        # Persons added through the API never show in getDepartedPersonIDList: diff the list.
+        for pid in libsumo.person.getIDList():
+            if pid in self._static:
+                continue
+            libsumo.person.subscribe(pid, (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED))
+            self._static[pid] = (
+                libsumo.person.getLength(pid),
+                libsumo.person.getWidth(pid),
+                int(ActorKind.PEDESTRIAN),
+            )
+
+    def _read_actors(self) -> Actors:
+        tc = libsumo.constants
+        rows = [
+            (vid, r)
+            for vid, r in libsumo.vehicle.getAllSubscriptionResults().items()
+            if vid != EGO_ID
+        ]
+        rows += list(libsumo.person.getAllSubscriptionResults().items())
+        n = len(rows)
+        if n == 0:
+            return Actors.empty()
+        ids = np.array([r[0] for r in rows], dtype=object)
+        static = np.array([self._static[i] for i in ids])  # (N, 3): length, width, kind
+        front = np.array([r[1][tc.VAR_POSITION] for r in rows])
+        heading = np.radians(90.0 - np.array([r[1][tc.VAR_ANGLE] for r in rows]))
+        speed = np.array([r[1][tc.VAR_SPEED] for r in rows])
+        length, width = static[:, 0], static[:, 1]
+        # SUMO's position is the front bumper; the harness's pose is the box centre.
+        xy = front - 0.5 * length[:, None] * np.stack([np.cos(heading), np.sin(heading)], axis=1)
+        parked = np.array([i in self._parked for i in ids], dtype=bool)
+        heading = np.arctan2(np.sin(heading), np.cos(heading))
+        return Actors(ids, static[:, 2].astype(np.int8), xy, heading, speed, length, width, parked)
 
     def _read_lights(self) -> LightStates:
-        return LightStates({t: libsumo.trafficlight.getRedYellowGreenState(t)
-                            for t in libsumo.trafficlight.getIDList()})
+        return LightStates(
+            {
+                t: libsumo.trafficlight.getRedYellowGreenState(t)
+                for t in libsumo.trafficlight.getIDList()
+            }
+        )
 
     def _read_sumo_ego(self) -> SumoEgoView:
         if not self._ego_exists():
@@ -293,13 +354,21 @@ class Session:
         h = heading_rad_from_compass_deg(libsumo.vehicle.getAngle(EGO_ID))
         half = 0.5 * self.config.ego.length_m
         centre = np.array([fx - half * math.cos(h), fy - half * math.sin(h)])
-        return SumoEgoView(True, centre, libsumo.vehicle.getLaneID(EGO_ID),
-                           libsumo.vehicle.getSpeed(EGO_ID))
+        return SumoEgoView(
+            True, centre, libsumo.vehicle.getLaneID(EGO_ID), libsumo.vehicle.getSpeed(EGO_ID)
+        )
 
     # ---- scripted actors --------------------------------------------------------------
     def add_parked_vehicle(
-        self, actor_id: str, edge: str, lane_index: int, pos_m: float,
-        centre_xy_m: np.ndarray, heading_rad: float, length_m: float = 4.5, width_m: float = 1.8,
+        self,
+        actor_id: str,
+        edge: str,
+        lane_index: int,
+        pos_m: float,
+        centre_xy_m: np.ndarray,
+        heading_rad: float,
+        length_m: float = 4.5,
+        width_m: float = 1.8,
     ) -> None:
         """A stationary car at an exact pose (e.g. on the shoulder), kept ON its lane.
 
@@ -312,20 +381,38 @@ class Session:
         route_id = f"{actor_id}_route"
         libsumo.route.add(route_id, [edge])
         # departPos is the front bumper: put the box centre at pos_m.
-        libsumo.vehicle.add(actor_id, route_id, typeID=type_id, depart="now",
-                            departLane=str(lane_index), departPos=f"{pos_m + length_m / 2}",
-                            departSpeed="0")
+        libsumo.vehicle.add(
+            actor_id,
+            route_id,
+            typeID=type_id,
+            depart="now",
+            departLane=str(lane_index),
+            departPos=f"{pos_m + length_m / 2}",
+            departSpeed="0",
+        )
         libsumo.vehicle.setSpeedMode(actor_id, 0)
         libsumo.vehicle.setLaneChangeMode(actor_id, 0)
         libsumo.vehicle.setSpeed(actor_id, 0.0)
         front = np.asarray(centre_xy_m) + 0.5 * length_m * np.array(
-            [math.cos(heading_rad), math.sin(heading_rad)])
-        libsumo.vehicle.moveToXY(actor_id, edge, lane_index, float(front[0]), float(front[1]),
-                                 compass_deg_from_heading_rad(heading_rad), 3)
+            [math.cos(heading_rad), math.sin(heading_rad)]
+        )
+        libsumo.vehicle.moveToXY(
+            actor_id,
+            edge,
+            lane_index,
+            float(front[0]),
+            float(front[1]),
+            compass_deg_from_heading_rad(heading_rad),
+            3,
+        )
         self._parked.add(actor_id)
 
     def add_constant_speed_vehicle(
-        self, actor_id: str, edges: tuple[str, ...], lane_index: int, pos_m: float,
+        self,
+        actor_id: str,
+        edges: tuple[str, ...],
+        lane_index: int,
+        pos_m: float,
         speed_mps: float,
     ) -> None:
         """A lead car that holds one speed: no speed deviation, no driver imperfection."""
@@ -335,15 +422,26 @@ class Session:
         libsumo.vehicletype.setImperfection(type_id, 0.0)
         route_id = f"{actor_id}_route"
         libsumo.route.add(route_id, list(edges))
-        libsumo.vehicle.add(actor_id, route_id, typeID=type_id, depart="now",
-                            departLane=str(lane_index), departPos=f"{pos_m + 2.5}",
-                            departSpeed=f"{speed_mps}")
+        libsumo.vehicle.add(
+            actor_id,
+            route_id,
+            typeID=type_id,
+            depart="now",
+            departLane=str(lane_index),
+            departPos=f"{pos_m + 2.5}",
+            departSpeed=f"{speed_mps}",
+        )
         libsumo.vehicle.setLaneChangeMode(actor_id, 0)
         libsumo.vehicle.setMaxSpeed(actor_id, max(speed_mps, 0.01))
         libsumo.vehicle.setSpeed(actor_id, speed_mps)
 
     def add_pedestrian(
-        self, actor_id: str, from_edge: str, to_edge: str, pos_m: float, depart_s: float,
+        self,
+        actor_id: str,
+        from_edge: str,
+        to_edge: str,
+        pos_m: float,
+        depart_s: float,
         speed_mps: float = 1.2,
     ) -> None:
         """A person who walks from one edge to another, routed by SUMO over crossings."""
@@ -354,6 +452,34 @@ class Session:
         for stage in stages:
             libsumo.person.appendStage(actor_id, stage)
         libsumo.person.setSpeed(actor_id, speed_mps)
+
+    def add_crossing_pedestrian(
+        self, actor_id: str, edge: str, start_xy_m: np.ndarray, end_xy_m: np.ndarray,
+        depart_s: float, speed_mps: float,
+    ) -> None:
+        """A person who waits at start_xy_m, then walks straight to end_xy_m from depart_s on.
+
+        Scripted (moved every step), so the crossing happens exactly when and where the
+        scenario says, whatever SUMO's pedestrian model would decide.
+        """
+        libsumo.person.add(actor_id, edge, 0.0, depart=libsumo.simulation.getTime())
+        libsumo.person.appendWaitingStage(actor_id, 1e6)
+        heading = math.atan2(*(np.subtract(end_xy_m, start_xy_m)[::-1]))
+        libsumo.person.moveToXY(actor_id, edge, float(start_xy_m[0]), float(start_xy_m[1]),
+                                compass_deg_from_heading_rad(heading), 2)
+        self._walkers.append(_Walker(actor_id, edge, np.asarray(start_xy_m, float),
+                                     np.asarray(end_xy_m, float), depart_s, speed_mps))
+
+    def _move_walkers(self) -> None:
+        t = libsumo.simulation.getTime()
+        for w in self._walkers:
+            delta = w.end_xy_m - w.start_xy_m
+            length = float(np.hypot(*delta))
+            walked = min(max(t - w.depart_s, 0.0) * w.speed_mps, length)
+            xy = w.start_xy_m + delta * (walked / length if length > 0 else 0.0)
+            heading = math.atan2(delta[1], delta[0])
+            libsumo.person.moveToXY(w.person_id, w.edge, float(xy[0]), float(xy[1]),
+                                    compass_deg_from_heading_rad(heading), 2)
 
     # ---- traffic lights -----------------------------------------------------------------
     def light_ids(self) -> tuple[str, ...]:
@@ -367,7 +493,8 @@ class Session:
         current = libsumo.trafficlight.getRedYellowGreenState(tls_id)
         if len(state) != len(current) or set(state) - set("rygGsuoO"):
             raise SessionError(
-                f"light {tls_id}: state {state!r} must be {len(current)} letters of rygGsuoO")
+                f"light {tls_id}: state {state!r} must be {len(current)} letters of rygGsuoO"
+            )
         libsumo.trafficlight.setRedYellowGreenState(tls_id, state)
 
     def resume_light_program(self, tls_id: str, program_id: str = "0") -> None:
@@ -382,8 +509,13 @@ class Session:
                 return [(p.duration, p.state) for p in lg.phases]
         return [(p.duration, p.state) for p in logic[0].phases]
 
-    def set_light_program(self, tls_id: str, phases: list[tuple[float, str]], offset_s: float = 0.0,
-                          program_id: str = "cosim") -> None:
+    def set_light_program(
+        self,
+        tls_id: str,
+        phases: list[tuple[float, str]],
+        offset_s: float = 0.0,
+        program_id: str = "cosim",
+    ) -> None:
         """Install and run a custom fixed-time program (phase durations and states)."""
         sumo_phases = [libsumo.trafficlight.Phase(d, s) for d, s in phases]
         logic = libsumo.trafficlight.Logic(program_id, 0, 0, sumo_phases)

@@ -43,8 +43,9 @@ def select(variations: list[Variation], patterns: Iterable[str]) -> list[Variati
     return [v for v in variations if any(fnmatch.fnmatchcase(v.name, p) for p in patterns)]
 
 
-def plan_jobs(variations: list[Variation], agents: list[AgentSpec] | None, out_root: Path,
-              seed: int | None) -> list[Job]:
+def plan_jobs(
+    variations: list[Variation], agents: list[AgentSpec] | None, out_root: Path, seed: int | None
+) -> list[Job]:
     jobs = []
     for v in variations:
         specs = agents or [AgentSpec(v.scenario.agent, v.scenario.weights)]
@@ -65,8 +66,14 @@ def print_summary(records: list[dict[str, Any]], console: Console) -> None:
         ok = "[green]yes[/]" if r["expectations_met"] else "[red]no[/]"
         progress = r["metrics"].get("progress_m")
         notes = "; ".join(r.get("expectation_failures", []))[:80]
-        table.add_row(r["name"], r["agent"], r["outcome"], ok,
-                      "" if progress is None else f"{progress:.1f}", notes)
+        table.add_row(
+            r["name"],
+            r["agent"],
+            r["outcome"],
+            ok,
+            "" if progress is None else f"{progress:.1f}",
+            notes,
+        )
     console.print(table)
 
 
@@ -79,12 +86,21 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
     jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed)
     for job in jobs:  # everything is checked before anything is simulated
         validate_variation(job.variation, [job.agent], source)
-    header = {"scenario_file": str(source), "sumo_version": sumo_version(),
-              "seed_override": args.seed}
+    header = {
+        "scenario_file": str(source),
+        "sumo_version": sumo_version(),
+        "seed_override": args.seed,
+    }
     console = Console(stderr=True)
     records: list[dict[str, Any]] = []
-    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
-                  TimeElapsedColumn(), console=console, transient=True) as progress:
+    with Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=console,
+        transient=True,
+    ) as progress:
         task = progress.add_task("running", total=len(jobs))
 
         def on_record(record: dict[str, Any]) -> None:

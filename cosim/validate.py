@@ -21,7 +21,8 @@ def _net(variation: Variation, source: Path) -> RoadMap:
     except Exception as exc:  # noqa: BLE001 - sumolib raises many kinds for a bad file
         raise ConfigError(
             f"{source}: scenario {variation.name!r}: net: {path} is not a readable SUMO "
-            f"network ({type(exc).__name__}: {exc})") from exc
+            f"network ({type(exc).__name__}: {exc})"
+        ) from exc
 
 
 def validate_variation(variation: Variation, agents: list[AgentSpec], source: Path) -> None:
@@ -32,8 +33,10 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
     except RouteError as exc:
         raise ConfigError(f"{where}: ego: {exc}") from exc
     if variation.scenario.ego.depart_pos_m >= route.length_m:
-        raise ConfigError(f"{where}: ego.depart_pos_m: {variation.scenario.ego.depart_pos_m} m "
-                          f"is beyond the route's length ({route.length_m:.1f} m)")
+        raise ConfigError(
+            f"{where}: ego.depart_pos_m: {variation.scenario.ego.depart_pos_m} m "
+            f"is beyond the route's length ({route.length_m:.1f} m)"
+        )
     for f in variation.scenario.traffic.route_files:
         p = variation.resolve(f)
         if not p.is_file():
@@ -48,10 +51,14 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
                 raise ConfigError(f"{where}: actor[{i}].edges: unknown edge {edge!r}")
     for spec in agents:
         if spec.name not in AGENTS:
-            raise ConfigError(f"{where}: agent: unknown agent {spec.name!r} "
-                              f"(expected one of: {', '.join(sorted(AGENTS))})")
+            raise ConfigError(
+                f"{where}: agent: unknown agent {spec.name!r} "
+                f"(expected one of: {', '.join(sorted(AGENTS))})"
+            )
         if spec.weights is not None and not variation.resolve(spec.weights).is_file():
-            raise ConfigError(f"{where}: weights: file not found: {variation.resolve(spec.weights)}")
+            raise ConfigError(
+                f"{where}: weights: file not found: {variation.resolve(spec.weights)}"
+            )
 
 
 def _all_edges(roadmap: RoadMap) -> set[str]:

@@ -68,5 +68,6 @@ def make_policy(spec: AgentSpec) -> Policy:
     factory = AGENTS.get(spec.name)
     if factory is None:
         raise UnknownAgentError(
-            f"unknown agent {spec.name!r} (expected one of: {', '.join(sorted(AGENTS))})")
+            f"unknown agent {spec.name!r} (expected one of: {', '.join(sorted(AGENTS))})"
+        )
     return factory(spec)

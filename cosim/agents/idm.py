@@ -18,7 +18,9 @@ from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.world import ActorKind
 
 STOP_LETTERS = frozenset("ru")  # red, red+amber
-YIELD_STOP_LETTERS = frozenset("sO")  # right-on-red "stop then go", signal off: treat as a stop sign
+YIELD_STOP_LETTERS = frozenset(
+    "sO"
+)  # right-on-red "stop then go", signal off: treat as a stop sign
 
 
 @dataclass(frozen=True)
@@ -118,9 +120,12 @@ class IdmAgent:
                 return gap
             if (link.is_stop_sign or letter in YIELD_STOP_LETTERS) and idx not in self._stop_served:
                 if dist < p.stop_line_margin_m + 2.0 and v < 0.1:
-                    since = self._stopped_since_s if self._stopped_since_s is not None else self._time_s
+                    since = (
+                        self._stopped_since_s if self._stopped_since_s is not None else self._time_s
+                    )
                     if self._time_s - since >= p.stop_sign_wait_s and self._junction_clear(
-                            obs, link.stop_xy_m):
+                        obs, link.stop_xy_m
+                    ):
                         self._stop_served.add(idx)
                         continue
                 return gap
@@ -129,8 +134,11 @@ class IdmAgent:
     # ---- the model ------------------------------------------------------------------
     def _idm_accel(self, v: float, v0: float, gap: float, v_lead: float, min_gap: float) -> float:
         p = self.params
-        s_star = min_gap + max(0.0, v * p.headway_s + v * (v - v_lead) / (
-            2 * np.sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)))
+        s_star = min_gap + max(
+            0.0,
+            v * p.headway_s
+            + v * (v - v_lead) / (2 * np.sqrt(p.max_accel_mps2 * p.comfort_decel_mps2)),
+        )
         free = 1.0 - (v / v0) ** p.exponent
         interaction = (s_star / max(gap, 0.1)) ** 2 if np.isfinite(gap) else 0.0
         return p.max_accel_mps2 * (free - interaction)

@@ -12,7 +12,10 @@ LATERAL_RECOVERY_S = 1.5  # time constant with which waypoints return to the lan
 
 
 def trajectory_along_route(
-    route: EgoRoute, s_now_m: float, lateral_now_m: float, speeds_mps: np.ndarray,
+    route: EgoRoute,
+    s_now_m: float,
+    lateral_now_m: float,
+    speeds_mps: np.ndarray,
     dt_s: float = TICK_S,
 ) -> Trajectory:
     """Waypoints at the given future speeds (K,), along the route, converging to its centre."""
@@ -25,5 +28,9 @@ def trajectory_along_route(
     xy = np.array([route.point_at(si) for si in s])
     heading = np.array([route.heading_at(si) for si in s])
     left = np.stack([-np.sin(heading), np.cos(heading)], axis=1)
-    return Trajectory(xy_m=xy + lateral[:, None] * left, heading_rad=heading,
-                      speed_mps=np.asarray(speeds_mps, dtype=float), dt_s=dt_s)
+    return Trajectory(
+        xy_m=xy + lateral[:, None] * left,
+        heading_rad=heading,
+        speed_mps=np.asarray(speeds_mps, dtype=float),
+        dt_s=dt_s,
+    )

@@ -1,0 +1,51 @@
+"""Off-road: the ego footprint outside the road map's drivable area.
+
+A tick is off-road when some corner of the ego box lies more than OFF_ROAD_TOLERANCE_M outside
+the drivable area (lanes that admit cars plus the junction areas they meet). Judged on the
+four corners: the footprint is convex and road edges are smooth at the ego's scale.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cosim.metrics.registry import Event, MetricOutput, register
+from cosim.metrics.view import EpisodeView
+
+OFF_ROAD_TOLERANCE_M = 0.1  # absorbs lane-edge rounding and a wheel touching the line
+
+
+def distance_outside_m(view: EpisodeView) -> np.ndarray:
+    """(T,) max distance of the ego corners from the drivable area, 0 when all are on it."""
+    corners = view.ego_corners_m  # (T, 4, 2)
+    roadmap = view.log.roadmap
+    inside = roadmap.is_drivable_xy(corners.reshape(-1, 2)).reshape(-1, 4).all(axis=1)
+    out = np.zeros(view.n_ticks)
+    for t in np.nonzero(~inside)[0]:  # only the ticks with a corner off the area pay the query
+        out[t] = roadmap.distance_outside_drivable_m(corners[t])
+    return out
+
+
+@register("off_road")
+def off_road(view: EpisodeView) -> MetricOutput:
+    dist = distance_outside_m(view)
+    off = dist > OFF_ROAD_TOLERANCE_M
+    events: list[Event] = []
+    if off.any():
+        t = int(np.argmax(off))
+        events.append(
+            Event.make(
+                "off_road",
+                view.time_s[t],
+                view.ego_xy_m[t],
+                distance_outside_m=float(dist[t]),
+                max_distance_outside_m=float(dist.max()),
+            )
+        )
+    return MetricOutput(
+        {
+            "off_road_s": float(off.sum()) * view.tick_s,
+            "off_road_max_m": float(dist.max()) if len(dist) else 0.0,
+        },
+        events,
+    )

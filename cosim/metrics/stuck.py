@@ -1,0 +1,70 @@
+"""Stuck: the ego stands still with nothing to explain it.
+
+A tick is an unexplained stop when the ego's speed is below STOPPED_MPS and none of these holds:
+a red / amber / stop-then-go light on its route within LIGHT_RANGE_M ahead of its front, a
+stop-sign line within SIGN_RANGE_M ahead, a leader (an actor box in its corridor, see
+EpisodeView.actors_in_path) within LEADER_RANGE_M of its front, or a completed route.
+stuck_s is the longest run of unexplained-stop ticks; a run longer than log.stuck_after_s is a
+'stuck' event (at the tick the run passes that threshold).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from cosim.metrics.progress import completion_tick
+from cosim.metrics.registry import Event, MetricOutput, register
+from cosim.metrics.signals import must_stop_ahead
+from cosim.metrics.view import EpisodeView
+
+STOPPED_MPS = 0.5
+LIGHT_RANGE_M = 30.0
+SIGN_RANGE_M = 6.0
+LEADER_RANGE_M = 15.0
+
+
+def leader_ticks(view: EpisodeView, range_m: float = LEADER_RANGE_M) -> np.ndarray:
+    """(T,) True where an actor in the ego's path is within range_m of its front."""
+    p = view.actors_in_path
+    out = np.zeros(view.n_ticks, dtype=bool)
+    out[p.tick[p.gap_m <= range_m]] = True
+    return out
+
+
+def unexplained_stop(view: EpisodeView) -> np.ndarray:
+    stopped = view.ego_speed_mps < STOPPED_MPS
+    explained = must_stop_ahead(view, LIGHT_RANGE_M, SIGN_RANGE_M) | leader_ticks(view)
+    k = completion_tick(view)
+    if k is not None:
+        explained[k:] = True
+    return stopped & ~explained
+
+
+def runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """(start, length) of each run of True."""
+    m = np.concatenate([[False], mask, [False]]).astype(np.int8)
+    d = np.diff(m)
+    starts, ends = np.nonzero(d == 1)[0], np.nonzero(d == -1)[0]
+    return [(int(a), int(b - a)) for a, b in zip(starts, ends, strict=True)]
+
+
+@register("stuck")
+def stuck(view: EpisodeView) -> MetricOutput:
+    limit_s = float(view.log.stuck_after_s)
+    longest = 0.0
+    events: list[Event] = []
+    for start, n in runs(unexplained_stop(view)):
+        dur = n * view.tick_s
+        longest = max(longest, dur)
+        if dur > limit_s:
+            t = min(start + int(np.floor(limit_s / view.tick_s + 1e-9)), start + n - 1)
+            events.append(
+                Event.make(
+                    "stuck",
+                    view.time_s[t],
+                    view.ego_xy_m[t],
+                    stopped_since_s=float(view.time_s[start]),
+                    duration_s=dur,
+                )
+            )
+    return MetricOutput({"stuck_s": longest}, events)

@@ -1,0 +1,247 @@
+"""The ego's intended route: edges, the lanes driven on them and the path through junctions.
+
+Lane choice. The route follows lanes that chain through junction connections without lane
+changes: a backward pass marks, edge by edge, the vehicle lanes from which the rest of the route
+can be driven by connections alone; the forward pass starts on the rightmost such lane and at
+each junction takes the connection into the rightmost such lane of the next edge. Only where no
+chain exists (a connection lands on a lane that cannot reach the next turn) does the path change
+lanes: it blends from the arrival lane to the departure lane along that edge, and both lanes
+appear in lane_ids.
+"""
+
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.geometry import (
+    arc_length_m,
+    heading_at_s,
+    point_at_s,
+    project_to_polyline,
+)
+from cosim.roadmap import Link, RoadMap
+
+# Path points are at most this far apart (vertices of the lane shapes are all kept).
+MAX_SPACING_M = 1.0
+
+
+class RouteError(ValueError):
+    """An ego route that cannot be driven on this road map."""
+
+
+@dataclass(frozen=True, eq=False)
+class EgoRoute:
+    """A resolved route. centerline_m: (P, 2), points <= MAX_SPACING_M apart; s_m: (P,) arc length.
+
+    lane_start_s_m: (L,) where each entry of lane_ids begins along s.
+    links: (s of the stop line, Link) for every junction link passed, in driving order.
+    """
+
+    edges: tuple[str, ...]
+    lane_ids: tuple[str, ...]
+    lane_start_s_m: np.ndarray
+    lane_speed_mps: np.ndarray
+    lane_edge_ids: tuple[str, ...]
+    centerline_m: np.ndarray
+    s_m: np.ndarray
+    length_m: float
+    links: tuple[tuple[float, Link], ...]
+
+    def _lane_slot(self, s: float) -> int:
+        i = int(np.searchsorted(self.lane_start_s_m, s, side="right")) - 1
+        return min(max(i, 0), len(self.lane_ids) - 1)
+
+    def speed_limit_at(self, s: float) -> float:
+        return float(self.lane_speed_mps[self._lane_slot(s)])
+
+    def lane_at(self, s: float) -> str:
+        return self.lane_ids[self._lane_slot(s)]
+
+    def edge_at(self, s: float) -> str:
+        """The edge (internal ':' ids included) the path is on at s."""
+        return self.lane_edge_ids[self._lane_slot(s)]
+
+    def point_at(self, s: float) -> np.ndarray:
+        return point_at_s(self.centerline_m, self.s_m, s)
+
+    def heading_at(self, s: float) -> float:
+        return float(heading_at_s(self.centerline_m, self.s_m, s))
+
+    def project(
+        self, xy_m: np.ndarray, s_hint: float | None = None, window_m: float = 30.0
+    ) -> tuple[float, float, float]:
+        """(s_m, lateral_m left-positive, heading_rad of the path there) of the closest point.
+
+        With s_hint only the path within window_m of it is searched (faster, and it cannot jump
+        to a distant part of a route that passes close to itself).
+        """
+        lo, hi = 0, None
+        if s_hint is not None:
+            lo = int(np.searchsorted(self.s_m, s_hint - window_m, side="right")) - 1
+            hi = int(np.searchsorted(self.s_m, s_hint + window_m, side="left")) + 1
+        s, lat, seg = project_to_polyline(self.centerline_m, self.s_m, xy_m, lo, hi)
+        d = self.centerline_m[seg + 1] - self.centerline_m[seg]
+        return s, lat, float(np.arctan2(d[1], d[0]))
+
+    def remaining_edges(self, from_edge: str) -> tuple[str, ...]:
+        """Route edges from from_edge on; an internal edge gives the edges after its junction."""
+        if from_edge in self.edges:
+            return self.edges[self.edges.index(from_edge) :]
+        if from_edge in self.lane_edge_ids:
+            passed = self.lane_edge_ids[: self.lane_edge_ids.index(from_edge)]
+            done = sum(1 for e in self.edges if e in passed)
+            return self.edges[done:]
+        raise RouteError(f"edge {from_edge!r} is not on the route {' '.join(self.edges)}")
+
+
+def _vehicle_lanes(rm: RoadMap, edge: str) -> list[str]:
+    return [i for i in rm.edge_lanes[edge] if rm.lanes[i].allows_vehicles]
+
+
+def _links_to(rm: RoadMap, lane_id: str, edge: str) -> list[Link]:
+    return [
+        lk
+        for lk in rm.links_from_lane(lane_id)
+        if lk.allows_vehicles and rm.lanes[lk.to_lane].edge_id == edge
+    ]
+
+
+def _check_edges(rm: RoadMap, edges: list[str]) -> None:
+    if not edges:
+        raise RouteError("route has no edges")
+    for e in edges:
+        if e not in rm.edge_lanes:
+            close = difflib.get_close_matches(e, list(rm.edge_lanes), n=5, cutoff=0.3)
+            hint = ", ".join(close) if close else ", ".join(sorted(rm.edge_lanes)[:5])
+            raise RouteError(f"unknown edge {e!r} in route; valid ids close to it: {hint}")
+        if not _vehicle_lanes(rm, e):
+            raise RouteError(f"edge {e!r} has no lane open to passenger cars")
+    for a, b in zip(edges[:-1], edges[1:], strict=True):
+        if not any(_links_to(rm, lane, b) for lane in _vehicle_lanes(rm, a)):
+            raise RouteError(f"edge {a} does not connect to edge {b} for passenger cars")
+
+
+def _choose_links(rm: RoadMap, edges: list[str]) -> tuple[str, list[Link]]:
+    """First lane and the connection taken at each junction (see module docstring)."""
+    feasible: list[set[str]] = [set() for _ in edges]
+    feasible[-1] = set(_vehicle_lanes(rm, edges[-1]))
+    for i in range(len(edges) - 2, -1, -1):
+        lanes = _vehicle_lanes(rm, edges[i])
+        chained = {
+            ln
+            for ln in lanes
+            if any(lk.to_lane in feasible[i + 1] for lk in _links_to(rm, ln, edges[i + 1]))
+        }
+        # No chain: accept any lane that reaches the next edge; a lane change follows there.
+        feasible[i] = chained or {ln for ln in lanes if _links_to(rm, ln, edges[i + 1])}
+    first = min(feasible[0], key=lambda i: rm.lanes[i].index)
+    cur, chosen = first, []
+    for i in range(len(edges) - 1):
+        cands = _links_to(rm, cur, edges[i + 1])
+        good = [lk for lk in cands if lk.to_lane in feasible[i + 1]]
+        lk = min(good or cands, key=lambda k: rm.lanes[k.to_lane].index)
+        chosen.append(lk)
+        cur = lk.to_lane
+        if cur not in feasible[i + 1]:  # lane change on edge i + 1 (see module docstring)
+            cur = min(feasible[i + 1], key=lambda j: abs(rm.lanes[j].index - rm.lanes[cur].index))
+    return first, chosen
+
+
+def _densify(
+    pts: np.ndarray, owner: np.ndarray, max_step_m: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Insert points on long segments so that no two neighbours are over max_step_m apart."""
+    seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
+    extra = np.maximum(np.ceil(seg / max_step_m).astype(int) - 1, 0)
+    if not extra.any():
+        return pts, owner
+    out, own = [pts[:1]], [owner[:1]]
+    for k, n in enumerate(extra):
+        u = np.arange(1, n + 2)[:, None] / (n + 1)
+        out.append(pts[k] + u * (pts[k + 1] - pts[k]))
+        own.append(np.full(n + 1, owner[k + 1]))
+    return np.concatenate(out), np.concatenate(own)
+
+
+def _blend(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """A path that starts on polyline a and ends on polyline b (same edge, parallel lanes)."""
+    la, lb = arc_length_m(a), arc_length_m(b)
+    n = max(len(a), len(b), int(np.ceil(max(la[-1], lb[-1]) / 1.0)) + 1)
+    u = np.linspace(0.0, 1.0, n)
+    pa, pb = point_at_s(a, la, u * la[-1]), point_at_s(b, lb, u * lb[-1])
+    w = (3.0 * u**2 - 2.0 * u**3)[:, None]  # smoothstep: no kink at either end
+    return (1.0 - w) * pa + w * pb
+
+
+def _assemble(rm: RoadMap, edges: list[str], first: str, chosen: list[Link]) -> EgoRoute:
+    # pieces: (lane id, points, is the stop line of chosen[k] at this piece's end)
+    pieces: list[tuple[str, np.ndarray, int]] = []
+    for i in range(len(edges)):
+        start = chosen[i - 1].to_lane if i > 0 else first
+        depart = chosen[i].from_lane if i < len(chosen) else start
+        a = rm.lanes[start].centerline_m
+        if depart == start:
+            pieces.append((start, a, i if i < len(chosen) else -1))
+        else:
+            path = _blend(a, rm.lanes[depart].centerline_m)
+            half = len(path) // 2
+            pieces.append((start, path[: half + 1], -1))
+            pieces.append((depart, path[half:], i if i < len(chosen) else -1))
+        if i < len(chosen):
+            for via in chosen[i].via_lane_ids:
+                pieces.append((via, rm.lanes[via].centerline_m, -1))
+
+    pts = np.concatenate([p for _, p, _ in pieces])
+    owner = np.concatenate([np.full(len(p), k) for k, (_, p, _) in enumerate(pieces)])
+    keep = np.concatenate([[True], np.linalg.norm(np.diff(pts, axis=0), axis=1) > 1e-3])
+    pts, owner = _densify(pts[keep], owner[keep], MAX_SPACING_M)
+    s = arc_length_m(pts)
+    last_idx = np.searchsorted(owner, np.arange(len(pieces)), side="right") - 1
+    # Pieces are contiguous: each starts where the previous one ends (its shared first point
+    # was dropped as a duplicate).
+    starts = np.concatenate([[0.0], s[np.maximum(last_idx[:-1], 0)]])
+    links = tuple(
+        (float(s[last_idx[k]]), chosen[link_k])
+        for k, (_, _, link_k) in enumerate(pieces)
+        if link_k >= 0
+    )
+    ids = tuple(lane for lane, _, _ in pieces)
+    return EgoRoute(
+        edges=tuple(edges),
+        lane_ids=ids,
+        lane_start_s_m=starts,
+        lane_speed_mps=np.array([rm.lanes[i].speed_limit_mps for i in ids]),
+        lane_edge_ids=tuple(rm.lanes[i].edge_id for i in ids),
+        centerline_m=pts,
+        s_m=s,
+        length_m=float(s[-1]),
+        links=links,
+    )
+
+
+def resolve_route(
+    roadmap: RoadMap,
+    *,
+    from_edge: str | None = None,
+    to_edge: str | None = None,
+    edges: list[str] | tuple[str, ...] | None = None,
+) -> EgoRoute:
+    """An explicit edge list (validated), or the shortest passenger-car path from/to."""
+    if edges is not None:
+        if from_edge is not None or to_edge is not None:
+            raise RouteError("give either edges or from_edge/to_edge, not both")
+        edge_list = list(edges)
+    else:
+        if from_edge is None or to_edge is None:
+            raise RouteError("a route needs edges, or both from_edge and to_edge")
+        _check_edges(roadmap, [from_edge])
+        _check_edges(roadmap, [to_edge])
+        edge_list = roadmap.shortest_edge_path(from_edge, to_edge)
+        if not edge_list:
+            raise RouteError(f"no path for passenger cars from edge {from_edge} to edge {to_edge}")
+    _check_edges(roadmap, edge_list)
+    first, chosen = _choose_links(roadmap, edge_list)
+    return _assemble(roadmap, edge_list, first, chosen)
