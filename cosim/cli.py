@@ -26,7 +26,28 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
     p.add_argument("--seed", type=int, default=None, help="override every variation's seed")
-    p.add_argument("--workers", type=int, default=1, help="parallel worker processes")
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        metavar="N",
+        help="worker processes, one SUMO each (default: CPU count; 0: in this process)",
+    )
+    p.add_argument(
+        "--variation-timeout",
+        type=float,
+        default=None,
+        metavar="S",
+        help="wall limit per variation (default: max(120, 4 x (warmup_s + duration_s)))",
+    )
+    p.add_argument(
+        "--ray",
+        nargs="?",
+        const="",
+        default=None,
+        metavar="ADDRESS",
+        help="run jobs as Ray tasks on the cluster at ADDRESS (none: a local Ray instance)",
+    )
     p.add_argument("--resume", action="store_true", help="skip variations already complete")
     p.add_argument("--video", action="store_true", help="write an mp4 per variation")
     p.add_argument("--baseline", type=Path, default=None, help="compare with an older results.json")

@@ -15,7 +15,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from cosim.tomlschema import ConfigError, Where, from_table
+from cosim.tomlschema import ConfigError, Where, check_partial, from_table
 
 ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian", "crossing_pedestrian")
 OUTCOMES = (
@@ -318,6 +318,9 @@ def load_scenarios(path: str | Path) -> list[Variation]:
     defaults = doc.get("defaults", {})
     if not isinstance(defaults, dict):
         raise top.error("defaults", "expected a table")
+    defaults_line = next((i + 1 for i, ln in enumerate(text.splitlines())
+                          if re.match(r"^\s*\[defaults\]", ln)), 0)
+    check_partial(ScenarioConfig, defaults, Where(path, text, "defaults", defaults_line))
     scenarios = doc.get("scenario", [])
     if not isinstance(scenarios, list) or not scenarios:
         raise top.error(None, "expected at least one [[scenario]] table")

@@ -1,9 +1,18 @@
-"""`cosim run`: load, validate everything, run every (variation, agent), write results."""
+"""`cosim run`: load, validate everything, run every (variation, agent), write results.
+
+Each finished job is kept as OUT/records/<agent>/<variation>.json (atomic write) and results.json
+is re-assembled from them after every job, so a run killed at any moment loses no completed job
+and `--resume` re-runs only what is missing, changed (job key) or ended in `error`.
+"""
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import fnmatch
+import hashlib
+import json
+import os
 import sys
 from collections.abc import Callable, Iterable
 from pathlib import Path
@@ -13,15 +22,18 @@ from rich.console import Console
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
+import cosim
 from cosim.agents import AgentSpec
 from cosim.execute import Job, run_job
-from cosim.results import write_results
+from cosim.results import atomic_write_text, write_results
 from cosim.scenario import Variation, load_scenarios
 from cosim.session import sumo_version
 from cosim.tomlschema import ConfigError
 from cosim.validate import validate_variation
 
 Runner = Callable[[list[Job], Callable[[dict[str, Any]], None]], None]
+RECORDS_DIR = "records"
+RECORD_SCHEMA = "cosim.record/1"
 
 
 def parse_agents(text: str | None) -> list[AgentSpec] | None:
@@ -58,6 +70,75 @@ def run_sequential(jobs: list[Job], on_record: Callable[[dict[str, Any]], None])
         on_record(run_job(job))
 
 
+def make_runner(args: argparse.Namespace) -> Runner:
+    """--ray [ADDRESS] -> Ray tasks; --workers 0 -> this process (no isolation); else a pool."""
+    from cosim.parallel import LocalPool, timeout_rule
+
+    workers = getattr(args, "workers", None)
+    workers = (os.cpu_count() or 1) if workers is None else workers
+    timeout_for = timeout_rule(getattr(args, "variation_timeout", None))
+    address = getattr(args, "ray", None)
+    if address is not None:
+        from cosim.ray_backend import RayRunner, import_ray
+
+        import_ray()  # a missing extra fails before anything runs
+        return RayRunner(address or None, workers or os.cpu_count() or 1, timeout_for)
+    if workers <= 0:
+        return run_sequential
+    return LocalPool(workers, timeout_for)
+
+
+def _file_digest(path: Path, cache: dict[Path, str]) -> str:
+    if path not in cache:
+        try:
+            cache[path] = hashlib.sha256(path.read_bytes()).hexdigest()
+        except OSError:
+            cache[path] = "missing"
+    return cache[path]
+
+
+def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
+    """What a record depends on: the variation's full config, its input files, agent and seed."""
+    digests = {} if digests is None else digests
+    v = job.variation
+    files = [v.net_path, *(v.resolve(f) for f in v.scenario.traffic.route_files)]
+    if job.agent.weights:
+        files.append(Path(job.agent.weights))
+    identity = {
+        "job": job.key,
+        "seed": job.seed,
+        "scenario": dataclasses.asdict(v.scenario),
+        "parameters": v.parameters,
+        "files": {str(f): _file_digest(f, digests) for f in files},
+        "cosim": cosim.__version__,
+        "sumo": sumo_version(),
+    }
+    text = json.dumps(identity, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def record_path(job: Job) -> Path:
+    return job.out_root / RECORDS_DIR / job.run_dir.parent.name / f"{job.variation.name}.json"
+
+
+def write_record(job: Job, key: str, record: dict[str, Any]) -> None:
+    doc = {"schema": RECORD_SCHEMA, "job_key": key, "record": record}
+    atomic_write_text(record_path(job), json.dumps(doc, indent=2) + "\n")
+
+
+def reusable_record(job: Job, key: str) -> dict[str, Any] | None:
+    """The stored record of this exact job if it completed (error records are run again)."""
+    try:
+        doc = json.loads(record_path(job).read_text())
+    except (OSError, ValueError):
+        return None
+    if not isinstance(doc, dict) or doc.get("schema") != RECORD_SCHEMA:
+        return None
+    if doc.get("job_key") != key or not isinstance(doc.get("record"), dict):
+        return None
+    return None if doc["record"].get("outcome") == "error" else doc["record"]
+
+
 def print_summary(records: list[dict[str, Any]], console: Console) -> None:
     table = Table(title="cosim results")
     for col in ("variation", "agent", "outcome", "expected", "progress m", "notes"):
@@ -86,13 +167,26 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
     jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed)
     for job in jobs:  # everything is checked before anything is simulated
         validate_variation(job.variation, [job.agent], source)
+    chosen = runner or make_runner(args)
     header = {
         "scenario_file": str(source),
         "sumo_version": sumo_version(),
         "seed_override": args.seed,
     }
+    digests: dict[Path, str] = {}
+    keys = {(j.variation.name, j.agent.label): job_key(j, digests) for j in jobs}
+    done: dict[tuple[str, str], dict[str, Any]] = {}
+    for job in jobs:
+        name_agent = (job.variation.name, job.agent.label)
+        reused = reusable_record(job, keys[name_agent]) if getattr(args, "resume", False) else None
+        if reused is not None:
+            done[name_agent] = reused
+        else:
+            record_path(job).unlink(missing_ok=True)  # a record on disk is always this run's
+    todo = [j for j in jobs if (j.variation.name, j.agent.label) not in done]
+    by_name_agent = {(j.variation.name, j.agent.label): j for j in todo}
+    write_results(args.out, list(done.values()), header)
     console = Console(stderr=True)
-    records: list[dict[str, Any]] = []
     with Progress(
         TextColumn("{task.description}"),
         BarColumn(),
@@ -101,14 +195,22 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
         console=console,
         transient=True,
     ) as progress:
-        task = progress.add_task("running", total=len(jobs))
+        task = progress.add_task("running", total=len(jobs), completed=len(done))
 
         def on_record(record: dict[str, Any]) -> None:
-            records.append(record)
-            write_results(args.out, records, header)  # after each run: nothing is lost
+            name_agent = (record["name"], record["agent"])
+            write_record(by_name_agent[name_agent], keys[name_agent], record)
+            done[name_agent] = record
+            # re-assembled from the records after each one: a kill at any moment loses nothing
+            write_results(args.out, list(done.values()), header)
             progress.update(task, advance=1, description=f"{record['name']}: {record['outcome']}")
 
-        (runner or run_sequential)(jobs, on_record)
+        if todo:
+            chosen(todo, on_record)
+    records = list(done.values())
+    if len(done) < len(jobs):
+        missing = sorted(set(keys) - set(done))
+        print(f"cosim: {len(missing)} job(s) returned no record: {missing[:5]}", file=sys.stderr)
     print_summary(records, Console(file=sys.stdout, width=160))
     print(f"results: {args.out / 'results.json'}")
-    return 0 if all(r["expectations_met"] for r in records) else 1
+    return 0 if len(done) == len(jobs) and all(r["expectations_met"] for r in records) else 1

@@ -114,6 +114,22 @@ def _coerce(value: Any, tp: Any, where: Where, key: str) -> Any:
     raise TypeError(f"unsupported field type {tp!r}")
 
 
+def check_partial(cls: type, table: dict[str, Any], where: Where) -> None:
+    """Check the keys and types of a partial table (e.g. [defaults]) against `cls`."""
+    hints = typing.get_type_hints(cls)
+    names = {f.name for f in dataclasses.fields(cls)}
+    unknown = sorted(set(table) - names)
+    if unknown:
+        raise where.error(unknown[0], f"unknown key (expected one of: {', '.join(sorted(names))})")
+    for name, value in table.items():
+        tp = hints[name]
+        nested = [a for a in (get_args(tp) or (tp,)) if dataclasses.is_dataclass(a)]
+        if nested and isinstance(value, dict):
+            check_partial(nested[0], value, where.child(name))
+        elif not nested:
+            _coerce(value, tp, where, name)
+
+
 def from_table(cls: type, table: dict[str, Any], where: Where) -> Any:
     """Build dataclass `cls` from a TOML table, strictly."""
     hints = typing.get_type_hints(cls)

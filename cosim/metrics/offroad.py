@@ -3,12 +3,15 @@
 A tick is off-road when some corner of the ego box lies more than OFF_ROAD_TOLERANCE_M outside
 the drivable area (lanes that admit cars plus the junction areas they meet). Judged on the
 four corners: the footprint is convex and road edges are smooth at the ego's scale.
+Ticks after the route is complete are not judged: routes often end where the map ends, and the
+ego's nose may poke past a dead end on the episode's last tick.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from cosim.metrics.progress import completion_tick
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.view import EpisodeView
 
@@ -29,6 +32,9 @@ def distance_outside_m(view: EpisodeView) -> np.ndarray:
 @register("off_road")
 def off_road(view: EpisodeView) -> MetricOutput:
     dist = distance_outside_m(view)
+    done = completion_tick(view)
+    if done is not None:
+        dist[done + 1 :] = 0.0
     off = dist > OFF_ROAD_TOLERANCE_M
     events: list[Event] = []
     if off.any():

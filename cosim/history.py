@@ -1,0 +1,98 @@
+"""The history ring the renderer reads: perceived scenes over T_scene, ego poses over T_pose.
+
+Entries are kept by time, not by count, so any tick length works; a frame asked for a time
+before the oldest entry gets the oldest one (the scene is assumed unchanged before it).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from cosim.raster.config import RasterConfig
+from cosim.world import Actors, EgoState, LightStates, Snapshot
+
+_EPS_S = 1e-6
+
+
+@dataclass(frozen=True)
+class SceneFrame:
+    """The perceived scene at one tick."""
+
+    time_s: float
+    actors: Actors
+    lights: LightStates
+
+
+class History:
+    """Ring of the last T_scene of perceived snapshots and the last T_pose of ego states."""
+
+    def __init__(self, config: RasterConfig) -> None:
+        self.config = config
+        self._scenes: deque[SceneFrame] = deque()
+        self._egos: deque[tuple[float, EgoState]] = deque()
+
+    def __len__(self) -> int:
+        return len(self._egos)
+
+    def clear(self) -> None:
+        self._scenes.clear()
+        self._egos.clear()
+
+    def push(self, snapshot: Snapshot, ego: EgoState) -> None:
+        """Add one tick (times must increase)."""
+        self.push_parts(snapshot.time_s, snapshot.actors, snapshot.lights, ego)
+
+    def push_parts(self, time_s: float, actors: Actors, lights: LightStates, ego: EgoState) -> None:
+        if self._egos and time_s <= self._egos[-1][0]:
+            raise ValueError(f"history times must increase ({time_s} after {self._egos[-1][0]})")
+        self._scenes.append(SceneFrame(time_s, actors, lights))
+        self._egos.append((time_s, ego))
+        # Keep one entry older than the window so that the oldest frame is exact.
+        while len(self._scenes) > 1 and self._scenes[1].time_s <= time_s - self.config.t_scene_s:
+            self._scenes.popleft()
+        while len(self._egos) > 1 and self._egos[1][0] <= time_s - self.config.t_pose_s:
+            self._egos.popleft()
+
+    @property
+    def time_s(self) -> float:
+        if not self._egos:
+            raise ValueError("history is empty")
+        return self._egos[-1][0]
+
+    @property
+    def ego(self) -> EgoState:
+        """The newest ego state."""
+        if not self._egos:
+            raise ValueError("history is empty")
+        return self._egos[-1][1]
+
+    def scene_frames(self) -> list[SceneFrame]:
+        """One frame per scene offset (oldest first): the newest entry at or before each time."""
+        now = self.time_s
+        out: list[SceneFrame] = []
+        for offset in self.config.scene_offsets_s():
+            want = now + offset + _EPS_S
+            pick = self._scenes[0]
+            for frame in self._scenes:
+                if frame.time_s <= want:
+                    pick = frame
+                else:
+                    break
+            out.append(pick)
+        return out
+
+    def past_poses(self) -> tuple[np.ndarray, np.ndarray]:
+        """Ego poses sampled every dt_s over T_pose, oldest first, current last, only where the
+        history reaches: xy_m (K, 2), heading_rad (K,)."""
+        now = self.time_s
+        times = np.array([t for t, _ in self._egos])
+        xy = np.array([e.xy_m for _, e in self._egos], dtype=float).reshape(-1, 2)
+        hd = np.array([e.heading_rad for _, e in self._egos], dtype=float)
+        n = self.config.n_pose_points
+        want = now - self.config.dt_s * np.arange(n - 1, -1, -1)
+        want = want[want >= times[0] - _EPS_S]
+        idx = np.searchsorted(times, want + _EPS_S, side="right") - 1
+        return xy[idx], hd[idx]

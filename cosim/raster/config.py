@@ -1,0 +1,177 @@
+"""Raster geometry, timing and the channel layout of the ChauffeurNet input frame.
+
+Defaults follow the paper's parameter table: 400 x 400 px at 0.2 m/px, ego at (200, 320),
+T_scene = 1.0 s and T_pose = 8.0 s sampled every 0.2 s.
+
+Channel layout of the default 17-channel uint8 frame (CHANNELS below is the one authority):
+
+  0-2    roadmap, indexed grey levels (see ROAD_* codes)
+  3-7    traffic lights at t-0.8, -0.6, -0.4, -0.2, 0 s (oldest first; LIGHT_LEVELS)
+  8      speed limit on lane centres: level = 255 * limit / SPEED_SCALE_MPS (clipped to 1..255)
+  9      route ahead of the ego (255)
+  10     current ego box (255)
+  11-15  dynamic objects at t-0.8 ... 0 s (oldest first), level by kind (KIND_LEVELS)
+  16     past ego poses over T_pose as a trail of points (255), current pose included
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from cosim.world import ActorKind
+
+# ---- roadmap codes (indexed representation: one channel holds several features)
+# ch0: surface
+ROAD_DRIVABLE = 255  # vehicle lanes and the junction areas between them
+ROAD_NON_VEHICLE = 80  # sidewalks, bike lanes and other lanes closed to cars
+# ch1: lines
+LINE_CURB = 255  # outline of the drivable area (road edges, curbs)
+LINE_CENTRE = 192  # left edge of an edge's leftmost car lane (centre line or median)
+LINE_LANE = 128  # divider between two car lanes of the same direction
+# ch2: markings
+MARK_STOP_SIGN = 255  # stop line of a link governed by a stop sign (priority_stop / allway_stop)
+MARK_SIGNAL_STOP = 160  # stop line of a signalized link
+MARK_CROSSWALK = 96  # pedestrian crossing area
+
+# ---- traffic-light levels by SUMO letter: red brightest, amber middle, green/unknown dark.
+UNKNOWN_LIGHT = "?"  # a light the perception model could not read
+LIGHT_LEVELS: dict[str, int] = {
+    "r": 255,  # red
+    "u": 224,  # red + amber: still stop
+    "s": 192,  # stop, then go (right on red)
+    "y": 160,  # amber
+    "Y": 160,
+    "o": 112,  # off, blinking: yield
+    "g": 80,  # green, yield to priority traffic
+    "G": 64,  # priority green
+    "O": 48,  # off, no signal
+    UNKNOWN_LIGHT: 48,  # unknown reads like green/off (paper: "darker level for green or unknown")
+}
+LIGHT_DEFAULT_LEVEL = 48  # any other letter
+
+# ---- speed limit
+SPEED_SCALE_MPS = 30.0  # level 255
+
+# ---- dynamic objects: grey level by ActorKind
+KIND_LEVELS: dict[int, int] = {
+    int(ActorKind.VEHICLE): 255,
+    int(ActorKind.CYCLIST): 192,
+    int(ActorKind.PEDESTRIAN): 128,
+}
+
+EGO_LEVEL = 255
+ROUTE_LEVEL = 255
+POSE_LEVEL = 255
+
+
+@dataclass(frozen=True)
+class RasterConfig:
+    """Size, resolution, ego placement and sampling of the rasterized view.
+
+    Pixel (u, v) has its centre at integer coordinates and covers [u - 0.5, u + 0.5);
+    u grows to the right, v downwards; the view's up axis (-v) is the ego heading plus the
+    view rotation.
+    """
+
+    width_px: int = 400
+    height_px: int = 400
+    m_per_px: float = 0.2
+    ego_px: tuple[float, float] = (200.0, 320.0)  # (u0, v0)
+    t_scene_s: float = 1.0
+    t_pose_s: float = 8.0
+    dt_s: float = 0.2
+    n_waypoints: int = 10
+    # drawing widths (metres, converted to whole pixels, at least 1)
+    line_width_m: float = 0.3  # lane lines, curbs, stop lines
+    stop_line_width_m: float = 0.5
+    lane_centre_width_m: float = 0.8  # lights and speed-limit lane centres
+    route_width_m: float = 1.0
+    pose_radius_m: float = 0.3
+    min_box_m: float = 0.4  # pedestrians are drawn at least this big (0.22 m is ~1 px)
+    static_interp: str = "nearest"  # warp of the pre-rendered map: nearest | linear
+    tile_px: int = 2048  # stride of the pre-rendered map tiles
+
+    def __post_init__(self) -> None:
+        if self.static_interp not in ("nearest", "linear"):
+            raise ValueError("static_interp must be 'nearest' or 'linear'")
+        if self.m_per_px <= 0 or self.width_px <= 0 or self.height_px <= 0:
+            raise ValueError("raster size and resolution must be positive")
+
+    @property
+    def n_scene_frames(self) -> int:
+        """Frames over T_scene, current one included (5 for 1.0 s at 0.2 s)."""
+        return int(round(self.t_scene_s / self.dt_s))
+
+    @property
+    def n_pose_points(self) -> int:
+        """Past poses over T_pose plus the current one (41 for 8.0 s at 0.2 s)."""
+        return int(round(self.t_pose_s / self.dt_s)) + 1
+
+    def scene_offsets_s(self) -> tuple[float, ...]:
+        """Time of each scene frame relative to now, oldest first: (-0.8, ..., 0.0)."""
+        n = self.n_scene_frames
+        return tuple(-(n - 1 - k) * self.dt_s for k in range(n))
+
+    @property
+    def channels(self) -> tuple[str, ...]:
+        return channel_names(self)
+
+    @property
+    def n_channels(self) -> int:
+        return len(self.channels)
+
+    def px(self, metres: float) -> int:
+        """A drawing width in whole pixels (at least 1)."""
+        return max(1, int(round(metres / self.m_per_px)))
+
+    @property
+    def view_radius_m(self) -> float:
+        """Radius around the ego that covers the whole view (for culling)."""
+        u0, v0 = self.ego_px
+        far_u = max(u0, self.width_px - u0)
+        far_v = max(v0, self.height_px - v0)
+        return math.hypot(far_u, far_v) * self.m_per_px + 1.0
+
+    @property
+    def forward_range_m(self) -> float:
+        """How far the view reaches ahead of the ego (64 m by default)."""
+        return self.ego_px[1] * self.m_per_px
+
+
+def channel_names(config: RasterConfig) -> tuple[str, ...]:
+    n = config.n_scene_frames
+    offsets = [f"{t:+.1f}s" for t in config.scene_offsets_s()]
+    return (
+        ("roadmap_surface", "roadmap_lines", "roadmap_markings")
+        + tuple(f"lights_{offsets[k]}" for k in range(n))
+        + ("speed_limit", "route", "ego_box")
+        + tuple(f"objects_{offsets[k]}" for k in range(n))
+        + ("past_poses",)
+    )
+
+
+@dataclass(frozen=True)
+class ChannelIndex:
+    """Index of each channel group in a frame of a given config."""
+
+    roadmap: slice
+    lights: slice
+    speed_limit: int
+    route: int
+    ego_box: int
+    objects: slice
+    past_poses: int
+
+    @staticmethod
+    def of(config: RasterConfig) -> ChannelIndex:
+        n = config.n_scene_frames
+        return ChannelIndex(
+            roadmap=slice(0, 3),
+            lights=slice(3, 3 + n),
+            speed_limit=3 + n,
+            route=4 + n,
+            ego_box=5 + n,
+            objects=slice(6 + n, 6 + 2 * n),
+            past_poses=6 + 2 * n,
+        )

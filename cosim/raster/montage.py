@@ -1,0 +1,134 @@
+"""Pictures of a frame: a colour composite of the ego view and a labelled montage of every
+input group, laid out like the paper's Figure 1. Images are BGR uint8 (cv2 order)."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+
+from cosim.raster import config as cfg
+from cosim.raster.config import ChannelIndex, RasterConfig
+
+TITLE_PX = 30
+_FONT = cv2.FONT_HERSHEY_SIMPLEX
+
+# BGR colours
+_RED, _AMBER, _GREEN, _GREY = (40, 40, 235), (0, 190, 255), (60, 200, 60), (150, 150, 150)
+_VEHICLE, _CYCLIST, _PED = (255, 200, 60), (255, 120, 200), (120, 255, 255)
+
+
+def light_colours(plane: np.ndarray) -> np.ndarray:
+    """One lights frame (H, W) -> (H, W, 3) BGR: red, amber, green, grey for unknown/off."""
+    out = np.zeros((*plane.shape, 3), dtype=np.uint8)
+    out[plane >= cfg.LIGHT_LEVELS["s"]] = _RED
+    out[(plane >= cfg.LIGHT_LEVELS["y"]) & (plane < cfg.LIGHT_LEVELS["s"])] = _AMBER
+    out[(plane >= cfg.LIGHT_LEVELS["G"]) & (plane < cfg.LIGHT_LEVELS["y"])] = _GREEN
+    out[(plane > 0) & (plane < cfg.LIGHT_LEVELS["G"])] = _GREY
+    return out
+
+
+def roadmap_colours(frame: np.ndarray) -> np.ndarray:
+    surface, lines, marks = frame[0], frame[1], frame[2]
+    out = np.zeros((*surface.shape, 3), dtype=np.uint8)
+    out[surface == cfg.ROAD_NON_VEHICLE] = (45, 45, 45)
+    out[surface == cfg.ROAD_DRIVABLE] = (75, 75, 75)
+    out[marks == cfg.MARK_CROSSWALK] = (140, 140, 140)
+    out[lines == cfg.LINE_LANE] = (170, 170, 170)
+    out[lines == cfg.LINE_CENTRE] = (0, 200, 230)
+    out[lines == cfg.LINE_CURB] = (235, 235, 235)
+    out[marks == cfg.MARK_SIGNAL_STOP] = (255, 255, 255)
+    out[marks == cfg.MARK_STOP_SIGN] = (30, 30, 255)
+    return out
+
+
+def objects_colours(frames: np.ndarray) -> np.ndarray:
+    """Object frames (T, H, W), oldest first -> BGR with older frames dimmer."""
+    t = frames.shape[0]
+    out = np.zeros((*frames.shape[1:], 3), dtype=np.uint8)
+    for k in range(t):
+        weight = (k + 1) / t
+        for level, colour in (
+            (cfg.KIND_LEVELS[1], _VEHICLE),
+            (cfg.KIND_LEVELS[2], _CYCLIST),
+            (cfg.KIND_LEVELS[3], _PED),
+        ):
+            out[frames[k] == level] = tuple(int(weight * c) for c in colour)
+    return out
+
+
+def composite(frame: np.ndarray, config: RasterConfig) -> np.ndarray:
+    """All groups in one BGR image: map, route, lights (now), objects, trail, ego."""
+    ix = ChannelIndex.of(config)
+    out = roadmap_colours(frame)
+    route = frame[ix.route] > 0
+    out[route] = (0.5 * out[route] + 0.5 * np.array([200, 90, 20])).astype(np.uint8)
+    lights = light_colours(frame[ix.lights.stop - 1])
+    lit = frame[ix.lights.stop - 1] > 0
+    out[lit] = lights[lit]
+    obj = objects_colours(frame[ix.objects])
+    on = obj.any(axis=2)
+    out[on] = obj[on]
+    out[frame[ix.past_poses] > 0] = (255, 0, 255)
+    out[frame[ix.ego_box] > 0] = (0, 0, 255)
+    return out
+
+
+def _grey(plane: np.ndarray) -> np.ndarray:
+    return cv2.cvtColor(plane, cv2.COLOR_GRAY2BGR)
+
+
+def _speed_colours(plane: np.ndarray) -> np.ndarray:
+    out = cv2.applyColorMap(plane, cv2.COLORMAP_TURBO)
+    out[plane == 0] = 0
+    return out
+
+
+def _titled(img: np.ndarray, title: str) -> np.ndarray:
+    h, w = img.shape[:2]
+    panel = np.full((h + TITLE_PX, w, 3), 255, dtype=np.uint8)
+    panel[TITLE_PX:] = img
+    scale = 0.55 if w >= 300 else 0.4
+    cv2.putText(panel, title, (6, TITLE_PX - 9), _FONT, scale, (0, 0, 0), 1, cv2.LINE_AA)
+    cv2.rectangle(panel, (0, TITLE_PX), (w - 1, h + TITLE_PX - 1), (200, 200, 200), 1)
+    return panel
+
+
+def _lights_panel(frame: np.ndarray, ix: ChannelIndex, config: RasterConfig) -> np.ndarray:
+    """The newest lights frame, with every frame of T_scene as thumbnails along the bottom."""
+    main = light_colours(frame[ix.lights.stop - 1])
+    n = ix.lights.stop - ix.lights.start
+    w = config.width_px // n
+    h = int(round(w * config.height_px / config.width_px))
+    for k in range(n):
+        thumb = cv2.resize(light_colours(frame[ix.lights.start + k]), (w, h), cv2.INTER_AREA)
+        thumb[:, -1] = 255
+        thumb[0, :] = 255
+        main[-h:, k * w : (k + 1) * w] = thumb
+    return main
+
+
+def montage(frame: np.ndarray, config: RasterConfig, heading: str = "") -> np.ndarray:
+    """A labelled 3 x 3 grid of the input groups plus the composite, as one BGR image."""
+    ix = ChannelIndex.of(config)
+    offsets = config.scene_offsets_s()
+    span = f"{offsets[0]:+.1f}..{offsets[-1]:+.1f} s"
+    trail = np.zeros_like(frame[ix.past_poses])
+    trail[frame[ix.past_poses] > 0] = 255
+    panels = [
+        _titled(roadmap_colours(frame), "(a) roadmap: surface, lines, stops"),
+        _titled(_lights_panel(frame, ix, config), f"(b) traffic lights, {span}"),
+        _titled(_speed_colours(frame[ix.speed_limit]), f"(c) speed limit (255={cfg.SPEED_SCALE_MPS:g} m/s)"),
+        _titled(_grey(frame[ix.route]), "(d) route"),
+        _titled(_grey(frame[ix.ego_box]), "(e) current ego box"),
+        _titled(objects_colours(frame[ix.objects]), f"(f) dynamic objects, {span}"),
+        _titled(_grey(trail), f"(g) past ego poses, {config.t_pose_s:g} s"),
+        _titled(_grey(frame[ix.roadmap.start + 0]), "roadmap surface channel"),
+        _titled(composite(frame, config), "composite"),
+    ]
+    rows = [np.concatenate(panels[r * 3 : r * 3 + 3], axis=1) for r in range(3)]
+    grid = np.concatenate(rows, axis=0)
+    if not heading:
+        return grid
+    head = np.full((TITLE_PX + 6, grid.shape[1], 3), 255, dtype=np.uint8)
+    cv2.putText(head, heading, (8, TITLE_PX - 6), _FONT, 0.7, (0, 0, 0), 1, cv2.LINE_AA)
+    return np.concatenate([head, grid], axis=0)

@@ -1,0 +1,216 @@
+"""Map layers that never change: roadmap (3 channels) and speed limit, pre-rendered once.
+
+The map is drawn at the raster resolution into world-aligned tiles (north up) that overlap by
+more than a view's diagonal, so any view, however rotated, lies inside one tile and is cut out
+with a single cv2.warpAffine. Tiles are drawn on first use and kept (least recently used out).
+"""
+
+from __future__ import annotations
+
+import math
+import weakref
+from collections import OrderedDict
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+import shapely
+from shapely.geometry import Polygon, box
+
+from cosim.raster import config as cfg
+from cosim.raster.config import RasterConfig
+from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
+from cosim.roadmap import RoadMap
+
+N_STATIC = 4  # planes per tile: surface, lines, markings, speed limit
+MAX_TILES = 24
+
+
+@dataclass(frozen=True)
+class _Lines:
+    """Polylines in world metres with one grey level each, and their bounding boxes (K, 4)."""
+
+    pts: tuple[np.ndarray, ...]
+    level: np.ndarray
+    bbox: np.ndarray
+
+    @staticmethod
+    def of(items: list[tuple[np.ndarray, int]]) -> _Lines:
+        pts = tuple(np.asarray(p, dtype=float) for p, _ in items)
+        bb = np.array([[*p.min(0), *p.max(0)] for p in pts]) if pts else np.zeros((0, 4))
+        return _Lines(pts, np.array([lv for _, lv in items], dtype=int), bb)
+
+    def within(self, bounds: tuple[float, float, float, float]) -> np.ndarray:
+        x0, y0, x1, y1 = bounds
+        b = self.bbox
+        if len(b) == 0:
+            return np.zeros(0, dtype=int)
+        return np.flatnonzero((b[:, 0] <= x1) & (b[:, 2] >= x0) & (b[:, 1] <= y1) & (b[:, 3] >= y0))
+
+
+def _rings(geom: shapely.Geometry) -> list[np.ndarray]:
+    out: list[np.ndarray] = []
+    for g in getattr(geom, "geoms", [geom]):
+        if isinstance(g, Polygon) and not g.is_empty:
+            out.append(np.asarray(g.exterior.coords)[:, :2])
+            out.extend(np.asarray(r.coords)[:, :2] for r in g.interiors)
+    return out
+
+
+def _lane_lines(rm: RoadMap) -> list[tuple[np.ndarray, int]]:
+    """Left edges of normal car lanes: dividers between same-direction lanes, else centre line."""
+    items: list[tuple[np.ndarray, int]] = []
+    for lane_ids in rm.edge_lanes.values():
+        cars = [rm.lanes[i] for i in lane_ids if rm.lanes[i].allows_vehicles]
+        cars = [ln for ln in cars if len(ln.centerline_m) >= 2]
+        top = max((ln.index for ln in cars), default=-1)
+        for ln in cars:
+            edge = shapely.LineString(ln.centerline_m).offset_curve(0.5 * ln.width_m)
+            if edge.is_empty or edge.geom_type != "LineString":
+                continue
+            level = cfg.LINE_CENTRE if ln.index == top else cfg.LINE_LANE
+            items.append((np.asarray(edge.coords), level))
+    return items
+
+
+def _stop_lines(rm: RoadMap, with_stop_signs: bool) -> list[tuple[np.ndarray, int]]:
+    level_by_lane: dict[str, int] = {}
+    line_by_lane: dict[str, np.ndarray] = {}
+    for lk in rm.links:
+        if not lk.allows_vehicles:
+            continue
+        if lk.is_stop_sign:
+            level = cfg.MARK_STOP_SIGN if with_stop_signs else 0
+        elif lk.tls_id:
+            level = cfg.MARK_SIGNAL_STOP
+        else:
+            continue
+        level_by_lane[lk.from_lane] = max(level_by_lane.get(lk.from_lane, 0), level)
+        line_by_lane[lk.from_lane] = lk.stop_line_m
+    return [(line_by_lane[k], v) for k, v in level_by_lane.items() if v > 0]
+
+
+class StaticLayers:
+    """The pre-rendered static planes of one road map at one raster config."""
+
+    def __init__(self, roadmap: RoadMap, config: RasterConfig) -> None:
+        self.config = config
+        self.roadmap = roadmap
+        xmin, ymin, xmax, ymax = roadmap.bounds_m
+        self.origin_m = (xmin - 10.0, ymax + 10.0)  # world (x, y) of canvas pixel (0, 0)
+        self.stride_px = config.tile_px
+        self.tile_size_px = config.tile_px + int(math.ceil(math.hypot(config.width_px, config.height_px))) + 4
+        r = 1.0 / config.m_per_px
+        x0, y1 = self.origin_m
+        self.canvas_from_world = np.array([[r, 0.0, -x0 * r], [0.0, -r, y1 * r], [0.0, 0.0, 1.0]])
+        self._tiles: OrderedDict[tuple[int, int, bool], np.ndarray] = OrderedDict()
+        veh = [ln for ln in roadmap.lanes.values() if ln.allows_vehicles and len(ln.centerline_m) >= 2]
+        self._surface_other = [
+            ln.polygon for ln in roadmap.lanes.values() if not ln.allows_vehicles and not ln.polygon.is_empty
+        ]
+        self._curbs = _Lines.of([(ring, cfg.LINE_CURB) for ring in _rings(roadmap.drivable)])
+        self._lanes = _Lines.of(_lane_lines(roadmap))
+        self._stops = {flag: _Lines.of(_stop_lines(roadmap, flag)) for flag in (True, False)}
+        self._speed = _Lines.of(
+            [
+                (ln.centerline_m, int(np.clip(round(255 * ln.speed_limit_mps / cfg.SPEED_SCALE_MPS), 1, 255)))
+                for ln in sorted(veh, key=lambda ln: ln.is_internal)  # normal lanes win overlaps
+            ]
+        )
+        self._crosswalks = [c.polygon for c in roadmap.crosswalks if not c.polygon.is_empty]
+
+    # ------------------------------------------------------------ tiles
+
+    @property
+    def cache_bytes(self) -> int:
+        return sum(t.nbytes for t in self._tiles.values())
+
+    def tile_bounds_m(self, i: int, j: int) -> tuple[float, float, float, float]:
+        m = self.config.m_per_px
+        x0, y1 = self.origin_m
+        u0, v0 = i * self.stride_px, j * self.stride_px
+        size = self.tile_size_px
+        return (x0 + (u0 - 1) * m, y1 - (v0 + size + 1) * m, x0 + (u0 + size + 1) * m, y1 - (v0 - 1) * m)
+
+    def tile(self, i: int, j: int, with_stop_signs: bool = True) -> np.ndarray:
+        """(S, S, 4) uint8 tile whose pixel (0, 0) is canvas pixel (i, j) * stride."""
+        key = (i, j, with_stop_signs)
+        t = self._tiles.get(key)
+        if t is None:
+            t = self._draw_tile(i, j, with_stop_signs)
+            self._tiles[key] = t
+            while len(self._tiles) > MAX_TILES:
+                self._tiles.popitem(last=False)
+        else:
+            self._tiles.move_to_end(key)
+        return t
+
+    def _draw_tile(self, i: int, j: int, with_stop_signs: bool) -> np.ndarray:
+        c = self.config
+        size = self.tile_size_px
+        tile_from_world = self.canvas_from_world.copy()
+        tile_from_world[0, 2] -= i * self.stride_px
+        tile_from_world[1, 2] -= j * self.stride_px
+        bounds = self.tile_bounds_m(i, j)
+        clip = box(*bounds)
+        planes = np.zeros((N_STATIC, size, size), dtype=np.uint8)
+
+        def fill(plane: np.ndarray, geoms: list, level: int) -> None:
+            rings: list[np.ndarray] = []
+            for g in geoms:
+                if g.intersects(clip):
+                    rings.extend(to_fixed(apply(tile_from_world, r)) for r in _rings(g.intersection(clip)))
+            if rings:
+                cv2.fillPoly(plane, rings, level, cv2.LINE_8, SHIFT_BITS)
+
+        def lines(plane: np.ndarray, layer: _Lines, width_px: int) -> None:
+            idx = layer.within(bounds)
+            for level in np.unique(layer.level[idx]):
+                sel = idx[layer.level[idx] == level]
+                pts = [to_fixed(apply(tile_from_world, layer.pts[k])) for k in sel]
+                cv2.polylines(plane, pts, False, int(level), width_px, cv2.LINE_8, SHIFT_BITS)
+
+        fill(planes[0], self._surface_other, cfg.ROAD_NON_VEHICLE)
+        fill(planes[0], [self.roadmap.drivable], cfg.ROAD_DRIVABLE)
+        lines(planes[1], self._lanes, c.px(c.line_width_m))
+        lines(planes[1], self._curbs, c.px(c.line_width_m))
+        fill(planes[2], self._crosswalks, cfg.MARK_CROSSWALK)
+        lines(planes[2], self._stops[with_stop_signs], c.px(c.stop_line_width_m))
+        # Speed: draw in order so that normal lanes overwrite internal ones at their joins.
+        idx = self._speed.within(bounds)
+        width = c.px(c.lane_centre_width_m)
+        for k in idx:
+            pts = to_fixed(apply(tile_from_world, self._speed.pts[k]))
+            cv2.polylines(planes[3], [pts], False, int(self._speed.level[k]), width, cv2.LINE_8, SHIFT_BITS)
+        return np.ascontiguousarray(planes.transpose(1, 2, 0))
+
+    # ------------------------------------------------------------ views
+
+    def view(
+        self, raster_from_world: np.ndarray, out: np.ndarray, with_stop_signs: bool = True
+    ) -> None:
+        """Cut the view out of the right tile into out (H, W, 4) uint8."""
+        c = self.config
+        raster_from_canvas = raster_from_world @ np.linalg.inv(self.canvas_from_world)
+        canvas_from_raster = np.linalg.inv(raster_from_canvas)
+        w, h = c.width_px, c.height_px
+        corners = np.array([[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, h - 0.5], [-0.5, h - 0.5]])
+        cc = apply(canvas_from_raster, corners)
+        i = int(math.floor((cc[:, 0].min() - 2.0) / self.stride_px))
+        j = int(math.floor((cc[:, 1].min() - 2.0) / self.stride_px))
+        tile = self.tile(i, j, with_stop_signs)
+        canvas_from_tile = np.array([[1.0, 0.0, i * self.stride_px], [0.0, 1.0, j * self.stride_px], [0, 0, 1]])
+        m = (raster_from_canvas @ canvas_from_tile)[:2]
+        flags = cv2.INTER_NEAREST if c.static_interp == "nearest" else cv2.INTER_LINEAR
+        cv2.warpAffine(tile, m, (w, h), dst=out, flags=flags, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+
+
+_SHARED: weakref.WeakKeyDictionary[RoadMap, dict[RasterConfig, StaticLayers]] = weakref.WeakKeyDictionary()
+
+
+def static_layers(roadmap: RoadMap, config: RasterConfig) -> StaticLayers:
+    """The StaticLayers of this map and config, shared by every renderer in the process."""
+    per_map = _SHARED.setdefault(roadmap, {})
+    if config not in per_map:
+        per_map[config] = StaticLayers(roadmap, config)
+    return per_map[config]

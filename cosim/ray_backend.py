@@ -1,0 +1,103 @@
+"""Ray scale-out: each (variation, agent) job is one Ray task on a cluster or a local instance.
+
+A task reserves one CPU and is never retried (a crash is a result, not a glitch): a task whose
+worker dies becomes an `error` record, and one that runs past its wall limit is cancelled with
+force (its worker is killed). At most as many tasks as the cluster has CPUs are in flight, so a
+task's clock starts when it can actually run. Ray worker processes run one task at a time, which
+keeps libsumo's one-simulation-per-process rule. Ray is an optional extra, imported lazily.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections import deque
+from typing import Any
+
+from cosim.execute import Job, error_record
+from cosim.parallel import OnRecord, TimeoutFor, default_timeout_s, faults_from_env, work
+from cosim.tomlschema import ConfigError
+
+INSTALL_HINT = "pip install 'cosim[ray]' (or: pip install 'ray[default]')"
+
+
+def import_ray() -> Any:
+    try:
+        import ray
+    except ImportError as exc:
+        raise ConfigError(f"--ray needs the optional Ray extra: {INSTALL_HINT}") from exc
+    return ray
+
+
+def _task_failure(exc: BaseException) -> str:
+    """A one-line cause for a task that did not return (its worker died or Ray failed)."""
+    first = next((ln.strip() for ln in str(exc).splitlines() if ln.strip()), "")
+    return f"ray task failed ({type(exc).__name__}): {first[:300]}"
+
+
+class RayRunner:
+    """A suite `Runner` on Ray. `address=None` starts a local instance with `workers` CPUs."""
+
+    def __init__(
+        self,
+        address: str | None,
+        workers: int,
+        timeout_for: TimeoutFor = default_timeout_s,
+        faults: dict[str, str] | None = None,
+    ) -> None:
+        self.address = address or None
+        self.workers = max(1, workers)
+        self.timeout_for = timeout_for
+        self.faults = faults_from_env() if faults is None else faults
+
+    def _connect(self, ray: Any) -> bool:
+        """Start or join Ray; True when this call did (and so must shut it down)."""
+        if ray.is_initialized():
+            return False
+        if self.address:
+            ray.init(address=self.address, log_to_driver=False)
+        else:
+            ray.init(num_cpus=self.workers, include_dashboard=False, log_to_driver=False)
+        return True
+
+    def __call__(self, jobs: list[Job], on_record: OnRecord) -> None:
+        ray = import_ray()
+        started_here = self._connect(ray)
+        task = ray.remote(num_cpus=1, max_retries=0)(work)
+        capacity = max(1, int(ray.cluster_resources().get("CPU", self.workers)))
+        pending = deque(jobs)
+        running: dict[Any, tuple[Job, float]] = {}  # ref -> (job, start on time.monotonic)
+        try:
+            while pending or running:
+                while pending and len(running) < capacity:
+                    job = pending.popleft()
+                    ref = task.remote(job, self.faults.get(job.variation.name))
+                    running[ref] = (job, time.monotonic())
+                deadline_s = min(t0 + self.timeout_for(j) for j, t0 in running.values())
+                wait_s = max(0.0, deadline_s - time.monotonic())
+                done, _ = ray.wait(list(running), num_returns=1, timeout=wait_s)
+                for ref in done:
+                    job, t0 = running.pop(ref)
+                    on_record(self._result(ray, ref, job, t0))
+                self._expire(ray, running, on_record)
+        finally:
+            for ref in running:
+                ray.cancel(ref, force=True)
+            if started_here:
+                ray.shutdown()
+
+    @staticmethod
+    def _result(ray: Any, ref: Any, job: Job, t0: float) -> dict[str, Any]:
+        try:
+            return ray.get(ref)
+        except ray.exceptions.RayError as exc:
+            return error_record(job, _task_failure(exc), time.monotonic() - t0)
+
+    def _expire(self, ray: Any, running: dict[Any, tuple[Job, float]], on_record: OnRecord) -> None:
+        now_s = time.monotonic()
+        for ref, (job, t0) in list(running.items()):
+            limit_s = self.timeout_for(job)
+            if now_s - t0 >= limit_s and not math.isinf(limit_s):
+                ray.cancel(ref, force=True)
+                del running[ref]
+                on_record(error_record(job, f"timed out after {limit_s:g} s", now_s - t0))

@@ -1,0 +1,236 @@
+"""Compare two results documents: what got worse and what got better, per (variation, agent).
+
+Records are matched by (name, agent). A variation regresses when its expectations stop being met,
+when its outcome leaves 'passes', or when a metric of METRIC_RULES moves the worse way by more
+than its tolerance. A baseline variation missing from the new run is also a regression (lost
+coverage); new variations are listed only. See docs/regression.md.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Iterable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal
+
+from rich.console import Console
+from rich.table import Table
+
+from cosim.metrics.outcome import OUTCOMES
+from cosim.results import SCHEMA
+from cosim.tomlschema import ConfigError
+
+Key = tuple[str, str]  # (variation name, agent label)
+Verdict = Literal["worse", "better", "changed"]
+
+
+@dataclass(frozen=True)
+class MetricRule:
+    """A metric whose change matters: `worse` says which way is bad; a change counts only when
+    |new - old| > max(abs_tol, rel_tol * |old|)."""
+
+    worse: Literal["higher", "lower"]
+    abs_tol: float = 0.0
+    rel_tol: float = 0.0
+
+    def tolerance(self, old: float) -> float:
+        return max(self.abs_tol, self.rel_tol * abs(old))
+
+
+METRIC_RULES: dict[str, MetricRule] = {
+    "collisions": MetricRule("higher"),
+    "collisions_ego_fault": MetricRule("higher"),
+    "off_road_s": MetricRule("higher", abs_tol=0.2),  # one tick
+    "red_light_violations": MetricRule("higher"),
+    "stop_sign_violations": MetricRule("higher"),
+    "stuck_s": MetricRule("higher", abs_tol=1.0),
+    "speeding_s": MetricRule("higher", abs_tol=1.0),
+    "progress_m": MetricRule("lower", abs_tol=2.0, rel_tol=0.05),
+    "route_completion": MetricRule("lower", abs_tol=0.02),
+    "min_ttc_s": MetricRule("lower", abs_tol=0.5, rel_tol=0.1),
+}
+
+
+@dataclass(frozen=True)
+class Change:
+    """One difference of one (variation, agent): `what` is 'outcome', 'expectations' or a
+    metric name."""
+
+    key: Key
+    what: str
+    old: Any
+    new: Any
+    verdict: Verdict
+    note: str = ""
+
+
+@dataclass(frozen=True)
+class Comparison:
+    changes: tuple[Change, ...]
+    new: tuple[Key, ...]  # in the new run only
+    missing: tuple[Key, ...]  # in the baseline only
+    matched: int
+
+    @property
+    def regressions(self) -> tuple[Change, ...]:
+        return tuple(c for c in self.changes if c.verdict == "worse")
+
+    @property
+    def improvements(self) -> tuple[Change, ...]:
+        return tuple(c for c in self.changes if c.verdict == "better")
+
+    @property
+    def regressed(self) -> bool:
+        return bool(self.regressions or self.missing)
+
+
+def load_checked(path: Path) -> dict[str, Any]:
+    """A results document, or one ConfigError naming the file and what is wrong with it."""
+    path = Path(path)
+    try:
+        doc = json.loads(path.read_text())
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read results file ({exc.strerror or exc})") from exc
+    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+        raise ConfigError(f"{path}: not valid JSON ({exc})") from exc
+    if not isinstance(doc, dict) or doc.get("schema") != SCHEMA:
+        found = doc.get("schema") if isinstance(doc, dict) else type(doc).__name__
+        raise ConfigError(f"{path}: not a cosim results file (schema {found!r}, want {SCHEMA!r})")
+    records = doc.get("results")
+    if not isinstance(records, list):
+        raise ConfigError(f"{path}: 'results' must be a list of records")
+    for i, r in enumerate(records):
+        missing = [k for k in ("name", "agent", "outcome") if not isinstance(r, dict) or k not in r]
+        if missing:
+            raise ConfigError(f"{path}: results[{i}] lacks {', '.join(missing)}")
+    return doc
+
+
+def _number(value: Any) -> float | None:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        return None
+    return float(value)
+
+
+def _outcome_changes(key: Key, old: dict[str, Any], new: dict[str, Any]) -> list[Change]:
+    changes = []
+    old_met, new_met = bool(old.get("expectations_met")), bool(new.get("expectations_met"))
+    if old_met != new_met:
+        verdict: Verdict = "worse" if old_met else "better"
+        why = "; ".join(new.get("expectation_failures") or old.get("expectation_failures") or [])
+        changes.append(Change(key, "expectations", old_met, new_met, verdict, why))
+    o, n = old["outcome"], new["outcome"]
+    if o != n:
+        if o == "passes":
+            verdict = "worse"
+        elif n == "passes":
+            verdict = "better"
+        else:  # both still (un)expected: the metrics say whether it got worse
+            verdict = "changed"
+        rank = {name: i for i, name in enumerate(OUTCOMES)}  # lower index = more severe
+        severity = "more severe" if rank.get(n, 0) < rank.get(o, 0) else "less severe"
+        changes.append(Change(key, "outcome", o, n, verdict, severity))
+    return changes
+
+
+def _metric_changes(
+    key: Key, old: dict[str, Any], new: dict[str, Any], rules: dict[str, MetricRule]
+) -> list[Change]:
+    changes = []
+    old_m, new_m = old.get("metrics") or {}, new.get("metrics") or {}
+    for name, rule in rules.items():
+        a, b = _number(old_m.get(name)), _number(new_m.get(name))
+        if a is None or b is None:
+            continue  # undefined on one side (e.g. an error run): the outcome says it all
+        delta = b - a
+        if abs(delta) <= rule.tolerance(a) or delta == 0.0:
+            continue
+        got_higher = delta > 0
+        verdict: Verdict = "worse" if got_higher == (rule.worse == "higher") else "better"
+        changes.append(Change(key, name, a, b, verdict, f"{delta:+.4g}"))
+    return changes
+
+
+def _setup_notes(key: Key, old: dict[str, Any], new: dict[str, Any]) -> list[Change]:
+    notes = []
+    for field in ("parameters", "seed", "net"):
+        if field in old and field in new and old[field] != new[field]:
+            notes.append(Change(key, field, old[field], new[field], "changed", "setup differs"))
+    return notes
+
+
+def compare_records(
+    old: Iterable[dict[str, Any]],
+    new: Iterable[dict[str, Any]],
+    rules: dict[str, MetricRule] | None = None,
+) -> Comparison:
+    rules = METRIC_RULES if rules is None else rules
+    old_by = {(r["name"], r["agent"]): r for r in old}
+    new_by = {(r["name"], r["agent"]): r for r in new}
+    changes: list[Change] = []
+    matched = sorted(old_by.keys() & new_by.keys())
+    for key in matched:
+        a, b = old_by[key], new_by[key]
+        changes += _outcome_changes(key, a, b)
+        changes += _metric_changes(key, a, b, rules)
+        changes += _setup_notes(key, a, b)
+    return Comparison(
+        changes=tuple(changes),
+        new=tuple(sorted(new_by.keys() - old_by.keys())),
+        missing=tuple(sorted(old_by.keys() - new_by.keys())),
+        matched=len(matched),
+    )
+
+
+def compare_files(old_path: Path, new_path: Path) -> Comparison:
+    return compare_records(load_checked(old_path)["results"], load_checked(new_path)["results"])
+
+
+def _fmt(value: Any) -> str:
+    if isinstance(value, float):
+        return f"{value:.4g}"
+    return str(value)
+
+
+def _changes_table(title: str, changes: Iterable[Change], style: str) -> Table:
+    table = Table(title=title, title_style=style, title_justify="left")
+    for col in ("variation", "agent", "what", "baseline", "now", "note"):
+        table.add_column(col, overflow="fold")
+    for c in changes:
+        table.add_row(c.key[0], c.key[1], c.what, _fmt(c.old), _fmt(c.new), c.note)
+    return table
+
+
+def _keys_table(title: str, keys: Iterable[Key], style: str) -> Table:
+    table = Table(title=title, title_style=style, title_justify="left")
+    table.add_column("variation")
+    table.add_column("agent")
+    for name, agent in keys:
+        table.add_row(name, agent)
+    return table
+
+
+def print_comparison(cmp: Comparison, console: Console, baseline_label: str) -> None:
+    """Rich tables of what got worse, what got better, other changes, new and missing runs."""
+    console.print(f"[bold]compared with {baseline_label}[/]: {cmp.matched} matched runs")
+    groups = (
+        ("got worse", cmp.regressions, "bold red"),
+        ("got better", cmp.improvements, "bold green"),
+        ("changed (neither worse nor better)", [c for c in cmp.changes if c.verdict == "changed"],
+         "bold yellow"),
+    )
+    for title, changes, style in groups:
+        if changes:
+            console.print(_changes_table(title, changes, style))
+    if cmp.missing:
+        console.print(_keys_table("missing from this run (counted as worse)", cmp.missing, "red"))
+    if cmp.new:
+        console.print(_keys_table("new in this run", cmp.new, "cyan"))
+    worse_keys = {c.key for c in cmp.regressions} | set(cmp.missing)
+    better_keys = {c.key for c in cmp.improvements}
+    verdict = "[bold red]REGRESSED[/]" if cmp.regressed else "[bold green]no regression[/]"
+    console.print(
+        f"{verdict}: {len(worse_keys)} run(s) worse, {len(better_keys)} better, "
+        f"{len(cmp.new)} new, {len(cmp.missing)} missing"
+    )
