@@ -1,15 +1,55 @@
-"""Sub-commands beyond run and bench, registered in one place so cli.py stays small."""
+"""Sub-commands beyond run and bench, registered in one place so cli.py stays small.
+
+cosim report DIR          write DIR/report.html from DIR/results.json
+cosim diff A.json B.json  what got worse / better in B against A (exit 1 if B regressed)
+"""
 
 from __future__ import annotations
 
 import argparse
+import sys
+from pathlib import Path
 
-COMMANDS: dict[str, str] = {}
+COMMANDS: dict[str, str] = {
+    "report": "write DIR/report.html (outcome pies, driving score, events) from DIR/results.json",
+    "diff": "compare two results.json files; exit 1 if the second regressed against the first",
+}
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
-    return None
+    p = sub.add_parser("report", help=COMMANDS["report"])
+    p.add_argument("dir", type=Path, help="a run folder holding results.json")
+    p = sub.add_parser("diff", help=COMMANDS["diff"])
+    p.add_argument("baseline", type=Path, help="the older results.json (A)")
+    p.add_argument("current", type=Path, help="the newer results.json (B)")
+
+
+def _report(args: argparse.Namespace) -> int:
+    from cosim.regression import load_checked
+    from cosim.report import write_report
+    from cosim.results import RESULTS_FILE
+    from cosim.tomlschema import ConfigError
+
+    if not args.dir.exists():
+        raise ConfigError(f"{args.dir}: no such run folder")
+    source = args.dir / RESULTS_FILE if args.dir.is_dir() else args.dir
+    doc = load_checked(source)
+    print(f"report: {write_report(source.parent, doc)}")
+    return 0
+
+
+def _diff(args: argparse.Namespace) -> int:
+    from rich.console import Console
+
+    from cosim.regression import compare_files, print_comparison
+
+    comparison = compare_files(args.baseline, args.current)
+    print_comparison(comparison, Console(file=sys.stdout, width=160), str(args.baseline))
+    return 1 if comparison.regressed else 0
 
 
 def dispatch(args: argparse.Namespace) -> int:
-    raise SystemExit(f"cosim: unknown command {args.command}")
+    handlers = {"report": _report, "diff": _diff}
+    if args.command not in handlers:
+        raise SystemExit(f"cosim: unknown command {args.command}")
+    return handlers[args.command](args)

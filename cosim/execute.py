@@ -6,6 +6,7 @@ already computed by other runs is lost.
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import time
 import traceback
@@ -14,6 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from cosim.agents import AgentSpec, make_policy
+from cosim.families import family_of, family_outcome
 from cosim.metrics import check_expectations, evaluate
 from cosim.metrics.registry import clean
 from cosim.runner import ClosedLoop, Episode
@@ -45,7 +47,7 @@ def _base_record(job: Job) -> dict[str, Any]:
     return {
         "name": job.variation.name,
         "scenario": s.name.split("__")[0],
-        "family": s.family or s.name.split("__")[0],
+        "family": family_of(s.name, s.family),
         "agent": job.agent.label,
         "parameters": clean(job.variation.parameters),
         "seed": s.seed if job.seed is None else job.seed,
@@ -62,7 +64,9 @@ def _sumo_log_tail(run_dir: Path, n_lines: int = 10) -> list[str]:
 
 
 def record_from_episode(job: Job, episode: Episode, wall_time_s: float) -> dict[str, Any]:
-    result = evaluate(episode.log)
+    harness = evaluate(episode.log)
+    family = _base_record(job)["family"]
+    result = dataclasses.replace(harness, outcome=family_outcome(family, episode.log, harness))
     expect = job.variation.scenario.expect
     wanted: dict[str, Any] = {"metrics": expect.metrics}
     if expect.outcomes():
@@ -71,6 +75,7 @@ def record_from_episode(job: Job, episode: Episode, wall_time_s: float) -> dict[
     return {
         **_base_record(job),
         "outcome": result.outcome,
+        "harness_outcome": harness.outcome,
         "expectations_met": not failures,
         "expectation_failures": failures,
         "ended_by": episode.ended_by,

@@ -37,6 +37,13 @@ class History:
     def __len__(self) -> int:
         return len(self._egos)
 
+    def copy(self) -> History:
+        """A snapshot of the ring (entries are immutable, so the copy is shallow)."""
+        out = History(self.config)
+        out._scenes = deque(self._scenes)
+        out._egos = deque(self._egos)
+        return out
+
     def clear(self) -> None:
         self._scenes.clear()
         self._egos.clear()

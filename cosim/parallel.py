@@ -115,11 +115,22 @@ def _die_with_parent(parent_pid: int) -> None:
         os._exit(1)
 
 
+def warm_up() -> None:
+    """Pay the imports and per-process caches (the LQR gain design: seconds) before any job,
+    so that a job's wall limit measures the job."""
+    import cosim.execute  # noqa: F401
+    from controllers.tracker import TrajectoryTracker
+    from controllers.vehicle import VehicleParams
+    from cosim.policy import TICK_S
+
+    with contextlib.suppress(Exception):  # a real problem shows in the job's own record
+        TrajectoryTracker(VehicleParams(), TICK_S)
+
+
 def _worker_main(conn: Connection, parent_pid: int) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the parent, which stops us
     _die_with_parent(parent_pid)
-    import cosim.execute  # noqa: F401 - pay the imports before taking the first job
-
+    warm_up()
     conn.send(("ready", os.getpid()))
     while True:
         try:
@@ -196,8 +207,9 @@ class LocalPool:
             process.start()
             child_conn.close()
             now_s = time.monotonic()
-            self._live.append(_Worker(process, parent_conn, started_s=now_s,
-                                      deadline_s=now_s + _STARTUP_LIMIT_S))
+            self._live.append(
+                _Worker(process, parent_conn, started_s=now_s, deadline_s=now_s + _STARTUP_LIMIT_S)
+            )
 
     def _dispatch(self, pending: deque[Job]) -> None:
         for w in self._live:

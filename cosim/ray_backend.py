@@ -15,7 +15,14 @@ from collections import deque
 from typing import Any
 
 from cosim.execute import Job, error_record
-from cosim.parallel import OnRecord, TimeoutFor, default_timeout_s, faults_from_env, work
+from cosim.parallel import (
+    OnRecord,
+    TimeoutFor,
+    default_timeout_s,
+    faults_from_env,
+    warm_up,
+    work,
+)
 from cosim.tomlschema import ConfigError
 
 INSTALL_HINT = "pip install 'cosim[ray]' (or: pip install 'ray[default]')"
@@ -32,7 +39,8 @@ def import_ray() -> Any:
 def _task_failure(exc: BaseException) -> str:
     """A one-line cause for a task that did not return (its worker died or Ray failed)."""
     first = next((ln.strip() for ln in str(exc).splitlines() if ln.strip()), "")
-    return f"ray task failed ({type(exc).__name__}): {first[:300]}"
+    sentence = first.split(". ")[0].rstrip(".")  # Ray appends log-file hints after the cause
+    return f"ray task failed ({type(exc).__name__}): {sentence[:300]}"
 
 
 class RayRunner:
@@ -65,6 +73,10 @@ class RayRunner:
         started_here = self._connect(ray)
         task = ray.remote(num_cpus=1, max_retries=0)(work)
         capacity = max(1, int(ray.cluster_resources().get("CPU", self.workers)))
+        # One warm-up per CPU: Ray reuses worker processes, so jobs find imports and the LQR
+        # design done and their wall limit measures the job (best effort: a failure is ignored).
+        warm = ray.remote(num_cpus=1, max_retries=0)(warm_up)
+        ray.wait([warm.remote() for _ in range(capacity)], num_returns=capacity, timeout=300.0)
         pending = deque(jobs)
         running: dict[Any, tuple[Job, float]] = {}  # ref -> (job, start on time.monotonic)
         try:

@@ -126,6 +126,8 @@ def _outcome_changes(key: Key, old: dict[str, Any], new: dict[str, Any]) -> list
             verdict = "worse"
         elif n == "passes":
             verdict = "better"
+        elif old_met != new_met:  # left (or reached) the expected outcomes
+            verdict = "worse" if old_met else "better"
         else:  # both still (un)expected: the metrics say whether it got worse
             verdict = "changed"
         rank = {name: i for i, name in enumerate(OUTCOMES)}  # lower index = more severe
@@ -203,7 +205,7 @@ def _changes_table(title: str, changes: Iterable[Change], style: str) -> Table:
 
 
 def _keys_table(title: str, keys: Iterable[Key], style: str) -> Table:
-    table = Table(title=title, title_style=style, title_justify="left")
+    table = Table(title=title, title_style=style, title_justify="left", min_width=len(title) + 2)
     table.add_column("variation")
     table.add_column("agent")
     for name, agent in keys:
@@ -217,8 +219,11 @@ def print_comparison(cmp: Comparison, console: Console, baseline_label: str) -> 
     groups = (
         ("got worse", cmp.regressions, "bold red"),
         ("got better", cmp.improvements, "bold green"),
-        ("changed (neither worse nor better)", [c for c in cmp.changes if c.verdict == "changed"],
-         "bold yellow"),
+        (
+            "changed (neither worse nor better)",
+            [c for c in cmp.changes if c.verdict == "changed"],
+            "bold yellow",
+        ),
     )
     for title, changes, style in groups:
         if changes:

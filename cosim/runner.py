@@ -17,6 +17,7 @@ import numpy as np
 from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import VehicleParams, VehicleState
+from cosim.ablation import ablate_snapshot
 from cosim.actors import place_actors
 from cosim.agents import AgentSpec, make_policy
 from cosim.demand import random_trips
@@ -208,7 +209,8 @@ class ClosedLoop:
                     ended_by = "ego_lost"
                     break
                 t1 = time.perf_counter()
-                trajectory = self.policy.act(Observation(snap, ego))
+                seen = ablate_snapshot(snap, v.scenario.ablation)
+                trajectory = self.policy.act(Observation(seen, ego))
                 t2 = time.perf_counter()
                 times.agent.append(t2 - t1)
                 if not self.policy.drives_itself:

@@ -291,6 +291,8 @@ def _set_dotted(table: dict, dotted: str, value: Any, where: Where) -> None:
 
 
 def _value_label(value: Any) -> str:
+    if isinstance(value, (int, float)) and not isinstance(value, bool) and value < 0:
+        return f"m{_value_label(-value)}"  # keep the sign: "-0.2" and "0.2" must differ
     text = str(value).replace(" ", "")
     return re.sub(r"[^A-Za-z0-9_.-]+", "-", text).strip("-") or "x"
 

@@ -196,8 +196,21 @@ def signalized_intersection() -> dict[str, str]:
     return write_net_sources("signalized_intersection", nodes, edges, args, demand, conns)
 
 
+def straight_road() -> dict[str, str]:
+    """A 1 km undivided two-way street along +x, no junctions: lane following, slow cars."""
+    pen = Pen((0.0, 50.0), 0.0)
+    nodes = [node_xml("r0", pen.xy)]
+    shape = pen.straight(1000.0)
+    nodes.append(node_xml("r1", pen.xy))
+    edges = two_way_xml("road", "r0", "r1", 1, URBAN_MPS, shape, None, URBAN_MPS)
+    flows = [flow_xml("oncoming", "-road", "-road", 180)]
+    return write_net_sources(
+        "straight_road", nodes, edges, ["--opposites.guess"], {"": [CAR_VTYPE, *flows]}
+    )
+
+
 NETWORKS = (grid_signalized, two_way_stop_straight, two_way_stop_curved, curves,
-            signalized_intersection)  # fmt: skip
+            signalized_intersection, straight_road)  # fmt: skip
 
 
 def generate_all(out_dir: Path) -> list[Path]:

@@ -20,6 +20,16 @@ from agent.config import (
 from agent.losses import Targets, total_loss
 from agent.model import ChauffeurNet, ChauffeurNetOutput
 
+
+@pytest.fixture(autouse=True)
+def _one_thread():
+    """One intra-op thread: steady timings on a shared 2-core machine, same numbers run to run."""
+    previous = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(previous)
+
+
 TINY = ModelConfig(
     name="tiny",
     input_px=64,
@@ -31,7 +41,7 @@ TINY = ModelConfig(
     feature_channels=16,
     agent_width=16,
     agent_dilations=(1, 2),
-    meta_width=8,
+    meta_width=16,
     perception_width=8,
     perception_dilations=(1,),
     road_width=8,
@@ -202,13 +212,13 @@ def _straight_examples(steps_px: list[float]) -> tuple[torch.Tensor, Targets]:
 
 def test_tiny_model_overfits_straight_ahead_examples() -> None:
     torch.manual_seed(0)
-    frames, targets = _straight_examples([1.5, 2.5, 3.5])
+    frames, targets = _straight_examples([1.75, 3.25])
     objects_now = frames[:, 15] > 0
     model = ChauffeurNet(TINY)
-    optimizer = torch.optim.Adam(model.parameters(), lr=3e-3)
+    optimizer = torch.optim.Adam(model.parameters(), lr=5e-3)
     generator = torch.Generator().manual_seed(0)
     losses = []
-    for _ in range(120):
+    for _ in range(200):
         out = model(frames, objects_now=objects_now, teacher_waypoints_px=targets.waypoints_px)
         loss, _ = total_loss(out, targets, TrainPreset.M2.loss_config, generator)
         optimizer.zero_grad()

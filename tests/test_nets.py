@@ -32,6 +32,7 @@ NETWORKS = [
     "curves",
     "grid_signalized",
     "signalized_intersection",
+    "straight_road",
     "two_way_stop_curved",
     "two_way_stop_straight",
 ]

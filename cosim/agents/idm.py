@@ -118,7 +118,8 @@ class IdmAgent:
                 return gap
             if letter == "y" and v * v / (2 * p.comfort_decel_mps2) <= dist:
                 return gap
-            if (link.is_stop_sign or letter in YIELD_STOP_LETTERS) and idx not in self._stop_served:
+            sign = link.is_stop_sign and "stop_signs" not in self._context.options.get("ablation", ())
+            if (sign or letter in YIELD_STOP_LETTERS) and idx not in self._stop_served:
                 if dist < p.stop_line_margin_m + 2.0 and v < 0.1:
                     since = (
                         self._stopped_since_s if self._stopped_since_s is not None else self._time_s

@@ -9,6 +9,8 @@ from cosim.metrics import (  # noqa: F401
     collisions,
     comfort,
     health,
+    lane,
+    light_stress,
     offroad,
     progress,
     signals,

@@ -93,7 +93,7 @@ def check_expectations(result: EpisodeResult, expect: dict[str, Any]) -> list[st
     if "outcome" in expect:
         want = expect["outcome"]
         allowed = [want] if isinstance(want, str) else list(want)
-        met_by = {o for a in allowed for o in PAPER_OUTCOMES.get(a, (a,))}
+        met_by = {o for a in allowed for o in PAPER_OUTCOMES.get(a, (a,))} | set(allowed)
         if result.outcome not in met_by:
             wanted = " or ".join(repr(a) for a in allowed)
             failures.append(f"outcome is {result.outcome!r}, expected {wanted}")

@@ -11,12 +11,11 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from cosim.geometry import box_corners
 from cosim.raster import config as cfg
 from cosim.raster.config import RasterConfig
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
 from cosim.roadmap import RoadMap
-from cosim.world import Actors, LightStates
+from cosim.world import ActorKind, Actors, LightStates
 
 # Light letter (ASCII code) -> grey level.
 LETTER_LUT = np.full(256, cfg.LIGHT_DEFAULT_LEVEL, dtype=np.uint8)
@@ -84,7 +83,9 @@ class SignalLanes:
         d = np.linalg.norm(self.centre_m - np.asarray(xy_m)[None, :], axis=1)
         return np.flatnonzero(d <= self.radius_m + radius_m)
 
-    def fixed_polylines(self, pieces: np.ndarray, raster_from_world: np.ndarray) -> list[np.ndarray]:
+    def fixed_polylines(
+        self, pieces: np.ndarray, raster_from_world: np.ndarray
+    ) -> list[np.ndarray]:
         if len(pieces) == 0:
             return []
         chunks = [self.pts[self.starts[k] : self.starts[k + 1]] for k in pieces]
@@ -93,69 +94,88 @@ class SignalLanes:
 
 
 class LightsPainter:
-    """Draws the lights frames of one view: the pieces in view are drawn once into a label
-    image, each frame is then a lookup of every label's level (cv2.LUT)."""
+    """Draws the lights frames of one view. Lane pieces are transformed once per view; a frame
+    whose light states equal the previous frame's is a copy of it (lights rarely change
+    within T_scene)."""
 
-    def __init__(self, lanes: SignalLanes, raster_from_world: np.ndarray, centre_m: np.ndarray,
-                 config: RasterConfig) -> None:
+    def __init__(
+        self,
+        lanes: SignalLanes,
+        raster_from_world: np.ndarray,
+        centre_m: np.ndarray,
+        config: RasterConfig,
+    ) -> None:
         self.lanes = lanes
         pieces = lanes.near(centre_m, config.view_radius_m)
-        self.slot = np.full(len(lanes.starts), -1, dtype=int)  # piece -> label - 1
+        self.slot = np.full(len(lanes.starts), -1, dtype=int)  # piece -> index in view
         self.slot[pieces] = np.arange(len(pieces))
-        uses = (self.slot[lanes.approach_piece] >= 0) | (
-            (lanes.via_piece >= 0) & (self.slot[np.maximum(lanes.via_piece, 0)] >= 0)
-        )
-        self.links = np.flatnonzero(uses)
+        via_slot = np.where(lanes.via_piece >= 0, self.slot[np.maximum(lanes.via_piece, 0)], -1)
+        appr_slot = self.slot[lanes.approach_piece] if len(lanes.approach_piece) else via_slot
+        links = np.flatnonzero((appr_slot >= 0) | (via_slot >= 0))
+        self.appr_slot, self.via_slot = appr_slot[links], via_slot[links]
+        tls = [lanes.tls_ids[k] for k in links]
+        self.tls = sorted(set(tls))
+        self.tls_slot = np.array([self.tls.index(t) for t in tls], dtype=int)
+        self.link_index = lanes.link_index[links]
         self.n_pieces = len(pieces)
         self.polylines = lanes.fixed_polylines(pieces, raster_from_world)
         self.width_px = config.px(config.lane_centre_width_m)
-        self.label: np.ndarray | None = None
-        self._last: tuple[np.ndarray, np.ndarray] | None = None  # (levels, plane) drawn last
-        if 0 < self.n_pieces < 256:
-            self.label = np.zeros((config.height_px, config.width_px), dtype=np.uint8)
-            for k, pts in enumerate(self.polylines):
-                cv2.polylines(self.label, [pts], False, k + 1, self.width_px, cv2.LINE_8, SHIFT_BITS)
+        self._last: tuple[tuple[str, ...], np.ndarray] | None = None  # (states, plane)
 
-    def piece_levels(self, lights: LightStates) -> np.ndarray:
-        """(Q',) level of each piece in view for this frame's light states."""
-        ln = self.lanes
-        links = self.links
-        level = np.full(len(links), _OFF_LEVEL, dtype=np.uint8)
-        tls = [ln.tls_ids[k] for k in links]
-        for tls_id in set(tls):
-            state = lights.states.get(tls_id, "")
-            if not state:
-                continue
-            codes = LETTER_LUT[np.frombuffer(state.encode("latin-1", "replace"), dtype=np.uint8)]
-            mine = np.array([t == tls_id for t in tls])
-            li = ln.link_index[links[mine]]
-            ok = li < len(codes)
-            level[np.flatnonzero(mine)[ok]] = codes[li[ok]]
+    def piece_levels(self, states: tuple[str, ...]) -> np.ndarray:
+        """(Q',) level of each piece in view; an approach lane takes its most restrictive link."""
+        lens = np.array([len(s) for s in states], dtype=int)
+        offsets = np.concatenate([[0], np.cumsum(lens)[:-1]])
+        codes = LETTER_LUT[np.frombuffer("".join(states).encode("latin-1", "replace"), np.uint8)]
+        ok = self.link_index < lens[self.tls_slot]
+        level = np.full(len(self.link_index), _OFF_LEVEL, dtype=np.uint8)
+        level[ok] = codes[offsets[self.tls_slot[ok]] + self.link_index[ok]]
         out = np.zeros(self.n_pieces, dtype=np.uint8)
-        appr = self.slot[ln.approach_piece[links]]
-        a = appr >= 0
-        np.maximum.at(out, appr[a], level[a])
-        via = np.where(ln.via_piece[links] >= 0, self.slot[np.maximum(ln.via_piece[links], 0)], -1)
-        v = via >= 0
-        out[via[v]] = level[v]
+        a = self.appr_slot >= 0
+        np.maximum.at(out, self.appr_slot[a], level[a])
+        v = self.via_slot >= 0
+        out[self.via_slot[v]] = level[v]
         return out
 
     def draw(self, plane: np.ndarray, lights: LightStates) -> None:
         if self.n_pieces == 0:
             return
-        levels = self.piece_levels(lights)
-        if self._last is not None and np.array_equal(levels, self._last[0]):
-            np.copyto(plane, self._last[1])  # lights rarely change within T_scene
+        states = tuple(lights.states.get(t, "") for t in self.tls)
+        if self._last is not None and states == self._last[0]:
+            np.copyto(plane, self._last[1])
             return
-        self._last = (levels, plane)
-        if self.label is not None:
-            lut = np.zeros(256, dtype=np.uint8)
-            lut[1 : self.n_pieces + 1] = levels
-            cv2.LUT(self.label, lut, dst=plane)
-            return
-        for level in np.unique(levels):  # too many pieces for 8-bit labels: draw directly
+        self._last = (states, plane)
+        levels = self.piece_levels(states)
+        for level in np.unique(levels):  # ascending: brighter levels win where pieces cross
             group = [self.polylines[i] for i in np.flatnonzero(levels == level)]
             cv2.polylines(plane, group, False, int(level), self.width_px, cv2.LINE_8, SHIFT_BITS)
+
+
+_CORNER_SIGNS = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]])  # (4, 2)
+
+
+def box_pixels(
+    raster_from_world: np.ndarray,
+    xy_m: np.ndarray,
+    heading_rad: np.ndarray,
+    length_m: np.ndarray,
+    width_m: np.ndarray,
+) -> np.ndarray:
+    """Box corners (N, 4, 2) in fixed-point raster pixels, ordered as geometry.box_corners."""
+    # cv2 fills a polygon's outline pixels too (about half a pixel too wide on every side):
+    # inset each side by half a pixel so a box covers the pixels whose centres it contains.
+    inset_m = 0.5 / float(np.hypot(raster_from_world[0, 0], raster_from_world[1, 0]))
+    half_l = np.maximum(0.5 * np.asarray(length_m, dtype=float) - inset_m, 0.5 * inset_m)
+    half_w = np.maximum(0.5 * np.asarray(width_m, dtype=float) - inset_m, 0.5 * inset_m)
+    h = np.asarray(heading_rad, dtype=float)
+    fwd = np.stack([np.cos(h), np.sin(h)], axis=-1) * half_l[:, None]
+    left = np.stack([-np.sin(h), np.cos(h)], axis=-1) * half_w[:, None]
+    corners = (
+        np.asarray(xy_m, dtype=float)[:, None, :]
+        + _CORNER_SIGNS[None, :, 0:1] * fwd[:, None, :]
+        + _CORNER_SIGNS[None, :, 1:2] * left[:, None, :]
+    )  # (N, 4, 2) world
+    return to_fixed(apply(raster_from_world, corners))
 
 
 def draw_boxes(
@@ -167,12 +187,14 @@ def draw_boxes(
     width_m: np.ndarray,
     levels: np.ndarray | int,
 ) -> None:
-    """Filled oriented boxes, one fillPoly per distinct level."""
+    """Filled oriented boxes, one fillPoly per level."""
     if len(xy_m) == 0:
         return
-    corners = apply(raster_from_world, box_corners(xy_m, heading_rad, length_m, width_m))
-    fixed = to_fixed(corners)  # (N, 4, 2)
-    lv = np.broadcast_to(np.asarray(levels), (len(xy_m),))
+    fixed = box_pixels(raster_from_world, xy_m, heading_rad, length_m, width_m)
+    lv = np.asarray(levels)
+    if lv.ndim == 0:
+        cv2.fillPoly(plane, list(fixed), int(lv), cv2.LINE_8, SHIFT_BITS)
+        return
     for level in np.unique(lv):
         cv2.fillPoly(plane, list(fixed[lv == level]), int(level), cv2.LINE_8, SHIFT_BITS)
 
@@ -181,6 +203,11 @@ def visible(xy_m: np.ndarray, centre_m: np.ndarray, radius_m: float) -> np.ndarr
     """(N,) bool: within radius_m of centre_m (a cheap cull before drawing)."""
     d = np.asarray(xy_m).reshape(-1, 2) - np.asarray(centre_m)[None, :]
     return np.einsum("ij,ij->i", d, d) <= radius_m * radius_m
+
+
+KIND_LUT = np.zeros(256, dtype=np.uint8)
+for _kind, _level in cfg.KIND_LEVELS.items():
+    KIND_LUT[_kind] = _level
 
 
 def draw_actors(
@@ -198,24 +225,62 @@ def draw_actors(
         return 0
     keep = visible(actors.xy_m, centre_m, config.view_radius_m + 5.0)
     if drop_vehicles:
-        keep &= actors.kind != 1
-    if not keep.any():
+        keep &= actors.kind != int(ActorKind.VEHICLE)
+    idx = np.flatnonzero(keep)
+    if len(idx) == 0:
         return 0
-    a = actors.select(keep)
-    if binary:
-        levels: np.ndarray | int = 1
-    else:
-        levels = np.array([cfg.KIND_LEVELS.get(int(k), 255) for k in a.kind])
+    kind = actors.kind[idx].astype(np.int64) & 0xFF
+    levels: np.ndarray | int = 1 if binary else KIND_LUT[kind]
     draw_boxes(
         plane,
         raster_from_world,
-        a.xy_m,
-        a.heading_rad,
-        np.maximum(a.length_m, config.min_box_m),
-        np.maximum(a.width_m, config.min_box_m),
+        actors.xy_m[idx],
+        actors.heading_rad[idx],
+        np.maximum(actors.length_m[idx], config.min_box_m),
+        np.maximum(actors.width_m[idx], config.min_box_m),
         levels,
     )
-    return len(a)
+    return len(idx)
+
+
+def draw_actor_frames(
+    planes: list[np.ndarray],
+    raster_from_world: np.ndarray,
+    frames: list[Actors],
+    config: RasterConfig,
+    centre_m: np.ndarray,
+    *,
+    drop_vehicles: bool = False,
+    binary: bool = False,
+) -> list[int]:
+    """draw_actors for several frames at once (one vectorised pass); boxes drawn per frame."""
+    frames = [a for a in frames]
+    sizes = [len(a) for a in frames]
+    if sum(sizes) == 0:
+        return [0] * len(frames)
+    xy = np.concatenate([a.xy_m.reshape(-1, 2) for a in frames])
+    kind = np.concatenate([a.kind for a in frames]).astype(np.int64) & 0xFF
+    keep = visible(xy, centre_m, config.view_radius_m + 5.0)
+    if drop_vehicles:
+        keep &= kind != int(ActorKind.VEHICLE)
+    idx = np.flatnonzero(keep)
+    frame_id = np.repeat(np.arange(len(frames)), sizes)[idx]
+    counts = np.bincount(frame_id, minlength=len(frames)).tolist()
+    if len(idx) == 0:
+        return counts
+    heading = np.concatenate([a.heading_rad for a in frames])[idx]
+    length = np.maximum(np.concatenate([a.length_m for a in frames])[idx], config.min_box_m)
+    width = np.maximum(np.concatenate([a.width_m for a in frames])[idx], config.min_box_m)
+    fixed = box_pixels(raster_from_world, xy[idx], heading, length, width)
+    level = np.ones(len(idx), dtype=np.int64) if binary else KIND_LUT[kind[idx]].astype(np.int64)
+    key = frame_id * 256 + level
+    order = np.argsort(key, kind="stable")
+    key, fixed = key[order], fixed[order]
+    cuts = np.flatnonzero(np.diff(key)) + 1
+    for a, b in zip(np.concatenate([[0], cuts]), np.concatenate([cuts, [len(key)]]), strict=True):
+        f, lv = divmod(int(key[a]), 256)
+        cv2.fillPoly(planes[f], list(fixed[a:b]), lv, cv2.LINE_8, SHIFT_BITS)
+    return counts
 
 
 def draw_route(
@@ -240,4 +305,6 @@ def draw_points(
     ang = np.arange(8) * (np.pi / 4.0) + np.pi / 8.0
     ring = radius_px * np.stack([np.cos(ang), np.sin(ang)], axis=1)  # (8, 2)
     centres = apply(raster_from_world, xy_m)
-    cv2.fillPoly(plane, list(to_fixed(centres[:, None, :] + ring[None])), level, cv2.LINE_8, SHIFT_BITS)
+    cv2.fillPoly(
+        plane, list(to_fixed(centres[:, None, :] + ring[None])), level, cv2.LINE_8, SHIFT_BITS
+    )

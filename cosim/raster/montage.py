@@ -93,18 +93,26 @@ def _titled(img: np.ndarray, title: str) -> np.ndarray:
     return panel
 
 
-def _lights_panel(frame: np.ndarray, ix: ChannelIndex, config: RasterConfig) -> np.ndarray:
-    """The newest lights frame, with every frame of T_scene as thumbnails along the bottom."""
-    main = light_colours(frame[ix.lights.stop - 1])
+def _lights_history_panel(frame: np.ndarray, ix: ChannelIndex, config: RasterConfig) -> np.ndarray:
+    """Every lights frame of T_scene as a labelled thumbnail, oldest first (3 per row)."""
     n = ix.lights.stop - ix.lights.start
-    w = config.width_px // n
-    h = int(round(w * config.height_px / config.width_px))
+    cols = 3
+    w = config.width_px // cols
+    h = config.height_px // 2 if n > cols else config.height_px
+    th = min(h, int(round(w * config.height_px / config.width_px)))
+    out = np.zeros((config.height_px, config.width_px, 3), dtype=np.uint8)
+    offsets = config.scene_offsets_s()
     for k in range(n):
-        thumb = cv2.resize(light_colours(frame[ix.lights.start + k]), (w, h), cv2.INTER_AREA)
-        thumb[:, -1] = 255
-        thumb[0, :] = 255
-        main[-h:, k * w : (k + 1) * w] = thumb
-    return main
+        r, col = divmod(k, cols)
+        if (r + 1) * h > config.height_px:
+            break
+        thumb = cv2.resize(light_colours(frame[ix.lights.start + k]), (w, th), cv2.INTER_AREA)
+        cv2.rectangle(thumb, (0, 0), (w - 1, th - 1), (110, 110, 110), 1)
+        cv2.putText(
+            thumb, f"{offsets[k]:+.1f} s", (4, 14), _FONT, 0.4, (255, 255, 255), 1, cv2.LINE_AA
+        )
+        out[r * h : r * h + th, col * w : (col + 1) * w] = thumb
+    return out
 
 
 def montage(frame: np.ndarray, config: RasterConfig, heading: str = "") -> np.ndarray:
@@ -116,13 +124,16 @@ def montage(frame: np.ndarray, config: RasterConfig, heading: str = "") -> np.nd
     trail[frame[ix.past_poses] > 0] = 255
     panels = [
         _titled(roadmap_colours(frame), "(a) roadmap: surface, lines, stops"),
-        _titled(_lights_panel(frame, ix, config), f"(b) traffic lights, {span}"),
-        _titled(_speed_colours(frame[ix.speed_limit]), f"(c) speed limit (255={cfg.SPEED_SCALE_MPS:g} m/s)"),
+        _titled(light_colours(frame[ix.lights.stop - 1]), "(b) traffic lights, now"),
+        _titled(
+            _speed_colours(frame[ix.speed_limit]),
+            f"(c) speed limit (255={cfg.SPEED_SCALE_MPS:g} m/s)",
+        ),
         _titled(_grey(frame[ix.route]), "(d) route"),
         _titled(_grey(frame[ix.ego_box]), "(e) current ego box"),
         _titled(objects_colours(frame[ix.objects]), f"(f) dynamic objects, {span}"),
         _titled(_grey(trail), f"(g) past ego poses, {config.t_pose_s:g} s"),
-        _titled(_grey(frame[ix.roadmap.start + 0]), "roadmap surface channel"),
+        _titled(_lights_history_panel(frame, ix, config), f"(b) traffic lights over T_scene, {span}"),
         _titled(composite(frame, config), "composite"),
     ]
     rows = [np.concatenate(panels[r * 3 : r * 3 + 3], axis=1) for r in range(3)]

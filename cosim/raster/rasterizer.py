@@ -14,7 +14,7 @@ from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.dynamic_layers import (
     LightsPainter,
     SignalLanes,
-    draw_actors,
+    draw_actor_frames,
     draw_boxes,
     draw_points,
     draw_route,
@@ -131,12 +131,15 @@ class Rasterizer:
             cfg.EGO_LEVEL,
         )
         drop = "vehicles" in ablation
-        n = 0
-        for k, scene in enumerate(scenes):
-            n = draw_actors(
-                frame[ix.objects.start + k], m, scene.actors, c, ego.xy_m, drop_vehicles=drop
-            )
-        self.last_visible_actors = n
+        counts = draw_actor_frames(
+            [frame[ix.objects.start + k] for k in range(len(scenes))],
+            m,
+            [scene.actors for scene in scenes],
+            c,
+            ego.xy_m,
+            drop_vehicles=drop,
+        )
+        self.last_visible_actors = counts[-1]
 
         if past_dropout:
             trail = np.asarray(ego.xy_m, dtype=float)[None, :]

@@ -99,21 +99,30 @@ class StaticLayers:
         xmin, ymin, xmax, ymax = roadmap.bounds_m
         self.origin_m = (xmin - 10.0, ymax + 10.0)  # world (x, y) of canvas pixel (0, 0)
         self.stride_px = config.tile_px
-        self.tile_size_px = config.tile_px + int(math.ceil(math.hypot(config.width_px, config.height_px))) + 4
+        self.tile_size_px = (
+            config.tile_px + int(math.ceil(math.hypot(config.width_px, config.height_px))) + 4
+        )
         r = 1.0 / config.m_per_px
         x0, y1 = self.origin_m
         self.canvas_from_world = np.array([[r, 0.0, -x0 * r], [0.0, -r, y1 * r], [0.0, 0.0, 1.0]])
         self._tiles: OrderedDict[tuple[int, int, bool], np.ndarray] = OrderedDict()
-        veh = [ln for ln in roadmap.lanes.values() if ln.allows_vehicles and len(ln.centerline_m) >= 2]
+        veh = [
+            ln for ln in roadmap.lanes.values() if ln.allows_vehicles and len(ln.centerline_m) >= 2
+        ]
         self._surface_other = [
-            ln.polygon for ln in roadmap.lanes.values() if not ln.allows_vehicles and not ln.polygon.is_empty
+            ln.polygon
+            for ln in roadmap.lanes.values()
+            if not ln.allows_vehicles and not ln.polygon.is_empty
         ]
         self._curbs = _Lines.of([(ring, cfg.LINE_CURB) for ring in _rings(roadmap.drivable)])
         self._lanes = _Lines.of(_lane_lines(roadmap))
         self._stops = {flag: _Lines.of(_stop_lines(roadmap, flag)) for flag in (True, False)}
         self._speed = _Lines.of(
             [
-                (ln.centerline_m, int(np.clip(round(255 * ln.speed_limit_mps / cfg.SPEED_SCALE_MPS), 1, 255)))
+                (
+                    ln.centerline_m,
+                    int(np.clip(round(255 * ln.speed_limit_mps / cfg.SPEED_SCALE_MPS), 1, 255)),
+                )
                 for ln in sorted(veh, key=lambda ln: ln.is_internal)  # normal lanes win overlaps
             ]
         )
@@ -130,7 +139,12 @@ class StaticLayers:
         x0, y1 = self.origin_m
         u0, v0 = i * self.stride_px, j * self.stride_px
         size = self.tile_size_px
-        return (x0 + (u0 - 1) * m, y1 - (v0 + size + 1) * m, x0 + (u0 + size + 1) * m, y1 - (v0 - 1) * m)
+        return (
+            x0 + (u0 - 1) * m,
+            y1 - (v0 + size + 1) * m,
+            x0 + (u0 + size + 1) * m,
+            y1 - (v0 - 1) * m,
+        )
 
     def tile(self, i: int, j: int, with_stop_signs: bool = True) -> np.ndarray:
         """(S, S, 4) uint8 tile whose pixel (0, 0) is canvas pixel (i, j) * stride."""
@@ -159,7 +173,9 @@ class StaticLayers:
             rings: list[np.ndarray] = []
             for g in geoms:
                 if g.intersects(clip):
-                    rings.extend(to_fixed(apply(tile_from_world, r)) for r in _rings(g.intersection(clip)))
+                    rings.extend(
+                        to_fixed(apply(tile_from_world, r)) for r in _rings(g.intersection(clip))
+                    )
             if rings:
                 cv2.fillPoly(plane, rings, level, cv2.LINE_8, SHIFT_BITS)
 
@@ -181,7 +197,9 @@ class StaticLayers:
         width = c.px(c.lane_centre_width_m)
         for k in idx:
             pts = to_fixed(apply(tile_from_world, self._speed.pts[k]))
-            cv2.polylines(planes[3], [pts], False, int(self._speed.level[k]), width, cv2.LINE_8, SHIFT_BITS)
+            cv2.polylines(
+                planes[3], [pts], False, int(self._speed.level[k]), width, cv2.LINE_8, SHIFT_BITS
+            )
         return np.ascontiguousarray(planes.transpose(1, 2, 0))
 
     # ------------------------------------------------------------ views
@@ -199,13 +217,19 @@ class StaticLayers:
         i = int(math.floor((cc[:, 0].min() - 2.0) / self.stride_px))
         j = int(math.floor((cc[:, 1].min() - 2.0) / self.stride_px))
         tile = self.tile(i, j, with_stop_signs)
-        canvas_from_tile = np.array([[1.0, 0.0, i * self.stride_px], [0.0, 1.0, j * self.stride_px], [0, 0, 1]])
+        canvas_from_tile = np.array(
+            [[1.0, 0.0, i * self.stride_px], [0.0, 1.0, j * self.stride_px], [0, 0, 1]]
+        )
         m = (raster_from_canvas @ canvas_from_tile)[:2]
         flags = cv2.INTER_NEAREST if c.static_interp == "nearest" else cv2.INTER_LINEAR
-        cv2.warpAffine(tile, m, (w, h), dst=out, flags=flags, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
+        cv2.warpAffine(
+            tile, m, (w, h), dst=out, flags=flags, borderMode=cv2.BORDER_CONSTANT, borderValue=0
+        )
 
 
-_SHARED: weakref.WeakKeyDictionary[RoadMap, dict[RasterConfig, StaticLayers]] = weakref.WeakKeyDictionary()
+_SHARED: weakref.WeakKeyDictionary[RoadMap, dict[RasterConfig, StaticLayers]] = (
+    weakref.WeakKeyDictionary()
+)
 
 
 def static_layers(roadmap: RoadMap, config: RasterConfig) -> StaticLayers:

@@ -38,7 +38,7 @@ def pie_png(counts: dict[str, int], size_in: float = 2.0, dpi: int = 110) -> byt
                 startangle=90,
                 counterclock=False,
                 autopct=lambda pct: f"{pct:.0f}%" if pct >= 7.0 else "",
-                pctdistance=0.65,
+                pctdistance=0.65 if len(slices) > 1 else 0.0,
                 wedgeprops={"linewidth": 1.0, "edgecolor": "white"},
                 textprops={"fontsize": 9, "color": "black"},
             )

@@ -1,0 +1,1 @@
+"""agent: the learned ChauffeurNet driving model (the only package that imports torch)."""

@@ -1,0 +1,172 @@
+"""Trajectory tracker: speed-scheduled LQR steering with curvature feed-forward, PI speed control.
+
+One call per control period turns the policy's waypoints into a Command for the bicycle model.
+All gains are designed in __init__; command() does only geometry and table look-ups.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from controllers.bicycle import steer_for_curvature_rad
+from controllers.lqr import GainSchedule, LateralWeights, cached_schedule
+from controllers.path import build_path
+from controllers.vehicle import Command, VehicleParams, VehicleState
+
+
+@dataclass(frozen=True)
+class SpeedGains:
+    """Longitudinal PI and stop handling.
+
+    The law is a = (1 - kp T) a_ff + kp (v_ref(T) - v) + ki I with T the control period: at
+    kp = 1 / T it is dead-beat on the profile's next speed, below that it blends the profile's
+    own acceleration with a first-order pull onto it.
+    """
+
+    kp_1ps: float = 1.2
+    ki_1ps2: float = 0.1
+    integral_limit_mps2: float = 1.0  # bound on ki * I (anti-windup)
+    integral_band_mps: float = 0.5  # integrate only near the target, not through transients
+    stop_speed_mps: float = 0.3  # trajectory speeds all below this: a stop
+    stop_radius_m: float = 0.25  # waypoints all within this of the ego: a stop
+    stop_decel_mps2: float = 4.0  # firm braking to standstill, held once stopped
+    hold_steer_below_mps: float = 0.5  # stopping this slowly: keep the wheel where it is
+
+
+@dataclass(frozen=True)
+class TrackerDebug:
+    """What the last command() saw: path errors, feed-forward curvature, speed target."""
+
+    lateral_error_m: float
+    heading_error_rad: float
+    curvature_1pm: float
+    target_speed_mps: float
+    stopping: bool
+
+
+class TrajectoryTracker:
+    """Turns a waypoint trajectory into accel and steer targets once per tick_s."""
+
+    def __init__(
+        self,
+        params: VehicleParams | None = None,
+        tick_s: float = 0.2,
+        weights: LateralWeights | None = None,
+        speed_gains: SpeedGains | None = None,
+    ) -> None:
+        self.params = params or VehicleParams()
+        self.params.validate()
+        if not (math.isfinite(tick_s) and tick_s > 0.0):
+            raise ValueError(f"tick_s must be > 0, got {tick_s}")
+        self.tick_s = tick_s
+        self.speed_gains = speed_gains or SpeedGains()
+        self.schedule: GainSchedule = cached_schedule(
+            self.params, tick_s, weights or LateralWeights()
+        )
+        self._max_curvature_1pm = self.params.max_curvature_1pm
+        self._integral_mps = 0.0
+        self.last_debug: TrackerDebug | None = None
+
+    def reset(self) -> None:
+        self._integral_mps = 0.0
+        self.last_debug = None
+
+    def command(
+        self,
+        state: VehicleState,
+        ref_xy_m: np.ndarray,
+        ref_heading_rad: np.ndarray,
+        ref_speed_mps: np.ndarray,
+        ref_dt_s: float,
+    ) -> Command:
+        """Command for the next tick from K waypoints (K, 2), (K,), (K,), the first at ref_dt_s."""
+        xy = np.asarray(ref_xy_m, dtype=float)
+        heading = np.asarray(ref_heading_rad, dtype=float)
+        speed = np.asarray(ref_speed_mps, dtype=float)
+        _check_inputs(state, xy, heading, speed, ref_dt_s)
+        g = self.speed_gains
+        v = state.speed_mps
+        xy_list: list[list[float]] = xy.tolist()
+        speeds: list[float] = speed.tolist()
+
+        spread_m = max(math.hypot(x - state.x_m, y - state.y_m) for x, y in xy_list)
+        stopping = max(speeds) < g.stop_speed_mps or spread_m < g.stop_radius_m
+        if stopping and v < g.hold_steer_below_mps:
+            steer, e_y, e_psi, kappa = state.steer_rad, 0.0, 0.0, 0.0
+        else:
+            steer, e_y, e_psi, kappa = self._steer(state, xy_list, float(heading[0]), ref_dt_s)
+
+        if stopping:
+            self._integral_mps = 0.0
+            v_target = 0.0
+            accel = -min(g.stop_decel_mps2, self.params.max_brake_mps2)
+        else:
+            accel, v_target = self._accel(v, speeds, ref_dt_s)
+        self.last_debug = TrackerDebug(e_y, e_psi, kappa, v_target, stopping)
+        return Command(accel, steer)
+
+    def _steer(
+        self, state: VehicleState, xy: list[list[float]], heading0_rad: float, ref_dt_s: float
+    ) -> tuple[float, float, float, float]:
+        p = self.params
+        v = state.speed_mps
+        extension_m = 5.0 + 3.0 * v * ref_dt_s  # the ego is about v * ref_dt behind waypoint 0
+        path = build_path(xy, heading0_rad, extension_m, self._max_curvature_1pm)
+        here = path.project(state.x_m, state.y_m)
+        half_window_m = max(1.0, v * self.tick_s)
+        kappa_here = path.curvature_at(here.s_m, half_window_m)
+        # Feed-forward for the middle of the coming tick, when the command is half applied.
+        kappa_ahead = path.curvature_at(here.s_m + 0.5 * v * self.tick_s, half_window_m)
+        # On a bend the body points inside the path tangent by the slip angle.
+        beta_ref = math.asin(max(-1.0, min(1.0, p.rear_axle_to_center_m * kappa_here)))
+        e_psi = math.remainder(state.heading_rad - (here.tangent_rad - beta_ref), 2.0 * math.pi)
+        e_y = here.lateral_m
+        k_ey, k_epsi = self.schedule.gain_at(v)
+        steer = steer_for_curvature_rad(kappa_ahead, p) - (k_ey * e_y + k_epsi * e_psi)
+        steer = max(-p.max_steer_rad, min(p.max_steer_rad, steer))
+        return steer, e_y, e_psi, kappa_ahead
+
+    def _accel(self, v: float, speed: list[float], ref_dt_s: float) -> tuple[float, float]:
+        g, p, t = self.speed_gains, self.params, self.tick_s
+        k = len(speed)
+        lead = t  # speed the profile wants at the end of the coming tick
+        pos = lead / ref_dt_s - 1.0  # fractional waypoint index of the lead time
+        i = min(max(int(math.floor(pos)), 0), k - 1)
+        frac = min(max(pos - i, 0.0), 1.0)
+        nxt = min(i + 1, k - 1)
+        v_target = speed[i] + frac * (speed[nxt] - speed[i])
+        # Profile acceleration around the lead time (0 for a one-waypoint trajectory).
+        j = min(max(i, 0), k - 2) if k > 1 else 0
+        a_ff = (speed[j + 1] - speed[j]) / ref_dt_s if k > 1 else 0.0
+
+        error = v_target - v
+        unclipped = (1.0 - g.kp_1ps * t) * a_ff + g.kp_1ps * error
+        integral_term = g.ki_1ps2 * self._integral_mps
+        accel = unclipped + integral_term
+        clipped = max(-p.max_brake_mps2, min(p.max_accel_mps2, accel))
+        # Anti-windup: integrate only while the output is not pushed against a limit.
+        pushing_limit = clipped != accel and (accel > clipped) == (error > 0.0)
+        if abs(error) < g.integral_band_mps and not pushing_limit:
+            bound = g.integral_limit_mps2 / max(g.ki_1ps2, 1e-12)
+            self._integral_mps = max(-bound, min(bound, self._integral_mps + error * t))
+        return clipped, v_target
+
+
+def _check_inputs(
+    state: VehicleState, xy: np.ndarray, heading: np.ndarray, speed: np.ndarray, ref_dt_s: float
+) -> None:
+    k = len(xy) if xy.ndim == 2 else 0
+    if k == 0 or xy.shape != (k, 2) or heading.shape != (k,) or speed.shape != (k,):
+        raise ValueError(
+            f"reference arrays must be (K, 2), (K,), (K,) with K >= 1; got "
+            f"{xy.shape}, {heading.shape}, {speed.shape}"
+        )
+    # One sum catches NaN and inf anywhere (inf - inf is NaN) at a fraction of isfinite's cost.
+    if not math.isfinite(float(xy.sum()) + float(heading.sum()) + float(speed.sum())):
+        raise ValueError("reference trajectory holds non-finite (or overflowing) values")
+    if not (math.isfinite(ref_dt_s) and ref_dt_s > 0.0):
+        raise ValueError(f"ref_dt_s must be > 0, got {ref_dt_s}")
+    state.validate()

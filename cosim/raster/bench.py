@@ -1,0 +1,83 @@
+"""`cosim bench raster`: time full input frames on the dense scene, on one core.
+
+The scene runs once in closed loop with the idm agent (SUMO fills the grid first); every tick's
+history is kept, the static tiles are drawn in an untimed first pass, then each frame is timed
+(wall clock and this thread's CPU time, which excludes waiting for a busy machine's cores).
+"""
+
+from __future__ import annotations
+
+import tempfile
+import time
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from cosim.agents import AgentSpec, make_policy
+from cosim.history import History
+from cosim.raster.config import RasterConfig
+from cosim.raster.rasterizer import Rasterizer
+from cosim.runner import ClosedLoop
+from cosim.scenario import load_scenarios
+from cosim.world import EgoState, Snapshot
+
+
+def _ms(samples_s: list[float], q: float) -> float:
+    return round(float(np.percentile(np.asarray(samples_s) * 1e3, q)), 4)
+
+
+def bench_raster(scene_toml: Path, config: RasterConfig | None = None, repeats: int = 2) -> dict:
+    cv2.setNumThreads(1)
+    config = config or RasterConfig()
+    variation = load_scenarios(scene_toml)[0]
+    snapshots: list[tuple[Snapshot, EgoState]] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        loop = ClosedLoop(
+            variation,
+            make_policy(AgentSpec("idm")),
+            Path(tmp),
+            on_tick=lambda _t, snap, ego: snapshots.append((snap, ego)),
+        )
+        episode = loop.run()
+    log = episode.log
+    rasterizer = Rasterizer(
+        log.roadmap, log.route, config, log.ego_dims.length_m, log.ego_dims.width_m
+    )
+    history = History(config)
+    histories: list[History] = []
+    for snap, ego in snapshots:
+        history.push(snap, ego)
+        histories.append(history.copy())
+    t0 = time.perf_counter()
+    for h in histories:
+        rasterizer.render(h)
+    first_pass_s = time.perf_counter() - t0
+
+    wall: list[float] = []
+    cpu: list[float] = []
+    visible: list[int] = []
+    frame = None
+    for _ in range(repeats):
+        for h in histories:
+            c0, w0 = time.thread_time(), time.perf_counter()
+            frame = rasterizer.render(h)
+            wall.append(time.perf_counter() - w0)
+            cpu.append(time.thread_time() - c0)
+            visible.append(rasterizer.last_visible_actors)
+    return {
+        "bench": "raster",
+        "frames": len(wall),
+        "median_ms": _ms(wall, 50),
+        "p10_ms": _ms(wall, 10),
+        "p90_ms": _ms(wall, 90),
+        "cpu_median_ms": _ms(cpu, 50),
+        "channels": config.n_channels,
+        "size_px": [config.width_px, config.height_px],
+        "m_per_px": config.m_per_px,
+        "actors_median": int(np.median([len(s.actors) for s, _ in snapshots])),
+        "visible_actors_median": int(np.median(visible)),
+        "static_cache_mb": round(rasterizer.static.cache_bytes / 2**20, 1),
+        "static_first_pass_s": round(first_pass_s, 3),
+        "frame_bytes": int(frame.nbytes) if frame is not None else 0,
+    }

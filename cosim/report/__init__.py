@@ -1,0 +1,42 @@
+"""The HTML report of a run folder: outcome pies per family and agent, a summary table with the
+driving score, and every variation's events. See docs/report.md."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from cosim.report.score import PENALTIES, DrivingScore, ScoreSummary, driving_score, summarize
+
+REPORT_FILE = "report.html"
+
+__all__ = [
+    "PENALTIES",
+    "REPORT_FILE",
+    "DrivingScore",
+    "ScoreSummary",
+    "driving_score",
+    "render_report",
+    "summarize",
+    "write_report",
+]
+
+
+def render_report(doc: dict[str, Any], out_dir: Path) -> str:
+    """The page for a results document; out_dir is where it will live (for video links)."""
+    from cosim.report.page import render  # matplotlib loads only when a report is made
+
+    return render(doc, Path(out_dir))
+
+
+def write_report(out_dir: Path, doc: dict[str, Any] | None = None) -> Path:
+    """Write out_dir/report.html from doc, or from out_dir/results.json when doc is None."""
+    from cosim.regression import load_checked
+    from cosim.results import RESULTS_FILE, atomic_write_text
+
+    out_dir = Path(out_dir)
+    if doc is None:
+        doc = load_checked(out_dir / RESULTS_FILE)
+    path = out_dir / REPORT_FILE
+    atomic_write_text(path, render_report(doc, out_dir))
+    return path

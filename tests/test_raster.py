@@ -1,0 +1,316 @@
+"""Rasterized inputs and targets on real SUMO nets: exact transforms, every channel on hand-built
+scenes, ablations, and the alignment of inputs and targets under view rotation."""
+
+from pathlib import Path
+
+import cv2
+import numpy as np
+import pytest
+
+from cosim.agents import AgentSpec, make_policy
+from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
+from cosim.history import History
+from cosim.paths import NETS_DIR
+from cosim.raster import config as cfg
+from cosim.raster.config import ChannelIndex, RasterConfig
+from cosim.raster.rasterizer import Rasterizer, rasterizer_for_log
+from cosim.raster.targets import smooth_curve, targets_from_log
+from cosim.raster.transform import apply, raster_from_world, world_from_raster
+from cosim.roadmap import RoadMap
+from cosim.route import resolve_route
+from cosim.runner import ClosedLoop
+from cosim.scenario import load_scenarios
+from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
+
+SIGNAL_NET = NETS_DIR / "signalized_intersection.net.xml"
+STOP_NET = NETS_DIR / "two_way_stop_straight.net.xml"
+IX = ChannelIndex.of(RasterConfig())
+N_LINKS = 20  # tls C: 16 car links + 4 crossings
+
+
+def actors(rows: list[tuple[str, int, float, float, float, float, float]]) -> Actors:
+    """rows: (id, kind, x, y, heading, length, width)."""
+    if not rows:
+        return Actors.empty()
+    a = np.array([r[1:] for r in rows], dtype=float)
+    return Actors(
+        ids=np.array([r[0] for r in rows], dtype=object),
+        kind=a[:, 0].astype(np.int8),
+        xy_m=a[:, 1:3],
+        heading_rad=a[:, 3],
+        speed_mps=np.zeros(len(rows)),
+        length_m=a[:, 4],
+        width_m=a[:, 5],
+        parked=np.zeros(len(rows), dtype=bool),
+    )
+
+
+def snapshot(tick: int, acts: Actors, lights: dict[str, str]) -> Snapshot:
+    view = SumoEgoView(True, np.zeros(2), "", 0.0)
+    return Snapshot(tick * 0.2, tick, acts, LightStates(lights), view)
+
+
+def lights_c(red: tuple[int, ...]) -> dict[str, str]:
+    s = ["G"] * N_LINKS
+    for i in red:
+        s[i] = "r"
+    return {"C": "".join(s)}
+
+
+@pytest.fixture(scope="module")
+def signal_map() -> tuple[RoadMap, Rasterizer]:
+    rm = RoadMap.load(SIGNAL_NET)
+    route = resolve_route(rm, from_edge="w_in", to_edge="e_out")
+    return rm, Rasterizer(rm, route)
+
+
+def ego_at(x: float, y: float = 242.0, heading: float = 0.0) -> EgoState:
+    return EgoState(np.array([x, y]), heading, 5.0)
+
+
+# ---------------------------------------------------------------- transform
+
+
+def test_transform_exact_pixels() -> None:
+    c = RasterConfig()
+    for heading in (0.0, 0.7, -2.5):
+        m = raster_from_world(np.array([100.0, 50.0]), heading, c)
+        fwd = np.array([np.cos(heading), np.sin(heading)])
+        left = np.array([-np.sin(heading), np.cos(heading)])
+        px = apply(m, np.array([[100.0, 50.0], [100.0, 50.0] + 10 * fwd, [100.0, 50.0] + 10 * left]))
+        np.testing.assert_allclose(px, [[200, 320], [200, 270], [150, 320]], atol=1e-9)
+        back = apply(world_from_raster(np.array([100.0, 50.0]), heading, c), px)
+        np.testing.assert_allclose(back[1], [100.0, 50.0] + 10 * fwd, atol=1e-9)
+    # a rotated view: the view's up axis is heading + rotation
+    m = raster_from_world(np.zeros(2), 0.0, c, rotation_rad=np.pi / 2)
+    np.testing.assert_allclose(apply(m, np.array([0.0, 10.0])), [200, 270], atol=1e-9)
+
+
+def test_small_config_renders(signal_map) -> None:
+    rm, big = signal_map
+    c = RasterConfig(width_px=200, height_px=200, m_per_px=0.4, ego_px=(100.0, 160.0))
+    m = raster_from_world(np.zeros(2), 0.0, c)
+    np.testing.assert_allclose(apply(m, np.array([10.0, 0.0])), [100, 135], atol=1e-9)
+    r = Rasterizer(rm, big.route, c)
+    h = History(c)
+    h.push(snapshot(0, Actors.empty(), lights_c(())), ego_at(200.0))
+    frame = r.render(h)
+    assert frame.shape == (17, 200, 200) and frame.dtype == np.uint8
+    assert frame[IX.ego_box, 160, 100] == cfg.EGO_LEVEL
+    assert frame[IX.route, 150, 100] == cfg.ROUTE_LEVEL
+
+
+# ---------------------------------------------------------------- channels
+
+
+def test_static_channels(signal_map) -> None:
+    rm, r = signal_map
+    h = History(r.config)
+    h.push(snapshot(0, Actors.empty(), lights_c(())), ego_at(200.0))
+    f = r.render(h)
+    m = r.raster_from_world(h.ego)
+
+    def at(ch: int, x: float, y: float) -> int:
+        u, v = np.round(apply(m, np.array([x, y]))).astype(int)
+        return int(f[ch, v, u])
+
+    assert at(0, 210.0, 242.0) == cfg.ROAD_DRIVABLE
+    assert at(0, 210.0, 239.4) == cfg.ROAD_NON_VEHICLE  # sidewalk w_in_0
+    assert at(0, 210.0, 230.0) == 0
+    assert at(1, 210.0, 243.6) == cfg.LINE_LANE  # between w_in_1 and w_in_2
+    assert at(1, 210.0, 250.0) == cfg.LINE_CENTRE  # left edge of w_in_3
+    assert at(2, 236.3, 242.0) == cfg.MARK_SIGNAL_STOP
+    xw = next(c for c in rm.crosswalks if c.id == ":C_c3").polygon.centroid
+    assert at(2, xw.x, xw.y) == cfg.MARK_CROSSWALK
+    assert at(IX.speed_limit, 210.0, 242.0) == round(255 * 13.89 / cfg.SPEED_SCALE_MPS)
+    assert at(IX.route, 220.0, 242.0) == cfg.ROUTE_LEVEL
+    assert at(IX.route, 190.0, 242.0) == 0  # the route channel shows the route ahead only
+    ego_px = int((f[IX.ego_box] == cfg.EGO_LEVEL).sum())
+    assert abs(ego_px - 4.5 * 1.8 / 0.04) / (4.5 * 1.8 / 0.04) < 0.05
+
+
+def test_red_light_lights_right_lane_in_right_frames(signal_map) -> None:
+    _, r = signal_map
+    h = History(r.config)
+    for t in range(5):  # link 14 (w_in_2 straight) turns red at tick 3
+        h.push(snapshot(t, Actors.empty(), lights_c((14,) if t >= 3 else ())), ego_at(200.0 + t))
+    f = r.render(h)
+    m = r.raster_from_world(h.ego)
+    u2, v = np.round(apply(m, np.array([225.0, 245.2]))).astype(int)  # w_in_2, ahead
+    u3, _ = np.round(apply(m, np.array([225.0, 248.4]))).astype(int)  # w_in_3 (left turn)
+    lights = f[IX.lights]
+    # frames are ticks 0..4 (t-0.8 ... t), oldest first
+    assert [int(x) for x in lights[:, v, u2]] == [64, 64, 64, 255, 255]
+    assert [int(x) for x in lights[:, v, u3]] == [64] * 5
+    # amber, then a history shorter than T_scene: the oldest entry fills the earlier frames
+    h2 = History(r.config)
+    h2.push(snapshot(0, Actors.empty(), lights_c(())), ego_at(200.0))
+    h2.push(snapshot(1, Actors.empty(), {"C": "G" * 14 + "y" + "G" * 5}), ego_at(201.0))
+    lights = r.render(h2)[IX.lights]
+    assert [int(x) for x in lights[:, v, u2]] == [64, 64, 64, 64, 160]
+
+
+def test_every_light_letter_has_a_documented_level() -> None:
+    from cosim.raster.dynamic_layers import light_level
+
+    assert [light_level(x) for x in "ruysogGO?"] == [255, 224, 160, 192, 112, 80, 64, 48, 48]
+    assert light_level("r") > light_level("y") > light_level("G")
+
+
+def test_boxes_cover_expected_pixels_and_kinds(signal_map) -> None:
+    _, r = signal_map
+    acts = actors(
+        [
+            ("car", int(ActorKind.VEHICLE), 220.0, 245.2, 0.7, 4.5, 1.8),
+            ("bike", int(ActorKind.CYCLIST), 215.0, 238.0, 0.0, 1.8, 0.6),
+            ("ped", int(ActorKind.PEDESTRIAN), 230.0, 238.0, 1.0, 0.22, 0.48),
+        ]
+    )
+    h = History(r.config)
+    h.push(snapshot(0, acts, {}), ego_at(200.0))
+    now = r.render(h)[IX.objects.stop - 1]
+    car = int((now == 255).sum())
+    assert abs(car - 4.5 * 1.8 / 0.04) / (4.5 * 1.8 / 0.04) < 0.05
+    assert abs(int((now == 192).sum()) - 1.8 * 0.6 / 0.04) <= 4
+    assert (now == 128).sum() >= 4  # pedestrians are drawn at least min_box_m wide
+    # orientation: the car's long axis is 0.7 rad left of the view's up axis
+    vs, us = np.nonzero(now == 255)
+    cov = np.cov(np.stack([us, vs]))
+    w, v = np.linalg.eigh(cov)
+    major = v[:, np.argmax(w)]
+    angle = np.arctan2(-major[0], -major[1])  # from up (-v), counter-clockwise
+    assert min(abs(angle - 0.7), abs(angle - 0.7 + np.pi)) < 0.03
+
+
+def test_vehicle_ablation_removes_only_vehicles(signal_map) -> None:
+    _, r = signal_map
+    acts = actors(
+        [
+            ("car", int(ActorKind.VEHICLE), 220.0, 245.2, 0.0, 4.5, 1.8),
+            ("ped", int(ActorKind.PEDESTRIAN), 230.0, 238.0, 1.0, 0.5, 0.5),
+        ]
+    )
+    h = History(r.config)
+    h.push(snapshot(0, acts, {}), ego_at(200.0))
+    full, abl = r.render(h), r.render(h, ablation=("vehicles",))
+    assert (full[IX.objects] == 255).any() and not (abl[IX.objects] == 255).any()
+    assert (abl[IX.objects] == 128).sum() == (full[IX.objects] == 128).sum() > 0
+    assert np.array_equal(abl[: IX.objects.start], full[: IX.objects.start])
+    with pytest.raises(ValueError, match="unknown ablation"):
+        r.render(h, ablation=("lights",))
+
+
+def test_stop_sign_ablation_removes_stop_lines() -> None:
+    rm = RoadMap.load(STOP_NET)
+    route = resolve_route(rm, edges=["-main2", "-main1", "-main0"])
+    r = Rasterizer(rm, route)
+    h = History(r.config)
+    h.push(snapshot(0, Actors.empty(), {}), ego_at(227.2, 151.6, np.pi))  # 20 m before the line
+    full, abl = r.render(h), r.render(h, ablation=("stop_signs",))
+    line = full[2, 216:225, 190:211]
+    assert (line == cfg.MARK_STOP_SIGN).sum() > 20
+    assert not (abl[2] == cfg.MARK_STOP_SIGN).any()
+    assert np.array_equal(np.delete(full, 2, axis=0), np.delete(abl, 2, axis=0))
+
+
+def test_past_pose_trail_and_dropout(signal_map) -> None:
+    rm, r0 = signal_map
+    c = RasterConfig(t_pose_s=2.0)
+    r = Rasterizer(rm, r0.route, c)
+    h = History(c)
+    for t in range(30):  # 1 m per tick eastwards
+        h.push(snapshot(t, Actors.empty(), {}), ego_at(150.0 + t))
+    trail = r.render(h)[IX.past_poses]
+    n, _, _, centroids = cv2.connectedComponentsWithStats((trail > 0).astype(np.uint8))
+    pts = sorted(centroids[1:].tolist(), key=lambda p: p[1])
+    assert n - 1 == 11  # T_pose / dt + the current pose, 5 px apart
+    np.testing.assert_allclose(pts, [[200.0, 320.0 + 5 * k] for k in range(11)], atol=0.3)
+    dropped = r.render(h, past_dropout=True)[IX.past_poses]
+    n, _, _, centroids = cv2.connectedComponentsWithStats((dropped > 0).astype(np.uint8))
+    assert n - 1 == 1 and np.allclose(centroids[1], [200, 320], atol=0.3)
+
+
+# ---------------------------------------------------------------- targets on a real log
+
+
+@pytest.fixture(scope="module")
+def logged(tmp_path_factory) -> EpisodeLog:
+    tmp = tmp_path_factory.mktemp("raster_ep")
+    toml = tmp / "s.toml"
+    toml.write_text(
+        f"""
+[[scenario]]
+name = "sig"
+net = "{SIGNAL_NET}"
+duration_s = 12.0
+warmup_s = 40.0
+seed = 3
+ego = {{ from_edge = "w_in", to_edge = "n_out", depart_pos_m = 120.0, depart_speed_mps = 8.0 }}
+traffic = {{ route_files = ["{NETS_DIR}/src/signalized_intersection/signalized_intersection.rou.xml"] }}
+"""
+    )
+    v = load_scenarios(toml)[0]
+    return ClosedLoop(v, make_policy(AgentSpec("idm")), Path(tmp)).run().log
+
+
+def _centroid(mask: np.ndarray) -> np.ndarray:
+    vs, us = np.nonzero(mask)
+    return np.array([us.mean(), vs.mean()])
+
+
+def test_targets_align_with_inputs_under_rotation(logged: EpisodeLog) -> None:
+    r = rasterizer_for_log(logged)
+    tick, rot = 10, np.radians(20.0)
+    frame = r.render_from_log(logged, tick, rotation_rad=rot)
+    t = targets_from_log(r, logged, tick, rotation_rad=rot)
+    assert t.valid and t.waypoints_px.shape == (10, 2) and t.ego_box_future.shape == (10, 400, 400)
+    assert np.allclose(_centroid(frame[IX.ego_box] > 0), r.config.ego_px, atol=0.5)
+    m_now = r.raster_from_world(logged.ticks[tick].ego, rot)
+    for k in (0, 4, 9):
+        later_tick = tick + k + 1
+        later = r.render_from_log(logged, later_tick, rotation_rad=-rot)
+        ego_later = logged.ticks[later_tick].ego
+        # the later frame's ego box, carried into this tick's view, sits on the target waypoint
+        now_from_later = m_now @ world_from_raster(ego_later.xy_m, ego_later.heading_rad, r.config, -rot)
+        carried = cv2.warpAffine(later[IX.ego_box], now_from_later[:2], (400, 400), flags=cv2.INTER_NEAREST)
+        np.testing.assert_allclose(_centroid(carried > 0), t.waypoints_px[k], atol=0.6)
+        np.testing.assert_allclose(_centroid(t.ego_box_future[k] > 0), t.waypoints_px[k], atol=0.6)
+        inter = np.logical_and(carried > 0, t.ego_box_future[k] > 0).sum()
+        union = np.logical_or(carried > 0, t.ego_box_future[k] > 0).sum()
+        assert inter / union > 0.8
+        rel = ego_later.heading_rad - logged.ticks[tick].ego.heading_rad - rot
+        assert abs(np.angle(np.exp(1j * (t.heading_rad[k] - rel)))) < 1e-9
+    assert np.array_equal(t.objects_now, (frame[IX.objects.stop - 1] > 0).astype(np.uint8))
+    assert np.array_equal(t.road_mask, (frame[0] == cfg.ROAD_DRIVABLE).astype(np.uint8))
+    # the geometry mask covers every waypoint and is about as wide as the ego
+    wp = np.round(t.waypoints_px).astype(int)
+    inside = (wp[:, 0] >= 0) & (wp[:, 0] < 400) & (wp[:, 1] >= 0) & (wp[:, 1] < 400)
+    assert t.geom_mask[wp[inside, 1], wp[inside, 0]].all()
+    np.testing.assert_allclose(t.speed_mps, [logged.ticks[tick + k + 1].ego.speed_mps for k in range(10)])
+
+
+def test_targets_invalid_near_log_end(logged: EpisodeLog) -> None:
+    r = rasterizer_for_log(logged)
+    t = targets_from_log(r, logged, len(logged.ticks) - 3)
+    assert not t.valid and t.waypoints_px.shape == (10, 2)
+
+
+def test_smooth_curve_passes_through_points() -> None:
+    pts = np.array([[0.0, 0.0], [10.0, 2.0], [20.0, 8.0], [30.0, 18.0]])
+    curve = smooth_curve(pts, samples_per_segment=10)
+    for p in pts:
+        assert np.min(np.linalg.norm(curve - p, axis=1)) < 1e-9
+
+
+def test_history_from_log_matches_live_history(logged: EpisodeLog) -> None:
+    r = rasterizer_for_log(logged)
+    h = History(r.config)
+    for rec in logged.ticks[:31]:
+        h.push_parts(rec.time_s, rec.actors, rec.lights, rec.ego)
+    assert np.array_equal(r.render(h), r.render_from_log(logged, 30))
+
+
+def test_episode_log_types_are_what_the_renderer_reads() -> None:
+    # TickRecord/EpisodeLog fields the renderer relies on
+    assert {"ego", "actors", "lights", "time_s"} <= set(TickRecord.__dataclass_fields__)
+    assert EgoDimensions().width_m > 0
