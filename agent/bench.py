@@ -17,7 +17,7 @@ from agent.config import ModelConfig
 from agent.model import ChauffeurNet, area_pool
 
 
-def _median_ms(fn: Callable[[], object], repeats: int, warmup: int = 3) -> float:
+def _times_ms(fn: Callable[[], object], repeats: int, warmup: int = 3) -> list[float]:
     for _ in range(warmup):
         fn()
     times = []
@@ -25,12 +25,13 @@ def _median_ms(fn: Callable[[], object], repeats: int, warmup: int = 3) -> float
         t0 = time.perf_counter()
         fn()
         times.append((time.perf_counter() - t0) * 1e3)
-    return statistics.median(times)
+    return times
 
 
 def bench_model(config: ModelConfig, threads: int = 2, repeats: int = 20) -> dict[str, float]:
-    """Median ms per call of FeatureNet, AgentRNN (N iterations), PerceptionRNN (N iterations)
-    and the whole infer() with PerceptionRNN, on a random uint8 frame at batch 1."""
+    """Median (and minimum) ms per call of FeatureNet (with the uint8 -> float step),
+    AgentRNN (N iterations), PerceptionRNN (N iterations) and the whole infer() with the
+    PerceptionRNN, on a random uint8 frame at batch 1."""
     previous_threads = torch.get_num_threads()
     torch.set_num_threads(threads)
     try:
@@ -43,19 +44,18 @@ def bench_model(config: ModelConfig, threads: int = 2, repeats: int = 20) -> dic
             features = model.feature_net(x)
             box0 = area_pool(x[:, config.ego_box_channel] > 0, config.output_stride)[:, None]
             obj0 = area_pool(x[:, config.objects_now_channel] > 0, config.output_stride)[:, None]
-            result = {
-                "featurenet_ms": _median_ms(
-                    lambda: model.feature_net(model.normalize(frame)), repeats
-                ),
-                "agent_rnn_ms": _median_ms(lambda: model.agent_rnn(features, box0), repeats),
-                "perception_rnn_ms": _median_ms(
-                    lambda: model.perception_rnn(features, obj0), repeats
-                ),
+            parts = {
+                "featurenet": lambda: model.feature_net(model.normalize(frame)),
+                "agent_rnn": lambda: model.agent_rnn(features, box0),
+                "perception_rnn": lambda: model.perception_rnn(features, obj0),
             }
-        result["total_ms"] = _median_ms(lambda: model.infer(frame, with_perception=True), repeats)
-        result["sum_of_parts_ms"] = (
-            result["featurenet_ms"] + result["agent_rnn_ms"] + result["perception_rnn_ms"]
-        )
+            times = {name: _times_ms(fn, repeats) for name, fn in parts.items()}
+        times["total"] = _times_ms(lambda: model.infer(frame, with_perception=True), repeats)
+        result: dict[str, float] = {}
+        for name, values in times.items():
+            result[f"{name}_ms"] = statistics.median(values)
+        for name, values in times.items():  # the floor: robust to other load on the machine
+            result[f"{name}_min_ms"] = min(values)
         result["threads"] = float(threads)
         result["input_px"] = float(side)
         return result

@@ -53,8 +53,8 @@ class ModelConfig:
     feature_widths: tuple[int, ...] = (16, 24, 32, 48)
     blocks_per_stage: tuple[int, ...] = (0, 1, 1, 1)  # residual blocks after each stride
     feature_channels: int = 32
-    agent_width: int = 32
-    agent_dilations: tuple[int, ...] = (1, 2, 4)  # one 3x3 conv each, after the input conv
+    agent_width: int = 24
+    agent_dilations: tuple[int, ...] = (1, 2)  # one residual 3x3 conv each, per iteration
     meta_width: int = 16
     meta_crop_px: int = 3  # odd side of the window around the waypoint cell fed to the FC layer
     perception_width: int = 16

@@ -20,7 +20,11 @@ from agent.config import ModelConfig
 
 @dataclass(frozen=True)
 class ChauffeurNetOutput:
-    """Everything the model predicts; heads that were skipped are None."""
+    """Everything the model predicts; heads that were skipped are None.
+
+    waypoints_px = (cell + subpixel) * stride, cell = the arg-max of P_k, or the ground-truth
+    cell under teacher forcing (where the sub-pixel, heading and speed were read as well).
+    """
 
     waypoint_logits: Tensor  # (B, N, h, w) before the spatial softmax
     box_logits: Tensor  # (B, N, h, w) before the per-pixel sigmoid
@@ -100,13 +104,15 @@ def _k_plane(like: Tensor, k: int, n: int) -> Tensor:
 def _gather_window(features: Tensor, cell_ij: Tensor, size: int) -> Tensor:
     """features (B, C, h, w), cell_ij (B, 2) long (row, col) -> (B, C, size, size) window centred
     on the cell, zero outside the map."""
-    r = size // 2
-    padded = nnf.pad(features, (r, r, r, r))  # (B, C, h + 2r, w + 2r)
-    offsets = torch.arange(size, device=features.device)
-    rows = (cell_ij[:, 0:1] + offsets).unsqueeze(2)  # (B, size, 1), padded coordinates
-    cols = (cell_ij[:, 1:2] + offsets).unsqueeze(1)  # (B, 1, size)
+    _, _, h, w = features.shape
+    offsets = torch.arange(size, device=features.device) - size // 2
+    rows = cell_ij[:, 0:1] + offsets  # (B, size)
+    cols = cell_ij[:, 1:2] + offsets
+    inside = ((rows >= 0) & (rows < h)).unsqueeze(2) & ((cols >= 0) & (cols < w)).unsqueeze(1)
     batch = torch.arange(features.shape[0], device=features.device).view(-1, 1, 1)
-    return padded.permute(0, 2, 3, 1)[batch, rows, cols].permute(0, 3, 1, 2)
+    rows, cols = rows.clamp(0, h - 1).unsqueeze(2), cols.clamp(0, w - 1).unsqueeze(1)
+    window = features.permute(0, 2, 3, 1)[batch, rows, cols]  # (B, size, size, C)
+    return (window * inside.unsqueeze(3)).permute(0, 3, 1, 2)
 
 
 class AgentRNN(nn.Module):
@@ -124,7 +130,8 @@ class AgentRNN(nn.Module):
         self.n = cfg.n_waypoints
         self.crop = cfg.meta_crop_px
         self.in_features = _conv(cfg.feature_channels, w)
-        self.in_state = _conv(3, w)  # (M_{k-1}, B_{k-1}, k plane)
+        # (M_{k-1}, B_{k-1}, k plane): a 1x1 conv, the body convs give it spatial extent.
+        self.in_state = nn.Conv2d(3, w, 1)
         self.body = nn.ModuleList(_conv(w, w, dilation=d) for d in cfg.agent_dilations)
         self.heads = nn.Conv2d(w, 2, 1)  # waypoint logit, box logit
         self.meta_conv = nn.Conv2d(w, cfg.meta_width, 3)  # valid conv on a (crop + 2) window
@@ -185,7 +192,7 @@ class PerceptionRNN(nn.Module):
         w = cfg.perception_width
         self.n = cfg.n_waypoints
         self.in_features = _conv(cfg.feature_channels, w)
-        self.in_state = _conv(2, w)  # (Obj_{k-1}, k plane)
+        self.in_state = nn.Conv2d(2, w, 1)  # (Obj_{k-1}, k plane)
         self.body = nn.ModuleList(_conv(w, w, dilation=d) for d in cfg.perception_dilations)
         self.head = nn.Conv2d(w, 1, 1)
 

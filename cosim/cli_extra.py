@@ -17,6 +17,12 @@ COMMANDS: dict[str, str] = {
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
+    from agent.datagen import add_datagen_parser  # no torch: datagen only drives SUMO
+
+    from cosim.render import add_render_parser
+
+    add_datagen_parser(sub)
+    add_render_parser(sub)
     p = sub.add_parser("report", help=COMMANDS["report"])
     p.add_argument("dir", type=Path, help="a run folder holding results.json")
     p = sub.add_parser("diff", help=COMMANDS["diff"])
@@ -48,8 +54,20 @@ def _diff(args: argparse.Namespace) -> int:
     return 1 if comparison.regressed else 0
 
 
+def _datagen(args: argparse.Namespace) -> int:
+    from agent.datagen import datagen_command
+
+    return datagen_command(args)
+
+
+def _render(args: argparse.Namespace) -> int:
+    from cosim.render import render_command
+
+    return render_command(args)
+
+
 def dispatch(args: argparse.Namespace) -> int:
-    handlers = {"report": _report, "diff": _diff}
+    handlers = {"report": _report, "diff": _diff, "datagen": _datagen, "render": _render}
     if args.command not in handlers:
         raise SystemExit(f"cosim: unknown command {args.command}")
     return handlers[args.command](args)

@@ -92,11 +92,12 @@ def render_variation(
         if not wanted:
             return
         frame = rasterizer.render(history, ablation=scenario.ablation)
-        stem = out_dir / f"{variation.name}_tick{tick:04d}"
-        np.save(stem.with_suffix(".npy"), frame)
+        # Variation names hold dots ("speed-8.0"): never derive paths with with_suffix.
+        stem = f"{variation.name}_tick{tick:04d}"
+        np.save(out_dir / f"{stem}.npy", frame)
         title = f"{variation.name}  tick {tick}  t={snap.time_s:.1f} s  ego {ego.speed_mps:.1f} m/s"
-        cv2.imwrite(str(stem.with_suffix(".png")), montage(frame, config, title))
-        written.append(stem.with_suffix(".npy"))
+        cv2.imwrite(str(out_dir / f"{stem}.png"), montage(frame, config, title))
+        written.append(out_dir / f"{stem}.npy")
 
     policy = make_policy(agent or AgentSpec(scenario.agent, scenario.weights))
     with tempfile.TemporaryDirectory() as tmp:

@@ -6,10 +6,12 @@ Every tick is recorded in an EpisodeLog; metrics and the outcome are derived fro
 
 from __future__ import annotations
 
+import contextlib
+import copy
 import math
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -22,15 +24,20 @@ from cosim.actors import place_actors
 from cosim.agents import AgentSpec, make_policy
 from cosim.demand import random_trips
 from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
+from cosim.history import History
 from cosim.lights import LightsController
-from cosim.policy import TICK_S, Observation, Policy, ScenarioContext
+from cosim.perception import Perception
+from cosim.policy import TICK_S, Observation, Policy, ScenarioContext, Trajectory
+from cosim.raster.config import RasterConfig
 from cosim.roadmap import RoadMap
 from cosim.route import EgoRoute, resolve_route
 from cosim.scenario import Variation
 from cosim.session import EgoSpec, Session, SessionConfig
+from cosim.video import VideoWriter
 from cosim.world import EgoState, Snapshot
 
 ROUTE_END_MARGIN_M = 1.0
+EXPERT_INSERT_WAIT_S = 20.0
 
 
 @dataclass
@@ -118,6 +125,7 @@ class ClosedLoop:
         seed: int | None = None,
         vehicle: VehicleParams | None = None,
         on_tick: TickHook | None = None,
+        video_path: Path | None = None,
     ) -> None:
         self.variation = variation
         self.policy = policy
@@ -125,6 +133,7 @@ class ClosedLoop:
         self.seed = variation.scenario.seed if seed is None else seed
         self.vehicle = vehicle or VehicleParams()
         self.on_tick = on_tick
+        self.video_path = video_path
 
     def _route_files(self) -> tuple[Path, ...]:
         traffic = self.variation.scenario.traffic
@@ -132,6 +141,65 @@ class ClosedLoop:
         if traffic.random is not None:
             files.append(random_trips(self.variation.net_path, traffic.random, self.out_dir))
         return tuple(files)
+
+    def _session_config(self) -> SessionConfig:
+        # SUMO's own driver (the expert) keeps to the limits; a moved ego must never be capped.
+        speed_factor = 1.0 if self.policy.drives_itself else 2.0
+        return SessionConfig(
+            net_path=self.variation.net_path,
+            out_dir=self.out_dir,
+            route_files=self._route_files(),
+            seed=self.seed,
+            ego=EgoSpec(self.vehicle.length_m, self.vehicle.width_m, speed_factor),
+        )
+
+    def _insert_ego(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> EgoState:
+        v = self.variation
+        ego = initial_ego(route, v)
+        first_lane = roadmap.lanes[route.lane_ids[0]]
+        session.insert_ego(
+            route.edges,
+            depart_pos_m=min(
+                v.scenario.ego.depart_pos_m + self.vehicle.length_m / 2, first_lane.length_m - 0.1
+            ),
+            depart_lane=first_lane.index,
+            depart_speed_mps=ego.speed_mps,
+            pose=None if self.policy.drives_itself else ego,
+            sumo_drives=self.policy.drives_itself,
+        )
+        return ego
+
+    def _await_expert(self, session: Session, ego: EgoState) -> EgoState:
+        """SUMO delays inserting its own ego while the spot is taken: wait a little for it."""
+        for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
+            if session.ego_present():
+                return session.read_ego_from_sumo()
+            session.step()
+        raise RuntimeError(
+            f"SUMO did not insert the ego within {EXPERT_INSERT_WAIT_S:.0f} s "
+            "(its start position stayed occupied)"
+        )
+
+    def _drive(
+        self,
+        session: Session,
+        tracker: TrajectoryTracker,
+        ego: EgoState,
+        trajectory: Trajectory,
+        route: EgoRoute,
+        s_hint: float,
+    ) -> EgoState:
+        """Tracker and bicycle model move the ego; SUMO is told the exact new pose."""
+        trajectory.validate()
+        state = _to_vehicle(ego)
+        command = tracker.command(
+            state, trajectory.xy_m, trajectory.heading_rad, trajectory.speed_mps, trajectory.dt_s
+        )
+        ego = _to_ego(bicycle.step(state, command, self.vehicle, TICK_S), ego, TICK_S)
+        s, lateral, _ = route.project(ego.xy_m, s_hint=s_hint)
+        edge = route.edge_at(s)
+        session.move_ego(ego, "" if edge.startswith(":") else edge, lateral)
+        return ego
 
     def run(self) -> Episode:
         v = self.variation
@@ -141,13 +209,7 @@ class ClosedLoop:
         log = EpisodeLog(
             v.name, roadmap, route, dims, TICK_S, stuck_after_s=v.scenario.stuck_after_s
         )
-        config = SessionConfig(
-            net_path=v.net_path,
-            out_dir=self.out_dir,
-            route_files=self._route_files(),
-            seed=self.seed,
-            ego=EgoSpec(self.vehicle.length_m, self.vehicle.width_m),
-        )
+        config = self._session_config()
         times = StageTimes()
         context = ScenarioContext(
             v.name,
@@ -157,21 +219,17 @@ class ClosedLoop:
             options={"ego_length_m": self.vehicle.length_m, "ablation": v.scenario.ablation},
         )
         tracker = TrajectoryTracker(self.vehicle, TICK_S)
-        with Session(config) as session:
+        perception = Perception(v.scenario.perception, self.seed, roadmap)
+        history = History(RasterConfig())
+        video = (
+            VideoWriter(self.video_path, roadmap, route, RasterConfig(), v.scenario.ablation)
+            if self.video_path is not None
+            else None
+        )
+        with Session(config) as session, video or contextlib.nullcontext():
             for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
                 session.step()
-            ego = initial_ego(route, v)
-            first_lane = roadmap.lanes[route.lane_ids[0]]
-            session.insert_ego(
-                route.edges,
-                depart_pos_m=min(
-                    v.scenario.ego.depart_pos_m + dims.length_m / 2, first_lane.length_m - 0.1
-                ),
-                depart_lane=first_lane.index,
-                depart_speed_mps=ego.speed_mps,
-                pose=None if self.policy.drives_itself else ego,
-                sumo_drives=self.policy.drives_itself,
-            )
+            ego = self._insert_ego(session, roadmap, route)
             place_actors(session, v, roadmap, route)
             lights = None
             if v.scenario.lights is not None:
@@ -180,13 +238,15 @@ class ClosedLoop:
             self.policy.reset(context)
             health = session.step()
             if self.policy.drives_itself:
-                ego = session.read_ego_from_sumo() if session.ego_present() else ego
+                ego = self._await_expert(session, ego)
             n_ticks = int(round(v.scenario.duration_s / TICK_S))
             ended_by = "duration"
             s_hint: float | None = None
             for tick in range(n_ticks + 1):
                 t0 = time.perf_counter()
                 snap = session.snapshot(tick)
+                seen = ablate_snapshot(perception.observe(snap, ego), v.scenario.ablation)
+                history.push(seen, ego)
                 times.snapshot.append(time.perf_counter() - t0)
                 log.ticks.append(
                     TickRecord(
@@ -195,11 +255,12 @@ class ClosedLoop:
                 )
                 if self.on_tick is not None:
                     self.on_tick(tick, snap, ego)
-                s, lateral, _ = route.project(ego.xy_m, s_hint=s_hint)
+                s, _, _ = route.project(ego.xy_m, s_hint=s_hint)
                 s_hint = s
                 if lights is not None:
-                    lights.on_tick(tick * TICK_S, tick,
-                                   next_light(route, s + dims.length_m / 2, ego.speed_mps))
+                    lights.on_tick(
+                        tick * TICK_S, tick, next_light(route, s + dims.length_m / 2, ego.speed_mps)
+                    )
                 if s + dims.length_m / 2 >= route.length_m - ROUTE_END_MARGIN_M:
                     ended_by = "route_complete"
                     break
@@ -209,49 +270,61 @@ class ClosedLoop:
                     ended_by = "ego_lost"
                     break
                 t1 = time.perf_counter()
-                seen = ablate_snapshot(snap, v.scenario.ablation)
-                trajectory = self.policy.act(Observation(seen, ego))
+                trajectory = self.policy.act(Observation(seen, ego, history))
                 t2 = time.perf_counter()
                 times.agent.append(t2 - t1)
+                if video is not None:
+                    video.add_frame(
+                        history,
+                        None if trajectory is None else trajectory.xy_m,
+                        None
+                        if trajectory is None
+                        else controller_path(tracker, self.vehicle, ego, trajectory),
+                    )
                 if not self.policy.drives_itself:
                     if trajectory is None:
                         raise RuntimeError(f"agent {self.policy.name} returned no trajectory")
-                    trajectory.validate()
-                    state = _to_vehicle(ego)
-                    command = tracker.command(
-                        state,
-                        trajectory.xy_m,
-                        trajectory.heading_rad,
-                        trajectory.speed_mps,
-                        trajectory.dt_s,
-                    )
-                    ego = _to_ego(bicycle.step(state, command, self.vehicle, TICK_S), ego, TICK_S)
-                    _, lateral, _ = route.project(ego.xy_m, s_hint=s_hint)
-                    edge = route.edge_at(s_hint)
-                    session.move_ego(ego, "" if edge.startswith(":") else edge, lateral)
+                    ego = self._drive(session, tracker, ego, trajectory, route, s_hint)
                 times.controller.append(time.perf_counter() - t2)
                 t3 = time.perf_counter()
                 health = session.step()
                 times.sumo_step.append(time.perf_counter() - t3)
-                if self.policy.drives_itself:
-                    if not session.ego_present():
-                        ended_by = "route_complete" if s + 15.0 >= route.length_m else "ego_lost"
-                        break
+                if not self.policy.drives_itself:
+                    session.restore_ego_route()
+                elif session.ego_present():
                     previous = ego
                     ego = session.read_ego_from_sumo()
-                    ego = EgoState(
-                        ego.xy_m,
-                        ego.heading_rad,
-                        ego.speed_mps,
-                        ego.accel_mps2,
-                        0.0,
-                        math.remainder(ego.heading_rad - previous.heading_rad, 2 * math.pi)
+                    ego = replace(
+                        ego,
+                        yaw_rate_radps=math.remainder(
+                            ego.heading_rad - previous.heading_rad, 2 * math.pi
+                        )
                         / TICK_S,
                     )
-                else:
-                    session.restore_ego_route()
+                else:  # SUMO's driver arrived (or left the network)
+                    ended_by = "route_complete" if s + 15.0 >= route.length_m else "ego_lost"
+                    break
             command_line = list(session.command)
         return Episode(log, command_line, config.log_path, times, ended_by)
+
+
+def controller_path(
+    tracker: TrajectoryTracker, vehicle: VehicleParams, ego: EgoState, trajectory: Trajectory
+) -> np.ndarray:
+    """Where tracker and bicycle model would take the ego over the trajectory's horizon (K, 2).
+
+    A copy of the tracker is rolled out, so the real one keeps its integrator state.
+    """
+    probe = copy.deepcopy(tracker)
+    state = _to_vehicle(ego)
+    path = []
+    for _ in range(len(trajectory)):
+        command = probe.command(
+            state, trajectory.xy_m, trajectory.heading_rad, trajectory.speed_mps, trajectory.dt_s
+        )
+        state = bicycle.step(state, command, vehicle, trajectory.dt_s)
+        path.append((state.x_m, state.y_m))
+    return np.array(path)
 
 
 def run_episode(

@@ -184,3 +184,18 @@ traffic = {{ random = {{ period_s = 1.0, seed = 3, end_s = 100 }} }}
         assert list(ta.actors.ids) == list(tb.actors.ids)
         assert np.array_equal(ta.actors.xy_m, tb.actors.xy_m)
     assert evaluate(a.log).to_dict() == evaluate(b.log).to_dict()
+
+
+def test_an_episode_survives_a_round_trip_to_disk(tmp_path):
+    from cosim.episode_io import load_episode, save_episode
+
+    episode = run_one(PEDESTRIAN, "idm", tmp_path)
+    save_episode(episode.log, tmp_path / "ep.npz", {"seed": 1})
+    back = load_episode(tmp_path / "ep.npz")
+    assert len(back.ticks) == len(episode.log.ticks)
+    for a, b in zip(episode.log.ticks, back.ticks, strict=True):
+        assert np.allclose(a.ego.xy_m, b.ego.xy_m) and a.ego.speed_mps == b.ego.speed_mps
+        assert list(a.actors.ids) == list(b.actors.ids)
+        assert np.allclose(a.actors.xy_m, b.actors.xy_m, atol=1e-4)
+        assert a.lights.states == b.lights.states
+    assert evaluate(back).outcome == evaluate(episode.log).outcome

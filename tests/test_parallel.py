@@ -145,13 +145,13 @@ def test_dead_hung_and_raising_workers_fail_only_their_variation(
     faults = {straight(4.0): "segv", straight(6.0): "raise", "signal": "hang"}
     monkeypatch.setenv(FAULT_ENV, ",".join(f"{k}={v}" for k, v in faults.items()))
     out = tmp_path / "out"
-    rc = run_cosim(suite, "--out", out, "--workers", "2", "--variation-timeout", "6")
+    rc = run_cosim(suite, "--out", out, "--workers", "2", "--variation-timeout", "5")
     assert rc == 1  # error records do not meet expectations
     got = by_name(results(out))
     assert set(got) == {straight(s) for s in SPEEDS} | {"signal", "curves"}
     assert got[straight(4.0)]["error"] == "worker killed by signal SIGSEGV"
     assert got[straight(6.0)]["error"] == "worker raised RuntimeError: injected fault"
-    assert got["signal"]["error"] == "timed out after 6 s"
+    assert got["signal"]["error"] == "timed out after 5 s"
     for name in faults:
         assert got[name]["outcome"] == "error"
         assert got[name]["sumo_log_tail"], "an error record carries SUMO's log tail"
@@ -178,6 +178,7 @@ def test_resume_reuses_only_matching_completed_records(suite: Path, tmp_path: Pa
 class Interrupted:
     """One suite run three times: Ctrl-C, then --resume killed by SIGKILL, then --resume."""
 
+    suite: Path
     out: Path
     sigint_rc: int
     workers_left_after: dict[str, list[int]]  # signal -> worker pids still alive after it
@@ -188,7 +189,7 @@ class Interrupted:
 
 
 def _run_until(suite: Path, out: Path, stop_at: int, sig: int, *extra: str) -> tuple:
-    proc = start_cosim(suite, out, "--workers", "2", *extra)
+    proc = start_cosim(suite, out, *extra)
     try:
         versions, workers = watch(proc, out, stop_after_records=stop_at)
         workers |= children_of(proc.pid)
@@ -205,11 +206,13 @@ def interrupted(tmp_path_factory: pytest.TempPathFactory) -> Interrupted:
     suite, out = root / "suite.toml", root / "out"
     suite.write_text(SUITE)
     records, counts, left = {}, {}, {}
-    sigint_rc, v1, workers = _run_until(suite, out, 1, signal.SIGINT)
+    sigint_rc, v1, workers = _run_until(suite, out, 1, signal.SIGINT, "--workers", "1")
     assert workers, "the run had worker processes"
-    left["SIGINT"] = [p for p in workers if alive(p)]  # stopped before cosim exits
+    assert_all_gone(workers, within_s=2.0)  # multiprocessing's helper exits when cosim does
+    left["SIGINT"] = [p for p in workers if alive(p)]
     records["sigint"], counts["sigint"] = record_files(out), len(results(out)["results"])
-    _, v2, workers = _run_until(suite, out, counts["sigint"] + 2, signal.SIGKILL, "--resume")
+    stop_at = counts["sigint"] + 2
+    _, v2, workers = _run_until(suite, out, stop_at, signal.SIGKILL, "--workers", "2", "--resume")
     assert_all_gone(workers)  # the kernel kills them with their parent (PR_SET_PDEATHSIG)
     left["SIGKILL"] = [p for p in workers if alive(p)]
     records["sigkill"], counts["sigkill"] = record_files(out), len(results(out)["results"])
@@ -217,7 +220,7 @@ def interrupted(tmp_path_factory: pytest.TempPathFactory) -> Interrupted:
     v3, _ = watch(proc, out)
     final_rc = proc.wait(60)
     records["final"], counts["final"] = record_files(out), len(results(out)["results"])
-    return Interrupted(out, sigint_rc, left, records, counts, v1 + v2 + v3, final_rc)
+    return Interrupted(suite, out, sigint_rc, left, records, counts, v1 + v2 + v3, final_rc)
 
 
 def test_ctrl_c_stops_the_workers_and_keeps_what_finished(interrupted: Interrupted) -> None:
@@ -252,7 +255,7 @@ def test_results_json_is_valid_at_every_moment(interrupted: Interrupted) -> None
 
 
 def test_results_are_identical_for_one_worker_two_workers_and_ray(
-    interrupted: Interrupted, suite: Path, tmp_path: Path
+    interrupted: Interrupted, tmp_path: Path
 ) -> None:
     """Two workers, interrupted and resumed twice, give the same document as one worker."""
     runs = {"1 worker": ["--workers", "1"]}
@@ -266,7 +269,7 @@ def test_results_are_identical_for_one_worker_two_workers_and_ray(
     reference = json.dumps(strip_timing(results(interrupted.out)))
     for label, argv in runs.items():
         out = tmp_path / label.replace(" ", "_")
-        run_cosim(suite, "--out", out, *argv)
+        run_cosim(interrupted.suite, "--out", out, *argv)
         assert json.dumps(strip_timing(results(out))) == reference, f"{label} differs"
     if ray_missing:
         pytest.skip("ray is not installed (pip install 'cosim[ray]'): Ray run not compared")

@@ -92,7 +92,9 @@ def test_light_dropout_reads_unknown() -> None:
 
 
 def test_seeded_and_deterministic() -> None:
-    c = PerceptionConfig(position_noise_m=0.3, miss_prob=0.2, false_positives_per_tick=1.0, track=True)
+    c = PerceptionConfig(
+        position_noise_m=0.3, miss_prob=0.2, false_positives_per_tick=1.0, track=True
+    )
     runs = []
     for _ in range(2):
         p = Perception(c, seed=11)
@@ -146,7 +148,9 @@ def test_tracker_reduces_position_error_on_a_real_episode(grid_ticks) -> None:
 
 
 def test_tracker_coasts_through_misses_and_hides_one_tick_false_positives() -> None:
-    p = Perception(PerceptionConfig(miss_prob=0.5, false_positives_per_tick=1.0, track=True), seed=9)
+    p = Perception(
+        PerceptionConfig(miss_prob=0.5, false_positives_per_tick=1.0, track=True), seed=9
+    )
     shown = []
     for t in range(40):
         shown.append(p.observe(snap(t, crowd(10, t))).actors)

@@ -23,6 +23,7 @@ from cosim.scenario import load_scenarios
 from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 SIGNAL_NET = NETS_DIR / "signalized_intersection.net.xml"
+SIGNAL_ROUTES = NETS_DIR / "src/signalized_intersection/signalized_intersection.rou.xml"
 STOP_NET = NETS_DIR / "two_way_stop_straight.net.xml"
 IX = ChannelIndex.of(RasterConfig())
 N_LINKS = 20  # tls C: 16 car links + 4 crossings
@@ -77,7 +78,9 @@ def test_transform_exact_pixels() -> None:
         m = raster_from_world(np.array([100.0, 50.0]), heading, c)
         fwd = np.array([np.cos(heading), np.sin(heading)])
         left = np.array([-np.sin(heading), np.cos(heading)])
-        px = apply(m, np.array([[100.0, 50.0], [100.0, 50.0] + 10 * fwd, [100.0, 50.0] + 10 * left]))
+        px = apply(
+            m, np.array([[100.0, 50.0], [100.0, 50.0] + 10 * fwd, [100.0, 50.0] + 10 * left])
+        )
         np.testing.assert_allclose(px, [[200, 320], [200, 270], [150, 320]], atol=1e-9)
         back = apply(world_from_raster(np.array([100.0, 50.0]), heading, c), px)
         np.testing.assert_allclose(back[1], [100.0, 50.0] + 10 * fwd, atol=1e-9)
@@ -246,7 +249,7 @@ duration_s = 12.0
 warmup_s = 40.0
 seed = 3
 ego = {{ from_edge = "w_in", to_edge = "n_out", depart_pos_m = 120.0, depart_speed_mps = 8.0 }}
-traffic = {{ route_files = ["{NETS_DIR}/src/signalized_intersection/signalized_intersection.rou.xml"] }}
+traffic = {{ route_files = ["{SIGNAL_ROUTES}"] }}
 """
     )
     v = load_scenarios(toml)[0]
@@ -271,8 +274,12 @@ def test_targets_align_with_inputs_under_rotation(logged: EpisodeLog) -> None:
         later = r.render_from_log(logged, later_tick, rotation_rad=-rot)
         ego_later = logged.ticks[later_tick].ego
         # the later frame's ego box, carried into this tick's view, sits on the target waypoint
-        now_from_later = m_now @ world_from_raster(ego_later.xy_m, ego_later.heading_rad, r.config, -rot)
-        carried = cv2.warpAffine(later[IX.ego_box], now_from_later[:2], (400, 400), flags=cv2.INTER_NEAREST)
+        now_from_later = m_now @ world_from_raster(
+            ego_later.xy_m, ego_later.heading_rad, r.config, -rot
+        )
+        carried = cv2.warpAffine(
+            later[IX.ego_box], now_from_later[:2], (400, 400), flags=cv2.INTER_NEAREST
+        )
         np.testing.assert_allclose(_centroid(carried > 0), t.waypoints_px[k], atol=0.6)
         np.testing.assert_allclose(_centroid(t.ego_box_future[k] > 0), t.waypoints_px[k], atol=0.6)
         inter = np.logical_and(carried > 0, t.ego_box_future[k] > 0).sum()
@@ -286,7 +293,9 @@ def test_targets_align_with_inputs_under_rotation(logged: EpisodeLog) -> None:
     wp = np.round(t.waypoints_px).astype(int)
     inside = (wp[:, 0] >= 0) & (wp[:, 0] < 400) & (wp[:, 1] >= 0) & (wp[:, 1] < 400)
     assert t.geom_mask[wp[inside, 1], wp[inside, 0]].all()
-    np.testing.assert_allclose(t.speed_mps, [logged.ticks[tick + k + 1].ego.speed_mps for k in range(10)])
+    np.testing.assert_allclose(
+        t.speed_mps, [logged.ticks[tick + k + 1].ego.speed_mps for k in range(10)]
+    )
 
 
 def test_targets_invalid_near_log_end(logged: EpisodeLog) -> None:

@@ -17,6 +17,7 @@ from cosim.video import VideoWriter
 from cosim.world import Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 NET = NETS_DIR / "signalized_intersection.net.xml"
+SIGNAL_ROUTES = NETS_DIR / "src/signalized_intersection/signalized_intersection.rou.xml"
 
 
 def _toml(tmp_path: Path) -> Path:
@@ -30,7 +31,7 @@ duration_s = 20.0
 warmup_s = 20.0
 seed = 2
 ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 100.0, depart_speed_mps = 6.0 }}
-traffic = {{ route_files = ["{NETS_DIR}/src/signalized_intersection/signalized_intersection.rou.xml"] }}
+traffic = {{ route_files = ["{SIGNAL_ROUTES}"] }}
 perception = {{ position_noise_m = 0.2 }}
 """
     )
@@ -51,7 +52,10 @@ def test_render_command_writes_npy_and_png(tmp_path: Path) -> None:
     assert frame[ix.ego_box, 320, 200] == 255 and frame[0].any() and frame[ix.route].any()
     png = cv2.imread(str(out / "sig_render_tick0006.png"))
     assert png is not None and png.shape[0] > 1000 and png.shape[1] == 1200
-    assert sorted(p.name for p in out.iterdir()) == ["sig_render_tick0006.npy", "sig_render_tick0006.png"]
+    assert sorted(p.name for p in out.iterdir()) == [
+        "sig_render_tick0006.npy",
+        "sig_render_tick0006.png",
+    ]
 
 
 def test_render_every_n_ticks(tmp_path: Path) -> None:
@@ -62,8 +66,20 @@ def test_render_every_n_ticks(tmp_path: Path) -> None:
     toml.write_text(text)
     out = tmp_path / "every"
     args = parser.parse_args(
-        ["render", str(toml), "--only", "sig_*", "--every", "4", "--out", str(out), "--px", "200",
-         "--m-per-px", "0.4"]
+        [
+            "render",
+            str(toml),
+            "--only",
+            "sig_*",
+            "--every",
+            "4",
+            "--out",
+            str(out),
+            "--px",
+            "200",
+            "--m-per-px",
+            "0.4",
+        ]
     )
     assert render_command(args) == 0
     names = sorted(p.name for p in out.glob("*.npy"))

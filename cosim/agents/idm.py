@@ -116,7 +116,8 @@ class IdmAgent:
             gap = max(dist - p.stop_line_margin_m, 0.0)
             if letter in STOP_LETTERS:
                 return gap
-            if letter == "y" and v * v / (2 * p.comfort_decel_mps2) <= dist:
+            # Amber, or a signal it cannot read ("?"): stop if that is comfortable.
+            if letter in ("y", "?") and v * v / (2 * p.comfort_decel_mps2) <= dist:
                 return gap
             sign = link.is_stop_sign and "stop_signs" not in self._context.options.get("ablation", ())
             if (sign or letter in YIELD_STOP_LETTERS) and idx not in self._stop_served:

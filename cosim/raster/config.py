@@ -3,7 +3,7 @@
 Defaults follow the paper's parameter table: 400 x 400 px at 0.2 m/px, ego at (200, 320),
 T_scene = 1.0 s and T_pose = 8.0 s sampled every 0.2 s.
 
-Channel layout of the default 17-channel uint8 frame (CHANNELS below is the one authority):
+Channel layout of the default 17-channel uint8 frame (CHANNELS, built by channel_names):
 
   0-2    roadmap, indexed grey levels (see ROAD_* codes)
   3-7    traffic lights at t-0.8, -0.6, -0.4, -0.2, 0 s (oldest first; LIGHT_LEVELS)
@@ -175,3 +175,6 @@ class ChannelIndex:
             objects=slice(6 + n, 6 + 2 * n),
             past_poses=6 + 2 * n,
         )
+
+
+CHANNELS: tuple[str, ...] = channel_names(RasterConfig())  # the default 17-channel layout

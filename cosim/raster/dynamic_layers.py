@@ -254,7 +254,6 @@ def draw_actor_frames(
     binary: bool = False,
 ) -> list[int]:
     """draw_actors for several frames at once (one vectorised pass); boxes drawn per frame."""
-    frames = [a for a in frames]
     sizes = [len(a) for a in frames]
     if sum(sizes) == 0:
         return [0] * len(frames)

@@ -133,7 +133,9 @@ def montage(frame: np.ndarray, config: RasterConfig, heading: str = "") -> np.nd
         _titled(_grey(frame[ix.ego_box]), "(e) current ego box"),
         _titled(objects_colours(frame[ix.objects]), f"(f) dynamic objects, {span}"),
         _titled(_grey(trail), f"(g) past ego poses, {config.t_pose_s:g} s"),
-        _titled(_lights_history_panel(frame, ix, config), f"(b) traffic lights over T_scene, {span}"),
+        _titled(
+            _lights_history_panel(frame, ix, config), f"(b) traffic lights over T_scene, {span}"
+        ),
         _titled(composite(frame, config), "composite"),
     ]
     rows = [np.concatenate(panels[r * 3 : r * 3 + 3], axis=1) for r in range(3)]

@@ -1,0 +1,157 @@
+"""`cosim datagen`: expert driving logged for imitation (SUMO's own driver drives the ego).
+
+Each episode picks a network, a random route (shortest path between two random edges, at least
+MIN_ROUTE_M long), a random start position and speed, a seeded background demand and warm-up,
+runs the `expert` agent, and writes one .npz chunk (cosim.episode_io) plus a line in
+`index.jsonl`. Episodes are split into train/val by network (`--holdout-nets`) and by seed
+(every VAL_EVERY-th seed). Re-running resumes: episodes already in the index are skipped.
+No torch here.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import random
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from pathlib import Path
+
+from cosim.paths import NETS_DIR
+
+DEFAULT_NETS = ("grid_signalized", "two_way_stop_straight", "two_way_stop_curved", "curves",
+                "signalized_intersection", "straight_road")
+MIN_ROUTE_M = 250.0
+VAL_EVERY = 10
+
+
+@dataclass(frozen=True)
+class EpisodeSpec:
+    index: int
+    net: str
+    seed: int
+    duration_s: float
+    out_dir: Path
+    split: str
+
+    @property
+    def episode_id(self) -> str:
+        return f"{self.net}_{self.seed:06d}"
+
+
+def _random_route(roadmap, rng: random.Random) -> list[str]:
+    edges = sorted(e for e, lanes in roadmap.edge_lanes.items()
+                   if any(roadmap.lanes[lane].allows_vehicles for lane in lanes))
+    for _ in range(200):
+        a, b = rng.choice(edges), rng.choice(edges)
+        if a == b:
+            continue
+        path = roadmap.shortest_edge_path(a, b)
+        length = sum(roadmap.lanes[roadmap.edge_lanes[e][-1]].length_m for e in path)
+        if path and length >= MIN_ROUTE_M:
+            return path
+    raise RuntimeError(f"no route of {MIN_ROUTE_M} m found on {roadmap.path}")
+
+
+def run_episode_spec(spec: EpisodeSpec) -> dict:
+    """Run one expert episode and save it; returns its index line."""
+    from cosim.agents import AgentSpec, make_policy
+    from cosim.episode_io import save_episode
+    from cosim.roadmap import RoadMap
+    from cosim.runner import ClosedLoop
+    from cosim.scenario import (EgoConfig, RandomTrafficConfig, ScenarioConfig, TrafficConfig,
+                                Variation)
+
+    rng = random.Random(spec.seed)
+    net_path = NETS_DIR / f"{spec.net}.net.xml"
+    roadmap = RoadMap.load(net_path)
+    route = _random_route(roadmap, rng)
+    first = roadmap.lanes[roadmap.edge_lanes[route[0]][-1]]
+    demand = sorted(str(p) for p in (NETS_DIR / "src" / spec.net).glob("*.rou.xml"))
+    scenario = ScenarioConfig(
+        name=spec.episode_id, net=str(net_path),
+        ego=EgoConfig(edges=tuple(route), depart_pos_m=rng.uniform(0.0, max(first.length_m * 0.5, 1.0)),
+                      depart_speed_mps=rng.uniform(0.0, 0.8 * first.speed_limit_mps)),
+        duration_s=spec.duration_s, warmup_s=rng.choice([0.0, 30.0, 60.0]), seed=spec.seed,
+        agent="expert",
+        traffic=TrafficConfig(
+            route_files=tuple(demand) if rng.random() < 0.7 else (),
+            random=RandomTrafficConfig(period_s=rng.uniform(1.5, 6.0), seed=spec.seed,
+                                       end_s=spec.duration_s + 120.0)),
+    )
+    variation = Variation(spec.episode_id, scenario, {}, NETS_DIR)
+    work = spec.out_dir / "work" / spec.episode_id
+    episode = ClosedLoop(variation, make_policy(AgentSpec("expert")), work).run()
+    rel = Path("episodes") / f"{spec.episode_id}.npz"
+    save_episode(episode.log, spec.out_dir / rel,
+                 {"seed": spec.seed, "split": spec.split, "agent": "expert"})
+    moving = sum(1 for t in episode.log.ticks if t.ego.speed_mps > 0.1)
+    return {"episode": spec.episode_id, "file": str(rel), "net": spec.net, "seed": spec.seed,
+            "split": spec.split, "ticks": len(episode.log.ticks), "moving_ticks": moving,
+            "route_edges": route}
+
+
+def plan(nets: list[str], episodes: int, base_seed: int, duration_s: float, out_dir: Path,
+         holdout_nets: set[str]) -> list[EpisodeSpec]:
+    specs = []
+    for i in range(episodes):
+        net = nets[i % len(nets)]
+        seed = base_seed + i
+        split = "val" if net in holdout_nets or seed % VAL_EVERY == 0 else "train"
+        specs.append(EpisodeSpec(i, net, seed, duration_s, out_dir, split))
+    return specs
+
+
+def read_index(out_dir: Path) -> list[dict]:
+    path = out_dir / "index.jsonl"
+    if not path.is_file():
+        return []
+    return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+
+def datagen_command(args: argparse.Namespace) -> int:
+    from rich.progress import Progress
+
+    out_dir: Path = args.out
+    out_dir.mkdir(parents=True, exist_ok=True)
+    nets = [n.strip() for n in args.nets.split(",")] if args.nets else list(DEFAULT_NETS)
+    for n in nets:
+        if not (NETS_DIR / f"{n}.net.xml").is_file():
+            raise SystemExit(f"cosim datagen: unknown network {n!r} (in {NETS_DIR})")
+    holdout = {n.strip() for n in (args.holdout_nets or "").split(",") if n.strip()}
+    done = {r["episode"] for r in read_index(out_dir)}
+    todo = [s for s in plan(nets, args.episodes, args.seed, args.duration_s, out_dir, holdout)
+            if s.episode_id not in done]
+    failed = 0
+    with Progress() as progress, (out_dir / "index.jsonl").open("a") as index:
+        task = progress.add_task("expert episodes", total=len(todo))
+        ctx = mp.get_context("spawn")
+        with ProcessPoolExecutor(max_workers=args.workers, mp_context=ctx) as pool:
+            futures = {pool.submit(run_episode_spec, s): s for s in todo}
+            for future in as_completed(futures):
+                spec = futures[future]
+                try:
+                    line = future.result()
+                except Exception as exc:  # noqa: BLE001 - one bad episode must not stop the rest
+                    failed += 1
+                    progress.console.print(f"episode {spec.episode_id} failed: {exc}")
+                else:
+                    index.write(json.dumps(line) + "\n")
+                    index.flush()
+                progress.advance(task)
+    total = read_index(out_dir)
+    print(f"{len(total)} episodes in {out_dir} "
+          f"({sum(r['ticks'] for r in total)} ticks); {failed} failed this run")
+    return 0 if failed == 0 else 1
+
+
+def add_datagen_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("datagen", help="log expert episodes for training")
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--episodes", type=int, default=60)
+    p.add_argument("--duration-s", type=float, default=60.0)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--nets", default=None, help=f"comma list (default: {','.join(DEFAULT_NETS)})")
+    p.add_argument("--holdout-nets", default="", help="networks used only for validation")
+    p.add_argument("--workers", type=int, default=2)
