@@ -1,6 +1,7 @@
-"""CPU timing of ChauffeurNet's parts at batch 1 (closed-loop inference).
+"""CPU timing of ChauffeurNet's parts at batch 1 and of the whole closed-loop policy per tick.
 
-.venv/bin/python -m agent.bench --preset default --threads 2
+.venv/bin/python -m agent.bench --preset default --threads 2   (model parts only)
+.venv/bin/cosim bench model [--json]                           (parts + policy on a real scene)
 """
 
 from __future__ import annotations
@@ -8,13 +9,23 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
+import tempfile
 import time
 from collections.abc import Callable
+from dataclasses import replace
+from pathlib import Path
 
+import numpy as np
 import torch
 
+from agent.checkpoint import raster_config_for
 from agent.config import ModelConfig
 from agent.model import ChauffeurNet, area_pool
+from cosim.history import History
+from cosim.policy import Observation, ScenarioContext
+from cosim.world import EgoState, Snapshot
+
+POLICY_TICKS = 40  # closed-loop ticks of the dense scene whose histories the policy is timed on
 
 
 def _times_ms(fn: Callable[[], object], repeats: int, warmup: int = 3) -> list[float]:
@@ -61,6 +72,114 @@ def bench_model(config: ModelConfig, threads: int = 2, repeats: int = 20) -> dic
         return result
     finally:
         torch.set_num_threads(previous_threads)
+
+
+def _scene_histories(ticks: int) -> tuple[object, list[tuple[Snapshot, EgoState, History]]]:
+    """The dense benchmark scene driven by idm for `ticks` ticks: its log and, per tick, the
+    snapshot, ego and a copy of the history the runner would hand a policy."""
+    from cosim.agents import AgentSpec, make_policy
+    from cosim.paths import BENCHMARKS_DIR
+    from cosim.runner import ClosedLoop
+    from cosim.scenario import load_scenarios
+
+    variation = load_scenarios(BENCHMARKS_DIR / "dense_grid.toml")[0]
+    variation = replace(variation, scenario=replace(variation.scenario, duration_s=ticks * 0.2))
+    frames: list[tuple[Snapshot, EgoState]] = []
+    with tempfile.TemporaryDirectory() as tmp:
+        episode = ClosedLoop(
+            variation,
+            make_policy(AgentSpec("idm")),
+            Path(tmp),
+            on_tick=lambda _t, snap, ego: frames.append((snap, ego)),
+        ).run()
+    history = History(raster_config_for(ModelConfig.default()))
+    out = []
+    for snap, ego in frames:
+        history.push(snap, ego)
+        out.append((snap, ego, history.copy()))
+    return episode.log, out
+
+
+def _policy_times(policy, log, frames, threads: int, repeats: int = 2) -> dict[str, float]:
+    """Median and spread (ms) of policy.act per tick and of its render / infer / decode parts."""
+    policy.reset(
+        ScenarioContext(
+            log.scenario_name,
+            log.roadmap,
+            log.route,
+            0,
+            {"ego_length_m": log.ego_dims.length_m, "agent_options": {"threads": threads}},
+        )
+    )
+    observations = [Observation(snap, ego, h) for snap, ego, h in frames]
+    for obs in observations:  # untimed: static tiles, oneDNN kernels
+        policy.act(obs)
+    total, parts = [], []
+    for _ in range(repeats):
+        for obs in observations:
+            t0 = time.perf_counter()
+            policy.act(obs)
+            total.append((time.perf_counter() - t0) * 1e3)
+            parts.append(np.asarray(policy.last_times_s) * 1e3)
+    p = np.median(np.asarray(parts), axis=0)
+    return {
+        "policy_act_ms": round(float(np.median(total)), 3),
+        "policy_act_p10_ms": round(float(np.percentile(total, 10)), 3),
+        "policy_act_p90_ms": round(float(np.percentile(total, 90)), 3),
+        "policy_act_min_ms": round(float(np.min(total)), 3),
+        "render_ms": round(float(p[0]), 3),
+        "infer_ms": round(float(p[1]), 3),
+        "decode_ms": round(float(p[2]), 3),
+    }
+
+
+def bench_model_command(threads: int = 2, ticks: int = POLICY_TICKS) -> dict:
+    """`cosim bench model`: per-stage medians of the model (shipped weights' config, else the
+    default), and the whole policy per tick (render + infer + decode) on the dense scene.
+
+    The policy is also timed on one thread: on a machine shared with other work, a second
+    torch thread waiting for a busy core costs more than it gains.
+    """
+    from agent.policy import DEFAULT_WEIGHTS, ChauffeurNetPolicy
+
+    if DEFAULT_WEIGHTS.is_file():
+        policy = ChauffeurNetPolicy.from_weights(None)
+        weights = str(DEFAULT_WEIGHTS)
+    else:
+        torch.manual_seed(0)
+        config = ModelConfig.default()
+        policy = ChauffeurNetPolicy(ChauffeurNet(config), raster_config_for(config), "random-init")
+        weights = "random-init"
+    config = policy.model.cfg
+    previous_threads = torch.get_num_threads()
+    try:
+        stages = bench_model(config, threads=threads)
+        log, frames = _scene_histories(ticks)
+        on_n = _policy_times(policy, log, frames, threads)
+        on_1 = _policy_times(policy, log, frames, 1)
+    finally:
+        torch.set_num_threads(previous_threads)
+    result: dict = {
+        "bench": "model",
+        "weights": weights,
+        "model": config.name,
+        "input_px": config.input_px,
+        "threads": threads,
+        "feature_net_ms": round(stages["featurenet_ms"], 3),
+        "agent_rnn_ms": round(stages["agent_rnn_ms"], 3),
+        "perception_rnn_ms": round(stages["perception_rnn_ms"], 3),
+        "total_ms": round(stages["total_ms"], 3),
+        "feature_net_min_ms": round(stages["featurenet_min_ms"], 3),
+        "agent_rnn_min_ms": round(stages["agent_rnn_min_ms"], 3),
+        "perception_rnn_min_ms": round(stages["perception_rnn_min_ms"], 3),
+        "total_min_ms": round(stages["total_min_ms"], 3),
+        "scene": "benchmarks/dense_grid.toml",
+        "scene_ticks": len(frames),
+        "actors_median": int(np.median([len(s.actors) for s, _, _ in frames])),
+    }
+    result.update(on_n)
+    result["one_thread"] = on_1
+    return result
 
 
 def main() -> None:

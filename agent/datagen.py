@@ -20,8 +20,14 @@ from pathlib import Path
 
 from cosim.paths import NETS_DIR
 
-DEFAULT_NETS = ("grid_signalized", "two_way_stop_straight", "two_way_stop_curved", "curves",
-                "signalized_intersection", "straight_road")
+DEFAULT_NETS = (
+    "grid_signalized",
+    "two_way_stop_straight",
+    "two_way_stop_curved",
+    "curves",
+    "signalized_intersection",
+    "straight_road",
+)
 MIN_ROUTE_M = 250.0
 VAL_EVERY = 10
 
@@ -41,13 +47,15 @@ class EpisodeSpec:
 
 
 def _random_route(roadmap, rng: random.Random) -> list[str]:
-    edges = sorted(e for e, lanes in roadmap.edge_lanes.items()
-                   if any(roadmap.lanes[lane].allows_vehicles for lane in lanes))
+    edges = sorted(
+        e
+        for e, lanes in roadmap.edge_lanes.items()
+        if any(roadmap.lanes[lane].allows_vehicles for lane in lanes)
+    )
     for _ in range(200):
         a, b = rng.choice(edges), rng.choice(edges)
-        if a == b:
-            continue
-        path = roadmap.shortest_edge_path(a, b)
+        # A single long edge (a straight road) is a route of its own.
+        path = [a] if a == b else roadmap.shortest_edge_path(a, b)
         length = sum(roadmap.lanes[roadmap.edge_lanes[e][-1]].length_m for e in path)
         if path and length >= MIN_ROUTE_M:
             return path
@@ -60,8 +68,13 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     from cosim.episode_io import save_episode
     from cosim.roadmap import RoadMap
     from cosim.runner import ClosedLoop
-    from cosim.scenario import (EgoConfig, RandomTrafficConfig, ScenarioConfig, TrafficConfig,
-                                Variation)
+    from cosim.scenario import (
+        EgoConfig,
+        RandomTrafficConfig,
+        ScenarioConfig,
+        TrafficConfig,
+        Variation,
+    )
 
     rng = random.Random(spec.seed)
     net_path = NETS_DIR / f"{spec.net}.net.xml"
@@ -70,30 +83,55 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     first = roadmap.lanes[roadmap.edge_lanes[route[0]][-1]]
     demand = sorted(str(p) for p in (NETS_DIR / "src" / spec.net).glob("*.rou.xml"))
     scenario = ScenarioConfig(
-        name=spec.episode_id, net=str(net_path),
-        ego=EgoConfig(edges=tuple(route), depart_pos_m=rng.uniform(0.0, max(first.length_m * 0.5, 1.0)),
-                      depart_speed_mps=rng.uniform(0.0, 0.8 * first.speed_limit_mps)),
-        duration_s=spec.duration_s, warmup_s=rng.choice([0.0, 30.0, 60.0]), seed=spec.seed,
+        name=spec.episode_id,
+        net=str(net_path),
+        ego=EgoConfig(
+            edges=tuple(route),
+            depart_pos_m=rng.uniform(0.0, max(first.length_m * 0.5, 1.0)),
+            depart_speed_mps=rng.uniform(0.0, 0.8 * first.speed_limit_mps),
+        ),
+        duration_s=spec.duration_s,
+        warmup_s=rng.choice([0.0, 30.0, 60.0]),
+        seed=spec.seed,
         agent="expert",
         traffic=TrafficConfig(
             route_files=tuple(demand) if rng.random() < 0.7 else (),
-            random=RandomTrafficConfig(period_s=rng.uniform(1.5, 6.0), seed=spec.seed,
-                                       end_s=spec.duration_s + 120.0)),
+            # randomTrips finds no trips on a net of one road each way: its flows must do.
+            random=None
+            if len(roadmap.edge_lanes) <= 2
+            else RandomTrafficConfig(
+                period_s=rng.uniform(1.5, 6.0), seed=spec.seed, end_s=spec.duration_s + 120.0
+            ),
+        ),
     )
     variation = Variation(spec.episode_id, scenario, {}, NETS_DIR)
     work = spec.out_dir / "work" / spec.episode_id
     episode = ClosedLoop(variation, make_policy(AgentSpec("expert")), work).run()
     rel = Path("episodes") / f"{spec.episode_id}.npz"
-    save_episode(episode.log, spec.out_dir / rel,
-                 {"seed": spec.seed, "split": spec.split, "agent": "expert"})
+    save_episode(
+        episode.log, spec.out_dir / rel, {"seed": spec.seed, "split": spec.split, "agent": "expert"}
+    )
     moving = sum(1 for t in episode.log.ticks if t.ego.speed_mps > 0.1)
-    return {"episode": spec.episode_id, "file": str(rel), "net": spec.net, "seed": spec.seed,
-            "split": spec.split, "ticks": len(episode.log.ticks), "moving_ticks": moving,
-            "route_edges": route}
+    return {
+        "episode": spec.episode_id,
+        "file": str(rel),
+        "net": spec.net,
+        "seed": spec.seed,
+        "split": spec.split,
+        "ticks": len(episode.log.ticks),
+        "moving_ticks": moving,
+        "route_edges": route,
+    }
 
 
-def plan(nets: list[str], episodes: int, base_seed: int, duration_s: float, out_dir: Path,
-         holdout_nets: set[str]) -> list[EpisodeSpec]:
+def plan(
+    nets: list[str],
+    episodes: int,
+    base_seed: int,
+    duration_s: float,
+    out_dir: Path,
+    holdout_nets: set[str],
+) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
         net = nets[i % len(nets)]
@@ -121,8 +159,11 @@ def datagen_command(args: argparse.Namespace) -> int:
             raise SystemExit(f"cosim datagen: unknown network {n!r} (in {NETS_DIR})")
     holdout = {n.strip() for n in (args.holdout_nets or "").split(",") if n.strip()}
     done = {r["episode"] for r in read_index(out_dir)}
-    todo = [s for s in plan(nets, args.episodes, args.seed, args.duration_s, out_dir, holdout)
-            if s.episode_id not in done]
+    todo = [
+        s
+        for s in plan(nets, args.episodes, args.seed, args.duration_s, out_dir, holdout)
+        if s.episode_id not in done
+    ]
     failed = 0
     with Progress() as progress, (out_dir / "index.jsonl").open("a") as index:
         task = progress.add_task("expert episodes", total=len(todo))
@@ -141,8 +182,10 @@ def datagen_command(args: argparse.Namespace) -> int:
                     index.flush()
                 progress.advance(task)
     total = read_index(out_dir)
-    print(f"{len(total)} episodes in {out_dir} "
-          f"({sum(r['ticks'] for r in total)} ticks); {failed} failed this run")
+    print(
+        f"{len(total)} episodes in {out_dir} "
+        f"({sum(r['ticks'] for r in total)} ticks); {failed} failed this run"
+    )
     return 0 if failed == 0 else 1
 
 

@@ -17,12 +17,14 @@ COMMANDS: dict[str, str] = {
 
 
 def add_commands(sub: argparse._SubParsersAction) -> None:
-    from agent.datagen import add_datagen_parser  # no torch: datagen only drives SUMO
-
+    from agent.cli_args import add_eval_parser, add_train_parser  # no torch here
+    from agent.datagen import add_datagen_parser
     from cosim.render import add_render_parser
 
     add_datagen_parser(sub)
     add_render_parser(sub)
+    add_train_parser(sub)
+    add_eval_parser(sub)
     p = sub.add_parser("report", help=COMMANDS["report"])
     p.add_argument("dir", type=Path, help="a run folder holding results.json")
     p = sub.add_parser("diff", help=COMMANDS["diff"])
@@ -54,6 +56,18 @@ def _diff(args: argparse.Namespace) -> int:
     return 1 if comparison.regressed else 0
 
 
+def _train(args: argparse.Namespace) -> int:
+    from agent.train import train_command  # imports torch
+
+    return train_command(args)
+
+
+def _eval_open_loop(args: argparse.Namespace) -> int:
+    from agent.eval_open_loop import eval_command  # imports torch
+
+    return eval_command(args)
+
+
 def _datagen(args: argparse.Namespace) -> int:
     from agent.datagen import datagen_command
 
@@ -67,7 +81,14 @@ def _render(args: argparse.Namespace) -> int:
 
 
 def dispatch(args: argparse.Namespace) -> int:
-    handlers = {"report": _report, "diff": _diff, "datagen": _datagen, "render": _render}
+    handlers = {
+        "report": _report,
+        "diff": _diff,
+        "datagen": _datagen,
+        "render": _render,
+        "train": _train,
+        "eval-open-loop": _eval_open_loop,
+    }
     if args.command not in handlers:
         raise SystemExit(f"cosim: unknown command {args.command}")
     return handlers[args.command](args)

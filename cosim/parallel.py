@@ -5,7 +5,8 @@ process started with the "spawn" method (no forked libsumo state). Workers live 
 suite: imports and the per-process road-map cache are paid once per worker, not per job. A worker
 that dies (e.g. SIGSEGV inside SUMO), hangs past its job's wall limit (it is killed) or raises
 turns that job into an `error` record with the cause and SUMO's log tail; a fresh worker replaces
-it and the suite goes on. Records go to `on_record` in the parent as each job finishes.
+it and the suite goes on. Records go to `on_record` in the parent as each job finishes. Each
+worker gets cpu_count // workers math threads (OMP_NUM_THREADS etc., unless already set).
 
 Fault injection (tests only): COSIM_FAULT_INJECT="variation=segv|hang|raise[,variation=...]" makes
 the worker for that exact variation name crash after its run. Nothing else reads the variable.
@@ -35,6 +36,7 @@ MIN_TIMEOUT_S = 120.0
 _MAX_STARTUP_DEATHS = 3  # consecutive workers dying before they are ready: a broken environment
 _STOP_GRACE_S = 3.0
 _STARTUP_LIMIT_S = 300.0
+_THREAD_VARS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")
 
 OnRecord = Callable[[dict[str, Any]], None]
 TimeoutFor = Callable[[Job], float]
@@ -127,9 +129,11 @@ def warm_up() -> None:
         TrajectoryTracker(VehicleParams(), TICK_S)
 
 
-def _worker_main(conn: Connection, parent_pid: int) -> None:
+def _worker_main(conn: Connection, parent_pid: int, threads: int) -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the parent, which stops us
     _die_with_parent(parent_pid)
+    for name in _THREAD_VARS:  # N workers x N math threads would oversubscribe the CPUs
+        os.environ.setdefault(name, str(threads))
     warm_up()
     conn.send(("ready", os.getpid()))
     while True:
@@ -189,7 +193,7 @@ class LocalPool:
         pending = deque(jobs)
         with _sigterm_as_exit():
             try:
-                while pending or any(w.job for w in self._live):
+                while pending or any(w.job is not None for w in self._live):
                     self._top_up(len(pending))
                     self._dispatch(pending)
                     self._wait_and_collect(on_record)
@@ -197,12 +201,13 @@ class LocalPool:
                 self._stop_all()
 
     def _top_up(self, n_pending: int) -> None:
-        busy = sum(1 for w in self._live if w.job)
+        busy = sum(1 for w in self._live if w.job is not None)
         want = min(self.workers, busy + n_pending)
+        threads = max(1, (os.cpu_count() or 1) // self.workers)
         while len(self._live) < want:
             parent_conn, child_conn = self._ctx.Pipe(duplex=True)
             process = self._ctx.Process(
-                target=_worker_main, args=(child_conn, os.getpid()), daemon=True
+                target=_worker_main, args=(child_conn, os.getpid(), threads), daemon=True
             )
             process.start()
             child_conn.close()
@@ -214,8 +219,12 @@ class LocalPool:
     def _dispatch(self, pending: deque[Job]) -> None:
         for w in self._live:
             if w.ready and w.job is None and pending:
-                job = pending.popleft()
-                w.conn.send((job, self.faults.get(job.variation.name)))
+                job = pending[0]
+                try:
+                    w.conn.send((job, self.faults.get(job.variation.name)))
+                except OSError:
+                    continue  # died since it was ready: its sentinel tells, the job waits
+                pending.popleft()
                 w.job = job
                 w.started_s = time.monotonic()
                 w.deadline_s = w.started_s + self.timeout_for(job)

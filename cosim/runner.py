@@ -216,7 +216,11 @@ class ClosedLoop:
             roadmap,
             route,
             self.seed,
-            options={"ego_length_m": self.vehicle.length_m, "ablation": v.scenario.ablation},
+            options={
+                "ego_length_m": self.vehicle.length_m,
+                "ablation": v.scenario.ablation,
+                "agent_options": dict(v.scenario.agent_options),
+            },
         )
         tracker = TrajectoryTracker(self.vehicle, TICK_S)
         perception = Perception(v.scenario.perception, self.seed, roadmap)

@@ -212,6 +212,7 @@ class ScenarioConfig:
     seed: int = 1
     agent: str = "idm"
     weights: str | None = None
+    agent_options: dict[str, Any] = field(default_factory=dict)  # passed to the policy as is
     family: str | None = None
     traffic: TrafficConfig = field(default_factory=TrafficConfig)
     actor: tuple[ActorConfig, ...] = ()

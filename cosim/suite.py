@@ -25,7 +25,8 @@ from rich.table import Table
 import cosim
 from cosim.agents import AgentSpec
 from cosim.execute import Job, run_job
-from cosim.results import atomic_write_text, write_results
+from cosim.finish import check_baseline, finish_run
+from cosim.results import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario import Variation, load_scenarios
 from cosim.session import sumo_version
 from cosim.tomlschema import ConfigError
@@ -139,6 +140,15 @@ def reusable_record(job: Job, key: str) -> dict[str, Any] | None:
     return None if doc["record"].get("outcome") == "error" else doc["record"]
 
 
+def _baseline_kept_aside(baseline: Path | None, out: Path) -> Path | None:
+    """A baseline that is this run's own results.json is copied first: the run rewrites it."""
+    if baseline is None or baseline.resolve() != (out / RESULTS_FILE).resolve():
+        return baseline
+    kept = out / f"baseline.{RESULTS_FILE}"
+    atomic_write_text(kept, baseline.read_text())
+    return kept
+
+
 def print_summary(records: list[dict[str, Any]], console: Console) -> None:
     table = Table(title="cosim results")
     for col in ("variation", "agent", "outcome", "expected", "progress m", "notes"):
@@ -167,6 +177,8 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
     jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed)
     for job in jobs:  # everything is checked before anything is simulated
         validate_variation(job.variation, [job.agent], source)
+    baseline = _baseline_kept_aside(getattr(args, "baseline", None), args.out)
+    check_baseline(baseline)
     chosen = runner or make_runner(args)
     header = {
         "scenario_file": str(source),
@@ -213,4 +225,12 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
         print(f"cosim: {len(missing)} job(s) returned no record: {missing[:5]}", file=sys.stderr)
     print_summary(records, Console(file=sys.stdout, width=160))
     print(f"results: {args.out / 'results.json'}")
-    return 0 if len(done) == len(jobs) and all(r["expectations_met"] for r in records) else 1
+    regressed = finish_run(
+        args.out,
+        records,
+        baseline,
+        getattr(args, "junit", None),
+        report=not getattr(args, "no_report", True),
+    )
+    complete = len(done) == len(jobs) and all(r["expectations_met"] for r in records)
+    return 0 if complete and not regressed else 1

@@ -61,7 +61,8 @@ def suite(tmp_path: Path) -> Path:
 def run_cosim(*argv: str | Path) -> int:
     from cosim.suite import run_suite_command
 
-    return run_suite_command(build_parser().parse_args(["run", *map(str, argv)]))
+    args = ["run", *map(str, argv), "--no-report"]
+    return run_suite_command(build_parser().parse_args(args))
 
 
 def results(out: Path) -> dict[str, Any]:
@@ -104,7 +105,8 @@ def assert_all_gone(pids: set[int], within_s: float = 10.0) -> None:
 
 
 def start_cosim(suite: Path, out: Path, *extra: str) -> subprocess.Popen:
-    args = [sys.executable, "-m", "cosim.cli", "run", str(suite), "--out", str(out), *extra]
+    args = [sys.executable, "-m", "cosim.cli", "run", str(suite), "--out", str(out), "--no-report"]
+    args += extra
     return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 
 
@@ -137,6 +139,15 @@ def test_fault_spec_is_strict() -> None:
     for bad in ("a", "a=explode", "=segv"):
         with pytest.raises(ValueError, match=FAULT_ENV):
             parse_faults(bad)
+
+
+def test_missing_ray_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
+    from cosim.ray_backend import import_ray
+    from cosim.tomlschema import ConfigError
+
+    monkeypatch.setitem(sys.modules, "ray", None)  # what an environment without Ray gives
+    with pytest.raises(ConfigError, match=r"cosim\[ray\]"):
+        import_ray()
 
 
 def test_dead_hung_and_raising_workers_fail_only_their_variation(

@@ -1,0 +1,40 @@
+"""Argument parsers of the learning commands, free of torch so the CLI starts fast."""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+
+def add_train_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("train", help="train ChauffeurNet on datagen episodes")
+    p.add_argument("--preset", default="m4", help="paper model M0..M4 (default m4)")
+    p.add_argument("--data", type=Path, required=True, help="a `cosim datagen` folder")
+    p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--model", choices=["default", "paper"], default="default")
+    p.add_argument("--steps", type=int, default=2000)
+    p.add_argument("--minutes", type=float, default=None, help="stop after this wall time")
+    p.add_argument("--batch", type=int, default=16)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--threads", type=int, default=2, help="torch threads for the model")
+    p.add_argument("--loader-workers", type=int, default=1, help="processes rendering examples")
+    p.add_argument("--checkpoint-every", type=int, default=100)
+    p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
+
+
+def add_eval_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("eval-open-loop", help="open-loop L2 waypoint errors on held-out data")
+    p.add_argument(
+        "--weights",
+        type=Path,
+        required=True,
+        action="append",
+        help="weights to evaluate (repeatable: one bar group each)",
+    )
+    p.add_argument("--data", type=Path, required=True, help="a `cosim datagen` folder")
+    p.add_argument("--out", type=Path, required=True, help="folder for the JSON and the plot")
+    p.add_argument("--split", default="val")
+    p.add_argument("--examples", type=int, default=400, help="examples per set")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--threads", type=int, default=2)

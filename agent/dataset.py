@@ -1,0 +1,200 @@
+"""Training examples from logged expert episodes, rendered on the fly by the ego bridge.
+
+Each example is a (episode, tick) drawn from the usable ticks (a full future of N steps, long
+stationary stretches dropped as in the paper), with a random view rotation within +-25 deg,
+past-motion dropout (50 %: only the current pose in the past-poses channel) and, for models
+trained with perturbations, a synthesized perturbation of the ego's trajectory around the tick
+("Synthesizing Perturbations": weight 1/10, collisions and off-road kept). Drawing is seeded per
+(seed, epoch, index), so a run is reproducible whatever the loader's worker count.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from torch.utils.data import Dataset
+
+from agent.config import LossConfig
+from agent.datagen import read_index
+from agent.losses import Targets
+from agent.perturb import perturb
+from cosim.episode import EpisodeLog, TickRecord
+from cosim.episode_io import load_episode
+from cosim.raster.config import RasterConfig
+from cosim.raster.rasterizer import Rasterizer, rasterizer_for_log
+from cosim.raster.targets import targets_from_log
+
+MAX_ROTATION_RAD = math.radians(25.0)
+PERTURB_FRACTION = 0.5  # of examples, for presets that use perturbations
+PERTURB_HALF_SPAN = 10  # ticks before and after the perturbed (current) pose: 2 s each way
+KEEP_STOPPED_S = 3.0  # of a long stop, the first seconds are kept (waiting at a red matters)
+STOPPED_MPS = 0.1
+
+
+def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
+    """Ticks with a full future, stops beyond their first KEEP_STOPPED_S dropped."""
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    keep = np.zeros(len(speed), dtype=bool)
+    keep[: max(len(speed) - n_future, 0)] = True
+    stopped_for = 0
+    keep_n = int(round(KEEP_STOPPED_S / log.tick_s))
+    for i, v in enumerate(speed):
+        stopped_for = stopped_for + 1 if v < STOPPED_MPS else 0
+        if stopped_for > keep_n:
+            keep[i] = False
+    return np.flatnonzero(keep)
+
+
+class EpisodeStore:
+    """The episodes of one split of a datagen folder, loaded lazily and cached per process."""
+
+    def __init__(self, data_dir: Path, split: str, raster: RasterConfig) -> None:
+        self.data_dir = Path(data_dir)
+        self.raster = raster
+        entries = [e for e in read_index(self.data_dir) if e["split"] == split]
+        self.entries = [e for e in entries if e["ticks"] > raster.n_waypoints + 1]
+        if not self.entries:
+            raise ValueError(f"{data_dir}: no usable '{split}' episodes in index.jsonl")
+        self._load = lru_cache(maxsize=64)(self._load_uncached)
+
+    def _load_uncached(self, i: int) -> tuple[EpisodeLog, Rasterizer, np.ndarray]:
+        log = load_episode(self.data_dir / self.entries[i]["file"])
+        return log, rasterizer_for_log(log, self.raster), usable_ticks(log, self.raster.n_waypoints)
+
+    def episode(self, i: int) -> tuple[EpisodeLog, Rasterizer, np.ndarray]:
+        return self._load(i)
+
+    def __len__(self) -> int:
+        return len(self.entries)
+
+
+def perturbed_log(log: EpisodeLog, tick: int, rng: np.random.Generator) -> EpisodeLog | None:
+    """A shallow copy of the log whose ego poses around `tick` follow a synthesized perturbation
+    (start and end of the span kept), or None when the span does not fit or the curvature
+    filter rejects the draw."""
+    lo, hi = tick - PERTURB_HALF_SPAN, tick + PERTURB_HALF_SPAN
+    if lo < 0 or hi >= len(log.ticks):
+        return None
+    span = log.ticks[lo : hi + 1]
+    if np.mean([t.ego.speed_mps for t in span]) < 1.0:
+        return None  # a perturbation of a standing car is no trajectory
+    xy = np.array([t.ego.xy_m for t in span])
+    heading = np.array([t.ego.heading_rad for t in span])
+    p = perturb(xy, heading, rng, current_index=PERTURB_HALF_SPAN, dt_s=log.tick_s)
+    if not p.accepted:
+        return None
+    ticks: list[TickRecord] = list(log.ticks)
+    for k, rec in enumerate(span):
+        ego = dataclasses.replace(
+            rec.ego,
+            xy_m=p.xy_m[k].copy(),
+            heading_rad=float(p.heading_rad[k]),
+            speed_mps=float(max(p.speed_mps[k], 0.0)),
+        )
+        ticks[lo + k] = dataclasses.replace(rec, ego=ego)
+    return dataclasses.replace(log, ticks=ticks)
+
+
+@dataclass(frozen=True)
+class ExampleRecipe:
+    episode: int
+    tick: int
+    rotation_rad: float
+    past_dropout: bool
+    perturbed: bool
+
+
+def make_example(
+    store: EpisodeStore, recipe: ExampleRecipe, loss: LossConfig, rng: np.random.Generator
+) -> dict[str, Any]:
+    log, rasterizer, _ = store.episode(recipe.episode)
+    weight = 1.0
+    perturbed = False
+    if recipe.perturbed:
+        changed = perturbed_log(log, recipe.tick, rng)
+        if changed is not None:
+            log, weight, perturbed = changed, loss.perturbed_weight, True
+    frame = rasterizer.render_from_log(log, recipe.tick, recipe.rotation_rad, recipe.past_dropout)
+    t = targets_from_log(rasterizer, log, recipe.tick, recipe.rotation_rad)
+    return {
+        "inputs": frame,
+        "waypoints_px": t.waypoints_px.astype(np.float32),
+        "heading_rad": t.heading_rad.astype(np.float32),
+        "speed_mps": t.speed_mps.astype(np.float32),
+        "ego_box_future": t.ego_box_future,
+        "objects_future": t.objects_future,
+        "objects_now": t.objects_now,
+        "road_mask": t.road_mask,
+        "geom_mask": t.geom_mask,
+        "weight": np.float32(weight),
+        "perturbed": perturbed,
+    }
+
+
+class ChauffeurDataset(Dataset):
+    """`length` examples per epoch, drawn reproducibly from (seed, epoch, index)."""
+
+    def __init__(
+        self,
+        store: EpisodeStore,
+        loss: LossConfig,
+        seed: int,
+        length: int,
+        augment: bool = True,
+        perturb_fraction: float | None = None,
+    ) -> None:
+        self.store = store
+        self.loss = loss
+        self.seed = seed
+        self.length = length
+        self.augment = augment
+        if perturb_fraction is None:
+            perturb_fraction = PERTURB_FRACTION if loss.use_perturbation else 0.0
+        self.perturb_fraction = perturb_fraction
+        self.epoch = 0
+
+    def __len__(self) -> int:
+        return self.length
+
+    def recipe(self, index: int, rng: np.random.Generator) -> ExampleRecipe:
+        episode = int(rng.integers(len(self.store)))
+        ticks = self.store.episode(episode)[2]
+        tick = int(ticks[rng.integers(len(ticks))]) if len(ticks) else 0
+        rotation = float(rng.uniform(-MAX_ROTATION_RAD, MAX_ROTATION_RAD)) if self.augment else 0.0
+        dropout = bool(rng.random() < self.loss.past_dropout_p) if self.augment else False
+        return ExampleRecipe(
+            episode, tick, rotation, dropout, bool(rng.random() < self.perturb_fraction)
+        )
+
+    def __getitem__(self, index: int) -> dict[str, Any]:
+        rng = np.random.default_rng([self.seed, self.epoch, index])
+        return make_example(self.store, self.recipe(index, rng), self.loss, rng)
+
+
+def collate(
+    examples: list[dict[str, Any]],
+) -> tuple[torch.Tensor, torch.Tensor, Targets, torch.Tensor]:
+    """-> inputs (B, C, H, W) uint8, objects_now (B, H, W), Targets, perturbed (B,) bool."""
+
+    def stack(key: str) -> torch.Tensor:
+        return torch.from_numpy(np.stack([e[key] for e in examples]))
+
+    targets = Targets(
+        waypoints_px=stack("waypoints_px"),
+        heading_rad=stack("heading_rad"),
+        speed_mps=stack("speed_mps"),
+        ego_box_future=stack("ego_box_future").float(),
+        objects_future=stack("objects_future").float(),
+        road_mask=stack("road_mask").float(),
+        geom_mask=stack("geom_mask").float(),
+        weight=stack("weight"),
+    )
+    perturbed = torch.tensor([bool(e["perturbed"]) for e in examples])
+    return stack("inputs"), stack("objects_now"), targets, perturbed

@@ -1,0 +1,272 @@
+"""The closed-loop ChauffeurNet driver: render the history, run the model, decode to the world.
+
+Per tick: Rasterizer.render(history) -> (C, H, W) uint8 -> model.infer (no auxiliary heads) ->
+waypoints_px (N, 2), heading (relative to the view's up axis), speed -> world frame with the
+inverse of the raster transform the frame was drawn with (rotation 0 at inference).
+
+Agent options (the scenario's `agent_options` table), all optional:
+  threads       torch CPU threads (default 2; 1 when several workers share the machine)
+  sample_speed  sample the first waypoint's cell from P_1 (the paper's "Sampling Speed
+                Profiles"), seeded by the episode seed; later waypoints follow from the sample
+  limit_speed   hard limit: no waypoint-to-waypoint speed above the route's limit + 0.5 m/s
+  corridor_m    hard limit: waypoints farther than this from the route centreline are moved
+                back onto the corridor's edge
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, fields
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from torch import Tensor
+
+from agent.checkpoint import load_model
+from agent.model import ChauffeurNet, _gather_window, _k_plane, area_pool
+from cosim.geometry import wrap_angle
+from cosim.history import History
+from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
+from cosim.raster.config import RasterConfig
+from cosim.raster.rasterizer import Rasterizer
+from cosim.raster.transform import apply, world_from_raster
+from cosim.route import EgoRoute
+
+DEFAULT_WEIGHTS = Path(__file__).resolve().parent / "weights" / "default.pt"
+SPEED_LIMIT_MARGIN_MPS = 0.5
+
+
+@dataclass(frozen=True)
+class PolicyOptions:
+    threads: int = 2
+    sample_speed: bool = False
+    limit_speed: bool = False
+    corridor_m: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.threads < 1:
+            raise ValueError("agent_options.threads must be at least 1")
+        if self.corridor_m is not None and self.corridor_m <= 0:
+            raise ValueError("agent_options.corridor_m must be positive")
+
+    @staticmethod
+    def from_dict(data: dict[str, Any]) -> PolicyOptions:
+        names = {f.name for f in fields(PolicyOptions)}
+        unknown = sorted(set(data) - names)
+        if unknown:
+            raise ValueError(
+                f"chauffeurnet: unknown agent_options {unknown} (known: {', '.join(sorted(names))})"
+            )
+        return PolicyOptions(**data)
+
+
+# ---------------------------------------------------------------- decoding and hard limits
+
+
+def world_from_prediction(
+    waypoints_px: np.ndarray,
+    heading_view_rad: np.ndarray,
+    ego_xy_m: np.ndarray,
+    ego_heading_rad: float,
+    config: RasterConfig,
+) -> tuple[np.ndarray, np.ndarray]:
+    """(N, 2) raster (u, v) and (N,) view-relative headings -> world xy_m (N, 2), heading_rad."""
+    xy_m = apply(world_from_raster(ego_xy_m, ego_heading_rad, config), waypoints_px)
+    return xy_m, wrap_angle(np.asarray(heading_view_rad, dtype=float) + ego_heading_rad)
+
+
+def clamp_to_corridor(xy_m: np.ndarray, route: EgoRoute, corridor_m: float) -> np.ndarray:
+    """Waypoints (N, 2) farther than corridor_m from the route centreline, moved along the
+    line to their closest centreline point onto the corridor's edge."""
+    out = np.array(xy_m, dtype=float)
+    s_hint = None
+    for i, p in enumerate(out):
+        s, lateral_m, _ = route.project(p, s_hint=s_hint)
+        s_hint = s
+        if abs(lateral_m) > corridor_m:
+            closest = route.point_at(s)
+            out[i] = closest + (p - closest) * (corridor_m / abs(lateral_m))
+    return out
+
+
+def limit_speed(
+    xy_m: np.ndarray,
+    speed_mps: np.ndarray,
+    ego_xy_m: np.ndarray,
+    route: EgoRoute,
+    dt_s: float,
+    margin_mps: float = SPEED_LIMIT_MARGIN_MPS,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Slow the trajectory to the route's speed limit (+ margin) without changing its path.
+
+    Waypoints slide back along the polyline ego -> p_1 -> ... -> p_N: arc position
+    a_k = min(a_k(original), a_{k-1} + v_max(p_k) dt), so a trajectory that already keeps the
+    limit is unchanged and one that stops keeps its stopping point.
+    """
+    path = np.vstack([np.asarray(ego_xy_m, dtype=float)[None, :], xy_m])  # (N + 1, 2)
+    arc = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(path, axis=0), axis=1))])
+    new_arc = np.empty(len(xy_m))
+    v_max = np.empty(len(xy_m))
+    previous, s_hint = 0.0, None
+    for k, p in enumerate(xy_m):
+        s, _, _ = route.project(p, s_hint=s_hint)
+        s_hint = s
+        v_max[k] = route.speed_limit_at(s) + margin_mps
+        previous = min(arc[k + 1], previous + v_max[k] * dt_s)
+        new_arc[k] = previous
+    out = np.column_stack(
+        [np.interp(new_arc, arc, path[:, 0]), np.interp(new_arc, arc, path[:, 1])]
+    )
+    return out, np.minimum(speed_mps, v_max)
+
+
+# ---------------------------------------------------------------- sampled speed profile
+
+
+def infer_sampled(
+    model: ChauffeurNet, frame: Tensor, generator: torch.Generator | None
+) -> tuple[Tensor, Tensor, Tensor]:
+    """Like model.infer at batch 1, but the first waypoint's cell is drawn from P_1 (the spatial
+    softmax) instead of its arg-max; later cells are arg-maxes given the memory of that draw.
+
+    frame (1, C, H, W) uint8 -> waypoints_px (1, N, 2), heading (1, N), speed (1, N).
+    Mirrors ChauffeurNet.forward and AgentRNN.forward; generator None takes the arg-max at k = 1
+    too, which must reproduce model.infer exactly (tested).
+    """
+    cfg, rnn = model.cfg, model.agent_rnn
+    with torch.inference_mode():
+        x = model.normalize(frame)  # (1, C, H, W)
+        features = model.feature_net(x)  # (1, Cf, h, w)
+        s = cfg.output_stride
+        box0 = area_pool(x[:, cfg.ego_box_channel] > 0, s).unsqueeze(1)  # (1, 1, h, w)
+        _, _, h, w = features.shape
+        f_part = rnn.in_features(features)
+        memory, box_prev = torch.zeros_like(box0), box0
+        cells, metas = [], []
+        for k in range(1, rnn.n + 1):
+            state = torch.cat([memory, box_prev, _k_plane(box0, k, rnn.n)], dim=1)
+            z = torch.relu(f_part + rnn.in_state(state))
+            for conv in rnn.body:
+                z = torch.relu(z + conv(z))
+            logits = rnn.heads(z)  # (1, 2, h, w)
+            flat_logits = logits[:, 0].flatten(1)  # (1, h * w)
+            if k == 1 and generator is not None:
+                probs = torch.softmax(flat_logits.double(), dim=1)
+                flat = torch.multinomial(probs, 1, generator=generator)[:, 0]  # (1,)
+            else:
+                flat = flat_logits.argmax(dim=1)
+            cell = torch.stack([flat // w, flat % w], dim=1)  # (1, 2) row, col
+            window = _gather_window(z, cell, rnn.crop + 2)
+            local = torch.relu(rnn.meta_conv(window)).flatten(1)
+            metas.append(rnn.meta_fc(torch.cat([local, z.mean(dim=(2, 3))], dim=1)))  # (1, 4)
+            memory = memory.clone()
+            memory.view(1, -1)[0, flat] += 1.0
+            box_prev = torch.sigmoid(logits[:, 1]).unsqueeze(1)
+            cells.append(cell)
+        meta = torch.stack(metas, 1)  # (1, N, 4)
+        waypoints_px = (torch.stack(cells, 1).flip(-1).float() + torch.sigmoid(meta[..., :2])) * s
+        return waypoints_px, meta[..., 2], meta[..., 3]
+
+
+# ---------------------------------------------------------------- the policy
+
+
+class ChauffeurNetPolicy:
+    name = "chauffeurnet"
+    drives_itself = False
+
+    def __init__(self, model: ChauffeurNet, raster: RasterConfig, weights: str) -> None:
+        self.model = model.eval()
+        self.raster = raster
+        self.weights = weights
+        self.options = PolicyOptions()
+        self._context: ScenarioContext | None = None
+        self._rasterizer: Rasterizer | None = None
+        self._history: History | None = None  # only when observations carry none
+        self._generator: torch.Generator | None = None
+        self._ablation: tuple[str, ...] = ()
+        # Seconds spent in the last act(): render, infer, decode (for `cosim bench model`).
+        self.last_times_s: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    @staticmethod
+    def from_weights(path: str | Path | None) -> ChauffeurNetPolicy:
+        """Load a checkpoint (NAME.pt + NAME.json); None means the shipped default weights."""
+        weights = Path(path) if path is not None else DEFAULT_WEIGHTS
+        if not weights.is_file():
+            if path is None:
+                raise FileNotFoundError(
+                    f"no shipped ChauffeurNet weights at {weights}: produce them with "
+                    f"`cosim train ...` (writing {weights}), or name a file: chauffeurnet:PATH"
+                )
+            raise FileNotFoundError(f"ChauffeurNet weights not found: {weights}")
+        model, raster, _meta = load_model(weights)
+        return ChauffeurNetPolicy(model, raster, str(weights))
+
+    def reset(self, context: ScenarioContext) -> None:
+        opts = context.options
+        self.options = PolicyOptions.from_dict(dict(opts.get("agent_options", {}) or {}))
+        torch.set_num_threads(self.options.threads)
+        self._context = context
+        self._ablation = tuple(opts.get("ablation", ()) or ())
+        self._rasterizer = Rasterizer(
+            context.roadmap,
+            context.route,
+            self.raster,
+            float(opts.get("ego_length_m", 4.5)),
+            float(opts.get("ego_width_m", 1.8)),
+        )
+        self._history = History(self.raster)
+        self._generator = None
+        if self.options.sample_speed:
+            self._generator = torch.Generator().manual_seed(int(context.seed))
+
+    def act(self, observation: Observation) -> Trajectory:
+        if self._rasterizer is None or self._context is None:
+            raise RuntimeError("ChauffeurNetPolicy.act before reset")
+        t0 = time.perf_counter()
+        history = observation.history
+        if history is None:
+            history = self._history
+            history.push(observation.snapshot, observation.ego)
+        frame = self._rasterizer.render(history, ablation=self._ablation)  # (C, H, W) uint8
+        t1 = time.perf_counter()
+        batch = torch.from_numpy(frame).unsqueeze(0)  # (1, C, H, W), no copy
+        if self._generator is not None:
+            wp, heading, speed = infer_sampled(self.model, batch, self._generator)
+        else:
+            # model.infer without its per-call eval()/train() walk over the module tree: the
+            # policy's model stays in eval mode.
+            with torch.inference_mode():
+                out = self.model(batch, with_perception=False, with_road=False)
+            wp, heading, speed = out.waypoints_px, out.heading, out.speed
+        t2 = time.perf_counter()
+        trajectory = self._decode(
+            history.ego.xy_m,
+            history.ego.heading_rad,
+            wp[0].numpy(),
+            heading[0].numpy(),
+            speed[0].numpy(),
+        )
+        self.last_times_s = (t1 - t0, t2 - t1, time.perf_counter() - t2)
+        return trajectory
+
+    def _decode(
+        self,
+        ego_xy_m: np.ndarray,
+        ego_heading_rad: float,
+        waypoints_px: np.ndarray,
+        heading_view_rad: np.ndarray,
+        speed_mps: np.ndarray,
+    ) -> Trajectory:
+        xy_m, heading_rad = world_from_prediction(
+            waypoints_px.astype(float), heading_view_rad, ego_xy_m, ego_heading_rad, self.raster
+        )
+        speed = np.maximum(speed_mps.astype(float), 0.0)  # the ego never reverses here
+        route = self._context.route
+        if self.options.corridor_m is not None:
+            xy_m = clamp_to_corridor(xy_m, route, self.options.corridor_m)
+        if self.options.limit_speed:
+            xy_m, speed = limit_speed(xy_m, speed, ego_xy_m, route, TICK_S)
+        return Trajectory(xy_m, heading_rad, speed, TICK_S)

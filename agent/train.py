@@ -1,0 +1,159 @@
+"""`cosim train`: imitation training of ChauffeurNet with the paper's losses and presets.
+
+Every loss term is logged per step to OUT/train_log.csv; OUT/last.pt (with the optimizer) is
+written every --checkpoint-every steps and at the end, so `--resume` continues a killed run;
+OUT/model.pt (weights only) and OUT/model.json are the result. Seeded: the same command gives
+the same weights on the same machine and thread count.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import time
+from pathlib import Path
+
+import torch
+from torch.utils.data import DataLoader
+
+from agent.checkpoint import load_state, raster_config_for, save_checkpoint
+from agent.config import LossConfig, ModelConfig, train_preset
+from agent.dataset import ChauffeurDataset, EpisodeStore, collate
+from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS, total_loss
+from agent.model import ChauffeurNet
+
+LOG_COLUMNS = (
+    "step",
+    "wall_s",
+    "lr",
+    "total",
+    "imitation",
+    "environment",
+    "imitation_keep_fraction",
+    *IMITATION_TERMS,
+    *ENVIRONMENT_TERMS,
+)
+
+
+def _loader(dataset: ChauffeurDataset, batch: int, workers: int, seed: int) -> DataLoader:
+    return DataLoader(
+        dataset,
+        batch_size=batch,
+        shuffle=False,
+        num_workers=workers,
+        collate_fn=collate,
+        persistent_workers=workers > 0,
+        prefetch_factor=4 if workers > 0 else None,
+        generator=torch.Generator().manual_seed(seed),
+    )
+
+
+def train(args: argparse.Namespace) -> Path:
+    torch.manual_seed(args.seed)
+    torch.set_num_threads(args.threads)
+    loss_cfg: LossConfig = train_preset(args.preset.upper())
+    model_cfg = ModelConfig.default() if args.model == "default" else ModelConfig.paper()
+    raster = raster_config_for(model_cfg)
+    model = ChauffeurNet(model_cfg)
+    optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
+    schedule = torch.optim.lr_scheduler.CosineAnnealingLR(
+        optimizer, T_max=max(args.steps, 1), eta_min=args.lr * 0.05
+    )
+    out: Path = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    step = 0
+    if args.resume and (out / "last.pt").is_file():
+        state = load_state(out / "last.pt")
+        model.load_state_dict(state["model"])
+        optimizer.load_state_dict(state["optimizer"])
+        step = int(state["step"])
+        for _ in range(step):
+            schedule.step()
+    store = EpisodeStore(args.data, "train", raster)
+    dataset = ChauffeurDataset(store, loss_cfg, args.seed, length=args.batch * 50)
+    generator = torch.Generator().manual_seed(args.seed + step)
+    log_path = out / "train_log.csv"
+    new_log = not (args.resume and log_path.is_file())
+    info = {
+        "preset": loss_cfg.name,
+        "data": str(args.data),
+        "episodes": len(store),
+        "batch": args.batch,
+        "lr": args.lr,
+        "seed": args.seed,
+        "threads": args.threads,
+        "command": "cosim train " + " ".join(_argv(args)),
+    }
+    t_start = time.perf_counter()
+    model.train()
+    with log_path.open("w" if new_log else "a", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=LOG_COLUMNS, extrasaction="ignore")
+        if new_log:
+            writer.writeheader()
+        while step < args.steps:
+            dataset.epoch = step // 50  # a fresh, reproducible draw every 50 steps
+            for inputs, objects_now, targets, _ in _loader(
+                dataset, args.batch, args.loader_workers, args.seed
+            ):
+                output = model(
+                    inputs, objects_now=objects_now, teacher_waypoints_px=targets.waypoints_px
+                )
+                loss, terms = total_loss(output, targets, loss_cfg, generator)
+                optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+                optimizer.step()
+                schedule.step()
+                step += 1
+                wall = time.perf_counter() - t_start
+                writer.writerow(
+                    {
+                        "step": step,
+                        "wall_s": round(wall, 2),
+                        "lr": schedule.get_last_lr()[0],
+                        **terms,
+                    }
+                )
+                if step % 10 == 0:
+                    f.flush()
+                    print(
+                        f"step {step}/{args.steps}  loss {terms['total']:.3f}  "
+                        f"imit {terms['imitation']:.3f}  env {terms['environment']:.3f}  "
+                        f"{wall / 60:.1f} min",
+                        flush=True,
+                    )
+                if step % args.checkpoint_every == 0:
+                    save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
+                out_of_time = args.minutes is not None and wall > args.minutes * 60
+                if step >= args.steps or out_of_time:
+                    break
+            if args.minutes is not None and time.perf_counter() - t_start > args.minutes * 60:
+                break
+    info["steps"] = step
+    info["train_wall_s"] = round(time.perf_counter() - t_start, 1)
+    save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
+    save_checkpoint(out / "model.pt", model, raster, loss_cfg, info, step)
+    print(json.dumps({"weights": str(out / "model.pt"), **info}))
+    return out / "model.pt"
+
+
+def _argv(args: argparse.Namespace) -> list[str]:
+    parts = [
+        f"--preset {args.preset}",
+        f"--data {args.data}",
+        f"--out {args.out}",
+        f"--model {args.model}",
+        f"--steps {args.steps}",
+        f"--batch {args.batch}",
+        f"--lr {args.lr}",
+        f"--seed {args.seed}",
+    ]
+    if args.minutes is not None:
+        parts.append(f"--minutes {args.minutes}")
+    return parts
+
+
+def train_command(args: argparse.Namespace) -> int:
+    train(args)
+    return 0

@@ -1,0 +1,159 @@
+"""Throughput of `cosim run`: variations per minute at 1 and 2 local workers, and on Ray.
+
+    .venv/bin/python benchmarks/throughput.py [--variations 12] [--no-ray] [--json]
+
+The suite is `--variations` seeds of a 4x4 signalized grid with background traffic (60 s of
+warm-up, 20 s driven by the IDM agent: about 1.3 s of work each). Two rates per backend:
+end to end (starting the workers included) and steady (after every worker finished its first
+job: the rate a long suite approaches). Results of all backends are checked to be identical.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import statistics
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from cosim.execute import Job
+from cosim.parallel import LocalPool
+from cosim.paths import NETS_DIR
+from cosim.results import results_document, strip_timing
+from cosim.scenario import load_scenarios
+from cosim.suite import Runner, plan_jobs
+
+SUITE = """
+[[scenario]]
+name = "grid"
+net = "{nets}/grid_signalized.net.xml"
+agent = "idm"
+warmup_s = 60.0
+duration_s = 20.0
+ego = {{ from_edge = "W1_J01", to_edge = "J31_E1", depart_pos_m = 20.0, depart_speed_mps = 8.0 }}
+traffic = {{ route_files = ["{nets}/src/grid_signalized/grid_signalized.rou.xml"] }}
+vary = {{ seed = {seeds} }}
+"""
+
+
+@dataclass(frozen=True)
+class Timing:
+    backend: str
+    slots: int  # parallel workers / Ray CPUs
+    wall_s: float
+    record_times_s: tuple[float, ...]  # since the start, in arrival order
+    job_mean_s: float  # mean wall_time_s inside the workers
+    document: dict[str, Any]
+
+    @property
+    def per_minute(self) -> float:
+        return 60.0 * len(self.record_times_s) / self.wall_s
+
+    @property
+    def steady_per_minute(self) -> float:
+        """Records after each worker's first one, over the time they took."""
+        t = self.record_times_s
+        k = min(self.slots, len(t) - 1)
+        return 60.0 * (len(t) - k) / (t[-1] - t[k - 1])
+
+
+def run_timed(backend: str, slots: int, runner: Runner, jobs: list[Job]) -> Timing:
+    records: list[dict[str, Any]] = []
+    arrivals: list[float] = []
+    t0 = time.perf_counter()
+
+    def on_record(record: dict[str, Any]) -> None:
+        arrivals.append(time.perf_counter() - t0)
+        records.append(record)
+
+    runner(jobs, on_record)
+    wall_s = time.perf_counter() - t0
+    job_mean_s = statistics.fmean(r["wall_time_s"] for r in records)
+    doc = strip_timing(results_document(records, {}))
+    return Timing(backend, slots, wall_s, tuple(arrivals), job_mean_s, doc)
+
+
+def _jobs(suite: Path, out: Path) -> list[Job]:
+    return plan_jobs(load_scenarios(suite), None, out.resolve(), None)
+
+
+def run_ray(suite: Path, out: Path, slots: int) -> tuple[Timing, float]:
+    import ray
+
+    from cosim.ray_backend import RayRunner
+
+    t0 = time.perf_counter()
+    ray.init(num_cpus=slots, include_dashboard=False, log_to_driver=False)
+    init_s = time.perf_counter() - t0
+    try:
+        return run_timed("ray", slots, RayRunner(None, slots), _jobs(suite, out)), init_s
+    finally:
+        ray.shutdown()
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--variations", type=int, default=12)
+    parser.add_argument("--no-ray", action="store_true", help="local workers only")
+    parser.add_argument("--json", action="store_true", help="end with one JSON line")
+    args = parser.parse_args()
+    with tempfile.TemporaryDirectory(prefix="cosim_throughput_") as tmp:
+        root = Path(tmp)
+        suite = root / "suite.toml"
+        seeds = list(range(1, args.variations + 1))
+        suite.write_text(SUITE.format(nets=NETS_DIR.as_posix(), seeds=seeds))
+        timings = [
+            run_timed(f"local x{n}", n, LocalPool(n), _jobs(suite, root / f"w{n}")) for n in (1, 2)
+        ]
+        ray_init_s = None
+        if not args.no_ray:
+            ray_timing, ray_init_s = run_ray(suite, root / "ray", 2)
+            timings.append(ray_timing)
+    one, two = timings[0], timings[1]
+    identical = all(t.document == one.document for t in timings)
+    print(f"{args.variations} variations, {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}")
+    print(f"{'backend':<10} {'wall s':>8} {'var/min':>8} {'steady var/min':>15} {'job s':>7}")
+    for t in timings:
+        print(
+            f"{t.backend:<10} {t.wall_s:8.1f} {t.per_minute:8.1f} {t.steady_per_minute:15.1f}"
+            f" {t.job_mean_s:7.2f}"
+        )
+    summary: dict[str, Any] = {
+        "variations": args.variations,
+        "cpus": os.cpu_count(),
+        "per_minute": {t.backend: round(t.per_minute, 1) for t in timings},
+        "steady_per_minute": {t.backend: round(t.steady_per_minute, 1) for t in timings},
+        "speedup_2_workers": round(one.wall_s / two.wall_s, 2),
+        "steady_speedup_2_workers": round(two.steady_per_minute / one.steady_per_minute, 2),
+        "identical_results": identical,
+    }
+    print(
+        f"speed-up at 2 workers: {summary['speedup_2_workers']:.2f}x end to end, "
+        f"{summary['steady_speedup_2_workers']:.2f}x steady"
+    )
+    if ray_init_s is not None:
+        ray_t = timings[2]
+        overhead_s = (ray_t.wall_s - two.wall_s) / args.variations
+        steady_overhead_s = 60.0 / ray_t.steady_per_minute - 60.0 / two.steady_per_minute
+        summary |= {
+            "ray_init_s": round(ray_init_s, 2),
+            "ray_overhead_per_variation_s": round(overhead_s, 3),
+            "ray_steady_overhead_per_variation_s": round(steady_overhead_s, 3),
+        }
+        print(
+            f"ray: init {ray_init_s:.1f} s (not in its wall); overhead vs 2 local workers "
+            f"{overhead_s:+.3f} s/variation end to end, {steady_overhead_s:+.3f} s steady"
+        )
+    print(f"identical results across backends: {'yes' if identical else 'NO'}")
+    if args.json:
+        print(json.dumps(summary))
+    return 0 if identical else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())

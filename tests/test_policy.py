@@ -1,0 +1,187 @@
+"""The closed-loop ChauffeurNet policy: weights loading, decoding to the world, hard limits."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+import torch
+
+from agent import policy as policy_mod
+from agent.checkpoint import raster_config_for, save_checkpoint
+from agent.config import LossConfig, ModelConfig
+from agent.model import ChauffeurNet
+from agent.policy import (
+    ChauffeurNetPolicy,
+    clamp_to_corridor,
+    infer_sampled,
+    limit_speed,
+    world_from_prediction,
+)
+from conftest import net, variations_from
+from cosim.history import History
+from cosim.policy import Observation, ScenarioContext
+from cosim.raster.transform import apply, raster_from_world
+from cosim.roadmap import RoadMap
+from cosim.route import resolve_route
+from cosim.runner import ClosedLoop
+from cosim.world import Actors, EgoState, LightStates
+
+STRAIGHT = f"""
+[[scenario]]
+name = "straight"
+net = "{net("straight_road")}"
+duration_s = 3
+ego = {{ edges = ["road"], depart_pos_m = 20, depart_speed_mps = 8 }}
+"""
+
+
+@pytest.fixture(scope="module")
+def weights(tmp_path_factory) -> str:
+    torch.manual_seed(0)
+    cfg = ModelConfig.default()
+    path = tmp_path_factory.mktemp("weights") / "random.pt"
+    save_checkpoint(path, ChauffeurNet(cfg), raster_config_for(cfg), LossConfig(), {"test": 1})
+    return str(path)
+
+
+@pytest.fixture(scope="module")
+def road():
+    roadmap = RoadMap.load(net("straight_road"))
+    return roadmap, resolve_route(roadmap, edges=["road"])
+
+
+def _context(road, seed: int = 0, **agent_options) -> ScenarioContext:
+    roadmap, route = road
+    return ScenarioContext(
+        "t", roadmap, route, seed, {"ego_length_m": 4.5, "agent_options": agent_options}
+    )
+
+
+def _observations(road, n: int = 4) -> list[Observation]:
+    """A few ticks of an ego driving the route at 8 m/s on an empty road."""
+    _, route = road
+    cfg = raster_config_for(ModelConfig.default())
+    history, out = History(cfg), []
+    for k in range(n):
+        s = 20.0 + 1.6 * k
+        ego = EgoState(route.point_at(s), route.heading_at(s), 8.0)
+        history.push_parts(0.2 * k, Actors.empty(), LightStates(), ego)
+        out.append(Observation(None, ego, history.copy()))
+    return out
+
+
+def test_drives_a_short_closed_loop_scenario(weights, tmp_path):
+    variation = variations_from(STRAIGHT, tmp_path)[0]
+    policy = ChauffeurNetPolicy.from_weights(weights)
+    episode = ClosedLoop(variation, policy, tmp_path / "run").run()
+    assert episode.ended_by in ("duration", "route_complete", "ego_lost")
+    assert len(episode.log.ticks) >= 2
+    assert torch.get_num_threads() == 2  # the default thread option was applied
+
+
+@pytest.mark.parametrize("heading_rad", [0.0, 0.7, math.pi / 2, -2.5, math.pi])
+def test_waypoint_25_px_above_the_ego_is_10_m_ahead(heading_rad):
+    cfg = raster_config_for(ModelConfig.default())
+    assert cfg.m_per_px == 0.4
+    u0, v0 = cfg.ego_px
+    ego_xy = np.array([312.5, -41.0])
+    px = np.array([[u0, v0 - 25.0], [u0 + 5.0, v0]])  # ahead; 2 m to the right
+    xy, hd = world_from_prediction(px, np.array([0.0, 0.3]), ego_xy, heading_rad, cfg)
+    forward = np.array([math.cos(heading_rad), math.sin(heading_rad)])
+    right = np.array([math.sin(heading_rad), -math.cos(heading_rad)])
+    np.testing.assert_allclose(xy[0], ego_xy + 10.0 * forward, atol=1e-9)
+    np.testing.assert_allclose(xy[1], ego_xy + 2.0 * right, atol=1e-9)
+    assert math.isclose(math.remainder(hd[0] - heading_rad, 2 * math.pi), 0.0, abs_tol=1e-12)
+    assert math.isclose(math.remainder(hd[1] - heading_rad - 0.3, 2 * math.pi), 0, abs_tol=1e-12)
+    # and it inverts the transform the frame was drawn with
+    back = apply(raster_from_world(ego_xy, heading_rad, cfg), xy)
+    np.testing.assert_allclose(back, px, atol=1e-9)
+
+
+def test_limit_speed_clips_an_over_fast_trajectory_along_its_path(road):
+    _, route = road
+    limit = route.speed_limit_at(30.0)
+    ego = EgoState(route.point_at(20.0), route.heading_at(20.0), 8.0)
+    heading = route.heading_at(20.0)
+    forward = np.array([math.cos(heading), math.sin(heading)])
+    fast = ego.xy_m + np.outer(6.0 * np.arange(1, 11), forward)  # 30 m/s
+    xy, speed = limit_speed(fast, np.full(10, 30.0), ego.xy_m, route, 0.2)
+    steps = np.linalg.norm(np.diff(np.vstack([ego.xy_m, xy]), axis=0), axis=1)
+    np.testing.assert_allclose(steps, (limit + 0.5) * 0.2, rtol=1e-9)
+    lateral = np.abs((xy - ego.xy_m) @ np.array([-forward[1], forward[0]]))
+    assert lateral.max() < 1e-9  # still on the original path
+    assert speed.max() == pytest.approx(limit + 0.5)
+
+    slow = ego.xy_m + np.outer(1.0 * np.arange(1, 11), forward)  # 5 m/s: untouched
+    xy_slow, speed_slow = limit_speed(slow, np.full(10, 5.0), ego.xy_m, route, 0.2)
+    np.testing.assert_allclose(xy_slow, slow, atol=1e-9)
+    np.testing.assert_allclose(speed_slow, 5.0)
+
+
+def test_corridor_pulls_an_off_corridor_waypoint_back(road):
+    _, route = road
+    heading = route.heading_at(50.0)
+    left = np.array([-math.sin(heading), math.cos(heading)])
+    centre = np.array([route.point_at(s) for s in (40.0, 45.0, 50.0)])
+    xy = centre + np.outer([0.5, 4.0, -7.0], left)
+    out = clamp_to_corridor(xy, route, corridor_m=2.0)
+    np.testing.assert_allclose(out[0], xy[0])  # inside: unchanged
+    np.testing.assert_allclose(out[1], centre[1] + 2.0 * left, atol=1e-9)
+    np.testing.assert_allclose(out[2], centre[2] - 2.0 * left, atol=1e-9)
+
+
+def test_hard_limits_hold_on_the_model_output(weights, road):
+    _, route = road
+    policy = ChauffeurNetPolicy.from_weights(weights)
+    policy.reset(_context(road, limit_speed=True, corridor_m=1.5))
+    for obs in _observations(road):
+        traj = policy.act(obs)
+        traj.validate()
+        steps = np.linalg.norm(np.diff(np.vstack([obs.ego.xy_m, traj.xy_m]), axis=0), axis=1)
+        limits = np.array([route.speed_limit_at(route.project(p)[0]) for p in traj.xy_m])
+        assert np.all(steps <= (limits + 0.5) * 0.2 + 1e-9)
+        lateral = np.array([route.project(p)[1] for p in traj.xy_m])
+        # speed clipping slides along segments between corridor points: still inside
+        assert np.all(np.abs(lateral) <= 1.5 + 1e-6)
+
+
+def test_sampled_unroll_matches_infer_with_the_arg_max(weights):
+    policy = ChauffeurNetPolicy.from_weights(weights)
+    frame = torch.randint(0, 256, (1, 17, 200, 200), dtype=torch.uint8)
+    out = policy.model.infer(frame)
+    wp, heading, speed = infer_sampled(policy.model, frame, None)
+    torch.testing.assert_close(wp, out.waypoints_px)
+    torch.testing.assert_close(heading, out.heading)
+    torch.testing.assert_close(speed, out.speed)
+
+
+def test_sample_speed_is_deterministic_for_a_seed(weights, road):
+    def run(seed: int, sample: bool) -> np.ndarray:
+        policy = ChauffeurNetPolicy.from_weights(weights)
+        policy.reset(_context(road, seed=seed, sample_speed=sample, threads=1))
+        return np.stack([policy.act(obs).xy_m for obs in _observations(road)])
+
+    a, b = run(3, True), run(3, True)
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a, run(4, True))
+    assert not np.array_equal(a, run(3, False))  # the draw is not the arg-max
+    assert torch.get_num_threads() == 1
+
+
+def test_unknown_agent_option_is_an_error(weights, road):
+    policy = ChauffeurNetPolicy.from_weights(weights)
+    with pytest.raises(ValueError, match="limit_sped"):
+        policy.reset(_context(road, limit_sped=True))
+
+
+def test_missing_shipped_weights_name_the_path_and_the_command(tmp_path, monkeypatch):
+    missing = tmp_path / "weights" / "default.pt"
+    monkeypatch.setattr(policy_mod, "DEFAULT_WEIGHTS", missing)
+    with pytest.raises(FileNotFoundError) as err:
+        ChauffeurNetPolicy.from_weights(None)
+    assert str(missing) in str(err.value)
+    assert "cosim train" in str(err.value)
+    with pytest.raises(FileNotFoundError, match="nowhere.pt"):
+        ChauffeurNetPolicy.from_weights(str(tmp_path / "nowhere.pt"))
