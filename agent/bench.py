@@ -8,12 +8,14 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import tempfile
 import time
 from collections.abc import Callable
 from dataclasses import replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -21,10 +23,15 @@ import torch
 from agent.checkpoint import raster_config_for
 from agent.config import ModelConfig
 from agent.model import ChauffeurNet, area_pool
+from cosim.episode import EpisodeLog
 from cosim.history import History
 from cosim.policy import Observation, ScenarioContext
 from cosim.world import EgoState, Snapshot
 
+if TYPE_CHECKING:
+    from agent.policy import ChauffeurNetPolicy
+
+Frame = tuple[Snapshot, EgoState, History]  # what the runner hands a policy at one tick
 POLICY_TICKS = 40  # closed-loop ticks of the dense scene whose histories the policy is timed on
 
 
@@ -74,7 +81,7 @@ def bench_model(config: ModelConfig, threads: int = 2, repeats: int = 20) -> dic
         torch.set_num_threads(previous_threads)
 
 
-def _scene_histories(ticks: int) -> tuple[object, list[tuple[Snapshot, EgoState, History]]]:
+def _scene_histories(ticks: int) -> tuple[EpisodeLog, list[Frame]]:
     """The dense benchmark scene driven by idm for `ticks` ticks: its log and, per tick, the
     snapshot, ego and a copy of the history the runner would hand a policy."""
     from cosim.agents import AgentSpec, make_policy
@@ -100,7 +107,9 @@ def _scene_histories(ticks: int) -> tuple[object, list[tuple[Snapshot, EgoState,
     return episode.log, out
 
 
-def _policy_times(policy, log, frames, threads: int, repeats: int = 2) -> dict[str, float]:
+def _policy_times(
+    policy: ChauffeurNetPolicy, log: EpisodeLog, frames: list[Frame], threads: int, repeats: int = 2
+) -> dict[str, float]:
     """Median and spread (ms) of policy.act per tick and of its render / infer / decode parts."""
     policy.reset(
         ScenarioContext(
@@ -179,6 +188,9 @@ def bench_model_command(threads: int = 2, ticks: int = POLICY_TICKS) -> dict:
     }
     result.update(on_n)
     result["one_thread"] = on_1
+    # Figures from a busy machine mean little: say how busy it was.
+    result["load_average_1min"] = round(os.getloadavg()[0], 2)
+    result["cpu_count"] = os.cpu_count()
     return result
 
 

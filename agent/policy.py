@@ -198,7 +198,9 @@ class ChauffeurNetPolicy:
             if path is None:
                 raise FileNotFoundError(
                     f"no shipped ChauffeurNet weights at {weights}: produce them with "
-                    f"`cosim train ...` (writing {weights}), or name a file: chauffeurnet:PATH"
+                    f"`cosim train --data DATA --out RUN` and copy RUN/model.pt and "
+                    f"RUN/model.json to {weights} and {weights.with_suffix('.json')}; "
+                    f"or name a file: --agent chauffeurnet:PATH"
                 )
             raise FileNotFoundError(f"ChauffeurNet weights not found: {weights}")
         model, raster, _meta = load_model(weights)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import math
 import time
 from pathlib import Path
 
@@ -36,6 +37,12 @@ LOG_COLUMNS = (
 )
 
 
+def cosine_lr(step: int, steps: int, lr: float, floor: float = 0.05) -> float:
+    """Cosine decay from lr to floor * lr over `steps` (a pure function of the step: resumable)."""
+    t = min(step / max(steps, 1), 1.0)
+    return lr * (floor + (1.0 - floor) * 0.5 * (1.0 + math.cos(math.pi * t)))
+
+
 def _loader(dataset: ChauffeurDataset, batch: int, workers: int, seed: int) -> DataLoader:
     return DataLoader(
         dataset,
@@ -57,9 +64,6 @@ def train(args: argparse.Namespace) -> Path:
     raster = raster_config_for(model_cfg)
     model = ChauffeurNet(model_cfg)
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
-    schedule = torch.optim.lr_scheduler.CosineAnnealingLR(
-        optimizer, T_max=max(args.steps, 1), eta_min=args.lr * 0.05
-    )
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     step = 0
@@ -68,8 +72,6 @@ def train(args: argparse.Namespace) -> Path:
         model.load_state_dict(state["model"])
         optimizer.load_state_dict(state["optimizer"])
         step = int(state["step"])
-        for _ in range(step):
-            schedule.step()
     store = EpisodeStore(args.data, "train", raster)
     dataset = ChauffeurDataset(store, loss_cfg, args.seed, length=args.batch * 50)
     generator = torch.Generator().manual_seed(args.seed + step)
@@ -104,14 +106,16 @@ def train(args: argparse.Namespace) -> Path:
                 loss.backward()
                 torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
                 optimizer.step()
-                schedule.step()
                 step += 1
+                lr = cosine_lr(step, args.steps, args.lr)
+                for group in optimizer.param_groups:
+                    group["lr"] = lr
                 wall = time.perf_counter() - t_start
                 writer.writerow(
                     {
                         "step": step,
                         "wall_s": round(wall, 2),
-                        "lr": schedule.get_last_lr()[0],
+                        "lr": lr,
                         **terms,
                     }
                 )

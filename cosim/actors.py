@@ -36,13 +36,13 @@ def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route
             heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
             left = np.array([-math.sin(heading), math.cos(heading)])
             centre = point_at_s(lane.centerline_m, lane.s_m, s) + actor.lateral_m * left
-            session.add_parked_vehicle(
+            session.actors.add_parked_vehicle(
                 actor_id, edge, actor.lane, s, centre, heading, actor.length_m, actor.width_m
             )
         elif actor.kind == "slow_vehicle":
             edges = actor.edges or route.remaining_edges(actor.edge) or (actor.edge,)
             _lane(roadmap, edges[0], actor.lane, actor_id)
-            session.add_constant_speed_vehicle(
+            session.actors.add_constant_speed_vehicle(
                 actor_id, tuple(edges), actor.lane, actor.pos_m, actor.speed_mps
             )
         elif actor.kind == "crossing_pedestrian":
@@ -52,11 +52,16 @@ def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route
             heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
             left = np.array([-math.sin(heading), math.cos(heading)])
             centre = point_at_s(lane.centerline_m, lane.s_m, s)
-            session.add_crossing_pedestrian(
-                actor_id, edge, centre + actor.lateral_m * left, centre + actor.to_lateral_m * left,
-                actor.depart_s, actor.speed_mps or 1.2)
+            session.actors.add_crossing_pedestrian(
+                actor_id,
+                edge,
+                centre + actor.lateral_m * left,
+                centre + actor.to_lateral_m * left,
+                actor.depart_s,
+                actor.speed_mps or 1.2,
+            )
         elif actor.kind == "pedestrian":
-            session.add_pedestrian(
+            session.actors.add_pedestrian(
                 actor_id,
                 actor.from_edge,
                 actor.to_edge,

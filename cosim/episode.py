@@ -47,7 +47,7 @@ class EgoDimensions:
 
 @dataclass
 class EpisodeLog:
-    """A whole episode, tick 0 first. `ticks[i].time_s == i * tick_s` measured from ego insertion."""
+    """A whole episode, tick 0 first: `ticks[i].time_s == i * tick_s` from the ego's insertion."""
 
     scenario_name: str
     roadmap: RoadMap

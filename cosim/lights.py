@@ -49,7 +49,7 @@ class LightsController:
         self.session = session
         self.tick_s = tick_s
         self.rng = random.Random(seed)
-        self.ids = [t for t in session.light_ids() if not cfg.only or t in cfg.only]
+        self.ids = [t for t in session.signals.ids() if not cfg.only or t in cfg.only]
         self._programs: dict[str, list[tuple[float, str]]] = {}
         self._dilemma_done: set[str] = set()
         self._held_until: dict[str, float] = {}
@@ -60,11 +60,11 @@ class LightsController:
         for tls in self.ids:
             if cfg.mode != "program":
                 letter = {"blinking": "o", "off": "O", "all_red": "r"}[cfg.mode]
-                self.session.set_light_state(tls, letter * len(self.session.light_state(tls)))
+                self.session.signals.set_state(tls, letter * len(self.session.signals.state(tls)))
                 continue
-            program = stressed_program(self.session.light_program(tls), cfg)
+            program = stressed_program(self.session.signals.program(tls), cfg)
             self._programs[tls] = program
-            self.session.set_light_program(tls, program, offset_s=cfg.offset_s)
+            self.session.signals.set_program(tls, program, offset_s=cfg.offset_s)
 
     def on_tick(self, time_s: float, tick: int, next_light: tuple[str, float] | None) -> None:
         """Call every tick; next_light is (tls id, the ego's time to its stop line in s)."""
@@ -77,8 +77,9 @@ class LightsController:
                 if tls in self._held_until:
                     continue
                 program = self._programs[tls]
-                self.session.set_light_program(
-                    tls, program, offset_s=self.rng.uniform(0, sum(d for d, _ in program)))
+                self.session.signals.set_program(
+                    tls, program, offset_s=self.rng.uniform(0, sum(d for d, _ in program))
+                )
         self._dilemma(time_s, next_light)
 
     def _dilemma(self, time_s: float, next_light: tuple[str, float] | None) -> None:
@@ -86,22 +87,26 @@ class LightsController:
         for tls, until in list(self._amber_until.items()):
             if time_s >= until:
                 del self._amber_until[tls]
-                self.session.set_light_state(tls, "r" * len(self.session.light_state(tls)))
+                self.session.signals.set_state(tls, "r" * len(self.session.signals.state(tls)))
         for tls, until in list(self._held_until.items()):
             if time_s >= until:
                 del self._held_until[tls]
-                self.session.set_light_program(tls, self._programs[tls])
+                self.session.signals.set_program(tls, self._programs[tls])
         if d is None or next_light is None:
             return
         tls, time_to_line_s = next_light
-        if tls in self._dilemma_done or tls not in self._programs or time_to_line_s > d.time_to_line_s:
+        if (
+            tls in self._dilemma_done
+            or tls not in self._programs
+            or time_to_line_s > d.time_to_line_s
+        ):
             return
         self._dilemma_done.add(tls)
-        state = self.session.light_state(tls)
+        state = self.session.signals.state(tls)
         if d.state == "y":
             turned = "".join("y" if c in "Gg" else c for c in state)
             self._amber_until[tls] = time_s + DILEMMA_AMBER_S
         else:
             turned = "r" * len(state)
-        self.session.set_light_state(tls, turned)
+        self.session.signals.set_state(tls, turned)
         self._held_until[tls] = time_s + DILEMMA_AMBER_S + DILEMMA_RED_HOLD_S

@@ -29,6 +29,7 @@ from multiprocessing.process import BaseProcess
 from typing import Any
 
 from cosim.execute import Job, error_record
+from cosim.tomlschema import ConfigError
 
 FAULT_ENV = "COSIM_FAULT_INJECT"
 FAULTS = ("segv", "hang", "raise")
@@ -62,7 +63,7 @@ def parse_faults(text: str | None) -> dict[str, str]:
     for part in filter(None, (p.strip() for p in (text or "").split(","))):
         name, sep, kind = part.rpartition("=")
         if not sep or not name or kind not in FAULTS:
-            raise ValueError(f"{FAULT_ENV}: expected 'variation=segv|hang|raise', got {part!r}")
+            raise ConfigError(f"{FAULT_ENV}: expected 'variation=segv|hang|raise', got {part!r}")
         faults[name] = kind
     return faults
 
@@ -130,7 +131,12 @@ def warm_up() -> None:
 
 
 def _worker_main(conn: Connection, parent_pid: int, threads: int) -> None:
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the parent, which stops us
+    # Its own session: terminal signals (Ctrl-C, Ctrl-Z, hang-up) reach only the parent, which
+    # stops the workers; and with autogroup scheduling each worker gets a CPU share of its own,
+    # as a separate program (or a Ray worker) would, instead of all of them sharing one.
+    with contextlib.suppress(OSError):
+        os.setsid()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     _die_with_parent(parent_pid)
     for name in _THREAD_VARS:  # N workers x N math threads would oversubscribe the CPUs
         os.environ.setdefault(name, str(threads))

@@ -10,10 +10,11 @@ from __future__ import annotations
 import copy
 import itertools
 import re
-import tomllib
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
+
+import tomllib
 
 from cosim.tomlschema import ConfigError, Where, check_partial, from_table
 

@@ -149,6 +149,22 @@ def _baseline_kept_aside(baseline: Path | None, out: Path) -> Path | None:
     return kept
 
 
+def _prior_records(
+    jobs: list[Job], keys: dict[tuple[str, str], str], resume: bool
+) -> dict[tuple[str, str], dict[str, Any]]:
+    """--resume: the reusable records by (name, agent). The others' files are removed, so that
+    the records folder only ever holds this run's."""
+    done = {}
+    for job in jobs:
+        name_agent = (job.variation.name, job.agent.label)
+        reused = reusable_record(job, keys[name_agent]) if resume else None
+        if reused is not None:
+            done[name_agent] = reused
+        else:
+            record_path(job).unlink(missing_ok=True)
+    return done
+
+
 def print_summary(records: list[dict[str, Any]], console: Console) -> None:
     table = Table(title="cosim results")
     for col in ("variation", "agent", "outcome", "expected", "progress m", "notes"):
@@ -187,14 +203,7 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
     }
     digests: dict[Path, str] = {}
     keys = {(j.variation.name, j.agent.label): job_key(j, digests) for j in jobs}
-    done: dict[tuple[str, str], dict[str, Any]] = {}
-    for job in jobs:
-        name_agent = (job.variation.name, job.agent.label)
-        reused = reusable_record(job, keys[name_agent]) if getattr(args, "resume", False) else None
-        if reused is not None:
-            done[name_agent] = reused
-        else:
-            record_path(job).unlink(missing_ok=True)  # a record on disk is always this run's
+    done = _prior_records(jobs, keys, resume=getattr(args, "resume", False))
     todo = [j for j in jobs if (j.variation.name, j.agent.label) not in done]
     by_name_agent = {(j.variation.name, j.agent.label): j for j in todo}
     write_results(args.out, list(done.values()), header)

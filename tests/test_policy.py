@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 import torch
+from conftest import net, variations_from
 
 from agent import policy as policy_mod
 from agent.checkpoint import raster_config_for, save_checkpoint
@@ -19,8 +21,8 @@ from agent.policy import (
     limit_speed,
     world_from_prediction,
 )
-from conftest import net, variations_from
 from cosim.history import History
+from cosim.metrics import evaluate
 from cosim.policy import Observation, ScenarioContext
 from cosim.raster.transform import apply, raster_from_world
 from cosim.roadmap import RoadMap
@@ -44,6 +46,14 @@ def weights(tmp_path_factory) -> str:
     path = tmp_path_factory.mktemp("weights") / "random.pt"
     save_checkpoint(path, ChauffeurNet(cfg), raster_config_for(cfg), LossConfig(), {"test": 1})
     return str(path)
+
+
+@pytest.fixture
+def one_thread():
+    previous = torch.get_num_threads()
+    torch.set_num_threads(1)  # a second thread only waits when the machine is shared
+    yield
+    torch.set_num_threads(previous)
 
 
 @pytest.fixture(scope="module")
@@ -74,11 +84,16 @@ def _observations(road, n: int = 4) -> list[Observation]:
 
 def test_drives_a_short_closed_loop_scenario(weights, tmp_path):
     variation = variations_from(STRAIGHT, tmp_path)[0]
+    # the scenario's agent_options reach the policy (one thread: the machine may be shared)
+    scenario = replace(variation.scenario, agent_options={"threads": 1, "limit_speed": True})
     policy = ChauffeurNetPolicy.from_weights(weights)
-    episode = ClosedLoop(variation, policy, tmp_path / "run").run()
+    episode = ClosedLoop(replace(variation, scenario=scenario), policy, tmp_path / "run").run()
     assert episode.ended_by in ("duration", "route_complete", "ego_lost")
     assert len(episode.log.ticks) >= 2
-    assert torch.get_num_threads() == 2  # the default thread option was applied
+    assert evaluate(episode.log).outcome != "error"
+    assert policy.options.limit_speed and torch.get_num_threads() == 1
+    limit = episode.log.route.speed_limit_at(0.0)
+    assert max(t.ego.speed_mps for t in episode.log.ticks) <= max(8.0, limit + 0.5) + 0.5
 
 
 @pytest.mark.parametrize("heading_rad", [0.0, 0.7, math.pi / 2, -2.5, math.pi])
@@ -135,7 +150,7 @@ def test_corridor_pulls_an_off_corridor_waypoint_back(road):
 def test_hard_limits_hold_on_the_model_output(weights, road):
     _, route = road
     policy = ChauffeurNetPolicy.from_weights(weights)
-    policy.reset(_context(road, limit_speed=True, corridor_m=1.5))
+    policy.reset(_context(road, limit_speed=True, corridor_m=1.5, threads=1))
     for obs in _observations(road):
         traj = policy.act(obs)
         traj.validate()
@@ -147,7 +162,7 @@ def test_hard_limits_hold_on_the_model_output(weights, road):
         assert np.all(np.abs(lateral) <= 1.5 + 1e-6)
 
 
-def test_sampled_unroll_matches_infer_with_the_arg_max(weights):
+def test_sampled_unroll_matches_infer_with_the_arg_max(weights, one_thread):
     policy = ChauffeurNetPolicy.from_weights(weights)
     frame = torch.randint(0, 256, (1, 17, 200, 200), dtype=torch.uint8)
     out = policy.model.infer(frame)
@@ -170,8 +185,11 @@ def test_sample_speed_is_deterministic_for_a_seed(weights, road):
     assert torch.get_num_threads() == 1
 
 
-def test_unknown_agent_option_is_an_error(weights, road):
+def test_options_default_to_two_threads_and_reject_unknown_keys(weights, road):
     policy = ChauffeurNetPolicy.from_weights(weights)
+    policy.reset(_context(road))
+    assert torch.get_num_threads() == 2
+    assert not (policy.options.sample_speed or policy.options.limit_speed)
     with pytest.raises(ValueError, match="limit_sped"):
         policy.reset(_context(road, limit_sped=True))
 

@@ -119,7 +119,8 @@ class IdmAgent:
             # Amber, or a signal it cannot read ("?"): stop if that is comfortable.
             if letter in ("y", "?") and v * v / (2 * p.comfort_decel_mps2) <= dist:
                 return gap
-            sign = link.is_stop_sign and "stop_signs" not in self._context.options.get("ablation", ())
+            ablated = "stop_signs" in self._context.options.get("ablation", ())
+            sign = link.is_stop_sign and not ablated
             if (sign or letter in YIELD_STOP_LETTERS) and idx not in self._stop_served:
                 if dist < p.stop_line_margin_m + 2.0 and v < 0.1:
                     since = (

@@ -1,4 +1,6 @@
-"""The SUMO session: the only module that imports libsumo.
+"""The SUMO session: life cycle, the ego, stepping and snapshots.
+
+The session package is the only place that imports libsumo.
 
 One simulation per process (libsumo holds a single global simulation). The session starts SUMO
 with safe options, inserts the ego and scripted actors, moves the ego where the harness says,
@@ -7,6 +9,7 @@ reads snapshots, and always closes, whatever happens.
 
 from __future__ import annotations
 
+import contextlib
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -16,8 +19,11 @@ import numpy as np
 
 from cosim.episode import SumoHealth
 from cosim.geometry import compass_deg_from_heading_rad, heading_rad_from_compass_deg
+from cosim.session.errors import SessionError
+from cosim.session.scripted import ScriptedActors
+from cosim.session.signals import SignalControl
 from cosim.sumo_home import sumo_binary
-from cosim.world import Actors, ActorKind, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 EGO_ID = "ego"
 EGO_TYPE_ID = "cosim_ego"
@@ -26,10 +32,6 @@ _LOST = (
     -1e9
 )  # libsumo answers -1073741824 for an unknown vehicle's getters: anything below is "lost"
 _CYCLIST_CLASSES = {"bicycle", "moped", "motorcycle"}
-
-
-class SessionError(RuntimeError):
-    """SUMO refused to start or failed mid-run; the message names the cause from SUMO's log."""
 
 
 @dataclass(frozen=True)
@@ -64,18 +66,6 @@ def sumo_version() -> str:
     return ".".join(str(p) for p in libsumo.getVersion()[1:2]) or str(libsumo.getVersion())
 
 
-@dataclass(frozen=True)
-class _Walker:
-    """A scripted pedestrian crossing in a straight line, moved by the session every step."""
-
-    person_id: str
-    edge: str
-    start_xy_m: np.ndarray
-    end_xy_m: np.ndarray
-    depart_s: float
-    speed_mps: float
-
-
 class Session:
     """A running SUMO simulation. Use as a context manager so it closes on every exit path."""
 
@@ -84,9 +74,9 @@ class Session:
         self.command: list[str] = []
         self._running = False
         self._static: dict[str, tuple[float, float, int]] = {}  # id -> (length, width, kind)
-        self._parked: set[str] = set()
         self._ego_route: tuple[str, ...] = ()
-        self._walkers: list[_Walker] = []
+        self.actors = ScriptedActors()
+        self.signals = SignalControl()
 
     # ---- life cycle -------------------------------------------------------------------
     def build_command(self) -> list[str]:
@@ -142,10 +132,9 @@ class Session:
     def close(self) -> None:
         if self._running:
             self._running = False
-            try:
+            # Closing must never mask the error that brought us here.
+            with contextlib.suppress(Exception):
                 libsumo.close()
-            except Exception:  # noqa: BLE001 - closing must never mask the original error
-                pass
 
     def __enter__(self) -> Session:
         self.start()
@@ -240,10 +229,9 @@ class Session:
             list(libsumo.vehicle.getRoute(EGO_ID)[libsumo.vehicle.getRouteIndex(EGO_ID) :])
             != remaining
         ):
-            try:
+            # SUMO refuses while the ego sits where it sees no connection: retried next tick.
+            with contextlib.suppress(libsumo.TraCIException):
                 libsumo.vehicle.setRoute(EGO_ID, remaining)
-            except libsumo.TraCIException:
-                pass  # SUMO refuses when the ego sits on an edge it considers unconnected; retry next tick
 
     def _ego_exists(self) -> bool:
         return EGO_ID in libsumo.vehicle.getIDList()
@@ -267,7 +255,7 @@ class Session:
 
     # ---- stepping and reading ---------------------------------------------------------
     def step(self) -> SumoHealth:
-        self._move_walkers()
+        self.actors.move_walkers()
         try:
             libsumo.simulationStep()
         except libsumo.TraCIException as exc:
@@ -333,7 +321,7 @@ class Session:
         length, width = static[:, 0], static[:, 1]
         # SUMO's position is the front bumper; the harness's pose is the box centre.
         xy = front - 0.5 * length[:, None] * np.stack([np.cos(heading), np.sin(heading)], axis=1)
-        parked = np.array([i in self._parked for i in ids], dtype=bool)
+        parked = np.array([i in self.actors.parked for i in ids], dtype=bool)
         heading = np.arctan2(np.sin(heading), np.cos(heading))
         return Actors(ids, static[:, 2].astype(np.int8), xy, heading, speed, length, width, parked)
 
@@ -357,183 +345,3 @@ class Session:
         return SumoEgoView(
             True, centre, libsumo.vehicle.getLaneID(EGO_ID), libsumo.vehicle.getSpeed(EGO_ID)
         )
-
-    # ---- scripted actors --------------------------------------------------------------
-    def add_parked_vehicle(
-        self,
-        actor_id: str,
-        edge: str,
-        lane_index: int,
-        pos_m: float,
-        centre_xy_m: np.ndarray,
-        heading_rad: float,
-        length_m: float = 4.5,
-        width_m: float = 1.8,
-    ) -> None:
-        """A stationary car at an exact pose (e.g. on the shoulder), kept ON its lane.
-
-        (A `parking` stop would take it off the lane and followers would drive through it.)
-        """
-        type_id = f"{actor_id}_type"
-        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
-        libsumo.vehicletype.setLength(type_id, length_m)
-        libsumo.vehicletype.setWidth(type_id, width_m)
-        route_id = f"{actor_id}_route"
-        libsumo.route.add(route_id, [edge])
-        # departPos is the front bumper: put the box centre at pos_m.
-        libsumo.vehicle.add(
-            actor_id,
-            route_id,
-            typeID=type_id,
-            depart="now",
-            departLane=str(lane_index),
-            departPos=f"{pos_m + length_m / 2}",
-            departSpeed="0",
-        )
-        libsumo.vehicle.setSpeedMode(actor_id, 0)
-        libsumo.vehicle.setLaneChangeMode(actor_id, 0)
-        libsumo.vehicle.setSpeed(actor_id, 0.0)
-        front = np.asarray(centre_xy_m) + 0.5 * length_m * np.array(
-            [math.cos(heading_rad), math.sin(heading_rad)]
-        )
-        libsumo.vehicle.moveToXY(
-            actor_id,
-            edge,
-            lane_index,
-            float(front[0]),
-            float(front[1]),
-            compass_deg_from_heading_rad(heading_rad),
-            3,
-        )
-        self._parked.add(actor_id)
-
-    def add_constant_speed_vehicle(
-        self,
-        actor_id: str,
-        edges: tuple[str, ...],
-        lane_index: int,
-        pos_m: float,
-        speed_mps: float,
-    ) -> None:
-        """A lead car that holds one speed: no speed deviation, no driver imperfection."""
-        type_id = f"{actor_id}_type"
-        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
-        libsumo.vehicletype.setSpeedDeviation(type_id, 0.0)
-        libsumo.vehicletype.setImperfection(type_id, 0.0)
-        route_id = f"{actor_id}_route"
-        libsumo.route.add(route_id, list(edges))
-        libsumo.vehicle.add(
-            actor_id,
-            route_id,
-            typeID=type_id,
-            depart="now",
-            departLane=str(lane_index),
-            departPos=f"{pos_m + 2.5}",
-            departSpeed=f"{speed_mps}",
-        )
-        libsumo.vehicle.setLaneChangeMode(actor_id, 0)
-        libsumo.vehicle.setMaxSpeed(actor_id, max(speed_mps, 0.01))
-        libsumo.vehicle.setSpeed(actor_id, speed_mps)
-
-    def add_pedestrian(
-        self,
-        actor_id: str,
-        from_edge: str,
-        to_edge: str,
-        pos_m: float,
-        depart_s: float,
-        speed_mps: float = 1.2,
-    ) -> None:
-        """A person who walks from one edge to another, routed by SUMO over crossings."""
-        libsumo.person.add(actor_id, from_edge, pos_m, depart=depart_s)
-        stages = libsumo.simulation.findIntermodalRoute(from_edge, to_edge, modes="")
-        if not stages:
-            raise SessionError(f"pedestrian {actor_id}: no walking route {from_edge} -> {to_edge}")
-        for stage in stages:
-            libsumo.person.appendStage(actor_id, stage)
-        libsumo.person.setSpeed(actor_id, speed_mps)
-
-    def add_crossing_pedestrian(
-        self, actor_id: str, edge: str, start_xy_m: np.ndarray, end_xy_m: np.ndarray,
-        depart_s: float, speed_mps: float,
-    ) -> None:
-        """A person who waits at start_xy_m, then walks straight to end_xy_m from depart_s on.
-
-        Scripted (moved every step), so the crossing happens exactly when and where the
-        scenario says, whatever SUMO's pedestrian model would decide.
-        """
-        libsumo.person.add(actor_id, edge, 0.0, depart=libsumo.simulation.getTime())
-        libsumo.person.appendWaitingStage(actor_id, 1e6)
-        heading = math.atan2(*(np.subtract(end_xy_m, start_xy_m)[::-1]))
-        libsumo.person.moveToXY(actor_id, edge, float(start_xy_m[0]), float(start_xy_m[1]),
-                                compass_deg_from_heading_rad(heading), 2)
-        self._walkers.append(_Walker(actor_id, edge, np.asarray(start_xy_m, float),
-                                     np.asarray(end_xy_m, float), depart_s, speed_mps))
-
-    def _move_walkers(self) -> None:
-        t = libsumo.simulation.getTime()
-        for w in self._walkers:
-            delta = w.end_xy_m - w.start_xy_m
-            length = float(np.hypot(*delta))
-            walked = min(max(t - w.depart_s, 0.0) * w.speed_mps, length)
-            xy = w.start_xy_m + delta * (walked / length if length > 0 else 0.0)
-            heading = math.atan2(delta[1], delta[0])
-            libsumo.person.moveToXY(w.person_id, w.edge, float(xy[0]), float(xy[1]),
-                                    compass_deg_from_heading_rad(heading), 2)
-
-    # ---- traffic lights -----------------------------------------------------------------
-    def light_ids(self) -> tuple[str, ...]:
-        return tuple(libsumo.trafficlight.getIDList())
-
-    def light_state(self, tls_id: str) -> str:
-        return libsumo.trafficlight.getRedYellowGreenState(tls_id)
-
-    def set_light_state(self, tls_id: str, state: str) -> None:
-        """Freeze a light at `state` (validated: SUMO accepts a wrong one silently)."""
-        current = libsumo.trafficlight.getRedYellowGreenState(tls_id)
-        if len(state) != len(current) or set(state) - set("rygGsuoO"):
-            raise SessionError(
-                f"light {tls_id}: state {state!r} must be {len(current)} letters of rygGsuoO"
-            )
-        libsumo.trafficlight.setRedYellowGreenState(tls_id, state)
-
-    def resume_light_program(self, tls_id: str, program_id: str = "0") -> None:
-        libsumo.trafficlight.setProgram(tls_id, program_id)
-
-    def light_program(self, tls_id: str) -> list:
-        """The current program's phases as (duration_s, state) pairs."""
-        logic = libsumo.trafficlight.getAllProgramLogics(tls_id)
-        program = libsumo.trafficlight.getProgram(tls_id)
-        for lg in logic:
-            if lg.programID == program:
-                return [(p.duration, p.state) for p in lg.phases]
-        return [(p.duration, p.state) for p in logic[0].phases]
-
-    def set_light_program(
-        self,
-        tls_id: str,
-        phases: list[tuple[float, str]],
-        offset_s: float = 0.0,
-        program_id: str = "cosim",
-    ) -> None:
-        """Install and run a custom fixed-time program (phase durations and states)."""
-        sumo_phases = [libsumo.trafficlight.Phase(d, s) for d, s in phases]
-        logic = libsumo.trafficlight.Logic(program_id, 0, 0, sumo_phases)
-        libsumo.trafficlight.setProgramLogic(tls_id, logic)
-        libsumo.trafficlight.setProgram(tls_id, program_id)
-        if offset_s:
-            total = sum(d for d, _ in phases)
-            t = (offset_s % total) if total > 0 else 0.0
-            for i, (d, _) in enumerate(phases):
-                if t < d:
-                    libsumo.trafficlight.setPhase(tls_id, i)
-                    libsumo.trafficlight.setPhaseDuration(tls_id, d - t)
-                    break
-                t -= d
-
-    def ego_next_light(self) -> tuple[str, int, float, str] | None:
-        """(tls id, link index, distance to the stop line from the front, state) from SUMO."""
-        if not self._ego_exists():
-            return None
-        nxt = libsumo.vehicle.getNextTLS(EGO_ID)
-        return tuple(nxt[0]) if nxt else None

@@ -1,0 +1,11 @@
+"""The SUMO session: the only package that imports libsumo.
+
+One simulation per process (libsumo holds a single global simulation). `Session` starts SUMO
+with safe options, inserts the ego, moves it where the harness says, reads snapshots and always
+closes; `session.actors` adds scripted actors, `session.signals` drives the traffic lights.
+"""
+
+from cosim.session.core import EGO_ID, EgoSpec, Session, SessionConfig, sumo_version
+from cosim.session.errors import SessionError
+
+__all__ = ["EGO_ID", "EgoSpec", "Session", "SessionConfig", "SessionError", "sumo_version"]

@@ -1,0 +1,127 @@
+"""The learning pipeline end to end on a tiny real dataset: datagen -> dataset -> train -> eval."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import math
+
+import numpy as np
+import pytest
+import torch
+
+from agent.checkpoint import load_model, raster_config_for
+from agent.config import ModelConfig, train_preset
+from agent.datagen import datagen_command, read_index
+from agent.dataset import (
+    MAX_ROTATION_RAD,
+    PERTURB_HALF_SPAN,
+    ChauffeurDataset,
+    EpisodeStore,
+    make_example,
+    perturbed_log,
+    usable_ticks,
+)
+from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
+from cosim.cli import main
+
+RASTER = raster_config_for(ModelConfig.default())
+
+
+@pytest.fixture(scope="module")
+def data_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("expert")
+    args = argparse.Namespace(out=out, episodes=2, duration_s=12.0, seed=3,
+                              nets="two_way_stop_straight,curves", holdout_nets="", workers=1)
+    assert datagen_command(args) == 0
+    return out
+
+
+def test_datagen_logs_expert_episodes_with_an_index_and_resumes(data_dir):
+    rows = read_index(data_dir)
+    assert {r["net"] for r in rows} == {"two_way_stop_straight", "curves"}
+    assert all((data_dir / r["file"]).is_file() and r["ticks"] > 30 for r in rows)
+    args = argparse.Namespace(out=data_dir, episodes=2, duration_s=12.0, seed=3,
+                              nets="two_way_stop_straight,curves", holdout_nets="", workers=1)
+    assert datagen_command(args) == 0
+    assert len(read_index(data_dir)) == 2  # nothing run twice
+
+
+def test_long_stops_are_dropped_but_their_start_is_kept(data_dir):
+    store = EpisodeStore(data_dir, "train", RASTER)
+    log, _, ticks = store.episode(0)
+    assert ticks.max() < len(log.ticks) - RASTER.n_waypoints  # a full future for every tick
+    speeds = np.array([t.ego.speed_mps for t in log.ticks])
+    stopped_run = 0
+    for i, v in enumerate(speeds):
+        stopped_run = stopped_run + 1 if v < 0.1 else 0
+        if stopped_run > 15:
+            assert i not in set(ticks.tolist())
+    assert len(usable_ticks(log, RASTER.n_waypoints)) == len(ticks)
+
+
+def test_augmentation_rates_follow_the_config(data_dir):
+    store = EpisodeStore(data_dir, "train", RASTER)
+    dataset = ChauffeurDataset(store, train_preset("M4"), seed=1, length=400)
+    recipes = [dataset.recipe(i, np.random.default_rng([1, 0, i])) for i in range(400)]
+    dropout = np.mean([r.past_dropout for r in recipes])
+    assert 0.42 < dropout < 0.58  # past-motion dropout: 50 %
+    assert 0.42 < np.mean([r.perturbed for r in recipes]) < 0.58
+    assert max(abs(r.rotation_rad) for r in recipes) <= MAX_ROTATION_RAD
+    m0 = ChauffeurDataset(store, train_preset("M0"), seed=1, length=50)
+    assert not any(m0.recipe(i, np.random.default_rng(i)).perturbed for i in range(50))
+
+
+def test_a_perturbed_example_keeps_the_span_ends_and_weighs_a_tenth(data_dir):
+    store = EpisodeStore(data_dir, "train", RASTER)
+    log, _, ticks = store.episode(0)
+    tick = next(t for t in ticks if t >= PERTURB_HALF_SPAN and log.ticks[t].ego.speed_mps > 3)
+    changed = None
+    for seed in range(20):
+        changed = perturbed_log(log, int(tick), np.random.default_rng(seed))
+        if changed is not None:
+            break
+    assert changed is not None
+    lo, hi = tick - PERTURB_HALF_SPAN, tick + PERTURB_HALF_SPAN
+    assert np.allclose(changed.ticks[lo].ego.xy_m, log.ticks[lo].ego.xy_m)
+    assert np.allclose(changed.ticks[hi].ego.xy_m, log.ticks[hi].ego.xy_m)
+    assert not np.allclose(changed.ticks[tick].ego.xy_m, log.ticks[tick].ego.xy_m)
+    assert changed.ticks[tick].actors is log.ticks[tick].actors  # the world is untouched
+    recipe = type(ChauffeurDataset(store, train_preset("M1"), 0, 1).recipe(
+        0, np.random.default_rng(0)))(0, int(tick), 0.0, False, True)
+    example = make_example(store, recipe, train_preset("M1"), np.random.default_rng(seed))
+    assert example["perturbed"] and math.isclose(example["weight"], 0.1, rel_tol=1e-6)
+
+
+def test_train_logs_every_term_checkpoints_resumes_and_loads_safely(data_dir, tmp_path):
+    out = tmp_path / "run"
+    common = ["train", "--preset", "m4", "--data", str(data_dir), "--out", str(out),
+              "--batch", "2", "--loader-workers", "0", "--threads", "1", "--seed", "0"]
+    assert main([*common, "--steps", "2"]) == 0
+    rows = list(csv.DictReader((out / "train_log.csv").open()))
+    assert [int(r["step"]) for r in rows] == [1, 2]
+    for term in (*IMITATION_TERMS, *ENVIRONMENT_TERMS):
+        assert math.isfinite(float(rows[0][term]))
+    assert main([*common, "--steps", "3", "--resume"]) == 0
+    rows = list(csv.DictReader((out / "train_log.csv").open()))
+    assert [int(r["step"]) for r in rows] == [1, 2, 3]
+    model, raster, meta = load_model(out / "model.pt")
+    assert meta["step"] == 3 and meta["loss"]["name"] == "M4" and raster == RASTER
+    state = torch.load(out / "last.pt", weights_only=True)
+    assert "optimizer" in state and state["step"] == 3
+
+
+def test_eval_open_loop_writes_json_and_a_plot(data_dir, tmp_path):
+    out = tmp_path / "train"
+    assert main(["train", "--preset", "m1", "--data", str(data_dir), "--out", str(out),
+                 "--batch", "2", "--loader-workers", "0", "--threads", "1", "--steps", "1"]) == 0
+    ev = tmp_path / "eval"
+    assert main(["eval-open-loop", "--weights", str(out / "model.pt"), "--data", str(data_dir),
+                 "--split", "train", "--examples", "4", "--out", str(ev), "--threads", "1"]) == 0
+    result = json.loads((ev / "open_loop.json").read_text())
+    entry = result["weights"][str(out / "model.pt")]
+    assert entry["unperturbed"]["examples"] == 4
+    assert len(entry["unperturbed"]["mean_l2_px"]) == 10
+    assert all(x >= 0 for x in entry["unperturbed"]["mean_l2_px"])
+    assert (ev / "open_loop.png").stat().st_size > 1000
