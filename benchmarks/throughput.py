@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/throughput.py [--variations 12] [--no-ray] [--json]
 
 The suite is `--variations` seeds of a 4x4 signalized grid with background traffic (60 s of
-warm-up, 20 s driven by the IDM agent: about 1.3 s of work each). Two rates per backend:
+warm-up, 20 s driven by the IDM agent: 0.7-1.1 s of work each on 2 cores). Two rates per backend:
 end to end (starting the workers included) and steady (after every worker finished its first
 job: the rate a long suite approaches). Results of all backends are checked to be identical.
 """
@@ -102,6 +102,7 @@ def main() -> int:
     parser.add_argument("--no-ray", action="store_true", help="local workers only")
     parser.add_argument("--json", action="store_true", help="end with one JSON line")
     args = parser.parse_args()
+    load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="cosim_throughput_") as tmp:
         root = Path(tmp)
         suite = root / "suite.toml"
@@ -116,7 +117,8 @@ def main() -> int:
             timings.append(ray_timing)
     one, two = timings[0], timings[1]
     identical = all(t.document == one.document for t in timings)
-    print(f"{args.variations} variations, {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}")
+    load = f"{load_before:.1f} -> {os.getloadavg()[0]:.1f}"
+    print(f"{args.variations} variations, {os.cpu_count()} CPUs, 1-min load average {load}")
     print(f"{'backend':<10} {'wall s':>8} {'var/min':>8} {'steady var/min':>15} {'job s':>7}")
     for t in timings:
         print(
@@ -126,6 +128,7 @@ def main() -> int:
     summary: dict[str, Any] = {
         "variations": args.variations,
         "cpus": os.cpu_count(),
+        "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)],
         "per_minute": {t.backend: round(t.per_minute, 1) for t in timings},
         "steady_per_minute": {t.backend: round(t.steady_per_minute, 1) for t in timings},
         "speedup_2_workers": round(one.wall_s / two.wall_s, 2),

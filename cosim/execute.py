@@ -31,6 +31,14 @@ class Job:
     agent: AgentSpec
     out_root: Path
     seed: int | None = None
+    video: bool = False
+
+    @property
+    def video_path(self) -> Path | None:
+        """OUT/videos/<agent>/<variation>.mp4 when videos are asked for (the report links it)."""
+        if not self.video:
+            return None
+        return self.out_root / "videos" / self.run_dir.parent.name / f"{self.variation.name}.mp4"
 
     @property
     def key(self) -> str:
@@ -114,7 +122,9 @@ def run_job(job: Job) -> dict[str, Any]:
     t0 = time.perf_counter()
     try:
         policy = make_policy(job.agent)
-        episode = ClosedLoop(job.variation, policy, job.run_dir.resolve(), seed=job.seed).run()
+        episode = ClosedLoop(
+            job.variation, policy, job.run_dir.resolve(), seed=job.seed, video_path=job.video_path
+        ).run()
         return record_from_episode(job, episode, time.perf_counter() - t0)
     except KeyboardInterrupt:
         raise

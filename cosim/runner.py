@@ -218,6 +218,7 @@ class ClosedLoop:
             self.seed,
             options={
                 "ego_length_m": self.vehicle.length_m,
+                "ego_width_m": self.vehicle.width_m,
                 "ablation": v.scenario.ablation,
                 "agent_options": dict(v.scenario.agent_options),
             },

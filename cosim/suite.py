@@ -57,12 +57,16 @@ def select(variations: list[Variation], patterns: Iterable[str]) -> list[Variati
 
 
 def plan_jobs(
-    variations: list[Variation], agents: list[AgentSpec] | None, out_root: Path, seed: int | None
+    variations: list[Variation],
+    agents: list[AgentSpec] | None,
+    out_root: Path,
+    seed: int | None,
+    video: bool = False,
 ) -> list[Job]:
     jobs = []
     for v in variations:
         specs = agents or [AgentSpec(v.scenario.agent, v.scenario.weights)]
-        jobs.extend(Job(v, spec, out_root, seed) for spec in specs)
+        jobs.extend(Job(v, spec, out_root, seed, video) for spec in specs)
     return jobs
 
 
@@ -190,7 +194,7 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
     if not variations:
         raise ConfigError(f"{source}: no variation matches --only {' '.join(args.only)}")
     agents = parse_agents(args.agent)
-    jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed)
+    jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video)
     for job in jobs:  # everything is checked before anything is simulated
         validate_variation(job.variation, [job.agent], source)
     baseline = _baseline_kept_aside(getattr(args, "baseline", None), args.out)

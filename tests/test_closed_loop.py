@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 import pytest
-
 from conftest import net, run_one
+
 from cosim.agents.path import trajectory_along_route
 from cosim.metrics import evaluate
 from cosim.policy import Observation, ScenarioContext, Trajectory

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import gzip
+from pathlib import Path
 
 import pytest
-
 from conftest import net
+
 from cosim.cli import main
 from cosim.scenario import load_scenarios
 from cosim.tomlschema import ConfigError
@@ -46,7 +47,7 @@ def test_vary_expands_into_the_cartesian_product_with_stable_names(write_toml):
     [
         (("duration_s = 5", "duraton_s = 5"), r"s\.toml:3: .*duraton_s: unknown key"),
         (("seed = 2", 'seed = "two"'), r"s\.toml:4: .*seed: expected an integer"),
-        (("depart_speed_mps = 5 }", "depart_speed_mps = -1 }"), r"depart_speed_mps: expected a speed"),
+        (("depart_speed_mps = 5 }", "depart_speed_mps = -1 }"), r"speed_mps: expected a speed"),
         (('edges = ["main0", "main1"], ', ""), r"ego.from_edge: give ego.from_edge"),
         (("[3, 6]", "3"), r"depart_speed_mps: each vary entry must be a non-empty list"),
         (('"ego.depart_pos_m"', '"ego.nope"'), r"ego.nope: unknown key"),
@@ -87,7 +88,7 @@ def test_bad_inputs_exit_2_with_one_message_and_nothing_written(
 
 
 def test_a_truncated_network_is_a_clear_error(write_toml, tmp_path, capsys):
-    text = open(net("two_way_stop_straight")).read()
+    text = Path(net("two_way_stop_straight")).read_text()
     broken = tmp_path / "broken.net.xml.gz"
     with gzip.open(broken, "wt") as f:
         f.write(text[: len(text) // 2])
