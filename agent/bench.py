@@ -10,11 +10,8 @@ import argparse
 import json
 import os
 import statistics
-import tempfile
 import time
 from collections.abc import Callable
-from dataclasses import replace
-from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -84,21 +81,9 @@ def bench_model(config: ModelConfig, threads: int = 2, repeats: int = 20) -> dic
 def _scene_histories(ticks: int) -> tuple[EpisodeLog, list[Frame]]:
     """The dense benchmark scene driven by idm for `ticks` ticks: its log and, per tick, the
     snapshot, ego and a copy of the history the runner would hand a policy."""
-    from cosim.agents import AgentSpec, make_policy
-    from cosim.paths import BENCHMARKS_DIR
-    from cosim.runner import ClosedLoop
-    from cosim.scenario import load_scenarios
+    from cosim.bench import record_scene
 
-    variation = load_scenarios(BENCHMARKS_DIR / "dense_grid.toml")[0]
-    variation = replace(variation, scenario=replace(variation.scenario, duration_s=ticks * 0.2))
-    frames: list[tuple[Snapshot, EgoState]] = []
-    with tempfile.TemporaryDirectory() as tmp:
-        episode = ClosedLoop(
-            variation,
-            make_policy(AgentSpec("idm")),
-            Path(tmp),
-            on_tick=lambda _t, snap, ego: frames.append((snap, ego)),
-        ).run()
+    episode, frames = record_scene(duration_s=ticks * 0.2)
     history = History(raster_config_for(ModelConfig.default()))
     out = []
     for snap, ego in frames:

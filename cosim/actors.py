@@ -26,16 +26,24 @@ def _lane(roadmap: RoadMap, edge: str, lane_index: int, actor: str):
     return roadmap.lanes[lanes[lane_index]]
 
 
+def _lane_pose(
+    roadmap: RoadMap, edge: str, lane_index: int, pos_m: float, actor: str
+) -> tuple[float, np.ndarray, float, np.ndarray]:
+    """(s clipped to the lane, centre point, heading, unit vector to the left) at pos_m."""
+    lane = _lane(roadmap, edge, lane_index, actor)
+    s = min(max(pos_m, 0.0), float(lane.s_m[-1]))
+    heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
+    left = np.array([-math.sin(heading), math.cos(heading)])
+    return s, point_at_s(lane.centerline_m, lane.s_m, s), heading, left
+
+
 def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route: EgoRoute) -> None:
     for i, actor in enumerate(variation.scenario.actor):
         actor_id = actor.id or f"{actor.kind}_{i}"
         if actor.kind == "parked":
             edge = actor.edge or actor.edges[0]
-            lane = _lane(roadmap, edge, actor.lane, actor_id)
-            s = min(max(actor.pos_m, 0.0), lane.s_m[-1])
-            heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
-            left = np.array([-math.sin(heading), math.cos(heading)])
-            centre = point_at_s(lane.centerline_m, lane.s_m, s) + actor.lateral_m * left
+            s, centre, heading, left = _lane_pose(roadmap, edge, actor.lane, actor.pos_m, actor_id)
+            centre = centre + actor.lateral_m * left
             session.actors.add_parked_vehicle(
                 actor_id, edge, actor.lane, s, centre, heading, actor.length_m, actor.width_m
             )
@@ -47,11 +55,7 @@ def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route
             )
         elif actor.kind == "crossing_pedestrian":
             edge = actor.edge or actor.edges[0]
-            lane = _lane(roadmap, edge, actor.lane, actor_id)
-            s = min(max(actor.pos_m, 0.0), lane.s_m[-1])
-            heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
-            left = np.array([-math.sin(heading), math.cos(heading)])
-            centre = point_at_s(lane.centerline_m, lane.s_m, s)
+            _, centre, _, left = _lane_pose(roadmap, edge, actor.lane, actor.pos_m, actor_id)
             session.actors.add_crossing_pedestrian(
                 actor_id,
                 edge,

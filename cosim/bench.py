@@ -10,6 +10,7 @@ import json
 import statistics
 import tempfile
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -17,8 +18,9 @@ import numpy as np
 from cosim.agents import AgentSpec, make_policy
 from cosim.metrics import evaluate
 from cosim.paths import BENCHMARKS_DIR
-from cosim.runner import ClosedLoop
+from cosim.runner import ClosedLoop, Episode
 from cosim.scenario import load_scenarios
+from cosim.world import EgoState, Snapshot
 
 DENSE_SCENE = BENCHMARKS_DIR / "dense_grid.toml"
 
@@ -34,25 +36,28 @@ def _stats_ms(samples_s: list[float]) -> dict[str, float]:
     }
 
 
-def bench_loop(ticks: int = 300) -> dict:
-    """Closed loop on the dense grid with the idm agent: time per tick of each stage."""
-    variation = load_scenarios(DENSE_SCENE)[0]
-    scenario = variation.scenario
-    variation = type(variation)(
-        variation.name,
-        type(scenario)(**{**scenario.__dict__, "duration_s": ticks * 0.2}),
-        variation.parameters,
-        variation.base_dir,
-    )
-    actor_counts: list[int] = []
+def record_scene(
+    scene_toml: Path = DENSE_SCENE, duration_s: float | None = None
+) -> tuple[Episode, list[tuple[Snapshot, EgoState]]]:
+    """Drive a benchmark scene with idm; its episode and every tick's (true snapshot, ego)."""
+    variation = load_scenarios(scene_toml)[0]
+    if duration_s is not None:
+        variation = replace(variation, scenario=replace(variation.scenario, duration_s=duration_s))
+    frames: list[tuple[Snapshot, EgoState]] = []
     with tempfile.TemporaryDirectory() as tmp:
-        loop = ClosedLoop(
+        episode = ClosedLoop(
             variation,
             make_policy(AgentSpec("idm")),
             Path(tmp),
-            on_tick=lambda _t, snap, _e: actor_counts.append(len(snap.actors)),
-        )
-        episode = loop.run()
+            on_tick=lambda _t, snap, ego: frames.append((snap, ego)),
+        ).run()
+    return episode, frames
+
+
+def bench_loop(ticks: int = 300) -> dict:
+    """Closed loop on the dense grid with the idm agent: time per tick of each stage."""
+    episode, frames = record_scene(DENSE_SCENE, duration_s=ticks * 0.2)
+    actor_counts = [len(snap.actors) for snap, _ in frames]
     t0 = time.perf_counter()
     evaluate(episode.log)
     metrics_s = (time.perf_counter() - t0) / max(len(episode.log.ticks), 1)

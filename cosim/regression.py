@@ -17,7 +17,7 @@ from typing import Any, Literal
 from rich.console import Console
 from rich.table import Table
 
-from cosim.metrics.outcome import OUTCOMES
+from cosim.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.results import SCHEMA
 from cosim.tomlschema import ConfigError
 

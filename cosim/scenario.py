@@ -16,21 +16,10 @@ from typing import Any
 
 import tomllib
 
+from cosim.outcomes import ALL_OUTCOMES
 from cosim.tomlschema import ConfigError, Where, check_partial, from_table
 
 ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian", "crossing_pedestrian")
-OUTCOMES = (
-    "passes",
-    "collides",
-    "off_road",
-    "ran_red_light",
-    "ran_stop_sign",
-    "stuck",
-    "timeout",
-    "error",
-    "recovers",
-    "slows_down",
-)
 
 
 @dataclass(frozen=True)
@@ -111,7 +100,8 @@ class ActorConfig:
         if self.kind not in ACTOR_KINDS:
             return "kind", f"expected one of {', '.join(ACTOR_KINDS)}"
         if self.kind in ("parked", "slow_vehicle", "crossing_pedestrian") and not (
-                self.edge or self.edges):
+            self.edge or self.edges
+        ):
             return "edge", f"a {self.kind} actor needs 'edge' (or 'edges')"
         if self.kind == "pedestrian" and not (self.from_edge and self.to_edge):
             return "from_edge", "a pedestrian needs 'from_edge' and 'to_edge'"
@@ -193,8 +183,11 @@ class ExpectConfig:
 
     def check(self) -> tuple[str, str] | None:
         for o in self.outcomes():
-            if o not in OUTCOMES:
-                return "outcome", f"unknown outcome {o!r} (expected one of {', '.join(OUTCOMES)})"
+            if o not in ALL_OUTCOMES:
+                return (
+                    "outcome",
+                    f"unknown outcome {o!r} (expected one of {', '.join(ALL_OUTCOMES)})",
+                )
         for name, bounds in self.metrics.items():
             if not isinstance(bounds, dict) or set(bounds) - {"min", "max"} or not bounds:
                 return name, "expected a table like { min = 0, max = 1 }"
@@ -322,8 +315,9 @@ def load_scenarios(path: str | Path) -> list[Variation]:
     defaults = doc.get("defaults", {})
     if not isinstance(defaults, dict):
         raise top.error("defaults", "expected a table")
-    defaults_line = next((i + 1 for i, ln in enumerate(text.splitlines())
-                          if re.match(r"^\s*\[defaults\]", ln)), 0)
+    defaults_line = next(
+        (i + 1 for i, ln in enumerate(text.splitlines()) if re.match(r"^\s*\[defaults\]", ln)), 0
+    )
     check_partial(ScenarioConfig, defaults, Where(path, text, "defaults", defaults_line))
     scenarios = doc.get("scenario", [])
     if not isinstance(scenarios, list) or not scenarios:

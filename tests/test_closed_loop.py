@@ -199,3 +199,36 @@ def test_an_episode_survives_a_round_trip_to_disk(tmp_path):
         assert np.allclose(a.actors.xy_m, b.actors.xy_m, atol=1e-4)
         assert a.lights.states == b.lights.states
     assert evaluate(back).outcome == evaluate(episode.log).outcome
+
+
+CROSSWALK = f"""
+[[scenario]]
+name = "crosswalk"
+net = "{net('signalized_intersection')}"
+warmup_s = 44.0   # the west-east green starts at 44 s of the program
+duration_s = 40
+ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 100, depart_speed_mps = 8 }}
+[[scenario.actor]]
+kind = "crossing_pedestrian"
+id = "walker"
+edge = "w_in"
+lane = 1
+pos_m = 186.3       # on the crosswalk just past the stop line
+lateral_m = -3.0   # on the kerb, at the crosswalk
+to_lateral_m = 14.0
+depart_s = 7.5   # waits at the kerb, then is in the ego's lane as constant-velocity arrives
+speed_mps = 1.2
+"""
+
+
+def test_idm_yields_to_a_pedestrian_on_the_crosswalk_and_constant_velocity_does_not(tmp_path):
+    cv = evaluate(run_one(CROSSWALK, "constant-velocity", tmp_path).log)
+    assert cv.outcome == "collides"
+    assert next(e for e in cv.events if e.kind == "collision").details["other_id"] == "walker"
+    episode = run_one(CROSSWALK, "idm", tmp_path)
+    idm = evaluate(episode.log)
+    assert idm.metrics["collisions"] == 0
+    assert idm.metrics["red_light_violations"] == 0
+    speeds = [t.ego.speed_mps for t in episode.log.ticks]
+    assert min(speeds) < 0.1  # it waited for the walker ...
+    assert idm.metrics["progress_m"] > 80  # ... and went on once the crosswalk was clear

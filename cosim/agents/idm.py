@@ -11,12 +11,14 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from shapely.geometry import LineString, Point, Polygon
 
 from cosim.agents.path import N_WAYPOINTS, trajectory_along_route
 from cosim.geometry import wrap_angle
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.world import ActorKind
 
+CROSSWALK_MARGIN_M = 2.0  # a pedestrian this close to a crosswalk is about to use it
 STOP_LETTERS = frozenset("ru")  # red, red+amber
 YIELD_STOP_LETTERS = frozenset(
     "sO"
@@ -39,6 +41,25 @@ class IdmParams:
     junction_clear_radius_m: float = 12.0
 
 
+def crosswalks_on_route(context: ScenarioContext) -> list[tuple[float, float, Polygon]]:
+    """(s where the route enters, s where it leaves, the crosswalk area grown by a margin)."""
+    route = context.route
+    path = LineString(route.centerline_m)
+    out = []
+    for crosswalk in context.roadmap.crosswalks:
+        crossing = path.intersection(crosswalk.polygon)
+        if crossing.is_empty:
+            continue
+        s = [path.project(Point(c)) for c in _coords(crossing)]
+        out.append((min(s), max(s), crosswalk.polygon.buffer(CROSSWALK_MARGIN_M)))
+    return sorted(out, key=lambda c: c[0])
+
+
+def _coords(geometry) -> list[tuple[float, float]]:
+    parts = getattr(geometry, "geoms", [geometry])
+    return [c for part in parts for c in part.coords]
+
+
 class IdmAgent:
     name = "idm"
     drives_itself = False
@@ -46,6 +67,7 @@ class IdmAgent:
     def __init__(self, params: IdmParams | None = None) -> None:
         self.params = params or IdmParams()
         self._context: ScenarioContext | None = None
+        self._crosswalks: list[tuple[float, float, Polygon]] = []
         self._s_hint: float | None = None
         self._stop_served: set[int] = set()  # indices into route.links already stopped for
         self._stopped_since_s: float | None = None
@@ -53,6 +75,7 @@ class IdmAgent:
 
     def reset(self, context: ScenarioContext) -> None:
         self._context = context
+        self._crosswalks = crosswalks_on_route(context)
         self._s_hint = None
         self._stop_served = set()
         self._stopped_since_s = None
@@ -134,6 +157,20 @@ class IdmAgent:
                 return gap
         return np.inf
 
+    def _crosswalk_gap(self, obs: Observation, s_front_m: float) -> float:
+        """Gap to the first crosswalk ahead with a pedestrian on it (inf if none)."""
+        actors = obs.snapshot.actors
+        walkers = actors.xy_m[actors.kind == ActorKind.PEDESTRIAN] if len(actors) else None
+        if walkers is None or len(walkers) == 0:
+            return np.inf
+        for s_enter, s_leave, area in self._crosswalks:
+            if s_leave < s_front_m or s_enter - s_front_m > self.params.look_ahead_m:
+                continue
+            if any(area.contains(Point(float(x), float(y))) for x, y in walkers):
+                stop_at = s_enter - CROSSWALK_MARGIN_M - self.params.stop_line_margin_m
+                return max(stop_at - s_front_m, 0.0)
+        return np.inf
+
     # ---- the model ------------------------------------------------------------------
     def _idm_accel(self, v: float, v0: float, gap: float, v_lead: float, min_gap: float) -> float:
         p = self.params
@@ -162,7 +199,9 @@ class IdmAgent:
 
         v0 = self._desired_speed(s)
         lead_gap, lead_v = self._leader_gap(observation, s_front)
-        line_gap = self._stop_line_gap(observation, s_front)
+        line_gap = min(
+            self._stop_line_gap(observation, s_front), self._crosswalk_gap(observation, s_front)
+        )
         if lead_gap <= line_gap:
             gap, v_lead, min_gap = lead_gap, lead_v, self.params.min_gap_m
         else:

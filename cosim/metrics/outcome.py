@@ -3,8 +3,8 @@
 Outcome, first match wins: error (set by the runner, never here) > collides (collisions > 0) >
 off_road (off_road_s > 0) > ran_red_light (red_light_violations > 0) > ran_stop_sign
 (stop_sign_violations > 0) > stuck (stuck_s > log.stuck_after_s) > timeout (route_complete == 0)
-> passes. Amber entries and SUMO health never decide an outcome. An expectation may also name
-the paper's "recovers" / "slows_down": met by passes or timeout (see PAPER_OUTCOMES).
+> passes. Amber entries and SUMO health never decide an outcome. The paper's family outcomes
+("recovers", "slows_down") are set by cosim.families on top of this one.
 """
 
 from __future__ import annotations
@@ -15,21 +15,9 @@ from typing import Any
 from cosim.episode import EpisodeLog
 from cosim.metrics.registry import Event, clean, registered
 from cosim.metrics.view import EpisodeView
+from cosim.outcomes import HARNESS_OUTCOMES
 
-OUTCOMES = (
-    "error",
-    "collides",
-    "off_road",
-    "ran_red_light",
-    "ran_stop_sign",
-    "stuck",
-    "timeout",
-    "passes",
-)
-# The paper's scenario-specific names for a good episode (trajectory perturbation: "recovers";
-# slow car ahead: "slows down"): the ego drove on with no collision, off-road, violation or
-# stuck, whether or not it finished the route before the episode's end.
-PAPER_OUTCOMES = {"recovers": ("passes", "timeout"), "slows_down": ("passes", "timeout")}
+OUTCOMES = HARNESS_OUTCOMES
 
 
 @dataclass(frozen=True)
@@ -93,8 +81,7 @@ def check_expectations(result: EpisodeResult, expect: dict[str, Any]) -> list[st
     if "outcome" in expect:
         want = expect["outcome"]
         allowed = [want] if isinstance(want, str) else list(want)
-        met_by = {o for a in allowed for o in PAPER_OUTCOMES.get(a, (a,))} | set(allowed)
-        if result.outcome not in met_by:
+        if result.outcome not in allowed:
             wanted = " or ".join(repr(a) for a in allowed)
             failures.append(f"outcome is {result.outcome!r}, expected {wanted}")
     for name, bounds in (expect.get("metrics") or {}).items():

@@ -7,20 +7,15 @@ history is kept, the static tiles are drawn in an untimed first pass, then each 
 
 from __future__ import annotations
 
-import tempfile
 import time
 from pathlib import Path
 
 import cv2
 import numpy as np
 
-from cosim.agents import AgentSpec, make_policy
 from cosim.history import History
 from cosim.raster.config import RasterConfig
 from cosim.raster.rasterizer import Rasterizer
-from cosim.runner import ClosedLoop
-from cosim.scenario import load_scenarios
-from cosim.world import EgoState, Snapshot
 
 
 def _ms(samples_s: list[float], q: float) -> float:
@@ -30,16 +25,9 @@ def _ms(samples_s: list[float], q: float) -> float:
 def bench_raster(scene_toml: Path, config: RasterConfig | None = None, repeats: int = 2) -> dict:
     cv2.setNumThreads(1)
     config = config or RasterConfig()
-    variation = load_scenarios(scene_toml)[0]
-    snapshots: list[tuple[Snapshot, EgoState]] = []
-    with tempfile.TemporaryDirectory() as tmp:
-        loop = ClosedLoop(
-            variation,
-            make_policy(AgentSpec("idm")),
-            Path(tmp),
-            on_tick=lambda _t, snap, ego: snapshots.append((snap, ego)),
-        )
-        episode = loop.run()
+    from cosim.bench import record_scene  # cosim.bench imports this module lazily
+
+    episode, snapshots = record_scene(scene_toml)
     log = episode.log
     rasterizer = Rasterizer(
         log.roadmap, log.route, config, log.ego_dims.length_m, log.ego_dims.width_m

@@ -10,7 +10,7 @@ import matplotlib
 matplotlib.use("Agg")  # files only; never a display
 import matplotlib.pyplot as plt  # noqa: E402
 
-from cosim.metrics.outcome import OUTCOMES  # noqa: E402
+from cosim.outcomes import ALL_OUTCOMES as OUTCOMES  # noqa: E402
 
 # passes / collides / stuck use the paper's colours; the rest are chosen to stay distinct.
 OUTCOME_COLOURS: dict[str, str] = {
@@ -21,6 +21,8 @@ OUTCOME_COLOURS: dict[str, str] = {
     "ran_red_light": "#e63946",
     "ran_stop_sign": "#9b5de5",
     "timeout": "#f1d302",
+    "slows_down": "#2a9d8f",
+    "recovers": "#57cc99",
     "error": "#222222",
 }
 _DARK = {"collides", "error", "ran_stop_sign", "ran_red_light"}  # white labels on these

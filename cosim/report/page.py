@@ -11,7 +11,7 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
-from cosim.metrics.outcome import OUTCOMES
+from cosim.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.report.charts import OUTCOME_COLOURS, pie_png
 from cosim.report.score import PENALTIES, driving_score, summarize
 

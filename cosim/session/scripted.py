@@ -117,7 +117,10 @@ class ScriptedActors:
         speed_mps: float = 1.2,
     ) -> None:
         """A person who walks from one edge to another, routed by SUMO over crossings."""
-        libsumo.person.add(actor_id, from_edge, pos_m, depart=depart_s)
+        # depart_s counts from now (the ego's insertion), not from the start of SUMO's clock.
+        libsumo.person.add(
+            actor_id, from_edge, pos_m, depart=libsumo.simulation.getTime() + depart_s
+        )
         stages = libsumo.simulation.findIntermodalRoute(from_edge, to_edge, modes="")
         if not stages:
             raise SessionError(f"pedestrian {actor_id}: no walking route {from_edge} -> {to_edge}")
@@ -156,7 +159,7 @@ class ScriptedActors:
                 edge,
                 np.asarray(start_xy_m, float),
                 np.asarray(end_xy_m, float),
-                depart_s,
+                libsumo.simulation.getTime() + depart_s,  # from now, as for every actor
                 speed_mps,
             )
         )
