@@ -24,17 +24,31 @@ FORMAT = "cosim.episode/1"
 
 def save_episode(log: EpisodeLog, path: Path, extra_meta: dict[str, Any] | None = None) -> None:
     ticks = log.ticks
-    ego = np.array([[t.ego.xy_m[0], t.ego.xy_m[1], t.ego.heading_rad, t.ego.speed_mps,
-                     t.ego.accel_mps2, t.ego.yaw_rate_radps] for t in ticks], dtype=np.float64)
+    ego = np.array(
+        [
+            [
+                t.ego.xy_m[0],
+                t.ego.xy_m[1],
+                t.ego.heading_rad,
+                t.ego.speed_mps,
+                t.ego.accel_mps2,
+                t.ego.yaw_rate_radps,
+            ]
+            for t in ticks
+        ],
+        dtype=np.float64,
+    )
     counts = np.array([len(t.actors) for t in ticks], dtype=np.int64)
     offsets = np.concatenate([[0], np.cumsum(counts)])
     names: dict[str, int] = {}
-    ids = np.array([names.setdefault(str(i), len(names)) for t in ticks for i in t.actors.ids],
-                   dtype=np.int32)
+    ids = np.array(
+        [names.setdefault(str(i), len(names)) for t in ticks for i in t.actors.ids], dtype=np.int32
+    )
 
     def cat(attr: str, dtype: Any, shape: tuple[int, ...] = ()) -> np.ndarray:
-        parts = [np.asarray(getattr(t.actors, attr), dtype=dtype).reshape(-1, *shape)
-                 for t in ticks]
+        parts = [
+            np.asarray(getattr(t.actors, attr), dtype=dtype).reshape(-1, *shape) for t in ticks
+        ]
         return np.concatenate(parts) if parts else np.zeros((0, *shape), dtype=dtype)
 
     tls_ids = sorted({k for t in ticks for k in t.lights.states})
@@ -44,24 +58,39 @@ def save_episode(log: EpisodeLog, path: Path, extra_meta: dict[str, Any] | None 
         col = 0
         for k, n in zip(tls_ids, lengths, strict=True):
             s = t.lights.states.get(k, "O" * n).ljust(n, "O")
-            lights[i, col:col + n] = np.frombuffer(s.encode("ascii"), dtype=np.uint8)
+            lights[i, col : col + n] = np.frombuffer(s.encode("ascii"), dtype=np.uint8)
             col += n
     meta = {
-        "format": FORMAT, "scenario": log.scenario_name, "net": str(log.roadmap.path),
-        "route_edges": list(log.route.edges), "tick_s": log.tick_s,
-        "ego_length_m": log.ego_dims.length_m, "ego_width_m": log.ego_dims.width_m,
-        "stuck_after_s": log.stuck_after_s, "tls_ids": tls_ids, "tls_lengths": lengths,
+        "format": FORMAT,
+        "scenario": log.scenario_name,
+        "net": str(log.roadmap.path),
+        "route_edges": list(log.route.edges),
+        "tick_s": log.tick_s,
+        "ego_length_m": log.ego_dims.length_m,
+        "ego_width_m": log.ego_dims.width_m,
+        "stuck_after_s": log.stuck_after_s,
+        "tls_ids": tls_ids,
+        "tls_lengths": lengths,
         **(extra_meta or {}),
     }
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_suffix(".tmp.npz")
     np.savez_compressed(
-        tmp, meta=np.array(json.dumps(meta)), ego=ego, actor_offsets=offsets, actor_ids=ids,
-        actor_names=np.array(list(names), dtype=str), actor_kind=cat("kind", np.int8),
-        actor_xy=cat("xy_m", np.float32, (2,)), actor_heading=cat("heading_rad", np.float32),
-        actor_speed=cat("speed_mps", np.float32), actor_length=cat("length_m", np.float32),
-        actor_width=cat("width_m", np.float32), actor_parked=cat("parked", bool),
-        lights=lights)
+        tmp,
+        meta=np.array(json.dumps(meta)),
+        ego=ego,
+        actor_offsets=offsets,
+        actor_ids=ids,
+        actor_names=np.array(list(names), dtype=str),
+        actor_kind=cat("kind", np.int8),
+        actor_xy=cat("xy_m", np.float32, (2,)),
+        actor_heading=cat("heading_rad", np.float32),
+        actor_speed=cat("speed_mps", np.float32),
+        actor_length=cat("length_m", np.float32),
+        actor_width=cat("width_m", np.float32),
+        actor_parked=cat("parked", bool),
+        lights=lights,
+    )
     tmp.replace(path)
 
 
@@ -82,26 +111,45 @@ def load_episode(path: Path, net_root: Path | None = None) -> EpisodeLog:
         net = net_root / net
     roadmap = RoadMap.load(net)
     route = resolve_route(roadmap, edges=meta["route_edges"])
-    log = EpisodeLog(meta["scenario"], roadmap, route,
-                     EgoDimensions(meta["ego_length_m"], meta["ego_width_m"]), meta["tick_s"],
-                     stuck_after_s=meta.get("stuck_after_s", 10.0))
+    log = EpisodeLog(
+        meta["scenario"],
+        roadmap,
+        route,
+        EgoDimensions(meta["ego_length_m"], meta["ego_width_m"]),
+        meta["tick_s"],
+        stuck_after_s=meta.get("stuck_after_s", 10.0),
+    )
     names = data["actor_names"]
     off = data["actor_offsets"]
     starts = np.concatenate([[0], np.cumsum(meta["tls_lengths"])]).astype(int)
     for i, row in enumerate(data["ego"]):
         a, b = int(off[i]), int(off[i + 1])
         actors = Actors(
-            ids=names[data["actor_ids"][a:b]].astype(object), kind=data["actor_kind"][a:b],
+            ids=names[data["actor_ids"][a:b]].astype(object),
+            kind=data["actor_kind"][a:b],
             xy_m=data["actor_xy"][a:b].astype(np.float64),
             heading_rad=data["actor_heading"][a:b].astype(np.float64),
             speed_mps=data["actor_speed"][a:b].astype(np.float64),
             length_m=data["actor_length"][a:b].astype(np.float64),
-            width_m=data["actor_width"][a:b].astype(np.float64), parked=data["actor_parked"][a:b])
+            width_m=data["actor_width"][a:b].astype(np.float64),
+            parked=data["actor_parked"][a:b],
+        )
         codes = data["lights"][i]
-        states = {k: codes[starts[j]:starts[j + 1]].tobytes().decode("ascii")
-                  for j, k in enumerate(meta["tls_ids"])}
-        ego = EgoState(row[:2].copy(), float(row[2]), float(row[3]), float(row[4]), 0.0,
-                       float(row[5]))
-        log.ticks.append(TickRecord(i, i * log.tick_s, ego, actors, LightStates(states),
-                                    SumoEgoView(True, row[:2].copy(), "", float(row[3]))))
+        states = {
+            k: codes[starts[j] : starts[j + 1]].tobytes().decode("ascii")
+            for j, k in enumerate(meta["tls_ids"])
+        }
+        ego = EgoState(
+            row[:2].copy(), float(row[2]), float(row[3]), float(row[4]), 0.0, float(row[5])
+        )
+        log.ticks.append(
+            TickRecord(
+                i,
+                i * log.tick_s,
+                ego,
+                actors,
+                LightStates(states),
+                SumoEgoView(True, row[:2].copy(), "", float(row[3])),
+            )
+        )
     return log

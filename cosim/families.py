@@ -37,8 +37,10 @@ def _nudge(log: EpisodeLog, result: EpisodeResult) -> str:
     if not np.any(parked):
         return result.outcome
     first = log.ticks[0].actors
-    s_parked = [log.route.project(xy)[0] + length / 2
-                for xy, length in zip(first.xy_m[parked], first.length_m[parked], strict=True)]
+    s_parked = [
+        log.route.project(xy)[0] + length / 2
+        for xy, length in zip(first.xy_m[parked], first.length_m[parked], strict=True)
+    ]
     ego_rear = s - log.ego_dims.length_m / 2
     passed = float(np.max(ego_rear)) > max(s_parked) + PASSED_MARGIN_M
     return "passes" if passed else "stuck"
@@ -73,8 +75,16 @@ def _slow_car(log: EpisodeLog, result: EpisodeResult) -> str:
 
 
 KNOWN_FAMILIES = (
-    "stop_sign", "red_light", "lane_follow_straight", "lane_follow_curved", "nudge_parked_car",
-    "recover_perturbation", "slow_car", "ablation_stop_sign", "ablation_vehicles", "lights_stress",
+    "stop_sign",
+    "red_light",
+    "lane_follow_straight",
+    "lane_follow_curved",
+    "nudge_parked_car",
+    "recover_perturbation",
+    "slow_car",
+    "ablation_stop_sign",
+    "ablation_vehicles",
+    "lights_stress",
 )
 
 

@@ -15,7 +15,7 @@ from cosim.policy import Observation, ScenarioContext, Trajectory
 RED_LIGHT = f"""
 [[scenario]]
 name = "red"
-net = "{net('signalized_intersection')}"
+net = "{net("signalized_intersection")}"
 duration_s = 20
 ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 120, depart_speed_mps = 8 }}
 lights = {{ mode = "all_red" }}
@@ -24,7 +24,7 @@ lights = {{ mode = "all_red" }}
 STOPPED_CAR = f"""
 [[scenario]]
 name = "stopped_car"
-net = "{net('two_way_stop_straight')}"
+net = "{net("two_way_stop_straight")}"
 duration_s = 15
 ego = {{ edges = ["main0", "main1"], depart_pos_m = 20, depart_speed_mps = 10 }}
 [[scenario.actor]]
@@ -37,7 +37,7 @@ pos_m = 120
 STOP_SIGN = f"""
 [[scenario]]
 name = "stop_sign"
-net = "{net('two_way_stop_straight')}"
+net = "{net("two_way_stop_straight")}"
 duration_s = 30
 ego = {{ edges = ["main0", "main1"], depart_pos_m = 120, depart_speed_mps = 8 }}
 """
@@ -45,7 +45,7 @@ ego = {{ edges = ["main0", "main1"], depart_pos_m = 120, depart_speed_mps = 8 }}
 PEDESTRIAN = f"""
 [[scenario]]
 name = "pedestrian"
-net = "{net('two_way_stop_straight')}"
+net = "{net("two_way_stop_straight")}"
 duration_s = 12
 ego = {{ edges = ["main0", "main1"], depart_pos_m = 60, depart_speed_mps = 8 }}
 [[scenario.actor]]
@@ -170,7 +170,7 @@ def test_episodes_are_deterministic(tmp_path, agent):
     text = f"""
 [[scenario]]
 name = "grid"
-net = "{net('grid_signalized')}"
+net = "{net("grid_signalized")}"
 duration_s = 15
 seed = 5
 ego = {{ from_edge = "W1_J01", to_edge = "J31_E1", depart_pos_m = 20, depart_speed_mps = 8 }}
@@ -204,7 +204,7 @@ def test_an_episode_survives_a_round_trip_to_disk(tmp_path):
 CROSSWALK = f"""
 [[scenario]]
 name = "crosswalk"
-net = "{net('signalized_intersection')}"
+net = "{net("signalized_intersection")}"
 warmup_s = 44.0   # the west-east green starts at 44 s of the program
 duration_s = 40
 ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 100, depart_speed_mps = 8 }}

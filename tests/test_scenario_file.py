@@ -19,7 +19,7 @@ seed = 2
 
 [[scenario]]
 name = "follow"
-net = "{net('two_way_stop_straight')}"
+net = "{net("two_way_stop_straight")}"
 ego = {{ edges = ["main0", "main1"], depart_pos_m = 10, depart_speed_mps = 5 }}
 
 [scenario.vary]
@@ -78,7 +78,8 @@ def _run_cli(path, tmp_path) -> int:
     ],
 )
 def test_bad_inputs_exit_2_with_one_message_and_nothing_written(
-        write_toml, tmp_path, capsys, edit, expected):
+    write_toml, tmp_path, capsys, edit, expected
+):
     path = write_toml(GOOD.replace(*edit))
     assert _run_cli(path, tmp_path) == 2
     err = capsys.readouterr().err

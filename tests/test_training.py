@@ -32,8 +32,15 @@ RASTER = raster_config_for(ModelConfig.default())
 @pytest.fixture(scope="module")
 def data_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp("expert")
-    args = argparse.Namespace(out=out, episodes=2, duration_s=12.0, seed=3,
-                              nets="two_way_stop_straight,curves", holdout_nets="", workers=1)
+    args = argparse.Namespace(
+        out=out,
+        episodes=2,
+        duration_s=12.0,
+        seed=3,
+        nets="two_way_stop_straight,curves",
+        holdout_nets="",
+        workers=1,
+    )
     assert datagen_command(args) == 0
     return out
 
@@ -42,8 +49,15 @@ def test_datagen_logs_expert_episodes_with_an_index_and_resumes(data_dir):
     rows = read_index(data_dir)
     assert {r["net"] for r in rows} == {"two_way_stop_straight", "curves"}
     assert all((data_dir / r["file"]).is_file() and r["ticks"] > 30 for r in rows)
-    args = argparse.Namespace(out=data_dir, episodes=2, duration_s=12.0, seed=3,
-                              nets="two_way_stop_straight,curves", holdout_nets="", workers=1)
+    args = argparse.Namespace(
+        out=data_dir,
+        episodes=2,
+        duration_s=12.0,
+        seed=3,
+        nets="two_way_stop_straight,curves",
+        holdout_nets="",
+        workers=1,
+    )
     assert datagen_command(args) == 0
     assert len(read_index(data_dir)) == 2  # nothing run twice
 
@@ -88,16 +102,32 @@ def test_a_perturbed_example_keeps_the_span_ends_and_weighs_a_tenth(data_dir):
     assert np.allclose(changed.ticks[hi].ego.xy_m, log.ticks[hi].ego.xy_m)
     assert not np.allclose(changed.ticks[tick].ego.xy_m, log.ticks[tick].ego.xy_m)
     assert changed.ticks[tick].actors is log.ticks[tick].actors  # the world is untouched
-    recipe = type(ChauffeurDataset(store, train_preset("M1"), 0, 1).recipe(
-        0, np.random.default_rng(0)))(0, int(tick), 0.0, False, True)
+    recipe = type(
+        ChauffeurDataset(store, train_preset("M1"), 0, 1).recipe(0, np.random.default_rng(0))
+    )(0, int(tick), 0.0, False, True)
     example = make_example(store, recipe, train_preset("M1"), np.random.default_rng(seed))
     assert example["perturbed"] and math.isclose(example["weight"], 0.1, rel_tol=1e-6)
 
 
 def test_train_logs_every_term_checkpoints_resumes_and_loads_safely(data_dir, tmp_path):
     out = tmp_path / "run"
-    common = ["train", "--preset", "m4", "--data", str(data_dir), "--out", str(out),
-              "--batch", "2", "--loader-workers", "0", "--threads", "1", "--seed", "0"]
+    common = [
+        "train",
+        "--preset",
+        "m4",
+        "--data",
+        str(data_dir),
+        "--out",
+        str(out),
+        "--batch",
+        "2",
+        "--loader-workers",
+        "0",
+        "--threads",
+        "1",
+        "--seed",
+        "0",
+    ]
     assert main([*common, "--steps", "2"]) == 0
     rows = list(csv.DictReader((out / "train_log.csv").open()))
     assert [int(r["step"]) for r in rows] == [1, 2]
@@ -114,11 +144,49 @@ def test_train_logs_every_term_checkpoints_resumes_and_loads_safely(data_dir, tm
 
 def test_eval_open_loop_writes_json_and_a_plot(data_dir, tmp_path):
     out = tmp_path / "train"
-    assert main(["train", "--preset", "m1", "--data", str(data_dir), "--out", str(out),
-                 "--batch", "2", "--loader-workers", "0", "--threads", "1", "--steps", "1"]) == 0
+    assert (
+        main(
+            [
+                "train",
+                "--preset",
+                "m1",
+                "--data",
+                str(data_dir),
+                "--out",
+                str(out),
+                "--batch",
+                "2",
+                "--loader-workers",
+                "0",
+                "--threads",
+                "1",
+                "--steps",
+                "1",
+            ]
+        )
+        == 0
+    )
     ev = tmp_path / "eval"
-    assert main(["eval-open-loop", "--weights", str(out / "model.pt"), "--data", str(data_dir),
-                 "--split", "train", "--examples", "4", "--out", str(ev), "--threads", "1"]) == 0
+    assert (
+        main(
+            [
+                "eval-open-loop",
+                "--weights",
+                str(out / "model.pt"),
+                "--data",
+                str(data_dir),
+                "--split",
+                "train",
+                "--examples",
+                "4",
+                "--out",
+                str(ev),
+                "--threads",
+                "1",
+            ]
+        )
+        == 0
+    )
     result = json.loads((ev / "open_loop.json").read_text())
     entry = result["weights"][str(out / "model.pt")]
     assert entry["unperturbed"]["examples"] == 4

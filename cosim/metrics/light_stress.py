@@ -60,8 +60,20 @@ def light_stress(view: EpisodeView) -> MetricOutput:
         for k in starts:
             if green[k] and ahead[k] and past[k] < 0 and not leader[k]:
                 needless += 1
-                events.append(Event.make("needless_stop_at_green", view.time_s[k],
-                                         view.ego_front_xy_m[k], tls_id=link.tls_id,
-                                         distance_to_line_m=float(-past[k])))
-    return MetricOutput({"stop_line_overshoot_m": overshoot, "startup_delay_s": delay,
-                         "needless_stops_at_green": float(needless)}, events)
+                events.append(
+                    Event.make(
+                        "needless_stop_at_green",
+                        view.time_s[k],
+                        view.ego_front_xy_m[k],
+                        tls_id=link.tls_id,
+                        distance_to_line_m=float(-past[k]),
+                    )
+                )
+    return MetricOutput(
+        {
+            "stop_line_overshoot_m": overshoot,
+            "startup_delay_s": delay,
+            "needless_stops_at_green": float(needless),
+        },
+        events,
+    )
