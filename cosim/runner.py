@@ -24,6 +24,7 @@ from cosim.actors import place_actors
 from cosim.agents import AgentSpec, make_policy
 from cosim.demand import random_trips
 from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
+from cosim.geometry import box_corners, boxes_overlap
 from cosim.history import History
 from cosim.lights import LightsController
 from cosim.perception import Perception
@@ -38,6 +39,8 @@ from cosim.world import EgoState, Snapshot
 
 ROUTE_END_MARGIN_M = 1.0
 EXPERT_INSERT_WAIT_S = 20.0
+START_AHEAD_M = 3.0  # free road ahead of the ego's start pose before it is inserted ...
+START_BEHIND_M = 25.0  # ... and behind it
 
 
 @dataclass
@@ -169,6 +172,25 @@ class ClosedLoop:
         )
         return ego
 
+    def _await_free_start(self, session: Session, start: EgoState) -> None:
+        """Like SUMO's own insertion, wait (bounded) until the start is free: no car on the
+        ego's spot, nor in the START_BEHIND_M behind it that could run into it at once."""
+        length = self.vehicle.length_m + START_AHEAD_M + START_BEHIND_M
+        back = 0.5 * (START_BEHIND_M - START_AHEAD_M)
+        heading = np.array([start.heading_rad])
+        centre = start.xy_m - back * np.array(
+            [np.cos(start.heading_rad), np.sin(start.heading_rad)]
+        )
+        zone = box_corners(
+            centre[None], heading, np.array([length]), np.array([self.vehicle.width_m + 1.0])
+        )[0]
+        for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
+            actors = session.snapshot(0).actors
+            boxes = box_corners(actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m)
+            if len(actors) == 0 or not np.any(boxes_overlap(zone, boxes)):
+                return
+            session.step()
+
     def _await_expert(self, session: Session, ego: EgoState) -> EgoState:
         """SUMO delays inserting its own ego while the spot is taken: wait a little for it."""
         for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
@@ -234,6 +256,7 @@ class ClosedLoop:
         with Session(config) as session, video or contextlib.nullcontext():
             for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
                 session.step()
+            self._await_free_start(session, initial_ego(route, v))
             ego = self._insert_ego(session, roadmap, route)
             place_actors(session, v, roadmap, route)
             lights = None

@@ -14,10 +14,12 @@ import numpy as np
 from shapely.geometry import LineString, Point, Polygon
 
 from cosim.agents.path import N_WAYPOINTS, trajectory_along_route
-from cosim.geometry import wrap_angle
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
+from cosim.route import EgoRoute
 from cosim.world import ActorKind
 
+PROFILE_STEP_M = 1.0
+CURVATURE_WINDOW_M = 4.0
 CROSSWALK_MARGIN_M = 2.0  # a pedestrian this close to a crosswalk is about to use it
 STOP_LETTERS = frozenset("ru")  # red, red+amber
 YIELD_STOP_LETTERS = frozenset(
@@ -33,12 +35,29 @@ class IdmParams:
     headway_s: float = 1.2
     exponent: float = 4.0
     max_lateral_accel_mps2: float = 2.0
+    curve_decel_mps2: float = 1.5  # how gently it slows into a curve
     look_ahead_m: float = 70.0
     path_half_width_m: float = 1.6  # an actor whose centre is this close to the path blocks it
     stop_line_margin_m: float = 0.5  # stop with the front bumper this far before the line
     line_min_gap_m: float = 0.3  # IDM standstill gap to a stop line (min_gap_m is for cars)
     stop_sign_wait_s: float = 1.0
     junction_clear_radius_m: float = 12.0
+
+
+def speed_profile(route: EgoRoute, params: IdmParams) -> tuple[np.ndarray, np.ndarray]:
+    """(s (M,), desired speed (M,)) every PROFILE_STEP_M: the speed limit, at most
+    sqrt(a_lat / curvature) in curves, and reachable from behind at the comfortable decel."""
+    s = np.arange(0.0, route.length_m + PROFILE_STEP_M, PROFILE_STEP_M)
+    s[-1] = min(s[-1], route.length_m)
+    heading = np.unwrap([route.heading_at(float(x)) for x in s])
+    window = max(1, int(round(CURVATURE_WINDOW_M / PROFILE_STEP_M)))
+    kappa = np.abs(np.gradient(heading, s)) if len(s) > 1 else np.zeros(1)
+    kappa = np.convolve(kappa, np.ones(window) / window, mode="same")  # smooth over a car length
+    limit = np.array([route.speed_limit_at(float(x)) for x in s])
+    v = np.minimum(limit, np.sqrt(params.max_lateral_accel_mps2 / np.maximum(kappa, 1e-6)))
+    for i in range(len(s) - 2, -1, -1):  # brake into curves in time
+        v[i] = min(v[i], np.sqrt(v[i + 1] ** 2 + 2 * params.curve_decel_mps2 * (s[i + 1] - s[i])))
+    return s, np.maximum(v, 1.0)
 
 
 def crosswalks_on_route(context: ScenarioContext) -> list[tuple[float, float, Polygon]]:
@@ -76,6 +95,7 @@ class IdmAgent:
     def reset(self, context: ScenarioContext) -> None:
         self._context = context
         self._crosswalks = crosswalks_on_route(context)
+        self._profile_s_m, self._profile_mps = speed_profile(context.route, self.params)
         self._s_hint = None
         self._stop_served = set()
         self._stopped_since_s = None
@@ -83,20 +103,8 @@ class IdmAgent:
 
     # ---- constraints ahead ----------------------------------------------------------
     def _desired_speed(self, s_m: float) -> float:
-        """The speed limit, lowered to what the path's curvature ahead allows."""
-        route = self._context.route
-        v0 = route.speed_limit_at(s_m)
-        for ds in (5.0, 10.0, 20.0, 30.0):
-            a, b = min(s_m + ds - 2.5, route.length_m), min(s_m + ds + 2.5, route.length_m)
-            if b - a < 1.0:
-                break
-            kappa = abs(wrap_angle(route.heading_at(b) - route.heading_at(a))) / (b - a)
-            if kappa > 1e-4:
-                v_curve = np.sqrt(self.params.max_lateral_accel_mps2 / kappa)
-                # allow braking down to the curve speed over the distance ds
-                v_allowed = np.sqrt(v_curve**2 + 2 * self.params.comfort_decel_mps2 * ds)
-                v0 = min(v0, v_allowed)
-        return max(v0, 1.0)
+        """The route's speed profile: limits lowered for curvature, braking into curves."""
+        return float(np.interp(s_m, self._profile_s_m, self._profile_mps))
 
     def _leader_gap(self, obs: Observation, s_front_m: float) -> tuple[float, float]:
         """(gap to the nearest actor in the path ahead, its speed along the path)."""
@@ -197,7 +205,6 @@ class IdmAgent:
         else:
             self._stopped_since_s = None
 
-        v0 = self._desired_speed(s)
         lead_gap, lead_v = self._leader_gap(observation, s_front)
         line_gap = min(
             self._stop_line_gap(observation, s_front), self._crosswalk_gap(observation, s_front)
@@ -209,11 +216,13 @@ class IdmAgent:
         # Integrate the IDM forward over the horizon, the constraint moving at its own speed.
         speeds = np.empty(N_WAYPOINTS)
         v = float(ego.speed_mps)
+        s_k = s
         for k in range(N_WAYPOINTS):
-            a = self._idm_accel(v, v0, gap, v_lead, min_gap)
+            a = self._idm_accel(v, self._desired_speed(s_k), gap, v_lead, min_gap)
             a = float(np.clip(a, -8.0, self.params.max_accel_mps2))
             v_next = max(v + a * TICK_S, 0.0)
             gap += (v_lead - 0.5 * (v + v_next)) * TICK_S
+            s_k += 0.5 * (v + v_next) * TICK_S
             v = v_next
             speeds[k] = v
         if np.isfinite(line_gap) and line_gap <= 0.3 and lead_gap > line_gap:

@@ -304,12 +304,17 @@ class Session:
 
     def _read_actors(self) -> Actors:
         tc = libsumo.constants
+        # libsumo keeps the last results of a closed simulation: read only this session's own.
         rows = [
             (vid, r)
             for vid, r in libsumo.vehicle.getAllSubscriptionResults().items()
-            if vid != EGO_ID
+            if vid != EGO_ID and vid in self._static
         ]
-        rows += list(libsumo.person.getAllSubscriptionResults().items())
+        rows += [
+            (pid, r)
+            for pid, r in libsumo.person.getAllSubscriptionResults().items()
+            if pid in self._static
+        ]
         n = len(rows)
         if n == 0:
             return Actors.empty()
