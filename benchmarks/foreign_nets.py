@@ -55,8 +55,12 @@ def write_suite(out: Path, per_net: int, seed: int) -> Path:
         name = net.name.split(".")[0]
         for i, path in enumerate(signal_routes(roadmap, per_net, rng)):
             edges = ", ".join(f'"{e}"' for e in path)
+            # Start well into the first edge: SUMO inserts its own traffic at edge starts.
+            first = roadmap.lanes[roadmap.edge_lanes[path[0]][-1]].length_m
+            depart = round(min(40.0, 0.5 * first), 1)
             lines += ["[[scenario]]", f'name = "{name}_{i:02d}"', f'net = "{net}"',
-                      f"ego = {{ edges = [{edges}], depart_pos_m = 5.0, depart_speed_mps = 5.0 }}",
+                      f"ego = {{ edges = [{edges}], depart_pos_m = {depart},"
+                      " depart_speed_mps = 5.0 }",
                       "traffic = { random = { period_s = 3.0, seed = 1, end_s = 400.0 } }",
                       ""]  # fmt: skip
     out.mkdir(parents=True, exist_ok=True)
