@@ -14,13 +14,20 @@ Ad = [[1, v T], [0, 1]], Bd = [[v lr T / L + v^2 T^2 / (2 L)], [v T / L]].
 
 from __future__ import annotations
 
+import contextlib
 import functools
+import hashlib
+import json
+import os
 from bisect import bisect_right
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from controllers.vehicle import VehicleParams
+
+SCHEDULE_VERSION = 1  # bump when the design changes: old cached gain tables are then ignored
 
 
 @dataclass(frozen=True)
@@ -99,12 +106,36 @@ def design_schedule(
     return GainSchedule(np.asarray(speeds_mps, dtype=float), gains)
 
 
+def _cache_file(params: VehicleParams, period_s: float, weights: LateralWeights) -> Path:
+    key = hashlib.sha256(repr((params, period_s, weights, SCHEDULE_VERSION)).encode()).hexdigest()
+    root = Path(os.environ.get("COSIM_CACHE_DIR", Path.home() / ".cache" / "cosim"))
+    return root / "lqr" / f"{key[:24]}.json"
+
+
 @functools.lru_cache(maxsize=32)
 def cached_schedule(
     params: VehicleParams, period_s: float, weights: LateralWeights
 ) -> GainSchedule:
-    """design_schedule with the default speeds, solved once per process for each design."""
-    schedule = design_schedule(params, period_s, weights)
+    """design_schedule with the default speeds, solved once per machine for each design.
+
+    The gains are kept in a small JSON file (COSIM_CACHE_DIR, default ~/.cache/cosim) so that
+    worker processes skip importing python-control (seconds) and the 40 Riccati solves.
+    """
+    path = _cache_file(params, period_s, weights)
+    try:
+        data = json.loads(path.read_text())
+        schedule = GainSchedule(np.array(data["speeds_mps"]), np.array(data["gains"]))
+    except (OSError, ValueError, KeyError):
+        schedule = design_schedule(params, period_s, weights)
+        with contextlib.suppress(OSError):  # a read-only home only costs the design again
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp")
+            tmp.write_text(
+                json.dumps(
+                    {"speeds_mps": schedule.speeds_mps.tolist(), "gains": schedule.gains.tolist()}
+                )
+            )
+            tmp.replace(path)
     schedule.speeds_mps.setflags(write=False)
     schedule.gains.setflags(write=False)
     return schedule

@@ -341,3 +341,19 @@ def test_tracker_commands_stay_finite_and_within_limits(data, repeat, speed, ste
         assert abs(c.steer_rad) <= P.max_steer_rad
         assert -P.max_brake_mps2 <= c.accel_mps2 <= P.max_accel_mps2
         ego = step(ego, c, P)
+
+
+def test_gain_table_cached_on_disk_equals_the_designed_one(tmp_path, monkeypatch):
+    from controllers.lqr import LateralWeights, _cache_file, cached_schedule, design_schedule
+
+    monkeypatch.setenv("COSIM_CACHE_DIR", str(tmp_path))
+    params, weights = VehicleParams(), LateralWeights()
+    cached_schedule.cache_clear()
+    first = cached_schedule(params, 0.2, weights)
+    assert _cache_file(params, 0.2, weights).is_file()
+    cached_schedule.cache_clear()
+    again = cached_schedule(params, 0.2, weights)  # read back from the file
+    designed = design_schedule(params, 0.2, weights)
+    assert np.array_equal(again.gains, designed.gains)
+    assert np.array_equal(first.speeds_mps, again.speeds_mps)
+    cached_schedule.cache_clear()

@@ -303,32 +303,36 @@ class Session:
             )
 
     def _read_actors(self) -> Actors:
-        tc = libsumo.constants
+        pos, ang, spd = (libsumo.constants.VAR_POSITION, libsumo.constants.VAR_ANGLE,
+                         libsumo.constants.VAR_SPEED)  # fmt: skip
+        static = self._static
+        ids: list[str] = []
+        rows: list[tuple[float, float, float, float, float, float, int]] = []
         # libsumo keeps the last results of a closed simulation: read only this session's own.
-        rows = [
-            (vid, r)
-            for vid, r in libsumo.vehicle.getAllSubscriptionResults().items()
-            if vid != EGO_ID and vid in self._static
-        ]
-        rows += [
-            (pid, r)
-            for pid, r in libsumo.person.getAllSubscriptionResults().items()
-            if pid in self._static
-        ]
-        n = len(rows)
-        if n == 0:
+        for results in (libsumo.vehicle.getAllSubscriptionResults(),
+                        libsumo.person.getAllSubscriptionResults()):  # fmt: skip
+            for actor_id, r in results.items():
+                fixed = static.get(actor_id)
+                if fixed is None or actor_id == EGO_ID:
+                    continue
+                ids.append(actor_id)
+                x, y = r[pos]
+                rows.append((x, y, r[ang], r[spd], *fixed))
+        if not rows:
             return Actors.empty()
-        ids = np.array([r[0] for r in rows], dtype=object)
-        static = np.array([self._static[i] for i in ids])  # (N, 3): length, width, kind
-        front = np.array([r[1][tc.VAR_POSITION] for r in rows])
-        heading = np.radians(90.0 - np.array([r[1][tc.VAR_ANGLE] for r in rows]))
-        speed = np.array([r[1][tc.VAR_SPEED] for r in rows])
-        length, width = static[:, 0], static[:, 1]
+        a = np.array(rows)  # (N, 7): front x, y, compass deg, speed, length, width, kind
+        heading = np.radians(90.0 - a[:, 2])
+        length = a[:, 4]
         # SUMO's position is the front bumper; the harness's pose is the box centre.
-        xy = front - 0.5 * length[:, None] * np.stack([np.cos(heading), np.sin(heading)], axis=1)
-        parked = np.array([i in self.actors.parked for i in ids], dtype=bool)
-        heading = np.arctan2(np.sin(heading), np.cos(heading))
-        return Actors(ids, static[:, 2].astype(np.int8), xy, heading, speed, length, width, parked)
+        xy = a[:, :2] - 0.5 * length[:, None] * np.stack([np.cos(heading), np.sin(heading)], 1)
+        parked = self.actors.parked
+        return Actors(
+            ids=np.array(ids, dtype=object), kind=a[:, 6].astype(np.int8), xy_m=xy,
+            heading_rad=np.arctan2(np.sin(heading), np.cos(heading)), speed_mps=a[:, 3],
+            length_m=length, width_m=a[:, 5],
+            parked=np.array([i in parked for i in ids], dtype=bool) if parked
+            else np.zeros(len(ids), dtype=bool),
+        )  # fmt: skip
 
     def _read_lights(self) -> LightStates:
         return LightStates(
