@@ -44,8 +44,13 @@ class PolicyOptions:
     sample_speed: bool = False
     limit_speed: bool = False
     corridor_m: float | None = None
+    # "waypoints": speeds implied by the waypoint spacing, so the tracker gets a trajectory
+    # whose timing agrees with its geometry; "head": the meta-prediction's speed output.
+    speed_from: str = "waypoints"
 
     def __post_init__(self) -> None:
+        if self.speed_from not in ("waypoints", "head"):
+            raise ValueError("agent_options.speed_from must be 'waypoints' or 'head'")
         if self.threads < 1:
             raise ValueError("agent_options.threads must be at least 1")
         if self.corridor_m is not None and self.corridor_m <= 0:
@@ -63,6 +68,18 @@ class PolicyOptions:
 
 
 # ---------------------------------------------------------------- decoding and hard limits
+
+
+def waypoint_speeds(ego_xy_m: np.ndarray, xy_m: np.ndarray, dt_s: float) -> np.ndarray:
+    """(K,) speeds of a constant-acceleration fit s(t) = v0 t + a t^2 / 2 to the arc length
+    along ego, p_1, ..., p_K (at dt_s): the timing the waypoints' geometry implies, without the
+    waypoint-to-waypoint noise of a learned planner that would jerk the tracker around."""
+    points = np.vstack([np.asarray(ego_xy_m, float)[None], xy_m])
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
+    t = dt_s * np.arange(len(points))
+    design = np.stack([t, 0.5 * t * t], axis=1)[1:]  # s(0) = 0 by construction
+    (v0, a), *_ = np.linalg.lstsq(design, s[1:], rcond=None)
+    return np.maximum(v0 + a * t[1:], 0.0)
 
 
 def world_from_prediction(
@@ -265,6 +282,8 @@ class ChauffeurNetPolicy:
         xy_m, heading_rad = world_from_prediction(
             waypoints_px.astype(float), heading_view_rad, ego_xy_m, ego_heading_rad, self.raster
         )
+        if self.options.speed_from == "waypoints":
+            speed_mps = waypoint_speeds(ego_xy_m, xy_m, TICK_S)
         speed = np.maximum(speed_mps.astype(float), 0.0)  # the ego never reverses here
         route = self._context.route
         if self.options.corridor_m is not None:

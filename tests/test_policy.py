@@ -203,3 +203,19 @@ def test_missing_shipped_weights_name_the_path_and_the_command(tmp_path, monkeyp
     assert "cosim train" in str(err.value)
     with pytest.raises(FileNotFoundError, match="nowhere.pt"):
         ChauffeurNetPolicy.from_weights(str(tmp_path / "nowhere.pt"))
+
+
+def test_speeds_follow_the_waypoint_spacing_by_default():
+    from agent.policy import PolicyOptions, waypoint_speeds
+
+    xy = np.array([[1.0 * k, 0.0] for k in range(1, 11)])  # 1 m apart: 5 m/s at 0.2 s
+    assert np.allclose(waypoint_speeds(np.zeros(2), xy, 0.2), 5.0)
+    t = 0.2 * np.arange(1, 11)  # braking from 10 m/s at 2 m/s^2: s = 10 t - t^2
+    braking = np.stack([10 * t - t * t, np.zeros(10)], axis=1)
+    assert np.allclose(waypoint_speeds(np.zeros(2), braking, 0.2), 10 - 2 * t)
+    jittered = braking.copy()
+    jittered[0, 0] += 1.0  # a first waypoint 1 m too far: one noisy point barely moves the fit
+    assert np.max(np.abs(waypoint_speeds(np.zeros(2), jittered, 0.2) - (10 - 2 * t))) < 1.0
+    assert PolicyOptions().speed_from == "waypoints"
+    with pytest.raises(ValueError, match="speed_from"):
+        PolicyOptions(speed_from="guess")
