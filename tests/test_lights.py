@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
 from conftest import net, run_one
+
 from cosim.lights import stressed_program
 from cosim.metrics import evaluate
 from cosim.scenario import LightsConfig
