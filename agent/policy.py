@@ -5,7 +5,8 @@ waypoints_px (N, 2), heading (relative to the view's up axis), speed -> world fr
 inverse of the raster transform the frame was drawn with (rotation 0 at inference).
 
 Agent options (the scenario's `agent_options` table), all optional:
-  threads       torch CPU threads (default 2; 1 when several workers share the machine)
+  threads       torch CPU threads (default: OMP_NUM_THREADS, which `cosim run` sets to
+                cores / workers in each worker, else 2)
   sample_speed  sample the first waypoint's cell from P_1 (the paper's "Sampling Speed
                 Profiles"), seeded by the episode seed; later waypoints follow from the sample
   limit_speed   hard limit: no waypoint-to-waypoint speed above the route's limit + 0.5 m/s
@@ -15,6 +16,7 @@ Agent options (the scenario's `agent_options` table), all optional:
 
 from __future__ import annotations
 
+import os
 import time
 from dataclasses import dataclass, fields
 from pathlib import Path
@@ -40,7 +42,7 @@ SPEED_LIMIT_MARGIN_MPS = 0.5
 
 @dataclass(frozen=True)
 class PolicyOptions:
-    threads: int = 2
+    threads: int | None = None  # None: OMP_NUM_THREADS if set (cosim run's workers), else 2
     sample_speed: bool = False
     limit_speed: bool = False
     corridor_m: float | None = None
@@ -51,7 +53,7 @@ class PolicyOptions:
     def __post_init__(self) -> None:
         if self.speed_from not in ("waypoints", "head"):
             raise ValueError("agent_options.speed_from must be 'waypoints' or 'head'")
-        if self.threads < 1:
+        if self.threads is not None and self.threads < 1:
             raise ValueError("agent_options.threads must be at least 1")
         if self.corridor_m is not None and self.corridor_m <= 0:
             raise ValueError("agent_options.corridor_m must be positive")
@@ -226,7 +228,7 @@ class ChauffeurNetPolicy:
     def reset(self, context: ScenarioContext) -> None:
         opts = context.options
         self.options = PolicyOptions.from_dict(dict(opts.get("agent_options", {}) or {}))
-        torch.set_num_threads(self.options.threads)
+        torch.set_num_threads(self.options.threads or int(os.environ.get("OMP_NUM_THREADS", 2)))
         self._context = context
         self._ablation = tuple(opts.get("ablation", ()) or ())
         self._rasterizer = Rasterizer(

@@ -185,10 +185,16 @@ def test_sample_speed_is_deterministic_for_a_seed(weights, road):
     assert torch.get_num_threads() == 1
 
 
-def test_options_default_to_two_threads_and_reject_unknown_keys(weights, road):
+def test_threads_follow_omp_num_threads_and_unknown_keys_are_rejected(
+    weights, road, monkeypatch
+):
     policy = ChauffeurNetPolicy.from_weights(weights)
+    monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
     policy.reset(_context(road))
     assert torch.get_num_threads() == 2
+    monkeypatch.setenv("OMP_NUM_THREADS", "1")  # what a cosim run worker of two sets
+    policy.reset(_context(road))
+    assert torch.get_num_threads() == 1
     assert not (policy.options.sample_speed or policy.options.limit_speed)
     with pytest.raises(ValueError, match="limit_sped"):
         policy.reset(_context(road, limit_sped=True))
