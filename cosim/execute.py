@@ -90,8 +90,30 @@ def record_from_episode(job: Job, episode: Episode, wall_time_s: float) -> dict[
         "duration_s": clean(episode.log.ticks[-1].time_s if episode.log.ticks else 0.0),
         "metrics": result.metrics,
         "events": [e.to_dict() for e in result.events],
-        "sumo": {"version": sumo_version(), "command": _portable(episode.sumo_command, job)},
+        "sumo": {
+            "version": sumo_version(),
+            "command": _portable(episode.sumo_command, job),
+            "ego_vtype": episode.ego_vtype,
+            "log": sumo_log_counts(episode.sumo_log),
+        },
         "wall_time_s": round(wall_time_s, 3),
+    }
+
+
+def sumo_log_counts(log_path: Path) -> dict[str, int]:
+    """SUMO's own warnings, counted from its log (kept apart from the harness's judgement)."""
+    try:
+        lines = log_path.read_text(errors="replace").splitlines()
+    except OSError:
+        return {}
+    warnings = [ln for ln in lines if ln.startswith("Warning")]
+    braking = [ln for ln in warnings if "emergency braking" in ln]
+    return {
+        "warnings": len(warnings),
+        "emergency_braking": len(braking),
+        "emergency_braking_ego": sum(1 for ln in braking if "'ego'" in ln),
+        "collision_warnings": sum(1 for ln in warnings if "collision with" in ln),
+        "teleport_warnings": sum(1 for ln in warnings if "Teleporting" in ln),
     }
 
 

@@ -62,6 +62,7 @@ class Episode:
     sumo_log: Path
     stage_times: StageTimes
     ended_by: str  # duration | route_complete | ego_lost
+    ego_vtype: dict[str, float] = field(default_factory=dict)  # the ego as SUMO was told of it
 
 
 TickHook = Callable[[int, Snapshot, EgoState], None]
@@ -333,7 +334,14 @@ class ClosedLoop:
                     ended_by = "route_complete" if s + 15.0 >= route.length_m else "ego_lost"
                     break
             command_line = list(session.command)
-        return Episode(log, command_line, config.log_path, times, ended_by)
+        vtype = {
+            "length_m": config.ego.length_m,
+            "width_m": config.ego.width_m,
+            "speed_factor": config.ego.speed_factor,
+            "speed_dev": 0.0,
+            "sigma": 0.0,
+        }
+        return Episode(log, command_line, config.log_path, times, ended_by, vtype)
 
 
 def controller_path(
