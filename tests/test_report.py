@@ -19,7 +19,7 @@ from cosim.cli import main
 from cosim.execute import Job, error_record
 from cosim.finish import finish_run
 from cosim.junit import write_junit
-from cosim.metrics.outcome import OUTCOMES
+from cosim.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.report import driving_score, summarize, write_report
 from cosim.report.charts import OUTCOME_COLOURS
 from cosim.results import load_results
