@@ -1,7 +1,8 @@
 """Outcomes of the paper's scenario families, as in its ablation pie charts.
 
 nudge_parked_car: passes | collides | stuck; recover_perturbation: recovers | stuck (off_road
-and collides kept when they happen); slow_car: slows_down | collides | stuck. Other families
+and collides kept when they happen); slow_car: slows_down (ends within 0.5 m/s of the slow car's speed) | collides | stuck (neither
+slowed down nor collided). Other families
 keep the harness outcome. Derived from the episode log and the metrics, never inside the loop.
 """
 
@@ -14,7 +15,7 @@ from cosim.metrics import EpisodeResult
 
 RECOVERED_LATERAL_M = 0.3  # back within this of the lane centre ...
 RECOVERED_FOR_S = 2.0  # ... for this long
-SLOWED_MARGIN_MPS = 1.0  # matched the slow car's speed within this
+SLOWED_MARGIN_MPS = 0.5  # matched the slow car's speed within this
 PASSED_MARGIN_M = 1.0
 
 
