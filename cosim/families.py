@@ -1,9 +1,9 @@
 """Outcomes of the paper's scenario families, as in its ablation pie charts.
 
-nudge_parked_car: passes | collides | stuck; recover_perturbation: recovers | stuck (off_road
-and collides kept when they happen); slow_car: slows_down (ends within 0.5 m/s of the slow car's speed) | collides | stuck (neither
-slowed down nor collided). Other families
-keep the harness outcome. Derived from the episode log and the metrics, never inside the loop.
+nudge_parked_car: passes | collides | stuck. recover_perturbation: recovers | stuck (off_road
+and collides kept when they happen). slow_car: slows_down (ends within 0.5 m/s of the slow
+car's speed) | collides | stuck (neither slowed down nor collided). Other families keep the
+harness outcome. Derived from the episode log and the metrics, never inside the loop.
 """
 
 from __future__ import annotations

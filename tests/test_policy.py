@@ -185,9 +185,7 @@ def test_sample_speed_is_deterministic_for_a_seed(weights, road):
     assert torch.get_num_threads() == 1
 
 
-def test_threads_follow_omp_num_threads_and_unknown_keys_are_rejected(
-    weights, road, monkeypatch
-):
+def test_threads_follow_omp_num_threads_and_unknown_keys_are_rejected(weights, road, monkeypatch):
     policy = ChauffeurNetPolicy.from_weights(weights)
     monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
     policy.reset(_context(road))
