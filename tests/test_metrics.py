@@ -559,7 +559,10 @@ def test_check_expectations(cross):
     assert any("below min 150.0" in f for f in fails)
     with pytest.raises(ValueError):
         check_expectations(res, {"metrics": {"progress_m": {"minimum": 1}}})
-    assert check_expectations(res, {"outcome": "slows_down"}) == []  # the paper's name
+    # A family outcome (cosim.families) is met only by that outcome, never by a harness one.
+    assert check_expectations(res, {"outcome": "slows_down"}) == [
+        "outcome is 'timeout', expected 'slows_down'"
+    ]
     assert check_expectations(res, {"outcome": "collides"}) == [
         "outcome is 'timeout', expected 'collides'"
     ]
