@@ -29,10 +29,8 @@ from cosim.cli import main
 RASTER = raster_config_for(ModelConfig.default())
 
 
-@pytest.fixture(scope="module")
-def data_dir(tmp_path_factory):
-    out = tmp_path_factory.mktemp("expert")
-    args = argparse.Namespace(
+def _datagen_args(out):
+    return argparse.Namespace(
         out=out,
         episodes=2,
         duration_s=12.0,
@@ -41,7 +39,12 @@ def data_dir(tmp_path_factory):
         holdout_nets="",
         workers=1,
     )
-    assert datagen_command(args) == 0
+
+
+@pytest.fixture(scope="module")
+def data_dir(tmp_path_factory):
+    out = tmp_path_factory.mktemp("expert")
+    assert datagen_command(_datagen_args(out)) == 0
     return out
 
 
@@ -49,16 +52,7 @@ def test_datagen_logs_expert_episodes_with_an_index_and_resumes(data_dir):
     rows = read_index(data_dir)
     assert {r["net"] for r in rows} == {"two_way_stop_straight", "curves"}
     assert all((data_dir / r["file"]).is_file() and r["ticks"] > 30 for r in rows)
-    args = argparse.Namespace(
-        out=data_dir,
-        episodes=2,
-        duration_s=12.0,
-        seed=3,
-        nets="two_way_stop_straight,curves",
-        holdout_nets="",
-        workers=1,
-    )
-    assert datagen_command(args) == 0
+    assert datagen_command(_datagen_args(data_dir)) == 0
     assert len(read_index(data_dir)) == 2  # nothing run twice
 
 

@@ -24,6 +24,24 @@ class _Walker:
     speed_mps: float
 
 
+def _add_vehicle(
+    actor_id: str, edges: list[str], lane_index: int, front_pos_m: float, speed_mps: float
+) -> str:
+    """Add a vehicle with a vType of its own (returned, to be tuned) on its own route.
+
+    departPos is SUMO's front bumper position along the first edge.
+    """
+    type_id = f"{actor_id}_type"
+    libsumo.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
+    route_id = f"{actor_id}_route"
+    libsumo.route.add(route_id, edges)
+    libsumo.vehicle.add(
+        actor_id, route_id, typeID=type_id, depart="now", departLane=str(lane_index),
+        departPos=f"{front_pos_m}", departSpeed=f"{speed_mps}",
+    )  # fmt: skip
+    return type_id
+
+
 class ScriptedActors:
     """Adds scripted actors to the running simulation and moves the walkers every step."""
 
@@ -46,22 +64,9 @@ class ScriptedActors:
 
         (A `parking` stop would take it off the lane and followers would drive through it.)
         """
-        type_id = f"{actor_id}_type"
-        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
+        type_id = _add_vehicle(actor_id, [edge], lane_index, pos_m + length_m / 2, 0.0)
         libsumo.vehicletype.setLength(type_id, length_m)
         libsumo.vehicletype.setWidth(type_id, width_m)
-        route_id = f"{actor_id}_route"
-        libsumo.route.add(route_id, [edge])
-        # departPos is the front bumper: put the box centre at pos_m.
-        libsumo.vehicle.add(
-            actor_id,
-            route_id,
-            typeID=type_id,
-            depart="now",
-            departLane=str(lane_index),
-            departPos=f"{pos_m + length_m / 2}",
-            departSpeed="0",
-        )
         libsumo.vehicle.setSpeedMode(actor_id, 0)
         libsumo.vehicle.setLaneChangeMode(actor_id, 0)
         libsumo.vehicle.setSpeed(actor_id, 0.0)
@@ -88,21 +93,9 @@ class ScriptedActors:
         speed_mps: float,
     ) -> None:
         """A lead car that holds one speed: no speed deviation, no driver imperfection."""
-        type_id = f"{actor_id}_type"
-        libsumo.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
+        type_id = _add_vehicle(actor_id, list(edges), lane_index, pos_m + 2.5, speed_mps)
         libsumo.vehicletype.setSpeedDeviation(type_id, 0.0)
         libsumo.vehicletype.setImperfection(type_id, 0.0)
-        route_id = f"{actor_id}_route"
-        libsumo.route.add(route_id, list(edges))
-        libsumo.vehicle.add(
-            actor_id,
-            route_id,
-            typeID=type_id,
-            depart="now",
-            departLane=str(lane_index),
-            departPos=f"{pos_m + 2.5}",
-            departSpeed=f"{speed_mps}",
-        )
         libsumo.vehicle.setLaneChangeMode(actor_id, 0)
         libsumo.vehicle.setMaxSpeed(actor_id, max(speed_mps, 0.01))
         libsumo.vehicle.setSpeed(actor_id, speed_mps)
