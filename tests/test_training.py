@@ -41,6 +41,11 @@ def _datagen_args(out):
     )
 
 
+def _train_argv(preset: str, data_dir, out) -> list[str]:
+    return ["train", "--preset", preset, "--data", str(data_dir), "--out", str(out),
+            "--batch", "2", "--loader-workers", "0", "--threads", "1", "--seed", "0"]  # fmt: skip
+
+
 @pytest.fixture(scope="module")
 def data_dir(tmp_path_factory):
     out = tmp_path_factory.mktemp("expert")
@@ -105,23 +110,7 @@ def test_a_perturbed_example_keeps_the_span_ends_and_weighs_a_tenth(data_dir):
 
 def test_train_logs_every_term_checkpoints_resumes_and_loads_safely(data_dir, tmp_path):
     out = tmp_path / "run"
-    common = [
-        "train",
-        "--preset",
-        "m4",
-        "--data",
-        str(data_dir),
-        "--out",
-        str(out),
-        "--batch",
-        "2",
-        "--loader-workers",
-        "0",
-        "--threads",
-        "1",
-        "--seed",
-        "0",
-    ]
+    common = _train_argv("m4", data_dir, out)
     assert main([*common, "--steps", "2"]) == 0
     rows = list(csv.DictReader((out / "train_log.csv").open()))
     assert [int(r["step"]) for r in rows] == [1, 2]
@@ -138,28 +127,7 @@ def test_train_logs_every_term_checkpoints_resumes_and_loads_safely(data_dir, tm
 
 def test_eval_open_loop_writes_json_and_a_plot(data_dir, tmp_path):
     out = tmp_path / "train"
-    assert (
-        main(
-            [
-                "train",
-                "--preset",
-                "m1",
-                "--data",
-                str(data_dir),
-                "--out",
-                str(out),
-                "--batch",
-                "2",
-                "--loader-workers",
-                "0",
-                "--threads",
-                "1",
-                "--steps",
-                "1",
-            ]
-        )
-        == 0
-    )
+    assert main([*_train_argv("m1", data_dir, out), "--steps", "1"]) == 0
     ev = tmp_path / "eval"
     assert (
         main(
