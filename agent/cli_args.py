@@ -21,6 +21,18 @@ def add_train_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--loader-workers", type=int, default=1, help="processes rendering examples")
     p.add_argument("--checkpoint-every", type=int, default=100)
     p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
+    p.add_argument(
+        "--init",
+        type=Path,
+        default=None,
+        help="start from these weights (fine-tuning: step 0, a fresh lr schedule)",
+    )
+    p.add_argument(
+        "--emphasis",
+        type=float,
+        default=1.0,
+        help="draw ticks whose future brakes, starts or turns this many times as often",
+    )
 
 
 def add_eval_parser(sub: argparse._SubParsersAction) -> None:

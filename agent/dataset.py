@@ -36,10 +36,13 @@ PERTURB_FRACTION = 0.5  # of examples, for presets that use perturbations
 PERTURB_HALF_SPAN = 10  # ticks before and after the perturbed (current) pose: 2 s each way
 KEEP_STOPPED_S = 3.0  # of a long stop, the first seconds are kept (waiting at a red matters)
 STOPPED_MPS = 0.1
+EMPHASIS_DV_MPS = 2.0  # over the N-step future
+EMPHASIS_DHEADING_RAD = 0.25
 
 
 def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
-    """Ticks with a full future, stops beyond their first KEEP_STOPPED_S dropped."""
+    """Ticks with a full future; of a long stop only its first KEEP_STOPPED_S and the ticks
+    whose future holds the start again are kept (the latter teach when to go on green)."""
     speed = np.array([t.ego.speed_mps for t in log.ticks])
     keep = np.zeros(len(speed), dtype=bool)
     keep[: max(len(speed) - n_future, 0)] = True
@@ -47,9 +50,24 @@ def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
     keep_n = int(round(KEEP_STOPPED_S / log.tick_s))
     for i, v in enumerate(speed):
         stopped_for = stopped_for + 1 if v < STOPPED_MPS else 0
-        if stopped_for > keep_n:
+        starts_again = bool(np.any(speed[i + 1 : i + 1 + n_future] >= STOPPED_MPS))
+        if stopped_for > keep_n and not starts_again:
             keep[i] = False
     return np.flatnonzero(keep)
+
+
+def tick_weights(log: EpisodeLog, ticks: np.ndarray, n_future: int, emphasis: float) -> np.ndarray:
+    """Sampling weight per usable tick: `emphasis` for ticks whose future changes speed by more
+    than EMPHASIS_DV_MPS (braking for a light or a stop sign, starting again) or heading by more
+    than EMPHASIS_DHEADING_RAD (curves, turns), 1 for the rest. Most driving is cruising
+    straight at the limit; without this the few seconds that decide a stop are rare draws."""
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    heading = np.unwrap(np.array([t.ego.heading_rad for t in log.ticks]))
+    end = np.minimum(ticks + n_future, len(speed) - 1)
+    window_dv = np.array([np.ptp(speed[a : b + 1]) for a, b in zip(ticks, end, strict=True)])
+    turning = np.abs(heading[end] - heading[ticks]) > EMPHASIS_DHEADING_RAD
+    emphasized = (window_dv > EMPHASIS_DV_MPS) | turning
+    return np.where(emphasized, emphasis, 1.0)
 
 
 class EpisodeStore:
@@ -149,8 +167,11 @@ class ChauffeurDataset(Dataset):
         length: int,
         augment: bool = True,
         perturb_fraction: float | None = None,
+        emphasis: float = 1.0,
     ) -> None:
         self.store = store
+        self.emphasis = emphasis  # tick_weights' factor; 1: ticks drawn uniformly
+        self._tick_probs: dict[int, np.ndarray] = {}
         self.loss = loss
         self.seed = seed
         self.length = length
@@ -165,13 +186,23 @@ class ChauffeurDataset(Dataset):
 
     def recipe(self, index: int, rng: np.random.Generator) -> ExampleRecipe:
         episode = int(rng.integers(len(self.store)))
-        ticks = self.store.episode(episode)[2]
-        tick = int(ticks[rng.integers(len(ticks))]) if len(ticks) else 0
+        tick = self._draw_tick(episode, rng)
         rotation = float(rng.uniform(-MAX_ROTATION_RAD, MAX_ROTATION_RAD)) if self.augment else 0.0
         dropout = bool(rng.random() < self.loss.past_dropout_p) if self.augment else False
         return ExampleRecipe(
             episode, tick, rotation, dropout, bool(rng.random() < self.perturb_fraction)
         )
+
+    def _draw_tick(self, episode: int, rng: np.random.Generator) -> int:
+        log, _, ticks = self.store.episode(episode)
+        if not len(ticks):
+            return 0
+        if self.emphasis == 1.0:
+            return int(ticks[rng.integers(len(ticks))])
+        if episode not in self._tick_probs:
+            w = tick_weights(log, ticks, self.store.raster.n_waypoints, self.emphasis)
+            self._tick_probs[episode] = w / w.sum()
+        return int(rng.choice(ticks, p=self._tick_probs[episode]))
 
     def __getitem__(self, index: int) -> dict[str, Any]:
         rng = np.random.default_rng([self.seed, self.epoch, index])

@@ -38,6 +38,8 @@ from cosim.route import EgoRoute
 
 DEFAULT_WEIGHTS = Path(__file__).resolve().parent / "weights" / "default.pt"
 SPEED_LIMIT_MARGIN_MPS = 0.5
+STOP_TAIL_M = 0.3  # the last two waypoint steps together: less is a trajectory at rest
+MIN_STOP_DISTANCE_M = 0.5  # nearer stops are left to the tracker's standstill handling
 
 
 @dataclass(frozen=True)
@@ -72,13 +74,25 @@ class PolicyOptions:
 # ---------------------------------------------------------------- decoding and hard limits
 
 
-def waypoint_speeds(ego_xy_m: np.ndarray, xy_m: np.ndarray, dt_s: float) -> np.ndarray:
-    """(K,) speeds of a constant-acceleration fit s(t) = v0 t + a t^2 / 2 to the arc length
-    along ego, p_1, ..., p_K (at dt_s): the timing the waypoints' geometry implies, without the
-    waypoint-to-waypoint noise of a learned planner that would jerk the tracker around."""
+def waypoint_speeds(
+    ego_xy_m: np.ndarray, xy_m: np.ndarray, dt_s: float, ego_speed_mps: float | None = None
+) -> np.ndarray:
+    """(K,) speeds at p_1 .. p_K (every dt_s) implied by the waypoints' geometry, without the
+    waypoint-to-waypoint noise of a learned planner that would jerk the tracker around.
+
+    Waypoints that come to rest (the last two steps cover under STOP_TAIL_M together) are a
+    stop at their arc length d: with the ego's speed v known the profile brakes uniformly,
+    a = -v^2 / (2 d), so that the tracker stops where the model stops. Otherwise: a
+    constant-acceleration fit s(t) = v0 t + a t^2 / 2 to the arc length along ego, p_1 .. p_K
+    (a fit through a stop would overshoot it by a metre or two).
+    """
     points = np.vstack([np.asarray(ego_xy_m, float)[None], xy_m])
     s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(points, axis=0), axis=1))])
     t = dt_s * np.arange(len(points))
+    at_rest = len(xy_m) >= 3 and s[-1] - s[-3] < STOP_TAIL_M and s[-1] > MIN_STOP_DISTANCE_M
+    if ego_speed_mps is not None and at_rest:
+        v = max(float(ego_speed_mps), 0.0)
+        return np.maximum(v - v * v / (2.0 * s[-1]) * t[1:], 0.0)
     design = np.stack([t, 0.5 * t * t], axis=1)[1:]  # s(0) = 0 by construction
     (v0, a), *_ = np.linalg.lstsq(design, s[1:], rcond=None)
     return np.maximum(v0 + a * t[1:], 0.0)
@@ -266,6 +280,7 @@ class ChauffeurNetPolicy:
         trajectory = self._decode(
             history.ego.xy_m,
             history.ego.heading_rad,
+            history.ego.speed_mps,
             wp[0].numpy(),
             heading[0].numpy(),
             speed[0].numpy(),
@@ -277,6 +292,7 @@ class ChauffeurNetPolicy:
         self,
         ego_xy_m: np.ndarray,
         ego_heading_rad: float,
+        ego_speed_mps: float,
         waypoints_px: np.ndarray,
         heading_view_rad: np.ndarray,
         speed_mps: np.ndarray,
@@ -285,7 +301,7 @@ class ChauffeurNetPolicy:
             waypoints_px.astype(float), heading_view_rad, ego_xy_m, ego_heading_rad, self.raster
         )
         if self.options.speed_from == "waypoints":
-            speed_mps = waypoint_speeds(ego_xy_m, xy_m, TICK_S)
+            speed_mps = waypoint_speeds(ego_xy_m, xy_m, TICK_S, ego_speed_mps)
         speed = np.maximum(speed_mps.astype(float), 0.0)  # the ego never reverses here
         route = self._context.route
         if self.options.corridor_m is not None:

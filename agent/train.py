@@ -72,8 +72,12 @@ def train(args: argparse.Namespace) -> Path:
         model.load_state_dict(state["model"])
         optimizer.load_state_dict(state["optimizer"])
         step = int(state["step"])
+    elif args.init is not None:
+        model.load_state_dict(load_state(args.init)["model"])  # fine-tune: a fresh schedule
     store = EpisodeStore(args.data, "train", raster)
-    dataset = ChauffeurDataset(store, loss_cfg, args.seed, length=args.batch * 50)
+    dataset = ChauffeurDataset(
+        store, loss_cfg, args.seed, length=args.batch * 50, emphasis=args.emphasis
+    )
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
     new_log = not (args.resume and log_path.is_file())
@@ -85,6 +89,8 @@ def train(args: argparse.Namespace) -> Path:
         "lr": args.lr,
         "seed": args.seed,
         "threads": args.threads,
+        "emphasis": args.emphasis,
+        "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
     }
     t_start = time.perf_counter()
@@ -153,6 +159,10 @@ def _argv(args: argparse.Namespace) -> list[str]:
         f"--lr {args.lr}",
         f"--seed {args.seed}",
     ]
+    if args.emphasis != 1.0:
+        parts.append(f"--emphasis {args.emphasis}")
+    if args.init is not None:
+        parts.append(f"--init {args.init}")
     if args.minutes is not None:
         parts.append(f"--minutes {args.minutes}")
     return parts

@@ -22,7 +22,9 @@ from cosim.runner import ClosedLoop, Episode
 from cosim.scenario import load_scenarios
 from cosim.world import EgoState, Snapshot
 
-DENSE_SCENE = BENCHMARKS_DIR / "dense_grid.toml"
+DENSE_SCENE = BENCHMARKS_DIR / "dense_grid.toml"  # bench loop: 150+ vehicles on a grid
+# bench raster: 100+ actors inside the ego's 80 m x 80 m view at a signalized junction
+CROWDED_VIEW_SCENE = BENCHMARKS_DIR / "dense_junction.toml"
 
 
 def _stats_ms(samples_s: list[float]) -> dict[str, float]:
@@ -98,7 +100,7 @@ def bench_command(args: argparse.Namespace) -> int:
     elif args.what == "raster":
         from cosim.raster.bench import bench_raster
 
-        result = bench_raster(DENSE_SCENE)
+        result = bench_raster(CROWDED_VIEW_SCENE)
     else:
         from agent.bench import bench_model_command
 

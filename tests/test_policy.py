@@ -223,3 +223,18 @@ def test_speeds_follow_the_waypoint_spacing_by_default():
     assert PolicyOptions().speed_from == "waypoints"
     with pytest.raises(ValueError, match="speed_from"):
         PolicyOptions(speed_from="guess")
+
+
+def test_waypoints_that_come_to_rest_brake_to_stop_where_they_stop():
+    from agent.policy import waypoint_speeds
+
+    # From 10 m/s, stopping 5 m ahead after 1 s and standing there (a red light ahead).
+    t = 0.2 * np.arange(1, 11)
+    s = np.where(t < 1.0, 10 * t - 5.0 * t * t, 5.0)
+    xy = np.stack([s, np.zeros(10)], axis=1)
+    speeds = waypoint_speeds(np.zeros(2), xy, 0.2, ego_speed_mps=10.0)
+    profile = np.concatenate([[10.0], speeds])
+    travelled = np.sum(0.5 * (profile[1:] + profile[:-1]) * 0.2)
+    assert abs(travelled - 5.0) < 0.1 and speeds[-1] == 0.0
+    fit = np.concatenate([[10.0], waypoint_speeds(np.zeros(2), xy, 0.2)])  # no ego speed
+    assert np.sum(0.5 * (fit[1:] + fit[:-1]) * 0.2) > travelled + 0.5  # the fit overshoots

@@ -319,6 +319,37 @@ def test_history_from_log_matches_live_history(logged: EpisodeLog) -> None:
     assert np.array_equal(r.render(h), r.render_from_log(logged, 30))
 
 
+def test_the_ego_box_fast_path_fills_what_draw_boxes_fills() -> None:
+    from cosim.raster.dynamic_layers import draw_boxes, draw_ego_box
+
+    rng = np.random.default_rng(5)
+    config = RasterConfig()
+    for _ in range(25):
+        ego_xy, ego_h = rng.uniform(0, 300, 2), rng.uniform(-np.pi, np.pi)
+        m = raster_from_world(ego_xy, ego_h, config, rotation_rad=rng.uniform(-0.4, 0.4))
+        xy, h = ego_xy + rng.uniform(-12, 12, 2), rng.uniform(-np.pi, np.pi)
+        length, width = rng.uniform(0.3, 6.0), rng.uniform(0.3, 2.5)
+        a = np.zeros((400, 400), np.uint8)
+        b = np.zeros((400, 400), np.uint8)
+        draw_ego_box(a, m, (float(xy[0]), float(xy[1])), float(h), length, width, 255)
+        draw_boxes(b, m, xy[None], np.array([h]), np.array([length]), np.array([width]), 255)
+        assert a.any() and np.array_equal(a, b)
+
+
+def test_cached_selections_render_what_a_fresh_rasterizer_renders(logged: EpisodeLog) -> None:
+    # One rasterizer along the drive (its lights selection re-made as the ego leaves its reach)
+    # against a fresh one per tick: every frame identical.
+    along = rasterizer_for_log(logged)
+    start = logged.ticks[0].ego.xy_m
+    travelled = np.linalg.norm(logged.ticks[-1].ego.xy_m - start)
+    assert travelled > 3 * 15.0  # the selection is re-made several times
+    for tick in range(0, len(logged.ticks), 4):
+        kept = along.render_from_log(logged, tick)
+        fresh = rasterizer_for_log(logged).render_from_log(logged, tick)
+        assert np.array_equal(kept, fresh), f"tick {tick}"
+    assert logged.ticks[-1].lights.states  # the junction's signal was in view
+
+
 def test_episode_log_types_are_what_the_renderer_reads() -> None:
     # TickRecord/EpisodeLog fields the renderer relies on
     assert {"ego", "actors", "lights", "time_s"} <= set(TickRecord.__dataclass_fields__)

@@ -21,6 +21,7 @@ from agent.dataset import (
     EpisodeStore,
     make_example,
     perturbed_log,
+    tick_weights,
     usable_ticks,
 )
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
@@ -67,11 +68,31 @@ def test_long_stops_are_dropped_but_their_start_is_kept(data_dir):
     assert ticks.max() < len(log.ticks) - RASTER.n_waypoints  # a full future for every tick
     speeds = np.array([t.ego.speed_mps for t in log.ticks])
     stopped_run = 0
-    for i, v in enumerate(speeds):
+    kept = set(ticks.tolist())
+    n = RASTER.n_waypoints
+    for i, v in enumerate(speeds[: len(speeds) - n]):
         stopped_run = stopped_run + 1 if v < 0.1 else 0
+        starts_again = bool(np.any(speeds[i + 1 : i + 1 + n] >= 0.1))
         if stopped_run > 15:
-            assert i not in set(ticks.tolist())
+            assert (i in kept) == starts_again  # the wait's end, which holds the start, is kept
     assert len(usable_ticks(log, RASTER.n_waypoints)) == len(ticks)
+
+
+def test_emphasis_draws_braking_starting_and_turning_ticks_more_often(data_dir):
+    store = EpisodeStore(data_dir, "train", RASTER)
+    log, _, ticks = store.episode(0)
+    weights = tick_weights(log, ticks, RASTER.n_waypoints, emphasis=3.0)
+    speeds = np.array([t.ego.speed_mps for t in log.ticks])
+    changing = np.array([np.ptp(speeds[t : t + RASTER.n_waypoints + 1]) > 2.0 for t in ticks])
+    assert changing.any() and (weights[changing] == 3.0).all()
+    assert set(np.unique(weights)) <= {1.0, 3.0}
+    assert (tick_weights(log, ticks, RASTER.n_waypoints, emphasis=1.0) == 1.0).all()
+    dataset = ChauffeurDataset(store, train_preset("M2"), seed=0, length=1, emphasis=3.0)
+    draws = [dataset._draw_tick(0, np.random.default_rng(i)) for i in range(2000)]
+    emphasized = set(ticks[weights > 1].tolist())
+    share = np.mean([d in emphasized for d in draws])
+    expected = 3.0 * len(emphasized) / (3.0 * len(emphasized) + len(ticks) - len(emphasized))
+    assert abs(share - expected) < 0.05
 
 
 def test_augmentation_rates_follow_the_config(data_dir):

@@ -65,6 +65,8 @@ def bench_raster(scene_toml: Path, config: RasterConfig | None = None, repeats: 
         "m_per_px": config.m_per_px,
         "actors_median": int(np.median([len(s.actors) for s, _ in snapshots])),
         "visible_actors_median": int(np.median(visible)),
+        "visible_actors_p10": int(np.percentile(visible, 10)),
+        "scene": scene_toml.name,
         "static_cache_mb": round(rasterizer.static.cache_bytes / 2**20, 1),
         "static_first_pass_s": round(first_pass_s, 3),
         "frame_bytes": int(frame.nbytes) if frame is not None else 0,

@@ -6,6 +6,7 @@ grey level, in fixed point (SHIFT_BITS) so that positions keep their sub-pixel p
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import cv2
@@ -83,64 +84,91 @@ class SignalLanes:
         d = np.linalg.norm(self.centre_m - np.asarray(xy_m)[None, :], axis=1)
         return np.flatnonzero(d <= self.radius_m + radius_m)
 
-    def fixed_polylines(
-        self, pieces: np.ndarray, raster_from_world: np.ndarray
-    ) -> list[np.ndarray]:
-        if len(pieces) == 0:
-            return []
-        chunks = [self.pts[self.starts[k] : self.starts[k + 1]] for k in pieces]
-        fixed = to_fixed(apply(raster_from_world, np.concatenate(chunks)))
-        return np.split(fixed, np.cumsum([len(c) for c in chunks])[:-1])
+
+@dataclass(frozen=True)
+class LightsSelection:
+    """The signal pieces near a centre and how their levels follow from the light states:
+    built once per region (the ego moves a few metres per second) and reused by every frame
+    whose view lies inside it."""
+
+    centre_m: np.ndarray
+    reach_m: float  # views centred within this distance of centre_m are covered
+    n_pieces: int
+    appr_slot: np.ndarray  # per link in view: its approach piece's index in view, or -1
+    via_slot: np.ndarray  # per link in view: its via piece's index in view, or -1
+    tls: tuple[str, ...]
+    tls_slot: np.ndarray
+    link_index: np.ndarray
+    pts_m: np.ndarray  # (P, 2) the pieces' points, stacked
+    cuts: list[int]  # piece boundaries in pts_m
+
+    @staticmethod
+    def of(
+        lanes: SignalLanes, centre_m: np.ndarray, view_radius_m: float, reach_m: float
+    ) -> LightsSelection:
+        pieces = lanes.near(centre_m, view_radius_m + reach_m)
+        slot = np.full(len(lanes.starts), -1, dtype=int)  # piece -> index in view
+        slot[pieces] = np.arange(len(pieces))
+        via_slot = np.where(lanes.via_piece >= 0, slot[np.maximum(lanes.via_piece, 0)], -1)
+        appr_slot = slot[lanes.approach_piece] if len(lanes.approach_piece) else via_slot
+        links = np.flatnonzero((appr_slot >= 0) | (via_slot >= 0))
+        tls_of_link = [lanes.tls_ids[k] for k in links]
+        tls = sorted(set(tls_of_link))
+        chunks = [lanes.pts[lanes.starts[k] : lanes.starts[k + 1]] for k in pieces]
+        return LightsSelection(
+            np.asarray(centre_m, dtype=float).copy(),
+            reach_m,
+            len(pieces),
+            appr_slot[links],
+            via_slot[links],
+            tuple(tls),
+            np.array([tls.index(t) for t in tls_of_link], dtype=int),
+            lanes.link_index[links],
+            np.concatenate(chunks) if chunks else np.zeros((0, 2)),
+            np.cumsum([len(c) for c in chunks]).tolist(),
+        )
+
+    def covers(self, centre_m: np.ndarray) -> bool:
+        d = np.asarray(centre_m, dtype=float) - self.centre_m
+        return float(d @ d) <= self.reach_m * self.reach_m
 
 
 class LightsPainter:
-    """Draws the lights frames of one view. Lane pieces are transformed once per view; a frame
-    whose light states equal the previous frame's is a copy of it (lights rarely change
-    within T_scene)."""
+    """Draws the lights frames of one view. The selection's points are transformed once per
+    view; a frame whose light states equal the previous frame's is a copy of it (lights rarely
+    change within T_scene)."""
 
     def __init__(
-        self,
-        lanes: SignalLanes,
-        raster_from_world: np.ndarray,
-        centre_m: np.ndarray,
-        config: RasterConfig,
+        self, selection: LightsSelection, raster_from_world: np.ndarray, config: RasterConfig
     ) -> None:
-        self.lanes = lanes
-        pieces = lanes.near(centre_m, config.view_radius_m)
-        self.slot = np.full(len(lanes.starts), -1, dtype=int)  # piece -> index in view
-        self.slot[pieces] = np.arange(len(pieces))
-        via_slot = np.where(lanes.via_piece >= 0, self.slot[np.maximum(lanes.via_piece, 0)], -1)
-        appr_slot = self.slot[lanes.approach_piece] if len(lanes.approach_piece) else via_slot
-        links = np.flatnonzero((appr_slot >= 0) | (via_slot >= 0))
-        self.appr_slot, self.via_slot = appr_slot[links], via_slot[links]
-        tls = [lanes.tls_ids[k] for k in links]
-        self.tls = sorted(set(tls))
-        self.tls_slot = np.array([self.tls.index(t) for t in tls], dtype=int)
-        self.link_index = lanes.link_index[links]
-        self.n_pieces = len(pieces)
-        self.polylines = lanes.fixed_polylines(pieces, raster_from_world)
+        sel = self.sel = selection
+        self.n_pieces = sel.n_pieces
+        fixed = to_fixed(apply(raster_from_world, sel.pts_m))
+        bounds = [0, *sel.cuts]
+        self.polylines = [fixed[a:b] for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
         self.width_px = config.px(config.lane_centre_width_m)
         self._last: tuple[tuple[str, ...], np.ndarray] | None = None  # (states, plane)
 
     def piece_levels(self, states: tuple[str, ...]) -> np.ndarray:
         """(Q',) level of each piece in view; an approach lane takes its most restrictive link."""
+        sel = self.sel
         lens = np.array([len(s) for s in states], dtype=int)
         offsets = np.concatenate([[0], np.cumsum(lens)[:-1]])
         codes = LETTER_LUT[np.frombuffer("".join(states).encode("latin-1", "replace"), np.uint8)]
-        ok = self.link_index < lens[self.tls_slot]
-        level = np.full(len(self.link_index), _OFF_LEVEL, dtype=np.uint8)
-        level[ok] = codes[offsets[self.tls_slot[ok]] + self.link_index[ok]]
+        ok = sel.link_index < lens[sel.tls_slot]
+        level = np.full(len(sel.link_index), _OFF_LEVEL, dtype=np.uint8)
+        level[ok] = codes[offsets[sel.tls_slot[ok]] + sel.link_index[ok]]
         out = np.zeros(self.n_pieces, dtype=np.uint8)
-        a = self.appr_slot >= 0
-        np.maximum.at(out, self.appr_slot[a], level[a])
-        v = self.via_slot >= 0
-        out[self.via_slot[v]] = level[v]
+        a = sel.appr_slot >= 0
+        np.maximum.at(out, sel.appr_slot[a], level[a])
+        v = sel.via_slot >= 0
+        out[sel.via_slot[v]] = level[v]
         return out
 
     def draw(self, plane: np.ndarray, lights: LightStates) -> None:
         if self.n_pieces == 0:
             return
-        states = tuple(lights.states.get(t, "") for t in self.tls)
+        states = tuple(lights.states.get(t, "") for t in self.sel.tls)
         if self._last is not None and states == self._last[0]:
             np.copyto(plane, self._last[1])
             return
@@ -154,6 +182,53 @@ class LightsPainter:
 _CORNER_SIGNS = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]])  # (4, 2)
 
 
+@dataclass(frozen=True)
+class RasterBoxes:
+    """Oriented boxes in raster pixels: centre (N, 2), unit forward and left axes (N, 2) in
+    (u, v), half length and half width (N, 2)."""
+
+    centre_px: np.ndarray
+    axis_px: np.ndarray
+    left_px: np.ndarray
+    half_px: np.ndarray
+
+    def take(self, idx: np.ndarray) -> RasterBoxes:
+        return RasterBoxes(
+            self.centre_px[idx], self.axis_px[idx], self.left_px[idx], self.half_px[idx]
+        )
+
+    @staticmethod
+    def of(
+        raster_from_world: np.ndarray,
+        xy_m: np.ndarray,
+        heading_rad: np.ndarray,
+        length_m: np.ndarray,
+        width_m: np.ndarray,
+    ) -> RasterBoxes:
+        a = raster_from_world[:2, :2]
+        scale = float(np.hypot(a[0, 0], a[1, 0]))  # px per metre (the transform is conformal)
+        h = np.asarray(heading_rad, dtype=float)
+        c, s = np.cos(h), np.sin(h)
+        axis = np.stack([a[0, 0] * c + a[0, 1] * s, a[1, 0] * c + a[1, 1] * s], axis=1) / scale
+        left = np.stack([a[0, 1] * c - a[0, 0] * s, a[1, 1] * c - a[1, 0] * s], axis=1) / scale
+        half = 0.5 * scale * np.stack([np.asarray(length_m, float), np.asarray(width_m, float)], 1)
+        return RasterBoxes(apply(raster_from_world, xy_m), axis, left, half)
+
+    def corners_fixed(self) -> np.ndarray:
+        """(N, 4, 2) fixed-point corners for cv2, ordered as geometry.box_corners."""
+        # cv2 fills a polygon's outline pixels too (about half a pixel too wide on every side):
+        # inset each side by half a pixel so a box covers the pixels whose centres it contains.
+        half = np.maximum(self.half_px - 0.5, 0.25)
+        fwd = self.axis_px * half[:, 0:1]
+        left = self.left_px * half[:, 1:2]
+        corners = (
+            self.centre_px[:, None, :]
+            + _CORNER_SIGNS[None, :, 0:1] * fwd[:, None, :]
+            + _CORNER_SIGNS[None, :, 1:2] * left[:, None, :]
+        )
+        return to_fixed(corners)
+
+
 def box_pixels(
     raster_from_world: np.ndarray,
     xy_m: np.ndarray,
@@ -162,20 +237,27 @@ def box_pixels(
     width_m: np.ndarray,
 ) -> np.ndarray:
     """Box corners (N, 4, 2) in fixed-point raster pixels, ordered as geometry.box_corners."""
-    # cv2 fills a polygon's outline pixels too (about half a pixel too wide on every side):
-    # inset each side by half a pixel so a box covers the pixels whose centres it contains.
-    inset_m = 0.5 / float(np.hypot(raster_from_world[0, 0], raster_from_world[1, 0]))
-    half_l = np.maximum(0.5 * np.asarray(length_m, dtype=float) - inset_m, 0.5 * inset_m)
-    half_w = np.maximum(0.5 * np.asarray(width_m, dtype=float) - inset_m, 0.5 * inset_m)
-    h = np.asarray(heading_rad, dtype=float)
-    fwd = np.stack([np.cos(h), np.sin(h)], axis=-1) * half_l[:, None]
-    left = np.stack([-np.sin(h), np.cos(h)], axis=-1) * half_w[:, None]
-    corners = (
-        np.asarray(xy_m, dtype=float)[:, None, :]
-        + _CORNER_SIGNS[None, :, 0:1] * fwd[:, None, :]
-        + _CORNER_SIGNS[None, :, 1:2] * left[:, None, :]
-    )  # (N, 4, 2) world
-    return to_fixed(apply(raster_from_world, corners))
+    return RasterBoxes.of(raster_from_world, xy_m, heading_rad, length_m, width_m).corners_fixed()
+
+
+def fill_boxes(
+    planes: np.ndarray, plane_id: np.ndarray, boxes: RasterBoxes, levels: np.ndarray
+) -> None:
+    """Boxes into planes (K, H, W), box i into planes[plane_id[i]] at levels[i] (< 256), one
+    cv2.fillPoly per (level, plane) with levels ascending, so brighter levels win overlaps.
+
+    fillPoly costs about a microsecond per polygon whatever its size; a numpy fill of the tiny
+    boxes (pedestrians) by pixel-centre tests was measured slower on this machine.
+    """
+    if len(levels) == 0:
+        return
+    key = np.asarray(levels, dtype=np.int64) * len(planes) + plane_id
+    order = np.argsort(key, kind="stable")
+    key, corners = key[order], boxes.take(order).corners_fixed()
+    cuts = (np.flatnonzero(np.diff(key)) + 1).tolist()
+    for lo, hi in zip([0, *cuts], [*cuts, len(key)], strict=True):
+        level, k = divmod(int(key[lo]), len(planes))
+        cv2.fillPoly(planes[k], list(corners[lo:hi]), level, cv2.LINE_8, SHIFT_BITS)
 
 
 def draw_boxes(
@@ -187,16 +269,42 @@ def draw_boxes(
     width_m: np.ndarray,
     levels: np.ndarray | int,
 ) -> None:
-    """Filled oriented boxes, one fillPoly per level."""
-    if len(xy_m) == 0:
+    """Filled oriented boxes into one plane (H, W)."""
+    n = len(xy_m)
+    if n == 0:
         return
-    fixed = box_pixels(raster_from_world, xy_m, heading_rad, length_m, width_m)
-    lv = np.asarray(levels)
-    if lv.ndim == 0:
-        cv2.fillPoly(plane, list(fixed), int(lv), cv2.LINE_8, SHIFT_BITS)
-        return
-    for level in np.unique(lv):
-        cv2.fillPoly(plane, list(fixed[lv == level]), int(level), cv2.LINE_8, SHIFT_BITS)
+    boxes = RasterBoxes.of(raster_from_world, xy_m, heading_rad, length_m, width_m)
+    lv = np.broadcast_to(np.asarray(levels, dtype=np.int64), (n,))
+    fill_boxes(plane[None], np.zeros(n, dtype=np.int64), boxes, lv)
+
+
+def draw_ego_box(
+    plane: np.ndarray,
+    raster_from_world: np.ndarray,
+    xy_m: tuple[float, float],
+    heading_rad: float,
+    length_m: float,
+    width_m: float,
+    level: int,
+) -> None:
+    """One box, in plain floats: the array machinery of draw_boxes costs more than the fill."""
+    t = raster_from_world
+    scale = math.hypot(t[0, 0], t[1, 0])
+    inset_m = 0.5 / scale  # as RasterBoxes.corners_fixed
+    hl, hw = max(0.5 * length_m - inset_m, 0.25 / scale), max(0.5 * width_m - inset_m, 0.25 / scale)
+    c, s = math.cos(heading_rad), math.sin(heading_rad)
+    unit = float(1 << SHIFT_BITS)
+    pts = []
+    for sl, sw in _CORNER_SIGNS.tolist():
+        x = xy_m[0] + sl * hl * c - sw * hw * s
+        y = xy_m[1] + sl * hl * s + sw * hw * c
+        pts.append(
+            (
+                round((t[0, 0] * x + t[0, 1] * y + t[0, 2]) * unit),
+                round((t[1, 0] * x + t[1, 1] * y + t[1, 2]) * unit),
+            )
+        )
+    cv2.fillPoly(plane, [np.array(pts, dtype=np.int32)], level, cv2.LINE_8, SHIFT_BITS)
 
 
 def visible(xy_m: np.ndarray, centre_m: np.ndarray, radius_m: float) -> np.ndarray:
@@ -221,30 +329,19 @@ def draw_actors(
     binary: bool = False,
 ) -> int:
     """Boxes of the actors in view (level by kind, or 1 when binary); returns how many."""
-    if len(actors) == 0:
-        return 0
-    keep = visible(actors.xy_m, centre_m, config.view_radius_m + 5.0)
-    if drop_vehicles:
-        keep &= actors.kind != int(ActorKind.VEHICLE)
-    idx = np.flatnonzero(keep)
-    if len(idx) == 0:
-        return 0
-    kind = actors.kind[idx].astype(np.int64) & 0xFF
-    levels: np.ndarray | int = 1 if binary else KIND_LUT[kind]
-    draw_boxes(
-        plane,
+    return draw_actor_frames(
+        plane[None],
         raster_from_world,
-        actors.xy_m[idx],
-        actors.heading_rad[idx],
-        np.maximum(actors.length_m[idx], config.min_box_m),
-        np.maximum(actors.width_m[idx], config.min_box_m),
-        levels,
-    )
-    return len(idx)
+        [actors],
+        config,
+        centre_m,
+        drop_vehicles=drop_vehicles,
+        binary=binary,
+    )[0]
 
 
 def draw_actor_frames(
-    planes: list[np.ndarray],
+    planes: np.ndarray,
     raster_from_world: np.ndarray,
     frames: list[Actors],
     config: RasterConfig,
@@ -253,7 +350,7 @@ def draw_actor_frames(
     drop_vehicles: bool = False,
     binary: bool = False,
 ) -> list[int]:
-    """draw_actors for several frames at once (one vectorised pass); boxes drawn per frame."""
+    """draw_actors for several frames at once, frame k into planes[k] of (K, H, W)."""
     sizes = [len(a) for a in frames]
     if sum(sizes) == 0:
         return [0] * len(frames)
@@ -270,15 +367,9 @@ def draw_actor_frames(
     heading = np.concatenate([a.heading_rad for a in frames])[idx]
     length = np.maximum(np.concatenate([a.length_m for a in frames])[idx], config.min_box_m)
     width = np.maximum(np.concatenate([a.width_m for a in frames])[idx], config.min_box_m)
-    fixed = box_pixels(raster_from_world, xy[idx], heading, length, width)
+    boxes = RasterBoxes.of(raster_from_world, xy[idx], heading, length, width)
     level = np.ones(len(idx), dtype=np.int64) if binary else KIND_LUT[kind[idx]].astype(np.int64)
-    key = frame_id * 256 + level
-    order = np.argsort(key, kind="stable")
-    key, fixed = key[order], fixed[order]
-    cuts = np.flatnonzero(np.diff(key)) + 1
-    for a, b in zip(np.concatenate([[0], cuts]), np.concatenate([cuts, [len(key)]]), strict=True):
-        f, lv = divmod(int(key[a]), 256)
-        cv2.fillPoly(planes[f], list(fixed[a:b]), lv, cv2.LINE_8, SHIFT_BITS)
+    fill_boxes(planes, frame_id, boxes, level)
     return counts
 
 

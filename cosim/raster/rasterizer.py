@@ -13,9 +13,10 @@ from cosim.raster import config as cfg
 from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.dynamic_layers import (
     LightsPainter,
+    LightsSelection,
     SignalLanes,
     draw_actor_frames,
-    draw_boxes,
+    draw_ego_box,
     draw_points,
     draw_route,
 )
@@ -27,6 +28,7 @@ from cosim.world import EgoState
 
 ABLATIONS = ("stop_signs", "vehicles")
 _ROUTE_BEHIND_M = 0.0  # the route channel starts at the ego (the route ahead only)
+LIGHTS_REACH_M = 15.0  # the signal pieces selected for a view serve views centred this near
 
 
 class Rasterizer:
@@ -54,6 +56,21 @@ class Rasterizer:
         self._static_buf = np.zeros((self.config.height_px, self.config.width_px, 4), np.uint8)
         self._s_hint: float | None = None
         self.last_visible_actors = 0
+        self._lights: LightsSelection | None = None
+        static = {0, 1, 2, self.index.speed_limit}
+        dynamic = [k for k in range(self.config.n_channels) if k not in static]
+        self._dynamic_runs = [  # contiguous runs of the channels drawn per frame
+            slice(run[0], run[-1] + 1)
+            for run in np.split(dynamic, np.flatnonzero(np.diff(dynamic) > 1) + 1)
+        ]
+
+    def _lights_selection(self, centre_m: np.ndarray) -> LightsSelection:
+        sel = self._lights
+        if sel is None or not sel.covers(centre_m):
+            sel = self._lights = LightsSelection.of(
+                self.signals, centre_m, self.config.view_radius_m, LIGHTS_REACH_M
+            )
+        return sel
 
     # ------------------------------------------------------------ transforms
 
@@ -108,31 +125,33 @@ class Rasterizer:
         c, ix = self.config, self.index
         ego = history.ego
         m = self.raster_from_world(ego, rotation_rad)
-        frame = np.zeros((c.n_channels, c.height_px, c.width_px), dtype=np.uint8)
+        frame = np.empty((c.n_channels, c.height_px, c.width_px), dtype=np.uint8)
+        for run in self._dynamic_runs:
+            frame[run] = 0  # the static channels are overwritten whole below
 
         buf = self._static_buf
         self.static.view(m, buf, with_stop_signs="stop_signs" not in ablation)
-        dst = [frame[0], frame[1], frame[2], frame[ix.speed_limit]]
-        cv2.mixChannels([buf], dst, [0, 0, 1, 1, 2, 2, 3, 3])
+        # cv2.split into the planes is several times faster than mixChannels here.
+        cv2.split(buf, [frame[0], frame[1], frame[2], frame[ix.speed_limit]])
 
         scenes = history.scene_frames()
-        lights = LightsPainter(self.signals, m, ego.xy_m, c)
+        lights = LightsPainter(self._lights_selection(ego.xy_m), m, c)
         for k, scene in enumerate(scenes):
             lights.draw(frame[ix.lights.start + k], scene.lights)
 
         draw_route(frame[ix.route], m, self.route_ahead_m(ego.xy_m), c.px(c.route_width_m))
-        draw_boxes(
+        draw_ego_box(
             frame[ix.ego_box],
             m,
-            np.asarray(ego.xy_m, dtype=float)[None, :],
-            np.array([ego.heading_rad]),
-            np.array([self.ego_length_m]),
-            np.array([self.ego_width_m]),
+            (float(ego.xy_m[0]), float(ego.xy_m[1])),
+            float(ego.heading_rad),
+            self.ego_length_m,
+            self.ego_width_m,
             cfg.EGO_LEVEL,
         )
         drop = "vehicles" in ablation
         counts = draw_actor_frames(
-            [frame[ix.objects.start + k] for k in range(len(scenes))],
+            frame[ix.objects.start : ix.objects.start + len(scenes)],
             m,
             [scene.actors for scene in scenes],
             c,

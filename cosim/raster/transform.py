@@ -45,7 +45,9 @@ def world_from_raster(
 def apply(t: np.ndarray, pts: np.ndarray) -> np.ndarray:
     """(3, 3) applied to points (..., 2) -> (..., 2) float."""
     p = np.asarray(pts, dtype=float)
-    return p @ t[:2, :2].T + t[:2, 2]
+    # As 2-D: numpy's matmul of a stack (N, K, 2) by (2, 2) takes a slow per-row path.
+    flat = p.reshape(-1, 2) @ t[:2, :2].T + t[:2, 2]
+    return flat.reshape(p.shape)
 
 
 def heading_in_view(
