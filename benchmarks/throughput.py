@@ -78,6 +78,48 @@ def run_timed(backend: str, slots: int, runner: Runner, jobs: list[Job]) -> Timi
     return Timing(backend, slots, wall_s, tuple(arrivals), job_mean_s, doc)
 
 
+def _time_jobs(jobs: list[Job], out: Any) -> None:
+    """In a spawned process: warm up as a worker does, then time each job's run_job."""
+    from cosim.execute import run_job
+    from cosim.parallel import warm_up
+
+    warm_up()
+    times = []
+    for job in jobs:
+        t0 = time.perf_counter()
+        run_job(job)
+        times.append(time.perf_counter() - t0)
+    out.put(times)
+
+
+def machine_ceiling(suite: Path, out: Path, jobs_each: int) -> dict[str, float]:
+    """What two independent processes get out of this machine's cores on the same work, no
+    pool involved: mean job time alone against two at once (the best a 2-worker pool can do)."""
+    import multiprocessing as mp
+
+    ctx = mp.get_context("spawn")
+
+    def run(n_procs: int) -> float:
+        queue = ctx.Queue()
+        procs = []
+        for k in range(n_procs):
+            jobs = _jobs(suite, out / f"ceiling{n_procs}_{k}")[:jobs_each]
+            procs.append(ctx.Process(target=_time_jobs, args=(jobs, queue)))
+        for p in procs:
+            p.start()
+        times = [t for _ in procs for t in queue.get()]
+        for p in procs:
+            p.join()
+        return statistics.fmean(times)
+
+    alone_s, together_s = run(1), run(2)
+    return {
+        "job_alone_s": round(alone_s, 3),
+        "job_two_at_once_s": round(together_s, 3),
+        "ceiling_speedup_2": round(2.0 * alone_s / together_s, 2),
+    }
+
+
 def _jobs(suite: Path, out: Path) -> list[Job]:
     return plan_jobs(load_scenarios(suite), None, out.resolve(), None)
 
@@ -111,6 +153,7 @@ def main() -> int:
         timings = [
             run_timed(f"local x{n}", n, LocalPool(n), _jobs(suite, root / f"w{n}")) for n in (1, 2)
         ]
+        ceiling = machine_ceiling(suite, root / "ceiling", max(2, args.variations // 2))
         ray_init_s = None
         if not args.no_ray:
             ray_timing, ray_init_s = run_ray(suite, root / "ray", 2)
@@ -134,10 +177,16 @@ def main() -> int:
         "speedup_2_workers": round(one.wall_s / two.wall_s, 2),
         "steady_speedup_2_workers": round(two.steady_per_minute / one.steady_per_minute, 2),
         "identical_results": identical,
+        **ceiling,
     }
     print(
         f"speed-up at 2 workers: {summary['speedup_2_workers']:.2f}x end to end, "
         f"{summary['steady_speedup_2_workers']:.2f}x steady"
+    )
+    print(
+        f"machine ceiling (two independent processes, no pool): job {ceiling['job_alone_s']:.2f} s "
+        f"alone, {ceiling['job_two_at_once_s']:.2f} s two at once: "
+        f"{ceiling['ceiling_speedup_2']:.2f}x"
     )
     if ray_init_s is not None:
         ray_t = timings[2]

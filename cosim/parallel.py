@@ -202,7 +202,13 @@ class LocalPool:
                 while pending or any(w.job is not None for w in self._live):
                     self._top_up(len(pending))
                     self._dispatch(pending)
-                    self._wait_and_collect(on_record)
+                    finished = self._wait_and_collect()
+                    # The next jobs go out before the records are handled (written to disk,
+                    # shown), so that no worker idles while the parent does its bookkeeping.
+                    self._top_up(len(pending))
+                    self._dispatch(pending)
+                    for record in finished:
+                        on_record(record)
             finally:
                 self._stop_all()
 
@@ -235,19 +241,22 @@ class LocalPool:
                 w.started_s = time.monotonic()
                 w.deadline_s = w.started_s + self.timeout_for(job)
 
-    def _wait_and_collect(self, on_record: OnRecord) -> None:
+    def _wait_and_collect(self) -> list[dict[str, Any]]:
+        """Records of the jobs that finished, or failed, by the time anything happens."""
+        finished: list[dict[str, Any]] = []
         nearest = min((w.deadline_s for w in self._live), default=math.inf)
         timeout = None if nearest == math.inf else max(0.0, nearest - time.monotonic())
         handles = [w.conn for w in self._live] + [w.process.sentinel for w in self._live]
         wait(handles, timeout=timeout)
         for w in list(self._live):
-            self._read(w, on_record)
+            self._read(w, finished.append)
             if not w.process.is_alive():
-                self._lost(w, on_record, death_cause(w.process.exitcode))
+                self._lost(w, finished.append, death_cause(w.process.exitcode))
             elif time.monotonic() >= w.deadline_s:
                 limit_s = self.timeout_for(w.job) if w.job else _STARTUP_LIMIT_S
                 self._kill(w)
-                self._lost(w, on_record, f"timed out after {limit_s:g} s")
+                self._lost(w, finished.append, f"timed out after {limit_s:g} s")
+        return finished
 
     def _read(self, w: _Worker, on_record: OnRecord) -> None:
         try:

@@ -57,10 +57,22 @@ def results_document(records: list[dict[str, Any]], header: dict[str, Any]) -> d
     }
 
 
+def document_text(doc: dict[str, Any]) -> str:
+    """The document as JSON: the header indented, then one record per line.
+
+    The file is rewritten after every finished job; the C encoder (no indent) on each record
+    keeps that cheap where an indented dump of a long suite cost the parent seconds of CPU
+    that the workers needed.
+    """
+    head = json.dumps({k: v for k, v in doc.items() if k != "results"}, indent=2)
+    rows = ",\n".join("    " + json.dumps(r) for r in doc.get("results", []))
+    body = f'"results": [\n{rows}\n  ]' if rows else '"results": []'
+    return head[:-2] + f',\n  {body}\n}}\n'
+
+
 def write_results(out_dir: Path, records: list[dict[str, Any]], header: dict[str, Any]) -> Path:
     path = out_dir / RESULTS_FILE
-    text = json.dumps(results_document(records, header), indent=2, sort_keys=False) + "\n"
-    atomic_write_text(path, text)
+    atomic_write_text(path, document_text(results_document(records, header)))
     return path
 
 

@@ -219,6 +219,7 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
         TimeElapsedColumn(),
         console=console,
         transient=True,
+        refresh_per_second=2,  # its redraws take CPU from the workers on a small machine
     ) as progress:
         task = progress.add_task("running", total=len(jobs), completed=len(done))
 

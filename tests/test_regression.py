@@ -195,3 +195,19 @@ def test_bad_files_are_one_error_naming_the_file_exit_2(
     err = capsys.readouterr().err
     assert str(bad) in err and complaint in err
     assert err.count("\n") == 1
+
+
+def test_results_text_reads_back_as_the_document() -> None:
+    import json
+
+    from cosim.results import document_text, results_document
+
+    records = [
+        {"name": "b", "agent": "idm", "outcome": "stuck", "expectations_met": False, "m": [1.5]},
+        {"name": "a", "agent": "cv", "outcome": "passes", "expectations_met": True, "m": {}},
+    ]
+    for recs in (records, []):
+        doc = results_document(recs, {"scenario_file": "s.toml", "seed_override": None})
+        text = document_text(doc)
+        assert json.loads(text) == doc and text.endswith("}\n")
+    assert text.count("\n") > 5  # the header stays readable, indented
