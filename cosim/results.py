@@ -67,7 +67,7 @@ def document_text(doc: dict[str, Any]) -> str:
     head = json.dumps({k: v for k, v in doc.items() if k != "results"}, indent=2)
     rows = ",\n".join("    " + json.dumps(r) for r in doc.get("results", []))
     body = f'"results": [\n{rows}\n  ]' if rows else '"results": []'
-    return head[:-2] + f',\n  {body}\n}}\n'
+    return head[:-2] + f",\n  {body}\n}}\n"
 
 
 def write_results(out_dir: Path, records: list[dict[str, Any]], header: dict[str, Any]) -> Path:
