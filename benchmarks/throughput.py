@@ -1,9 +1,9 @@
 """Throughput of `cosim run`: variations per minute at 1 and 2 local workers, and on Ray.
 
-    .venv/bin/python benchmarks/throughput.py [--variations 12] [--no-ray] [--json]
+    .venv/bin/python benchmarks/throughput.py [--variations 48] [--no-ray] [--json]
 
 The suite is `--variations` seeds of a 4x4 signalized grid with background traffic (60 s of
-warm-up, 20 s driven by the IDM agent: 0.7-1.1 s of work each on 2 cores). Two rates per backend:
+warm-up, 20 s driven by the IDM agent: about 0.6 s of work each). Two rates per backend:
 end to end (starting the workers included) and steady (after every worker finished its first
 job: the rate a long suite approaches). Results of all backends are checked to be identical.
 """
@@ -140,7 +140,7 @@ def run_ray(suite: Path, out: Path, slots: int) -> tuple[Timing, float]:
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--variations", type=int, default=12)
+    parser.add_argument("--variations", type=int, default=48)
     parser.add_argument("--no-ray", action="store_true", help="local workers only")
     parser.add_argument("--json", action="store_true", help="end with one JSON line")
     args = parser.parse_args()
