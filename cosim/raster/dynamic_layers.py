@@ -229,17 +229,6 @@ class RasterBoxes:
         return to_fixed(corners)
 
 
-def box_pixels(
-    raster_from_world: np.ndarray,
-    xy_m: np.ndarray,
-    heading_rad: np.ndarray,
-    length_m: np.ndarray,
-    width_m: np.ndarray,
-) -> np.ndarray:
-    """Box corners (N, 4, 2) in fixed-point raster pixels, ordered as geometry.box_corners."""
-    return RasterBoxes.of(raster_from_world, xy_m, heading_rad, length_m, width_m).corners_fixed()
-
-
 def fill_boxes(
     planes: np.ndarray, plane_id: np.ndarray, boxes: RasterBoxes, levels: np.ndarray
 ) -> None:
