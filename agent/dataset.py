@@ -50,9 +50,8 @@ def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
     keep_n = int(round(KEEP_STOPPED_S / log.tick_s))
     for i, v in enumerate(speed):
         stopped_for = stopped_for + 1 if v < STOPPED_MPS else 0
-        starts_again = bool(np.any(speed[i + 1 : i + 1 + n_future] >= STOPPED_MPS))
-        if stopped_for > keep_n and not starts_again:
-            keep[i] = False
+        if stopped_for > keep_n and not np.any(speed[i + 1 : i + 1 + n_future] >= STOPPED_MPS):
+            keep[i] = False  # a long wait, and the start is more than n_future ticks away
     return np.flatnonzero(keep)
 
 

@@ -199,9 +199,9 @@ class LocalPool:
         pending = deque(jobs)
         with _sigterm_as_exit():
             try:
+                self._top_up(len(pending))
+                self._dispatch(pending)
                 while pending or any(w.job is not None for w in self._live):
-                    self._top_up(len(pending))
-                    self._dispatch(pending)
                     finished = self._wait_and_collect()
                     # The next jobs go out before the records are handled (written to disk,
                     # shown), so that no worker idles while the parent does its bookkeeping.

@@ -93,7 +93,6 @@ class LightsSelection:
 
     centre_m: np.ndarray
     reach_m: float  # views centred within this distance of centre_m are covered
-    n_pieces: int
     appr_slot: np.ndarray  # per link in view: its approach piece's index in view, or -1
     via_slot: np.ndarray  # per link in view: its via piece's index in view, or -1
     tls: tuple[str, ...]
@@ -118,7 +117,6 @@ class LightsSelection:
         return LightsSelection(
             np.asarray(centre_m, dtype=float).copy(),
             reach_m,
-            len(pieces),
             appr_slot[links],
             via_slot[links],
             tuple(tls),
@@ -127,6 +125,10 @@ class LightsSelection:
             np.concatenate(chunks) if chunks else np.zeros((0, 2)),
             np.cumsum([len(c) for c in chunks]).tolist(),
         )
+
+    @property
+    def n_pieces(self) -> int:
+        return len(self.cuts)
 
     def covers(self, centre_m: np.ndarray) -> bool:
         d = np.asarray(centre_m, dtype=float) - self.centre_m

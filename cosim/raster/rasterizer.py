@@ -57,8 +57,9 @@ class Rasterizer:
         self._s_hint: float | None = None
         self.last_visible_actors = 0
         self._lights: LightsSelection | None = None
-        static = {0, 1, 2, self.index.speed_limit}
-        dynamic = [k for k in range(self.config.n_channels) if k not in static]
+        # The static layers' planes (surface, lines, markings, speed limit) in frame order.
+        self._static_channels = (0, 1, 2, self.index.speed_limit)
+        dynamic = [k for k in range(self.config.n_channels) if k not in self._static_channels]
         self._dynamic_runs = [  # contiguous runs of the channels drawn per frame
             slice(run[0], run[-1] + 1)
             for run in np.split(dynamic, np.flatnonzero(np.diff(dynamic) > 1) + 1)
@@ -132,7 +133,7 @@ class Rasterizer:
         buf = self._static_buf
         self.static.view(m, buf, with_stop_signs="stop_signs" not in ablation)
         # cv2.split into the planes is several times faster than mixChannels here.
-        cv2.split(buf, [frame[0], frame[1], frame[2], frame[ix.speed_limit]])
+        cv2.split(buf, [frame[k] for k in self._static_channels])
 
         scenes = history.scene_frames()
         lights = LightsPainter(self._lights_selection(ego.xy_m), m, c)
