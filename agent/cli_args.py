@@ -33,6 +33,12 @@ def add_train_parser(sub: argparse._SubParsersAction) -> None:
         default=1.0,
         help="draw ticks whose future brakes, starts or turns this many times as often",
     )
+    p.add_argument(
+        "--junction-emphasis",
+        type=float,
+        default=1.0,
+        help="draw ticks 40 m before a signal's or stop sign's line this many times as often",
+    )
 
 
 def add_eval_parser(sub: argparse._SubParsersAction) -> None:

@@ -38,6 +38,10 @@ KEEP_STOPPED_S = 3.0  # of a long stop, the first seconds are kept (waiting at a
 STOPPED_MPS = 0.1
 EMPHASIS_DV_MPS = 2.0  # over the N-step future
 EMPHASIS_DHEADING_RAD = 0.25
+# A tick "approaches a stop line" from this far before a signal's or stop sign's line on the
+# route to this far past it: where the light or the sign decides what the future holds.
+APPROACH_BEFORE_M = 40.0
+APPROACH_AFTER_M = 5.0
 
 
 def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
@@ -55,18 +59,47 @@ def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
     return np.flatnonzero(keep)
 
 
-def tick_weights(log: EpisodeLog, ticks: np.ndarray, n_future: int, emphasis: float) -> np.ndarray:
+def approaching_stop_line(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
+    """(len(ticks),) bool: the ego is within APPROACH_BEFORE_M before, or APPROACH_AFTER_M past,
+    the stop line of a signalized or stop-sign link on its route (measured from its front)."""
+    lines_s = np.array(
+        [s for s, link in log.route.links if link.tls_id or link.is_stop_sign], dtype=float
+    )
+    out = np.zeros(len(ticks), dtype=bool)
+    if not len(lines_s):
+        return out
+    half_length = 0.5 * log.ego_dims.length_m
+    s_hint = None
+    for i, tick in enumerate(ticks):
+        s, _, _ = log.route.project(np.asarray(log.ticks[tick].ego.xy_m), s_hint=s_hint)
+        s_hint = s
+        ahead = lines_s - (s + half_length)
+        out[i] = bool(np.any((ahead < APPROACH_BEFORE_M) & (ahead > -APPROACH_AFTER_M)))
+    return out
+
+
+def tick_weights(
+    log: EpisodeLog,
+    ticks: np.ndarray,
+    n_future: int,
+    emphasis: float,
+    junction_emphasis: float = 1.0,
+) -> np.ndarray:
     """Sampling weight per usable tick: `emphasis` for ticks whose future changes speed by more
     than EMPHASIS_DV_MPS (braking for a light or a stop sign, starting again) or heading by more
-    than EMPHASIS_DHEADING_RAD (curves, turns), 1 for the rest. Most driving is cruising
-    straight at the limit; without this the few seconds that decide a stop are rare draws."""
+    than EMPHASIS_DHEADING_RAD (curves, turns), 1 for the rest; times `junction_emphasis` for
+    ticks approaching a signal's or a stop sign's line. Most driving is cruising straight at the
+    limit; without this the few seconds that decide a stop are rare draws."""
     speed = np.array([t.ego.speed_mps for t in log.ticks])
     heading = np.unwrap(np.array([t.ego.heading_rad for t in log.ticks]))
     end = np.minimum(ticks + n_future, len(speed) - 1)
     window_dv = np.array([np.ptp(speed[a : b + 1]) for a, b in zip(ticks, end, strict=True)])
     turning = np.abs(heading[end] - heading[ticks]) > EMPHASIS_DHEADING_RAD
     emphasized = (window_dv > EMPHASIS_DV_MPS) | turning
-    return np.where(emphasized, emphasis, 1.0)
+    weights = np.where(emphasized, emphasis, 1.0)
+    if junction_emphasis != 1.0:
+        weights *= np.where(approaching_stop_line(log, ticks), junction_emphasis, 1.0)
+    return weights
 
 
 class EpisodeStore:
@@ -167,9 +200,12 @@ class ChauffeurDataset(Dataset):
         augment: bool = True,
         perturb_fraction: float | None = None,
         emphasis: float = 1.0,
+        junction_emphasis: float = 1.0,
     ) -> None:
         self.store = store
-        self.emphasis = emphasis  # tick_weights' factor; 1: ticks drawn uniformly
+        # tick_weights' factors; both 1: ticks drawn uniformly
+        self.emphasis = emphasis
+        self.junction_emphasis = junction_emphasis
         self._tick_probs: dict[int, np.ndarray] = {}
         self.loss = loss
         self.seed = seed
@@ -196,10 +232,12 @@ class ChauffeurDataset(Dataset):
         log, _, ticks = self.store.episode(episode)
         if not len(ticks):
             return 0
-        if self.emphasis == 1.0:
+        if self.emphasis == 1.0 and self.junction_emphasis == 1.0:
             return int(ticks[rng.integers(len(ticks))])
         if episode not in self._tick_probs:
-            w = tick_weights(log, ticks, self.store.raster.n_waypoints, self.emphasis)
+            w = tick_weights(
+                log, ticks, self.store.raster.n_waypoints, self.emphasis, self.junction_emphasis
+            )
             self._tick_probs[episode] = w / w.sum()
         return int(rng.choice(ticks, p=self._tick_probs[episode]))
 

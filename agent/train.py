@@ -76,7 +76,12 @@ def train(args: argparse.Namespace) -> Path:
         model.load_state_dict(load_state(args.init)["model"])  # fine-tune: a fresh schedule
     store = EpisodeStore(args.data, "train", raster)
     dataset = ChauffeurDataset(
-        store, loss_cfg, args.seed, length=args.batch * 50, emphasis=args.emphasis
+        store,
+        loss_cfg,
+        args.seed,
+        length=args.batch * 50,
+        emphasis=args.emphasis,
+        junction_emphasis=args.junction_emphasis,
     )
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
@@ -90,6 +95,7 @@ def train(args: argparse.Namespace) -> Path:
         "seed": args.seed,
         "threads": args.threads,
         "emphasis": args.emphasis,
+        "junction_emphasis": args.junction_emphasis,
         "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
     }
@@ -161,6 +167,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
     ]
     if args.emphasis != 1.0:
         parts.append(f"--emphasis {args.emphasis}")
+    if args.junction_emphasis != 1.0:
+        parts.append(f"--junction-emphasis {args.junction_emphasis}")
     if args.init is not None:
         parts.append(f"--init {args.init}")
     if args.minutes is not None:

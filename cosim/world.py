@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from enum import IntEnum
+from functools import cached_property
 
 import numpy as np
 
@@ -56,6 +57,18 @@ class Actors:
 
     def __len__(self) -> int:
         return len(self.ids)
+
+    @cached_property
+    def boxes_table(self) -> np.ndarray:
+        """(N, 6) float: x_m, y_m, heading_rad, length_m, width_m, kind; built once per tick,
+        so that a raster of several ticks stacks one array per tick (treat it as read-only)."""
+        out = np.empty((len(self.ids), 6))
+        out[:, 0:2] = self.xy_m.reshape(-1, 2)
+        out[:, 2] = self.heading_rad
+        out[:, 3] = self.length_m
+        out[:, 4] = self.width_m
+        out[:, 5] = self.kind
+        return out
 
     def validate(self) -> None:
         n = len(self.ids)

@@ -350,7 +350,56 @@ def test_cached_selections_render_what_a_fresh_rasterizer_renders(logged: Episod
     assert logged.ticks[-1].lights.states  # the junction's signal was in view
 
 
+def test_a_repeated_view_reuses_its_map_cut_out_only_when_nothing_changed(
+    logged: EpisodeLog,
+) -> None:
+    # The same view again (a waiting ego), then with the stop signs ablated, then a rotated
+    # view, then the first again: each frame equals a fresh rasterizer's.
+    kept = rasterizer_for_log(logged)
+    cases = [{}, {}, {"ablation": ("stop_signs",)}, {"rotation_rad": 0.3}, {}]
+    for kwargs in cases:
+        got = kept.render_from_log(logged, 20, **kwargs)
+        want = rasterizer_for_log(logged).render_from_log(logged, 20, **kwargs)
+        assert np.array_equal(got, want), kwargs
+    m = kept.raster_from_world(logged.ticks[5].ego, 0.0)
+    assert np.array_equal(kept.road_mask(m), rasterizer_for_log(logged).road_mask(m))
+
+
 def test_episode_log_types_are_what_the_renderer_reads() -> None:
     # TickRecord/EpisodeLog fields the renderer relies on
     assert {"ego", "actors", "lights", "time_s"} <= set(TickRecord.__dataclass_fields__)
     assert EgoDimensions().width_m > 0
+
+
+def test_compiled_box_and_disc_fills_cover_exactly_the_pixel_centres_inside() -> None:
+    from cosim.raster.box_fill import fill_box_array, fill_disc_array
+
+    rng = np.random.default_rng(11)
+    vv, uu = np.mgrid[0:60, 0:80]
+    for _ in range(40):
+        n = int(rng.integers(1, 6))
+        rows = np.zeros((n, 6))
+        rows[:, 0:2] = rng.uniform([-5, -5], [85, 65], (n, 2))  # some boxes cross the border
+        heading = rng.uniform(-np.pi, np.pi, n)
+        rows[:, 2], rows[:, 3] = np.cos(heading), np.sin(heading)
+        rows[:, 4:6] = rng.uniform(0.2, 14.0, (n, 2))
+        plane_id = rng.integers(0, 2, n)
+        levels = np.sort(rng.integers(1, 256, n))
+        got = np.zeros((2, 60, 80), np.uint8)
+        fill_box_array(got, plane_id, levels, rows)
+        want = np.zeros_like(got)
+        for (cu, cv, au, av, hl, hw), k, level in zip(rows, plane_id, levels, strict=True):
+            du, dv = uu - cu, vv - cv
+            inside = (np.abs(du * au + dv * av) <= hl) & (np.abs(dv * au - du * av) <= hw)
+            nu, nv = int(np.floor(cu + 0.5)), int(np.floor(cv + 0.5))
+            if 0 <= nu < 80 and 0 <= nv < 60:
+                inside[nv, nu] = True  # a box always covers the pixel holding its centre
+            want[k][inside] = level
+        assert np.array_equal(got, want)
+    centres = rng.uniform(-2, 82, (30, 2))
+    got = np.zeros((60, 80), np.uint8)
+    fill_disc_array(got, centres, 1.7, 9)
+    inside = np.zeros((60, 80), bool)
+    for cu, cv in centres:
+        inside |= (uu - cu) ** 2 + (vv - cv) ** 2 <= 1.7**2
+    assert np.array_equal(got > 0, inside) and set(np.unique(got)) <= {0, 9}

@@ -15,10 +15,13 @@ from agent.checkpoint import load_model, raster_config_for
 from agent.config import ModelConfig, train_preset
 from agent.datagen import datagen_command, read_index
 from agent.dataset import (
+    APPROACH_AFTER_M,
+    APPROACH_BEFORE_M,
     MAX_ROTATION_RAD,
     PERTURB_HALF_SPAN,
     ChauffeurDataset,
     EpisodeStore,
+    approaching_stop_line,
     make_example,
     perturbed_log,
     tick_weights,
@@ -93,6 +96,34 @@ def test_emphasis_draws_braking_starting_and_turning_ticks_more_often(data_dir):
     share = np.mean([d in emphasized for d in draws])
     expected = 3.0 * len(emphasized) / (3.0 * len(emphasized) + len(ticks) - len(emphasized))
     assert abs(share - expected) < 0.05
+
+
+def test_junction_emphasis_weights_ticks_before_a_stop_sign_line(data_dir):
+    store = EpisodeStore(data_dir, "train", RASTER)
+    i = next(i for i, e in enumerate(store.entries) if e["net"] == "two_way_stop_straight")
+    log, _, ticks = store.episode(i)
+    controlled = [link for _, link in log.route.links if link.is_stop_sign or link.tls_id]
+    if not controlled:
+        pytest.skip("this route passes no stop line")  # the seeded route is fixed; see datagen
+    near = approaching_stop_line(log, ticks)
+    # Independent of the route's arc length: the ego front's straight-line distance to a line.
+    front_xy = np.array(
+        [
+            np.asarray(log.ticks[t].ego.xy_m)
+            + 0.5
+            * log.ego_dims.length_m
+            * np.array([np.cos(log.ticks[t].ego.heading_rad), np.sin(log.ticks[t].ego.heading_rad)])
+            for t in ticks
+        ]
+    )
+    dist = np.min(
+        [np.linalg.norm(front_xy - link.stop_xy_m, axis=1) for link in controlled], axis=0
+    )
+    assert near.any() and (~near).any()
+    assert (dist[near] < APPROACH_BEFORE_M + 1.0).all()
+    assert (near[dist < APPROACH_AFTER_M - 1.0]).all()
+    weights = tick_weights(log, ticks, RASTER.n_waypoints, emphasis=1.0, junction_emphasis=4.0)
+    assert (weights == np.where(near, 4.0, 1.0)).all()
 
 
 def test_augmentation_rates_follow_the_config(data_dir):

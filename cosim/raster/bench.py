@@ -3,6 +3,8 @@
 The scene runs once in closed loop with the idm agent (SUMO fills the grid first); every tick's
 history is kept, the static tiles are drawn in an untimed first pass, then each frame is timed
 (wall clock and this thread's CPU time, which excludes waiting for a busy machine's cores).
+`moving_median_ms` is the median over the frames where the ego moved since the frame before: a
+waiting ego's map cut-out is reused, so those frames are cheaper.
 """
 
 from __future__ import annotations
@@ -45,9 +47,14 @@ def bench_raster(scene_toml: Path, config: RasterConfig | None = None, repeats: 
     wall: list[float] = []
     cpu: list[float] = []
     visible: list[int] = []
+    moved: list[bool] = []  # the ego moved since the frame before (its static view is cut anew)
     frame = None
     for _ in range(repeats):
+        last_xy = None
         for h in histories:
+            xy = np.asarray(h.ego.xy_m, dtype=float)
+            moved.append(last_xy is None or not np.array_equal(xy, last_xy))
+            last_xy = xy
             c0, w0 = time.thread_time(), time.perf_counter()
             frame = rasterizer.render(h)
             wall.append(time.perf_counter() - w0)
@@ -60,6 +67,8 @@ def bench_raster(scene_toml: Path, config: RasterConfig | None = None, repeats: 
         "p10_ms": _ms(wall, 10),
         "p90_ms": _ms(wall, 90),
         "cpu_median_ms": _ms(cpu, 50),
+        "moving_median_ms": _ms([w for w, m in zip(wall, moved, strict=True) if m] or [0.0], 50),
+        "moving_frames": int(sum(moved)),
         "channels": config.n_channels,
         "size_px": [config.width_px, config.height_px],
         "m_per_px": config.m_per_px,

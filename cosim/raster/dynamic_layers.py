@@ -1,7 +1,8 @@
 """Layers drawn per frame: traffic lights, route, boxes and the pose trail.
 
-Everything is transformed with one matrix product per layer and drawn with one cv2 call per
-grey level, in fixed point (SHIFT_BITS) so that positions keep their sub-pixel part.
+Everything is transformed with one matrix product per layer. Lines (lights, route) are drawn
+with one cv2 call per grey level, in fixed point (SHIFT_BITS) so that positions keep their
+sub-pixel part; boxes and dots by pixel-centre tests in one compiled call (box_fill).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ import cv2
 import numpy as np
 
 from cosim.raster import config as cfg
+from cosim.raster.box_fill import fill_box_array, fill_disc_array
 from cosim.raster.config import RasterConfig
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
 from cosim.roadmap import RoadMap
@@ -181,74 +183,37 @@ class LightsPainter:
             cv2.polylines(plane, group, False, int(level), self.width_px, cv2.LINE_8, SHIFT_BITS)
 
 
-_CORNER_SIGNS = np.array([[1.0, 1.0], [-1.0, 1.0], [-1.0, -1.0], [1.0, -1.0]])  # (4, 2)
-
-
-@dataclass(frozen=True)
-class RasterBoxes:
-    """Oriented boxes in raster pixels: centre (N, 2), unit forward and left axes (N, 2) in
-    (u, v), half length and half width (N, 2)."""
-
-    centre_px: np.ndarray
-    axis_px: np.ndarray
-    left_px: np.ndarray
-    half_px: np.ndarray
-
-    def take(self, idx: np.ndarray) -> RasterBoxes:
-        return RasterBoxes(
-            self.centre_px[idx], self.axis_px[idx], self.left_px[idx], self.half_px[idx]
-        )
-
-    @staticmethod
-    def of(
-        raster_from_world: np.ndarray,
-        xy_m: np.ndarray,
-        heading_rad: np.ndarray,
-        length_m: np.ndarray,
-        width_m: np.ndarray,
-    ) -> RasterBoxes:
-        a = raster_from_world[:2, :2]
-        scale = float(np.hypot(a[0, 0], a[1, 0]))  # px per metre (the transform is conformal)
-        h = np.asarray(heading_rad, dtype=float)
-        c, s = np.cos(h), np.sin(h)
-        axis = np.stack([a[0, 0] * c + a[0, 1] * s, a[1, 0] * c + a[1, 1] * s], axis=1) / scale
-        left = np.stack([a[0, 1] * c - a[0, 0] * s, a[1, 1] * c - a[1, 0] * s], axis=1) / scale
-        half = 0.5 * scale * np.stack([np.asarray(length_m, float), np.asarray(width_m, float)], 1)
-        return RasterBoxes(apply(raster_from_world, xy_m), axis, left, half)
-
-    def corners_fixed(self) -> np.ndarray:
-        """(N, 4, 2) fixed-point corners for cv2, ordered as geometry.box_corners."""
-        # cv2 fills a polygon's outline pixels too (about half a pixel too wide on every side):
-        # inset each side by half a pixel so a box covers the pixels whose centres it contains.
-        half = np.maximum(self.half_px - 0.5, 0.25)
-        fwd = self.axis_px * half[:, 0:1]
-        left = self.left_px * half[:, 1:2]
-        corners = (
-            self.centre_px[:, None, :]
-            + _CORNER_SIGNS[None, :, 0:1] * fwd[:, None, :]
-            + _CORNER_SIGNS[None, :, 1:2] * left[:, None, :]
-        )
-        return to_fixed(corners)
+def box_rows(
+    raster_from_world: np.ndarray,
+    xy_m: np.ndarray,
+    heading_rad: np.ndarray,
+    length_m: np.ndarray,
+    width_m: np.ndarray,
+) -> np.ndarray:
+    """(N, 6) oriented boxes in raster pixels, the rows box_fill.fill_box_array takes: centre,
+    unit forward axis, half length, half width."""
+    a = raster_from_world[:2, :2]
+    scale = float(np.hypot(a[0, 0], a[1, 0]))  # px per metre (the transform is conformal)
+    h = np.asarray(heading_rad, dtype=float)
+    c, s = np.cos(h), np.sin(h)
+    rows = np.empty((len(h), 6))
+    rows[:, 0:2] = apply(raster_from_world, xy_m)
+    rows[:, 2] = (a[0, 0] * c + a[0, 1] * s) / scale
+    rows[:, 3] = (a[1, 0] * c + a[1, 1] * s) / scale
+    rows[:, 4] = (0.5 * scale) * np.asarray(length_m, float)
+    rows[:, 5] = (0.5 * scale) * np.asarray(width_m, float)
+    return rows
 
 
 def fill_boxes(
-    planes: np.ndarray, plane_id: np.ndarray, boxes: RasterBoxes, levels: np.ndarray
+    planes: np.ndarray, plane_id: np.ndarray, boxes: np.ndarray, levels: np.ndarray
 ) -> None:
-    """Boxes into planes (K, H, W), box i into planes[plane_id[i]] at levels[i] (< 256), one
-    cv2.fillPoly per (level, plane) with levels ascending, so brighter levels win overlaps.
-
-    fillPoly costs about a microsecond per polygon whatever its size; a numpy fill of the tiny
-    boxes (pedestrians) by pixel-centre tests was measured slower on this machine.
-    """
+    """Boxes into planes (K, H, W), box i into planes[plane_id[i]] at levels[i] (< 256), all in
+    one compiled call (box_fill), levels ascending so that brighter levels win overlaps."""
     if len(levels) == 0:
         return
-    key = np.asarray(levels, dtype=np.int64) * len(planes) + plane_id
-    order = np.argsort(key, kind="stable")
-    key, corners = key[order], boxes.take(order).corners_fixed()
-    cuts = (np.flatnonzero(np.diff(key)) + 1).tolist()
-    for lo, hi in zip([0, *cuts], [*cuts, len(key)], strict=True):
-        level, k = divmod(int(key[lo]), len(planes))
-        cv2.fillPoly(planes[k], list(corners[lo:hi]), level, cv2.LINE_8, SHIFT_BITS)
+    order = np.argsort(levels, kind="stable")
+    fill_box_array(planes, np.asarray(plane_id)[order], np.asarray(levels)[order], boxes[order])
 
 
 def draw_boxes(
@@ -264,7 +229,7 @@ def draw_boxes(
     n = len(xy_m)
     if n == 0:
         return
-    boxes = RasterBoxes.of(raster_from_world, xy_m, heading_rad, length_m, width_m)
+    boxes = box_rows(raster_from_world, xy_m, heading_rad, length_m, width_m)
     lv = np.broadcast_to(np.asarray(levels, dtype=np.int64), (n,))
     fill_boxes(plane[None], np.zeros(n, dtype=np.int64), boxes, lv)
 
@@ -281,21 +246,23 @@ def draw_ego_box(
     """One box, in plain floats: the array machinery of draw_boxes costs more than the fill."""
     t = raster_from_world
     scale = math.hypot(t[0, 0], t[1, 0])
-    inset_m = 0.5 / scale  # as RasterBoxes.corners_fixed
-    hl, hw = max(0.5 * length_m - inset_m, 0.25 / scale), max(0.5 * width_m - inset_m, 0.25 / scale)
     c, s = math.cos(heading_rad), math.sin(heading_rad)
-    unit = float(1 << SHIFT_BITS)
-    pts = []
-    for sl, sw in _CORNER_SIGNS.tolist():
-        x = xy_m[0] + sl * hl * c - sw * hw * s
-        y = xy_m[1] + sl * hl * s + sw * hw * c
-        pts.append(
-            (
-                round((t[0, 0] * x + t[0, 1] * y + t[0, 2]) * unit),
-                round((t[1, 0] * x + t[1, 1] * y + t[1, 2]) * unit),
-            )
-        )
-    cv2.fillPoly(plane, [np.array(pts, dtype=np.int32)], level, cv2.LINE_8, SHIFT_BITS)
+    row = np.array(
+        [
+            [
+                t[0, 0] * xy_m[0] + t[0, 1] * xy_m[1] + t[0, 2],
+                t[1, 0] * xy_m[0] + t[1, 1] * xy_m[1] + t[1, 2],
+                (t[0, 0] * c + t[0, 1] * s) / scale,
+                (t[1, 0] * c + t[1, 1] * s) / scale,
+                0.5 * scale * length_m,
+                0.5 * scale * width_m,
+            ]
+        ]
+    )
+    fill_box_array(plane[None], _ZERO_ID, np.array([level], dtype=np.uint8), row)
+
+
+_ZERO_ID = np.zeros(1, dtype=np.int64)
 
 
 def visible(xy_m: np.ndarray, centre_m: np.ndarray, radius_m: float) -> np.ndarray:
@@ -345,21 +312,20 @@ def draw_actor_frames(
     sizes = [len(a) for a in frames]
     if sum(sizes) == 0:
         return [0] * len(frames)
-    xy = np.concatenate([a.xy_m.reshape(-1, 2) for a in frames])
-    kind = np.concatenate([a.kind for a in frames]).astype(np.int64) & 0xFF
-    keep = visible(xy, centre_m, config.view_radius_m + 5.0)
+    table = np.concatenate([a.boxes_table for a in frames])  # x, y, heading, length, width, kind
+    keep = visible(table[:, 0:2], centre_m, config.view_radius_m + 5.0)
     if drop_vehicles:
-        keep &= kind != int(ActorKind.VEHICLE)
+        keep &= table[:, 5] != int(ActorKind.VEHICLE)
     idx = np.flatnonzero(keep)
     frame_id = np.repeat(np.arange(len(frames)), sizes)[idx]
     counts = np.bincount(frame_id, minlength=len(frames)).tolist()
     if len(idx) == 0:
         return counts
-    heading = np.concatenate([a.heading_rad for a in frames])[idx]
-    length = np.maximum(np.concatenate([a.length_m for a in frames])[idx], config.min_box_m)
-    width = np.maximum(np.concatenate([a.width_m for a in frames])[idx], config.min_box_m)
-    boxes = RasterBoxes.of(raster_from_world, xy[idx], heading, length, width)
-    level = np.ones(len(idx), dtype=np.int64) if binary else KIND_LUT[kind[idx]].astype(np.int64)
+    table = table[idx]
+    sizes_m = np.maximum(table[:, 3:5], config.min_box_m)
+    boxes = box_rows(raster_from_world, table[:, 0:2], table[:, 2], sizes_m[:, 0], sizes_m[:, 1])
+    kind = table[:, 5].astype(np.int64) & 0xFF
+    level = np.ones(len(idx), dtype=np.int64) if binary else KIND_LUT[kind].astype(np.int64)
     fill_boxes(planes, frame_id, boxes, level)
     return counts
 
@@ -380,12 +346,7 @@ def draw_route(
 def draw_points(
     plane: np.ndarray, raster_from_world: np.ndarray, xy_m: np.ndarray, radius_px: float, level: int
 ) -> None:
-    """Filled dots (the pose trail), octagons of radius_px around sub-pixel centres, one call."""
+    """Filled dots (the pose trail) of radius_px around sub-pixel centres, one compiled call."""
     if len(xy_m) == 0:
         return
-    ang = np.arange(8) * (np.pi / 4.0) + np.pi / 8.0
-    ring = radius_px * np.stack([np.cos(ang), np.sin(ang)], axis=1)  # (8, 2)
-    centres = apply(raster_from_world, xy_m)
-    cv2.fillPoly(
-        plane, list(to_fixed(centres[:, None, :] + ring[None])), level, cv2.LINE_8, SHIFT_BITS
-    )
+    fill_disc_array(plane, apply(raster_from_world, xy_m), radius_px, level)

@@ -54,6 +54,8 @@ class Rasterizer:
         self.static = static_layers(roadmap, self.config)
         self.signals = SignalLanes.of(roadmap)
         self._static_buf = np.zeros((self.config.height_px, self.config.width_px, 4), np.uint8)
+        # What _static_buf holds now: (raster_from_world, with_stop_signs), or None.
+        self._static_key: tuple[np.ndarray, bool] | None = None
         self._s_hint: float | None = None
         self.last_visible_actors = 0
         self._lights: LightsSelection | None = None
@@ -98,9 +100,19 @@ class Rasterizer:
         i1 = int(np.searchsorted(r.s_m, s1, side="right"))
         return np.concatenate([r.point_at(s0)[None, :], r.centerline_m[i0:i1]])
 
+    def _static_view(self, raster_from_world: np.ndarray, with_stop_signs: bool) -> np.ndarray:
+        """The static layers of this view in _static_buf (H, W, 4); a view equal to the last
+        one (a car waiting at a light) is not cut out again."""
+        key = self._static_key
+        same = key is not None and key[1] == with_stop_signs
+        if not (same and np.array_equal(key[0], raster_from_world)):
+            self.static.view(raster_from_world, self._static_buf, with_stop_signs=with_stop_signs)
+            self._static_key = (raster_from_world.copy(), with_stop_signs)
+        return self._static_buf
+
     def road_mask(self, raster_from_world: np.ndarray) -> np.ndarray:
         """(H, W) uint8 0/1 drivable area in this view."""
-        self.static.view(raster_from_world, self._static_buf)
+        self._static_view(raster_from_world, True)
         return (self._static_buf[..., 0] == cfg.ROAD_DRIVABLE).astype(np.uint8)
 
     # ------------------------------------------------------------ rendering
@@ -130,8 +142,7 @@ class Rasterizer:
         for run in self._dynamic_runs:
             frame[run] = 0  # the static channels are overwritten whole below
 
-        buf = self._static_buf
-        self.static.view(m, buf, with_stop_signs="stop_signs" not in ablation)
+        buf = self._static_view(m, "stop_signs" not in ablation)
         # cv2.split into the planes is several times faster than mixChannels here.
         cv2.split(buf, [frame[k] for k in self._static_channels])
 

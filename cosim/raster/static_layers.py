@@ -105,6 +105,7 @@ class StaticLayers:
         r = 1.0 / config.m_per_px
         x0, y1 = self.origin_m
         self.canvas_from_world = np.array([[r, 0.0, -x0 * r], [0.0, -r, y1 * r], [0.0, 0.0, 1.0]])
+        self.world_from_canvas = np.linalg.inv(self.canvas_from_world)
         self._tiles: OrderedDict[tuple[int, int, bool], np.ndarray] = OrderedDict()
         veh = [
             ln for ln in roadmap.lanes.values() if ln.allows_vehicles and len(ln.centerline_m) >= 2
@@ -209,18 +210,23 @@ class StaticLayers:
     ) -> None:
         """Cut the view out of the right tile into out (H, W, 4) uint8."""
         c = self.config
-        raster_from_canvas = raster_from_world @ np.linalg.inv(self.canvas_from_world)
-        canvas_from_raster = np.linalg.inv(raster_from_canvas)
+        m = raster_from_world @ self.world_from_canvas  # raster_from_canvas
+        # The view's corners in canvas pixels pick the tile; a 2x2 inverse in plain floats
+        # (np.linalg.inv and friends cost more than the whole computation here).
+        a, b, tu = float(m[0, 0]), float(m[0, 1]), float(m[0, 2])
+        cc, d, tv = float(m[1, 0]), float(m[1, 1]), float(m[1, 2])
+        det = a * d - b * cc
         w, h = c.width_px, c.height_px
-        corners = np.array([[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, h - 0.5], [-0.5, h - 0.5]])
-        cc = apply(canvas_from_raster, corners)
-        i = int(math.floor((cc[:, 0].min() - 2.0) / self.stride_px))
-        j = int(math.floor((cc[:, 1].min() - 2.0) / self.stride_px))
+        xs, ys = [], []
+        for u, v in ((-0.5, -0.5), (w - 0.5, -0.5), (w - 0.5, h - 0.5), (-0.5, h - 0.5)):
+            du, dv = u - tu, v - tv
+            xs.append((d * du - b * dv) / det)
+            ys.append((a * dv - cc * du) / det)
+        i = int(math.floor((min(xs) - 2.0) / self.stride_px))
+        j = int(math.floor((min(ys) - 2.0) / self.stride_px))
         tile = self.tile(i, j, with_stop_signs)
-        canvas_from_tile = np.array(
-            [[1.0, 0.0, i * self.stride_px], [0.0, 1.0, j * self.stride_px], [0, 0, 1]]
-        )
-        m = (raster_from_canvas @ canvas_from_tile)[:2]
+        m = m[:2].copy()  # raster_from_tile: the tile's pixel (0, 0) is canvas (i, j) * stride
+        m[:, 2] += m[:, 0] * (i * self.stride_px) + m[:, 1] * (j * self.stride_px)
         flags = cv2.INTER_NEAREST if c.static_interp == "nearest" else cv2.INTER_LINEAR
         cv2.warpAffine(
             tile, m, (w, h), dst=out, flags=flags, borderMode=cv2.BORDER_CONSTANT, borderValue=0
