@@ -371,8 +371,8 @@ def test_episode_log_types_are_what_the_renderer_reads() -> None:
     assert EgoDimensions().width_m > 0
 
 
-def test_compiled_box_and_disc_fills_cover_exactly_the_pixel_centres_inside() -> None:
-    from cosim.raster.box_fill import fill_box_array, fill_disc_array
+def test_compiled_box_fill_covers_exactly_the_pixel_centres_inside() -> None:
+    from cosim.raster.box_fill import fill_box_array
 
     rng = np.random.default_rng(11)
     vv, uu = np.mgrid[0:60, 0:80]
@@ -396,10 +396,3 @@ def test_compiled_box_and_disc_fills_cover_exactly_the_pixel_centres_inside() ->
                 inside[nv, nu] = True  # a box always covers the pixel holding its centre
             want[k][inside] = level
         assert np.array_equal(got, want)
-    centres = rng.uniform(-2, 82, (30, 2))
-    got = np.zeros((60, 80), np.uint8)
-    fill_disc_array(got, centres, 1.7, 9)
-    inside = np.zeros((60, 80), bool)
-    for cu, cv in centres:
-        inside |= (uu - cu) ** 2 + (vv - cv) ** 2 <= 1.7**2
-    assert np.array_equal(got > 0, inside) and set(np.unique(got)) <= {0, 9}

@@ -1,8 +1,8 @@
-"""Filled oriented boxes and discs by pixel-centre tests, compiled with numba.
+"""Filled oriented boxes by pixel-centre tests, compiled with numba.
 
 A frame of a busy junction holds some 650 boxes over its five object frames; cv2.fillPoly costs
 about a microsecond per polygon (most of it converting each polygon from Python), which alone was
-more than half of the 2 ms frame budget. These kernels fill every box of a frame in one call.
+more than half of the 2 ms frame budget. This kernel fills every box of a frame in one call.
 
 Rule: pixel (u, v) has its centre at (u, v), as in `raster_from_world`. A box covers the pixels
 whose centres lie inside it or on its edge, and always at least the pixel holding its centre, so a
@@ -60,34 +60,14 @@ def _fill_boxes(
             plane[nv, nu] = level
 
 
-def _fill_discs(plane: np.ndarray, centres: np.ndarray, radius_px: float, level: int) -> None:
-    height, width = plane.shape
-    r2 = radius_px * radius_px
-    for i in range(centres.shape[0]):
-        cu, cv = centres[i, 0], centres[i, 1]
-        u0 = max(int(math.ceil(cu - radius_px)), 0)
-        u1 = min(int(math.floor(cu + radius_px)), width - 1)
-        v0 = max(int(math.ceil(cv - radius_px)), 0)
-        v1 = min(int(math.floor(cv + radius_px)), height - 1)
-        for v in range(v0, v1 + 1):
-            dv = v - cv
-            for u in range(u0, u1 + 1):
-                du = u - cu
-                if du * du + dv * dv <= r2:
-                    plane[v, u] = level
-        nu, nv = int(math.floor(cu + 0.5)), int(math.floor(cv + 0.5))
-        if 0 <= nu < width and 0 <= nv < height:
-            plane[nv, nu] = level
-
-
 @functools.cache
 def _compiled():
-    """The kernels, compiled on first use (cached on disk by numba): importing numba costs
+    """The kernel, compiled on first use (cached on disk by numba): importing numba costs
     0.6 s that a run without rasters need not pay."""
     import numba
 
     jit = numba.njit(cache=True, nogil=True)
-    return jit(_fill_boxes), jit(_fill_discs)
+    return jit(_fill_boxes)
 
 
 def fill_box_array(
@@ -98,20 +78,9 @@ def fill_box_array(
     skipped."""
     if planes.dtype != np.uint8 or planes.ndim != 3:
         raise ValueError(f"planes must be (K, H, W) uint8, got {planes.dtype} {planes.shape}")
-    _compiled()[0](
+    _compiled()(
         planes,
         np.ascontiguousarray(plane_id, dtype=np.int64),
         np.ascontiguousarray(levels, dtype=np.uint8),
         np.ascontiguousarray(boxes, dtype=np.float64),
-    )
-
-
-def fill_disc_array(
-    plane: np.ndarray, centres_px: np.ndarray, radius_px: float, level: int
-) -> None:
-    """Discs of radius_px around the (N, 2) pixel centres into the uint8 plane (H, W)."""
-    if plane.dtype != np.uint8 or plane.ndim != 2:
-        raise ValueError(f"plane must be (H, W) uint8, got {plane.dtype} {plane.shape}")
-    _compiled()[1](
-        plane, np.ascontiguousarray(centres_px, dtype=np.float64), float(radius_px), level
     )

@@ -2,19 +2,20 @@
 
 Everything is transformed with one matrix product per layer. Lines (lights, route) are drawn
 with one cv2 call per grey level, in fixed point (SHIFT_BITS) so that positions keep their
-sub-pixel part; boxes and dots by pixel-centre tests in one compiled call (box_fill).
+sub-pixel part, as are the trail's dots; boxes by pixel-centre tests in one compiled call
+(box_fill).
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import cv2
 import numpy as np
 
 from cosim.raster import config as cfg
-from cosim.raster.box_fill import fill_box_array, fill_disc_array
+from cosim.raster.box_fill import fill_box_array
 from cosim.raster.config import RasterConfig
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
 from cosim.roadmap import RoadMap
@@ -102,6 +103,8 @@ class LightsSelection:
     link_index: np.ndarray
     pts_m: np.ndarray  # (P, 2) the pieces' points, stacked
     cuts: list[int]  # piece boundaries in pts_m
+    # Light states -> piece levels, filled by LightsPainter (states change every few seconds).
+    levels_cache: dict[tuple[str, ...], np.ndarray] = field(default_factory=dict, compare=False)
 
     @staticmethod
     def of(
@@ -137,6 +140,9 @@ class LightsSelection:
         return float(d @ d) <= self.reach_m * self.reach_m
 
 
+_LEVELS_CACHE_SIZE = 64
+
+
 class LightsPainter:
     """Draws the lights frames of one view. The selection's points are transformed once per
     view; a frame whose light states equal the previous frame's is a copy of it (lights rarely
@@ -155,6 +161,15 @@ class LightsPainter:
 
     def piece_levels(self, states: tuple[str, ...]) -> np.ndarray:
         """(Q',) level of each piece in view; an approach lane takes its most restrictive link."""
+        cache = self.sel.levels_cache
+        levels = cache.get(states)
+        if levels is None:
+            if len(cache) >= _LEVELS_CACHE_SIZE:
+                cache.clear()
+            levels = cache[states] = self._piece_levels(states)
+        return levels
+
+    def _piece_levels(self, states: tuple[str, ...]) -> np.ndarray:
         sel = self.sel
         lens = np.array([len(s) for s in states], dtype=int)
         offsets = np.concatenate([[0], np.cumsum(lens)[:-1]])
@@ -346,7 +361,14 @@ def draw_route(
 def draw_points(
     plane: np.ndarray, raster_from_world: np.ndarray, xy_m: np.ndarray, radius_px: float, level: int
 ) -> None:
-    """Filled dots (the pose trail) of radius_px around sub-pixel centres, one compiled call."""
+    """Filled dots (the pose trail), octagons of radius_px around sub-pixel centres, one cv2
+    call. cv2 fills the outline pixels too, so a dot covers more than its disc; the shipped
+    weights were trained on these dots, hence cv2 here and not box_fill's exact discs."""
     if len(xy_m) == 0:
         return
-    fill_disc_array(plane, apply(raster_from_world, xy_m), radius_px, level)
+    ang = np.arange(8) * (np.pi / 4.0) + np.pi / 8.0
+    ring = radius_px * np.stack([np.cos(ang), np.sin(ang)], axis=1)  # (8, 2)
+    centres = apply(raster_from_world, xy_m)
+    cv2.fillPoly(
+        plane, list(to_fixed(centres[:, None, :] + ring[None])), level, cv2.LINE_8, SHIFT_BITS
+    )
