@@ -12,6 +12,8 @@ Agent options (the scenario's `agent_options` table), all optional:
   limit_speed   hard limit: no waypoint-to-waypoint speed above the route's limit + 0.5 m/s
   corridor_m    hard limit: waypoints farther than this from the route centreline are moved
                 back onto the corridor's edge
+  smooth_lateral  (default true) the waypoints' sideways offsets replaced by a least-squares
+                cubic that leaves the ego along its heading (see smooth_lateral)
 """
 
 from __future__ import annotations
@@ -51,6 +53,9 @@ class PolicyOptions:
     # "waypoints": speeds implied by the waypoint spacing, so the tracker gets a trajectory
     # whose timing agrees with its geometry; "head": the meta-prediction's speed output.
     speed_from: str = "waypoints"
+    # Replace the waypoints' sideways offsets by a least-squares fit that leaves the ego along
+    # its heading (smooth_lateral); False passes the arg-max cells through as they are.
+    smooth_lateral: bool = True
 
     def __post_init__(self) -> None:
         if self.speed_from not in ("waypoints", "head"):
@@ -96,6 +101,33 @@ def waypoint_speeds(
     design = np.stack([t, 0.5 * t * t], axis=1)[1:]  # s(0) = 0 by construction
     (v0, a), *_ = np.linalg.lstsq(design, s[1:], rcond=None)
     return np.maximum(v0 + a * t[1:], 0.0)
+
+
+def smooth_lateral(
+    xy_m: np.ndarray, ego_xy_m: np.ndarray, ego_heading_rad: float, dt_s: float
+) -> np.ndarray:
+    """Waypoints (K, 2) with their sideways offsets in the ego frame replaced by the
+    least-squares cubic l(t) = b2 t^2 + b3 t^3 (t = k dt_s): it leaves the ego at its position
+    along its heading, l(0) = l'(0) = 0. Forward offsets are kept, so stops and speeds are
+    untouched.
+
+    Why: arg-max cells on a 0.4 m grid put the first waypoints a few tenths of a metre off a
+    smooth line; the tracker extrapolates the path back to the ego along the circle through
+    the first three waypoints, and such noise turns that circle into an S whose heading and
+    offset errors cancel in the steering law, so a car 0.4 m off the lane centre stays there
+    although the waypoints lead back to it.
+    """
+    c, s = np.cos(ego_heading_rad), np.sin(ego_heading_rad)
+    d = np.asarray(xy_m, dtype=float) - np.asarray(ego_xy_m, dtype=float)[None, :]
+    forward = d[:, 0] * c + d[:, 1] * s
+    left = -d[:, 0] * s + d[:, 1] * c
+    t = dt_s * np.arange(1, len(d) + 1)
+    design = np.stack([t * t, t * t * t], axis=1)
+    coeffs, *_ = np.linalg.lstsq(design, left, rcond=None)
+    fitted = design @ coeffs
+    return np.asarray(ego_xy_m, dtype=float)[None, :] + np.stack(
+        [forward * c - fitted * s, forward * s + fitted * c], axis=1
+    )
 
 
 def world_from_prediction(
@@ -300,6 +332,8 @@ class ChauffeurNetPolicy:
         xy_m, heading_rad = world_from_prediction(
             waypoints_px.astype(float), heading_view_rad, ego_xy_m, ego_heading_rad, self.raster
         )
+        if self.options.smooth_lateral and len(xy_m) >= 3:
+            xy_m = smooth_lateral(xy_m, ego_xy_m, ego_heading_rad, TICK_S)
         if self.options.speed_from == "waypoints":
             speed_mps = waypoint_speeds(ego_xy_m, xy_m, TICK_S, ego_speed_mps)
         speed = np.maximum(speed_mps.astype(float), 0.0)  # the ego never reverses here

@@ -238,3 +238,44 @@ def test_waypoints_that_come_to_rest_brake_to_stop_where_they_stop():
     assert abs(travelled - 5.0) < 0.1 and speeds[-1] == 0.0
     fit = np.concatenate([[10.0], waypoint_speeds(np.zeros(2), xy, 0.2)])  # no ego speed
     assert np.sum(0.5 * (fit[1:] + fit[:-1]) * 0.2) > travelled + 0.5  # the fit overshoots
+
+
+def test_smoothed_waypoints_keep_forward_offsets_and_exact_cubics():
+    from agent.policy import smooth_lateral
+
+    t = 0.2 * np.arange(1, 11)
+    heading = 0.6
+    c, s = math.cos(heading), math.sin(heading)
+    ego = np.array([10.0, -4.0])
+    forward, left = 12.0 * t, 0.8 * t * t - 0.3 * t**3  # leaves the ego along its heading
+    xy = ego + np.stack([forward * c - left * s, forward * s + left * c], axis=1)
+    assert np.allclose(smooth_lateral(xy, ego, heading, 0.2), xy)
+    rng = np.random.default_rng(0)
+    noisy = xy + rng.uniform(-0.2, 0.2, (10, 1)) * np.array([[-s, c]])  # sideways noise only
+    smoothed = smooth_lateral(noisy, ego, heading, 0.2)
+    d = smoothed - ego
+    assert np.allclose(d @ np.array([c, s]), forward)  # forward offsets untouched
+
+    def rms(e: np.ndarray) -> float:
+        return float(np.sqrt(np.mean(np.sum(e * e, axis=1))))
+
+    assert rms(smoothed - xy) < 0.6 * rms(noisy - xy)  # 2 parameters fitted to 10 points
+
+
+def test_smoothing_makes_the_tracker_steer_back_towards_waypoints_that_lead_back():
+    # Logged from a closed-loop run: the ego 0.39 m left of the lane centre, the arg-max
+    # waypoints leading back to it with a kink at the start. Through the tracker's circle
+    # extrapolation the raw kink steers away from the centre; the smoothed path steers to it.
+    from agent.policy import smooth_lateral
+    from controllers.tracker import TrajectoryTracker
+    from controllers.vehicle import VehicleState
+
+    lateral = np.array([0.26, 0.106, 0.07, 0.05, 0.039, 0.03, 0.02, 0.01, 0.0, 0.0])
+    xy = np.stack([2.78 * np.arange(1, 11), lateral], axis=1)
+    ego = VehicleState(0.0, 0.39, 0.0, 13.9)
+    speeds, headings = np.full(10, 13.9), np.zeros(10)
+    raw = TrajectoryTracker().command(ego, xy, headings, speeds, 0.2)
+    smooth_xy = smooth_lateral(xy, np.array([0.0, 0.39]), 0.0, 0.2)
+    smooth = TrajectoryTracker().command(ego, smooth_xy, headings, speeds, 0.2)
+    assert raw.steer_rad > 0.0  # left, away from the waypoints
+    assert smooth.steer_rad < -0.005  # right, towards them
