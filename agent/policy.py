@@ -108,8 +108,8 @@ def smooth_lateral(
 ) -> np.ndarray:
     """Waypoints (K, 2) with their sideways offsets in the ego frame replaced by the
     least-squares cubic l(t) = b2 t^2 + b3 t^3 (t = k dt_s): it leaves the ego at its position
-    along its heading, l(0) = l'(0) = 0. Forward offsets are kept, so stops and speeds are
-    untouched.
+    along its heading, l(0) = l'(0) = 0. Forward offsets are kept (made non-decreasing and
+    non-negative: the ego does not reverse), so stops and speeds are untouched.
 
     Why: arg-max cells on a 0.4 m grid put the first waypoints a few tenths of a metre off a
     smooth line; the tracker extrapolates the path back to the ego along the circle through
@@ -119,7 +119,9 @@ def smooth_lateral(
     """
     c, s = np.cos(ego_heading_rad), np.sin(ego_heading_rad)
     d = np.asarray(xy_m, dtype=float) - np.asarray(ego_xy_m, dtype=float)[None, :]
-    forward = d[:, 0] * c + d[:, 1] * s
+    # The ego never reverses: a cell a few centimetres behind the one before it (waypoints
+    # around a stop) would fold the path back on itself.
+    forward = np.maximum.accumulate(np.maximum(d[:, 0] * c + d[:, 1] * s, 0.0))
     left = -d[:, 0] * s + d[:, 1] * c
     t = dt_s * np.arange(1, len(d) + 1)
     design = np.stack([t * t, t * t * t], axis=1)
