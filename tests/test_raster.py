@@ -214,6 +214,8 @@ def test_stop_sign_ablation_removes_stop_lines() -> None:
     assert (line == cfg.MARK_STOP_SIGN).sum() > 20
     assert not (abl[2] == cfg.MARK_STOP_SIGN).any()
     assert np.array_equal(np.delete(full, 2, axis=0), np.delete(abl, 2, axis=0))
+    # The same view again, after the ablated one: the reused map cut-out has its stop signs.
+    assert np.array_equal(r.render(h), full)
 
 
 def test_past_pose_trail_and_dropout(signal_map) -> None:
@@ -353,8 +355,9 @@ def test_cached_selections_render_what_a_fresh_rasterizer_renders(logged: Episod
 def test_a_repeated_view_reuses_its_map_cut_out_only_when_nothing_changed(
     logged: EpisodeLog,
 ) -> None:
-    # The same view again (a waiting ego), then with the stop signs ablated, then a rotated
-    # view, then the first again: each frame equals a fresh rasterizer's.
+    # The same view again (a waiting ego), then ablated, then a rotated view, then the first
+    # again: each frame equals a fresh rasterizer's. (This map has no stop signs; the
+    # ablation's part of the reuse is tested in test_stop_sign_ablation_removes_stop_lines.)
     kept = rasterizer_for_log(logged)
     cases = [{}, {}, {"ablation": ("stop_signs",)}, {"rotation_rad": 0.3}, {}]
     for kwargs in cases:
