@@ -39,6 +39,13 @@ def add_train_parser(sub: argparse._SubParsersAction) -> None:
         default=1.0,
         help="draw ticks 40 m before a signal's or stop sign's line this many times as often",
     )
+    p.add_argument(
+        "--start-emphasis",
+        type=float,
+        default=1.0,
+        help="draw ticks where the standing ego drives off on green or after a stop sign "
+        "this many times as often",
+    )
 
 
 def add_eval_parser(sub: argparse._SubParsersAction) -> None:

@@ -42,6 +42,26 @@ EMPHASIS_DHEADING_RAD = 0.25
 # route to this far past it: where the light or the sign decides what the future holds.
 APPROACH_BEFORE_M = 40.0
 APPROACH_AFTER_M = 5.0
+# An ego that stood and drives off within the horizon (see starting_on_go).
+DRIVE_OFF_MPS = 2.0
+STOP_LETTERS = frozenset("rRyYu")  # SUMO signal letters that hold traffic at the line
+
+
+def lights_the_expert_saw(log: EpisodeLog) -> EpisodeLog:
+    """A shallow copy of the log whose tick i carries the signal states of tick i + 1.
+
+    SUMO switches its signals at the start of a step and then moves its vehicles, so the
+    expert chose its pose at tick i + 1 (the first pose of tick i's target trajectory) already
+    seeing tick i + 1's signals: logged as is, it stands at a red in the last frame before the
+    green and is rolling in the first green one, and no example shows a standing car under a
+    green. The harness's driver sees a signal only after the step that switched it, standing;
+    drawn with the states the expert decided on, examples show it what to do then: drive off.
+    """
+    ticks = [
+        dataclasses.replace(tick, lights=nxt.lights)
+        for tick, nxt in zip(log.ticks[:-1], log.ticks[1:], strict=True)
+    ]
+    return dataclasses.replace(log, ticks=ticks + log.ticks[-1:])
 
 
 def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
@@ -59,22 +79,62 @@ def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
     return np.flatnonzero(keep)
 
 
+def _front_s(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
+    """(len(ticks),) arc length along the route of the ego's front at each tick."""
+    half_length = 0.5 * log.ego_dims.length_m
+    out = np.empty(len(ticks))
+    s_hint = None
+    for i, tick in enumerate(ticks):
+        s, _, _ = log.route.project(np.asarray(log.ticks[tick].ego.xy_m), s_hint=s_hint)
+        s_hint = s
+        out[i] = s + half_length
+    return out
+
+
+def _near_line(lines_s: np.ndarray, front_s: float) -> np.ndarray:
+    ahead = lines_s - front_s
+    return (ahead < APPROACH_BEFORE_M) & (ahead > -APPROACH_AFTER_M)
+
+
 def approaching_stop_line(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
     """(len(ticks),) bool: the ego is within APPROACH_BEFORE_M before, or APPROACH_AFTER_M past,
     the stop line of a signalized or stop-sign link on its route (measured from its front)."""
     lines_s = np.array(
         [s for s, link in log.route.links if link.tls_id or link.is_stop_sign], dtype=float
     )
-    out = np.zeros(len(ticks), dtype=bool)
     if not len(lines_s):
+        return np.zeros(len(ticks), dtype=bool)
+    return np.array([bool(np.any(_near_line(lines_s, f))) for f in _front_s(log, ticks)])
+
+
+def starting_on_go(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
+    """(len(ticks),) bool: the ego drives off. It stood (below STOPPED_MPS) at some tick of the
+    last n_future, is still slower than DRIVE_OFF_MPS, is at least that fast at the end of its
+    future, and no signal near on its route shows red or amber now.
+
+    These are the seconds after a green or a stop sign's wait where the expert drives off and
+    keeps going; a creep up to a junction's inner waiting point, which stops again, is not
+    counted (the driver would learn to stop again after it started). The "now" matters: a
+    standing ego whose start comes while its light still shows red (the green comes within
+    the horizon) teaches to creep at a red, so it is not counted either."""
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    end = np.minimum(ticks + n_future, len(speed) - 1)
+    stood = np.array([speed[max(t - n_future, 0) : t + 1].min() < STOPPED_MPS for t in ticks])
+    out = stood & (speed[ticks] < DRIVE_OFF_MPS) & (speed[end] >= DRIVE_OFF_MPS)
+    signals = [(s, link) for s, link in log.route.links if link.tls_id]
+    if not signals or not out.any():
         return out
-    half_length = 0.5 * log.ego_dims.length_m
-    s_hint = None
-    for i, tick in enumerate(ticks):
-        s, _, _ = log.route.project(np.asarray(log.ticks[tick].ego.xy_m), s_hint=s_hint)
-        s_hint = s
-        ahead = lines_s - (s + half_length)
-        out[i] = bool(np.any((ahead < APPROACH_BEFORE_M) & (ahead > -APPROACH_AFTER_M)))
+    lines_s = np.array([s for s, _ in signals], dtype=float)
+    candidates = np.flatnonzero(out)
+    for i, front_s in zip(candidates, _front_s(log, ticks[candidates]), strict=True):
+        lights = log.ticks[ticks[i]].lights
+        near = _near_line(lines_s, front_s)
+        if any(
+            lights.letter(link.tls_id, link.link_index) in STOP_LETTERS
+            for (_, link), n in zip(signals, near, strict=True)
+            if n
+        ):
+            out[i] = False
     return out
 
 
@@ -84,12 +144,15 @@ def tick_weights(
     n_future: int,
     emphasis: float,
     junction_emphasis: float = 1.0,
+    start_emphasis: float = 1.0,
 ) -> np.ndarray:
     """Sampling weight per usable tick: `emphasis` for ticks whose future changes speed by more
     than EMPHASIS_DV_MPS (braking for a light or a stop sign, starting again) or heading by more
     than EMPHASIS_DHEADING_RAD (curves, turns), 1 for the rest; times `junction_emphasis` for
-    ticks approaching a signal's or a stop sign's line. Most driving is cruising straight at the
-    limit; without this the few seconds that decide a stop are rare draws."""
+    ticks approaching a signal's or a stop sign's line; times `start_emphasis` for ticks where
+    the standing ego drives off on green or after a stop sign (starting_on_go). Most driving
+    is cruising straight at the limit; without this the few seconds that decide a stop, and
+    the fewer that decide going on after it, are rare draws."""
     speed = np.array([t.ego.speed_mps for t in log.ticks])
     heading = np.unwrap(np.array([t.ego.heading_rad for t in log.ticks]))
     end = np.minimum(ticks + n_future, len(speed) - 1)
@@ -99,6 +162,8 @@ def tick_weights(
     weights = np.where(emphasized, emphasis, 1.0)
     if junction_emphasis != 1.0:
         weights *= np.where(approaching_stop_line(log, ticks), junction_emphasis, 1.0)
+    if start_emphasis != 1.0:
+        weights *= np.where(starting_on_go(log, ticks, n_future), start_emphasis, 1.0)
     return weights
 
 
@@ -115,7 +180,7 @@ class EpisodeStore:
         self._load = lru_cache(maxsize=64)(self._load_uncached)
 
     def _load_uncached(self, i: int) -> tuple[EpisodeLog, Rasterizer, np.ndarray]:
-        log = load_episode(self.data_dir / self.entries[i]["file"])
+        log = lights_the_expert_saw(load_episode(self.data_dir / self.entries[i]["file"]))
         return log, rasterizer_for_log(log, self.raster), usable_ticks(log, self.raster.n_waypoints)
 
     def episode(self, i: int) -> tuple[EpisodeLog, Rasterizer, np.ndarray]:
@@ -201,11 +266,13 @@ class ChauffeurDataset(Dataset):
         perturb_fraction: float | None = None,
         emphasis: float = 1.0,
         junction_emphasis: float = 1.0,
+        start_emphasis: float = 1.0,
     ) -> None:
         self.store = store
-        # tick_weights' factors; both 1: ticks drawn uniformly
+        # tick_weights' factors; all 1: ticks drawn uniformly
         self.emphasis = emphasis
         self.junction_emphasis = junction_emphasis
+        self.start_emphasis = start_emphasis
         self._tick_probs: dict[int, np.ndarray] = {}
         self.loss = loss
         self.seed = seed
@@ -232,12 +299,11 @@ class ChauffeurDataset(Dataset):
         log, _, ticks = self.store.episode(episode)
         if not len(ticks):
             return 0
-        if self.emphasis == 1.0 and self.junction_emphasis == 1.0:
+        factors = (self.emphasis, self.junction_emphasis, self.start_emphasis)
+        if factors == (1.0, 1.0, 1.0):
             return int(ticks[rng.integers(len(ticks))])
         if episode not in self._tick_probs:
-            w = tick_weights(
-                log, ticks, self.store.raster.n_waypoints, self.emphasis, self.junction_emphasis
-            )
+            w = tick_weights(log, ticks, self.store.raster.n_waypoints, *factors)
             self._tick_probs[episode] = w / w.sum()
         return int(rng.choice(ticks, p=self._tick_probs[episode]))
 

@@ -14,6 +14,8 @@ Agent options (the scenario's `agent_options` table), all optional:
                 back onto the corridor's edge
   smooth_lateral  (default true) the waypoints' sideways offsets replaced by a least-squares
                 cubic that leaves the ego along its heading (see smooth_lateral)
+  past_motion   (default true) false draws only the current pose in the past-poses channel,
+                as past-motion dropout does in training
 """
 
 from __future__ import annotations
@@ -30,6 +32,7 @@ from torch import Tensor
 
 from agent.checkpoint import load_model
 from agent.model import ChauffeurNet, _gather_window, _k_plane, area_pool
+from controllers.vehicle import VehicleParams
 from cosim.geometry import wrap_angle
 from cosim.history import History
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
@@ -42,6 +45,8 @@ DEFAULT_WEIGHTS = Path(__file__).resolve().parent / "weights" / "default.pt"
 SPEED_LIMIT_MARGIN_MPS = 0.5
 STOP_TAIL_M = 0.3  # the last two waypoint steps together: less is a trajectory at rest
 MIN_STOP_DISTANCE_M = 0.5  # nearer stops are left to the tracker's standstill handling
+# The tightest turn of the car the harness drives (full steer): bounds sideways offsets.
+MAX_CURVATURE_1PM = VehicleParams().max_curvature_1pm
 
 
 @dataclass(frozen=True)
@@ -56,6 +61,9 @@ class PolicyOptions:
     # Replace the waypoints' sideways offsets by a least-squares fit that leaves the ego along
     # its heading (smooth_lateral); False passes the arg-max cells through as they are.
     smooth_lateral: bool = True
+    # False: the past-poses channel holds only the current pose, as in the examples trained
+    # with past-motion dropout (see docs/policy.md for when that helps).
+    past_motion: bool = True
 
     def __post_init__(self) -> None:
         if self.speed_from not in ("waypoints", "head"):
@@ -104,18 +112,25 @@ def waypoint_speeds(
 
 
 def smooth_lateral(
-    xy_m: np.ndarray, ego_xy_m: np.ndarray, ego_heading_rad: float, dt_s: float
+    xy_m: np.ndarray,
+    ego_xy_m: np.ndarray,
+    ego_heading_rad: float,
+    max_curvature_1pm: float = MAX_CURVATURE_1PM,
 ) -> np.ndarray:
     """Waypoints (K, 2) with their sideways offsets in the ego frame replaced by the
-    least-squares cubic l(t) = b2 t^2 + b3 t^3 (t = k dt_s): it leaves the ego at its position
-    along its heading, l(0) = l'(0) = 0. Forward offsets are kept (made non-decreasing and
-    non-negative: the ego does not reverse), so stops and speeds are untouched.
+    least-squares cubic in the forward offset x, l(x) = b2 x^2 + b3 x^3: it leaves the ego at
+    its position along its heading, l(0) = l'(0) = 0. Forward offsets are kept (made
+    non-decreasing and non-negative: the ego does not reverse), so stops and speeds are
+    untouched. Each offset is then bounded by what a car can reach from its heading within x,
+    |l| <= kappa_max x^2 / 2 (at least (1 - cos(kappa_max x)) / kappa_max).
 
     Why: arg-max cells on a 0.4 m grid put the first waypoints a few tenths of a metre off a
     smooth line; the tracker extrapolates the path back to the ego along the circle through
     the first three waypoints, and such noise turns that circle into an S whose heading and
     offset errors cancel in the steering law, so a car 0.4 m off the lane centre stays there
-    although the waypoints lead back to it.
+    although the waypoints lead back to it. A function of x, not of time: waypoints bunched at
+    a stop (equal x) get equal offsets, where a fit in time stacked them sideways into a path
+    at right angles to the lane that steered the braking car to full lock.
     """
     c, s = np.cos(ego_heading_rad), np.sin(ego_heading_rad)
     d = np.asarray(xy_m, dtype=float) - np.asarray(ego_xy_m, dtype=float)[None, :]
@@ -123,10 +138,14 @@ def smooth_lateral(
     # around a stop) would fold the path back on itself.
     forward = np.maximum.accumulate(np.maximum(d[:, 0] * c + d[:, 1] * s, 0.0))
     left = -d[:, 0] * s + d[:, 1] * c
-    t = dt_s * np.arange(1, len(d) + 1)
-    design = np.stack([t * t, t * t * t], axis=1)
-    coeffs, *_ = np.linalg.lstsq(design, left, rcond=None)
-    fitted = design @ coeffs
+    fitted = np.zeros_like(left)
+    reach_m = float(forward[-1])
+    if reach_m > 1e-6:
+        u = forward / reach_m  # scaled to [0, 1] for a well-conditioned fit
+        design = np.stack([u * u, u * u * u], axis=1)
+        coeffs, *_ = np.linalg.lstsq(design, left, rcond=None)
+        bound = 0.5 * max_curvature_1pm * forward * forward
+        fitted = np.clip(design @ coeffs, -bound, bound)
     return np.asarray(ego_xy_m, dtype=float)[None, :] + np.stack(
         [forward * c - fitted * s, forward * s + fitted * c], axis=1
     )
@@ -299,7 +318,9 @@ class ChauffeurNetPolicy:
         if history is None:
             history = self._history
             history.push(observation.snapshot, observation.ego)
-        frame = self._rasterizer.render(history, ablation=self._ablation)  # (C, H, W) uint8
+        frame = self._rasterizer.render(
+            history, ablation=self._ablation, past_dropout=not self.options.past_motion
+        )  # (C, H, W) uint8
         t1 = time.perf_counter()
         batch = torch.from_numpy(frame).unsqueeze(0)  # (1, C, H, W), no copy
         if self._generator is not None:
@@ -335,7 +356,7 @@ class ChauffeurNetPolicy:
             waypoints_px.astype(float), heading_view_rad, ego_xy_m, ego_heading_rad, self.raster
         )
         if self.options.smooth_lateral and len(xy_m) >= 3:
-            xy_m = smooth_lateral(xy_m, ego_xy_m, ego_heading_rad, TICK_S)
+            xy_m = smooth_lateral(xy_m, ego_xy_m, ego_heading_rad)
         if self.options.speed_from == "waypoints":
             speed_mps = waypoint_speeds(ego_xy_m, xy_m, TICK_S, ego_speed_mps)
         speed = np.maximum(speed_mps.astype(float), 0.0)  # the ego never reverses here

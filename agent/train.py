@@ -82,6 +82,7 @@ def train(args: argparse.Namespace) -> Path:
         length=args.batch * 50,
         emphasis=args.emphasis,
         junction_emphasis=args.junction_emphasis,
+        start_emphasis=args.start_emphasis,
     )
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
@@ -96,6 +97,7 @@ def train(args: argparse.Namespace) -> Path:
         "threads": args.threads,
         "emphasis": args.emphasis,
         "junction_emphasis": args.junction_emphasis,
+        "start_emphasis": args.start_emphasis,
         "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
     }
@@ -169,6 +171,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--emphasis {args.emphasis}")
     if args.junction_emphasis != 1.0:
         parts.append(f"--junction-emphasis {args.junction_emphasis}")
+    if args.start_emphasis != 1.0:
+        parts.append(f"--start-emphasis {args.start_emphasis}")
     if args.init is not None:
         parts.append(f"--init {args.init}")
     if args.minutes is not None:

@@ -15,6 +15,10 @@ from bisect import bisect_right
 from dataclasses import dataclass
 
 _DUPLICATE_M = 1e-3  # consecutive waypoints closer than this are one point
+# Vertices are kept at least this far apart: a learned planner's centimetre jitter on
+# waypoints 0.1 m apart (a car braking to a stop or starting off) would otherwise read as a
+# full-lock turn, and a car's path has no detail below a metre that matters for steering.
+_MIN_SPACING_M = 1.0
 _EXTENSION_FRACTIONS = (1.0, 0.5)  # arc samples, far to near, as fractions of the extension
 
 
@@ -122,13 +126,19 @@ def build_path(
 ) -> RefPath:
     """Path through the waypoints (K rows of [x, y]), extended by extension_m at both ends.
 
-    fallback_heading_rad orients the path when the waypoints collapse to a single point.
+    Waypoints nearer than _MIN_SPACING_M to the last kept one are dropped (but for the last
+    when nothing else is kept); fallback_heading_rad orients the path when the waypoints
+    collapse to a single point.
     End arcs use the curvature of the three end points, clipped to max_curvature_1pm.
     """
     pts = [(xy_m[0][0], xy_m[0][1])]
     for x, y in xy_m[1:]:
         px, py = pts[-1]
-        if (x - px) ** 2 + (y - py) ** 2 > _DUPLICATE_M * _DUPLICATE_M:
+        if (x - px) ** 2 + (y - py) ** 2 >= _MIN_SPACING_M * _MIN_SPACING_M:
+            pts.append((x, y))
+    if len(pts) == 1:  # all within a spacing of the first: its direction is first -> last
+        x, y = xy_m[-1]
+        if (x - pts[0][0]) ** 2 + (y - pts[0][1]) ** 2 > _DUPLICATE_M * _DUPLICATE_M:
             pts.append((x, y))
     if len(pts) == 1:
         step = 10 * _DUPLICATE_M

@@ -288,6 +288,21 @@ def test_decelerating_plan_stops_at_its_end_and_holds():
     assert all(s.speed_mps == 0.0 and s.x_m == states[-1].x_m for s in states[-15:])
 
 
+@pytest.mark.parametrize("spacing_m", [0.05, 0.1, 0.3])
+def test_path_ends_read_direction_from_points_a_metre_apart(spacing_m: float):
+    # A straight line sampled densely with +-1 cm of sideways jitter: the path's tangent and
+    # curvature at the ego (behind the first point) must be the line's, not the jitter's.
+    from controllers.path import build_path
+
+    n = int(round(3.0 / spacing_m))
+    jitter = 0.01 * np.where(np.arange(n) % 2 == 0, 1.0, -1.0)
+    xy = [[spacing_m * (k + 1), float(jitter[k])] for k in range(n)]
+    path = build_path(xy, 0.0, 5.0, VehicleParams().max_curvature_1pm)
+    here = path.project(0.0, 0.0)
+    assert abs(here.tangent_rad) < math.radians(1.5)
+    assert abs(path.curvature_at(here.s_m, 1.0)) < 0.02
+
+
 def test_tracker_degenerate_inputs():
     tracker = TrajectoryTracker(P, TICK_S)
     ego = VehicleState(5.0, 2.0, 0.3, 6.0, 0.05)

@@ -249,10 +249,10 @@ def test_smoothed_waypoints_keep_forward_offsets_and_exact_cubics():
     ego = np.array([10.0, -4.0])
     forward, left = 12.0 * t, 0.8 * t * t - 0.3 * t**3  # leaves the ego along its heading
     xy = ego + np.stack([forward * c - left * s, forward * s + left * c], axis=1)
-    assert np.allclose(smooth_lateral(xy, ego, heading, 0.2), xy)
+    assert np.allclose(smooth_lateral(xy, ego, heading), xy)
     rng = np.random.default_rng(0)
     noisy = xy + rng.uniform(-0.2, 0.2, (10, 1)) * np.array([[-s, c]])  # sideways noise only
-    smoothed = smooth_lateral(noisy, ego, heading, 0.2)
+    smoothed = smooth_lateral(noisy, ego, heading)
     d = smoothed - ego
     assert np.allclose(d @ np.array([c, s]), forward)  # forward offsets untouched
 
@@ -275,7 +275,48 @@ def test_smoothing_makes_the_tracker_steer_back_towards_waypoints_that_lead_back
     ego = VehicleState(0.0, 0.39, 0.0, 13.9)
     speeds, headings = np.full(10, 13.9), np.zeros(10)
     raw = TrajectoryTracker().command(ego, xy, headings, speeds, 0.2)
-    smooth_xy = smooth_lateral(xy, np.array([0.0, 0.39]), 0.0, 0.2)
+    smooth_xy = smooth_lateral(xy, np.array([0.0, 0.39]), 0.0)
     smooth = TrajectoryTracker().command(ego, smooth_xy, headings, speeds, 0.2)
     assert raw.steer_rad > 0.0  # left, away from the waypoints
     assert smooth.steer_rad < -0.005  # right, towards them
+
+
+def test_waypoints_bunched_at_a_stop_give_a_straight_path_not_a_sideways_one():
+    # The model brakes for a red: its cells bunch within 1.4 m ahead with a few centimetres of
+    # sideways jitter about the lane. Waypoints at the same forward offset must coincide (a car
+    # does not slide sideways on the spot), every offset stay within what full steer reaches,
+    # and the tracker must not read the jitter as a turn.
+    from agent.policy import MAX_CURVATURE_1PM, smooth_lateral
+    from controllers.tracker import TrajectoryTracker
+    from controllers.vehicle import VehicleState
+
+    forward = np.array([0.7, 1.0, 1.2, 1.3, 1.38, 1.4, 1.4, 1.4, 1.4, 1.4])
+    jitter = np.array([0.05, -0.04, 0.06, -0.08, 0.07, -0.09, 0.08, -0.10, 0.09, -0.07])
+    xy = np.stack([forward, jitter], axis=1)
+    smoothed = smooth_lateral(xy, np.zeros(2), 0.0)
+    assert np.allclose(smoothed[:, 0], forward)
+    assert np.ptp(smoothed[5:], axis=0).max() < 1e-9  # the stop is one point
+    assert (np.abs(smoothed[:, 1]) <= 0.5 * MAX_CURVATURE_1PM * forward**2 + 1e-12).all()
+    headings, speeds = np.zeros(10), np.linspace(3.0, 0.0, 10)
+    for speed_mps in (3.8, 2.0, 1.0):
+        tracker = TrajectoryTracker()
+        command = tracker.command(
+            VehicleState(0.0, 0.0, 0.0, speed_mps), smoothed, headings, speeds, 0.2
+        )
+        assert abs(tracker.last_debug.heading_error_rad) < 0.05  # was 0.27 rad from 0.1 m chords
+        assert abs(command.steer_rad) < 0.1
+
+
+def test_past_motion_off_draws_only_the_current_pose(weights, road):
+    def trail_pixels(**options) -> int:
+        policy = ChauffeurNetPolicy.from_weights(weights)
+        policy.reset(_context(road, threads=1, **options))
+        frames = []
+        render = policy._rasterizer.render
+        policy._rasterizer.render = lambda *a, **k: frames.append(render(*a, **k)) or frames[-1]
+        for obs in _observations(road):
+            policy.act(obs)
+        return int(np.count_nonzero(frames[-1][-1]))  # the past-poses channel
+
+    with_past, without = trail_pixels(), trail_pixels(past_motion=False)
+    assert 0 < without < with_past  # four poses 1.6 m apart against the current one

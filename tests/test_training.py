@@ -10,6 +10,7 @@ import math
 import numpy as np
 import pytest
 import torch
+from conftest import net, run_one
 
 from agent.checkpoint import load_model, raster_config_for
 from agent.config import ModelConfig, train_preset
@@ -19,11 +20,14 @@ from agent.dataset import (
     APPROACH_BEFORE_M,
     MAX_ROTATION_RAD,
     PERTURB_HALF_SPAN,
+    STOP_LETTERS,
     ChauffeurDataset,
     EpisodeStore,
     approaching_stop_line,
+    lights_the_expert_saw,
     make_example,
     perturbed_log,
+    starting_on_go,
     tick_weights,
     usable_ticks,
 )
@@ -124,6 +128,45 @@ def test_junction_emphasis_weights_ticks_before_a_stop_sign_line(data_dir):
     assert (near[dist < APPROACH_AFTER_M - 1.0]).all()
     weights = tick_weights(log, ticks, RASTER.n_waypoints, emphasis=1.0, junction_emphasis=4.0)
     assert (weights == np.where(near, 4.0, 1.0)).all()
+
+
+RED_THEN_GREEN = f"""
+[[scenario]]
+name = "red_then_green"
+net = "{net("signalized_intersection")}"
+ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 60.0, depart_speed_mps = 10.0 }}
+duration_s = 48.0
+"""
+
+
+def test_start_emphasis_weights_driving_off_on_green_but_not_creeping_at_red(tmp_path):
+    # The expert (SUMO) waits at the red, then drives off on green; as logged it is rolling in
+    # the first green tick already (SUMO switches signals before it moves vehicles).
+    logged = run_one(RED_THEN_GREEN, "expert", tmp_path).log
+    (signal,) = [link for _, link in logged.route.links if link.tls_id]
+    letters = [t.lights.letter(signal.tls_id, signal.link_index) for t in logged.ticks]
+    first_green = letters.index("G")
+    assert letters[first_green - 1] == "r" and logged.ticks[first_green].ego.speed_mps > 0.1
+    assert logged.ticks[first_green - 1].ego.speed_mps < 0.1
+    log = lights_the_expert_saw(logged)  # tick i shows the signals of tick i + 1
+    assert [t.lights for t in log.ticks[:-1]] == [t.lights for t in logged.ticks[1:]]
+    n = RASTER.n_waypoints
+    ticks = usable_ticks(log, n)
+    go = starting_on_go(log, ticks, n)
+    (signal,) = [link for _, link in log.route.links if link.tls_id]
+    letters = np.array(
+        [log.ticks[t].lights.letter(signal.tls_id, signal.link_index) for t in ticks]
+    )
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    stood = np.array([speed[max(t - n, 0) : t + 1].min() < 0.1 for t in ticks])
+    end_speed = speed[np.minimum(ticks + n, len(speed) - 1)]
+    drives_off = stood & (speed[ticks] < 2.0) & (end_speed >= 2.0)
+    at_red = np.isin(letters, list(STOP_LETTERS))
+    assert go.any() and (drives_off & at_red).any()  # both kinds are in this log
+    assert (go == (drives_off & ~at_red)).all()
+    assert speed[ticks[go]].min() < 0.1  # the standing tick under the first green is one
+    weights = tick_weights(log, ticks, n, emphasis=1.0, start_emphasis=4.0)
+    assert (weights == np.where(go, 4.0, 1.0)).all()
 
 
 def test_augmentation_rates_follow_the_config(data_dir):
