@@ -14,8 +14,9 @@ Agent options (the scenario's `agent_options` table), all optional:
                 back onto the corridor's edge
   smooth_lateral  (default true) the waypoints' sideways offsets replaced by a least-squares
                 cubic that leaves the ego along its heading (see smooth_lateral)
-  past_motion   (default true) false draws only the current pose in the past-poses channel,
-                as past-motion dropout does in training
+  past_motion   (default false) true draws the past ego poses in their channel; false draws
+                only the current pose, as past-motion dropout does for half the training
+                examples (see docs/policy.md, "Past motion", for why false is the default)
 """
 
 from __future__ import annotations
@@ -61,9 +62,10 @@ class PolicyOptions:
     # Replace the waypoints' sideways offsets by a least-squares fit that leaves the ego along
     # its heading (smooth_lateral); False passes the arg-max cells through as they are.
     smooth_lateral: bool = True
-    # False: the past-poses channel holds only the current pose, as in the examples trained
-    # with past-motion dropout (see docs/policy.md for when that helps).
-    past_motion: bool = True
+    # False: the past-poses channel holds only the current pose, as in the half of the training
+    # examples drawn with past-motion dropout. With its past drawn, the shipped driver stops
+    # again a metre after driving off at a green (docs/policy.md, "Past motion").
+    past_motion: bool = False
 
     def __post_init__(self) -> None:
         if self.speed_from not in ("waypoints", "head"):

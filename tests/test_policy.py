@@ -307,7 +307,7 @@ def test_waypoints_bunched_at_a_stop_give_a_straight_path_not_a_sideways_one():
         assert abs(command.steer_rad) < 0.1
 
 
-def test_past_motion_off_draws_only_the_current_pose(weights, road):
+def test_past_motion_draws_the_trail_only_when_asked(weights, road):
     def trail_pixels(**options) -> int:
         policy = ChauffeurNetPolicy.from_weights(weights)
         policy.reset(_context(road, threads=1, **options))
@@ -318,5 +318,6 @@ def test_past_motion_off_draws_only_the_current_pose(weights, road):
             policy.act(obs)
         return int(np.count_nonzero(frames[-1][-1]))  # the past-poses channel
 
-    with_past, without = trail_pixels(), trail_pixels(past_motion=False)
+    with_past, without = trail_pixels(past_motion=True), trail_pixels()
     assert 0 < without < with_past  # four poses 1.6 m apart against the current one
+    assert trail_pixels(past_motion=False) == without  # the default: the current pose only
