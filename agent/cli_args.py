@@ -43,8 +43,8 @@ def add_train_parser(sub: argparse._SubParsersAction) -> None:
         "--start-emphasis",
         type=float,
         default=1.0,
-        help="draw ticks where the standing ego drives off on green or after a stop sign "
-        "this many times as often",
+        help="draw ticks where the ego drives off after a stand (on green, after a stop sign, "
+        "behind a queue) this many times as often",
     )
 
 

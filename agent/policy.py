@@ -123,8 +123,8 @@ def smooth_lateral(
     least-squares cubic in the forward offset x, l(x) = b2 x^2 + b3 x^3: it leaves the ego at
     its position along its heading, l(0) = l'(0) = 0. Forward offsets are kept (made
     non-decreasing and non-negative: the ego does not reverse), so stops and speeds are
-    untouched. Each offset is then bounded by what a car can reach from its heading within x,
-    |l| <= kappa_max x^2 / 2 (at least (1 - cos(kappa_max x)) / kappa_max).
+    untouched. Each offset is then bounded by what full steer reaches from the heading within
+    x: |l| <= kappa_max x^2 / 2, never below the exact reach (1 - cos(kappa_max x)) / kappa_max.
 
     Why: arg-max cells on a 0.4 m grid put the first waypoints a few tenths of a metre off a
     smooth line; the tracker extrapolates the path back to the ego along the circle through
