@@ -150,7 +150,7 @@ def tick_weights(
     than EMPHASIS_DV_MPS (braking for a light or a stop sign, starting again) or heading by more
     than EMPHASIS_DHEADING_RAD (curves, turns), 1 for the rest; times `junction_emphasis` for
     ticks approaching a signal's or a stop sign's line; times `start_emphasis` for ticks where
-    the standing ego drives off on green or after a stop sign (starting_on_go). Most driving
+    the ego drives off after a stand, on green or after a stop sign (starting_on_go). Most driving
     is cruising straight at the limit; without this the few seconds that decide a stop, and
     the fewer that decide going on after it, are rare draws."""
     speed = np.array([t.ego.speed_mps for t in log.ticks])

@@ -153,7 +153,6 @@ def test_start_emphasis_weights_driving_off_on_green_but_not_creeping_at_red(tmp
     n = RASTER.n_waypoints
     ticks = usable_ticks(log, n)
     go = starting_on_go(log, ticks, n)
-    (signal,) = [link for _, link in log.route.links if link.tls_id]
     letters = np.array(
         [log.ticks[t].lights.letter(signal.tls_id, signal.link_index) for t in ticks]
     )
