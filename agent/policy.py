@@ -46,6 +46,8 @@ DEFAULT_WEIGHTS = Path(__file__).resolve().parent / "weights" / "default.pt"
 SPEED_LIMIT_MARGIN_MPS = 0.5
 STOP_TAIL_M = 0.3  # the last two waypoint steps together: less is a trajectory at rest
 MIN_STOP_DISTANCE_M = 0.5  # nearer stops are left to the tracker's standstill handling
+REST_TOLERANCE_M = 0.1  # waypoints this near the last one have come to rest
+CREEP_BELOW_MPS = 0.5  # slower than this, waypoints that rest ahead are a creep up to there
 # The tightest turn of the car the harness drives (full steer): bounds sideways offsets.
 MAX_CURVATURE_1PM = VehicleParams().max_curvature_1pm
 
@@ -97,7 +99,9 @@ def waypoint_speeds(
 
     Waypoints that come to rest (the last two steps cover under STOP_TAIL_M together) are a
     stop at their arc length d: with the ego's speed v known the profile brakes uniformly,
-    a = -v^2 / (2 d), so that the tracker stops where the model stops. Otherwise: a
+    a = -v^2 / (2 d), so that the tracker stops where the model stops; a (nearly) standing ego
+    (below CREEP_BELOW_MPS: short of its line) gets a triangle of speeds that covers d by the
+    time the waypoints rest. Otherwise: a
     constant-acceleration fit s(t) = v0 t + a t^2 / 2 to the arc length along ego, p_1 .. p_K
     (a fit through a stop would overshoot it by a metre or two).
     """
@@ -106,8 +110,16 @@ def waypoint_speeds(
     t = dt_s * np.arange(len(points))
     at_rest = len(xy_m) >= 3 and s[-1] - s[-3] < STOP_TAIL_M and s[-1] > MIN_STOP_DISTANCE_M
     if ego_speed_mps is not None and at_rest:
-        v = max(float(ego_speed_mps), 0.0)
-        return np.maximum(v - v * v / (2.0 * s[-1]) * t[1:], 0.0)
+        v, d = max(float(ego_speed_mps), 0.0), float(s[-1])
+        if v >= CREEP_BELOW_MPS:
+            return np.maximum(v - v * v / (2.0 * d) * t[1:], 0.0)
+        # A (nearly) standing ego and a stop d ahead: a move up to it (a car standing short of
+        # its line creeps up to it). Braking from v would be no move at all; a triangle of
+        # speeds covers d by the time the waypoints rest.
+        k_rest = int(np.argmax(s >= d - REST_TOLERANCE_M))
+        t_rest = max(float(t[k_rest]), 2.0 * dt_s)
+        peak = 2.0 * d / t_rest
+        return np.maximum(peak * (1.0 - np.abs(2.0 * t[1:] / t_rest - 1.0)), 0.0) * (t[1:] < t_rest)
     design = np.stack([t, 0.5 * t * t], axis=1)[1:]  # s(0) = 0 by construction
     (v0, a), *_ = np.linalg.lstsq(design, s[1:], rcond=None)
     return np.maximum(v0 + a * t[1:], 0.0)

@@ -91,6 +91,10 @@ class History:
             out.append(pick)
         return out
 
+    def timed_ego_states(self) -> list[tuple[float, EgoState]]:
+        """(time_s, ego state) over T_pose (plus the one just older), oldest first."""
+        return list(self._egos)
+
     def past_poses(self) -> tuple[np.ndarray, np.ndarray]:
         """Ego poses sampled every dt_s over T_pose, oldest first, current last, only where the
         history reaches: xy_m (K, 2), heading_rad (K,)."""

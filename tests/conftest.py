@@ -4,11 +4,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import cv2
+import numpy as np
 import pytest
 
 from cosim.agents import AgentSpec, make_policy
 from cosim.paths import NETS_DIR
 from cosim.policy import Policy
+from cosim.raster.config import MARK_STOP_SIGN
+from cosim.raster.transform import apply
+from cosim.roadmap import Link
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario import Variation, load_scenarios
 
@@ -40,3 +45,12 @@ def run_one(text: str, agent: str | Policy, tmp_path: Path) -> Episode:
     policy = make_policy(AgentSpec.parse(agent)) if isinstance(agent, str) else agent
     label = agent if isinstance(agent, str) else policy.name
     return ClosedLoop(variation, policy, tmp_path / "run" / label).run()
+
+
+def stop_sign_px_near(frame: np.ndarray, raster_from_world: np.ndarray, link: Link) -> int:
+    """Stop-sign marking pixels of a frame within 5 px of one link's stop line (the opposite
+    approach's line is often in view too)."""
+    near = np.zeros(frame.shape[1:], np.uint8)
+    px = apply(raster_from_world, link.stop_line_m).astype(np.int32)
+    cv2.polylines(near, [px], False, 1, 10)
+    return int(((frame[2] == MARK_STOP_SIGN) & (near > 0)).sum())

@@ -240,6 +240,27 @@ def test_waypoints_that_come_to_rest_brake_to_stop_where_they_stop():
     assert np.sum(0.5 * (fit[1:] + fit[:-1]) * 0.2) > travelled + 0.5  # the fit overshoots
 
 
+def test_waypoints_that_creep_up_to_a_stop_move_a_standing_ego_there():
+    from agent.policy import waypoint_speeds
+
+    # Standing 1 m short of a stop line: the waypoints move up to it within 1.2 s and rest.
+    t = 0.2 * np.arange(1, 11)
+    u = np.minimum(t / 1.2, 1.0)
+    s = u * u * (3.0 - 2.0 * u)  # smooth start and stop, 1 m
+    xy = np.stack([s, np.zeros(10)], axis=1)
+    for v in (0.0, 0.2):
+        speeds = waypoint_speeds(np.zeros(2), xy, 0.2, ego_speed_mps=v)
+        profile = np.concatenate([[0.0], speeds])
+        travelled = np.sum(0.5 * (profile[1:] + profile[:-1]) * 0.2)
+        assert abs(travelled - 1.0) < 0.05 and speeds.max() > 0.3  # above the tracker's stop
+        assert np.all(speeds[t >= 1.2] == 0.0)
+    # A moving ego is braking, never creeping: from 10 m/s for a stop 12.5 m ahead (the model
+    # brakes harder than the uniform 4 m/s^2 that reaches it), speeds only fall.
+    fast = np.stack([12.5 * s, np.zeros(10)], axis=1)
+    speeds = waypoint_speeds(np.zeros(2), fast, 0.2, ego_speed_mps=10.0)
+    assert speeds[0] < 10.0 and np.all(np.diff(speeds) <= 0.0)
+
+
 def test_smoothed_waypoints_keep_forward_offsets_and_exact_cubics():
     from agent.policy import smooth_lateral
 

@@ -6,6 +6,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 import pytest
+from conftest import stop_sign_px_near
 
 from cosim.agents import AgentSpec, make_policy
 from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
@@ -213,9 +214,63 @@ def test_stop_sign_ablation_removes_stop_lines() -> None:
     line = full[2, 216:225, 190:211]
     assert (line == cfg.MARK_STOP_SIGN).sum() > 20
     assert not (abl[2] == cfg.MARK_STOP_SIGN).any()
-    assert np.array_equal(np.delete(full, 2, axis=0), np.delete(abl, 2, axis=0))
+    # The sign's state in the lights frames goes too (this net has no signals).
+    assert (full[IX.lights] == cfg.LIGHT_LEVELS["s"]).sum() > 100 and not abl[IX.lights].any()
+    kept = [k for k in range(len(full)) if k != 2 and not IX.lights.start <= k < IX.lights.stop]
+    assert np.array_equal(full[kept], abl[kept])
     # The same view again, after the ablated one: the reused map cut-out has its stop signs.
     assert np.array_equal(r.render(h), full)
+
+
+def test_stop_sign_drawn_to_serve_until_the_stop_is_made() -> None:
+    """The judge's rule (cosim.stop_rule): a full stop with the front within 6 m before to 1 m
+    past the line serves the sign: its line is cleared and its lanes in the lights frames turn
+    from 's' (stop, then go) to 'g' (yield) from that tick on. Rolling through the window or
+    standing farther back does not serve it."""
+    rm = RoadMap.load(STOP_NET)
+    route = resolve_route(rm, edges=["-main2", "-main1", "-main0"])
+    r = Rasterizer(rm, route)
+    (line_s, link), *_ = [(s, lk) for s, lk in route.links if lk.is_stop_sign]
+    half = 0.5 * r.ego_length_m
+    to_serve, served_level = cfg.LIGHT_LEVELS["s"], cfg.LIGHT_LEVELS["g"]
+
+    def history(front_s: list[float], speed: list[float]) -> History:
+        h = History(r.config)
+        for t, (f, v) in enumerate(zip(front_s, speed, strict=True)):
+            xy = route.point_at(f - half)
+            h.push(snapshot(t, Actors.empty(), {}), EgoState(xy, route.heading_at(f - half), v))
+        return h
+
+    def own_line_px(front_s: list[float], speed: list[float]) -> tuple[int, np.ndarray]:
+        """Stop-sign pixels at the route's own line, and the frame."""
+        h = history(front_s, speed)
+        frame = r.render(h)
+        return stop_sign_px_near(frame, r.raster_from_world(h.ego), link), frame
+
+    n, far = own_line_px([line_s - 20.0], [5.0])
+    assert n > 20 and (far[IX.lights] == to_serve).sum() > 100
+    assert not (far[IX.lights] == served_level).any()
+    # Rolled up at 1 m/s, standing 8 m short of the line (outside the window): still drawn.
+    assert own_line_px([line_s - 9.0, line_s - 8.0], [1.0, 0.0])[0] > 20
+    # Rolled through the window without stopping: the line stays.
+    assert own_line_px([line_s - 3.0, line_s - 2.0, line_s - 1.0], [0.6, 0.5, 0.4])[0] > 20
+    # Stood 1 m before the line at t = 0.2 s, then drove on: served; at t = 0.4 s the line is
+    # gone and the two light frames from 0.2 s on show the sign served; nothing else changed.
+    n_kept, kept = own_line_px([line_s - 1.0, line_s - 1.0, line_s - 0.9], [0.3, 0.2, 0.5])
+    n_served, served = own_line_px([line_s - 1.0, line_s - 1.0, line_s - 0.9], [0.3, 0.0, 0.5])
+    assert n_kept > 20 and n_served == 0
+    lights = [k - IX.lights.start for k in range(IX.lights.start, IX.lights.stop)]
+    turned = [int((served[IX.lights.start + k] == served_level).sum()) for k in lights]
+    assert turned[:-2] == [0] * (len(lights) - 2) and min(turned[-2:]) > 100
+    assert not (kept[IX.lights] == served_level).any()
+    changed = served != kept
+    changed[IX.lights] = False
+    assert changed.sum() == n_kept and np.all(kept[changed] == cfg.MARK_STOP_SIGN)
+    assert np.array_equal(
+        np.where(served[IX.lights] == served_level, to_serve, served[IX.lights]), kept[IX.lights]
+    )
+    assert r.served_stop_signs(history([line_s - 1.0], [0.0])) == [link]
+    assert r.served_stop_signs(history([line_s + 1.5], [0.0])) == []  # stood past the window
 
 
 def test_past_pose_trail_and_dropout(signal_map) -> None:

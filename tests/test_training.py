@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 import torch
-from conftest import net, run_one
+from conftest import net, run_one, stop_sign_px_near
 
 from agent.checkpoint import load_model, raster_config_for
 from agent.config import ModelConfig, train_preset
@@ -33,6 +33,8 @@ from agent.dataset import (
 )
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
 from cosim.cli import main
+from cosim.raster.config import LIGHT_LEVELS, MARK_STOP_SIGN, ChannelIndex
+from cosim.raster.rasterizer import history_from_log, rasterizer_for_log
 
 RASTER = raster_config_for(ModelConfig.default())
 
@@ -249,3 +251,42 @@ def test_eval_open_loop_writes_json_and_a_plot(data_dir, tmp_path):
     assert len(entry["unperturbed"]["mean_l2_px"]) == 10
     assert all(x >= 0 for x in entry["unperturbed"]["mean_l2_px"])
     assert (ev / "open_loop.png").stat().st_size > 1000
+
+
+STOP_SIGN_AHEAD = f"""
+[[scenario]]
+name = "stop_sign_ahead"
+net = "{net("two_way_stop_straight")}"
+ego = {{ edges = ["main0", "main1"], depart_pos_m = 150.0, depart_speed_mps = 8.0 }}
+duration_s = 16.0
+"""
+
+
+def test_training_frames_show_a_stop_sign_served_once_the_expert_stopped(tmp_path):
+    # The bridge draws a stop sign as to be served until the judge's stop rule holds
+    # (cosim.stop_rule); examples rendered from a logged expert show it served from the very
+    # tick it stops.
+    log = run_one(STOP_SIGN_AHEAD, "expert", tmp_path).log
+    rasterizer = rasterizer_for_log(log, RASTER)
+    (line_s, link), *_ = [(s, lk) for s, lk in log.route.links if lk.is_stop_sign]
+    half = 0.5 * log.ego_dims.length_m
+    front = np.array([log.route.project(np.asarray(t.ego.xy_m))[0] + half for t in log.ticks])
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    stop = int(np.flatnonzero((speed < 0.1) & (np.abs(front - line_s) < 6.0))[0])
+    assert abs(front[stop] - line_s) < 1.0  # the expert stops at the line
+    before = history_from_log(log, stop - 1, RASTER)
+    at = history_from_log(log, stop, RASTER)
+    assert rasterizer.served_stop_signs(before) == []
+    assert rasterizer.served_stop_signs(at) == [link]
+    for tick in (stop, min(stop + 10, len(log.ticks) - 1)):  # still gone as it drives off
+        assert rasterizer.served_stop_signs(history_from_log(log, tick, RASTER)) == [link]
+    drawn, cleared = (rasterizer.render_from_log(log, t) for t in (stop - 1, stop))
+    view = [rasterizer.raster_from_world(log.ticks[t].ego) for t in (stop - 1, stop)]
+    assert stop_sign_px_near(drawn, view[0], link) >= 5  # 3 m of line at 0.4 m/px
+    assert stop_sign_px_near(cleared, view[1], link) == 0
+    others = (cleared[2] == MARK_STOP_SIGN).sum()
+    assert others == (drawn[2] == MARK_STOP_SIGN).sum() - stop_sign_px_near(drawn, view[0], link)
+    now = ChannelIndex.of(RASTER).lights.stop - 1  # the sign's lanes: 's', then 'g' (yield)
+    to_serve, served = LIGHT_LEVELS["s"], LIGHT_LEVELS["g"]
+    assert (drawn[now] == to_serve).sum() > 20 and not (drawn[now] == served).any()
+    assert (cleared[now] == served).sum() > 20

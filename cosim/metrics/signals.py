@@ -10,6 +10,7 @@ s > r u): a light that changes in the same 0.2 s as the crossing is not held aga
 - 's' (stop, then go: right on red) and stop-sign links: the ego must have come to a full stop
   (speed < FULL_STOP_MPS) while its front was within [line - STOP_WINDOW_BEFORE_M,
   line + STOP_WINDOW_AFTER_M]; otherwise a violation (red_light for 's', stop_sign otherwise).
+  The rule lives in cosim.stop_rule: the rasterizer draws a stop-sign line only until it holds.
 """
 
 from __future__ import annotations
@@ -21,11 +22,9 @@ import numpy as np
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.view import EpisodeView
 from cosim.roadmap import Link
+from cosim.stop_rule import FULL_STOP_MPS, STOP_WINDOW_AFTER_M, in_stop_window
 
 COMFORT_DECEL_MPS2 = 3.0
-FULL_STOP_MPS = 0.1
-STOP_WINDOW_BEFORE_M = 6.0
-STOP_WINDOW_AFTER_M = 1.0
 _RANK = {"G": 3, "g": 3, "o": 3, "O": 3, "y": 2, "s": 1, "r": 0, "u": 0}
 
 
@@ -50,9 +49,7 @@ def crossing_tick(front_s_m: np.ndarray, line_s_m: float) -> int | None:
 def came_to_full_stop(view: EpisodeView, line_s_m: float, k: int) -> tuple[bool, float]:
     """Whether the ego stopped in the window around the line before leaving it; min speed."""
     front = view.ego_front_s_m
-    in_window = (front >= line_s_m - STOP_WINDOW_BEFORE_M) & (
-        front <= line_s_m + STOP_WINDOW_AFTER_M
-    )
+    in_window = in_stop_window(front, line_s_m)
     in_window[k - 1 : k + 1] = True  # a fast ego may skip the whole window between two ticks
     past = np.nonzero(front > line_s_m + STOP_WINDOW_AFTER_M)[0]
     end = int(past[past >= k][0]) if np.any(past >= k) else view.n_ticks

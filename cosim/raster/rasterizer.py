@@ -21,8 +21,9 @@ from cosim.raster.dynamic_layers import (
     draw_route,
 )
 from cosim.raster.static_layers import static_layers
+from cosim.raster.stop_signs import RouteStopSigns
 from cosim.raster.transform import raster_from_world
-from cosim.roadmap import RoadMap
+from cosim.roadmap import Link, RoadMap
 from cosim.route import EgoRoute
 from cosim.world import EgoState
 
@@ -59,6 +60,7 @@ class Rasterizer:
         self._s_hint: float | None = None
         self.last_visible_actors = 0
         self._lights: LightsSelection | None = None
+        self.stop_signs = RouteStopSigns(roadmap, route, self.config)
         # The static layers' planes (surface, lines, markings, speed limit) in frame order.
         self._static_channels = (0, 1, 2, self.index.speed_limit)
         dynamic = [k for k in range(self.config.n_channels) if k not in self._static_channels]
@@ -128,8 +130,9 @@ class Rasterizer:
         """The (C, H, W) uint8 frame of the newest history entry.
 
         ablation: "vehicles" leaves other vehicles out of the object channels, "stop_signs"
-        leaves stop-sign stop lines out of the roadmap. past_dropout keeps only the current
-        pose in the trail channel (the paper's past-motion dropout).
+        leaves stop-sign stop lines out of the roadmap and their states out of the lights.
+        past_dropout keeps only the current pose in the trail channel (the paper's past-motion
+        dropout).
         """
         ablation = tuple(ablation)
         for a in ablation:
@@ -150,6 +153,12 @@ class Rasterizer:
         lights = LightsPainter(self._lights_selection(ego.xy_m), m, c)
         for k, scene in enumerate(scenes):
             lights.draw(frame[ix.lights.start + k], scene.lights)
+        if self.stop_signs.links and "stop_signs" not in ablation:
+            since = self.stop_signs.served_since_s(history, self.ego_length_m)
+            light_planes = [frame[ix.lights.start + k] for k in range(len(scenes))]
+            times = [history.time_s + dt for dt in c.scene_offsets_s()]
+            self.stop_signs.draw_states(light_planes, times, since, m)
+            self.stop_signs.clear_served_lines(frame[2], since <= history.time_s, m)
 
         draw_route(frame[ix.route], m, self.route_ahead_m(ego.xy_m), c.px(c.route_width_m))
         draw_ego_box(
@@ -178,6 +187,11 @@ class Rasterizer:
             trail, _ = history.past_poses()
         draw_points(frame[ix.past_poses], m, trail, c.pose_radius_m / c.m_per_px, cfg.POSE_LEVEL)
         return frame
+
+    def served_stop_signs(self, history: History) -> list[Link]:
+        """The route's stop-sign links whose stop the history shows made (cosim.stop_rule)."""
+        since = self.stop_signs.served_since_s(history, self.ego_length_m)
+        return [lk for (_, lk), t in zip(self.stop_signs.links, since, strict=True) if t < np.inf]
 
     def render_from_log(
         self,
