@@ -79,7 +79,7 @@ def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
     return np.flatnonzero(keep)
 
 
-def _front_s(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
+def route_front_s(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
     """(len(ticks),) arc length along the route of the ego's front at each tick."""
     half_length = 0.5 * log.ego_dims.length_m
     out = np.empty(len(ticks))
@@ -104,7 +104,7 @@ def approaching_stop_line(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
     )
     if not len(lines_s):
         return np.zeros(len(ticks), dtype=bool)
-    return np.array([bool(np.any(_near_line(lines_s, f))) for f in _front_s(log, ticks)])
+    return np.array([bool(np.any(_near_line(lines_s, f))) for f in route_front_s(log, ticks)])
 
 
 def starting_on_go(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
@@ -126,7 +126,7 @@ def starting_on_go(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndar
         return out
     lines_s = np.array([s for s, _ in signals], dtype=float)
     candidates = np.flatnonzero(out)
-    for i, front_s in zip(candidates, _front_s(log, ticks[candidates]), strict=True):
+    for i, front_s in zip(candidates, route_front_s(log, ticks[candidates]), strict=True):
         lights = log.ticks[ticks[i]].lights
         near = _near_line(lines_s, front_s)
         if any(

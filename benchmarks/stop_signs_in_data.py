@@ -20,7 +20,7 @@ import torch
 
 from agent.checkpoint import load_model
 from agent.datagen import read_index
-from agent.dataset import lights_the_expert_saw
+from agent.dataset import lights_the_expert_saw, route_front_s
 from cosim.episode_io import load_episode
 from cosim.raster.rasterizer import rasterizer_for_log
 from cosim.stop_rule import FULL_STOP_MPS, in_stop_window
@@ -48,8 +48,7 @@ def main() -> None:
         if not signs:
             continue
         speed = np.array([t.ego.speed_mps for t in log.ticks])
-        half = 0.5 * log.ego_dims.length_m
-        front = np.array([log.route.project(np.asarray(t.ego.xy_m))[0] + half for t in log.ticks])
+        front = route_front_s(log, np.arange(len(log.ticks)))
         standing = speed < FULL_STOP_MPS
         for line_s in signs:
             hits = np.flatnonzero(standing & in_stop_window(front, line_s))

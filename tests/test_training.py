@@ -27,6 +27,7 @@ from agent.dataset import (
     lights_the_expert_saw,
     make_example,
     perturbed_log,
+    route_front_s,
     starting_on_go,
     tick_weights,
     usable_ticks,
@@ -269,8 +270,7 @@ def test_training_frames_show_a_stop_sign_served_once_the_expert_stopped(tmp_pat
     log = run_one(STOP_SIGN_AHEAD, "expert", tmp_path).log
     rasterizer = rasterizer_for_log(log, RASTER)
     (line_s, link), *_ = [(s, lk) for s, lk in log.route.links if lk.is_stop_sign]
-    half = 0.5 * log.ego_dims.length_m
-    front = np.array([log.route.project(np.asarray(t.ego.xy_m))[0] + half for t in log.ticks])
+    front = route_front_s(log, np.arange(len(log.ticks)))
     speed = np.array([t.ego.speed_mps for t in log.ticks])
     stop = int(np.flatnonzero((speed < 0.1) & (np.abs(front - line_s) < 6.0))[0])
     assert abs(front[stop] - line_s) < 1.0  # the expert stops at the line
