@@ -19,10 +19,12 @@ COMMANDS: dict[str, str] = {
 def add_commands(sub: argparse._SubParsersAction) -> None:
     from agent.cli_args import add_eval_parser, add_train_parser  # no torch here
     from agent.datagen import add_datagen_parser
+    from cosim.generate import add_generate_parser
     from cosim.render import add_render_parser
 
     add_datagen_parser(sub)
     add_render_parser(sub)
+    add_generate_parser(sub)
     add_train_parser(sub)
     add_eval_parser(sub)
     p = sub.add_parser("report", help=COMMANDS["report"])
@@ -80,12 +82,19 @@ def _render(args: argparse.Namespace) -> int:
     return render_command(args)
 
 
+def _generate(args: argparse.Namespace) -> int:
+    from cosim.generate import generate_command
+
+    return generate_command(args)
+
+
 def dispatch(args: argparse.Namespace) -> int:
     handlers = {
         "report": _report,
         "diff": _diff,
         "datagen": _datagen,
         "render": _render,
+        "generate": _generate,
         "train": _train,
         "eval-open-loop": _eval_open_loop,
     }

@@ -209,3 +209,89 @@ def fill_small_holes(geom: BaseGeometry, max_hole_m2: float) -> BaseGeometry:
         for g in polys
     ]
     return shapely.union_all(filled)
+
+
+def _smooth_on_grid(
+    pts: np.ndarray, s: np.ndarray, grid: np.ndarray, sigma_m: float, step_m: float
+) -> np.ndarray:
+    """The polyline sampled on the uniform arc-length grid, Gaussian-smoothed with sigma_m; the
+    ends are extended straight along their end segments first, so they stay in place."""
+    fine = point_at_s(pts, s, grid)
+    k_pad = int(np.ceil(3.0 * sigma_m / step_m))
+    u = (np.arange(1, k_pad + 1) * step_m)[:, None]
+    head = pts[0] - u[::-1] * _unit(pts[1] - pts[0])
+    tail = pts[-1] + u * _unit(pts[-1] - pts[-2])
+    padded = np.concatenate([head, fine, tail])
+    x = np.arange(-k_pad, k_pad + 1) * step_m
+    kernel = np.exp(-0.5 * (x / sigma_m) ** 2)
+    kernel /= kernel.sum()
+    smooth = [np.convolve(padded[:, i], kernel, mode="same") for i in range(2)]
+    return np.stack(smooth, axis=1)[k_pad : k_pad + len(grid)]
+
+
+def smooth_polyline(pts: np.ndarray, sigma_m: float, step_m: float = 0.25) -> np.ndarray:
+    """The polyline (P, 2) smoothed by a Gaussian of sigma_m along its arc length, sampled at
+    the same arc lengths as its own points (so per-point data stays aligned).
+
+    Why: lane shapes of real networks have corners no car can turn (OpenStreetMap ways bend
+    by 90 degrees within a metre); smoothing over a car length gives a path a car can follow.
+    Smooth curves move inward by about sigma^2 / (2 R), a few centimetres at town radii.
+    """
+    return drivable_path(pts, sigma_m, sigma_m, 0.0, step_m)
+
+
+def curvature_1pm(pts: np.ndarray) -> np.ndarray:
+    """(P,) unsigned curvature (1/m) at each point of a polyline, from the heading change
+    between its neighbours over their distance (0 at the ends)."""
+    pts = np.asarray(pts, dtype=float)
+    if len(pts) < 3:
+        return np.zeros(len(pts))
+    d = np.diff(pts, axis=0)
+    heading = np.unwrap(np.arctan2(d[:, 1], d[:, 0]))
+    seg = np.linalg.norm(d, axis=1)
+    turn = np.abs(np.diff(heading)) / np.maximum(0.5 * (seg[:-1] + seg[1:]), 1e-6)
+    return np.concatenate([[0.0], turn, [0.0]])
+
+
+def drivable_path(
+    pts: np.ndarray,
+    sigma_m: float,
+    tight_sigma_m: float,
+    min_radius_m: float,
+    step_m: float = 0.25,
+) -> np.ndarray:
+    """A path a car can follow along a lane chain (P, 2), at the arc lengths of its points:
+    smoothed with sigma_m, and with tight_sigma_m where that still leaves a radius under
+    min_radius_m (the sharp corners of real lane shapes), the two blended over a few metres so
+    the path has no kink of its own. Computed on a uniform grid: the result does not depend on
+    how the input's vertices are spaced."""
+    pts = np.asarray(pts, dtype=float)
+    s = arc_length_m(pts)
+    if len(pts) < 3 or s[-1] <= 0.0 or sigma_m <= 0.0:
+        return pts.copy()
+    grid = np.linspace(0.0, s[-1], int(np.ceil(s[-1] / step_m)) + 1)
+    out = _smooth_on_grid(pts, s, grid, sigma_m, step_m)
+    # Curvature over a 1 m chord of the grid (single grid steps are too noisy).
+    k = max(1, int(round(1.0 / step_m)))
+    tight = np.zeros(len(grid), dtype=bool)
+    if min_radius_m > 0.0 and len(grid) > 2 * k:
+        curv = curvature_1pm(out[::k])
+        tight[::k] = curv * min_radius_m > 1.0
+    if tight.any():
+        heavy = _smooth_on_grid(pts, s, grid, tight_sigma_m, step_m)
+        at = grid[tight]
+        i = (
+            np.clip(np.searchsorted(at, grid), 1, len(at) - 1)
+            if len(at) > 1
+            else np.zeros(len(grid), int)
+        )
+        near = np.minimum(np.abs(grid - at[i - 1 if len(at) > 1 else i]), np.abs(grid - at[i]))
+        # Full weight within +-tight_sigma of a tight point, fading out over another one.
+        w = np.clip(2.0 - near / tight_sigma_m, 0.0, 1.0)[:, None]
+        out = (1.0 - w) * out + w * heavy
+    return np.stack([np.interp(s, grid, out[:, i]) for i in range(2)], axis=1)
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    n = float(np.linalg.norm(v))
+    return v / n if n > 0 else np.array([1.0, 0.0])

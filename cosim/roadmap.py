@@ -20,8 +20,10 @@ from cosim.geometry import (
     arc_length_m,
     buffer_polyline,
     dedupe_polyline,
+    drivable_path,
     fill_small_holes,
     heading_at_s,
+    point_at_s,
     project_to_polyline,
     wrap_angle,
 )
@@ -32,6 +34,16 @@ VEHICLE_CLASS = "passenger"
 _DRIVABLE_PAD_M = 0.02
 # Holes smaller than this in the union are slivers where lane ends meet junction outlines.
 _SLIVER_M2 = 1.0
+# The ego's route is its lanes smoothed by a Gaussian of this sigma (lane shapes of real
+# networks have corners no car can turn); the drivable area holds the same smoothed lanes and
+# junction passages, so a car on its route is on the road (SUMO's own cars jump at corners).
+PATH_SMOOTHING_M = 1.5
+# ... and where that leaves a radius under PATH_MIN_RADIUS_M (a car turns no tighter than ~4 m),
+# with this sigma (a 90 degree corner then becomes a ~5 m radius).
+PATH_TIGHT_SMOOTHING_M = 3.5
+PATH_MIN_RADIUS_M = 5.0
+# How much of the lanes before and after a junction passage is smoothed with it.
+_PASSAGE_MARGIN_M = 3.0 * PATH_TIGHT_SMOOTHING_M + 1.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -216,6 +228,11 @@ class RoadMap:
 _CACHE: dict[tuple[str, int], RoadMap] = {}
 
 
+def smooth_lane_path(pts: np.ndarray) -> np.ndarray:
+    """The route's (and the drivable area's) path along a chain of lane centrelines."""
+    return drivable_path(pts, PATH_SMOOTHING_M, PATH_TIGHT_SMOOTHING_M, PATH_MIN_RADIUS_M)
+
+
 def _stop_line(lane: Lane) -> tuple[np.ndarray, np.ndarray, float]:
     end = lane.centerline_m[-1]
     heading = float(heading_at_s(lane.centerline_m, lane.s_m, lane.s_m[-1]))
@@ -314,9 +331,47 @@ def _read_pedestrian_areas(
     return crosswalks, walk_polys
 
 
+def _lane_part(lane: Lane, from_s: float, to_s: float) -> np.ndarray:
+    inner = lane.centerline_m[(lane.s_m > from_s) & (lane.s_m < to_s)]
+    ends = point_at_s(
+        lane.centerline_m, lane.s_m, np.array([max(from_s, 0.0), min(to_s, lane.s_m[-1])])
+    )
+    return dedupe_polyline(np.concatenate([ends[:1], inner, ends[1:]]))
+
+
+def _smoothed_passages(
+    lanes: dict[str, Lane], links: list[Link], veh: list[Lane]
+) -> list[BaseGeometry]:
+    """Each vehicle lane, and each junction passage with the lane ends around it, smoothed as
+    the route is (PATH_SMOOTHING_M) and buffered to lane width where that moves it."""
+    paths: list[np.ndarray] = []
+    widths: list[float] = []
+    for ln in veh:
+        paths.append(ln.centerline_m)
+        widths.append(ln.width_m)
+    for lk in links:
+        if not lk.allows_vehicles:
+            continue
+        a, b = lanes[lk.from_lane], lanes[lk.to_lane]
+        chain = [_lane_part(a, a.s_m[-1] - _PASSAGE_MARGIN_M, a.s_m[-1])]
+        chain += [lanes[v].centerline_m for v in lk.via_lane_ids]
+        chain.append(_lane_part(b, 0.0, _PASSAGE_MARGIN_M))
+        paths.append(dedupe_polyline(np.concatenate(chain)))
+        widths.append(min([a.width_m, b.width_m] + [lanes[v].width_m for v in lk.via_lane_ids]))
+    out: list[BaseGeometry] = []
+    for pts, width in zip(paths, widths, strict=True):
+        if len(pts) < 3:
+            continue
+        smooth = smooth_lane_path(pts)
+        if np.abs(smooth - pts).max() > 0.05:
+            out.append(LineString(smooth).buffer(0.5 * width + _DRIVABLE_PAD_M, cap_style="flat"))
+    return out
+
+
 def _drivable_pieces(
     net: sumolib.net.Net,
     lanes: dict[str, Lane],
+    links: list[Link],
     junctions: dict[str, BaseGeometry],
     walk_polys: dict[str, list[BaseGeometry]],
 ) -> list[BaseGeometry]:
@@ -329,6 +384,7 @@ def _drivable_pieces(
             cap_style="flat",
         )
     )
+    pieces += _smoothed_passages(lanes, links, veh)
     veh_edges = [net.getEdge(ln.edge_id) for ln in veh if not ln.is_internal]
     veh_nodes = {n.getID() for e in veh_edges for n in (e.getFromNode(), e.getToNode())}
     for nid in sorted(veh_nodes & junctions.keys()):
@@ -352,7 +408,7 @@ def _build(path: Path) -> RoadMap:
     junctions = {k: v for k, v in junctions.items() if v.area > 1e-3}  # skip degenerate outlines
     links = _read_links(net, lanes, junction_type)
     crosswalks, walk_polys = _read_pedestrian_areas(net)
-    pieces = _drivable_pieces(net, lanes, junctions, walk_polys)
+    pieces = _drivable_pieces(net, lanes, links, junctions, walk_polys)
     drivable = fill_small_holes(shapely.union_all(pieces), _SLIVER_M2)
     shapely.prepare(drivable)
     lane_ids = np.array(list(lanes), dtype=object)

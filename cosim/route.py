@@ -1,12 +1,13 @@
 """The ego's intended route: edges, the lanes driven on them and the path through junctions.
 
-Lane choice. The route follows lanes that chain through junction connections without lane
-changes: a backward pass marks, edge by edge, the vehicle lanes from which the rest of the route
-can be driven by connections alone; the forward pass starts on the rightmost such lane and at
-each junction takes the connection into the rightmost such lane of the next edge. Only where no
-chain exists (a connection lands on a lane that cannot reach the next turn) does the path change
-lanes: it blends from the arrival lane to the departure lane along that edge, and both lanes
-appear in lane_ids.
+Lane choice. The route follows lanes that chain through junction connections; where no chain
+exists (a connection lands on a lane that cannot reach the next turn) the path changes lanes:
+it blends from the arrival lane to the departure lane along that edge, and both lanes appear
+in lane_ids. Which connection to take at each junction, and so on which edge to change lanes,
+is a least-cost choice over the whole route: each lane crossed costs one, many more on an edge
+too short for it (real networks have edges of a few metres between junctions), and a little
+per lane index keeps the route to the right. So a lane change moves to the longest edge that
+can host it instead of the 3 m edge where the need arises.
 """
 
 from __future__ import annotations
@@ -22,10 +23,15 @@ from cosim.geometry import (
     point_at_s,
     project_to_polyline,
 )
-from cosim.roadmap import Link, RoadMap
+from cosim.roadmap import Link, RoadMap, smooth_lane_path
 
 # Path points are at most this far apart (vertices of the lane shapes are all kept).
 MAX_SPACING_M = 1.0
+# Room a car needs to move over by one lane at town speeds (the path's blend is a smoothstep,
+# whose peak lateral acceleration at 10 m/s over 30 m is ~2 m/s^2).
+LANE_CHANGE_M = 30.0
+SHORT_CHANGE_PENALTY = 10.0
+RIGHT_LANE_COST = 0.01
 
 
 class RouteError(ValueError):
@@ -124,30 +130,50 @@ def _check_edges(rm: RoadMap, edges: list[str]) -> None:
             raise RouteError(f"edge {a} does not connect to edge {b} for passenger cars")
 
 
+def _lane_change_cost(n_lanes: int, length_m: float) -> float:
+    """Cost of crossing n_lanes on an edge of this length: one per lane, and much more where
+    the edge is shorter than LANE_CHANGE_M per lane (a car cannot shift a lane in 3 m)."""
+    if n_lanes == 0:
+        return 0.0
+    squeeze = max(0.0, n_lanes * LANE_CHANGE_M / max(length_m, 0.1) - 1.0)
+    return n_lanes * (1.0 + SHORT_CHANGE_PENALTY * squeeze)
+
+
 def _choose_links(rm: RoadMap, edges: list[str]) -> tuple[str, list[Link]]:
-    """First lane and the connection taken at each junction (see module docstring)."""
-    feasible: list[set[str]] = [set() for _ in edges]
-    feasible[-1] = set(_vehicle_lanes(rm, edges[-1]))
-    for i in range(len(edges) - 2, -1, -1):
-        lanes = _vehicle_lanes(rm, edges[i])
-        chained = {
-            ln
-            for ln in lanes
-            if any(lk.to_lane in feasible[i + 1] for lk in _links_to(rm, ln, edges[i + 1]))
+    """First lane and the connection taken at each junction (see module docstring).
+
+    A shortest-path search over (edge, arrival lane): on each edge the route may move from its
+    arrival lane to any lane with a connection onward, at _lane_change_cost; a small cost per
+    lane index keeps it to the right where all else is equal.
+    """
+    # best[i][lane] = (cost, previous arrival lane, link into this lane) for arrival lanes on edge i
+    best: list[dict[str, tuple[float, str | None, Link | None]]] = [
+        {
+            ln: (RIGHT_LANE_COST * rm.lanes[ln].index, None, None)
+            for ln in _vehicle_lanes(rm, edges[0])
         }
-        # No chain: accept any lane that reaches the next edge; a lane change follows there.
-        feasible[i] = chained or {ln for ln in lanes if _links_to(rm, ln, edges[i + 1])}
-    first = min(feasible[0], key=lambda i: rm.lanes[i].index)
-    cur, chosen = first, []
+    ]
     for i in range(len(edges) - 1):
-        cands = _links_to(rm, cur, edges[i + 1])
-        good = [lk for lk in cands if lk.to_lane in feasible[i + 1]]
-        lk = min(good or cands, key=lambda k: rm.lanes[k.to_lane].index)
+        # The ego starts part-way along its first edge: less room to change lanes there.
+        room_m = rm.lanes[_vehicle_lanes(rm, edges[i])[0]].length_m * (0.5 if i == 0 else 1.0)
+        nxt: dict[str, tuple[float, str | None, Link | None]] = {}
+        for arrive, (cost, _, _) in best[i].items():
+            for depart in _vehicle_lanes(rm, edges[i]):
+                shift = abs(rm.lanes[depart].index - rm.lanes[arrive].index)
+                base = cost + _lane_change_cost(shift, room_m)
+                for lk in _links_to(rm, depart, edges[i + 1]):
+                    c = base + RIGHT_LANE_COST * rm.lanes[lk.to_lane].index
+                    if lk.to_lane not in nxt or c < nxt[lk.to_lane][0] - 1e-9:
+                        nxt[lk.to_lane] = (c, arrive, lk)
+        best.append(nxt)
+    lane = min(best[-1], key=lambda ln: best[-1][ln][0])
+    chosen: list[Link] = []
+    for i in range(len(edges) - 1, 0, -1):
+        _, prev, lk = best[i][lane]
+        assert lk is not None and prev is not None
         chosen.append(lk)
-        cur = lk.to_lane
-        if cur not in feasible[i + 1]:  # lane change on edge i + 1 (see module docstring)
-            cur = min(feasible[i + 1], key=lambda j: abs(rm.lanes[j].index - rm.lanes[cur].index))
-    return first, chosen
+        lane = prev
+    return lane, chosen[::-1]
 
 
 def _densify(
@@ -198,6 +224,8 @@ def _assemble(rm: RoadMap, edges: list[str], first: str, chosen: list[Link]) -> 
     owner = np.concatenate([np.full(len(p), k) for k, (_, p, _) in enumerate(pieces)])
     keep = np.concatenate([[True], np.linalg.norm(np.diff(pts, axis=0), axis=1) > 1e-3])
     pts, owner = _densify(pts[keep], owner[keep], MAX_SPACING_M)
+    # A path a car can follow: no corner of the lane shapes or of their joints survives.
+    pts = smooth_lane_path(pts)
     s = arc_length_m(pts)
     last_idx = np.searchsorted(owner, np.arange(len(pieces)), side="right") - 1
     # Pieces are contiguous: each starts where the previous one ends (its shared first point

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
+import shapely
 
 from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
@@ -24,7 +25,7 @@ from cosim.actors import place_actors
 from cosim.agents import AgentSpec, make_policy
 from cosim.demand import random_trips
 from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
-from cosim.geometry import box_corners, boxes_overlap
+from cosim.geometry import box_corners
 from cosim.history import History
 from cosim.lights import LightsController
 from cosim.perception import Perception
@@ -34,6 +35,7 @@ from cosim.roadmap import RoadMap
 from cosim.route import EgoRoute, resolve_route
 from cosim.scenario import Variation
 from cosim.session import EgoSpec, Session, SessionConfig
+from cosim.start_zone import start_zone
 from cosim.video import VideoWriter
 from cosim.world import EgoState, Snapshot
 
@@ -146,9 +148,12 @@ class ClosedLoop:
             files.append(random_trips(self.variation.net_path, traffic.random, self.out_dir))
         return tuple(files)
 
-    def _session_config(self) -> SessionConfig:
+    def _speed_factor(self) -> float:
         # SUMO's own driver (the expert) keeps to the limits; a moved ego must never be capped.
-        speed_factor = 1.0 if self.policy.drives_itself else 2.0
+        return 1.0 if self.policy.drives_itself else 2.0
+
+    def _session_config(self) -> SessionConfig:
+        speed_factor = self._speed_factor()
         return SessionConfig(
             net_path=self.variation.net_path,
             out_dir=self.out_dir,
@@ -167,28 +172,28 @@ class ClosedLoop:
                 v.scenario.ego.depart_pos_m + self.vehicle.length_m / 2, first_lane.length_m - 0.1
             ),
             depart_lane=first_lane.index,
-            depart_speed_mps=ego.speed_mps,
+            # SUMO refuses a departure above the lane's limit x speed factor.
+            depart_speed_mps=min(ego.speed_mps, first_lane.speed_limit_mps * self._speed_factor()),
             pose=None if self.policy.drives_itself else ego,
             sumo_drives=self.policy.drives_itself,
         )
         return ego
 
-    def _await_free_start(self, session: Session, start: EgoState) -> None:
+    def _await_free_start(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> None:
         """Like SUMO's own insertion, wait (bounded) until the start is free: no car on the
-        ego's spot, nor in the START_BEHIND_M behind it that could run into it at once."""
-        length = self.vehicle.length_m + START_AHEAD_M + START_BEHIND_M
-        back = 0.5 * (START_BEHIND_M - START_AHEAD_M)
-        heading = np.array([start.heading_rad])
-        centre = start.xy_m - back * np.array(
-            [np.cos(start.heading_rad), np.sin(start.heading_rad)]
-        )
-        zone = box_corners(
-            centre[None], heading, np.array([length]), np.array([self.vehicle.width_m + 1.0])
-        )[0]
+        ego's spot, nor on the START_BEHIND_M of lanes behind it (through the junction behind,
+        cosim.start_zone) from where one could run into it at once."""
+        ego = self.variation.scenario.ego
+        s = min(ego.depart_pos_m, route.length_m - 1.0)
+        half = 0.5 * self.vehicle.length_m
+        zone = start_zone(roadmap, route.lane_at(s), s, START_BEHIND_M + half, START_AHEAD_M + half)
+        shapely.prepare(zone)
         for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
             actors = session.snapshot(0).actors
+            if len(actors) == 0:
+                return
             boxes = box_corners(actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m)
-            if len(actors) == 0 or not np.any(boxes_overlap(zone, boxes)):
+            if not np.any(shapely.intersects(zone, shapely.polygons(boxes))):
                 return
             session.step()
 
@@ -257,7 +262,7 @@ class ClosedLoop:
         with Session(config) as session, video or contextlib.nullcontext():
             for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
                 session.step()
-            self._await_free_start(session, initial_ego(route, v))
+            self._await_free_start(session, roadmap, route)
             ego = self._insert_ego(session, roadmap, route)
             place_actors(session, v, roadmap, route)
             lights = None

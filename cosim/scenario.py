@@ -19,6 +19,8 @@ import tomllib
 from cosim.outcomes import ALL_OUTCOMES
 from cosim.tomlschema import ConfigError, Where, check_partial, from_table
 
+# A path starting so names a file inside the installed SUMO package (SUMO_HOME).
+SUMO_PREFIX = "sumo://"
 ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian", "crossing_pedestrian")
 
 
@@ -243,6 +245,12 @@ class Variation:
     base_dir: Path  # the TOML file's folder: relative paths resolve from here
 
     def resolve(self, relative: str) -> Path:
+        """A path of the file: absolute, relative to the file's folder, or `sumo://rel` for a
+        file inside the installed SUMO package (its networks, e.g. sumo://tools/game/...)."""
+        if relative.startswith(SUMO_PREFIX):
+            from cosim.sumo_home import sumo_home
+
+            return sumo_home() / relative[len(SUMO_PREFIX) :]
         p = Path(relative)
         return p if p.is_absolute() else (self.base_dir / p).resolve()
 

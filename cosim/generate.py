@@ -1,0 +1,288 @@
+"""`cosim generate`: a regression suite of random routes on any SUMO network.
+
+Routes are shortest passenger-car paths between random edges, cut to the requested length
+window around a junction of the requested kind (signals, stop signs, turns or any). Every
+route resolves on passenger-car lanes (cosim.route), takes no U-turn, and each scenario gets
+seeded random background traffic and the expectation a clean driver meets: `passes`, with
+no red-light or stop-sign violation. The file is validated by the same loader `cosim run`
+uses before it is written.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import os
+import random
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+from cosim.roadmap import Link, RoadMap
+from cosim.route import EgoRoute, RouteError, resolve_route
+from cosim.scenario import SUMO_PREFIX, load_scenarios
+from cosim.sumo_home import sumo_home
+from cosim.tomlschema import ConfigError
+
+THROUGH_KINDS = ("signals", "stop_signs", "turns", "any")
+START_MAX_M = 40.0  # the ego starts this far into its first edge at most ...
+START_FRACTION = 0.5  # ... and at most this share of it (SUMO inserts its cars at edge starts)
+START_SPEED_MPS = 5.0  # or the first lane's limit where that is lower
+MIN_FIRST_EDGE_M = 20.0  # room on the first edge for the ego and a gap behind it
+TRIES_PER_ROUTE = 400
+# Time allowed per route: driving at a modest average speed, plus a full signal cycle per
+# signal passed (SUMO programs of real nets run cycles of 60-120 s).
+PLANNED_SPEED_MPS = 4.0
+WAIT_PER_SIGNAL_S = 90.0
+WARMUP_S = 30.0
+
+
+@dataclass(frozen=True)
+class GenerateOptions:
+    net: Path
+    count: int
+    seed: int
+    out: Path
+    through: str = "signals"
+    min_length_m: float = 150.0
+    max_length_m: float = 800.0
+    traffic_period_s: float = 3.0
+    prefix: str | None = None  # scenario names start with it (default: the net file's stem)
+
+    def check(self) -> None:
+        if self.count < 1:
+            raise ConfigError(f"--count: expected a number of routes >= 1, got {self.count}")
+        if self.through not in THROUGH_KINDS:
+            raise ConfigError(f"--through: expected one of {', '.join(THROUGH_KINDS)}")
+        if self.min_length_m <= 0 or self.max_length_m <= self.min_length_m:
+            raise ConfigError(
+                f"--min-length-m/--max-length-m: expected 0 < min < max, "
+                f"got {self.min_length_m} and {self.max_length_m}"
+            )
+        if self.traffic_period_s <= 0:
+            raise ConfigError(f"--traffic-period-s: expected > 0, got {self.traffic_period_s}")
+        if not self.net.is_file():
+            raise ConfigError(f"{self.net}: network file not found")
+        if self.prefix is not None and not re.fullmatch(r"[A-Za-z0-9_.-]+", self.prefix):
+            raise ConfigError("--prefix: expected letters, digits, '_', '-' or '.' only")
+        if self.out.suffix != ".toml":
+            raise ConfigError(f"--out: expected a .toml file name, got {self.out}")
+
+
+def link_matches(link: Link, through: str) -> bool:
+    """Whether passing this junction link counts as passing the named kind of junction."""
+    if through == "signals":
+        return bool(link.tls_id)
+    if through == "stop_signs":
+        return link.is_stop_sign
+    if through == "turns":
+        return link.direction in ("l", "r", "L", "R")
+    return True
+
+
+def _edge_length_m(roadmap: RoadMap, edge: str) -> float:
+    return min(roadmap.lanes[lane].length_m for lane in roadmap.edge_lanes[edge])
+
+
+def _start_pos_m(roadmap: RoadMap, edge: str) -> float:
+    return round(min(START_MAX_M, START_FRACTION * _edge_length_m(roadmap, edge)), 1)
+
+
+def _start_speed_mps(route: EgoRoute) -> float:
+    return round(min(START_SPEED_MPS, float(route.lane_speed_mps[0])), 1)
+
+
+def _cut_to_window(
+    roadmap: RoadMap, route: EgoRoute, opts: GenerateOptions, rng: random.Random
+) -> list[str] | None:
+    """A sub-sequence of the route's edges around one matching link, within the length window
+    (measured from the ego's start to the route's end), or None."""
+    edges = list(route.edges)
+    # Where along s each route edge begins (its first lane piece).
+    edge_start = {}
+    for lane_edge, start in zip(route.lane_edge_ids, route.lane_start_s_m, strict=True):
+        edge_start.setdefault(lane_edge, float(start))
+    starts = [edge_start[e] for e in edges] + [route.length_m]
+    matching = [k for k, (_, link) in enumerate(route.links) if link_matches(link, opts.through)]
+    if not matching:
+        return None
+    k = rng.choice(matching)  # link k joins edges[k] to edges[k + 1]
+    first_choices = list(range(0, k + 1))
+    rng.shuffle(first_choices)
+    for i in first_choices:
+        if _edge_length_m(roadmap, edges[i]) < MIN_FIRST_EDGE_M:
+            continue
+        depart = _start_pos_m(roadmap, edges[i])
+        for j in range(len(edges) - 1, k, -1):
+            length = starts[j + 1] - starts[i] - depart
+            if opts.min_length_m <= length <= opts.max_length_m:
+                return edges[i : j + 1]
+    return None
+
+
+def _acceptable(route: EgoRoute) -> bool:
+    # SUMO's turnarounds are tighter than a car can turn: no generated route uses one.
+    return not any(link.direction in ("t", "T") for _, link in route.links)
+
+
+def find_routes(roadmap: RoadMap, opts: GenerateOptions) -> list[tuple[list[str], EgoRoute]]:
+    """Up to opts.count distinct routes (edge lists, resolved), reproducible from opts.seed."""
+    rng = random.Random(opts.seed)
+    edges = sorted(
+        e
+        for e, lanes in roadmap.edge_lanes.items()
+        if any(roadmap.lanes[lane].allows_vehicles for lane in lanes)
+    )
+    found: list[tuple[list[str], EgoRoute]] = []
+    seen: set[tuple[str, ...]] = set()
+    if len(edges) < 2:
+        return found
+    for _ in range(TRIES_PER_ROUTE * opts.count):
+        if len(found) == opts.count:
+            break
+        path = roadmap.shortest_edge_path(rng.choice(edges), rng.choice(edges))
+        if len(path) < 2:
+            continue
+        try:
+            full = resolve_route(roadmap, edges=path)
+        except RouteError:
+            continue
+        if not _acceptable(full):
+            continue
+        cut = _cut_to_window(roadmap, full, opts, rng)
+        if cut is None or tuple(cut) in seen:
+            continue
+        route = resolve_route(roadmap, edges=cut)
+        seen.add(tuple(cut))
+        found.append((cut, route))
+    return found
+
+
+def net_reference(net: Path, out: Path) -> str:
+    """How the scenario file names the network: `sumo://...` inside the SUMO package (works on
+    any machine with eclipse-sumo), else relative to the file when it can be, else absolute."""
+    net = net.resolve()
+    home = sumo_home()
+    if net.is_relative_to(home):
+        return SUMO_PREFIX + net.relative_to(home).as_posix()
+    try:
+        return Path(os.path.relpath(net, out.parent.resolve())).as_posix()
+    except ValueError:  # another drive (Windows)
+        return str(net)
+
+
+def _toml_str(value: str) -> str:
+    return '"' + value.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _n_signals(route: EgoRoute) -> int:
+    return len({link.tls_id for _, link in route.links if link.tls_id})
+
+
+def scenario_text(
+    roadmap: RoadMap, routes: list[tuple[list[str], EgoRoute]], opts: GenerateOptions
+) -> str:
+    stem = opts.prefix or re.sub(r"[^A-Za-z0-9_.-]", "_", opts.net.name.split(".")[0])
+    net_ref = net_reference(opts.net, opts.out)
+    lines = [
+        f"# Generated by: cosim generate {opts.net.name} --count {opts.count} --seed {opts.seed}"
+        f" --through {opts.through} --min-length-m {opts.min_length_m:g}"
+        f" --max-length-m {opts.max_length_m:g}",
+        "# Each route: a shortest passenger-car path through the named kind of junction, with",
+        "# seeded random background traffic; a clean driver completes it with no violation.",
+        "",
+        "[defaults]",
+        f"net = {_toml_str(net_ref)}",
+        f"warmup_s = {WARMUP_S:g}",
+        f"seed = {opts.seed}",
+        'agent = "idm"',
+        f'family = "generated_{stem}"',
+        "",
+    ]
+    for i, (edges, route) in enumerate(routes):
+        depart = _start_pos_m(roadmap, edges[0])
+        to_drive = route.length_m - depart
+        duration = (
+            math.ceil((to_drive / PLANNED_SPEED_MPS + WAIT_PER_SIGNAL_S * _n_signals(route)) / 10.0)
+            * 10.0
+        )
+        edge_list = ", ".join(_toml_str(e) for e in edges)
+        traffic_seed = opts.seed * 1000 + i
+        lines += [
+            "[[scenario]]",
+            f'name = "{stem}_{opts.through}_{opts.seed}_{i:03d}"',
+            f"# {to_drive:.0f} m, {len(route.links)} junction links, {_n_signals(route)} signals",
+            f"duration_s = {duration:g}",
+            f"ego = {{ edges = [{edge_list}], depart_pos_m = {depart:g}, "
+            f"depart_speed_mps = {_start_speed_mps(route):g} }}",
+            f"traffic = {{ random = {{ period_s = {opts.traffic_period_s:g}, "
+            f"seed = {traffic_seed}, end_s = {WARMUP_S + duration + 60:g} }} }}",
+            'expect = { outcome = "passes", metrics = { red_light_violations = { max = 0 }, '
+            "stop_sign_violations = { max = 0 }, collisions = { max = 0 } } }",
+            "",
+        ]
+    return "\n".join(lines)
+
+
+def generate(opts: GenerateOptions) -> tuple[Path, int]:
+    """Write the scenario file; (its path, number of routes). Raises ConfigError."""
+    opts.check()
+    try:
+        roadmap = RoadMap.load(opts.net)
+    except Exception as exc:  # noqa: BLE001 - sumolib raises many kinds for a bad file
+        raise ConfigError(
+            f"{opts.net}: not a readable SUMO network ({type(exc).__name__}: {exc})"
+        ) from exc
+    routes = find_routes(roadmap, opts)
+    if len(routes) < opts.count:
+        raise ConfigError(
+            f"{opts.net}: found {len(routes)} of {opts.count} routes through {opts.through} "
+            f"of {opts.min_length_m:g}-{opts.max_length_m:g} m on passenger-car lanes "
+            "(try fewer routes, a wider length window or --through any)"
+        )
+    text = scenario_text(roadmap, routes, opts)
+    tmp = opts.out.with_name(opts.out.name + ".tmp")
+    opts.out.parent.mkdir(parents=True, exist_ok=True)
+    tmp.write_text(text)
+    try:
+        load_scenarios(tmp)  # the same checks `cosim run` makes; never leave a bad file
+    except ConfigError:
+        tmp.unlink()
+        raise
+    tmp.replace(opts.out)
+    return opts.out, len(routes)
+
+
+def add_generate_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "generate", help="write a scenario file of random routes on a network (a regression suite)"
+    )
+    p.add_argument("net", type=Path, help="SUMO network (.net.xml or .net.xml.gz)")
+    p.add_argument("--count", type=int, required=True, help="number of routes")
+    p.add_argument("--seed", type=int, default=1, help="random seed (routes and traffic)")
+    p.add_argument("--out", type=Path, required=True, help="scenario file to write (.toml)")
+    p.add_argument("--through", choices=THROUGH_KINDS, default="signals",
+                   help="kind of junction every route passes (default: signals)")  # fmt: skip
+    p.add_argument("--min-length-m", type=float, default=150.0, help="shortest route (m)")
+    p.add_argument("--max-length-m", type=float, default=800.0, help="longest route (m)")
+    p.add_argument("--traffic-period-s", type=float, default=3.0,
+                   help="one random background trip every this many seconds")  # fmt: skip
+    p.add_argument("--prefix", default=None,
+                   help="scenario names start with this (default: the net stem)")  # fmt: skip
+
+
+def generate_command(args: argparse.Namespace) -> int:
+    opts = GenerateOptions(
+        net=args.net,
+        count=args.count,
+        seed=args.seed,
+        out=args.out,
+        through=args.through,
+        min_length_m=args.min_length_m,
+        max_length_m=args.max_length_m,
+        traffic_period_s=args.traffic_period_s,
+        prefix=args.prefix,
+    )
+    path, n = generate(opts)
+    print(f"generate: {n} routes through {opts.through} on {opts.net.name} -> {path}")
+    return 0
