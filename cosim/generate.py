@@ -192,7 +192,6 @@ def scenario_text(
         "# seeded random background traffic; a clean driver completes it with no violation.",
         "",
         "[defaults]",
-        f"net = {_toml_str(net_ref)}",
         f"warmup_s = {WARMUP_S:g}",
         f"seed = {opts.seed}",
         'agent = "idm"',
@@ -211,6 +210,7 @@ def scenario_text(
         lines += [
             "[[scenario]]",
             f'name = "{stem}_{opts.through}_{opts.seed}_{i:03d}"',
+            f"net = {_toml_str(net_ref)}",
             f"# {to_drive:.0f} m, {len(route.links)} junction links, {_n_signals(route)} signals",
             f"duration_s = {duration:g}",
             f"ego = {{ edges = [{edge_list}], depart_pos_m = {depart:g}, "

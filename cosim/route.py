@@ -223,7 +223,8 @@ def _assemble(rm: RoadMap, edges: list[str], first: str, chosen: list[Link]) -> 
     pts = np.concatenate([p for _, p, _ in pieces])
     owner = np.concatenate([np.full(len(p), k) for k, (_, p, _) in enumerate(pieces)])
     keep = np.concatenate([[True], np.linalg.norm(np.diff(pts, axis=0), axis=1) > 1e-3])
-    pts, owner = _densify(pts[keep], owner[keep], MAX_SPACING_M)
+    # 1 % below the bound: the smoothing below stretches a path by far less than that.
+    pts, owner = _densify(pts[keep], owner[keep], 0.99 * MAX_SPACING_M)
     # A path a car can follow: no corner of the lane shapes or of their joints survives.
     pts = smooth_lane_path(pts)
     s = arc_length_m(pts)

@@ -232,7 +232,9 @@ def test_route_through_cross_signal(cross):
     assert lk.tls_id == "0" and (lk.from_lane, lk.to_lane) == ("1si_0", "3o_0")
     programs = sumolib.net.readNet(str(CROSS), withPrograms=True).getTLS("0").getPrograms()
     assert 0 <= lk.link_index < len(programs["0"].getPhases()[0].state)
-    np.testing.assert_allclose(r.point_at(s_stop), lk.stop_xy_m, atol=1e-6)
+    # The route is its lanes smoothed past corners (cosim.roadmap.smooth_lane_path): the stop
+    # line's point moves by centimetres where the lane meets the junction at an angle.
+    np.testing.assert_allclose(r.point_at(s_stop), lk.stop_xy_m, atol=0.15)
     assert [s for s, _ in r.links] == sorted(s for s, _ in r.links)
     assert r.remaining_edges("3o") == ("3o", "3fo")
     assert r.remaining_edges(":0_6") == ("3o", "3fo")
@@ -261,7 +263,8 @@ def test_route_projection_and_speed(cross):
     assert r.lane_at(10.0) == "1fi_0" and r.edge_at(s_turn) == ":0_8"
     # Each lane entry starts where its lane's geometry starts along the path.
     for lane_id, s0 in zip(r.lane_ids, r.lane_start_s_m, strict=True):
-        np.testing.assert_allclose(r.point_at(s0), cross.lanes[lane_id].centerline_m[0], atol=1e-6)
+        # Smoothed past corners: lane joints move by centimetres.
+        np.testing.assert_allclose(r.point_at(s0), cross.lanes[lane_id].centerline_m[0], atol=0.15)
 
 
 def _left(h: float) -> np.ndarray:
