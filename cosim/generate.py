@@ -257,7 +257,7 @@ def add_generate_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
         "generate", help="write a scenario file of random routes on a network (a regression suite)"
     )
-    p.add_argument("net", type=Path, help="SUMO network (.net.xml or .net.xml.gz)")
+    p.add_argument("net", help="SUMO network (.net.xml or .net.xml.gz; sumo://REL inside SUMO)")
     p.add_argument("--count", type=int, required=True, help="number of routes")
     p.add_argument("--seed", type=int, default=1, help="random seed (routes and traffic)")
     p.add_argument("--out", type=Path, required=True, help="scenario file to write (.toml)")
@@ -272,8 +272,11 @@ def add_generate_parser(sub: argparse._SubParsersAction) -> None:
 
 
 def generate_command(args: argparse.Namespace) -> int:
+    net = str(args.net)
+    if net.startswith(SUMO_PREFIX):
+        net = str(sumo_home() / net[len(SUMO_PREFIX) :])
     opts = GenerateOptions(
-        net=args.net,
+        net=Path(net),
         count=args.count,
         seed=args.seed,
         out=args.out,

@@ -1,0 +1,143 @@
+"""Real networks that ship inside eclipse-sumo: route lanes, drivable geometry, generated suites.
+
+The nets are city extracts nobody here wrote (OpenStreetMap: DRT, A10KW), named through the
+`sumo://` prefix that scenario files use.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import shapely
+
+from cosim.cli import main
+from cosim.geometry import box_corners, curvature_1pm
+from cosim.roadmap import RoadMap
+from cosim.route import resolve_route
+from cosim.scenario import load_scenarios
+from cosim.start_zone import start_zone
+from cosim.sumo_home import sumo_home
+
+DRT = sumo_home() / "tools/game/DRT/osm.net.xml"
+A10KW = sumo_home() / "tools/game/A10KW/osm.net.xml"
+
+
+@pytest.fixture(scope="module")
+def drt() -> RoadMap:
+    return RoadMap.load(DRT)
+
+
+def _route_boxes_outside_m(rm: RoadMap, route, step_m: float = 0.5) -> float:
+    """Max distance off the drivable area of a 4.5 x 1.8 m car placed on the route path."""
+    s = np.arange(3.0, route.length_m - 3.0, step_m)
+    xy = np.array([route.point_at(x) for x in s])
+    heading = np.array([route.heading_at(x) for x in s])
+    corners = box_corners(xy, heading, np.full(len(s), 4.5), np.full(len(s), 1.8))
+    return max(rm.distance_outside_drivable_m(c) for c in corners)
+
+
+def test_lane_change_moves_off_a_3_m_edge(drt):
+    # 670062907#5 is 3.2 m long; the route must reach lane 2 of 670062907#6. The old rule
+    # changed lanes on the 3 m edge (a 3.2 m sideways jump); the lane change now happens on
+    # the long edge after it.
+    edges = ["143308493#3", "670062907#5", "670062907#6", "-142575674#5"]
+    route = resolve_route(drt, edges=edges)
+    on_short = {lane for lane, e in zip(route.lane_ids, route.lane_edge_ids, strict=True)
+                if e == "670062907#5"}  # fmt: skip
+    assert len(on_short) == 1
+    assert _route_boxes_outside_m(drt, route) <= 0.1
+
+
+def test_sharp_lane_corner_becomes_a_drivable_curve(drt):
+    # 180789857#5_0 turns by about 90 degrees 5.8 m after its junction: no car turns so tight.
+    raw = drt.lanes["180789857#5_0"].centerline_m
+    assert (
+        np.degrees(np.abs(np.diff(np.unwrap(np.arctan2(*np.diff(raw, axis=0).T[::-1]))))).max() > 80
+    )
+    route = resolve_route(drt, edges=["180789857#4", "180789857#5", "180789857#6"])
+    radius_m = 1.0 / np.maximum(curvature_1pm(route.centerline_m[::2]), 1e-9)
+    # The raw corner has a radius of centimetres; the path's is close to the tightest the
+    # bicycle model turns (2.7 / tan(0.6) = 4.0 m), and the car on it stays on the road.
+    assert radius_m.min() > 3.0
+    assert _route_boxes_outside_m(drt, route) <= 0.1
+
+
+def test_start_zone_reaches_through_the_junction_behind(drt):
+    # A start 5 m into an edge: the 25 m behind it lie mostly on the lanes before the junction.
+    lane = drt.lanes["143308493#2_1"]
+    zone = start_zone(drt, lane.id, 5.0, 27.0, 5.0)
+    incoming = [lk for lk in drt.links if lk.to_lane == lane.id and lk.allows_vehicles]
+    assert incoming
+    for lk in incoming:
+        end_of_lane_before = shapely.Point(drt.lanes[lk.from_lane].centerline_m[-1])
+        assert zone.distance(end_of_lane_before) < 1e-6
+
+
+def test_generate_writes_a_valid_suite_through_signals(tmp_path):
+    out = tmp_path / "suite.toml"
+    argv = ["generate", "sumo://tools/game/A10KW/osm.net.xml", "--count", "3", "--seed", "2",
+            "--out", str(out), "--min-length-m", "200", "--max-length-m", "600"]  # fmt: skip
+    assert main(argv) == 0
+    variations = load_scenarios(out)
+    assert len(variations) == 3
+    rm = RoadMap.load(A10KW)
+    for v in variations:
+        assert v.scenario.net == "sumo://tools/game/A10KW/osm.net.xml"
+        assert v.net_path == A10KW
+        ego = v.scenario.ego
+        route = resolve_route(rm, edges=list(ego.edges))
+        assert 200 <= route.length_m - ego.depart_pos_m <= 600
+        assert any(lk.tls_id for _, lk in route.links)
+        assert all(rm.lanes[lane].allows_vehicles for lane in route.lane_ids)
+        assert v.scenario.expect.outcomes() == ("passes",)
+        assert v.scenario.traffic.random is not None
+    assert main(argv[:-4] + ["--out", str(tmp_path / "again.toml"), "--min-length-m", "200",
+                             "--max-length-m", "600"]) == 0  # fmt: skip
+    assert (tmp_path / "again.toml").read_text() == out.read_text()  # seeded
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--count", "0"], "--count"),
+        (["--count", "2", "--min-length-m", "500", "--max-length-m", "100"], "--min-length-m"),
+        (["--count", "2", "--through", "stop_signs"], "found 0 of 2 routes through stop_signs"),
+    ],
+)
+def test_generate_refuses_bad_arguments(tmp_path, capsys, args, message):
+    out = tmp_path / "s.toml"
+    code = main(["generate", str(A10KW), "--out", str(out), *args])
+    assert code == 2
+    assert message in capsys.readouterr().err
+    assert not out.exists()
+
+
+def test_generate_missing_net(tmp_path, capsys):
+    assert main(["generate", str(tmp_path / "no.net.xml"), "--count", "1",
+                 "--out", str(tmp_path / "s.toml")]) == 2  # fmt: skip
+    assert "network file not found" in capsys.readouterr().err
+
+
+def test_shipped_real_suite_is_valid():
+    from cosim.paths import REPO_ROOT
+
+    variations = load_scenarios(REPO_ROOT / "scenarios_real.toml")
+    nets = {v.net_path for v in variations}
+    assert nets == {DRT, A10KW}
+    assert all(v.net_path.is_file() for v in variations)
+
+
+@pytest.mark.parametrize("name", ["drt_signals_1_003", "a10kw_signals_1_004"])
+def test_idm_meets_the_real_suite(tmp_path, name):
+    """CI's share of scenarios_real.toml: one route on each OSM net, through its signals."""
+    from cosim.agents import AgentSpec, make_policy
+    from cosim.metrics.outcome import evaluate
+    from cosim.paths import REPO_ROOT
+    from cosim.runner import ClosedLoop
+
+    variation = next(v for v in load_scenarios(REPO_ROOT / "scenarios_real.toml") if v.name == name)
+    episode = ClosedLoop(variation, make_policy(AgentSpec.parse("idm")), tmp_path).run()
+    result = evaluate(episode.log)
+    assert result.outcome == "passes", (result.outcome, result.events[:3])
+    assert result.metrics["off_road_s"] == 0.0
+    assert any(lk.tls_id for _, lk in episode.log.route.links)
