@@ -237,7 +237,7 @@ def smooth_polyline(pts: np.ndarray, sigma_m: float, step_m: float = 0.25) -> np
     by 90 degrees within a metre); smoothing over a car length gives a path a car can follow.
     Smooth curves move inward by about sigma^2 / (2 R), a few centimetres at town radii.
     """
-    return drivable_path(pts, sigma_m, sigma_m, 0.0, step_m)
+    return drivable_path(pts, (sigma_m,), 0.0, step_m)
 
 
 def curvature_1pm(pts: np.ndarray) -> np.ndarray:
@@ -255,40 +255,37 @@ def curvature_1pm(pts: np.ndarray) -> np.ndarray:
 
 def drivable_path(
     pts: np.ndarray,
-    sigma_m: float,
-    tight_sigma_m: float,
+    sigmas_m: tuple[float, ...],
     min_radius_m: float,
     step_m: float = 0.25,
 ) -> np.ndarray:
     """A path a car can follow along a lane chain (P, 2), at the arc lengths of its points:
-    smoothed with sigma_m, and with tight_sigma_m where that still leaves a radius under
-    min_radius_m (the sharp corners of real lane shapes), the two blended over a few metres so
-    the path has no kink of its own. Computed on a uniform grid: the result does not depend on
-    how the input's vertices are spaced."""
+    smoothed with sigmas_m[0], then, where the path still turns tighter than min_radius_m (the
+    sharp corners of real lane shapes), with each next sigma in turn, blended over a few metres
+    so the path has no kink of its own. Computed on a uniform grid: the result does not depend
+    on how the input's vertices are spaced."""
     pts = np.asarray(pts, dtype=float)
     s = arc_length_m(pts)
-    if len(pts) < 3 or s[-1] <= 0.0 or sigma_m <= 0.0:
+    if len(pts) < 3 or s[-1] <= 0.0 or sigmas_m[0] <= 0.0:
         return pts.copy()
     grid = np.linspace(0.0, s[-1], int(np.ceil(s[-1] / step_m)) + 1)
-    out = _smooth_on_grid(pts, s, grid, sigma_m, step_m)
-    # Curvature over a 1 m chord of the grid (single grid steps are too noisy).
-    k = max(1, int(round(1.0 / step_m)))
-    tight = np.zeros(len(grid), dtype=bool)
-    if min_radius_m > 0.0 and len(grid) > 2 * k:
-        curv = curvature_1pm(out[::k])
-        tight[::k] = curv * min_radius_m > 1.0
-    if tight.any():
-        heavy = _smooth_on_grid(pts, s, grid, tight_sigma_m, step_m)
+    out = _smooth_on_grid(pts, s, grid, sigmas_m[0], step_m)
+    k = max(1, int(round(1.0 / step_m)))  # curvature over 1 m chords (grid steps are noisy)
+    for sigma in sigmas_m[1:]:
+        if min_radius_m <= 0.0 or len(grid) <= 2 * k:
+            break
+        tight = np.zeros(len(grid), dtype=bool)
+        tight[::k] = curvature_1pm(out[::k]) * min_radius_m > 1.0
+        if not tight.any():
+            break
         at = grid[tight]
-        i = (
-            np.clip(np.searchsorted(at, grid), 1, len(at) - 1)
-            if len(at) > 1
-            else np.zeros(len(grid), int)
+        i = np.searchsorted(at, grid)
+        near = np.minimum(
+            np.abs(grid - at[np.maximum(i - 1, 0)]), np.abs(grid - at[np.minimum(i, len(at) - 1)])
         )
-        near = np.minimum(np.abs(grid - at[i - 1 if len(at) > 1 else i]), np.abs(grid - at[i]))
-        # Full weight within +-tight_sigma of a tight point, fading out over another one.
-        w = np.clip(2.0 - near / tight_sigma_m, 0.0, 1.0)[:, None]
-        out = (1.0 - w) * out + w * heavy
+        # Full weight within +-sigma of a tight point, fading out over another sigma.
+        w = np.clip(2.0 - near / sigma, 0.0, 1.0)[:, None]
+        out = (1.0 - w) * out + w * _smooth_on_grid(pts, s, grid, sigma, step_m)
     return np.stack([np.interp(s, grid, out[:, i]) for i in range(2)], axis=1)
 
 

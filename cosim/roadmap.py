@@ -39,11 +39,12 @@ _SLIVER_M2 = 1.0
 # junction passages, so a car on its route is on the road (SUMO's own cars jump at corners).
 PATH_SMOOTHING_M = 1.5
 # ... and where that leaves a radius under PATH_MIN_RADIUS_M (a car turns no tighter than ~4 m),
-# with this sigma (a 90 degree corner then becomes a ~5 m radius).
-PATH_TIGHT_SMOOTHING_M = 3.5
+# with these sigmas in turn (one 90 degree corner becomes a ~5.5 m radius with 3.5 m; corners
+# of several short lanes in a row need more).
+PATH_TIGHT_SMOOTHING_M = (3.5, 5.0)
 PATH_MIN_RADIUS_M = 5.0
 # How much of the lanes before and after a junction passage is smoothed with it.
-_PASSAGE_MARGIN_M = 3.0 * PATH_TIGHT_SMOOTHING_M + 1.0
+_PASSAGE_MARGIN_M = 3.0 * max(PATH_TIGHT_SMOOTHING_M) + 1.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -230,7 +231,7 @@ _CACHE: dict[tuple[str, int], RoadMap] = {}
 
 def smooth_lane_path(pts: np.ndarray) -> np.ndarray:
     """The route's (and the drivable area's) path along a chain of lane centrelines."""
-    return drivable_path(pts, PATH_SMOOTHING_M, PATH_TIGHT_SMOOTHING_M, PATH_MIN_RADIUS_M)
+    return drivable_path(pts, (PATH_SMOOTHING_M, *PATH_TIGHT_SMOOTHING_M), PATH_MIN_RADIUS_M)
 
 
 def _stop_line(lane: Lane) -> tuple[np.ndarray, np.ndarray, float]:
