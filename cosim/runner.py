@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 import shapely
+from shapely.geometry.base import BaseGeometry
 
 from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
@@ -179,23 +180,50 @@ class ClosedLoop:
         )
         return ego
 
-    def _await_free_start(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> None:
-        """Like SUMO's own insertion, wait (bounded) until the start is free: no car on the
-        ego's spot, nor on the START_BEHIND_M of lanes behind it (through the junction behind,
-        cosim.start_zone) from where one could run into it at once."""
+    def _start_zone(self, roadmap: RoadMap, route: EgoRoute) -> BaseGeometry:
         ego = self.variation.scenario.ego
         s = min(ego.depart_pos_m, route.length_m - 1.0)
         half = 0.5 * self.vehicle.length_m
         zone = start_zone(roadmap, route.lane_at(s), s, START_BEHIND_M + half, START_AHEAD_M + half)
         shapely.prepare(zone)
+        return zone
+
+    @staticmethod
+    def _zone_taken(session: Session, zone: BaseGeometry) -> bool:
+        actors = session.snapshot(0).actors
+        if len(actors) == 0:
+            return False
+        boxes = box_corners(actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m)
+        return bool(np.any(shapely.intersects(zone, shapely.polygons(boxes))))
+
+    def _await_free_start(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> None:
+        """Like SUMO's own insertion, wait (bounded) until the start is free: no car on the
+        ego's spot, nor on the START_BEHIND_M of lanes behind it (through the junction behind,
+        cosim.start_zone) from where one could run into it at once."""
+        zone = self._start_zone(roadmap, route)
         for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
-            actors = session.snapshot(0).actors
-            if len(actors) == 0:
-                return
-            boxes = box_corners(actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m)
-            if not np.any(shapely.intersects(zone, shapely.polygons(boxes))):
+            if not self._zone_taken(session, zone):
                 return
             session.step()
+
+    def _settle_start(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> None:
+        """Put the ego into SUMO one step ahead and keep it only if the start is still free
+        after that step. SUMO inserts its own cars without seeing an ego added in the same
+        step (one may appear on top of it at its edge's start); once the ego is there, SUMO's
+        insertion keeps its gaps to it. Bounded like _await_free_start."""
+        zone = self._start_zone(roadmap, route)
+        deadline = int(EXPERT_INSERT_WAIT_S / TICK_S)
+        steps = 0
+        while steps < deadline:
+            self._await_free_start(session, roadmap, route)
+            self._insert_ego(session, roadmap, route)
+            session.step()
+            steps += 1
+            if not self._zone_taken(session, zone):
+                return
+            session.remove_ego()
+            session.step()
+            steps += 1
 
     def _await_expert(self, session: Session, ego: EgoState) -> EgoState:
         """SUMO delays inserting its own ego while the spot is taken: wait a little for it."""
@@ -262,7 +290,10 @@ class ClosedLoop:
         with Session(config) as session, video or contextlib.nullcontext():
             for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
                 session.step()
-            self._await_free_start(session, roadmap, route)
+            if self.policy.drives_itself:  # SUMO's own insertion keeps its gaps
+                self._await_free_start(session, roadmap, route)
+            else:
+                self._settle_start(session, roadmap, route)
             ego = self._insert_ego(session, roadmap, route)
             place_actors(session, v, roadmap, route)
             lights = None

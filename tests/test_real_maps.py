@@ -76,7 +76,8 @@ def test_start_zone_reaches_through_the_junction_behind(drt):
 def test_generate_writes_a_valid_suite_through_signals(tmp_path):
     out = tmp_path / "suite.toml"
     argv = ["generate", "sumo://tools/game/A10KW/osm.net.xml", "--count", "3", "--seed", "2",
-            "--out", str(out), "--min-length-m", "200", "--max-length-m", "600"]  # fmt: skip
+            "--out", str(out), "--min-length-m", "200", "--max-length-m", "600",
+            "--no-expert-check"]  # fmt: skip
     assert main(argv) == 0
     variations = load_scenarios(out)
     assert len(variations) == 3
@@ -91,8 +92,8 @@ def test_generate_writes_a_valid_suite_through_signals(tmp_path):
         assert all(rm.lanes[lane].allows_vehicles for lane in route.lane_ids)
         assert v.scenario.expect.outcomes() == ("passes",)
         assert v.scenario.traffic.random is not None
-    assert main(argv[:-4] + ["--out", str(tmp_path / "again.toml"), "--min-length-m", "200",
-                             "--max-length-m", "600"]) == 0  # fmt: skip
+    argv[argv.index("--out") + 1] = str(tmp_path / "again.toml")
+    assert main(argv) == 0
     assert (tmp_path / "again.toml").read_text() == out.read_text()  # seeded
 
 
@@ -110,6 +111,21 @@ def test_generate_refuses_bad_arguments(tmp_path, capsys, args, message):
     assert code == 2
     assert message in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_generate_keeps_only_routes_sumos_driver_completes(tmp_path, capsys):
+    # RiLSA1: its signal routes are clean; bs3d: its programs hold red for 1000 s, so SUMO's own
+    # driver completes none of them and no route is written.
+    out = tmp_path / "rilsa.toml"
+    rilsa = "sumo://tools/sumolib/scenario/scenarios/RiLSA1/rilsa1.net.xml"
+    assert main(["generate", rilsa, "--count", "1", "--out", str(out)]) == 0
+    assert "SUMO's own driver did" in out.read_text()
+    bs3d = tmp_path / "bs3d.toml"
+    argv = ["generate", "sumo://tools/game/bs3d/bs.net.xml", "--count", "1", "--out", str(bs3d),
+            "--max-length-m", "300"]  # fmt: skip
+    assert main(argv) == 2
+    assert "SUMO's own driver failed 4 of the 4 tried" in capsys.readouterr().err
+    assert not bs3d.exists()
 
 
 def test_generate_missing_net(tmp_path, capsys):

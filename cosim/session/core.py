@@ -174,9 +174,15 @@ class Session:
         pose: EgoState | None,
         sumo_drives: bool,
     ) -> None:
-        """Add the ego before the first step; place it at `pose` when the harness drives it."""
+        """Add the ego before the first step; place it at `pose` when the harness drives it.
+        An ego already in SUMO (a settled start) is only placed."""
         self._ego_route = tuple(route_edges)
-        libsumo.route.add("cosim_ego_route", list(route_edges))
+        if self._ego_exists():
+            assert pose is not None and not sumo_drives
+            self.move_ego(pose, route_edges[0], lateral_m=0.0)
+            return
+        if "cosim_ego_route" not in libsumo.route.getIDList():
+            libsumo.route.add("cosim_ego_route", list(route_edges))
         libsumo.vehicle.add(
             EGO_ID,
             "cosim_ego_route",
@@ -193,6 +199,11 @@ class Session:
         libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
         assert pose is not None
         self.move_ego(pose, route_edges[0], lateral_m=0.0)
+
+    def remove_ego(self) -> None:
+        """Take the ego out again (its start was taken); it can be inserted after a step."""
+        if self._ego_exists():
+            libsumo.vehicle.remove(EGO_ID)
 
     def move_ego(self, ego: EgoState, edge_hint: str, lateral_m: float) -> None:
         """Put SUMO's ego exactly at the harness's pose for the next step.
