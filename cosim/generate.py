@@ -274,7 +274,7 @@ def generate(opts: GenerateOptions) -> tuple[Path, int]:
             n += 1
     if n < opts.count:
         why = "try fewer routes, a wider length window or --through any"
-        if opts.expert_check and tried:
+        if opts.expert_check and tried > n:
             why = (
                 f"SUMO's own driver failed {tried - n} of the {tried} tried: its traffic or "
                 f"signal programs block them; {why}, or --no-expert-check"

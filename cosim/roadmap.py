@@ -297,7 +297,10 @@ def _read_links(net: sumolib.net.Net, lanes: dict[str, Lane], jtype: dict[str, s
                     stop_xy_m=centre,
                     stop_heading_rad=heading,
                     is_stop_sign=(kind, state) in (("priority_stop", "s"), ("allway_stop", "w")),
-                    allows_vehicles=conn.allows(VEHICLE_CLASS) and lane.allows_vehicles,
+                    # Both ends: a connection may land on a bus or bike lane beside car lanes.
+                    allows_vehicles=conn.allows(VEHICLE_CLASS)
+                    and lane.allows_vehicles
+                    and lanes[conn.getToLane().getID()].allows_vehicles,
                 )
             )
     return links

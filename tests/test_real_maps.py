@@ -62,6 +62,18 @@ def test_sharp_lane_corner_becomes_a_drivable_curve(drt):
     assert _route_boxes_outside_m(drt, route) <= 0.1
 
 
+def test_route_never_ends_on_a_bus_lane():
+    # fokr_bs edge 7: sidewalk, bike lane, bus lane (index 2), then two car lanes. The junction
+    # connection from 2_3 lands on the bus lane too; a route must take the car lanes.
+    rm = RoadMap.load(sumo_home() / "tools/game/fokr_bs_demo/fokr_bs.net.xml.gz")
+    assert not rm.lanes["7_2"].allows_vehicles
+    route = resolve_route(rm, edges=["-1.7", "-1.23", "2", "7"])
+    assert all(rm.lanes[lane].allows_vehicles for lane in route.lane_ids)
+    assert route.lane_ids[-1] in ("7_3", "7_4")
+    assert all(rm.lanes[lk.to_lane].allows_vehicles for _, lk in route.links)
+    assert _route_boxes_outside_m(rm, route) <= 0.1
+
+
 def test_start_zone_reaches_through_the_junction_behind(drt):
     # A start 5 m into an edge: the 25 m behind it lie mostly on the lanes before the junction.
     lane = drt.lanes["143308493#2_1"]
