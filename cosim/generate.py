@@ -246,8 +246,9 @@ def _expert_passes(header: list[str], block: list[str], work_dir: Path) -> bool:
     return not check_expectations(evaluate(episode.log), expect)
 
 
-def generate(opts: GenerateOptions) -> tuple[Path, int]:
-    """Write the scenario file; (its path, number of routes). Raises ConfigError."""
+def generate(opts: GenerateOptions) -> tuple[Path, int, int]:
+    """Write the scenario file; (its path, number of routes, candidates SUMO's own driver did
+    not complete). Raises ConfigError."""
     opts.check()
     try:
         roadmap = RoadMap.load(opts.net)
@@ -293,7 +294,7 @@ def generate(opts: GenerateOptions) -> tuple[Path, int]:
         tmp.unlink()
         raise
     tmp.replace(opts.out)
-    return opts.out, n
+    return opts.out, n, max(tried - n, 0)
 
 
 def add_generate_parser(sub: argparse._SubParsersAction) -> None:
@@ -332,6 +333,7 @@ def generate_command(args: argparse.Namespace) -> int:
         prefix=args.prefix,
         expert_check=args.expert_check,
     )
-    path, n = generate(opts)
-    print(f"generate: {n} routes through {opts.through} on {opts.net.name} -> {path}")
+    path, n, dropped = generate(opts)
+    note = f" ({dropped} candidates dropped: SUMO's own driver failed them)" if dropped else ""
+    print(f"generate: {n} routes through {opts.through} on {opts.net.name} -> {path}{note}")
     return 0

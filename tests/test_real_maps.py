@@ -155,7 +155,7 @@ def test_shipped_real_suite_is_valid():
     assert all(v.net_path.is_file() for v in variations)
 
 
-@pytest.mark.parametrize("name", ["drt_signals_1_003", "a10kw_signals_1_004"])
+@pytest.mark.parametrize("name", ["drt_signals_1_002", "a10kw_signals_1_003"])
 def test_idm_meets_the_real_suite(tmp_path, name):
     """CI's share of scenarios_real.toml: one route on each OSM net, through its signals."""
     from cosim.agents import AgentSpec, make_policy
