@@ -229,18 +229,7 @@ def _smooth_on_grid(
     return np.stack(smooth, axis=1)[k_pad : k_pad + len(grid)]
 
 
-def smooth_polyline(pts: np.ndarray, sigma_m: float, step_m: float = 0.25) -> np.ndarray:
-    """The polyline (P, 2) smoothed by a Gaussian of sigma_m along its arc length, sampled at
-    the same arc lengths as its own points (so per-point data stays aligned).
-
-    Why: lane shapes of real networks have corners no car can turn (OpenStreetMap ways bend
-    by 90 degrees within a metre); smoothing over a car length gives a path a car can follow.
-    Smooth curves move inward by about sigma^2 / (2 R), a few centimetres at town radii.
-    """
-    return drivable_path(pts, (sigma_m,), 0.0, step_m)
-
-
-def curvature_1pm(pts: np.ndarray) -> np.ndarray:
+def polyline_curvature_1pm(pts: np.ndarray) -> np.ndarray:
     """(P,) unsigned curvature (1/m) at each point of a polyline, from the heading change
     between its neighbours over their distance (0 at the ends)."""
     pts = np.asarray(pts, dtype=float)
@@ -263,7 +252,11 @@ def drivable_path(
     smoothed with sigmas_m[0], then, where the path still turns tighter than min_radius_m (the
     sharp corners of real lane shapes), with each next sigma in turn, blended over a few metres
     so the path has no kink of its own. Computed on a uniform grid: the result does not depend
-    on how the input's vertices are spaced."""
+    on how the input's vertices are spaced.
+
+    Why: lane shapes of real networks have corners no car can turn (OpenStreetMap ways bend by
+    90 degrees within a metre); smooth curves move inward by only about sigma^2 / (2 R).
+    """
     pts = np.asarray(pts, dtype=float)
     s = arc_length_m(pts)
     if len(pts) < 3 or s[-1] <= 0.0 or sigmas_m[0] <= 0.0:
@@ -275,7 +268,7 @@ def drivable_path(
         if min_radius_m <= 0.0 or len(grid) <= 2 * k:
             break
         tight = np.zeros(len(grid), dtype=bool)
-        tight[::k] = curvature_1pm(out[::k]) * min_radius_m > 1.0
+        tight[::k] = polyline_curvature_1pm(out[::k]) * min_radius_m > 1.0
         if not tight.any():
             break
         at = grid[tight]

@@ -39,8 +39,8 @@ _SLIVER_M2 = 1.0
 # junction passages, so a car on its route is on the road (SUMO's own cars jump at corners).
 PATH_SMOOTHING_M = 1.5
 # ... and where that leaves a radius under PATH_MIN_RADIUS_M (a car turns no tighter than ~4 m),
-# with these sigmas in turn (one 90 degree corner becomes a ~5.5 m radius with 3.5 m; corners
-# of several short lanes in a row need more).
+# with these sigmas in turn (a lone 90 degree corner becomes a 3.1 m radius with 3.5 m and a
+# 4.5 m one with 5 m: more than the 3.95 m a car turns at full lock).
 PATH_TIGHT_SMOOTHING_M = (3.5, 5.0)
 PATH_MIN_RADIUS_M = 5.0
 # How much of the lanes before and after a junction passage is smoothed with it.

@@ -150,3 +150,19 @@ def test_projection_window():
     # Restricted to the second segment, a point near the first still projects onto the second.
     got = project_to_polyline(L_PATH, s, np.array([5.0, 1.0]), seg_lo=1, seg_hi=2)
     assert got[2] == 1 and got[0] == pytest.approx(11.0)
+
+
+def test_drivable_path_rounds_a_right_angle_and_leaves_straights_alone():
+    from cosim.geometry import drivable_path, point_at_s, polyline_curvature_1pm
+
+    corner = np.array([[0.0, 0.0], [30.0, 0.0], [30.0, 30.0]])
+    fine = point_at_s(corner, arc_length_m(corner), np.linspace(0.0, 60.0, 241))
+    sigmas, radius = (1.5, 3.5, 5.0), 5.0
+    path = drivable_path(fine, sigmas, radius)
+    np.testing.assert_allclose(path[[0, -1]], corner[[0, -1]], atol=1e-9)  # ends stay put
+    np.testing.assert_allclose(path[:40, 1], 0.0, atol=1e-9)  # 10 m of straight: untouched
+    # Over 1 m chords: a radius the bicycle model can turn (2.7 / tan(0.6) = 3.95 m).
+    assert 1.0 / polyline_curvature_1pm(path[::4]).max() > 4.2
+    # The same corner given by its three vertices only: the same path (no spacing effect).
+    sparse = drivable_path(corner, sigmas, radius)
+    np.testing.assert_allclose(sparse[1], point_at_s(path, arc_length_m(fine), 30.0), atol=0.05)

@@ -11,7 +11,7 @@ import pytest
 import shapely
 
 from cosim.cli import main
-from cosim.geometry import box_corners, curvature_1pm
+from cosim.geometry import box_corners, polyline_curvature_1pm
 from cosim.roadmap import RoadMap
 from cosim.route import resolve_route
 from cosim.scenario import load_scenarios
@@ -55,7 +55,7 @@ def test_sharp_lane_corner_becomes_a_drivable_curve(drt):
         np.degrees(np.abs(np.diff(np.unwrap(np.arctan2(*np.diff(raw, axis=0).T[::-1]))))).max() > 80
     )
     route = resolve_route(drt, edges=["180789857#4", "180789857#5", "180789857#6"])
-    radius_m = 1.0 / np.maximum(curvature_1pm(route.centerline_m[::2]), 1e-9)
+    radius_m = 1.0 / np.maximum(polyline_curvature_1pm(route.centerline_m[::2]), 1e-9)
     # The raw corner has a radius of centimetres; the path's is close to the tightest the
     # bicycle model turns (2.7 / tan(0.6) = 4.0 m), and the car on it stays on the road.
     assert radius_m.min() > 3.0
