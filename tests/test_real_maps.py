@@ -169,3 +169,30 @@ def test_idm_meets_the_real_suite(tmp_path, name):
     assert result.outcome == "passes", (result.outcome, result.events[:3])
     assert result.metrics["off_road_s"] == 0.0
     assert any(lk.tls_id for _, lk in episode.log.route.links)
+
+
+@pytest.mark.parametrize("agent", ["expert", "idm"])
+def test_the_signal_the_route_reads_is_the_one_sumo_drives_by(tmp_path, agent):
+    """Long waits at real signals are SUMO's programs, not a wrong link: at every tick, SUMO's
+    own next signal for the ego (getNextTLS) is a link of the route, and the letter the harness
+    reads for it is SUMO's."""
+    import libsumo
+
+    from cosim.agents import AgentSpec, make_policy
+    from cosim.paths import REPO_ROOT
+    from cosim.runner import ClosedLoop
+
+    variation = next(
+        v for v in load_scenarios(REPO_ROOT / "scenarios_real.toml") if v.name.startswith("a10kw")
+    )
+    seen: list[tuple[str, int, str, str]] = []
+
+    def on_tick(tick, snap, ego):
+        for tls, index, _, state in libsumo.vehicle.getNextTLS("ego")[:1]:
+            seen.append((tls, index, state, snap.lights.letter(tls, index)))
+
+    loop = ClosedLoop(variation, make_policy(AgentSpec.parse(agent)), tmp_path, on_tick=on_tick)
+    route_links = {(lk.tls_id, lk.link_index) for _, lk in loop.run().log.route.links if lk.tls_id}
+    assert len({(t, i) for t, i, _, _ in seen}) >= 1
+    assert {(t, i) for t, i, _, _ in seen} <= route_links
+    assert all(sumo == ours for _, _, sumo, ours in seen)
