@@ -1,86 +1,85 @@
-"""Closed-loop runs on real city extracts that ship with SUMO (networks this project did not write).
+"""Closed-loop runs on real networks that ship inside eclipse-sumo (networks this project did
+not write): per net, `cosim generate` a suite of routes through signals, `cosim run` it with
+`idm` and SUMO's own driver, and print the figures of docs/real_maps.md:
 
-Picks, per network, routes that pass at least one traffic-light link, writes a scenario file for
-them under OUT and runs `cosim run` on it with the given agents:
+    python benchmarks/foreign_nets.py --out out/foreign --count 8 --seed 11
 
-    python benchmarks/foreign_nets.py --out out/foreign --agents idm,constant-velocity
+Per net: routes run, idm passes, idm off-road, collisions in the first second (a start hit),
+harness errors, and the median of idm's completion time over the expert's on the routes both
+completed. Kühne and fokr_bs were held out while the real-map faults were fixed.
 """
 
 from __future__ import annotations
 
 import argparse
-import random
+import json
+import statistics
 import subprocess
 import sys
 from pathlib import Path
 
-from cosim.roadmap import RoadMap
-from cosim.route import RouteError, resolve_route
-from cosim.sumo_home import sumo_home
-
-NETS = ("tools/game/fkk_in/ingolstadt.net.xml.gz", "tools/game/cross/cross.net.xml",
-        "tools/game/grid6/grid6.net.xml", "tools/game/A10KW/osm.net.xml")  # fmt: skip
-
-
-def signal_routes(roadmap: RoadMap, n: int, rng: random.Random) -> list[list[str]]:
-    edges = sorted(e for e, lanes in roadmap.edge_lanes.items()
-                   if any(roadmap.lanes[lane].allows_vehicles for lane in lanes))  # fmt: skip
-    routes: list[list[str]] = []
-    for _ in range(3000):
-        if len(routes) == n:
-            break
-        path = roadmap.shortest_edge_path(rng.choice(edges), rng.choice(edges))
-        if len(path) < 3 or path in routes:
-            continue
-        try:
-            route = resolve_route(roadmap, edges=path)
-        except RouteError:
-            continue
-        # SUMO's turnarounds are tighter than a car can turn: no route uses one.
-        if any(link.direction == "t" for _, link in route.links):
-            continue
-        if route.length_m > 150 and any(link.tls_id for _, link in route.links):
-            routes.append(path)
-    return routes
+NETS = {
+    "kuehne": "tools/game/kuehne/kuehne.net.xml",
+    "fokr": "tools/game/fokr_bs_demo/fokr_bs.net.xml.gz",
+    "drt": "tools/game/DRT/osm.net.xml",
+    "a10kw": "tools/game/A10KW/osm.net.xml",
+    "ingolstadt": "tools/game/fkk_in/ingolstadt.net.xml.gz",
+    "rilsa1": "tools/sumolib/scenario/scenarios/RiLSA1/rilsa1.net.xml",
+}
 
 
-def write_suite(out: Path, per_net: int, seed: int) -> Path:
-    rng = random.Random(seed)
-    lines = ["[defaults]", "duration_s = 60.0", f"seed = {seed}", "warmup_s = 30.0", ""]
-    for rel in NETS:
-        net = sumo_home() / rel
-        if not net.is_file():
-            continue
-        roadmap = RoadMap.load(net)
-        name = net.name.split(".")[0]
-        for i, path in enumerate(signal_routes(roadmap, per_net, rng)):
-            edges = ", ".join(f'"{e}"' for e in path)
-            # Start well into the first edge: SUMO inserts its own traffic at edge starts.
-            first = roadmap.lanes[roadmap.edge_lanes[path[0]][-1]].length_m
-            depart = round(min(40.0, 0.5 * first), 1)
-            lines += ["[[scenario]]", f'name = "{name}_{i:02d}"', f'net = "{net}"',
-                      f"ego = {{ edges = [{edges}], depart_pos_m = {depart},"
-                      " depart_speed_mps = 5.0 }",
-                      "traffic = { random = { period_s = 3.0, seed = 1, end_s = 400.0 } }",
-                      ""]  # fmt: skip
-    out.mkdir(parents=True, exist_ok=True)
-    path = out / "foreign_nets.toml"
-    path.write_text("\n".join(lines))
-    return path
+def _cosim(*args: str) -> int:
+    return subprocess.run([sys.executable, "-m", "cosim.cli", *args], check=False).returncode
+
+
+def summarize(run_dir: Path) -> dict[str, float | int | None]:
+    """Figures of one net's run folder (its records, one per variation and agent)."""
+    records: dict[str, dict[str, dict]] = {}
+    for path in run_dir.glob("records/*/*.json"):
+        rec = json.loads(path.read_text())["record"]
+        records.setdefault(rec["name"], {})[rec["agent"]] = rec
+    idm = [r["idm"] for r in records.values() if "idm" in r]
+    ratios = [
+        r["idm"]["metrics"]["completion_time_s"] / r["expert"]["metrics"]["completion_time_s"]
+        for r in records.values()
+        if r.get("idm", {}).get("outcome") == "passes"
+        and r.get("expert", {}).get("outcome") == "passes"
+    ]
+    return {
+        "routes": len(records),
+        "idm_passes": sum(r["outcome"] == "passes" for r in idm),
+        "expert_passes": sum(
+            r.get("expert", {}).get("outcome") == "passes" for r in records.values()
+        ),
+        "idm_off_road": sum((r["metrics"].get("off_road_s") or 0.0) > 0.0 for r in idm),
+        "start_collisions": sum(
+            any(e["kind"] == "collision" and e["time_s"] < 1.0 for e in r["events"]) for r in idm
+        ),
+        "idm_errors": sum(r["outcome"] == "error" for r in idm),
+        "time_ratio_median": round(statistics.median(ratios), 3) if ratios else None,
+    }
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", type=Path, default=Path("out/foreign"))
-    parser.add_argument("--agents", default="idm,constant-velocity")
-    parser.add_argument("--per-net", type=int, default=5)
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--count", type=int, default=8)
+    parser.add_argument("--seed", type=int, default=11)
+    parser.add_argument("--workers", type=int, default=1)
+    parser.add_argument("--nets", default=",".join(NETS), help="comma-separated keys of NETS")
     args = parser.parse_args()
-    suite = write_suite(args.out, args.per_net, args.seed)
-    cmd = [sys.executable, "-m", "cosim.cli", "run", str(suite), "--agent", args.agents,
-           "--out", str(args.out / "run"), "--workers", str(args.workers)]  # fmt: skip
-    return subprocess.run(cmd, check=False).returncode
+    figures = {}
+    for key in args.nets.split(","):
+        suite = args.out / f"{key}.toml"
+        if _cosim("generate", f"sumo://{NETS[key]}", "--count", str(args.count), "--seed",
+                  str(args.seed), "--prefix", key, "--out", str(suite)) != 0:  # fmt: skip
+            figures[key] = {"error": "cosim generate failed"}
+            continue
+        _cosim("run", str(suite), "--agent", "idm,expert", "--workers", str(args.workers),
+               "--out", str(args.out / key), "--no-report")  # fmt: skip
+        figures[key] = summarize(args.out / key)
+    print(json.dumps(figures, indent=1))
+    return 0
 
 
 if __name__ == "__main__":

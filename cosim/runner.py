@@ -196,11 +196,10 @@ class ClosedLoop:
         boxes = box_corners(actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m)
         return bool(np.any(shapely.intersects(zone, shapely.polygons(boxes))))
 
-    def _await_free_start(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> None:
+    def _await_free_start(self, session: Session, zone: BaseGeometry) -> None:
         """Like SUMO's own insertion, wait (bounded) until the start is free: no car on the
         ego's spot, nor on the START_BEHIND_M of lanes behind it (through the junction behind,
         cosim.start_zone) from where one could run into it at once."""
-        zone = self._start_zone(roadmap, route)
         for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
             if not self._zone_taken(session, zone):
                 return
@@ -215,7 +214,7 @@ class ClosedLoop:
         deadline = int(EXPERT_INSERT_WAIT_S / TICK_S)
         steps = 0
         while steps < deadline:
-            self._await_free_start(session, roadmap, route)
+            self._await_free_start(session, zone)
             self._insert_ego(session, roadmap, route)
             session.step()
             steps += 1
@@ -291,7 +290,7 @@ class ClosedLoop:
             for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
                 session.step()
             if self.policy.drives_itself:  # SUMO's own insertion keeps its gaps
-                self._await_free_start(session, roadmap, route)
+                self._await_free_start(session, self._start_zone(roadmap, route))
             else:
                 self._settle_start(session, roadmap, route)
             ego = self._insert_ego(session, roadmap, route)
