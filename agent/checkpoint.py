@@ -57,7 +57,10 @@ def save_checkpoint(
     info: dict[str, Any],
     step: int = 0,
     optimizer: torch.optim.Optimizer | None = None,
+    policy: dict[str, Any] | None = None,
 ) -> None:
+    """Weights (and the optimizer, to resume) in path, their description in path's .json
+    sidecar; `policy` records the options the weights are to be driven with."""
     path.parent.mkdir(parents=True, exist_ok=True)
     state: dict[str, Any] = {"model": model.state_dict(), "step": step}
     if optimizer is not None:
@@ -73,6 +76,8 @@ def save_checkpoint(
         "step": step,
         "info": info,
     }
+    if policy is not None:
+        meta["policy"] = policy
     sidecar(path).write_text(json.dumps(meta, indent=2) + "\n")
 
 

@@ -46,6 +46,13 @@ def add_train_parser(sub: argparse._SubParsersAction) -> None:
         help="draw ticks where the ego drives off after a stand (on green, after a stop sign, "
         "behind a queue) this many times as often",
     )
+    p.add_argument(
+        "--interaction-emphasis",
+        type=float,
+        default=1.0,
+        help="draw ticks with a vehicle close ahead, or a future off the route centre "
+        "(following, braking for or passing a car) this many times as often",
+    )
 
 
 def add_eval_parser(sub: argparse._SubParsersAction) -> None:

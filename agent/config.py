@@ -121,7 +121,9 @@ class LossConfig:
 
     imitation_dropout_p: probability that an example's imitation weight is 0 (else w_imit).
     past_dropout_p: fraction of examples whose past-poses channel keeps only (u0, v0).
-    perturbed_weight: per-example weight of perturbed examples relative to real ones.
+    perturbed_weight: weight of a perturbed example's imitation terms relative to a real one's.
+    env_per_box_area: environment overlaps divided by the ego box's area instead of the view's
+    (agent.losses); False is the paper's literal 1/WH.
     """
 
     name: str = "M4"
@@ -131,6 +133,7 @@ class LossConfig:
     use_perturbation: bool = True
     past_dropout_p: float = 0.5
     perturbed_weight: float = 0.1
+    env_per_box_area: bool = True
 
     def __post_init__(self) -> None:
         for p in (self.imitation_dropout_p, self.past_dropout_p):

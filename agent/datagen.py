@@ -1,11 +1,14 @@
-"""`cosim datagen`: expert driving logged for imitation (SUMO's own driver drives the ego).
+"""`cosim datagen`: expert driving logged for imitation.
 
 Each episode picks a network, a random route (shortest path between two random edges, at least
 MIN_ROUTE_M long), a random start position and speed, a seeded background demand and warm-up,
-runs the `expert` agent, and writes one .npz chunk (cosim.episode_io) plus a line in
-`index.jsonl`. Episodes are split into train/val by network (`--holdout-nets`) and by seed
-(every VAL_EVERY-th seed). Re-running resumes: episodes already in the index are skipped.
-No torch here.
+randomized situations on the route (agent.situations: parked cars, slow and stopping leaders,
+crossing pedestrians), runs the expert, and writes one .npz chunk (cosim.episode_io) plus a
+line in `index.jsonl`. The expert is the `idm` reference planner driven by the harness as in
+closed loop (`--expert idm`, the default: it nudges past parked cars), or SUMO's own driver
+(`--expert sumo`, the `expert` agent: it never leaves its lane). Episodes are split into
+train/val by network (`--holdout-nets`) and by seed (every VAL_EVERY-th seed). Re-running
+resumes: episodes already in the index are skipped. No torch here.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 
+from agent.situations import draw_situations
 from cosim.paths import NETS_DIR
 
 DEFAULT_NETS = (
@@ -29,6 +33,14 @@ DEFAULT_NETS = (
     "straight_road",
 )
 MIN_ROUTE_M = 250.0
+# Metrics that say the expert did wrong (recorded per episode; agent.dataset skips such episodes).
+EXPERT_FAULTS = (
+    "collisions_ego_fault",
+    "off_road_s",
+    "red_light_violations",
+    "stop_sign_violations",
+)
+EXPERTS = {"idm": "idm", "sumo": "expert"}  # --expert value -> agent name
 VAL_EVERY = 10
 
 
@@ -40,6 +52,7 @@ class EpisodeSpec:
     duration_s: float
     out_dir: Path
     split: str
+    expert: str = "idm"  # an agent name: "idm", or "expert" (SUMO's own driver)
 
     @property
     def episode_id(self) -> str:
@@ -66,7 +79,9 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     """Run one expert episode and save it; returns its index line."""
     from cosim.agents import AgentSpec, make_policy
     from cosim.episode_io import save_episode
+    from cosim.metrics import evaluate
     from cosim.roadmap import RoadMap
+    from cosim.route import resolve_route
     from cosim.runner import ClosedLoop
     from cosim.scenario import (
         EgoConfig,
@@ -82,23 +97,27 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     route = _random_route(roadmap, rng)
     first = roadmap.lanes[roadmap.edge_lanes[route[0]][-1]]
     demand = sorted(str(p) for p in (NETS_DIR / "src" / spec.net).glob("*.rou.xml"))
+    depart_pos_m = rng.uniform(0.0, max(first.length_m * 0.5, 1.0))
+    # A net of one road each way has no random trips: its demand file is all its traffic.
+    few_edges = len(roadmap.edge_lanes) <= 2
+    actors = draw_situations(roadmap, resolve_route(roadmap, edges=route), depart_pos_m, rng)
     scenario = ScenarioConfig(
         name=spec.episode_id,
         net=str(net_path),
         ego=EgoConfig(
             edges=tuple(route),
-            depart_pos_m=rng.uniform(0.0, max(first.length_m * 0.5, 1.0)),
+            depart_pos_m=depart_pos_m,
             depart_speed_mps=rng.uniform(0.0, 0.8 * first.speed_limit_mps),
         ),
         duration_s=spec.duration_s,
         warmup_s=rng.choice([0.0, 30.0, 60.0]),
         seed=spec.seed,
-        agent="expert",
+        agent=spec.expert,
+        actor=actors,
         traffic=TrafficConfig(
-            route_files=tuple(demand) if rng.random() < 0.7 else (),
-            # randomTrips finds no trips on a net of one road each way: its flows must do.
+            route_files=tuple(demand) if few_edges or rng.random() < 0.7 else (),
             random=None
-            if len(roadmap.edge_lanes) <= 2
+            if few_edges
             else RandomTrafficConfig(
                 period_s=rng.uniform(1.5, 6.0), seed=spec.seed, end_s=spec.duration_s + 120.0
             ),
@@ -106,12 +125,12 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     )
     variation = Variation(spec.episode_id, scenario, {}, NETS_DIR)
     work = spec.out_dir / "work" / spec.episode_id
-    episode = ClosedLoop(variation, make_policy(AgentSpec("expert")), work).run()
+    episode = ClosedLoop(variation, make_policy(AgentSpec(spec.expert)), work).run()
     rel = Path("episodes") / f"{spec.episode_id}.npz"
-    save_episode(
-        episode.log, spec.out_dir / rel, {"seed": spec.seed, "split": spec.split, "agent": "expert"}
-    )
+    meta = {"seed": spec.seed, "split": spec.split, "agent": spec.expert}
+    save_episode(episode.log, spec.out_dir / rel, meta)
     moving = sum(1 for t in episode.log.ticks if t.ego.speed_mps > 0.1)
+    judged = evaluate(episode.log)  # the expert's own record: what examples it gives
     return {
         "episode": spec.episode_id,
         "file": str(rel),
@@ -121,6 +140,10 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         "ticks": len(episode.log.ticks),
         "moving_ticks": moving,
         "route_edges": route,
+        "expert": spec.expert,
+        "actors": [a.kind for a in actors],
+        "outcome": judged.outcome,
+        "faults": {k: judged.metrics.get(k) for k in EXPERT_FAULTS},
     }
 
 
@@ -131,13 +154,14 @@ def plan(
     duration_s: float,
     out_dir: Path,
     holdout_nets: set[str],
+    expert: str = "idm",
 ) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
         net = nets[i % len(nets)]
         seed = base_seed + i
         split = "val" if net in holdout_nets or seed % VAL_EVERY == 0 else "train"
-        specs.append(EpisodeSpec(i, net, seed, duration_s, out_dir, split))
+        specs.append(EpisodeSpec(i, net, seed, duration_s, out_dir, split, expert))
     return specs
 
 
@@ -161,12 +185,14 @@ def datagen_command(args: argparse.Namespace) -> int:
     done = {r["episode"] for r in read_index(out_dir)}
     todo = [
         s
-        for s in plan(nets, args.episodes, args.seed, args.duration_s, out_dir, holdout)
+        for s in plan(
+            nets, args.episodes, args.seed, args.duration_s, out_dir, holdout, EXPERTS[args.expert]
+        )
         if s.episode_id not in done
     ]
     failed = 0
     with Progress() as progress, (out_dir / "index.jsonl").open("a") as index:
-        task = progress.add_task("expert episodes", total=len(todo))
+        task = progress.add_task(f"{args.expert} expert episodes", total=len(todo))
         ctx = mp.get_context("spawn")
         with ProcessPoolExecutor(max_workers=args.workers, mp_context=ctx) as pool:
             futures = {pool.submit(run_episode_spec, s): s for s in todo}
@@ -198,3 +224,9 @@ def add_datagen_parser(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--nets", default=None, help=f"comma list (default: {','.join(DEFAULT_NETS)})")
     p.add_argument("--holdout-nets", default="", help="networks used only for validation")
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument(
+        "--expert",
+        choices=sorted(EXPERTS),
+        default="idm",
+        help="idm: the reference planner, driven as in closed loop (nudges); sumo: SUMO's driver",
+    )

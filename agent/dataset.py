@@ -30,6 +30,7 @@ from cosim.episode_io import load_episode
 from cosim.raster.config import RasterConfig
 from cosim.raster.rasterizer import Rasterizer, rasterizer_for_log
 from cosim.raster.targets import targets_from_log
+from cosim.world import ActorKind
 
 MAX_ROTATION_RAD = math.radians(25.0)
 PERTURB_FRACTION = 0.5  # of examples, for presets that use perturbations
@@ -42,6 +43,11 @@ EMPHASIS_DHEADING_RAD = 0.25
 # route to this far past it: where the light or the sign decides what the future holds.
 APPROACH_BEFORE_M = 40.0
 APPROACH_AFTER_M = 5.0
+# A vehicle this close ahead in the ego's path, or a future this far off the route centre,
+# makes a tick an interaction (see interacting): following, braking for, or passing a car.
+INTERACTION_AHEAD_M = 35.0
+INTERACTION_HALF_WIDTH_M = 2.2
+INTERACTION_LATERAL_M = 0.3
 # An ego that stood and drives off within the horizon (see starting_on_go).
 DRIVE_OFF_MPS = 2.0
 STOP_LETTERS = frozenset("rRyYu")  # SUMO signal letters that hold traffic at the line
@@ -138,6 +144,35 @@ def starting_on_go(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndar
     return out
 
 
+def interacting(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
+    """(len(ticks),) bool: a vehicle is within INTERACTION_AHEAD_M ahead of the ego and within
+    INTERACTION_HALF_WIDTH_M of its axis (a leader, a slow or parked car), or the ego's future
+    leaves the route centre by more than INTERACTION_LATERAL_M (passing one)."""
+    out = np.zeros(len(ticks), dtype=bool)
+    s_hint = None
+    lateral = np.zeros(len(log.ticks))
+    for i, rec in enumerate(log.ticks):
+        s, lat, _ = log.route.project(np.asarray(rec.ego.xy_m), s_hint=s_hint)
+        s_hint, lateral[i] = s, lat
+    for j, tick in enumerate(ticks):
+        rec = log.ticks[tick]
+        end = min(tick + n_future, len(log.ticks) - 1)
+        if np.max(np.abs(lateral[tick : end + 1])) > INTERACTION_LATERAL_M:
+            out[j] = True
+            continue
+        actors = rec.actors
+        if not len(actors):
+            continue
+        vehicles = actors.kind != ActorKind.PEDESTRIAN
+        rel = actors.xy_m[vehicles] - np.asarray(rec.ego.xy_m)
+        c, s = np.cos(rec.ego.heading_rad), np.sin(rec.ego.heading_rad)
+        ahead, side = rel @ np.array([c, s]), rel @ np.array([-s, c])
+        in_path = np.abs(side) < INTERACTION_HALF_WIDTH_M
+        near = (ahead > 0) & (ahead < INTERACTION_AHEAD_M) & in_path
+        out[j] = bool(np.any(near))
+    return out
+
+
 def tick_weights(
     log: EpisodeLog,
     ticks: np.ndarray,
@@ -145,6 +180,7 @@ def tick_weights(
     emphasis: float,
     junction_emphasis: float = 1.0,
     start_emphasis: float = 1.0,
+    interaction_emphasis: float = 1.0,
 ) -> np.ndarray:
     """Sampling weight per usable tick: `emphasis` for ticks whose future changes speed by more
     than EMPHASIS_DV_MPS (braking for a light or a stop sign, starting again) or heading by more
@@ -152,7 +188,8 @@ def tick_weights(
     ticks approaching a signal's or a stop sign's line; times `start_emphasis` for ticks where
     the ego drives off after a stand, on green or after a stop sign (starting_on_go). Most driving
     is cruising straight at the limit; without this the few seconds that decide a stop, and
-    the fewer that decide going on after it, are rare draws."""
+    the fewer that decide going on after it, are rare draws. Times `interaction_emphasis` for
+    ticks with a vehicle close ahead or a future off the route centre (interacting)."""
     speed = np.array([t.ego.speed_mps for t in log.ticks])
     heading = np.unwrap(np.array([t.ego.heading_rad for t in log.ticks]))
     end = np.minimum(ticks + n_future, len(speed) - 1)
@@ -164,7 +201,14 @@ def tick_weights(
         weights *= np.where(approaching_stop_line(log, ticks), junction_emphasis, 1.0)
     if start_emphasis != 1.0:
         weights *= np.where(starting_on_go(log, ticks, n_future), start_emphasis, 1.0)
+    if interaction_emphasis != 1.0:
+        weights *= np.where(interacting(log, ticks, n_future), interaction_emphasis, 1.0)
     return weights
+
+
+def expert_faulted(entry: dict[str, Any]) -> bool:
+    """Whether an index line records a fault of the expert (agent.datagen.EXPERT_FAULTS)."""
+    return any(v for v in (entry.get("faults") or {}).values())
 
 
 class EpisodeStore:
@@ -174,7 +218,11 @@ class EpisodeStore:
         self.data_dir = Path(data_dir)
         self.raster = raster
         entries = [e for e in read_index(self.data_dir) if e["split"] == split]
-        self.entries = [e for e in entries if e["ticks"] > raster.n_waypoints + 1]
+        # An expert that collided (its fault), left the road or ran a light is no example.
+        self.skipped_faulty = [e["episode"] for e in entries if expert_faulted(e)]
+        self.entries = [
+            e for e in entries if e["ticks"] > raster.n_waypoints + 1 and not expert_faulted(e)
+        ]
         if not self.entries:
             raise ValueError(f"{data_dir}: no usable '{split}' episodes in index.jsonl")
         self._load = lru_cache(maxsize=64)(self._load_uncached)
@@ -267,12 +315,14 @@ class ChauffeurDataset(Dataset):
         emphasis: float = 1.0,
         junction_emphasis: float = 1.0,
         start_emphasis: float = 1.0,
+        interaction_emphasis: float = 1.0,
     ) -> None:
         self.store = store
         # tick_weights' factors; all 1: ticks drawn uniformly
         self.emphasis = emphasis
         self.junction_emphasis = junction_emphasis
         self.start_emphasis = start_emphasis
+        self.interaction_emphasis = interaction_emphasis
         self._tick_probs: dict[int, np.ndarray] = {}
         self.loss = loss
         self.seed = seed
@@ -299,8 +349,13 @@ class ChauffeurDataset(Dataset):
         log, _, ticks = self.store.episode(episode)
         if not len(ticks):
             return 0
-        factors = (self.emphasis, self.junction_emphasis, self.start_emphasis)
-        if factors == (1.0, 1.0, 1.0):
+        factors = (
+            self.emphasis,
+            self.junction_emphasis,
+            self.start_emphasis,
+            self.interaction_emphasis,
+        )
+        if factors == (1.0, 1.0, 1.0, 1.0):
             return int(ticks[rng.integers(len(ticks))])
         if episode not in self._tick_probs:
             w = tick_weights(log, ticks, self.store.raster.n_waypoints, *factors)

@@ -1,9 +1,14 @@
 """The paper's training losses ("Imitating the Expert", "Beyond Pure Imitation").
 
 Every loss function returns one value per example, shape (B,), summed over the N unrolled
-iterations; total_loss averages over the batch. Targets come at the input resolution and are
-downsampled here to the heatmap resolution (area fractions for masks, px / stride for points).
-"W H" in the paper's 1/WH is the heatmap's pixel count.
+iterations; total_loss averages over the batch. Targets come at the input resolution. The
+imitation and perception terms downsample them to the heatmap resolution (area fractions for
+masks, px / stride for points); "W H" in the paper's 1/WH is then the heatmap's pixel count.
+The environment terms (collision, on-road, geometry) instead upsample the ego box heatmaps B_k
+to the input resolution, where the ego box covers many pixels (at 1/4 resolution a 0.8 m
+nudge would be half a cell), and divide the overlap by the ego box's area rather than the
+view's (LossConfig.env_per_box_area): the paper's term times WH / box area, so that a step
+whose box lies wholly on an obstacle costs 1, not the 1e-3 that is the box's share of the view.
 """
 
 from __future__ import annotations
@@ -90,24 +95,39 @@ def loss_speed(speed: Tensor, speed_mps: Tensor) -> Tensor:
     return (speed - speed_mps).abs().sum(dim=1)
 
 
-def _overlap(box_logits: Tensor, mask: Tensor) -> Tensor:
-    """1/WH sum_xy B_k(x, y) * mask_k(x, y); mask (B, N or 1, h, w)."""
-    return _mean_hw(torch.sigmoid(box_logits) * mask)
+def box_probabilities(box_logits: Tensor, side_px: int) -> Tensor:
+    """B_k at the input resolution: (B, N, h, w) logits -> (B, N, H, W) probabilities,
+    bilinearly upsampled logits through the sigmoid."""
+    up = nnf.interpolate(box_logits, size=(side_px, side_px), mode="bilinear", align_corners=False)
+    return torch.sigmoid(up)
 
 
-def loss_collision(box_logits: Tensor, objects_future: Tensor, stride: int) -> Tensor:
+def _overlap(box_prob: Tensor, mask: Tensor, area_px: Tensor | None) -> Tensor:
+    """sum_k 1/A sum_xy B_k(x, y) * mask_k(x, y), at the input resolution; mask (B, N or 1,
+    H, W); A is the view's pixel count W H, or (area_px (B,) given) the ego box's area."""
+    per_step = (box_prob * mask).sum(dim=(-2, -1))  # (B, N)
+    norm = box_prob.shape[-1] * box_prob.shape[-2] if area_px is None else area_px[:, None]
+    return (per_step / norm).sum(dim=1)
+
+
+def loss_collision(box_prob: Tensor, objects_future: Tensor, area_px: Tensor | None) -> Tensor:
     """Overlap of B_k with the other objects at step k. objects_future (B, N, H, W) -> (B,)."""
-    return _overlap(box_logits, area_pool(objects_future, stride))
+    return _overlap(box_prob, objects_future, area_px)
 
 
-def loss_onroad(box_logits: Tensor, road_mask: Tensor, stride: int) -> Tensor:
+def loss_onroad(box_prob: Tensor, road_mask: Tensor, area_px: Tensor | None) -> Tensor:
     """Overlap of B_k with the non-road area. road_mask (B, H, W) -> (B,)."""
-    return _overlap(box_logits, 1.0 - area_pool(road_mask, stride).unsqueeze(1))
+    return _overlap(box_prob, 1.0 - road_mask.unsqueeze(1), area_px)
 
 
-def loss_geom(box_logits: Tensor, geom_mask: Tensor, stride: int) -> Tensor:
+def loss_geom(box_prob: Tensor, geom_mask: Tensor, area_px: Tensor | None) -> Tensor:
     """Overlap of B_k with everything outside the target geometry. geom_mask (B, H, W) -> (B,)."""
-    return _overlap(box_logits, 1.0 - area_pool(geom_mask, stride).unsqueeze(1))
+    return _overlap(box_prob, 1.0 - geom_mask.unsqueeze(1), area_px)
+
+
+def ego_box_area_px(ego_box_future: Tensor) -> Tensor:
+    """(B, N, H, W) target boxes -> (B,) the ego box's area in input pixels (at least 1)."""
+    return ego_box_future.sum(dim=(-2, -1)).amax(dim=1).clamp(min=1.0)
 
 
 def loss_objects(objects_logits: Tensor, objects_future: Tensor, stride: int) -> Tensor:
@@ -131,7 +151,9 @@ def draw_imitation_keep(
     return (torch.rand(batch, generator=generator) >= dropout_p).float()
 
 
-def loss_terms(output: ChauffeurNetOutput, targets: Targets) -> dict[str, Tensor]:
+def loss_terms(
+    output: ChauffeurNetOutput, targets: Targets, env_per_box_area: bool = True
+) -> dict[str, Tensor]:
     """Every paper loss, each (B,). Environment terms whose head was skipped are left out."""
     h = output.box_logits.shape[-1]
     side = targets.road_mask.shape[-1]
@@ -139,15 +161,17 @@ def loss_terms(output: ChauffeurNetOutput, targets: Targets) -> dict[str, Tensor
         raise ValueError(f"target side {side} is not a multiple of heatmap side {h}")
     s = side // h
     t = targets
+    box_prob = box_probabilities(output.box_logits, side)  # (B, N, H, W)
+    area = ego_box_area_px(t.ego_box_future) if env_per_box_area else None
     terms = {
         "loss_p": loss_p(output.waypoint_logits, t.waypoints_px, s),
         "loss_B": loss_B(output.box_logits, t.ego_box_future, s),
         "loss_theta": loss_theta(output.heading, t.heading_rad),
         "loss_p_subpixel": loss_p_subpixel(output.subpixel, t.waypoints_px, s),
         "loss_speed": loss_speed(output.speed, t.speed_mps),
-        "loss_collision": loss_collision(output.box_logits, t.objects_future, s),
-        "loss_onroad": loss_onroad(output.box_logits, t.road_mask, s),
-        "loss_geom": loss_geom(output.box_logits, t.geom_mask, s),
+        "loss_collision": loss_collision(box_prob, t.objects_future, area),
+        "loss_onroad": loss_onroad(box_prob, t.road_mask, area),
+        "loss_geom": loss_geom(box_prob, t.geom_mask, area),
     }
     if output.objects_logits is not None:
         terms["loss_objects"] = loss_objects(output.objects_logits, t.objects_future, s)
@@ -162,13 +186,14 @@ def total_loss(
     loss_cfg: LossConfig,
     generator: torch.Generator | None = None,
 ) -> tuple[Tensor, dict[str, float]]:
-    """L = w_imit * sum(L_imit) + w_env * sum(L_env), per example, times the example weight,
-    averaged over the batch (sum / B, so perturbed examples count 1/10 of real ones).
+    """L = weight * w_imit * sum(L_imit) + w_env * sum(L_env) per example, averaged over the
+    batch: the example weight (1/10 for perturbed examples) scales the imitation terms only,
+    since a perturbed example's environment losses are the very signal it exists for.
 
     w_imit is drawn per example as w_imit * {0, 1} with imitation dropout. Returns the scalar
     loss and the batch mean of every unweighted term plus the group sums.
     """
-    terms = loss_terms(output, targets)
+    terms = loss_terms(output, targets, loss_cfg.env_per_box_area)
     if loss_cfg.w_env > 0 and len(terms) < len(IMITATION_TERMS) + len(ENVIRONMENT_TERMS):
         raise ValueError("w_env > 0 needs the PerceptionRNN and road outputs")
     batch = targets.weight.shape[0]
@@ -176,8 +201,8 @@ def total_loss(
     imitation = torch.stack([terms[k] for k in IMITATION_TERMS]).sum(0)  # (B,)
     environment = torch.stack([terms[k] for k in ENVIRONMENT_TERMS if k in terms]).sum(0)
     keep = draw_imitation_keep(batch, loss_cfg.imitation_dropout_p, generator).to(device)
-    per_example = loss_cfg.w_imit * keep * imitation + loss_cfg.w_env * environment
-    total = (targets.weight * per_example).sum() / batch
+    per_example = targets.weight * loss_cfg.w_imit * keep * imitation + loss_cfg.w_env * environment
+    total = per_example.sum() / batch
     log = {k: v.detach().mean().item() for k, v in terms.items()}
     log["imitation"] = imitation.detach().mean().item()
     log["environment"] = environment.detach().mean().item()

@@ -14,13 +14,23 @@ Agent options (the scenario's `agent_options` table), all optional:
                 back onto the corridor's edge
   smooth_lateral  (default true) the waypoints' sideways offsets replaced by a least-squares
                 cubic that leaves the ego along its heading (see smooth_lateral)
-  past_motion   (default false) true draws the past ego poses in their channel; false draws
-                only the current pose, as past-motion dropout does for half the training
-                examples (see docs/policy.md, "Past motion", for why false is the default)
+  past_motion   (default true: the paper's input) false draws only the current pose in the
+                past-poses channel, as past-motion dropout does for half the training examples
+  stop_sign_state  (aid, default false) true draws each stop sign on the route like a signal
+                showing 's' until the ego has made its stop by the judge's own rule, then 'g',
+                and clears its line (docs/raster.md, "Stop signs"): the harness telling the
+                model whether it has stopped; false draws stop signs as map elements only
+  creep         (aid, default false) true turns waypoints that rest ahead of a (nearly)
+                standing ego into a creep up to them (waypoint_speeds); false brakes uniformly
+
+Defaults are the paper's inputs and outputs; the weights' sidecar (NAME.json, table `policy`)
+records the options the weights are driven with, and the scenario's agent_options override it.
+Aids are reported separately (docs/policy.md).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import time
 from dataclasses import dataclass, fields
@@ -65,9 +75,11 @@ class PolicyOptions:
     # its heading (smooth_lateral); False passes the arg-max cells through as they are.
     smooth_lateral: bool = True
     # False: the past-poses channel holds only the current pose, as in the half of the training
-    # examples drawn with past-motion dropout. With its past drawn, the shipped driver stops
-    # again a metre after driving off at a green (docs/policy.md, "Past motion").
-    past_motion: bool = False
+    # examples drawn with past-motion dropout.
+    past_motion: bool = True
+    # Aids, off by default: each hands the model something the paper's inputs do not hold.
+    stop_sign_state: bool = False
+    creep: bool = False
 
     def __post_init__(self) -> None:
         if self.speed_from not in ("waypoints", "head"):
@@ -78,30 +90,38 @@ class PolicyOptions:
             raise ValueError("agent_options.corridor_m must be positive")
 
     @staticmethod
-    def from_dict(data: dict[str, Any]) -> PolicyOptions:
+    def from_dict(data: dict[str, Any], base: PolicyOptions | None = None) -> PolicyOptions:
+        """base (default: the defaults) with the entries of data replaced."""
         names = {f.name for f in fields(PolicyOptions)}
         unknown = sorted(set(data) - names)
         if unknown:
             raise ValueError(
                 f"chauffeurnet: unknown agent_options {unknown} (known: {', '.join(sorted(names))})"
             )
-        return PolicyOptions(**data)
+        return dataclasses.replace(base or PolicyOptions(), **data)
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
 
 
 # ---------------------------------------------------------------- decoding and hard limits
 
 
 def waypoint_speeds(
-    ego_xy_m: np.ndarray, xy_m: np.ndarray, dt_s: float, ego_speed_mps: float | None = None
+    ego_xy_m: np.ndarray,
+    xy_m: np.ndarray,
+    dt_s: float,
+    ego_speed_mps: float | None = None,
+    creep: bool = False,
 ) -> np.ndarray:
     """(K,) speeds at p_1 .. p_K (every dt_s) implied by the waypoints' geometry, without the
     waypoint-to-waypoint noise of a learned planner that would jerk the tracker around.
 
     Waypoints that come to rest (the last two steps cover under STOP_TAIL_M together) are a
     stop at their arc length d: with the ego's speed v known the profile brakes uniformly,
-    a = -v^2 / (2 d), so that the tracker stops where the model stops; a (nearly) standing ego
-    (below CREEP_BELOW_MPS: short of its line) gets a triangle of speeds that covers d by the
-    time the waypoints rest. Otherwise: a
+    a = -v^2 / (2 d), so that the tracker stops where the model stops; with `creep` (an aid,
+    off by default) a (nearly) standing ego (below CREEP_BELOW_MPS: short of its line) gets a
+    triangle of speeds that covers d by the time the waypoints rest. Otherwise: a
     constant-acceleration fit s(t) = v0 t + a t^2 / 2 to the arc length along ego, p_1 .. p_K
     (a fit through a stop would overshoot it by a metre or two).
     """
@@ -111,7 +131,7 @@ def waypoint_speeds(
     at_rest = len(xy_m) >= 3 and s[-1] - s[-3] < STOP_TAIL_M and s[-1] > MIN_STOP_DISTANCE_M
     if ego_speed_mps is not None and at_rest:
         v, d = max(float(ego_speed_mps), 0.0), float(s[-1])
-        if v >= CREEP_BELOW_MPS:
+        if v >= CREEP_BELOW_MPS or not creep:
             return np.maximum(v - v * v / (2.0 * d) * t[1:], 0.0)
         # A (nearly) standing ego and a stop d ahead: a move up to it (a car standing short of
         # its line creeps up to it). Braking from v would be no move at all; a triangle of
@@ -277,11 +297,19 @@ class ChauffeurNetPolicy:
     name = "chauffeurnet"
     drives_itself = False
 
-    def __init__(self, model: ChauffeurNet, raster: RasterConfig, weights: str) -> None:
+    def __init__(
+        self,
+        model: ChauffeurNet,
+        raster: RasterConfig,
+        weights: str,
+        weights_options: PolicyOptions | None = None,
+    ) -> None:
         self.model = model.eval()
         self.raster = raster
         self.weights = weights
-        self.options = PolicyOptions()
+        # The options the weights are driven with (their sidecar's `policy` table).
+        self.weights_options = weights_options or PolicyOptions()
+        self.options = self.weights_options
         self._context: ScenarioContext | None = None
         self._rasterizer: Rasterizer | None = None
         self._history: History | None = None  # only when observations carry none
@@ -303,12 +331,15 @@ class ChauffeurNetPolicy:
                     f"or name a file: --agent chauffeurnet:PATH"
                 )
             raise FileNotFoundError(f"ChauffeurNet weights not found: {weights}")
-        model, raster, _meta = load_model(weights)
-        return ChauffeurNetPolicy(model, raster, str(weights))
+        model, raster, meta = load_model(weights)
+        recorded = PolicyOptions.from_dict(dict(meta.get("policy") or {}))
+        return ChauffeurNetPolicy(model, raster, str(weights), recorded)
 
     def reset(self, context: ScenarioContext) -> None:
         opts = context.options
-        self.options = PolicyOptions.from_dict(dict(opts.get("agent_options", {}) or {}))
+        self.options = PolicyOptions.from_dict(
+            dict(opts.get("agent_options", {}) or {}), self.weights_options
+        )
         torch.set_num_threads(self.options.threads or int(os.environ.get("OMP_NUM_THREADS", 2)))
         self._context = context
         self._ablation = tuple(opts.get("ablation", ()) or ())
@@ -318,6 +349,7 @@ class ChauffeurNetPolicy:
             self.raster,
             float(opts.get("ego_length_m", 4.5)),
             float(opts.get("ego_width_m", 1.8)),
+            stop_sign_state=self.options.stop_sign_state,
         )
         self._history = History(self.raster)
         self._generator = None
@@ -372,7 +404,7 @@ class ChauffeurNetPolicy:
         if self.options.smooth_lateral and len(xy_m) >= 3:
             xy_m = smooth_lateral(xy_m, ego_xy_m, ego_heading_rad)
         if self.options.speed_from == "waypoints":
-            speed_mps = waypoint_speeds(ego_xy_m, xy_m, TICK_S, ego_speed_mps)
+            speed_mps = waypoint_speeds(ego_xy_m, xy_m, TICK_S, ego_speed_mps, self.options.creep)
         speed = np.maximum(speed_mps.astype(float), 0.0)  # the ego never reverses here
         route = self._context.route
         if self.options.corridor_m is not None:

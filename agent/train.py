@@ -23,6 +23,7 @@ from agent.config import LossConfig, ModelConfig, train_preset
 from agent.dataset import ChauffeurDataset, EpisodeStore, collate
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS, total_loss
 from agent.model import ChauffeurNet
+from agent.policy import PolicyOptions
 
 LOG_COLUMNS = (
     "step",
@@ -35,6 +36,10 @@ LOG_COLUMNS = (
     *IMITATION_TERMS,
     *ENVIRONMENT_TERMS,
 )
+
+
+# The policy options recorded with trained weights: the paper's inputs and outputs, no aid.
+DRIVEN_WITH = {k: v for k, v in PolicyOptions().to_dict().items() if k != "threads"}
 
 
 def cosine_lr(step: int, steps: int, lr: float, floor: float = 0.05) -> float:
@@ -83,6 +88,7 @@ def train(args: argparse.Namespace) -> Path:
         emphasis=args.emphasis,
         junction_emphasis=args.junction_emphasis,
         start_emphasis=args.start_emphasis,
+        interaction_emphasis=args.interaction_emphasis,
     )
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
@@ -98,6 +104,8 @@ def train(args: argparse.Namespace) -> Path:
         "emphasis": args.emphasis,
         "junction_emphasis": args.junction_emphasis,
         "start_emphasis": args.start_emphasis,
+        "interaction_emphasis": args.interaction_emphasis,
+        "skipped_faulty_episodes": len(store.skipped_faulty),
         "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
     }
@@ -151,7 +159,7 @@ def train(args: argparse.Namespace) -> Path:
     info["steps"] = step
     info["train_wall_s"] = round(time.perf_counter() - t_start, 1)
     save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
-    save_checkpoint(out / "model.pt", model, raster, loss_cfg, info, step)
+    save_checkpoint(out / "model.pt", model, raster, loss_cfg, info, step, policy=DRIVEN_WITH)
     print(json.dumps({"weights": str(out / "model.pt"), **info}))
     return out / "model.pt"
 
@@ -173,6 +181,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--junction-emphasis {args.junction_emphasis}")
     if args.start_emphasis != 1.0:
         parts.append(f"--start-emphasis {args.start_emphasis}")
+    if args.interaction_emphasis != 1.0:
+        parts.append(f"--interaction-emphasis {args.interaction_emphasis}")
     if args.init is not None:
         parts.append(f"--init {args.init}")
     if args.minutes is not None:

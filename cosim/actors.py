@@ -37,6 +37,16 @@ def _lane_pose(
     return s, point_at_s(lane.centerline_m, lane.s_m, s), heading, left
 
 
+def _along_edges(roadmap: RoadMap, edges: tuple[str, ...], pos_m: float) -> tuple[str, float]:
+    """(edge, position on it) pos_m along the chain of edges (the last edge's end at most)."""
+    for edge in edges:
+        length = roadmap.lanes[roadmap.edge_lanes[edge][0]].length_m
+        if pos_m <= length - 1.0:
+            return edge, max(pos_m, 1.0)
+        pos_m -= length
+    return edges[-1], roadmap.lanes[roadmap.edge_lanes[edges[-1]][0]].length_m - 1.0
+
+
 def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route: EgoRoute) -> None:
     for i, actor in enumerate(variation.scenario.actor):
         actor_id = actor.id or f"{actor.kind}_{i}"
@@ -53,6 +63,9 @@ def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route
             session.actors.add_constant_speed_vehicle(
                 actor_id, tuple(edges), actor.lane, actor.pos_m, actor.speed_mps
             )
+            if actor.stop_after_m is not None:
+                edge, pos_m = _along_edges(roadmap, edges, actor.pos_m + actor.stop_after_m)
+                session.actors.add_stop(actor_id, edge, actor.lane, pos_m, actor.stop_s)
         elif actor.kind == "crossing_pedestrian":
             edge = actor.edge or actor.edges[0]
             _, centre, _, left = _lane_pose(roadmap, edge, actor.lane, actor.pos_m, actor_id)

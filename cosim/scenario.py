@@ -75,7 +75,9 @@ class ActorConfig:
     """A scripted actor.
 
     parked: edge, lane, pos_m, lateral_m. slow_vehicle: edge (or edges), lane, pos_m,
-    speed_mps. pedestrian (routed by SUMO over sidewalks and crossings): from_edge, to_edge,
+    speed_mps, and optionally stop_after_m (brakes to a stop that far along its route from
+    pos_m) with stop_s (stands that long, then goes on). pedestrian (routed by SUMO over
+    sidewalks and crossings): from_edge, to_edge,
     pos_m, depart_s, speed_mps. crossing_pedestrian (walks straight across the lane at pos_m of
     edge/lane, from lateral_m to to_lateral_m, left-positive): edge, lane, pos_m, lateral_m,
     to_lateral_m, depart_s, speed_mps.
@@ -95,6 +97,8 @@ class ActorConfig:
     to_lateral_m: float = 5.0
     length_m: float = 4.5
     width_m: float = 1.8
+    stop_after_m: float | None = None
+    stop_s: float = 1e5
 
     def check(self) -> tuple[str, str] | None:
         if self.kind not in ACTOR_KINDS:
@@ -107,6 +111,12 @@ class ActorConfig:
             return "from_edge", "a pedestrian needs 'from_edge' and 'to_edge'"
         if self.kind == "slow_vehicle" and self.speed_mps <= 0:
             return "speed_mps", "a slow_vehicle needs speed_mps > 0"
+        if self.stop_after_m is not None and (
+            self.kind != "slow_vehicle" or not self.stop_after_m > 0
+        ):
+            return "stop_after_m", "expected a distance > 0, on a slow_vehicle only"
+        if not self.stop_s > 0:
+            return "stop_s", "expected a duration > 0"
         return None
 
 

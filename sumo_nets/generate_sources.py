@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import random
 from itertools import pairwise
 from pathlib import Path
 
@@ -203,14 +204,69 @@ def straight_road() -> dict[str, str]:
     shape = pen.straight(1000.0)
     nodes.append(node_xml("r1", pen.xy))
     edges = two_way_xml("road", "r0", "r1", 1, URBAN_MPS, shape, None, URBAN_MPS)
-    flows = [flow_xml("oncoming", "-road", "-road", 180)]
+    flows = [flow_xml("oncoming", "-road", "-road", 180), flow_xml("with", "road", "road", 90)]
     return write_net_sources(
         "straight_road", nodes, edges, ["--opposites.guess"], {"": [CAR_VTYPE, *flows]}
     )
 
 
+TOWN_JUNCTIONS = ("traffic_light", "traffic_light", "priority_stop", "allway_stop", "priority")
+
+
+def procedural_town(name: str, seed: int, cols: int, rows: int) -> dict[str, str]:
+    """A seeded town for training data: a grid of cols x rows junctions whose positions are
+    jittered (so streets meet at odd angles and blocks differ in length), each junction a
+    random kind (signal, stop sign for the minor road, all-way stop, priority), streets of 1
+    or 2 lanes each way at 30-50 km/h, and border nodes on every side."""
+    rng = random.Random(seed)
+    block = [rng.uniform(120.0, 200.0) for _ in range(max(cols, rows) + 1)]
+    xs = [100.0 + sum(block[:i]) for i in range(cols)]
+    ys = [100.0 + sum(block[::-1][:j]) for j in range(rows)]
+    pos = {
+        f"J{c}{r}": (xs[c] + rng.uniform(-25, 25), ys[r] + rng.uniform(-25, 25))
+        for c in range(cols)
+        for r in range(rows)
+    }
+    nodes = [node_xml(n, xy, rng.choice(TOWN_JUNCTIONS)) for n, xy in pos.items()]
+    lines = [[f"W{r}", *(f"J{c}{r}" for c in range(cols)), f"E{r}"] for r in range(rows)]
+    lines += [[f"S{c}", *(f"J{c}{r}" for r in range(rows)), f"N{c}"] for c in range(cols)]
+    for r in range(rows):
+        nodes.append(node_xml(f"W{r}", (pos[f"J0{r}"][0] - 120.0, pos[f"J0{r}"][1])))
+        nodes.append(
+            node_xml(f"E{r}", (pos[f"J{cols - 1}{r}"][0] + 120.0, pos[f"J{cols - 1}{r}"][1]))
+        )
+    for c in range(cols):
+        nodes.append(node_xml(f"S{c}", (pos[f"J{c}0"][0], pos[f"J{c}0"][1] - 120.0)))
+        nodes.append(
+            node_xml(f"N{c}", (pos[f"J{c}{rows - 1}"][0], pos[f"J{c}{rows - 1}"][1] + 120.0))
+        )
+    edges = []
+    for line in lines:
+        lanes = rng.choice([1, 1, 2])
+        speed = rng.choice([8.33, 11.11, 13.89])
+        priority = rng.choice([1, 2, 3])
+        for a, b in pairwise(line):
+            for u, v in ((a, b), (b, a)):
+                edges.append(edge_xml(f"{u}_{v}", u, v, lanes, speed, priority=priority))
+    args = ["--tls.green.time 25", "--tls.allred.time 2", "--junctions.corner-detail 5"]
+    return write_net_sources(name, nodes, edges, args, {})
+
+
+def town_a() -> dict[str, str]:
+    return procedural_town("town_a", 11, 4, 3)
+
+
+def town_b() -> dict[str, str]:
+    return procedural_town("town_b", 12, 3, 4)
+
+
+def town_c() -> dict[str, str]:
+    """Kept for validation: no training episode is drawn on it."""
+    return procedural_town("town_c", 13, 4, 4)
+
+
 NETWORKS = (grid_signalized, two_way_stop_straight, two_way_stop_curved, curves,
-            signalized_intersection, straight_road)  # fmt: skip
+            signalized_intersection, straight_road, town_a, town_b, town_c)  # fmt: skip
 
 
 def generate_all(out_dir: Path) -> list[Path]:

@@ -10,7 +10,9 @@ import torch
 from agent.config import LossConfig, TrainPreset
 from agent.losses import (
     Targets,
+    box_probabilities,
     draw_imitation_keep,
+    ego_box_area_px,
     loss_B,
     loss_collision,
     loss_geom,
@@ -77,28 +79,56 @@ def test_loss_theta_wraps_and_l1_terms() -> None:
     assert torch.allclose(loss_p_subpixel(subpixel, waypoints, S), torch.full((B,), N * 0.25))
 
 
-def test_onroad_zero_inside_road_and_area_over_wh_outside() -> None:
-    logits = _box_logits(slice(2, 4), slice(1, 4))  # 2 x 3 = 6 cells
+def _box_prob(rows: slice, cols: slice) -> torch.Tensor:
+    """(B, N, side, side) ego box probabilities at the input resolution: 1 in the block."""
+    prob = torch.zeros(B, N, S * H, S * H)
+    prob[:, :, rows, cols] = 1.0
+    return prob
+
+
+BOX_PX = 8 * 12  # the block below
+BOX = (slice(8, 16), slice(4, 16))
+VIEW_PX = (S * H) ** 2
+
+
+def test_box_probabilities_upsample_to_the_input_side() -> None:
+    logits = _box_logits(slice(0, H), slice(0, H // 2))  # left half of the heatmap on
+    prob = box_probabilities(logits, S * H)
+    assert prob.shape == (B, N, S * H, S * H)
+    assert torch.all(prob[..., : S * H // 2 - S] > 0.999)
+    assert torch.all(prob[..., S * H // 2 + S :] < 1e-3)
+    area = ego_box_area_px(_box_prob(*BOX))
+    assert torch.all(area == BOX_PX)
+
+
+def test_onroad_zero_inside_road_and_box_fraction_outside() -> None:
+    prob = _box_prob(*BOX)
     road = torch.zeros(B, S * H, S * H)
-    road[:, 4:20, 0:20] = 1  # covers cells rows 1..4, cols 0..4
-    assert torch.allclose(loss_onroad(logits, road, S), torch.zeros(B))
+    road[:, 4:20, 0:20] = 1  # holds the whole box
+    area = torch.full((B,), float(BOX_PX))
+    assert torch.allclose(loss_onroad(prob, road, area), torch.zeros(B))
     off_road = torch.zeros(B, S * H, S * H)
-    assert torch.allclose(loss_onroad(logits, off_road, S), torch.full((B,), N * 6 / (H * H)))
+    # Per box area, a box wholly off the road costs 1 per step; the paper's 1/WH its share.
+    assert torch.allclose(loss_onroad(prob, off_road, area), torch.full((B,), float(N)))
+    assert torch.allclose(loss_onroad(prob, off_road, None), torch.full((B,), N * BOX_PX / VIEW_PX))
 
 
 def test_geom_penalizes_only_the_box_outside_the_target_curve() -> None:
-    logits = _box_logits(slice(2, 4), slice(1, 4))
+    prob = _box_prob(*BOX)
     geom = torch.zeros(B, S * H, S * H)
-    geom[:, :, 4:12] = 1  # cells cols 1..2: one box column (2 cells) sticks out
-    assert torch.allclose(loss_geom(logits, geom, S), torch.full((B,), N * 2 / (H * H)))
+    geom[:, :, 4:12] = 1  # box columns 12..15 (8 x 4 px) stick out
+    area = torch.full((B,), float(BOX_PX))
+    assert torch.allclose(loss_geom(prob, geom, area), torch.full((B,), N * 32 / BOX_PX))
+    assert torch.allclose(loss_geom(prob, geom, None), torch.full((B,), N * 32 / VIEW_PX))
 
 
-def test_collision_counts_area_fractions_of_other_objects() -> None:
-    logits = _box_logits(slice(2, 3), slice(2, 3))  # one cell: rows 8..11, cols 8..11 px
+def test_collision_counts_the_overlapped_share_of_the_box() -> None:
+    prob = _box_prob(*BOX)
     objects = torch.zeros(B, N, S * H, S * H)
-    objects[..., 8:12, 8:10] = 1  # half of that cell
+    objects[..., 8:16, 4:10] = 1  # half of the box
     objects[..., 28:32, 28:32] = 1  # far away: no overlap
-    assert torch.allclose(loss_collision(logits, objects, S), torch.full((B,), N * 0.5 / (H * H)))
+    area = torch.full((B,), float(BOX_PX))
+    assert torch.allclose(loss_collision(prob, objects, area), torch.full((B,), N * 0.5))
 
 
 def test_imitation_dropout_rate_matches_p() -> None:
@@ -154,10 +184,11 @@ def test_total_loss_combines_groups_with_weights() -> None:
     total_dropped, log_dropped = total_loss(output, targets, all_dropped)
     assert total_dropped.item() == pytest.approx(env, rel=1e-5)
     assert log_dropped["imitation_keep_fraction"] == 0.0
-    # Perturbed examples weigh 1/10: the batch mean is divided by B, not by the weight sum.
+    # Perturbed examples weigh 1/10 in their imitation terms only: the environment losses are
+    # what they are for. The batch mean is divided by B, not by the weight sum.
     output, targets = _random_case(torch.full((B,), 0.1))
     total_perturbed, _ = total_loss(output, targets, TrainPreset.M2.loss_config)
-    assert total_perturbed.item() == pytest.approx(0.1 * (imit + env), rel=1e-5)
+    assert total_perturbed.item() == pytest.approx(0.1 * imit + env, rel=1e-5)
 
 
 def test_total_loss_needs_auxiliary_heads_when_env_weighted() -> None:

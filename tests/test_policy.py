@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -249,11 +250,14 @@ def test_waypoints_that_creep_up_to_a_stop_move_a_standing_ego_there():
     s = u * u * (3.0 - 2.0 * u)  # smooth start and stop, 1 m
     xy = np.stack([s, np.zeros(10)], axis=1)
     for v in (0.0, 0.2):
-        speeds = waypoint_speeds(np.zeros(2), xy, 0.2, ego_speed_mps=v)
+        speeds = waypoint_speeds(np.zeros(2), xy, 0.2, ego_speed_mps=v, creep=True)
         profile = np.concatenate([[0.0], speeds])
         travelled = np.sum(0.5 * (profile[1:] + profile[:-1]) * 0.2)
         assert abs(travelled - 1.0) < 0.05 and speeds.max() > 0.3  # above the tracker's stop
         assert np.all(speeds[t >= 1.2] == 0.0)
+        # Without the creep aid (the default) the profile only brakes from v: no move.
+        plain = waypoint_speeds(np.zeros(2), xy, 0.2, ego_speed_mps=v)
+        assert plain.max() <= v and np.all(np.diff(plain) <= 0.0)
     # A moving ego is braking, never creeping: from 10 m/s for a stop 12.5 m ahead (the model
     # brakes harder than the uniform 4 m/s^2 that reaches it), speeds only fall.
     fast = np.stack([12.5 * s, np.zeros(10)], axis=1)
@@ -339,6 +343,28 @@ def test_past_motion_draws_the_trail_only_when_asked(weights, road):
             policy.act(obs)
         return int(np.count_nonzero(frames[-1][-1]))  # the past-poses channel
 
-    with_past, without = trail_pixels(past_motion=True), trail_pixels()
+    with_past, without = trail_pixels(past_motion=True), trail_pixels(past_motion=False)
     assert 0 < without < with_past  # four poses 1.6 m apart against the current one
-    assert trail_pixels(past_motion=False) == without  # the default: the current pose only
+    assert trail_pixels() == with_past  # the default: the paper's input, the past drawn
+
+
+def test_weights_sidecar_sets_the_options_they_are_driven_with(weights, road, tmp_path):
+    """The sidecar's `policy` table is the policy's default; agent_options still override it."""
+    import json
+    import shutil
+
+    copy = tmp_path / "w.pt"
+    shutil.copy(weights, copy)
+    meta = json.loads(Path(weights).with_suffix(".json").read_text())
+    meta["policy"] = {"past_motion": False, "creep": True}
+    copy.with_suffix(".json").write_text(json.dumps(meta))
+    policy = ChauffeurNetPolicy.from_weights(copy)
+    policy.reset(_context(road, threads=1))
+    assert not policy.options.past_motion and policy.options.creep
+    assert not policy.options.stop_sign_state
+    policy.reset(_context(road, threads=1, past_motion=True))
+    assert policy.options.past_motion and policy.options.creep
+    meta["policy"] = {"no_such_option": 1}
+    copy.with_suffix(".json").write_text(json.dumps(meta))
+    with pytest.raises(ValueError, match="no_such_option"):
+        ChauffeurNetPolicy.from_weights(copy)

@@ -204,10 +204,28 @@ def test_vehicle_ablation_removes_only_vehicles(signal_map) -> None:
         r.render(h, ablation=("lights",))
 
 
+def test_stop_signs_are_map_elements_unless_their_state_is_asked_for() -> None:
+    """By default a stop sign is its stop line in the markings plane, nothing in the lights
+    frames (the paper's inputs); the stop_sign_state aid adds the sign's state there."""
+    rm = RoadMap.load(STOP_NET)
+    route = resolve_route(rm, edges=["-main2", "-main1", "-main0"])
+    h = History(RasterConfig())
+    h.push(snapshot(0, Actors.empty(), {}), ego_at(227.2, 151.6, np.pi))  # 20 m before the line
+    plain, aided = (
+        Rasterizer(rm, route).render(h),
+        Rasterizer(rm, route, stop_sign_state=True).render(h),
+    )
+    assert (plain[2, 216:225, 190:211] == cfg.MARK_STOP_SIGN).sum() > 20
+    assert not plain[IX.lights].any()  # this net has no signals
+    assert (aided[IX.lights] == cfg.LIGHT_LEVELS["s"]).sum() > 100
+    others = [k for k in range(len(plain)) if not IX.lights.start <= k < IX.lights.stop]
+    assert np.array_equal(plain[others], aided[others])
+
+
 def test_stop_sign_ablation_removes_stop_lines() -> None:
     rm = RoadMap.load(STOP_NET)
     route = resolve_route(rm, edges=["-main2", "-main1", "-main0"])
-    r = Rasterizer(rm, route)
+    r = Rasterizer(rm, route, stop_sign_state=True)
     h = History(r.config)
     h.push(snapshot(0, Actors.empty(), {}), ego_at(227.2, 151.6, np.pi))  # 20 m before the line
     full, abl = r.render(h), r.render(h, ablation=("stop_signs",))
@@ -229,7 +247,7 @@ def test_stop_sign_drawn_to_serve_until_the_stop_is_made() -> None:
     standing farther back does not serve it."""
     rm = RoadMap.load(STOP_NET)
     route = resolve_route(rm, edges=["-main2", "-main1", "-main0"])
-    r = Rasterizer(rm, route)
+    r = Rasterizer(rm, route, stop_sign_state=True)
     (line_s, link), *_ = [(s, lk) for s, lk in route.links if lk.is_stop_sign]
     half = 0.5 * r.ego_length_m
     to_serve, served_level = cfg.LIGHT_LEVELS["s"], cfg.LIGHT_LEVELS["g"]

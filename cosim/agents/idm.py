@@ -1,9 +1,11 @@
 """The rule-based reference driver.
 
-Follows the route's lane centreline; the Intelligent Driver Model sets its speed against the
-nearest constraint ahead: a leader in its path, a pedestrian on its path, a red light (or an
-amber it can stop for comfortably), or a stop sign it has not yet served (full stop, then go
-when the junction is clear).
+Follows the route's lane centreline, moving over to pass a standing obstacle where the space
+beside it is free (cosim.agents.nudge); the Intelligent Driver Model sets its speed against the
+nearest constraint ahead: a leader in the band it sweeps (a slow or stopping car, an obstacle
+it cannot pass), a pedestrian on its path, a red light (or an amber it can stop for
+comfortably), or a stop sign it has not yet served (full stop, then go when the junction is
+clear). It decides from the perceived actors and the map only.
 """
 
 from __future__ import annotations
@@ -11,16 +13,19 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import shapely
 from shapely.geometry import LineString, Point, Polygon
 
+from cosim.agents.nudge import Footprint, LateralPlan, NudgePlanner, footprints
 from cosim.agents.path import N_WAYPOINTS, trajectory_along_route
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.route import EgoRoute
-from cosim.world import ActorKind
+from cosim.world import ActorKind, Actors
 
 PROFILE_STEP_M = 1.0
 CURVATURE_WINDOW_M = 4.0
-CROSSWALK_MARGIN_M = 2.0  # a pedestrian this close to a crosswalk is about to use it
+CROSSWALK_MARGIN_M = 2.0  # a walking pedestrian this close to a crosswalk is about to use it
+WALKING_MPS = 0.3  # slower, a pedestrian beside a crosswalk is waiting, not crossing
 STOP_LETTERS = frozenset("ru")  # red, red+amber
 YIELD_STOP_LETTERS = frozenset(
     "sO"
@@ -37,11 +42,13 @@ class IdmParams:
     max_lateral_accel_mps2: float = 2.0
     curve_decel_mps2: float = 1.5  # how gently it slows into a curve
     look_ahead_m: float = 70.0
-    path_half_width_m: float = 1.6  # an actor whose centre is this close to the path blocks it
+    path_half_width_m: float = 1.6  # a pedestrian whose centre is this close to the path blocks it
+    band_margin_m: float = 0.4  # a vehicle this close to the band the ego sweeps blocks it
     stop_line_margin_m: float = 0.5  # stop with the front bumper this far before the line
     line_min_gap_m: float = 0.3  # IDM standstill gap to a stop line (min_gap_m is for cars)
     stop_sign_wait_s: float = 1.0
     junction_clear_radius_m: float = 12.0
+    junction_gap_s: float = 4.0  # a car that reaches the junction sooner is waited for
 
 
 def speed_profile(route: EgoRoute, params: IdmParams) -> tuple[np.ndarray, np.ndarray]:
@@ -60,8 +67,11 @@ def speed_profile(route: EgoRoute, params: IdmParams) -> tuple[np.ndarray, np.nd
     return s, np.maximum(v, 1.0)
 
 
-def crosswalks_on_route(context: ScenarioContext) -> list[tuple[float, float, Polygon]]:
-    """(s where the route enters, s where it leaves, the crosswalk area grown by a margin)."""
+def crosswalks_on_route(
+    context: ScenarioContext,
+) -> list[tuple[float, float, Polygon, Polygon]]:
+    """(s where the route enters, s where it leaves, the crosswalk area, that area grown by a
+    margin)."""
     route = context.route
     path = LineString(route.centerline_m)
     out = []
@@ -70,7 +80,9 @@ def crosswalks_on_route(context: ScenarioContext) -> list[tuple[float, float, Po
         if crossing.is_empty:
             continue
         s = [path.project(Point(c)) for c in _coords(crossing)]
-        out.append((min(s), max(s), crosswalk.polygon.buffer(CROSSWALK_MARGIN_M)))
+        out.append(
+            (min(s), max(s), crosswalk.polygon, crosswalk.polygon.buffer(CROSSWALK_MARGIN_M))
+        )
     return sorted(out, key=lambda c: c[0])
 
 
@@ -86,14 +98,20 @@ class IdmAgent:
     def __init__(self, params: IdmParams | None = None) -> None:
         self.params = params or IdmParams()
         self._context: ScenarioContext | None = None
-        self._crosswalks: list[tuple[float, float, Polygon]] = []
+        self._crosswalks: list[tuple[float, float, Polygon, Polygon]] = []
         self._s_hint: float | None = None
         self._stop_served: set[int] = set()  # indices into route.links already stopped for
         self._stopped_since_s: float | None = None
         self._time_s = 0.0
+        self._nudge: NudgePlanner | None = None
 
     def reset(self, context: ScenarioContext) -> None:
         self._context = context
+        self._ego_length_m = float(context.options.get("ego_length_m", 4.5))
+        self._ego_width_m = float(context.options.get("ego_width_m", 1.8))
+        self._nudge = NudgePlanner(
+            context.roadmap, context.route, self._ego_length_m, self._ego_width_m
+        )
         self._crosswalks = crosswalks_on_route(context)
         self._profile_s_m, self._profile_mps = speed_profile(context.route, self.params)
         self._s_hint = None
@@ -106,33 +124,56 @@ class IdmAgent:
         """The route's speed profile: limits lowered for curvature, braking into curves."""
         return float(np.interp(s_m, self._profile_s_m, self._profile_mps))
 
-    def _leader_gap(self, obs: Observation, s_front_m: float) -> tuple[float, float]:
-        """(gap to the nearest actor in the path ahead, its speed along the path)."""
+    def _leader_gap(
+        self,
+        obs: Observation,
+        near: np.ndarray,
+        prints: list[Footprint],
+        s_front_m: float,
+        plan: LateralPlan | None,
+    ) -> tuple[float, float]:
+        """(gap to the nearest actor in the band the ego sweeps ahead, its speed along the
+        path). near (M,) indexes the actors whose footprints prints holds."""
         route = self._context.route
         actors = obs.snapshot.actors
         best = (np.inf, 0.0)
-        if len(actors) == 0:
-            return best
-        near = np.linalg.norm(actors.xy_m - obs.ego.xy_m, axis=1) < self.params.look_ahead_m + 10
-        for i in np.flatnonzero(near):
-            s_a, lat_a, path_heading = route.project(actors.xy_m[i], s_hint=s_front_m)
-            half = actors.width_m[i] / 2 if actors.kind[i] != ActorKind.PEDESTRIAN else 0.5
-            if abs(lat_a) > self.params.path_half_width_m + half:
-                continue
-            rear_of_actor = s_a - actors.length_m[i] / 2
-            gap = rear_of_actor - s_front_m
+        half_band = 0.5 * self._ego_width_m + self.params.band_margin_m
+        for i, fp in zip(near, prints, strict=True):
+            if actors.kind[i] == ActorKind.PEDESTRIAN:
+                _, lat_a, _ = route.project(actors.xy_m[i], s_hint=s_front_m)
+                if abs(lat_a) > self.params.path_half_width_m + 0.5:
+                    continue
+            else:
+                offsets = plan.offset_at([fp.s_min_m, fp.s_max_m]) if plan else np.zeros(2)
+                if (
+                    fp.lat_max_m < offsets.min() - half_band
+                    or fp.lat_min_m > offsets.max() + half_band
+                ):
+                    continue
+            gap = fp.s_min_m - s_front_m
             if -actors.length_m[i] < gap < best[0]:
+                path_heading = route.heading_at(float(np.clip(fp.s_min_m, 0.0, route.length_m)))
                 along = actors.speed_mps[i] * np.cos(actors.heading_rad[i] - path_heading)
                 best = (max(gap, 0.0), max(along, 0.0))
         return best
 
     def _junction_clear(self, obs: Observation, junction_xy_m: np.ndarray) -> bool:
+        """No one moving in the junction, and no one who would reach it within
+        junction_gap_s (heading for it): the gap a car standing at a stop sign accepts."""
         actors = obs.snapshot.actors
         if len(actors) == 0:
             return True
-        d = np.linalg.norm(actors.xy_m - junction_xy_m, axis=1)
-        moving_near = (d < self.params.junction_clear_radius_m) & (actors.speed_mps > 0.3)
-        return not bool(np.any(moving_near))
+        p = self.params
+        to_junction = junction_xy_m - actors.xy_m  # (N, 2)
+        d = np.linalg.norm(to_junction, axis=1)
+        moving = actors.speed_mps > 0.3
+        if np.any((d < p.junction_clear_radius_m) & moving):
+            return False
+        heading = np.stack([np.cos(actors.heading_rad), np.sin(actors.heading_rad)], axis=1)
+        closing_mps = actors.speed_mps * np.sum(heading * to_junction, axis=1) / np.maximum(d, 1e-6)
+        arrives_s = (d - p.junction_clear_radius_m) / np.maximum(closing_mps, 1e-6)
+        coming = moving & (closing_mps > 1.0) & (arrives_s < p.junction_gap_s)
+        return not bool(np.any(coming & (actors.kind != ActorKind.PEDESTRIAN)))
 
     def _stop_line_gap(self, obs: Observation, s_front_m: float) -> float:
         """Gap to the first stop line the ego must stop at (inf if none)."""
@@ -166,15 +207,22 @@ class IdmAgent:
         return np.inf
 
     def _crosswalk_gap(self, obs: Observation, s_front_m: float) -> float:
-        """Gap to the first crosswalk ahead with a pedestrian on it (inf if none)."""
+        """Gap to the first crosswalk ahead with a pedestrian on it, or walking beside it
+        (inf if none); one standing beside it waits for its own signal."""
         actors = obs.snapshot.actors
-        walkers = actors.xy_m[actors.kind == ActorKind.PEDESTRIAN] if len(actors) else None
-        if walkers is None or len(walkers) == 0:
+        if not len(actors):
             return np.inf
-        for s_enter, s_leave, area in self._crosswalks:
+        is_walker = actors.kind == ActorKind.PEDESTRIAN
+        walkers = actors.xy_m[is_walker]
+        walking = actors.speed_mps[is_walker] >= WALKING_MPS
+        if len(walkers) == 0:
+            return np.inf
+        for s_enter, s_leave, area, near_area in self._crosswalks:
             if s_leave < s_front_m or s_enter - s_front_m > self.params.look_ahead_m:
                 continue
-            if any(area.contains(Point(float(x), float(y))) for x, y in walkers):
+            on = shapely.contains_xy(area, walkers[:, 0], walkers[:, 1])
+            near = shapely.contains_xy(near_area, walkers[:, 0], walkers[:, 1]) & walking
+            if np.any(on | near):
                 stop_at = s_enter - CROSSWALK_MARGIN_M - self.params.stop_line_margin_m
                 return max(stop_at - s_front_m, 0.0)
         return np.inf
@@ -198,14 +246,25 @@ class IdmAgent:
         route = self._context.route
         s, lateral, _ = route.project(ego.xy_m, s_hint=self._s_hint)
         self._s_hint = s
-        s_front = s + float(self._context.options.get("ego_length_m", 4.5)) / 2
+        s_front = s + self._ego_length_m / 2
         if ego.speed_mps < 0.1:
             if self._stopped_since_s is None:
                 self._stopped_since_s = self._time_s
         else:
             self._stopped_since_s = None
 
-        lead_gap, lead_v = self._leader_gap(observation, s_front)
+        actors = observation.snapshot.actors
+        distance = np.linalg.norm(actors.xy_m - ego.xy_m, axis=1) if len(actors) else np.zeros(0)
+        near = np.flatnonzero(distance < self.params.look_ahead_m + 10.0)
+        near_actors = actors.select(np.isin(np.arange(len(actors)), near))
+        prints = footprints(near_actors, route, s)
+
+        def corridor_actors() -> tuple[Actors, list[Footprint]]:
+            wide = actors.select(distance < self._nudge.params.corridor_range_m)
+            return wide, footprints(wide, route, s)
+
+        plan = self._nudge.update(near_actors, s, float(ego.speed_mps), prints, corridor_actors)
+        lead_gap, lead_v = self._leader_gap(observation, near, prints, s_front, plan)
         line_gap = min(
             self._stop_line_gap(observation, s_front), self._crosswalk_gap(observation, s_front)
         )
@@ -227,4 +286,4 @@ class IdmAgent:
             speeds[k] = v
         if np.isfinite(line_gap) and line_gap <= 0.3 and lead_gap > line_gap:
             speeds[:] = 0.0  # hold at the line
-        return trajectory_along_route(route, s, lateral, speeds)
+        return trajectory_along_route(route, s, lateral, speeds, lateral_plan=plan)

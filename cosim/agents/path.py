@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from cosim.agents.nudge import LateralPlan
 from cosim.policy import TICK_S, Trajectory
 from cosim.route import EgoRoute
 
@@ -17,20 +18,27 @@ def trajectory_along_route(
     lateral_now_m: float,
     speeds_mps: np.ndarray,
     dt_s: float = TICK_S,
+    lateral_plan: LateralPlan | None = None,
 ) -> Trajectory:
-    """Waypoints at the given future speeds (K,), along the route, converging to its centre."""
+    """Waypoints at the given future speeds (K,), along the route, converging to its centre
+    (or to the plan's offset from it, headings following the plan's slope)."""
     k = np.arange(1, len(speeds_mps) + 1)
     # Trapezoidal distance between waypoints from the speed profile.
     v = np.concatenate([[speeds_mps[0]], speeds_mps])
     s = s_now_m + np.cumsum(0.5 * (v[:-1] + v[1:]) * dt_s)
     s = np.minimum(s, route.length_m)
-    lateral = lateral_now_m * np.exp(-k * dt_s / LATERAL_RECOVERY_S)
+    target, slope = np.zeros(len(s)), np.zeros(len(s))
+    error_now = lateral_now_m
+    if lateral_plan is not None:
+        target, slope = lateral_plan.offset_at(s), lateral_plan.slope_at(s)
+        error_now -= float(lateral_plan.offset_at(s_now_m))
+    lateral = target + error_now * np.exp(-k * dt_s / LATERAL_RECOVERY_S)
     xy = np.array([route.point_at(si) for si in s])
     heading = np.array([route.heading_at(si) for si in s])
     left = np.stack([-np.sin(heading), np.cos(heading)], axis=1)
     return Trajectory(
         xy_m=xy + lateral[:, None] * left,
-        heading_rad=heading,
+        heading_rad=heading + np.arctan(slope),
         speed_mps=np.asarray(speeds_mps, dtype=float),
         dt_s=dt_s,
     )

@@ -45,8 +45,12 @@ class Rasterizer:
         config: RasterConfig | None = None,
         ego_length_m: float = 4.5,
         ego_width_m: float = 1.8,
+        stop_sign_state: bool = False,
     ) -> None:
         self.roadmap = roadmap
+        # Draw route stop signs as to be served / served (an aid, cosim.raster.stop_signs);
+        # False draws them as the map has them, stop lines only.
+        self.stop_sign_state = stop_sign_state
         self.route = route
         self.config = config or RasterConfig()
         self.ego_length_m = ego_length_m
@@ -153,7 +157,7 @@ class Rasterizer:
         lights = LightsPainter(self._lights_selection(ego.xy_m), m, c)
         for k, scene in enumerate(scenes):
             lights.draw(frame[ix.lights.start + k], scene.lights)
-        if self.stop_signs.links and "stop_signs" not in ablation:
+        if self.stop_sign_state and self.stop_signs.links and "stop_signs" not in ablation:
             since = self.stop_signs.served_since_s(history, self.ego_length_m)
             light_planes = [frame[ix.lights.start + k] for k in range(len(scenes))]
             times = [history.time_s + dt for dt in c.scene_offsets_s()]

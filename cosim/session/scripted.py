@@ -100,6 +100,15 @@ class ScriptedActors:
         libsumo.vehicle.setMaxSpeed(actor_id, max(speed_mps, 0.01))
         libsumo.vehicle.setSpeed(actor_id, speed_mps)
 
+    def add_stop(
+        self, actor_id: str, edge: str, lane_index: int, pos_m: float, duration_s: float
+    ) -> None:
+        """The vehicle brakes (at its vType's decel) to a stop on its lane at pos_m of edge,
+        stands for duration_s, then goes on."""
+        libsumo.vehicle.setStop(
+            actor_id, edge, pos=pos_m, laneIndex=lane_index, duration=duration_s
+        )
+
     def add_pedestrian(
         self,
         actor_id: str,
