@@ -210,22 +210,34 @@ def _straight_examples(steps_px: list[float]) -> tuple[torch.Tensor, Targets]:
     return torch.tensor(np.array(frames)), targets
 
 
-def test_tiny_model_overfits_straight_ahead_examples() -> None:
+def _fit_tiny(preset: TrainPreset, steps: int = 200) -> tuple[ChauffeurNet, list[dict]]:
     torch.manual_seed(0)
     frames, targets = _straight_examples([1.75, 3.25])
     objects_now = frames[:, 15] > 0
     model = ChauffeurNet(TINY)
     optimizer = torch.optim.Adam(model.parameters(), lr=5e-3)
     generator = torch.Generator().manual_seed(0)
-    losses = []
-    for _ in range(200):
+    logs = []
+    for _ in range(steps):
         out = model(frames, objects_now=objects_now, teacher_waypoints_px=targets.waypoints_px)
-        loss, _ = total_loss(out, targets, TrainPreset.M2.loss_config, generator)
+        loss, log = total_loss(out, targets, preset.loss_config, generator)
         optimizer.zero_grad()
         loss.backward()
         optimizer.step()
-        losses.append(loss.item())
-    assert np.mean(losses[-5:]) < np.mean(losses[:5]) / 5
+        logs.append(log)
+    return model, logs
+
+
+def test_tiny_model_overfits_straight_ahead_examples() -> None:
+    """Imitation alone (M0) fits the waypoints to within 2 px, free running; with the
+    environment losses (M2, per box area) the box heatmaps leave the non-road and
+    off-geometry area within the same steps and the whole loss falls fivefold."""
+    frames, targets = _straight_examples([1.75, 3.25])
+    model, logs = _fit_tiny(TrainPreset.M0)
+    assert np.mean([g["total"] for g in logs[-5:]]) < np.mean([g["total"] for g in logs[:5]]) / 5
     out = model.infer(frames)  # free running: arg-max memory, eval-mode BatchNorm
     error_px = (out.waypoints_px - targets.waypoints_px).norm(dim=-1)  # (B, N)
     assert error_px.max() < 2.0, error_px
+    _, logs = _fit_tiny(TrainPreset.M2)
+    assert np.mean([g["total"] for g in logs[-5:]]) < np.mean([g["total"] for g in logs[:5]]) / 5
+    assert logs[-1]["environment"] < 0.01 * logs[0]["environment"]

@@ -33,6 +33,9 @@ NETWORKS = [
     "grid_signalized",
     "signalized_intersection",
     "straight_road",
+    "town_a",
+    "town_b",
+    "town_c",
     "two_way_stop_curved",
     "two_way_stop_straight",
 ]

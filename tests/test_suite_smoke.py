@@ -21,7 +21,7 @@ IDM_EXPECTED = {
     "red_light_north__depart_speed_mps-8.0": {"passes"},
     "lane_follow_straight__depart_pos_m-150.0__depart_speed_mps-12.0": {"passes", "timeout"},
     "lane_follow_curved__depart_pos_m-20.0__depart_speed_mps-7.0": {"passes", "timeout"},
-    "nudge_parked_car_straight__pos_m-100.0__depart_speed_mps-8.0": {"stuck"},  # idm never nudges
+    "nudge_parked_car_straight__pos_m-100.0__depart_speed_mps-8.0": {"passes"},  # it nudges
     "recover_perturbation__heading_offset_rad-0.12__lateral_offset_m-1.2": {"recovers"},
     "slow_car__speed_mps-3.0__depart_speed_mps-13.5": {"slows_down"},
     "ablation_stop_sign_present__depart_pos_m-60.0__depart_speed_mps-8.0": {"passes"},

@@ -34,6 +34,7 @@ from agent.dataset import (
 )
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
 from cosim.cli import main
+from cosim.episode_io import load_episode
 from cosim.raster.config import LIGHT_LEVELS, MARK_STOP_SIGN, ChannelIndex
 from cosim.raster.rasterizer import history_from_log, rasterizer_for_log
 
@@ -49,6 +50,7 @@ def _datagen_args(out):
         nets="two_way_stop_straight,curves",
         holdout_nets="",
         workers=1,
+        expert="sumo",  # SUMO's own driver: these tests read its stops at signs and lights
     )
 
 
@@ -264,11 +266,11 @@ duration_s = 16.0
 
 
 def test_training_frames_show_a_stop_sign_served_once_the_expert_stopped(tmp_path):
-    # The bridge draws a stop sign as to be served until the judge's stop rule holds
-    # (cosim.stop_rule); examples rendered from a logged expert show it served from the very
-    # tick it stops.
+    # With the stop_sign_state aid the bridge draws a stop sign as to be served until the
+    # judge's stop rule holds (cosim.stop_rule); examples rendered from a logged expert show it
+    # served from the very tick it stops. Without it (the default) the line stays drawn.
     log = run_one(STOP_SIGN_AHEAD, "expert", tmp_path).log
-    rasterizer = rasterizer_for_log(log, RASTER)
+    rasterizer = rasterizer_for_log(log, RASTER, stop_sign_state=True)
     (line_s, link), *_ = [(s, lk) for s, lk in log.route.links if lk.is_stop_sign]
     front = route_front_s(log, np.arange(len(log.ticks)))
     speed = np.array([t.ego.speed_mps for t in log.ticks])
@@ -290,3 +292,50 @@ def test_training_frames_show_a_stop_sign_served_once_the_expert_stopped(tmp_pat
     to_serve, served = LIGHT_LEVELS["s"], LIGHT_LEVELS["g"]
     assert (drawn[now] == to_serve).sum() > 20 and not (drawn[now] == served).any()
     assert (cleared[now] == served).sum() > 20
+    plain = rasterizer_for_log(log, RASTER).render_from_log(log, stop)  # the paper's inputs
+    assert stop_sign_px_near(plain, view[1], link) >= 5 and not plain[now].any()
+
+
+def test_situations_are_drawn_on_the_route_ahead_and_away_from_junctions():
+    import random
+
+    from agent.situations import JUNCTION_KEEP_OUT_M, PARKED_LATERAL_M, draw_situations
+    from cosim.roadmap import RoadMap
+    from cosim.route import resolve_route
+
+    roadmap = RoadMap.load(net("town_a"))
+    route = resolve_route(roadmap, edges=["W0_J00", "J00_J10", "J10_J20", "J20_J30"])
+    kinds = set()
+    for seed in range(40):
+        for actor in draw_situations(roadmap, route, 10.0, random.Random(seed)):
+            kinds.add(actor.kind)
+            assert actor.edge in route.edges
+            length = roadmap.lanes[roadmap.edge_lanes[actor.edge][0]].length_m
+            if actor.kind == "parked":
+                assert PARKED_LATERAL_M[0] <= actor.lateral_m <= PARKED_LATERAL_M[1]
+                assert actor.pos_m <= length - JUNCTION_KEEP_OUT_M
+            if actor.kind == "slow_vehicle":
+                assert 2.0 <= actor.speed_mps <= 8.0
+    assert kinds == {"parked", "slow_vehicle", "crossing_pedestrian"}
+
+
+def test_idm_expert_episodes_pass_the_parked_cars_they_meet(tmp_path):
+    """datagen with the idm expert: the harness drives the ego with the planner; where the
+    logged ego got past a parked car, it left the lane centre to do so."""
+    args = _datagen_args(tmp_path)
+    args.expert, args.nets, args.episodes, args.duration_s = "idm", "straight_road", 6, 30.0
+    assert datagen_command(args) == 0
+    rows = read_index(tmp_path)
+    assert all(r["expert"] == "idm" and "faults" in r for r in rows)
+    passed = 0
+    for row in rows:
+        log = load_episode(tmp_path / row["file"])
+        first = log.ticks[0].actors
+        parked_s = [log.route.project(xy)[0] for xy in first.xy_m[first.parked]]
+        ego = [log.route.project(t.ego.xy_m) for t in log.ticks]
+        for s_car in parked_s:
+            if ego[-1][0] > s_car + 5.0:
+                beside = [abs(lat) for s, lat, _ in ego if abs(s - s_car) < 3.0]
+                assert max(beside) > 0.4
+                passed += 1
+    assert passed > 0

@@ -25,7 +25,8 @@ from cosim.world import ActorKind, Actors
 PROFILE_STEP_M = 1.0
 CURVATURE_WINDOW_M = 4.0
 CROSSWALK_MARGIN_M = 2.0  # a walking pedestrian this close to a crosswalk is about to use it
-WALKING_MPS = 0.3  # slower, a pedestrian beside a crosswalk is waiting, not crossing
+WALKING_MPS = 0.3  # slower, a pedestrian beside a crosswalk is standing there
+KERB_WAIT_S = 4.0  # a pedestrian who stands at the kerb this long is waiting, not crossing
 STOP_LETTERS = frozenset("ru")  # red, red+amber
 YIELD_STOP_LETTERS = frozenset(
     "sO"
@@ -99,6 +100,7 @@ class IdmAgent:
         self.params = params or IdmParams()
         self._context: ScenarioContext | None = None
         self._crosswalks: list[tuple[float, float, Polygon, Polygon]] = []
+        self._kerb_waited: set[int] = set()
         self._s_hint: float | None = None
         self._stop_served: set[int] = set()  # indices into route.links already stopped for
         self._stopped_since_s: float | None = None
@@ -113,6 +115,7 @@ class IdmAgent:
             context.roadmap, context.route, self._ego_length_m, self._ego_width_m
         )
         self._crosswalks = crosswalks_on_route(context)
+        self._kerb_waited: set[int] = set()  # crosswalks where standing pedestrians were waited for
         self._profile_s_m, self._profile_mps = speed_profile(context.route, self.params)
         self._s_hint = None
         self._stop_served = set()
@@ -207,22 +210,29 @@ class IdmAgent:
         return np.inf
 
     def _crosswalk_gap(self, obs: Observation, s_front_m: float) -> float:
-        """Gap to the first crosswalk ahead with a pedestrian on it, or walking beside it
-        (inf if none); one standing beside it waits for its own signal."""
+        """Gap to the first crosswalk ahead with a pedestrian on it, or beside it (inf if
+        none). Pedestrians who stand beside it while the ego stood KERB_WAIT_S for them wait
+        for something else (their own signal): from then on, at that crosswalk, the ego
+        yields only to those on it or walking."""
         actors = obs.snapshot.actors
-        if not len(actors):
-            return np.inf
-        is_walker = actors.kind == ActorKind.PEDESTRIAN
-        walkers = actors.xy_m[is_walker]
-        walking = actors.speed_mps[is_walker] >= WALKING_MPS
+        is_walker = actors.kind == ActorKind.PEDESTRIAN if len(actors) else np.zeros(0, bool)
+        walkers = actors.xy_m[is_walker] if len(actors) else np.zeros((0, 2))
         if len(walkers) == 0:
             return np.inf
-        for s_enter, s_leave, area, near_area in self._crosswalks:
+        walking = actors.speed_mps[is_walker] >= WALKING_MPS
+        waited = self._stopped_since_s is not None and (
+            self._time_s - self._stopped_since_s >= KERB_WAIT_S
+        )
+        for idx, (s_enter, s_leave, area, near_area) in enumerate(self._crosswalks):
             if s_leave < s_front_m or s_enter - s_front_m > self.params.look_ahead_m:
                 continue
             on = shapely.contains_xy(area, walkers[:, 0], walkers[:, 1])
-            near = shapely.contains_xy(near_area, walkers[:, 0], walkers[:, 1]) & walking
-            if np.any(on | near):
+            near = shapely.contains_xy(near_area, walkers[:, 0], walkers[:, 1])
+            if not np.any(on | near):
+                continue
+            if waited and not np.any(on | (near & walking)):
+                self._kerb_waited.add(idx)
+            if np.any(on | (near & walking)) or idx not in self._kerb_waited:
                 stop_at = s_enter - CROSSWALK_MARGIN_M - self.params.stop_line_margin_m
                 return max(stop_at - s_front_m, 0.0)
         return np.inf

@@ -226,5 +226,14 @@ def history_from_log(log: EpisodeLog, tick: int, config: RasterConfig) -> Histor
     return h
 
 
-def rasterizer_for_log(log: EpisodeLog, config: RasterConfig | None = None) -> Rasterizer:
-    return Rasterizer(log.roadmap, log.route, config, log.ego_dims.length_m, log.ego_dims.width_m)
+def rasterizer_for_log(
+    log: EpisodeLog, config: RasterConfig | None = None, stop_sign_state: bool = False
+) -> Rasterizer:
+    return Rasterizer(
+        log.roadmap,
+        log.route,
+        config,
+        log.ego_dims.length_m,
+        log.ego_dims.width_m,
+        stop_sign_state=stop_sign_state,
+    )
