@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import pickle
 from pathlib import Path
 from typing import Any
 
@@ -76,24 +77,72 @@ def save_checkpoint(
     sidecar(path).write_text(json.dumps(meta, indent=2) + "\n")
 
 
+class WeightsError(ValueError):
+    """Weights that cannot be used: the message names the file and what is wrong."""
+
+
 def load_meta(path: Path) -> dict[str, Any]:
     meta_path = sidecar(path)
     if not meta_path.is_file():
-        raise FileNotFoundError(f"{path}: no {meta_path.name} beside the weights")
-    meta = json.loads(meta_path.read_text())
-    if meta.get("format") != FORMAT:
-        raise ValueError(f"{meta_path}: not a ChauffeurNet weights description")
+        raise WeightsError(f"{path}: no {meta_path.name} beside the weights")
+    try:
+        meta = json.loads(meta_path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise WeightsError(f"{meta_path}: not readable JSON ({exc})") from exc
+    if not isinstance(meta, dict) or meta.get("format") != FORMAT:
+        raise WeightsError(f"{meta_path}: not a ChauffeurNet weights description")
+    for key in ("model", "raster"):
+        if not isinstance(meta.get(key), dict):
+            raise WeightsError(f"{meta_path}: '{key}' must be a table of settings")
     return meta
 
 
+def _unpickling_cause(exc: Exception) -> str:
+    """torch's message without its advice to load with weights_only=False: that would run
+    whatever code the file holds, and is never the fix here."""
+    kept = [
+        " ".join(p.split())
+        for p in str(exc).split("\n\n")
+        if p.strip() and "weights_only" not in p and "torch.load" not in p
+    ]
+    return "; ".join(kept) or type(exc).__name__
+
+
 def load_state(path: Path) -> dict[str, Any]:
-    return torch.load(path, map_location="cpu", weights_only=True)
+    """The state file, read as tensors and plain containers only (no pickled code runs)."""
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except pickle.UnpicklingError as exc:
+        raise WeightsError(
+            f"{path}: holds more than tensors and plain containers ({_unpickling_cause(exc)}); "
+            "refused: loading it could run code"
+        ) from exc
+    except (RuntimeError, OSError, EOFError, ValueError) as exc:  # truncated, not a torch file
+        cause = " ".join(str(exc).split())[:200]
+        raise WeightsError(f"{path}: not a readable torch weights file ({cause})") from exc
+    if not isinstance(state, dict) or not isinstance(state.get("model"), dict):
+        raise WeightsError(f"{path}: expected a table with the model's state under 'model'")
+    return state
 
 
 def load_model(path: Path) -> tuple[ChauffeurNet, RasterConfig, dict[str, Any]]:
-    """The model in eval mode, the raster config of its inputs, and the JSON description."""
+    """The model in eval mode, the raster config of its inputs, and the JSON description.
+
+    Every way the files can be wrong (missing sidecar, not tensors only, tensors whose names or
+    shapes do not fit the sidecar's model) is one WeightsError."""
     meta = load_meta(path)
-    model = ChauffeurNet(ModelConfig.from_dict(meta["model"]))
-    model.load_state_dict(load_state(path)["model"])
+    try:
+        model = ChauffeurNet(ModelConfig.from_dict(meta["model"]))
+        raster = raster_config_from_dict(meta["raster"])
+    except (TypeError, ValueError, KeyError) as exc:
+        raise WeightsError(f"{sidecar(path)}: bad model or raster settings ({exc})") from exc
+    try:
+        model.load_state_dict(load_state(path)["model"])
+    except RuntimeError as exc:  # missing or unexpected tensors, or shapes that differ
+        lines = [" ".join(ln.split()) for ln in str(exc).splitlines() if ln.strip()]
+        raise WeightsError(
+            f"{path}: the tensors do not fit the model {sidecar(path).name} describes "
+            f"({'; '.join(lines[1:3])[:300]})"
+        ) from exc
     model.eval()
-    return model, raster_config_from_dict(meta["raster"]), meta
+    return model, raster, meta

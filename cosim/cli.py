@@ -7,6 +7,8 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
+from cosim import cli_types
+
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="run a scenario suite in closed loop")
@@ -25,17 +27,19 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
         help="agent(s) overriding the file's (comma separated)",
     )
     p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
-    p.add_argument("--seed", type=int, default=None, help="override every variation's seed")
+    p.add_argument(
+        "--seed", type=cli_types.seed, default=None, help="override every variation's seed"
+    )
     p.add_argument(
         "--workers",
-        type=int,
+        type=cli_types.workers,
         default=None,
         metavar="N",
         help="worker processes, one SUMO each (default: CPU count; 0: in this process)",
     )
     p.add_argument(
         "--variation-timeout",
-        type=float,
+        type=cli_types.timeout_s,
         default=None,
         metavar="S",
         help="wall limit per variation (default: max(120, 4 x (warmup_s + duration_s)))",
@@ -53,6 +57,11 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--baseline", type=Path, default=None, help="compare with an older results.json")
     p.add_argument("--junit", type=Path, default=None, help="write JUnit XML here")
     p.add_argument("--no-report", action="store_true", help="skip the HTML report")
+    p.add_argument(
+        "--check",
+        action="store_true",
+        help="validate the file, agents, weights and outputs, then exit (0: valid; runs nothing)",
+    )
 
 
 def _add_bench(sub: argparse._SubParsersAction) -> None:

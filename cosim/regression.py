@@ -100,11 +100,71 @@ def load_checked(path: Path) -> dict[str, Any]:
     records = doc.get("results")
     if not isinstance(records, list):
         raise ConfigError(f"{path}: 'results' must be a list of records")
+    seen: set[Key] = set()
     for i, r in enumerate(records):
         missing = [k for k in ("name", "agent", "outcome") if not isinstance(r, dict) or k not in r]
         if missing:
             raise ConfigError(f"{path}: results[{i}] lacks {', '.join(missing)}")
+        problem = _record_problem(r)
+        if problem:
+            raise ConfigError(f"{path}: results[{i}].{problem}")
+        if (r["name"], r["agent"]) in seen:
+            raise ConfigError(f"{path}: results[{i}]: {r['name']} / {r['agent']} appears twice")
+        seen.add((r["name"], r["agent"]))
     return doc
+
+
+def _is_number(v: Any) -> bool:
+    return v is None or (isinstance(v, (int, float)) and not isinstance(v, bool))
+
+
+def _is_event(e: Any) -> bool:
+    xy = e.get("xy_m", []) if isinstance(e, dict) else None
+    return (
+        isinstance(e, dict)
+        and _is_number(e.get("time_s", 0.0))
+        and e.get("time_s", 0.0) is not None
+        and isinstance(xy, list)
+        and all(_is_number(x) and x is not None for x in xy)
+        and isinstance(e.get("details") or {}, dict)
+    )
+
+
+def _is_list_of(kind: type) -> Any:
+    return lambda v: isinstance(v, list) and all(isinstance(x, kind) for x in v)
+
+
+# What the comparison, the JUnit file and the report read of a record, and its type there.
+_RECORD_FIELDS: dict[str, tuple[str, Any]] = {
+    "name": ("a string", lambda v: isinstance(v, str)),
+    "agent": ("a string", lambda v: isinstance(v, str)),
+    "outcome": ("a string", lambda v: isinstance(v, str)),
+    "expectations_met": ("true or false", lambda v: isinstance(v, bool)),
+    "expectation_failures": ("a list of strings", _is_list_of(str)),
+    "metrics": (
+        "a table of numbers (or null)",
+        lambda v: isinstance(v, dict) and all(_is_number(x) for x in v.values()),
+    ),
+    "parameters": ("a table", lambda v: isinstance(v, dict)),
+    "events": (
+        "a list of tables with a numeric time_s, xy_m a list of numbers, details a table",
+        lambda v: isinstance(v, list) and all(_is_event(e) for e in v),
+    ),
+    "sumo_log_tail": ("a list of strings", _is_list_of(str)),
+    "family": ("a string or null", lambda v: v is None or isinstance(v, str)),
+    "scenario": ("a string", lambda v: isinstance(v, str)),
+    "error": ("a string", lambda v: isinstance(v, str)),
+    "duration_s": ("a number or null", _is_number),
+}
+
+
+def _record_problem(record: dict[str, Any]) -> str | None:
+    for key, (expected, ok) in _RECORD_FIELDS.items():
+        if key in record and not ok(record[key]):
+            shown = repr(record[key])
+            shown = shown if len(shown) <= 40 else shown[:37] + "..."
+            return f"{key}: expected {expected}, got {shown}"
+    return None
 
 
 def _number(value: Any) -> float | None:

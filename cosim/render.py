@@ -16,6 +16,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+from cosim import cli_types
 from cosim.agents import AgentSpec, make_policy
 from cosim.history import History
 from cosim.perception import Perception
@@ -27,6 +28,7 @@ from cosim.roadmap import RoadMap
 from cosim.runner import ClosedLoop, route_for
 from cosim.scenario import Variation, load_scenarios
 from cosim.tomlschema import ConfigError
+from cosim.validate import check_outputs, validate_variation
 from cosim.world import EgoState, Snapshot
 
 
@@ -35,14 +37,21 @@ def add_render_parser(subparsers: argparse._SubParsersAction) -> argparse.Argume
     p.add_argument("scenarios", type=Path, help="scenario file (TOML)")
     p.add_argument("--only", required=True, metavar="NAME", help="variation name (or glob)")
     which = p.add_mutually_exclusive_group()
-    which.add_argument("--tick", type=int, default=None, help="render this tick only")
-    which.add_argument("--every", type=int, default=None, help="render every N-th tick")
+    tick = cli_types.int_in(0, 10**6)
+    which.add_argument("--tick", type=tick, default=None, help="render this tick only")
+    every = cli_types.int_in(1, 10**6)
+    which.add_argument("--every", type=every, default=None, help="render every N-th tick")
     p.add_argument("--out", type=Path, default=Path("out/render"), help="output folder")
     p.add_argument("--agent", default=None, metavar="NAME[:WEIGHTS]", help="override the agent")
-    p.add_argument("--seed", type=int, default=None, help="override the variation's seed")
-    p.add_argument("--px", type=int, default=400, help="raster size in pixels (square)")
-    p.add_argument("--m-per-px", type=float, default=0.2, help="ground sampling (m/px)")
+    p.add_argument("--seed", type=cli_types.seed, default=None, help="override the seed")
+    px = cli_types.int_in(MIN_PX, MAX_PX)
+    p.add_argument("--px", type=px, default=400, help="raster size in pixels (square)")
+    m_per_px = cli_types.float_in(0.0, 10.0)
+    p.add_argument("--m-per-px", type=m_per_px, default=0.2, help="ground sampling (m/px)")
     return p
+
+
+MIN_PX, MAX_PX = 32, 4096
 
 
 def _pick(variations: list[Variation], name: str) -> Variation:
@@ -106,12 +115,26 @@ def render_variation(
 
 
 def render_command(args: argparse.Namespace) -> int:
-    variation = _pick(load_scenarios(args.scenarios), args.only)
+    from cosim.suite import parse_agents
+
+    source = args.scenarios.resolve()
+    variation = _pick(load_scenarios(source), args.only)
     ticks = {args.tick} if args.tick is not None else None
     every = args.every if args.every is not None else (None if ticks else 10)
-    if every is not None and every <= 0:
-        raise ConfigError("--every must be a positive number of ticks")
-    agent = AgentSpec.parse(args.agent) if args.agent else None
+    agents = parse_agents(args.agent)
+    if agents is not None and len(agents) != 1:
+        raise ConfigError(f"--agent {args.agent}: render drives one agent, got {len(agents)}")
+    scenario = variation.scenario
+    weights = str(variation.resolve(scenario.weights)) if scenario.weights else None
+    agent = agents[0] if agents else AgentSpec(scenario.agent, weights)
+    validate_variation(variation, [agent], source)  # what `cosim run` checks, before running
+    last_tick = int(round(scenario.duration_s / TICK_S))
+    if args.tick is not None and args.tick > last_tick:
+        raise ConfigError(
+            f"--tick {args.tick}: {variation.name} has ticks 0..{last_tick} "
+            f"(duration_s {scenario.duration_s} at {TICK_S} s a tick)"
+        )
+    check_outputs(args.out, "--out", [args.out.resolve() / f"{variation.name}_tick0000.png"])
     written = render_variation(
         variation,
         args.out,

@@ -8,18 +8,32 @@ their Cartesian product gives the variations, each with a stable derived name.
 from __future__ import annotations
 
 import copy
+import fnmatch
 import itertools
+import math
 import re
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import tomllib
 
+from cosim.metrics.names import METRIC_NAMES
 from cosim.outcomes import ALL_OUTCOMES
-from cosim.tomlschema import ConfigError, Where, check_partial, from_table
+from cosim.tomlschema import ConfigError, Limit, Where, check_partial, from_table
 
 ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian", "crossing_pedestrian")
+# Variation names become file and folder names (records, run folders, videos, frames) with up
+# to ~30 characters added: 200 keeps every one under the 255 bytes a file name may have.
+MAX_NAME_CHARS = 200
+NAME_PATTERN = r"[A-Za-z0-9_][A-Za-z0-9_.-]*"  # no leading '.' or '-': never '..' nor an option
+MAX_VARIATIONS = 10_000  # per file, counted before anything is expanded
+MAX_FILE_BYTES = 8 * 1024 * 1024
+MAX_NESTING = 32  # tables and lists inside one another
+SEED = Limit(0, 2**31 - 1)  # SUMO's --seed and randomTrips' take a signed 32-bit integer
+LATERAL = Limit(-20.0, 20.0, unit="m")
+SPEED = Limit(0.0, 70.0, unit="m/s")
 
 
 @dataclass(frozen=True)
@@ -29,9 +43,17 @@ class EgoConfig:
     edges: tuple[str, ...] | None = None
     depart_pos_m: float = 0.0
     depart_speed_mps: float = 0.0
-    depart_lane: int = 0
+    depart_lane: int | None = None  # the route picks the lane; if given, it must be that one
     lateral_offset_m: float = 0.0  # left of the lane centre; starts the ego off the centreline
     heading_offset_rad: float = 0.0
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "depart_pos_m": Limit(0.0, 100_000.0, unit="m"),
+        "depart_speed_mps": SPEED,
+        "depart_lane": Limit(0, 63),
+        "lateral_offset_m": LATERAL,
+        "heading_offset_rad": Limit(-math.pi, math.pi, unit="rad"),
+    }
 
     def check(self) -> tuple[str, str] | None:
         if self.edges is None and not (self.from_edge and self.to_edge):
@@ -55,6 +77,15 @@ class RandomTrafficConfig:
     end_s: float = 3600.0
     fringe_factor: float = 1.0
     min_distance_m: float = 100.0
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "period_s": Limit(0.1, 3600.0, unit="s"),
+        "seed": SEED,
+        "begin_s": Limit(0.0, 86_400.0, unit="s"),
+        "end_s": Limit(0.0, 86_400.0, unit="s"),
+        "fringe_factor": Limit(0.0, 1e6),
+        "min_distance_m": Limit(0.0, 100_000.0, unit="m"),
+    }
 
     def check(self) -> tuple[str, str] | None:
         if self.period_s <= 0:
@@ -96,6 +127,17 @@ class ActorConfig:
     length_m: float = 4.5
     width_m: float = 1.8
 
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "lane": Limit(0, 63),
+        "pos_m": Limit(0.0, 100_000.0, unit="m"),
+        "lateral_m": LATERAL,
+        "speed_mps": SPEED,
+        "depart_s": Limit(0.0, 3600.0, unit="s"),
+        "to_lateral_m": LATERAL,
+        "length_m": Limit(0.0, 30.0, lo_open=True, unit="m"),
+        "width_m": Limit(0.0, 5.0, lo_open=True, unit="m"),
+    }
+
     def check(self) -> tuple[str, str] | None:
         if self.kind not in ACTOR_KINDS:
             return "kind", f"expected one of {', '.join(ACTOR_KINDS)}"
@@ -107,6 +149,10 @@ class ActorConfig:
             return "from_edge", "a pedestrian needs 'from_edge' and 'to_edge'"
         if self.kind == "slow_vehicle" and self.speed_mps <= 0:
             return "speed_mps", "a slow_vehicle needs speed_mps > 0"
+        if self.id is not None and not re.fullmatch(NAME_PATTERN, self.id):
+            return "id", "expected letters, digits, '_', '-' or '.' (not first)"
+        if self.id is not None and (self.id == "ego" or len(self.id) > MAX_NAME_CHARS):
+            return "id", f"expected an id other than 'ego', at most {MAX_NAME_CHARS} characters"
         return None
 
 
@@ -116,6 +162,8 @@ class DilemmaConfig:
 
     time_to_line_s: float
     state: str = "y"
+
+    LIMITS: ClassVar[dict[str, Limit]] = {"time_to_line_s": Limit(0.0, 60.0, True, "s")}
 
     def check(self) -> tuple[str, str] | None:
         if self.state not in ("y", "r"):
@@ -137,6 +185,14 @@ class LightsConfig:
     mode: str = "program"  # program | blinking | off | all_red
     random_switch_period_s: float | None = None
     dilemma: DilemmaConfig | None = None
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "duration_scale": Limit(0.0, 100.0, lo_open=True),
+        "offset_s": Limit(-3600.0, 3600.0, unit="s"),
+        "amber_s": Limit(0.0, 600.0, unit="s"),
+        "all_red_s": Limit(0.0, 600.0, unit="s"),
+        "random_switch_period_s": Limit(0.0, 3600.0, lo_open=True, unit="s"),
+    }
 
     def check(self) -> tuple[str, str] | None:
         if self.mode not in ("program", "blinking", "off", "all_red"):
@@ -160,6 +216,16 @@ class PerceptionConfig:
     light_lag_ticks: int = 0
     light_dropout_prob: float = 0.0
     track: bool = False  # constant-velocity Kalman tracks before rendering
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "position_noise_m": Limit(0.0, 50.0, unit="m"),
+        "heading_noise_rad": Limit(0.0, math.pi, unit="rad"),
+        "miss_prob": Limit(0.0, 1.0),
+        "false_positives_per_tick": Limit(0.0, 100.0),
+        "latency_ticks": Limit(0, 100),
+        "light_lag_ticks": Limit(0, 100),
+        "light_dropout_prob": Limit(0.0, 1.0),
+    }
 
     def check(self) -> tuple[str, str] | None:
         for key in ("miss_prob", "light_dropout_prob"):
@@ -189,10 +255,14 @@ class ExpectConfig:
                     f"unknown outcome {o!r} (expected one of {', '.join(ALL_OUTCOMES)})",
                 )
         for name, bounds in self.metrics.items():
+            if name not in METRIC_NAMES:
+                return name, f"unknown metric (expected one of: {', '.join(METRIC_NAMES)})"
             if not isinstance(bounds, dict) or set(bounds) - {"min", "max"} or not bounds:
                 return name, "expected a table like { min = 0, max = 1 }"
             if any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in bounds.values()):
                 return name, "bounds must be numbers"
+            if not all(math.isfinite(v) for v in bounds.values()):
+                return name, "bounds must be finite numbers"
         return None
 
 
@@ -217,13 +287,20 @@ class ScenarioConfig:
     expect: ExpectConfig = field(default_factory=ExpectConfig)
     vary: dict[str, Any] = field(default_factory=dict)
 
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "duration_s": Limit(0.0, 3600.0, lo_open=True, unit="s"),
+        "warmup_s": Limit(0.0, 3600.0, unit="s"),
+        "seed": SEED,
+        "stuck_after_s": Limit(0.0, 3600.0, lo_open=True, unit="s"),
+    }
+
     def check(self) -> tuple[str, str] | None:
-        if not re.fullmatch(r"[A-Za-z0-9_.-]+", self.name):
-            return "name", "expected letters, digits, '_', '-' or '.' only"
-        if self.duration_s <= 0:
-            return "duration_s", "expected a duration > 0 s"
-        if self.warmup_s < 0:
-            return "warmup_s", "expected a duration >= 0 s"
+        problem = name_problem(self.name)
+        if problem:
+            return "name", problem
+        ids = [a.id for a in self.actor if a.id is not None]
+        if len(set(ids)) < len(ids):
+            return "actor", "actor ids must differ from one another"
         for a in self.ablation:
             if a not in ("stop_signs", "vehicles"):
                 return "ablation", "expected a list of 'stop_signs' and/or 'vehicles'"
@@ -231,6 +308,15 @@ class ScenarioConfig:
             if not isinstance(values, list) or not values:
                 return key, "each vary entry must be a non-empty list of values"
         return None
+
+
+def name_problem(name: str) -> str | None:
+    """Why `name` cannot name a variation (and so its files), or None."""
+    if not re.fullmatch(NAME_PATTERN, name):
+        return "expected letters, digits, '_', '-' or '.' only, not starting with '.' or '-'"
+    if len(name) > MAX_NAME_CHARS:
+        return f"{len(name)} characters, at most {MAX_NAME_CHARS} (it names files)"
+    return None
 
 
 @dataclass(frozen=True)
@@ -274,14 +360,18 @@ def _set_dotted(table: dict, dotted: str, value: Any, where: Where) -> None:
                 )
             node = node[idx]
             continue
+        if not isinstance(node, dict):
+            raise where.error(dotted, f"vary key: '{'.'.join(parts[:i])}' is not a table")
         if part not in node:
             if nxt_is_index:
                 raise where.error(dotted, f"vary key: '{part}' has no items to index")
             node[part] = {}
         node = node[part]
     last = parts[-1]
-    if last.isdigit():
+    if last.isdigit() or not last:
         raise where.error(dotted, "vary key must end in a field name")
+    if not isinstance(node, dict):
+        raise where.error(dotted, f"vary key: '{'.'.join(parts[:-1])}' is not a table")
     node[last] = value
 
 
@@ -298,16 +388,55 @@ def _header_lines(text: str) -> list[int]:
     ]
 
 
-def load_scenarios(path: str | Path) -> list[Variation]:
-    """Read a scenario file and expand it; every problem raises one ConfigError."""
-    path = Path(path)
+def _nesting_depth(doc: Any) -> int:
+    """How deeply tables and lists sit inside one another (iterative: no recursion limit)."""
+    deepest, stack = 0, [(doc, 0)]
+    while stack:
+        node, depth = stack.pop()
+        deepest = max(deepest, depth)
+        if depth > MAX_NESTING:
+            break
+        children = node.values() if isinstance(node, dict) else node
+        stack.extend((c, depth + 1) for c in children if isinstance(c, (dict, list)))
+    return deepest
+
+
+def read_toml(path: Path) -> tuple[dict[str, Any], str]:
+    """The parsed document and its text: UTF-8 (a leading BOM is dropped), within size and
+    nesting limits, valid TOML; anything else is one ConfigError."""
     if not path.is_file():
         raise ConfigError(f"{path}: scenario file not found")
-    text = path.read_text()
+    if path.stat().st_size > MAX_FILE_BYTES:
+        raise ConfigError(f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB: not a scenario file")
+    data = path.read_bytes().removeprefix(b"\xef\xbb\xbf")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise ConfigError(
+            f"{path}:{line}: not UTF-8 text (byte {data[exc.start]:#04x} at offset {exc.start}): "
+            "expected a TOML file in UTF-8"
+        ) from exc
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ConfigError(f"{path}: not valid TOML: {exc}") from exc
+    except RecursionError as exc:
+        raise ConfigError(f"{path}: not valid TOML: nested too deeply") from exc
+    if _nesting_depth(doc) > MAX_NESTING:
+        raise ConfigError(f"{path}: tables or lists nested deeper than {MAX_NESTING} levels")
+    return doc, text
+
+
+def load_scenarios(path: str | Path, only: Iterable[str] = ()) -> list[Variation]:
+    """Read a scenario file and expand it; every problem raises one ConfigError.
+
+    `only` (glob patterns) keeps the variations whose name matches one: names are derived
+    before anything is expanded, and the file's variation count is checked against
+    MAX_VARIATIONS before that.
+    """
+    path = Path(path)
+    doc, text = read_toml(path)
     top = Where(path, text, "")
     unknown = sorted(set(doc) - {"defaults", "scenario"})
     if unknown:
@@ -321,37 +450,60 @@ def load_scenarios(path: str | Path) -> list[Variation]:
     check_partial(ScenarioConfig, defaults, Where(path, text, "defaults", defaults_line))
     scenarios = doc.get("scenario", [])
     if not isinstance(scenarios, list) or not scenarios:
-        raise top.error(None, "expected at least one [[scenario]] table")
+        raise top.error("scenario", "expected at least one [[scenario]] table")
     headers = _header_lines(text)
-    variations: list[Variation] = []
-    seen: dict[str, int] = {}
+    bases: list[tuple[ScenarioConfig, dict, Where]] = []
     for i, raw in enumerate(scenarios):
         line = headers[i] if i < len(headers) else 0
         where = Where(path, text, f"scenario[{i}]", line)
+        if not isinstance(raw, dict):
+            raise where.error(None, f"expected a [[scenario]] table, got {type(raw).__name__}")
         merged = _deep_merge(defaults, raw)
-        base = from_table(ScenarioConfig, merged, where)
-        for variation in _expand(base, merged, where, path.parent.resolve()):
-            if variation.name in seen:
-                raise where.error("name", f"variation name {variation.name!r} is used twice")
-            seen[variation.name] = i
-            variations.append(variation)
+        bases.append((from_table(ScenarioConfig, merged, where), merged, where))
+    total = sum(math.prod(len(v) for v in base.vary.values()) for base, _, _ in bases)
+    if total > MAX_VARIATIONS:
+        raise ConfigError(
+            f"{path}: {total} variations (the product of each [scenario.vary]'s list lengths, "
+            f"summed over the scenarios); at most {MAX_VARIATIONS} per file"
+        )
+    patterns = list(only)
+    variations: list[Variation] = []
+    seen: set[str] = set()
+    for base, merged, where in bases:
+        for name, params in _variation_names(base, where):
+            if name in seen:
+                raise where.error("name", f"variation name {name!r} is used twice")
+            seen.add(name)
+            if patterns and not any(fnmatch.fnmatchcase(name, p) for p in patterns):
+                continue
+            variations.append(_variation(base, merged, name, params, where, path.parent.resolve()))
     return variations
 
 
-def _expand(base: ScenarioConfig, merged: dict, where: Where, base_dir: Path) -> list[Variation]:
+def _variation_names(base: ScenarioConfig, where: Where) -> Iterator[tuple[str, dict[str, Any]]]:
+    """(name, vary values) of each variation of one scenario, without building any."""
     if not base.vary:
-        return [Variation(base.name, base, {}, base_dir)]
+        yield base.name, {}
+        return
     keys = sorted(base.vary)
-    out = []
     for values in itertools.product(*(base.vary[k] for k in keys)):
-        table = copy.deepcopy(merged)
-        table.pop("vary")
         params = dict(zip(keys, values, strict=True))
-        for k, v in params.items():
-            _set_dotted(table, k, v, where.child("vary"))
         label = "__".join(f"{k.split('.')[-1]}-{_value_label(v)}" for k, v in params.items())
-        table["name"] = f"{base.name}__{label}"
-        out.append(
-            Variation(table["name"], from_table(ScenarioConfig, table, where), params, base_dir)
-        )
-    return out
+        name = f"{base.name}__{label}"
+        problem = name_problem(name)
+        if problem:
+            raise where.error("vary", f"variation name {name[:60]!r}...: {problem}")
+        yield name, params
+
+
+def _variation(
+    base: ScenarioConfig, merged: dict, name: str, params: dict, where: Where, base_dir: Path
+) -> Variation:
+    if not params:
+        return Variation(base.name, base, {}, base_dir)
+    table = copy.deepcopy(merged)
+    table.pop("vary")
+    for k, v in params.items():
+        _set_dotted(table, k, v, where.child("vary"))
+    table["name"] = name
+    return Variation(name, from_table(ScenarioConfig, table, where), params, base_dir)

@@ -23,14 +23,14 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 import cosim
-from cosim.agents import AgentSpec
+from cosim.agents import AGENTS, AgentSpec
 from cosim.execute import Job, run_job
 from cosim.finish import check_baseline, finish_run
 from cosim.results import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario import Variation, load_scenarios
 from cosim.session import sumo_version
 from cosim.tomlschema import ConfigError
-from cosim.validate import validate_variation
+from cosim.validate import check_outputs, validate_variation
 
 Runner = Callable[[list[Job], Callable[[dict[str, Any]], None]], None]
 RECORDS_DIR = "records"
@@ -38,13 +38,21 @@ RECORD_SCHEMA = "cosim.record/1"
 
 
 def parse_agents(text: str | None) -> list[AgentSpec] | None:
-    if not text:
+    """--agent NAME[:WEIGHTS][,NAME...]: known names, each (name, weights) once."""
+    if text is None:
         return None
     specs = []
     for part in text.split(","):
         spec = AgentSpec.parse(part)
+        if spec.name not in AGENTS:
+            raise ConfigError(
+                f"--agent {text}: unknown agent {spec.name!r} "
+                f"(expected one of: {', '.join(sorted(AGENTS))})"
+            )
         if spec.weights:  # weights given on the command line are relative to the cwd
             spec = AgentSpec(spec.name, str(Path(spec.weights).resolve()))
+        if spec in specs:
+            raise ConfigError(f"--agent {text}: {spec.label} is named twice")
         specs.append(spec)
     return specs
 
@@ -65,7 +73,9 @@ def plan_jobs(
 ) -> list[Job]:
     jobs = []
     for v in variations:
-        specs = agents or [AgentSpec(v.scenario.agent, v.scenario.weights)]
+        # weights named in the file are relative to the file, as its other paths are
+        weights = str(v.resolve(v.scenario.weights)) if v.scenario.weights else None
+        specs = agents or [AgentSpec(v.scenario.agent, weights)]
         jobs.extend(Job(v, spec, out_root, seed, video) for spec in specs)
     return jobs
 
@@ -188,17 +198,37 @@ def print_summary(records: list[dict[str, Any]], console: Console) -> None:
     console.print(table)
 
 
-def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) -> int:
+def planned_outputs(job: Job) -> list[Path]:
+    """The longest paths a job writes (its record's temporary file, run folder, video)."""
+    record = record_path(job)
+    paths = [record.with_name(f".{record.name}.xxxxxxxx.tmp"), job.run_dir / "random.trips.xml"]
+    return paths + ([job.video_path] if job.video_path is not None else [])
+
+
+def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
+    """Everything checked before anything is simulated or written: the scenario file and
+    every variation, agents and their weights, the baseline, every output path."""
     source = args.scenarios.resolve()
-    variations = select(load_scenarios(source), args.only)
+    agents = parse_agents(args.agent)
+    variations = load_scenarios(source, only=args.only)
     if not variations:
         raise ConfigError(f"{source}: no variation matches --only {' '.join(args.only)}")
-    agents = parse_agents(args.agent)
     jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video)
-    for job in jobs:  # everything is checked before anything is simulated
+    for job in jobs:
         validate_variation(job.variation, [job.agent], source)
+    check_baseline(getattr(args, "baseline", None))
+    outputs = [p for job in jobs for p in planned_outputs(job)]
+    check_outputs(args.out, "--out", outputs, getattr(args, "junit", None))
+    return source, jobs
+
+
+def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) -> int:
+    source, jobs = check_suite(args)
+    if getattr(args, "check", False):
+        n = len({j.variation.name for j in jobs})
+        print(f"{source}: {n} variation(s), {len(jobs)} job(s): valid (nothing was run)")
+        return 0
     baseline = _baseline_kept_aside(getattr(args, "baseline", None), args.out)
-    check_baseline(baseline)
     chosen = runner or make_runner(args)
     header = {
         "scenario_file": str(source),

@@ -1,12 +1,14 @@
 """Typed, strict reading of TOML tables into frozen dataclasses.
 
 Every problem becomes one `ConfigError` naming the file, the line (when it can be found) and
-the key, and saying what was expected. Unknown keys are rejected.
+the key, and saying what was expected. Unknown keys are rejected; numbers must be finite, and a
+dataclass may bound its number fields with a `LIMITS` class attribute (name -> `Limit`).
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import re
 import types
 import typing
@@ -16,6 +18,32 @@ from typing import Any, get_args, get_origin
 
 class ConfigError(ValueError):
     """A bad scenario file: the message is meant for the user, as is."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Limit:
+    """Closed bounds [lo, hi] of a number field; lo_open excludes lo itself."""
+
+    lo: float
+    hi: float
+    lo_open: bool = False
+    unit: str = ""
+
+    def holds(self, value: float) -> bool:
+        above = value > self.lo if self.lo_open else value >= self.lo
+        return above and value <= self.hi
+
+    def describe(self) -> str:
+        def fmt(x: float) -> str:
+            return str(int(x)) if float(x).is_integer() and abs(x) < 1e15 else f"{x:g}"
+
+        bracket = "(" if self.lo_open else "["
+        unit = f" {self.unit}" if self.unit else ""
+        return f"{bracket}{fmt(self.lo)}, {fmt(self.hi)}]{unit}"
+
+
+def limits_of(cls: type) -> dict[str, Limit]:
+    return dict(getattr(cls, "LIMITS", {}))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -30,6 +58,23 @@ class Where:
     def child(self, key: str) -> Where:
         joined = f"{self.key_path}.{key}" if self.key_path else key
         return Where(self.path, self.text, joined, self.header_line)
+
+    def item(self, key: str, index: int) -> Where:
+        """Item `index` of the array of tables `key`: its own `[[...key]]` header when it has
+        one (before the next top-level `[[...]]` that is not one of them), else this table's."""
+        lines = self.text.splitlines()
+        header = re.compile(rf"^\s*\[\[\s*([\w.]+\.)?{re.escape(key)}\s*\]\]")
+        line, seen = self.header_line, -1
+        for i in range(self.header_line, len(lines)):  # header_line is 1-based: starts after it
+            if header.match(lines[i]):
+                seen += 1
+                if seen == index:
+                    line = i + 1
+                    break
+            elif re.match(r"^\s*\[\[", lines[i]):
+                break
+        joined = f"{self.key_path}.{key}[{index}]" if self.key_path else f"{key}[{index}]"
+        return Where(self.path, self.text, joined, line)
 
     def line_of(self, key: str) -> int:
         """Best-effort line number of `key = ...` at or after the table header."""
@@ -65,51 +110,88 @@ def _type_name(tp: Any) -> str:
     }.get(tp, getattr(tp, "__name__", str(tp)))
 
 
+def _shown(value: Any, limit: int = 60) -> str:
+    """repr of a value, cut short: a message stays one readable line."""
+    text = repr(value)
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def _fits(value: Any, tp: Any) -> bool:
+    """Whether `value` is of the kind `tp` takes (a table for a table, a list for a list ...)."""
+    origin = get_origin(tp)
+    if dataclasses.is_dataclass(tp) or tp is dict or origin is dict:
+        return isinstance(value, dict)
+    if origin in (list, tuple):
+        return isinstance(value, list)
+    if tp is float:
+        return isinstance(value, (int, float)) and not isinstance(value, bool)
+    if tp is int:
+        return isinstance(value, int) and not isinstance(value, bool)
+    return tp is Any or (isinstance(tp, type) and isinstance(value, tp))
+
+
+def _check_limit(cls: type, name: str, value: Any, where: Where) -> None:
+    limit = limits_of(cls).get(name)
+    if limit is None or value is None or isinstance(value, bool):
+        return
+    if isinstance(value, (int, float)) and not limit.holds(value):
+        raise where.error(name, f"expected a number in {limit.describe()}, got {value!r}")
+
+
 def _coerce(value: Any, tp: Any, where: Where, key: str) -> Any:
     origin = get_origin(tp)
     if origin in (typing.Union, types.UnionType):
         options = get_args(tp)
         if value is None and type(None) in options:
             return None
-        errors = []
-        for option in options:
-            if option is type(None):
-                continue
+        fitting = [o for o in options if o is not type(None) and _fits(value, o)]
+        if len(fitting) == 1:  # its own, more precise message (e.g. the bad key of a table)
+            return _coerce(value, fitting[0], where, key)
+        for option in fitting:
             try:
                 return _coerce(value, option, where, key)
-            except ConfigError as exc:
-                errors.append(exc)
-        raise where.error(key, f"expected {_type_name(tp)}, got {value!r}")
+            except ConfigError:
+                continue
+        raise where.error(key, f"expected {_type_name(tp)}, got {_shown(value)}")
     if origin in (list, tuple):
         if not isinstance(value, list):
-            raise where.error(key, f"expected {_type_name(tp)}, got {value!r}")
+            raise where.error(key, f"expected {_type_name(tp)}, got {_shown(value)}")
         (item_tp, *_) = get_args(tp) or (Any,)
+        if dataclasses.is_dataclass(item_tp):
+            items = []
+            for i, v in enumerate(value):
+                if not isinstance(v, dict):
+                    raise where.error(key, f"item {i}: expected a table, got {_shown(v)}")
+                items.append(from_table(item_tp, v, where.item(key, i)))
+            return tuple(items)
         return tuple(_coerce(v, item_tp, where, key) for v in value)
     if origin is dict or tp is dict:
         if not isinstance(value, dict):
-            raise where.error(key, f"expected a table, got {value!r}")
+            raise where.error(key, f"expected a table, got {_shown(value)}")
         return dict(value)
     if dataclasses.is_dataclass(tp):
         if not isinstance(value, dict):
-            raise where.error(key, f"expected a table, got {value!r}")
+            raise where.error(key, f"expected a table, got {_shown(value)}")
         return from_table(tp, value, where.child(key))
     if tp is Any:
         return value
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise where.error(key, f"expected a number, got {value!r}")
+            raise where.error(key, f"expected a number, got {_shown(value)}")
+        if not math.isfinite(value):
+            raise where.error(key, f"expected a finite number, got {_shown(value)}")
         return float(value)
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise where.error(key, f"expected an integer, got {value!r}")
+            raise where.error(key, f"expected an integer, got {_shown(value)}")
         return value
     if tp is bool:
         if not isinstance(value, bool):
-            raise where.error(key, f"expected true or false, got {value!r}")
+            raise where.error(key, f"expected true or false, got {_shown(value)}")
         return value
     if tp is str:
         if not isinstance(value, str):
-            raise where.error(key, f"expected a string, got {value!r}")
+            raise where.error(key, f"expected a string, got {_shown(value)}")
         return value
     raise TypeError(f"unsupported field type {tp!r}")
 
@@ -127,7 +209,7 @@ def check_partial(cls: type, table: dict[str, Any], where: Where) -> None:
         if nested and isinstance(value, dict):
             check_partial(nested[0], value, where.child(name))
         elif not nested:
-            _coerce(value, tp, where, name)
+            _check_limit(cls, name, _coerce(value, tp, where, name), where)
 
 
 def from_table(cls: type, table: dict[str, Any], where: Where) -> Any:
@@ -144,11 +226,16 @@ def from_table(cls: type, table: dict[str, Any], where: Where) -> Any:
             kwargs[name] = _coerce(table[name], hints[name], where, name)
         elif f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING:
             raise where.error(None, f"missing required key '{name}'")
-    obj = cls(**kwargs)
+    try:
+        obj = cls(**kwargs)
+    except (TypeError, ValueError) as exc:  # a __post_init__ of its own
+        raise where.error(None, str(exc)) from exc
     check = getattr(obj, "check", None)
     if check is not None:
         problem = check()
         if problem:
             key, message = problem
             raise where.error(key, message)
+    for name in kwargs:  # after check(): its messages say more where both apply
+        _check_limit(cls, name, kwargs[name], where)
     return obj

@@ -1,15 +1,31 @@
-"""Check every variation before anything is simulated: one clear message, nothing half-done."""
+"""Check every variation before anything is simulated: one clear message, nothing half-done.
+
+What the schema (cosim.tomlschema) cannot know is checked here against the files themselves:
+the network (edges, lanes, positions, signals), route files, agents, their options and weights.
+`check_outputs` checks every path a run will write before the first job starts.
+"""
 
 from __future__ import annotations
 
+import gzip
+import os
+import tempfile
+import xml.etree.ElementTree as ET
+from collections.abc import Iterable
 from pathlib import Path
 
-from cosim.agents import AGENTS, AgentSpec
+from cosim.agents import AGENTS, OPTIONS, AgentSpec, make_policy
 from cosim.roadmap import RoadMap
 from cosim.route import RouteError
 from cosim.runner import route_for
-from cosim.scenario import Variation
-from cosim.tomlschema import ConfigError
+from cosim.scenario import ActorConfig, Variation
+from cosim.tomlschema import ConfigError, Where, from_table
+
+ROUTE_ROOTS = ("routes", "additional")  # what SUMO reads from --route-files
+MAX_FILE_NAME_BYTES = 255  # one path component, on every common file system
+MAX_PATH_BYTES = 4000  # PATH_MAX is 4096 on Linux
+# Agents already checked in this process, by (name, weights): weights are loaded only once.
+_agents_checked: dict[tuple[str, str | None], str | None] = {}
 
 
 def _net(variation: Variation, source: Path) -> RoadMap:
@@ -25,41 +41,160 @@ def _net(variation: Variation, source: Path) -> RoadMap:
         ) from exc
 
 
+def route_file_problem(path: Path) -> str | None:
+    """Why SUMO could not read `path` as a route file, or None."""
+    if not path.is_file():
+        return f"file not found: {path}"
+    if "," in str(path):
+        return f"{path}: SUMO takes its route files as a comma-separated list: rename it"
+    try:
+        with gzip.open(path) if path.name.endswith(".gz") else path.open("rb") as f:
+            _, root = next(ET.iterparse(f, events=("start",)))
+    except (ET.ParseError, StopIteration, OSError, EOFError, UnicodeDecodeError) as exc:
+        return f"{path} is not XML ({exc})"
+    if root.tag not in ROUTE_ROOTS:
+        return f"{path}: expected a SUMO route file (<routes> root element), found <{root.tag}>"
+    return None
+
+
+def _actor_problem(actor: ActorConfig, roadmap: RoadMap) -> tuple[str, str] | None:
+    """(key, problem) of an actor against the network, or None."""
+    all_edges = {e.getID() for e in roadmap.net.getEdges(withInternal=False)}
+    for key in ("edge", "from_edge", "to_edge"):
+        edge = getattr(actor, key)
+        if edge and edge not in roadmap.edge_lanes and edge not in all_edges:
+            return key, f"unknown edge {edge!r}"
+    for edge in actor.edges or ():
+        if edge not in roadmap.edge_lanes:
+            return "edges", f"unknown edge {edge!r}"
+    if actor.kind == "pedestrian":
+        edge, lane_index = actor.from_edge, 0
+    else:
+        edge, lane_index = actor.edge or actor.edges[0], actor.lane
+    lanes = roadmap.edge_lanes.get(edge, ())
+    if actor.kind != "pedestrian" and not lane_index < len(lanes):
+        return "lane", f"edge {edge!r} has lanes 0..{len(lanes) - 1}, got {lane_index}"
+    if not lanes:
+        return None  # a pedestrian-only edge: SUMO places the walker
+    lane = roadmap.lanes[lanes[lane_index]]
+    # parked and crossing actors are placed on the lane's drawn shape, the others by SUMO
+    placed_on_shape = actor.kind in ("parked", "crossing_pedestrian")
+    length_m = float(lane.s_m[-1]) if placed_on_shape else lane.length_m
+    if actor.pos_m > length_m:
+        return "pos_m", f"{actor.pos_m} m is beyond edge {edge!r} ({length_m:.1f} m long)"
+    return None
+
+
+def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str) -> None:
+    if spec.name not in AGENTS:
+        raise ConfigError(
+            f"{where}: agent: unknown agent {spec.name!r} "
+            f"(expected one of: {', '.join(sorted(AGENTS))})"
+        )
+    weights = str(variation.resolve(spec.weights)) if spec.weights is not None else None
+    if weights is not None and not Path(weights).is_file():
+        raise ConfigError(f"{where}: weights: file not found: {weights}")
+    options = dict(variation.scenario.agent_options)
+    options_type = OPTIONS[spec.name]() if spec.name in OPTIONS else None
+    if options_type is not None:
+        text = source.read_text(errors="replace")
+        from_table(options_type, options, Where(source, text, "agent_options"))
+    elif options and spec.name == variation.scenario.agent:
+        raise ConfigError(
+            f"{where}: agent_options: unknown key {sorted(options)[0]!r} "
+            f"(agent {spec.name!r} takes no options)"
+        )
+    key = (spec.name, weights)
+    if key not in _agents_checked:  # load the weights (tensors only, shapes) once
+        try:
+            make_policy(AgentSpec(spec.name, weights))
+            _agents_checked[key] = None
+        except Exception as exc:  # noqa: BLE001 - whatever stops the agent from being made
+            _agents_checked[key] = f"{type(exc).__name__}: {exc}" if not str(exc) else str(exc)
+    problem = _agents_checked[key]
+    if problem is not None:
+        raise ConfigError(f"{where}: {'weights' if weights else 'agent'}: {problem}")
+
+
 def validate_variation(variation: Variation, agents: list[AgentSpec], source: Path) -> None:
     where = f"{source}: scenario {variation.name!r}"
+    scenario = variation.scenario
     roadmap = _net(variation, source)
     try:
         route = route_for(variation, roadmap)
     except RouteError as exc:
         raise ConfigError(f"{where}: ego: {exc}") from exc
-    if variation.scenario.ego.depart_pos_m >= route.length_m:
+    ego = scenario.ego
+    if ego.depart_pos_m >= route.length_m:
         raise ConfigError(
-            f"{where}: ego.depart_pos_m: {variation.scenario.ego.depart_pos_m} m "
+            f"{where}: ego.depart_pos_m: {ego.depart_pos_m} m "
             f"is beyond the route's length ({route.length_m:.1f} m)"
         )
-    for f in variation.scenario.traffic.route_files:
-        p = variation.resolve(f)
-        if not p.is_file():
-            raise ConfigError(f"{where}: traffic.route_files: file not found: {p}")
-    for i, actor in enumerate(variation.scenario.actor):
-        for key in ("edge", "from_edge", "to_edge"):
-            edge = getattr(actor, key)
-            if edge and edge not in roadmap.edge_lanes and edge not in _all_edges(roadmap):
-                raise ConfigError(f"{where}: actor[{i}].{key}: unknown edge {edge!r}")
-        for edge in actor.edges or ():
-            if edge not in roadmap.edge_lanes:
-                raise ConfigError(f"{where}: actor[{i}].edges: unknown edge {edge!r}")
+    first_lane = roadmap.lanes[route.lane_ids[0]]
+    if ego.depart_lane is not None and ego.depart_lane != first_lane.index:
+        raise ConfigError(
+            f"{where}: ego.depart_lane: the route leaves edge {first_lane.edge_id!r} on lane "
+            f"{first_lane.index} (the one leading on to its next edge), got {ego.depart_lane}: "
+            f"set it to {first_lane.index} or leave it out"
+        )
+    for f in scenario.traffic.route_files:
+        problem = route_file_problem(variation.resolve(f))
+        if problem:
+            raise ConfigError(f"{where}: traffic.route_files: {problem}")
+    for i, actor in enumerate(scenario.actor):
+        problem = _actor_problem(actor, roadmap)
+        if problem:
+            raise ConfigError(f"{where}: actor[{i}].{problem[0]}: {problem[1]}")
+    if scenario.lights is not None:
+        signals = {t.getID() for t in roadmap.net.getTrafficLights()}
+        for tls in scenario.lights.only:
+            if tls not in signals:
+                known = ", ".join(sorted(signals)[:10]) or "none"
+                raise ConfigError(f"{where}: lights.only: unknown traffic light {tls!r} ({known})")
     for spec in agents:
-        if spec.name not in AGENTS:
-            raise ConfigError(
-                f"{where}: agent: unknown agent {spec.name!r} "
-                f"(expected one of: {', '.join(sorted(AGENTS))})"
-            )
-        if spec.weights is not None and not variation.resolve(spec.weights).is_file():
-            raise ConfigError(
-                f"{where}: weights: file not found: {variation.resolve(spec.weights)}"
-            )
+        _check_agent(spec, variation, source, where)
 
 
-def _all_edges(roadmap: RoadMap) -> set[str]:
-    return {e.getID() for e in roadmap.net.getEdges(withInternal=False)}
+def _writable_problem(folder: Path) -> str | None:
+    """Why files cannot be made in `folder` (made if missing), or None: tried, not guessed
+    from permission bits (root, read-only mounts), and nothing is left behind."""
+    existing = folder
+    while not existing.exists():
+        existing = existing.parent
+    if not existing.is_dir():
+        return f"{existing} is a file, not a folder"
+    try:
+        with tempfile.TemporaryFile(dir=existing):
+            pass
+    except OSError as exc:
+        return f"cannot write in {existing} ({exc.strerror or exc})"
+    return None
+
+
+def check_outputs(
+    out: Path, option: str, paths: Iterable[Path] = (), junit: Path | None = None
+) -> None:
+    """Refuse, before anything runs, an output folder (`option` names it) that is a file, not
+    writable, or holds a comma (SUMO's file lists), and any of `paths` too long to create."""
+    out = out.resolve()
+    if out.exists() and not out.is_dir():
+        raise ConfigError(f"{option} {out}: is a file, expected a folder")
+    if "," in str(out):
+        raise ConfigError(f"{option} {out}: SUMO reads file lists split at commas: rename it")
+    problem = _writable_problem(out)
+    if problem:
+        raise ConfigError(f"{option} {out}: {problem}")
+    for path in paths:
+        longest = max((len(os.fsencode(part)) for part in path.parts), default=0)
+        if longest > MAX_FILE_NAME_BYTES or len(os.fsencode(str(path))) > MAX_PATH_BYTES:
+            raise ConfigError(
+                f"{option} {out}: the run would write {str(path)[:80]}..., a path or file name "
+                "longer than the file system allows: use shorter names or a shorter folder"
+            )
+    if junit is not None:
+        junit = junit.resolve()
+        if junit.is_dir():
+            raise ConfigError(f"--junit {junit}: is a folder, expected a file name")
+        problem = _writable_problem(junit.parent)
+        if problem:
+            raise ConfigError(f"--junit {junit}: {problem}")

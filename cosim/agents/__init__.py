@@ -64,6 +64,17 @@ AGENTS: dict[str, Callable[[AgentSpec], Policy]] = {
 }
 
 
+def _chauffeurnet_options() -> type:
+    from agent.policy import PolicyOptions  # torch is imported only here
+
+    return PolicyOptions
+
+
+# The dataclass of each agent's `agent_options` (checked before anything runs, strictly, like
+# any scenario table); an agent not named here takes no options.
+OPTIONS: dict[str, Callable[[], type]] = {"chauffeurnet": _chauffeurnet_options}
+
+
 def make_policy(spec: AgentSpec) -> Policy:
     factory = AGENTS.get(spec.name)
     if factory is None:
