@@ -113,12 +113,16 @@ def load_state(path: Path) -> dict[str, Any]:
     try:
         state = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:
+        if "GLOBAL" not in str(exc):  # not a pickle of objects: bytes that are no torch file
+            raise WeightsError(
+                f"{path}: not a readable torch weights file ({_unpickling_cause(exc)})"
+            ) from exc
         raise WeightsError(
             f"{path}: holds more than tensors and plain containers ({_unpickling_cause(exc)}); "
             "refused: loading it could run code"
         ) from exc
-    except (RuntimeError, OSError, EOFError, ValueError) as exc:  # truncated, not a torch file
-        cause = " ".join(str(exc).split())[:200]
+    except Exception as exc:  # noqa: BLE001 - torch's reader raises many kinds on junk bytes
+        cause = " ".join(f"{type(exc).__name__}: {exc}".split())[:200]
         raise WeightsError(f"{path}: not a readable torch weights file ({cause})") from exc
     if not isinstance(state, dict) or not isinstance(state.get("model"), dict):
         raise WeightsError(f"{path}: expected a table with the model's state under 'model'")
@@ -142,7 +146,7 @@ def load_model(path: Path) -> tuple[ChauffeurNet, RasterConfig, dict[str, Any]]:
         lines = [" ".join(ln.split()) for ln in str(exc).splitlines() if ln.strip()]
         raise WeightsError(
             f"{path}: the tensors do not fit the model {sidecar(path).name} describes "
-            f"({'; '.join(lines[1:3])[:300]})"
+            f"({(lines[1:2] or lines)[0][:240]})"
         ) from exc
     model.eval()
     return model, raster, meta

@@ -255,14 +255,15 @@ class ExpectConfig:
                     f"unknown outcome {o!r} (expected one of {', '.join(ALL_OUTCOMES)})",
                 )
         for name, bounds in self.metrics.items():
+            key = f"metrics.{name}"
             if name not in METRIC_NAMES:
-                return name, f"unknown metric (expected one of: {', '.join(METRIC_NAMES)})"
+                return key, f"unknown metric (expected one of: {', '.join(METRIC_NAMES)})"
             if not isinstance(bounds, dict) or set(bounds) - {"min", "max"} or not bounds:
-                return name, "expected a table like { min = 0, max = 1 }"
+                return key, "expected a table like { min = 0, max = 1 }"
             if any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in bounds.values()):
-                return name, "bounds must be numbers"
+                return key, "bounds must be numbers"
             if not all(math.isfinite(v) for v in bounds.values()):
-                return name, "bounds must be finite numbers"
+                return key, "bounds must be finite numbers"
         return None
 
 

@@ -79,10 +79,13 @@ class Where:
     def line_of(self, key: str) -> int:
         """Best-effort line number of `key = ...` at or after the table header."""
         lines = self.text.splitlines()
-        pattern = re.compile(rf"^\s*\"?{re.escape(key)}\"?\s*=")
-        for i in range(max(self.header_line - 1, 0), len(lines)):
-            if pattern.match(lines[i]) or re.search(rf"[{{,]\s*{re.escape(key)}\s*=", lines[i]):
-                return i + 1
+        # a quoted dotted key ("ego.depart_speed_mps" = ...) as written, else its last part
+        for name in dict.fromkeys((key, key.rsplit(".", 1)[-1])):
+            pattern = re.compile(rf"^\s*\"?{re.escape(name)}\"?\s*=")
+            inline = re.compile(rf"[{{,]\s*{re.escape(name)}\s*=")
+            for i in range(max(self.header_line - 1, 0), len(lines)):
+                if pattern.match(lines[i]) or inline.search(lines[i]):
+                    return i + 1
         return self.header_line
 
     def error(self, key: str | None, message: str) -> ConfigError:

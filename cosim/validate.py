@@ -24,8 +24,17 @@ from cosim.tomlschema import ConfigError, Where, from_table
 ROUTE_ROOTS = ("routes", "additional")  # what SUMO reads from --route-files
 MAX_FILE_NAME_BYTES = 255  # one path component, on every common file system
 MAX_PATH_BYTES = 4000  # PATH_MAX is 4096 on Linux
-# Agents already checked in this process, by (name, weights): weights are loaded only once.
-_agents_checked: dict[tuple[str, str | None], str | None] = {}
+# Agents already checked in this process (by name, weights and the weight files' state), with
+# the problem found or None: each weights file is loaded once however many jobs use it.
+_agents_checked: dict[tuple, str | None] = {}
+
+
+def _file_state(path: Path) -> tuple[int, int] | None:
+    try:
+        st = path.stat()
+    except OSError:
+        return None
+    return st.st_mtime_ns, st.st_size
 
 
 def _net(variation: Variation, source: Path) -> RoadMap:
@@ -104,7 +113,8 @@ def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str
             f"{where}: agent_options: unknown key {sorted(options)[0]!r} "
             f"(agent {spec.name!r} takes no options)"
         )
-    key = (spec.name, weights)
+    files = (Path(weights), Path(weights).with_suffix(".json")) if weights else ()
+    key = (spec.name, weights, *(_file_state(f) for f in files))
     if key not in _agents_checked:  # load the weights (tensors only, shapes) once
         try:
             make_policy(AgentSpec(spec.name, weights))
