@@ -82,7 +82,7 @@ class Where:
         # a quoted dotted key ("ego.depart_speed_mps" = ...) as written, else its last part
         for name in dict.fromkeys((key, key.rsplit(".", 1)[-1])):
             pattern = re.compile(rf"^\s*\"?{re.escape(name)}\"?\s*=")
-            inline = re.compile(rf"[{{,]\s*{re.escape(name)}\s*=")
+            inline = re.compile(rf"[{{,]\s*\"?{re.escape(name)}\"?\s*=")
             for i in range(max(self.header_line - 1, 0), len(lines)):
                 if pattern.match(lines[i]) or inline.search(lines[i]):
                     return i + 1
@@ -92,6 +92,8 @@ class Where:
         line = self.line_of(key) if key else self.header_line
         where = f"{self.path}:{line}" if line else str(self.path)
         dotted = self.child(key).key_path if key else (self.key_path or "(top level)")
+        if not dotted.isprintable():  # a key with control characters: still one line
+            dotted = ascii(dotted)
         return ConfigError(f"{where}: {dotted}: {message}")
 
 

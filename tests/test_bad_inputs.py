@@ -263,7 +263,7 @@ FILE_CASES = [
         STOP,
         (
             'name = "follow"',
-            f'name = "{"n" * 180}"\nvary = {{ "ego.depart_speed_mps" = [1.0], "agent" = ["{"i" * 60}"] }}',
+            f'name = "{"n" * 180}"\nvary = {{ "agent" = ["{"i" * 60}"] }}',
         ),
         "characters, at most 200 (it names files)",
     ),
@@ -544,7 +544,7 @@ def test_the_variation_count_is_checked_before_expansion(write, tmp_path, capsys
     path = write(
         STOP.replace("[[scenario.actor]]", f"[scenario.vary]\n{vary}\n\n[[scenario.actor]]")
     )
-    expected = f"1000000 variations (the product of each [scenario.vary]'s list lengths"
+    expected = "1000000 variations (the product of each [scenario.vary]'s list lengths"
     err = refused(run_args(path, tmp_path, "--only", "nothing"), capsys, expected)
     assert f"at most {MAX_VARIATIONS} per file" in err
 
