@@ -37,11 +37,13 @@ def _report(args: argparse.Namespace) -> int:
     from cosim.report import write_report
     from cosim.results import RESULTS_FILE
     from cosim.tomlschema import ConfigError
+    from cosim.validate import check_outputs
 
     if not args.dir.exists():
         raise ConfigError(f"{args.dir}: no such run folder")
     source = args.dir / RESULTS_FILE if args.dir.is_dir() else args.dir
     doc = load_checked(source)
+    check_outputs(source.parent, "report folder")
     print(f"report: {write_report(source.parent, doc)}")
     return 0
 
