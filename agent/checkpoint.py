@@ -122,7 +122,8 @@ def load_state(path: Path) -> dict[str, Any]:
             "refused: loading it could run code"
         ) from exc
     except Exception as exc:  # noqa: BLE001 - torch's reader raises many kinds on junk bytes
-        cause = " ".join(f"{type(exc).__name__}: {exc}".split())[:200]
+        first = " ".join(str(exc).split()).split(". ")[0][:200]  # torch goes on for lines
+        cause = f"{type(exc).__name__}: {first}"
         raise WeightsError(f"{path}: not a readable torch weights file ({cause})") from exc
     if not isinstance(state, dict) or not isinstance(state.get("model"), dict):
         raise WeightsError(f"{path}: expected a table with the model's state under 'model'")

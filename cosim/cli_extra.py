@@ -58,15 +58,41 @@ def _diff(args: argparse.Namespace) -> int:
     return 1 if comparison.regressed else 0
 
 
-def _train(args: argparse.Namespace) -> int:
-    from agent.train import train_command  # imports torch
+def _check_learning_inputs(args: argparse.Namespace, weights: list[Path], full: bool) -> None:
+    """--data a folder, --out writable, weights loadable as tensors only (and, `full`, fitting
+    their sidecar's model): refused before any training or evaluation starts."""
+    from agent.checkpoint import WeightsError, load_model, load_state  # imports torch
+    from cosim.tomlschema import ConfigError
+    from cosim.validate import check_outputs
 
+    if not args.data.is_dir():
+        raise ConfigError(f"--data {args.data}: no such folder (expected a `cosim datagen` one)")
+    check_outputs(args.out, "--out")
+    for path in weights:
+        if not path.is_file():
+            raise ConfigError(f"{path}: weights file not found")
+        try:
+            load_model(path) if full else load_state(path)
+        except WeightsError as exc:
+            raise ConfigError(str(exc)) from exc
+
+
+def _train(args: argparse.Namespace) -> int:
+    from agent.config import TRAIN_PRESETS
+    from agent.train import train_command  # imports torch
+    from cosim.tomlschema import ConfigError
+
+    if args.preset.upper() not in TRAIN_PRESETS:
+        known = ", ".join(p.lower() for p in TRAIN_PRESETS)
+        raise ConfigError(f"--preset {args.preset}: expected one of {known}")
+    _check_learning_inputs(args, [args.init] if args.init is not None else [], full=False)
     return train_command(args)
 
 
 def _eval_open_loop(args: argparse.Namespace) -> int:
     from agent.eval_open_loop import eval_command  # imports torch
 
+    _check_learning_inputs(args, list(args.weights), full=True)
     return eval_command(args)
 
 

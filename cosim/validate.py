@@ -160,7 +160,9 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
         for tls in scenario.lights.only:
             if tls not in signals:
                 known = ", ".join(sorted(signals)[:10]) or "none"
-                raise ConfigError(f"{where}: lights.only: unknown traffic light {tls!r} ({known})")
+                raise ConfigError(
+                    f"{where}: lights.only: unknown traffic light {tls!r} (the net has: {known})"
+                )
     for spec in agents:
         _check_agent(spec, variation, source, where)
 
@@ -181,24 +183,31 @@ def _writable_problem(folder: Path) -> str | None:
     return None
 
 
+def _shown_path(path: Path, limit: int = 100) -> str:
+    """A path cut in the middle when long: a message stays readable."""
+    text = str(path)
+    return text if len(text) <= limit else f"{text[: limit // 2]}...{text[-limit // 2 :]}"
+
+
 def check_outputs(
     out: Path, option: str, paths: Iterable[Path] = (), junit: Path | None = None
 ) -> None:
     """Refuse, before anything runs, an output folder (`option` names it) that is a file, not
     writable, or holds a comma (SUMO's file lists), and any of `paths` too long to create."""
     out = out.resolve()
+    option = f"{option} {_shown_path(out)}"
     if out.exists() and not out.is_dir():
-        raise ConfigError(f"{option} {out}: is a file, expected a folder")
+        raise ConfigError(f"{option}: is a file, expected a folder")
     if "," in str(out):
-        raise ConfigError(f"{option} {out}: SUMO reads file lists split at commas: rename it")
+        raise ConfigError(f"{option}: SUMO reads file lists split at commas: rename it")
     problem = _writable_problem(out)
     if problem:
-        raise ConfigError(f"{option} {out}: {problem}")
+        raise ConfigError(f"{option}: {problem}")
     for path in paths:
         longest = max((len(os.fsencode(part)) for part in path.parts), default=0)
         if longest > MAX_FILE_NAME_BYTES or len(os.fsencode(str(path))) > MAX_PATH_BYTES:
             raise ConfigError(
-                f"{option} {out}: the run would write {str(path)[:80]}..., a path or file name "
+                f"{option}: the run would write {_shown_path(path)}, a path or file name "
                 "longer than the file system allows: use shorter names or a shorter folder"
             )
     if junit is not None:

@@ -605,3 +605,26 @@ def test_the_metric_names_are_the_ones_evaluate_returns(tmp_path):
 def test_config_error_is_what_load_scenarios_raises(write):
     with pytest.raises(ConfigError, match="scenario file not found"):
         load_scenarios(write(STOP).with_name("missing.toml"))
+
+
+def test_the_learning_commands_check_their_inputs_first(tmp_path, capsys):
+    pytest.importorskip("torch")
+    data = tmp_path / "data"
+    data.mkdir()
+    out = tmp_path / "run"
+    train = ["train", "--data", str(data), "--out", str(out)]
+    refused(
+        ["train", "--data", str(tmp_path / "nope"), "--out", str(out)],
+        capsys,
+        "no such folder",
+        out,
+    )
+    refused([*train, "--preset", "m9"], capsys, "--preset m9: expected one of m0, m1", out)
+    refused([*train, "--lr", "nan"], capsys, "argument --lr: expected a finite number", out)
+    refused(
+        [*train, "--batch", "0"], capsys, "argument --batch: expected an integer in [1, 4096]", out
+    )
+    corrupt = _weights(tmp_path, b"not a torch file" * 10)
+    refused([*train, "--init", str(corrupt)], capsys, "not a readable torch weights file", out)
+    evaluate = ["eval-open-loop", "--data", str(data), "--out", str(out), "--weights", str(corrupt)]
+    refused(evaluate, capsys, "w.pt: not a readable torch weights file", out)
