@@ -262,7 +262,7 @@ class ExpectConfig:
                 return key, "expected a table like { min = 0, max = 1 }"
             if any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in bounds.values()):
                 return key, "bounds must be numbers"
-            if not all(math.isfinite(v) for v in bounds.values()):
+            if not all(math.isfinite(_as_float(v)) for v in bounds.values()):
                 return key, "bounds must be finite numbers"
         return None
 
@@ -309,6 +309,13 @@ class ScenarioConfig:
             if not isinstance(values, list) or not values:
                 return key, "each vary entry must be a non-empty list of values"
         return None
+
+
+def _as_float(value: int | float) -> float:
+    try:
+        return float(value)
+    except OverflowError:  # an integer of hundreds of digits
+        return math.inf
 
 
 def name_problem(name: str) -> str | None:

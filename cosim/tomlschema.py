@@ -140,7 +140,7 @@ def _check_limit(cls: type, name: str, value: Any, where: Where) -> None:
     if limit is None or value is None or isinstance(value, bool):
         return
     if isinstance(value, (int, float)) and not limit.holds(value):
-        raise where.error(name, f"expected a number in {limit.describe()}, got {value!r}")
+        raise where.error(name, f"expected a number in {limit.describe()}, got {_shown(value)}")
 
 
 def _coerce(value: Any, tp: Any, where: Where, key: str) -> Any:
@@ -183,9 +183,13 @@ def _coerce(value: Any, tp: Any, where: Where, key: str) -> Any:
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
             raise where.error(key, f"expected a number, got {_shown(value)}")
-        if not math.isfinite(value):
+        try:
+            number = float(value)  # an integer of 400 digits is valid TOML to tomllib
+        except OverflowError:
+            number = math.inf
+        if not math.isfinite(number):
             raise where.error(key, f"expected a finite number, got {_shown(value)}")
-        return float(value)
+        return number
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
             raise where.error(key, f"expected an integer, got {_shown(value)}")

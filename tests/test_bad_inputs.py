@@ -113,6 +113,12 @@ FILE_CASES = [
         "expected a finite number, got inf",
     ),
     (
+        "duration_400_digits",
+        STOP,
+        ("duration_s = 5.0", "duration_s = 1" + "0" * 400),
+        "defaults.duration_s: expected a finite number, got 1000",
+    ),
+    (
         "duration_huge",
         STOP,
         ("duration_s = 5.0", "duration_s = 1e9"),

@@ -97,8 +97,8 @@ def toml_text(doc: dict[str, Any]) -> str:
 text = st.text(st.characters(exclude_categories=("Cs",)), max_size=20)
 scalars = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True),
-    st.sampled_from([0, -1, 1, 2**31, 2**63 - 1, -(2**63), 1e9, 1e-300, -0.0]),
-    st.integers(min_value=-(2**63), max_value=2**63 - 1),
+    st.sampled_from([0, -1, 1, 2**31, 2**63 - 1, -(2**63), 10**400, 1e9, 1e-300, -0.0]),
+    st.integers(),  # TOML allows 64 bits; tomllib reads any length
     st.booleans(),
     text,
     st.sampled_from(["..", "", "ego", "main0", "w_in", "x" * 300, "a,b", "idm", "*"]),
