@@ -16,7 +16,7 @@ from pathlib import Path
 
 from cosim.agents import AGENTS, OPTIONS, AgentSpec, make_policy
 from cosim.roadmap import RoadMap
-from cosim.route import RouteError
+from cosim.route import RouteError, resolve_route
 from cosim.runner import route_for
 from cosim.scenario import ActorConfig, Variation
 from cosim.tomlschema import ConfigError, Where, from_table
@@ -86,6 +86,13 @@ def _actor_problem(actor: ActorConfig, roadmap: RoadMap) -> tuple[str, str] | No
     if not lanes:
         return None  # a pedestrian-only edge: SUMO places the walker
     lane = roadmap.lanes[lanes[lane_index]]
+    if actor.kind in ("parked", "slow_vehicle") and not lane.allows_vehicles:
+        return "lane", f"lane {lane_index} of edge {edge!r} is not for cars (a sidewalk?)"
+    if actor.kind == "slow_vehicle" and actor.edges:
+        try:
+            resolve_route(roadmap, edges=list(actor.edges))
+        except RouteError as exc:
+            return "edges", str(exc)
     # parked and crossing actors are placed on the lane's drawn shape, the others by SUMO
     placed_on_shape = actor.kind in ("parked", "crossing_pedestrian")
     length_m = float(lane.s_m[-1]) if placed_on_shape else lane.length_m

@@ -318,6 +318,21 @@ FILE_CASES = [
         "actor[0].lane: edge 'main0' has lanes 0..0, got 3",
     ),
     (
+        "actor_edges_disconnected",
+        STOP,
+        ('edge = "main0"', 'edges = ["main1", "main0"]'),
+        "actor[0].edges: ",
+    ),
+    (
+        "parked_car_on_a_sidewalk",
+        LIGHTS,
+        (
+            "duration_s = 6.0",
+            'duration_s = 6.0\nactor = [{ kind = "parked", edge = "e_in", pos_m = 5.0 }]',
+        ),
+        "actor[0].lane: lane 0 of edge 'e_in' is not for cars (a sidewalk?)",
+    ),
+    (
         "actor_pos_beyond_edge",
         STOP,
         ("pos_m = 80.0", "pos_m = 5000.0"),
