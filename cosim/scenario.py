@@ -514,4 +514,8 @@ def _variation(
     for k, v in params.items():
         _set_dotted(table, k, v, where.child("vary"))
     table["name"] = name
-    return Variation(name, from_table(ScenarioConfig, table, where), params, base_dir)
+    try:
+        scenario = from_table(ScenarioConfig, table, where)
+    except ConfigError as exc:  # a vary value: say which variation it made
+        raise ConfigError(f"{exc} (in variation {name!r}, from [scenario.vary])") from exc
+    return Variation(name, scenario, params, base_dir)

@@ -9,12 +9,11 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import fnmatch
 import hashlib
 import json
 import os
 import sys
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -55,13 +54,6 @@ def parse_agents(text: str | None) -> list[AgentSpec] | None:
             raise ConfigError(f"--agent {text}: {spec.label} is named twice")
         specs.append(spec)
     return specs
-
-
-def select(variations: list[Variation], patterns: Iterable[str]) -> list[Variation]:
-    patterns = list(patterns)
-    if not patterns:
-        return variations
-    return [v for v in variations if any(fnmatch.fnmatchcase(v.name, p) for p in patterns)]
 
 
 def plan_jobs(

@@ -305,6 +305,13 @@ FILE_CASES = [
         "nested deeper than 32 levels",
     ),
     (
+        "vary_value_nan",
+        STOP,
+        ('name = "follow"', 'name = "follow"\nvary = { "ego.depart_speed_mps" = [1.0, nan] }'),
+        "ego.depart_speed_mps: expected a finite number, got nan (in variation "
+        "'follow__depart_speed_mps-nan', from [scenario.vary])",
+    ),
+    (
         "vary_into_a_number",
         STOP,
         ('name = "follow"', 'name = "follow"\nvary = { "duration_s.x" = [1] }'),
