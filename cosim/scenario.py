@@ -19,7 +19,6 @@ from typing import Any, ClassVar
 
 import tomllib
 
-from cosim.metrics.names import METRIC_NAMES
 from cosim.outcomes import ALL_OUTCOMES
 from cosim.tomlschema import ConfigError, Limit, Where, check_partial, from_table
 
@@ -254,6 +253,8 @@ class ExpectConfig:
                     "outcome",
                     f"unknown outcome {o!r} (expected one of {', '.join(ALL_OUTCOMES)})",
                 )
+        from cosim.metrics.names import METRIC_NAMES  # the metrics package is heavy to import
+
         for name, bounds in self.metrics.items():
             key = f"metrics.{name}"
             if name not in METRIC_NAMES:
@@ -414,9 +415,12 @@ def read_toml(path: Path) -> tuple[dict[str, Any], str]:
     nesting limits, valid TOML; anything else is one ConfigError."""
     if not path.is_file():
         raise ConfigError(f"{path}: scenario file not found")
-    if path.stat().st_size > MAX_FILE_BYTES:
-        raise ConfigError(f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB: not a scenario file")
-    data = path.read_bytes().removeprefix(b"\xef\xbb\xbf")
+    try:
+        if path.stat().st_size > MAX_FILE_BYTES:
+            raise ConfigError(f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB: not a scenario")
+        data = path.read_bytes().removeprefix(b"\xef\xbb\xbf")
+    except OSError as exc:
+        raise ConfigError(f"{path}: cannot read the scenario file ({exc.strerror or exc})") from exc
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as exc:
