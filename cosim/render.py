@@ -59,7 +59,7 @@ def _pick(variations: list[Variation], name: str) -> Variation:
     hits = exact or [v for v in variations if fnmatch.fnmatchcase(v.name, name)]
     if not hits:
         names = ", ".join(v.name for v in variations[:10])
-        raise ConfigError(f"no variation matches {name!r} (have: {names})")
+        raise ConfigError(f"--only {name}: no variation matches (have: {names})")
     return hits[0]
 
 

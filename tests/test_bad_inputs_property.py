@@ -93,6 +93,30 @@ def toml_text(doc: dict[str, Any]) -> str:
     return "".join(f"{toml_key(k)} = {toml_value(v)}\n" for k, v in doc.items())
 
 
+def _is_tables(v: Any) -> bool:
+    return isinstance(v, list) and bool(v) and all(isinstance(x, dict) for x in v)
+
+
+def _pairs(table: dict[str, Any], skip: set[str] = frozenset()) -> list[str]:
+    return [f"{toml_key(k)} = {toml_value(v)}" for k, v in table.items() if k not in skip]
+
+
+def toml_text_with_headers(doc: dict[str, Any]) -> str:
+    """The same document as people write it: [defaults], [[scenario]], [[scenario.actor]]."""
+    defaults = isinstance(doc.get("defaults"), dict)
+    scenarios = _is_tables(doc.get("scenario"))
+    skip = {k for k, header in (("defaults", defaults), ("scenario", scenarios)) if header}
+    lines = _pairs(doc, skip)  # plain keys come before the first header
+    if defaults:
+        lines += ["[defaults]", *_pairs(doc["defaults"])]
+    for table in doc["scenario"] if scenarios else []:
+        actors = table["actor"] if _is_tables(table.get("actor")) else []
+        lines += ["[[scenario]]", *_pairs(table, {"actor"} if actors else set())]
+        for actor in actors:
+            lines += ["[[scenario.actor]]", *_pairs(actor)]
+    return "\n".join(lines) + "\n"
+
+
 # TOML strings hold Unicode scalar values only: no lone surrogates
 text = st.text(st.characters(exclude_categories=("Cs",)), max_size=20)
 scalars = st.one_of(
@@ -172,7 +196,8 @@ def test_mutated_scenario_files_are_valid_or_refused_cleanly(data, tmp_path_fact
     doc = mutate(base, data) if data.draw(st.booleans(), label="mutate doc") else base
     folder = tmp_path_factory.mktemp("prop")
     path = folder / "s.toml"
-    path.write_bytes(mutate_bytes(toml_text(doc), data))
+    write = toml_text_with_headers if data.draw(st.booleans(), label="headers") else toml_text
+    path.write_bytes(mutate_bytes(write(doc), data))
     out = folder / "out"
     try:
         code = main(["run", str(path), "--check", "--out", str(out), "--workers", "0"])
@@ -190,5 +215,6 @@ def test_mutated_scenario_files_are_valid_or_refused_cleanly(data, tmp_path_fact
 def test_the_valid_bases_are_valid(tmp_path: Path, capsys):
     for i, doc in enumerate(VALID):
         path = tmp_path / f"{i}.toml"
-        path.write_text(toml_text(doc))
-        assert main(["run", str(path), "--check", "--out", str(tmp_path / "out")]) == 0
+        for write in (toml_text, toml_text_with_headers):
+            path.write_text(write(doc))
+            assert main(["run", str(path), "--check", "--out", str(tmp_path / "out")]) == 0
