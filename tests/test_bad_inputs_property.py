@@ -186,7 +186,7 @@ def mutate_bytes(text: str, data: st.DataObject) -> bytes:
 
 
 @settings(
-    max_examples=300,
+    max_examples=500,
     deadline=None,
     suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture],
 )
