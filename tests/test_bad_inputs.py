@@ -439,7 +439,7 @@ class _RunsCode:
         return (os.system, ("touch pwned",))
 
 
-def test_weights_are_checked_once_at_validation(write, tmp_path, capsys):
+def test_weights_are_checked_at_validation(write, tmp_path, capsys):
     torch = pytest.importorskip("torch")
     path = write(STOP)
     corrupt = _weights(tmp_path, b"PK\x03\x04 truncated" * 50)
@@ -533,7 +533,8 @@ def test_baselines_with_wrong_types(write, tmp_path, capsys, record, expected):
     baseline = _results(tmp_path, record)
     argv = run_args(write(STOP), tmp_path, "--baseline", str(baseline))
     refused(argv, capsys, expected, out=tmp_path / "out")
-    good = _results(tmp_path / "good", {}) if (tmp_path / "good").mkdir() is None else None
+    (tmp_path / "good").mkdir()
+    good = _results(tmp_path / "good", {})
     refused(["diff", str(baseline), str(good)], capsys, expected)
     refused(["diff", str(good), str(baseline)], capsys, expected)
 
