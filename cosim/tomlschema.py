@@ -101,7 +101,12 @@ def _type_name(tp: Any) -> str:
     origin = get_origin(tp)
     if origin in (list, tuple):
         args = get_args(tp)
-        return f"a list of {_type_name(args[0])}" if args else "a list"
+        if not args:
+            return "a list"
+        item = args[0]
+        plural = {str: "strings", int: "integers", float: "numbers", bool: "true/false values"}
+        items = plural.get(item, "tables" if dataclasses.is_dataclass(item) else "values")
+        return f"a list of {items}"
     if origin in (typing.Union, types.UnionType):
         return " or ".join(_type_name(a) for a in get_args(tp) if a is not type(None))
     if dataclasses.is_dataclass(tp):
