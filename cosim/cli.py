@@ -68,7 +68,7 @@ def _add_bench(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks: loop, raster, model")
     p.add_argument("what", choices=["loop", "raster", "model"])
     p.add_argument("--json", action="store_true", help="end with one JSON line")
-    p.add_argument("--ticks", type=int, default=300)
+    p.add_argument("--ticks", type=cli_types.int_in(1, 10**6), default=300)
 
 
 def build_parser() -> argparse.ArgumentParser:
