@@ -2,6 +2,7 @@
 
 cosim report DIR          write DIR/report.html from DIR/results.json
 cosim diff A.json B.json  what got worse / better in B against A (exit 1 if B regressed)
+cosim net from-osm F.osm  build a SUMO network for driving tests from OpenStreetMap data
 """
 
 from __future__ import annotations
@@ -19,12 +20,14 @@ COMMANDS: dict[str, str] = {
 def add_commands(sub: argparse._SubParsersAction) -> None:
     from agent.cli_args import add_eval_parser, add_train_parser  # no torch here
     from agent.datagen import add_datagen_parser
+    from cosim.netimport import add_net_parser
     from cosim.render import add_render_parser
 
     add_datagen_parser(sub)
     add_render_parser(sub)
     add_train_parser(sub)
     add_eval_parser(sub)
+    add_net_parser(sub)
     p = sub.add_parser("report", help=COMMANDS["report"])
     p.add_argument("dir", type=Path, help="a run folder holding results.json")
     p = sub.add_parser("diff", help=COMMANDS["diff"])
@@ -80,6 +83,12 @@ def _render(args: argparse.Namespace) -> int:
     return render_command(args)
 
 
+def _net(args: argparse.Namespace) -> int:
+    from cosim.netimport import net_command
+
+    return net_command(args)
+
+
 def dispatch(args: argparse.Namespace) -> int:
     handlers = {
         "report": _report,
@@ -88,6 +97,7 @@ def dispatch(args: argparse.Namespace) -> int:
         "render": _render,
         "train": _train,
         "eval-open-loop": _eval_open_loop,
+        "net": _net,
     }
     if args.command not in handlers:
         raise SystemExit(f"cosim: unknown command {args.command}")

@@ -1,0 +1,177 @@
+"""`cosim net from-osm FILE.osm --out NET.net.xml`: an OpenStreetMap extract as a SUMO network.
+
+A thin wrapper around the eclipse-sumo package's netconvert with the options right for driving
+tests, following SUMO's own osmWebWizard (tools/osmWebWizard.py, osmBuild.py) for cars and
+pedestrians:
+
+- the OSM, urban and pedestrian type maps: lane counts, speeds and permissions per road type,
+  sidewalks on urban road types (so every lane says which classes it carries: passenger lanes,
+  sidewalks, bike and bus lanes are told apart, as the harness filters by `allows("passenger")`);
+- signals where OSM maps them (`--tls.guess-signals` turns a cluster of signal nodes around a
+  junction into one signalized junction), joined (`--tls.join`), fixed-time: a static program
+  depends on time only, so a run and its log replay (cosim.replay) see the same lights,
+  whatever the traffic, where an actuated one would switch with it;
+- junctions joined (`--junctions.join`): OSM maps a dual carriageway's crossing as several
+  nodes, which would give several tiny junctions;
+- sidewalks from OSM tags as well as the type maps, crossings where sidewalks meet
+  (`--osm.sidewalks --crossings.guess`), OSM's bike and lane-access tags;
+- ramps guessed, geometry-only nodes removed, U-turns only at dead ends
+  (`--no-turnarounds.except-deadend`), and only the largest connected part kept, so that every
+  route the harness or randomTrips picks is drivable.
+"""
+
+from __future__ import annotations
+
+import argparse
+import gzip
+import os
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from pathlib import Path
+
+from cosim.sumo_home import sumo_binary, sumo_home
+from cosim.tomlschema import ConfigError
+
+TYPE_MAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml",
+             "osmNetconvertPedestrians.typ.xml")  # fmt: skip
+NETCONVERT_OSM_FLAGS: tuple[str, ...] = (
+    "--geometry.remove",
+    "--ramps.guess",
+    "--junctions.join",
+    "--tls.guess-signals",
+    "--tls.discard-simple",
+    "--tls.join",
+    "--tls.default-type",
+    "static",
+    "--osm.sidewalks",
+    "--crossings.guess",
+    "--osm.bike-access",
+    "--osm.lane-access",
+    "--no-turnarounds.except-deadend",
+    "--keep-edges.components",
+    "1",
+    "--output.street-names",
+    "--output.original-names",
+)
+
+
+@dataclass(frozen=True)
+class NetSummary:
+    """What a built network holds, counted from its XML (printed after an import)."""
+
+    edges: int
+    passenger_edges: int
+    traffic_lights: int
+    crossings: int
+    sidewalk_lanes: int
+
+    def line(self) -> str:
+        return (
+            f"{self.edges} edges ({self.passenger_edges} for passenger cars), "
+            f"{self.traffic_lights} traffic lights, {self.crossings} pedestrian crossings, "
+            f"{self.sidewalk_lanes} sidewalk lanes"
+        )
+
+
+def _open_text(path: Path):
+    return gzip.open(path, "rb") if path.suffix == ".gz" else path.open("rb")
+
+
+def check_osm_file(path: Path) -> None:
+    """Exists, is XML, and its root element is <osm>; a ConfigError naming the file otherwise."""
+    if not path.is_file():
+        raise ConfigError(f"{path}: OSM file not found")
+    try:
+        with _open_text(path) as f:
+            _, root = next(ET.iterparse(f, events=("start",)))
+    except (ET.ParseError, StopIteration, OSError, EOFError) as exc:
+        raise ConfigError(f"{path}: not an OSM XML file ({exc})") from exc
+    if root.tag != "osm":
+        raise ConfigError(
+            f"{path}: not an OSM XML file (root element <{root.tag}>, expected <osm>)"
+        )
+
+
+def netconvert_command(osm_path: Path, out_path: Path) -> list[str]:
+    typemaps = ",".join(str(sumo_home() / "data" / "typemap" / name) for name in TYPE_MAPS)
+    return [
+        str(sumo_binary("netconvert")),
+        "--osm-files",
+        str(osm_path),
+        "--type-files",
+        typemaps,
+        *NETCONVERT_OSM_FLAGS,
+        "--output-file",
+        str(out_path),
+    ]
+
+
+def summarize(net_path: Path) -> NetSummary:
+    """Counts from the net XML (streamed: city nets are tens of MB)."""
+    edges = passenger = crossings = sidewalks = tls = 0
+    for _, el in ET.iterparse(net_path, events=("end",)):
+        if el.tag == "tlLogic":
+            tls += 1
+        elif el.tag == "edge":
+            function = el.get("function", "normal")
+            if function == "crossing":
+                crossings += 1
+            elif function == "normal":
+                edges += 1
+                lanes = el.findall("lane")
+                passenger += any(_allows(lane, "passenger") for lane in lanes)
+                sidewalks += sum(lane.get("allow") == "pedestrian" for lane in lanes)
+            el.clear()
+    return NetSummary(edges, passenger, tls, crossings, sidewalks)
+
+
+def _allows(lane: ET.Element, vclass: str) -> bool:
+    allow, disallow = lane.get("allow"), lane.get("disallow")
+    if allow is not None:
+        return vclass in allow.split() or allow == "all"
+    return disallow is None or vclass not in disallow.split()
+
+
+def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
+    """Build `out_path` from an OSM file; a ConfigError with netconvert's message if it fails.
+
+    Written atomically: a failed import never leaves a half-written net at `out_path`.
+    """
+    check_osm_file(osm_path)
+    out_path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp_name = tempfile.mkstemp(dir=out_path.parent, prefix=f".{out_path.name}.",
+                                    suffix=".tmp.net.xml")  # fmt: skip
+    os.close(fd)
+    tmp = Path(tmp_name)
+    try:
+        cmd = netconvert_command(osm_path.resolve(), tmp)
+        env = {**os.environ, "SUMO_HOME": str(sumo_home())}
+        done = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
+        if done.returncode != 0 or tmp.stat().st_size == 0:
+            message = (done.stderr or done.stdout).strip() or f"exit status {done.returncode}"
+            raise ConfigError(f"{osm_path}: netconvert could not build a network:\n{message}")
+        summary = summarize(tmp)
+        if summary.passenger_edges == 0:
+            raise ConfigError(f"{osm_path}: the network netconvert built has no road for cars")
+        tmp.replace(out_path)
+        return summary
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def add_net_parser(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("net", help="road networks: import from OpenStreetMap")
+    net_sub = p.add_subparsers(dest="net_command", required=True)
+    q = net_sub.add_parser(
+        "from-osm", help="build a SUMO network for driving tests from an OpenStreetMap file"
+    )
+    q.add_argument("osm", type=Path, help="OpenStreetMap XML file (.osm, .osm.xml, .osm.gz)")
+    q.add_argument("--out", type=Path, required=True, help="network to write (NAME.net.xml)")
+
+
+def net_command(args: argparse.Namespace) -> int:
+    summary = import_osm(args.osm, args.out)
+    print(f"{args.out}: {summary.line()}")
+    return 0
