@@ -165,7 +165,7 @@ class Perception:
         if c.false_positives_per_tick > 0.0:
             k = int(rng.poisson(c.false_positives_per_tick))
             if k:
-                actors = _concat(actors, self._false_positives(k, ego_xy, tick))
+                actors = actors.concat(self._false_positives(k, ego_xy, tick))
         return actors
 
     def _false_positives(self, k: int, ego_xy: np.ndarray, tick: int) -> Actors:
@@ -192,16 +192,3 @@ class Perception:
             width_m=rng.uniform(1.7, 2.0, size=k),
             parked=np.zeros(k, dtype=bool),
         )
-
-
-def _concat(a: Actors, b: Actors) -> Actors:
-    return Actors(
-        ids=np.concatenate([a.ids.astype(object), b.ids]),
-        kind=np.concatenate([a.kind, b.kind]).astype(np.int8),
-        xy_m=np.concatenate([a.xy_m.reshape(-1, 2), b.xy_m]),
-        heading_rad=np.concatenate([a.heading_rad, b.heading_rad]),
-        speed_mps=np.concatenate([a.speed_mps, b.speed_mps]),
-        length_m=np.concatenate([a.length_m, b.length_m]),
-        width_m=np.concatenate([a.width_m, b.width_m]),
-        parked=np.concatenate([a.parked, b.parked]),
-    )

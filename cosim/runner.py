@@ -30,10 +30,12 @@ from cosim.lights import LightsController
 from cosim.perception import Perception
 from cosim.policy import TICK_S, Observation, Policy, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
+from cosim.replay import load_replay, vtypes_path_for
 from cosim.roadmap import RoadMap
 from cosim.route import EgoRoute, resolve_route
 from cosim.scenario import Variation
 from cosim.session import EgoSpec, Session, SessionConfig
+from cosim.session.recording import fcd_output_args, write_vehicle_types
 from cosim.video import VideoWriter
 from cosim.world import EgoState, Snapshot
 
@@ -63,6 +65,7 @@ class Episode:
     stage_times: StageTimes
     ended_by: str  # duration | route_complete | ego_lost
     ego_vtype: dict[str, float] = field(default_factory=dict)  # the ego as SUMO was told of it
+    traffic: dict[str, object] = field(default_factory=dict)  # reactive or replayed, and files
 
 
 TickHook = Callable[[int, Snapshot, EgoState], None]
@@ -130,6 +133,7 @@ class ClosedLoop:
         vehicle: VehicleParams | None = None,
         on_tick: TickHook | None = None,
         video_path: Path | None = None,
+        record_traffic_path: Path | None = None,
     ) -> None:
         self.variation = variation
         self.policy = policy
@@ -138,6 +142,17 @@ class ClosedLoop:
         self.vehicle = vehicle or VehicleParams()
         self.on_tick = on_tick
         self.video_path = video_path
+        replayed = variation.scenario.traffic.replay is not None
+        # A replay run's traffic is already a log (SUMO holds none of it to record).
+        self.record_traffic_path = None if replayed else record_traffic_path
+
+    def _traffic(self) -> dict[str, object]:
+        """What the results say of the traffic: reactive (SUMO's drivers) or a replayed log."""
+        replay = self.variation.scenario.traffic.replay
+        if replay is not None:
+            return {"reactive": False, "replay": str(self.variation.resolve(replay))}
+        recorded = {"recording": str(self.record_traffic_path)} if self.record_traffic_path else {}
+        return {"reactive": True, **recorded}
 
     def _route_files(self) -> tuple[Path, ...]:
         traffic = self.variation.scenario.traffic
@@ -155,6 +170,7 @@ class ClosedLoop:
             route_files=self._route_files(),
             seed=self.seed,
             ego=EgoSpec(self.vehicle.length_m, self.vehicle.width_m, speed_factor),
+            extra_args=fcd_output_args(record) if (record := self.record_traffic_path) else (),
         )
 
     def _insert_ego(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> EgoState:
@@ -255,6 +271,8 @@ class ClosedLoop:
             else None
         )
         with Session(config) as session, video or contextlib.nullcontext():
+            if v.scenario.traffic.replay is not None:
+                session.replay = load_replay(v.resolve(v.scenario.traffic.replay))
             for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
                 session.step()
             self._await_free_start(session, initial_ego(route, v))
@@ -334,6 +352,8 @@ class ClosedLoop:
                     ended_by = "route_complete" if s + 15.0 >= route.length_m else "ego_lost"
                     break
             command_line = list(session.command)
+            if self.record_traffic_path is not None:
+                write_vehicle_types(vtypes_path_for(self.record_traffic_path))
         vtype = {
             "length_m": config.ego.length_m,
             "width_m": config.ego.width_m,
@@ -341,7 +361,7 @@ class ClosedLoop:
             "speed_dev": 0.0,
             "sigma": 0.0,
         }
-        return Episode(log, command_line, config.log_path, times, ended_by, vtype)
+        return Episode(log, command_line, config.log_path, times, ended_by, vtype, self._traffic())
 
 
 def controller_path(

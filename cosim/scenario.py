@@ -68,6 +68,12 @@ class RandomTrafficConfig:
 class TrafficConfig:
     route_files: tuple[str, ...] = ()
     random: RandomTrafficConfig | None = None
+    replay: str | None = None  # an FCD log replayed on its poses, non-reactive (cosim.replay)
+
+    def check(self) -> tuple[str, str] | None:
+        if self.replay is not None and (self.route_files or self.random is not None):
+            return "replay", "a replayed log is the whole traffic: drop route_files and random"
+        return None
 
 
 @dataclass(frozen=True)

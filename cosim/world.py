@@ -15,6 +15,8 @@ from functools import cached_property
 
 import numpy as np
 
+CYCLIST_VCLASSES = frozenset({"bicycle", "moped", "motorcycle"})  # SUMO vClasses drawn as cyclists
+
 
 class ActorKind(IntEnum):
     """Kind of a dynamic object; the value is also its raster code."""
@@ -69,6 +71,23 @@ class Actors:
         out[:, 4] = self.width_m
         out[:, 5] = self.kind
         return out
+
+    def concat(self, other: Actors) -> Actors:
+        """These actors followed by `other`'s."""
+        if len(other) == 0:
+            return self
+        if len(self) == 0:
+            return other
+        return Actors(
+            ids=np.concatenate([self.ids.astype(object), other.ids]),
+            kind=np.concatenate([self.kind, other.kind]).astype(np.int8),
+            xy_m=np.concatenate([self.xy_m.reshape(-1, 2), other.xy_m]),
+            heading_rad=np.concatenate([self.heading_rad, other.heading_rad]),
+            speed_mps=np.concatenate([self.speed_mps, other.speed_mps]),
+            length_m=np.concatenate([self.length_m, other.length_m]),
+            width_m=np.concatenate([self.width_m, other.width_m]),
+            parked=np.concatenate([self.parked, other.parked]),
+        )
 
     def validate(self) -> None:
         n = len(self.ids)

@@ -19,11 +19,20 @@ import numpy as np
 
 from cosim.episode import SumoHealth
 from cosim.geometry import compass_deg_from_heading_rad, heading_rad_from_compass_deg
+from cosim.replay import ReplayTraffic
 from cosim.session.errors import SessionError
 from cosim.session.scripted import ScriptedActors
 from cosim.session.signals import SignalControl
 from cosim.sumo_home import sumo_binary
-from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.world import (
+    CYCLIST_VCLASSES,
+    ActorKind,
+    Actors,
+    EgoState,
+    LightStates,
+    Snapshot,
+    SumoEgoView,
+)
 
 EGO_ID = "ego"
 EGO_TYPE_ID = "cosim_ego"
@@ -31,7 +40,6 @@ TICK_S = 0.2
 _LOST = (
     -1e9
 )  # libsumo answers -1073741824 for an unknown vehicle's getters: anything below is "lost"
-_CYCLIST_CLASSES = {"bicycle", "moped", "motorcycle"}
 
 
 @dataclass(frozen=True)
@@ -77,6 +85,7 @@ class Session:
         self._ego_route: tuple[str, ...] = ()
         self.actors = ScriptedActors()
         self.signals = SignalControl()
+        self.replay: ReplayTraffic | None = None  # logged traffic shown beside SUMO's own
 
     # ---- life cycle -------------------------------------------------------------------
     def build_command(self) -> list[str]:
@@ -270,10 +279,13 @@ class Session:
         return libsumo.simulation.getTime()
 
     def snapshot(self, tick: int) -> Snapshot:
+        actors = self._read_actors()
+        if self.replay is not None:
+            actors = actors.concat(self.replay.actors_at(self.time_s()))
         return Snapshot(
             time_s=self.time_s(),
             tick=tick,
-            actors=self._read_actors(),
+            actors=actors,
             lights=self._read_lights(),
             sumo_ego=self._read_sumo_ego(),
         )
@@ -285,7 +297,7 @@ class Session:
             if vid != EGO_ID:
                 libsumo.vehicle.subscribe(vid, (tc.VAR_POSITION, tc.VAR_ANGLE, tc.VAR_SPEED))
                 cls = libsumo.vehicle.getVehicleClass(vid)
-                k = ActorKind.CYCLIST if cls in _CYCLIST_CLASSES else ActorKind.VEHICLE
+                k = ActorKind.CYCLIST if cls in CYCLIST_VCLASSES else ActorKind.VEHICLE
                 self._static[vid] = (
                     libsumo.vehicle.getLength(vid),
                     libsumo.vehicle.getWidth(vid),
