@@ -9,7 +9,7 @@ import numpy as np
 from cosim.geometry import heading_at_s, point_at_s
 from cosim.roadmap import RoadMap
 from cosim.route import EgoRoute
-from cosim.scenario import Variation
+from cosim.scenario import ActorConfig, Variation
 from cosim.session import Session
 
 
@@ -37,9 +37,14 @@ def _lane_pose(
     return s, point_at_s(lane.centerline_m, lane.s_m, s), heading, left
 
 
+def actor_id_of(actor: ActorConfig, index: int) -> str:
+    """A scripted actor's id in SUMO: its own, or its kind and place in the scenario."""
+    return actor.id or f"{actor.kind}_{index}"
+
+
 def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route: EgoRoute) -> None:
     for i, actor in enumerate(variation.scenario.actor):
-        actor_id = actor.id or f"{actor.kind}_{i}"
+        actor_id = actor_id_of(actor, i)
         if actor.kind == "parked":
             edge = actor.edge or actor.edges[0]
             s, centre, heading, left = _lane_pose(roadmap, edge, actor.lane, actor.pos_m, actor_id)

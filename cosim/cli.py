@@ -50,6 +50,11 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--resume", action="store_true", help="skip variations already complete")
     p.add_argument("--video", action="store_true", help="write an mp4 per variation")
+    p.add_argument(
+        "--record-traffic",
+        action="store_true",
+        help="write each run's traffic as runs/AGENT/VARIATION/traffic.fcd.xml (for replay)",
+    )
     p.add_argument("--baseline", type=Path, default=None, help="compare with an older results.json")
     p.add_argument("--junit", type=Path, default=None, help="write JUnit XML here")
     p.add_argument("--no-report", action="store_true", help="skip the HTML report")

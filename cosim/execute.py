@@ -22,6 +22,8 @@ from cosim.runner import ClosedLoop, Episode
 from cosim.scenario import Variation
 from cosim.session import sumo_version
 
+TRAFFIC_FILE = "traffic.fcd.xml"  # --record-traffic: each run's traffic, for replay
+
 
 @dataclass(frozen=True)
 class Job:
@@ -32,6 +34,7 @@ class Job:
     out_root: Path
     seed: int | None = None
     video: bool = False
+    record_traffic: bool = False  # write the run's traffic as RUN_DIR/traffic.fcd.xml
 
     @property
     def video_path(self) -> Path | None:
@@ -39,6 +42,10 @@ class Job:
         if not self.video:
             return None
         return self.out_root / "videos" / self.run_dir.parent.name / f"{self.variation.name}.mp4"
+
+    @property
+    def traffic_path(self) -> Path | None:
+        return self.run_dir.resolve() / TRAFFIC_FILE if self.record_traffic else None
 
     @property
     def key(self) -> str:
@@ -96,8 +103,15 @@ def record_from_episode(job: Job, episode: Episode, wall_time_s: float) -> dict[
             "ego_vtype": episode.ego_vtype,
             "log": sumo_log_counts(episode.sumo_log),
         },
+        "traffic": _portable_traffic(episode.traffic, job),
         "wall_time_s": round(wall_time_s, 3),
     }
+
+
+def _portable_traffic(traffic: dict[str, Any], job: Job) -> dict[str, Any]:
+    """The recording's path written relative to the run's output ($OUT), as the command."""
+    root = str(job.out_root.resolve())
+    return {k: v.replace(root, "$OUT") if k == "recording" else v for k, v in traffic.items()}
 
 
 def sumo_log_counts(log_path: Path) -> dict[str, int]:
@@ -145,7 +159,12 @@ def run_job(job: Job) -> dict[str, Any]:
     try:
         policy = make_policy(job.agent)
         episode = ClosedLoop(
-            job.variation, policy, job.run_dir.resolve(), seed=job.seed, video_path=job.video_path
+            job.variation,
+            policy,
+            job.run_dir.resolve(),
+            seed=job.seed,
+            video_path=job.video_path,
+            record_traffic_path=job.traffic_path,
         ).run()
         return record_from_episode(job, episode, time.perf_counter() - t0)
     except KeyboardInterrupt:

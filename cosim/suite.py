@@ -26,6 +26,7 @@ import cosim
 from cosim.agents import AgentSpec
 from cosim.execute import Job, run_job
 from cosim.finish import check_baseline, finish_run
+from cosim.replay import vtypes_path_for
 from cosim.results import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario import Variation, load_scenarios
 from cosim.session import sumo_version
@@ -62,11 +63,12 @@ def plan_jobs(
     out_root: Path,
     seed: int | None,
     video: bool = False,
+    record_traffic: bool = False,
 ) -> list[Job]:
     jobs = []
     for v in variations:
         specs = agents or [AgentSpec(v.scenario.agent, v.scenario.weights)]
-        jobs.extend(Job(v, spec, out_root, seed, video) for spec in specs)
+        jobs.extend(Job(v, spec, out_root, seed, video, record_traffic) for spec in specs)
     return jobs
 
 
@@ -107,6 +109,9 @@ def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
     digests = {} if digests is None else digests
     v = job.variation
     files = [v.net_path, *(v.resolve(f) for f in v.scenario.traffic.route_files)]
+    if v.scenario.traffic.replay is not None:
+        log = v.resolve(v.scenario.traffic.replay)
+        files += [log, vtypes_path_for(log)]
     if job.agent.weights:
         files.append(Path(job.agent.weights))
     identity = {
@@ -118,6 +123,8 @@ def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
         "cosim": cosim.__version__,
         "sumo": sumo_version(),
     }
+    if job.record_traffic:  # a record made without its recording is no reuse for one with
+        identity["record_traffic"] = True
     text = json.dumps(identity, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
 
@@ -194,7 +201,8 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
     if not variations:
         raise ConfigError(f"{source}: no variation matches --only {' '.join(args.only)}")
     agents = parse_agents(args.agent)
-    jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video)
+    record = getattr(args, "record_traffic", False)
+    jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video, record)
     for job in jobs:  # everything is checked before anything is simulated
         validate_variation(job.variation, [job.agent], source)
     baseline = _baseline_kept_aside(getattr(args, "baseline", None), args.out)

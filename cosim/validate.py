@@ -4,7 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from cosim.actors import actor_id_of
 from cosim.agents import AGENTS, AgentSpec
+from cosim.replay import ReplayError, load_replay
 from cosim.roadmap import RoadMap
 from cosim.route import RouteError
 from cosim.runner import route_for
@@ -41,6 +43,8 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
         p = variation.resolve(f)
         if not p.is_file():
             raise ConfigError(f"{where}: traffic.route_files: file not found: {p}")
+    if variation.scenario.traffic.replay is not None:
+        _check_replay(variation, where)
     for i, actor in enumerate(variation.scenario.actor):
         for key in ("edge", "from_edge", "to_edge"):
             edge = getattr(actor, key)
@@ -58,6 +62,22 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
         if spec.weights is not None and not variation.resolve(spec.weights).is_file():
             raise ConfigError(
                 f"{where}: weights: file not found: {variation.resolve(spec.weights)}"
+            )
+
+
+def _check_replay(variation: Variation, where: str) -> None:
+    """The log exists and reads (cosim.replay), and no scripted actor takes a logged id."""
+    try:
+        replay = load_replay(variation.resolve(variation.scenario.traffic.replay))
+    except ReplayError as exc:
+        raise ConfigError(f"{where}: traffic.replay: {exc}") from exc
+    logged = set(replay.actor_ids)
+    for i, actor in enumerate(variation.scenario.actor):
+        actor_id = actor_id_of(actor, i)
+        if actor_id in logged:
+            raise ConfigError(
+                f"{where}: actor[{i}]: id {actor_id!r} is also an actor of the replayed log "
+                f"{replay.path}: drop the scripted actor (the log holds it) or rename it"
             )
 
 

@@ -198,6 +198,12 @@ def _variation(r: dict[str, Any], out_dir: Path) -> str:
     if r.get("error"):
         log = "\n".join(r.get("sumo_log_tail") or [])
         parts.append(f"<pre>{escape(str(r['error']))}\n{escape(log)}</pre>")
+    traffic = r.get("traffic") or {}
+    if traffic.get("reactive") is False:
+        parts.append(
+            "<p>traffic: non-reactive, replayed from "
+            f"<code>{escape(str(traffic.get('replay')))}</code> (it does not yield to the ego)</p>"
+        )
     href = video_href(out_dir, r["agent"], r["name"])
     if href:
         parts.append(f'<p><a href="{escape(href)}">video</a></p>')
