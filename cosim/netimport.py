@@ -9,8 +9,8 @@ pedestrians:
   sidewalks, bike and bus lanes are told apart, as the harness filters by `allows("passenger")`);
 - signals where OSM maps them (`--tls.guess-signals` turns a cluster of signal nodes around a
   junction into one signalized junction), joined (`--tls.join`), fixed-time: a static program
-  depends on time only, so a run and its log replay (cosim.replay) see the same lights,
-  whatever the traffic, where an actuated one would switch with it;
+  depends on time only, so every agent meets the same signal timing whatever the traffic
+  and the ego do, where an actuated one switches with them (the ego included);
 - junctions joined (`--junctions.join`): OSM maps a dual carriageway's crossing as several
   nodes, which would give several tiny junctions;
 - sidewalks from OSM tags as well as the type maps, crossings where sidewalks meet

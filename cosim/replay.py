@@ -18,6 +18,10 @@ Sizes: `length`/`width` attributes on an element (converted data with per-agent 
 the `<vType>` of its `type` in the vType file beside the log (`NAME.vtypes.xml` for
 `NAME.fcd.xml`, written with every recording), else SUMO's default types; a vehicle of any
 other type is an error. The replay is read into per-tick arrays once: a tick costs one slice.
+
+Lights: a recording also logs every light's state every step (SUMO's SaveTLSStates output,
+`NAME.tls.xml` beside the log, same time labels); a replay holds them, so actuated signals show
+what the logged traffic saw rather than switching for the traffic SUMO no longer has.
 """
 
 from __future__ import annotations
@@ -37,6 +41,7 @@ EGO_ID = "ego"
 MAX_GAP_S = 1.0  # the coarsest sampling interpolated onto the tick; a longer gap is an absence
 FCD_SUFFIX = ".fcd.xml"
 VTYPES_SUFFIX = ".vtypes.xml"
+LIGHTS_SUFFIX = ".tls.xml"
 # SUMO's built-in types (length_m, width_m, vClass), for logs without a vType file.
 SUMO_DEFAULT_TYPES: dict[str, tuple[float, float, str]] = {
     "DEFAULT_VEHTYPE": (5.0, 1.8, "passenger"),
@@ -51,17 +56,70 @@ class ReplayError(ValueError):
     """A replay log that cannot be used; the message names the file (and line) and the fault."""
 
 
-def vtypes_path_for(fcd_path: Path) -> Path:
-    """The vType file beside a log: traffic.fcd.xml -> traffic.vtypes.xml."""
+def _beside(fcd_path: Path, suffix: str) -> Path:
     name = fcd_path.name
     stem = name[: -len(FCD_SUFFIX)] if name.endswith(FCD_SUFFIX) else fcd_path.stem
-    return fcd_path.with_name(stem + VTYPES_SUFFIX)
+    return fcd_path.with_name(stem + suffix)
+
+
+def vtypes_path_for(fcd_path: Path) -> Path:
+    """The vType file beside a log: traffic.fcd.xml -> traffic.vtypes.xml."""
+    return _beside(fcd_path, VTYPES_SUFFIX)
+
+
+def lights_path_for(fcd_path: Path) -> Path:
+    """The logged light states beside a log: traffic.fcd.xml -> traffic.tls.xml."""
+    return _beside(fcd_path, LIGHTS_SUFFIX)
+
+
+@dataclass(frozen=True)
+class LoggedLight:
+    """One signal's logged states: from log tick ticks[i] on, the light shows states[i]."""
+
+    ticks: np.ndarray  # (K,) int, rising
+    states: tuple[str, ...]
+
+    def state_at(self, tick: int) -> str | None:
+        i = int(np.searchsorted(self.ticks, tick, side="right")) - 1
+        return self.states[i] if i >= 0 else None
+
+
+def _read_lights(path: Path, first_time_s: float) -> dict[str, LoggedLight]:
+    """SUMO's SaveTLSStates output (`<tlsState time id state>`), kept where a state changes."""
+    changes: dict[str, tuple[list[int], list[str]]] = {}
+    if not path.is_file():
+        return {}
+    parser = xml.parsers.expat.ParserCreate()
+
+    def start(name: str, attrs: dict[str, str]) -> None:
+        if name != "tlsState":
+            return
+        try:
+            tick = round((float(attrs["time"]) - first_time_s) / TICK_S)
+            tls_id, state = attrs["id"], attrs["state"]
+        except (KeyError, ValueError):
+            raise ReplayError(
+                f"{path}:{parser.CurrentLineNumber}: <tlsState> needs a time, an id and a state"
+            ) from None
+        ticks, states = changes.setdefault(tls_id, ([], []))
+        if not states or states[-1] != state:
+            ticks.append(tick)
+            states.append(state)
+
+    parser.StartElementHandler = start
+    try:
+        with path.open("rb") as f:
+            parser.ParseFile(f)
+    except xml.parsers.expat.ExpatError as exc:
+        raise ReplayError(f"{path}: not valid XML ({exc})") from exc
+    return {t: LoggedLight(np.array(k), tuple(s)) for t, (k, s) in changes.items()}
 
 
 @dataclass(frozen=True)
 class _Samples:
     """Every logged pose, one row per (timestep, actor), in file order."""
 
+    first_time_s: float  # the log's first timestep: log time 0
     actor_ids: list[str]  # index -> id
     kinds: list[int]  # index -> ActorKind
     sizes: list[tuple[float, float]]  # index -> (length_m, width_m)
@@ -211,6 +269,7 @@ class _FcdReader:
             )
         rows = np.array(self.rows, dtype=float).reshape(-1, 6)
         return _Samples(
+            self.step_times[0],
             self.ids,
             self.kinds,
             self.sizes,
@@ -250,9 +309,12 @@ def _on_ticks(
 class ReplayTraffic:
     """A log on the tick grid: `actors_at(sumo_time_s)` gives that tick's logged actors."""
 
-    def __init__(self, path: Path, samples: _Samples) -> None:
+    def __init__(
+        self, path: Path, samples: _Samples, lights: dict[str, LoggedLight] | None = None
+    ) -> None:
         self.path = path
         self.actor_ids = tuple(samples.actor_ids)
+        self.lights = lights or {}  # the recording's light states, when logged beside it
         ticks, actor, xy, heading, speed = [], [], [], [], []
         order = np.argsort(samples.actor, kind="stable")
         bounds = np.searchsorted(samples.actor[order], np.arange(len(samples.actor_ids) + 1))
@@ -294,6 +356,12 @@ class ReplayTraffic:
         """The log tick SUMO's clock reads at `sumo_time_s` (see the module docstring)."""
         return round(sumo_time_s / TICK_S) - 1
 
+    def light_states_at(self, sumo_time_s: float) -> dict[str, str]:
+        """Each logged light's state at SUMO time `sumo_time_s` (none before its first entry)."""
+        k = self.tick_of(sumo_time_s)
+        states = {tls: light.state_at(k) for tls, light in self.lights.items()}
+        return {tls: s for tls, s in states.items() if s is not None}
+
     def actors_at(self, sumo_time_s: float) -> Actors:
         k = self.tick_of(sumo_time_s)
         if not 0 <= k < self.n_ticks:
@@ -307,9 +375,9 @@ class ReplayTraffic:
 
 
 @lru_cache(maxsize=4)
-def _load_cached(path: Path, _stamp: tuple[int, int, int, int]) -> ReplayTraffic:
-    vtypes = _read_vtypes(vtypes_path_for(path))
-    return ReplayTraffic(path, _FcdReader(path, vtypes).read())
+def _load_cached(path: Path, _stamp: tuple[int, ...]) -> ReplayTraffic:
+    samples = _FcdReader(path, _read_vtypes(vtypes_path_for(path))).read()
+    return ReplayTraffic(path, samples, _read_lights(lights_path_for(path), samples.first_time_s))
 
 
 def load_replay(path: Path) -> ReplayTraffic:
@@ -317,8 +385,8 @@ def load_replay(path: Path) -> ReplayTraffic:
     path = Path(path).resolve()
     if not path.is_file():
         raise ReplayError(f"{path}: replay file not found")
-    side = vtypes_path_for(path)
-    st = path.stat()
-    sst = side.stat() if side.is_file() else None
-    stamp = (st.st_mtime_ns, st.st_size, sst.st_mtime_ns if sst else 0, sst.st_size if sst else 0)
+    stamp: tuple[int, ...] = ()
+    for p in (path, vtypes_path_for(path), lights_path_for(path)):
+        st = p.stat() if p.is_file() else None
+        stamp += (st.st_mtime_ns, st.st_size) if st else (0, 0)
     return _load_cached(path, stamp)

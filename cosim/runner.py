@@ -30,12 +30,16 @@ from cosim.lights import LightsController
 from cosim.perception import Perception
 from cosim.policy import TICK_S, Observation, Policy, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
-from cosim.replay import load_replay, vtypes_path_for
+from cosim.replay import lights_path_for, load_replay, vtypes_path_for
 from cosim.roadmap import RoadMap
 from cosim.route import EgoRoute, resolve_route
 from cosim.scenario import Variation
 from cosim.session import EgoSpec, Session, SessionConfig
-from cosim.session.recording import fcd_output_args, write_vehicle_types
+from cosim.session.recording import (
+    fcd_output_args,
+    lights_recording_file,
+    write_vehicle_types,
+)
 from cosim.video import VideoWriter
 from cosim.world import EgoState, Snapshot
 
@@ -161,16 +165,22 @@ class ClosedLoop:
             files.append(random_trips(self.variation.net_path, traffic.random, self.out_dir))
         return tuple(files)
 
-    def _session_config(self) -> SessionConfig:
+    def _session_config(self, tls_ids: tuple[str, ...]) -> SessionConfig:
         # SUMO's own driver (the expert) keeps to the limits; a moved ego must never be capped.
         speed_factor = 1.0 if self.policy.drives_itself else 2.0
+        record, additional = self.record_traffic_path, ()
+        if record is not None and tls_ids:
+            self.out_dir.mkdir(parents=True, exist_ok=True)
+            add = self.out_dir / "record_lights.add.xml"
+            additional = (lights_recording_file(add, tls_ids, lights_path_for(record)),)
         return SessionConfig(
             net_path=self.variation.net_path,
             out_dir=self.out_dir,
             route_files=self._route_files(),
+            additional_files=additional,
             seed=self.seed,
             ego=EgoSpec(self.vehicle.length_m, self.vehicle.width_m, speed_factor),
-            extra_args=fcd_output_args(record) if (record := self.record_traffic_path) else (),
+            extra_args=fcd_output_args(record) if record else (),
         )
 
     def _insert_ego(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> EgoState:
@@ -248,7 +258,7 @@ class ClosedLoop:
         log = EpisodeLog(
             v.name, roadmap, route, dims, TICK_S, stuck_after_s=v.scenario.stuck_after_s
         )
-        config = self._session_config()
+        config = self._session_config(tuple(t.getID() for t in roadmap.net.getTrafficLights()))
         times = StageTimes()
         context = ScenarioContext(
             v.name,
@@ -272,7 +282,9 @@ class ClosedLoop:
         )
         with Session(config) as session, video or contextlib.nullcontext():
             if v.scenario.traffic.replay is not None:
-                session.replay = load_replay(v.resolve(v.scenario.traffic.replay))
+                # a lights table stresses the lights: then SUMO's (stressed) program runs
+                replay = load_replay(v.resolve(v.scenario.traffic.replay))
+                session.replay_log(replay, with_lights=v.scenario.lights is None)
             for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
                 session.step()
             self._await_free_start(session, initial_ego(route, v))

@@ -26,7 +26,7 @@ import cosim
 from cosim.agents import AgentSpec
 from cosim.execute import Job, run_job
 from cosim.finish import check_baseline, finish_run
-from cosim.replay import vtypes_path_for
+from cosim.replay import lights_path_for, vtypes_path_for
 from cosim.results import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario import Variation, load_scenarios
 from cosim.session import sumo_version
@@ -111,7 +111,7 @@ def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
     files = [v.net_path, *(v.resolve(f) for f in v.scenario.traffic.route_files)]
     if v.scenario.traffic.replay is not None:
         log = v.resolve(v.scenario.traffic.replay)
-        files += [log, vtypes_path_for(log)]
+        files += [log, vtypes_path_for(log), lights_path_for(log)]
     if job.agent.weights:
         files.append(Path(job.agent.weights))
     identity = {

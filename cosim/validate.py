@@ -6,7 +6,7 @@ from pathlib import Path
 
 from cosim.actors import actor_id_of
 from cosim.agents import AGENTS, AgentSpec
-from cosim.replay import ReplayError, load_replay
+from cosim.replay import ReplayError, lights_path_for, load_replay
 from cosim.roadmap import RoadMap
 from cosim.route import RouteError
 from cosim.runner import route_for
@@ -44,7 +44,7 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
         if not p.is_file():
             raise ConfigError(f"{where}: traffic.route_files: file not found: {p}")
     if variation.scenario.traffic.replay is not None:
-        _check_replay(variation, where)
+        _check_replay(variation, roadmap, where)
     for i, actor in enumerate(variation.scenario.actor):
         for key in ("edge", "from_edge", "to_edge"):
             edge = getattr(actor, key)
@@ -65,12 +65,22 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
             )
 
 
-def _check_replay(variation: Variation, where: str) -> None:
-    """The log exists and reads (cosim.replay), and no scripted actor takes a logged id."""
+def _check_replay(variation: Variation, roadmap: RoadMap, where: str) -> None:
+    """The log reads (cosim.replay), its lights are the net's, no scripted actor takes a
+    logged id."""
     try:
         replay = load_replay(variation.resolve(variation.scenario.traffic.replay))
     except ReplayError as exc:
         raise ConfigError(f"{where}: traffic.replay: {exc}") from exc
+    links = {t.getID(): max(t.getLinks(), default=-1) + 1 for t in roadmap.net.getTrafficLights()}
+    for tls_id, light in replay.lights.items():
+        lengths = {len(s) for s in light.states} - {links.get(tls_id)}
+        if tls_id not in links or lengths:
+            raise ConfigError(
+                f"{where}: traffic.replay: {lights_path_for(replay.path)}: light {tls_id!r} "
+                f"is not a light of {variation.net_path} with {links.get(tls_id, 0)} links "
+                "(a log of another network?)"
+            )
     logged = set(replay.actor_ids)
     for i, actor in enumerate(variation.scenario.actor):
         actor_id = actor_id_of(actor, i)

@@ -107,6 +107,24 @@ def test_replaying_a_recording_with_the_same_agent_gives_the_same_poses(tmp_path
     assert episode.traffic["reactive"] is False
 
 
+def test_actuated_lights_replay_as_logged(tmp_path: Path) -> None:
+    # The grid with actuated signals: with no traffic in SUMO they would switch differently.
+    grid = Path(net("grid_signalized")).read_text()
+    actuated = grid.replace('type="static"', 'type="actuated"').replace(
+        '<phase duration="30"', '<phase duration="30" minDur="5" maxDur="60"'
+    )
+    assert actuated.count('type="actuated"') == 16
+    scene = GRID.replace(net("grid_signalized"), str(_write(tmp_path / "act.net.xml", actuated)))
+    fcd = tmp_path / "rec" / "traffic.fcd.xml"
+    recorded, _ = _run(_write(tmp_path / "rec.toml", scene + GRID_TRAFFIC), "idm", fcd.parent, fcd)
+    assert (tmp_path / "rec" / "traffic.tls.xml").is_file()
+    replay_toml = _write(tmp_path / "rep.toml", scene + f'traffic = {{ replay = "{fcd}" }}\n')
+    replayed, _ = _run(replay_toml, "idm", tmp_path / "rep")
+    assert [s.lights.states for s in replayed] == [s.lights.states for s in recorded]
+    assert len({s.lights.states["J11"] for s in recorded}) > 1  # the lights did switch
+    assert _worst_difference_m(recorded, replayed) < 0.01
+
+
 def test_a_deviating_policy_meets_the_same_logged_traffic_and_collides(tmp_path: Path) -> None:
     fcd = tmp_path / "rec" / "traffic.fcd.xml"
     recording = _write(tmp_path / "rec.toml", SLOW_CAR + SLOW_CAR_ACTOR)
@@ -244,3 +262,17 @@ def test_replay_with_sumo_traffic_or_a_clashing_actor_is_refused(
     )
     assert main(["run", str(_write(tmp_path / "b.toml", clash)), "--out", str(tmp_path)]) == 2
     assert "id 'v' is also an actor of the replayed log" in capsys.readouterr().err
+
+
+def test_logged_lights_of_another_network_are_refused(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    fcd = _write(tmp_path / "ok.fcd.xml", f"<fcd-export>{GOOD_STEP}</fcd-export>")
+    _write(
+        tmp_path / "ok.tls.xml",
+        '<tlsStates><tlsState time="0.00" id="J11" programID="0" phase="0" state="GGrr"/>'
+        "</tlsStates>",
+    )
+    toml = _write(tmp_path / "s.toml", SLOW_CAR + f'traffic = {{ replay = "{fcd}" }}\n')
+    assert main(["run", str(toml), "--out", str(tmp_path / "out")]) == 2
+    assert "ok.tls.xml: light 'J11' is not a light of" in capsys.readouterr().err

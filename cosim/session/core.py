@@ -21,6 +21,7 @@ from cosim.episode import SumoHealth
 from cosim.geometry import compass_deg_from_heading_rad, heading_rad_from_compass_deg
 from cosim.replay import ReplayTraffic
 from cosim.session.errors import SessionError
+from cosim.session.recording import LoggedLightsHolder
 from cosim.session.scripted import ScriptedActors
 from cosim.session.signals import SignalControl
 from cosim.sumo_home import sumo_binary
@@ -86,6 +87,7 @@ class Session:
         self.actors = ScriptedActors()
         self.signals = SignalControl()
         self.replay: ReplayTraffic | None = None  # logged traffic shown beside SUMO's own
+        self._logged_lights: LoggedLightsHolder | None = None
 
     # ---- life cycle -------------------------------------------------------------------
     def build_command(self) -> list[str]:
@@ -159,6 +161,12 @@ class Session:
             return "(no SUMO log)"
         tail = [ln for ln in lines if ln.strip()][-n_lines:]
         return "SUMO log: " + " | ".join(tail) if tail else "SUMO log is empty"
+
+    def replay_log(self, replay: ReplayTraffic, with_lights: bool) -> None:
+        """Show a log's actors in every snapshot from now on and, `with_lights`, hold its
+        lights' logged states (cosim.replay)."""
+        self.replay = replay
+        self._logged_lights = LoggedLightsHolder(self.signals) if with_lights else None
 
     # ---- ego --------------------------------------------------------------------------
     def _write_ego_type(self) -> Path:
@@ -265,6 +273,11 @@ class Session:
     # ---- stepping and reading ---------------------------------------------------------
     def step(self) -> SumoHealth:
         self.actors.move_walkers()
+        if self.replay is not None and self._logged_lights is not None:
+            # the state SUMO reports after this step is the one logged for that time
+            self._logged_lights.show(
+                self.replay.light_states_at(self.time_s() + self.config.step_s)
+            )
         try:
             libsumo.simulationStep()
         except libsumo.TraCIException as exc:
