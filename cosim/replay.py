@@ -26,11 +26,13 @@ what the logged traffic saw rather than switching for the traffic SUMO no longer
 
 from __future__ import annotations
 
+import gzip
 import math
 import xml.parsers.expat
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
+from typing import IO
 
 import numpy as np
 
@@ -57,9 +59,14 @@ class ReplayError(ValueError):
 
 
 def _beside(fcd_path: Path, suffix: str) -> Path:
-    name = fcd_path.name
-    stem = name[: -len(FCD_SUFFIX)] if name.endswith(FCD_SUFFIX) else fcd_path.stem
+    name = fcd_path.name.removesuffix(".gz")
+    stem = name[: -len(FCD_SUFFIX)] if name.endswith(FCD_SUFFIX) else Path(name).stem
     return fcd_path.with_name(stem + suffix)
+
+
+def _open(path: Path) -> IO[bytes]:
+    """A log as bytes; SUMO writes (and reads) gzip-compressed outputs named *.gz."""
+    return gzip.open(path, "rb") if path.suffix == ".gz" else path.open("rb")
 
 
 def vtypes_path_for(fcd_path: Path) -> Path:
@@ -255,9 +262,9 @@ class _FcdReader:
 
     def read(self) -> _Samples:
         try:
-            with self.path.open("rb") as f:
+            with _open(self.path) as f:
                 self.parser.ParseFile(f)
-        except xml.parsers.expat.ExpatError as exc:
+        except (xml.parsers.expat.ExpatError, OSError, EOFError) as exc:
             raise ReplayError(f"{self.path}: not valid XML ({exc})") from exc
         if self.root is None or not self.step_times:
             raise ReplayError(f"{self.path}: no <timestep> in the file (an empty FCD log)")

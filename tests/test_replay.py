@@ -3,6 +3,7 @@ plays them back on their poses, non-reactive, with the ego driven by the policy.
 
 from __future__ import annotations
 
+import gzip
 import json
 from pathlib import Path
 
@@ -191,6 +192,9 @@ def test_off_grid_samples_are_interpolated_and_long_gaps_are_absences(tmp_path: 
     assert len(replay.actors_at(0.2 + 1.8)) == 1  # 1.0 s -> 2.0 s: a 1 s gap is interpolated
     assert len(replay.actors_at(0.2 + 2.6)) == 0  # 2.0 s -> 3.5 s: absent in between
     assert len(replay.actors_at(0.2 + 3.6)) == 0 and len(replay.actors_at(0.0)) == 0
+    packed = tmp_path / "v2.fcd.xml.gz"  # SUMO writes compressed outputs named *.gz
+    packed.write_bytes(gzip.compress(text.encode()))
+    assert load_replay(packed).actors_at(0.4).xy_m.tolist() == at_02.xy_m.tolist()
 
 
 def test_record_traffic_on_the_command_line_and_the_results_say_non_reactive(
