@@ -36,9 +36,9 @@ from typing import IO
 
 import numpy as np
 
+from cosim.policy import TICK_S
 from cosim.world import CYCLIST_VCLASSES, ActorKind, Actors
 
-TICK_S = 0.2
 EGO_ID = "ego"
 MAX_GAP_S = 1.0  # the coarsest sampling interpolated onto the tick; a longer gap is an absence
 FCD_SUFFIX = ".fcd.xml"
@@ -170,7 +170,6 @@ class _FcdReader:
         self.parser.StartElementHandler = self._start
         self.root: str | None = None
         self.time_s: float | None = None
-        self.first_time_s: float | None = None
         self.step_times: list[float] = []
         self.seen_now: set[str] = set()
         self.index: dict[str, int] = {}
