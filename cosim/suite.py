@@ -25,6 +25,7 @@ import cosim
 from cosim.agents import AGENTS, AgentSpec
 from cosim.execute import Job, run_job
 from cosim.finish import check_baseline, finish_run
+from cosim.replay import lights_path_for, vtypes_path_for
 from cosim.results import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario import Variation, load_scenarios
 from cosim.session import sumo_version
@@ -62,13 +63,14 @@ def plan_jobs(
     out_root: Path,
     seed: int | None,
     video: bool = False,
+    record_traffic: bool = False,
 ) -> list[Job]:
     jobs = []
     for v in variations:
         # weights named in the file are relative to the file, as its other paths are
         weights = str(v.resolve(v.scenario.weights)) if v.scenario.weights else None
         specs = agents or [AgentSpec(v.scenario.agent, weights)]
-        jobs.extend(Job(v, spec, out_root, seed, video) for spec in specs)
+        jobs.extend(Job(v, spec, out_root, seed, video, record_traffic) for spec in specs)
     return jobs
 
 
@@ -109,6 +111,9 @@ def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
     digests = {} if digests is None else digests
     v = job.variation
     files = [v.net_path, *(v.resolve(f) for f in v.scenario.traffic.route_files)]
+    if v.scenario.traffic.replay is not None:
+        log = v.resolve(v.scenario.traffic.replay)
+        files += [log, vtypes_path_for(log), lights_path_for(log)]
     if job.agent.weights:
         files.append(Path(job.agent.weights))
     identity = {
@@ -120,6 +125,8 @@ def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
         "cosim": cosim.__version__,
         "sumo": sumo_version(),
     }
+    if job.record_traffic:  # a record made without its recording is no reuse for one with
+        identity["record_traffic"] = True
     text = json.dumps(identity, sort_keys=True, default=str)
     return hashlib.sha256(text.encode()).hexdigest()
 
@@ -205,8 +212,9 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
     variations = load_scenarios(source, only=args.only)
     if not variations:
         raise ConfigError(f"{source}: no variation matches --only {' '.join(args.only)}")
-    jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video)
-    for job in jobs:
+    record = getattr(args, "record_traffic", False)
+    jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video, record)
+    for job in jobs:  # everything is checked before anything is simulated
         validate_variation(job.variation, [job.agent], source)
     check_baseline(getattr(args, "baseline", None))
     outputs = [p for job in jobs for p in planned_outputs(job)]

@@ -14,7 +14,9 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 from pathlib import Path
 
+from cosim.actors import actor_id_of
 from cosim.agents import AGENTS, OPTIONS, AgentSpec, make_policy
+from cosim.replay import ReplayError, lights_path_for, load_replay
 from cosim.roadmap import RoadMap
 from cosim.route import RouteError, resolve_route
 from cosim.runner import route_for
@@ -133,6 +135,32 @@ def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str
         raise ConfigError(f"{where}: {'weights' if weights else 'agent'}: {problem}")
 
 
+def _check_replay(variation: Variation, roadmap: RoadMap, where: str) -> None:
+    """The log reads (cosim.replay), its lights are the net's, no scripted actor takes a
+    logged id."""
+    try:
+        replay = load_replay(variation.resolve(variation.scenario.traffic.replay))
+    except ReplayError as exc:
+        raise ConfigError(f"{where}: traffic.replay: {exc}") from exc
+    links = {t.getID(): max(t.getLinks(), default=-1) + 1 for t in roadmap.net.getTrafficLights()}
+    for tls_id, light in replay.lights.items():
+        lengths = {len(s) for s in light.states} - {links.get(tls_id)}
+        if tls_id not in links or lengths:
+            raise ConfigError(
+                f"{where}: traffic.replay: {lights_path_for(replay.path)}: light {tls_id!r} "
+                f"is not a light of {variation.net_path} with {links.get(tls_id, 0)} links "
+                "(a log of another network?)"
+            )
+    logged = set(replay.actor_ids)
+    for i, actor in enumerate(variation.scenario.actor):
+        actor_id = actor_id_of(actor, i)
+        if actor_id in logged:
+            raise ConfigError(
+                f"{where}: actor[{i}]: id {actor_id!r} is also an actor of the replayed log "
+                f"{replay.path}: drop the scripted actor (the log holds it) or rename it"
+            )
+
+
 def validate_variation(variation: Variation, agents: list[AgentSpec], source: Path) -> None:
     where = f"{source}: scenario {variation.name!r}"
     scenario = variation.scenario
@@ -158,6 +186,8 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
         problem = route_file_problem(variation.resolve(f))
         if problem:
             raise ConfigError(f"{where}: traffic.route_files: {problem}")
+    if scenario.traffic.replay is not None:
+        _check_replay(variation, roadmap, where)
     for i, actor in enumerate(scenario.actor):
         problem = _actor_problem(actor, roadmap)
         if problem:
