@@ -225,7 +225,8 @@ class EpisodeStore:
         ]
         if not self.entries:
             raise ValueError(f"{data_dir}: no usable '{split}' episodes in index.jsonl")
-        self._load = lru_cache(maxsize=64)(self._load_uncached)
+        # Every episode stays loaded once drawn (a few MB each): examples are drawn across all.
+        self._load = lru_cache(maxsize=None)(self._load_uncached)
 
     def _load_uncached(self, i: int) -> tuple[EpisodeLog, Rasterizer, np.ndarray]:
         log = lights_the_expert_saw(load_episode(self.data_dir / self.entries[i]["file"]))

@@ -16,7 +16,7 @@ import time
 from pathlib import Path
 
 import torch
-from torch.utils.data import DataLoader
+from torch.utils.data import DataLoader, Dataset
 
 from agent.checkpoint import load_state, raster_config_for, save_checkpoint
 from agent.config import LossConfig, ModelConfig, train_preset
@@ -38,6 +38,7 @@ LOG_COLUMNS = (
 )
 
 
+STEPS_PER_EPOCH = 50  # a fresh, reproducible draw of examples every this many steps
 # The policy options recorded with trained weights: the paper's inputs and outputs, no aid.
 DRIVEN_WITH = {k: v for k, v in PolicyOptions().to_dict().items() if k != "threads"}
 
@@ -48,7 +49,27 @@ def cosine_lr(step: int, steps: int, lr: float, floor: float = 0.05) -> float:
     return lr * (floor + (1.0 - floor) * 0.5 * (1.0 + math.cos(math.pi * t)))
 
 
-def _loader(dataset: ChauffeurDataset, batch: int, workers: int, seed: int) -> DataLoader:
+class TrainingDraws(Dataset):
+    """Every example of a run from first_step on, in order: step s's examples are those of
+    the dataset's epoch s // STEPS_PER_EPOCH, as drawn per (seed, epoch, index). One loader
+    serves the whole run, so its workers keep their loaded episodes and sampling weights
+    (a loader per epoch started them cold every STEPS_PER_EPOCH steps)."""
+
+    def __init__(self, dataset: ChauffeurDataset, batch: int, first_step: int, steps: int):
+        self.dataset = dataset
+        self.first = first_step * batch
+        self.total = max(steps - first_step, 0) * batch
+
+    def __len__(self) -> int:
+        return self.total
+
+    def __getitem__(self, index: int) -> dict:
+        epoch, within = divmod(self.first + index, self.dataset.length)
+        self.dataset.epoch = epoch
+        return self.dataset[within]
+
+
+def _loader(dataset: Dataset, batch: int, workers: int, seed: int) -> DataLoader:
     return DataLoader(
         dataset,
         batch_size=batch,
@@ -84,7 +105,7 @@ def train(args: argparse.Namespace) -> Path:
         store,
         loss_cfg,
         args.seed,
-        length=args.batch * 50,
+        length=args.batch * STEPS_PER_EPOCH,
         emphasis=args.emphasis,
         junction_emphasis=args.junction_emphasis,
         start_emphasis=args.start_emphasis,
@@ -115,46 +136,35 @@ def train(args: argparse.Namespace) -> Path:
         writer = csv.DictWriter(f, fieldnames=LOG_COLUMNS, extrasaction="ignore")
         if new_log:
             writer.writeheader()
-        while step < args.steps:
-            dataset.epoch = step // 50  # a fresh, reproducible draw every 50 steps
-            for inputs, objects_now, targets, _ in _loader(
-                dataset, args.batch, args.loader_workers, args.seed
-            ):
-                output = model(
-                    inputs, objects_now=objects_now, teacher_waypoints_px=targets.waypoints_px
+        draws = TrainingDraws(dataset, args.batch, step, args.steps)
+        for inputs, objects_now, targets, _ in _loader(
+            draws, args.batch, args.loader_workers, args.seed
+        ):
+            output = model(
+                inputs, objects_now=objects_now, teacher_waypoints_px=targets.waypoints_px
+            )
+            loss, terms = total_loss(output, targets, loss_cfg, generator)
+            optimizer.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
+            optimizer.step()
+            step += 1
+            lr = cosine_lr(step, args.steps, args.lr)
+            for group in optimizer.param_groups:
+                group["lr"] = lr
+            wall = time.perf_counter() - t_start
+            writer.writerow({"step": step, "wall_s": round(wall, 2), "lr": lr, **terms})
+            if step % 10 == 0:
+                f.flush()
+                print(
+                    f"step {step}/{args.steps}  loss {terms['total']:.3f}  "
+                    f"imit {terms['imitation']:.3f}  env {terms['environment']:.3f}  "
+                    f"{wall / 60:.1f} min",
+                    flush=True,
                 )
-                loss, terms = total_loss(output, targets, loss_cfg, generator)
-                optimizer.zero_grad(set_to_none=True)
-                loss.backward()
-                torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
-                optimizer.step()
-                step += 1
-                lr = cosine_lr(step, args.steps, args.lr)
-                for group in optimizer.param_groups:
-                    group["lr"] = lr
-                wall = time.perf_counter() - t_start
-                writer.writerow(
-                    {
-                        "step": step,
-                        "wall_s": round(wall, 2),
-                        "lr": lr,
-                        **terms,
-                    }
-                )
-                if step % 10 == 0:
-                    f.flush()
-                    print(
-                        f"step {step}/{args.steps}  loss {terms['total']:.3f}  "
-                        f"imit {terms['imitation']:.3f}  env {terms['environment']:.3f}  "
-                        f"{wall / 60:.1f} min",
-                        flush=True,
-                    )
-                if step % args.checkpoint_every == 0:
-                    save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
-                out_of_time = args.minutes is not None and wall > args.minutes * 60
-                if step >= args.steps or out_of_time:
-                    break
-            if args.minutes is not None and time.perf_counter() - t_start > args.minutes * 60:
+            if step % args.checkpoint_every == 0:
+                save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
+            if step >= args.steps or (args.minutes is not None and wall > args.minutes * 60):
                 break
     info["steps"] = step
     info["train_wall_s"] = round(time.perf_counter() - t_start, 1)

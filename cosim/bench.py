@@ -1,6 +1,7 @@
 """`cosim bench loop|raster|model`: medians and spread of per-tick stage times.
 
-Benchmarks, not tests: they print figures; with --json the last line is one JSON object.
+Benchmarks, not tests: they print figures; with --json stdout is one JSON document and nothing
+else (it pipes into jq).
 """
 
 from __future__ import annotations
@@ -105,7 +106,8 @@ def bench_command(args: argparse.Namespace) -> int:
         from agent.bench import bench_model_command
 
         result = bench_model_command()
-    _print_human(result)
     if args.json:
         print(json.dumps(result, sort_keys=True))
+    else:
+        _print_human(result)
     return 0

@@ -82,13 +82,9 @@ def run_args(path: Path, tmp_path: Path, *extra: str) -> list[str]:
 
 
 @pytest.fixture
-def write(tmp_path: Path):
-    def write_text(text: str, name: str = "s.toml") -> Path:
-        path = tmp_path / name
-        path.write_text(text)
-        return path
-
-    return write_text
+def write(write_toml):
+    """conftest's write_toml, naming files s.toml unless told otherwise."""
+    return lambda text, name="s.toml": write_toml(text, name)
 
 
 def test_the_base_files_are_valid(write, tmp_path, capsys):

@@ -339,3 +339,18 @@ def test_idm_expert_episodes_pass_the_parked_cars_they_meet(tmp_path):
                 assert max(beside) > 0.4
                 passed += 1
     assert passed > 0
+
+
+def test_one_loader_for_the_run_draws_what_each_epoch_drew(data_dir):
+    """TrainingDraws serves a whole run (resumed at any step) with the examples the
+    per-epoch datasets drew: step s holds epoch s // STEPS_PER_EPOCH's."""
+    from agent.train import TrainingDraws
+
+    store = EpisodeStore(data_dir, "train", RASTER)
+    dataset = ChauffeurDataset(store, train_preset("M0"), seed=0, length=4)  # 2 steps of 2
+    draws = TrainingDraws(dataset, batch=2, first_step=1, steps=4)
+    assert len(draws) == 6
+    for i, (epoch, within) in enumerate([(0, 2), (0, 3), (1, 0), (1, 1)]):
+        dataset.epoch = epoch
+        expected = dataset[within]["waypoints_px"]
+        assert np.array_equal(draws[i]["waypoints_px"], expected)
