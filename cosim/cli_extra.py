@@ -2,6 +2,7 @@
 
 cosim report DIR          write DIR/report.html from DIR/results.json
 cosim diff A.json B.json  what got worse / better in B against A (exit 1 if B regressed)
+cosim net from-osm F.osm  build a SUMO network for driving tests from OpenStreetMap data
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     from agent.cli_args import add_eval_parser, add_train_parser  # no torch here
     from agent.datagen import add_datagen_parser
     from cosim.generate import add_generate_parser
+    from cosim.netimport import add_net_parser
     from cosim.render import add_render_parser
 
     add_datagen_parser(sub)
@@ -27,6 +29,7 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     add_generate_parser(sub)
     add_train_parser(sub)
     add_eval_parser(sub)
+    add_net_parser(sub)
     p = sub.add_parser("report", help=COMMANDS["report"])
     p.add_argument("dir", type=Path, help="a run folder holding results.json")
     p = sub.add_parser("diff", help=COMMANDS["diff"])
@@ -39,11 +42,13 @@ def _report(args: argparse.Namespace) -> int:
     from cosim.report import write_report
     from cosim.results import RESULTS_FILE
     from cosim.tomlschema import ConfigError
+    from cosim.validate import check_outputs
 
     if not args.dir.exists():
         raise ConfigError(f"{args.dir}: no such run folder")
     source = args.dir / RESULTS_FILE if args.dir.is_dir() else args.dir
     doc = load_checked(source)
+    check_outputs(source.parent, "report folder")
     print(f"report: {write_report(source.parent, doc)}")
     return 0
 
@@ -58,15 +63,41 @@ def _diff(args: argparse.Namespace) -> int:
     return 1 if comparison.regressed else 0
 
 
-def _train(args: argparse.Namespace) -> int:
-    from agent.train import train_command  # imports torch
+def _check_learning_inputs(args: argparse.Namespace, weights: list[Path], full: bool) -> None:
+    """--data a folder, --out writable, weights loadable as tensors only (and, `full`, fitting
+    their sidecar's model): refused before any training or evaluation starts."""
+    from agent.checkpoint import WeightsError, load_model, load_state  # imports torch
+    from cosim.tomlschema import ConfigError
+    from cosim.validate import check_outputs
 
+    if not args.data.is_dir():
+        raise ConfigError(f"--data {args.data}: no such folder (expected a `cosim datagen` one)")
+    check_outputs(args.out, "--out")
+    for path in weights:
+        if not path.is_file():
+            raise ConfigError(f"{path}: weights file not found")
+        try:
+            load_model(path) if full else load_state(path)
+        except WeightsError as exc:
+            raise ConfigError(str(exc)) from exc
+
+
+def _train(args: argparse.Namespace) -> int:
+    from agent.config import TRAIN_PRESETS
+    from agent.train import train_command  # imports torch
+    from cosim.tomlschema import ConfigError
+
+    if args.preset.upper() not in TRAIN_PRESETS:
+        known = ", ".join(p.lower() for p in TRAIN_PRESETS)
+        raise ConfigError(f"--preset {args.preset}: expected one of {known}")
+    _check_learning_inputs(args, [args.init] if args.init is not None else [], full=False)
     return train_command(args)
 
 
 def _eval_open_loop(args: argparse.Namespace) -> int:
     from agent.eval_open_loop import eval_command  # imports torch
 
+    _check_learning_inputs(args, list(args.weights), full=True)
     return eval_command(args)
 
 
@@ -88,6 +119,12 @@ def _generate(args: argparse.Namespace) -> int:
     return generate_command(args)
 
 
+def _net(args: argparse.Namespace) -> int:
+    from cosim.netimport import net_command
+
+    return net_command(args)
+
+
 def dispatch(args: argparse.Namespace) -> int:
     handlers = {
         "report": _report,
@@ -97,6 +134,7 @@ def dispatch(args: argparse.Namespace) -> int:
         "generate": _generate,
         "train": _train,
         "eval-open-loop": _eval_open_loop,
+        "net": _net,
     }
     if args.command not in handlers:
         raise SystemExit(f"cosim: unknown command {args.command}")

@@ -32,10 +32,16 @@ from cosim.lights import LightsController
 from cosim.perception import Perception
 from cosim.policy import TICK_S, Observation, Policy, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
+from cosim.replay import lights_path_for, load_replay, vtypes_path_for
 from cosim.roadmap import RoadMap
 from cosim.route import EgoRoute, resolve_route
 from cosim.scenario import Variation
 from cosim.session import EgoSpec, Session, SessionConfig
+from cosim.session.recording import (
+    fcd_output_args,
+    lights_recording_file,
+    write_vehicle_types,
+)
 from cosim.start_zone import start_zone
 from cosim.video import VideoWriter
 from cosim.world import EgoState, Snapshot
@@ -66,6 +72,7 @@ class Episode:
     stage_times: StageTimes
     ended_by: str  # duration | route_complete | ego_lost
     ego_vtype: dict[str, float] = field(default_factory=dict)  # the ego as SUMO was told of it
+    traffic: dict[str, object] = field(default_factory=dict)  # reactive or replayed, and files
 
 
 TickHook = Callable[[int, Snapshot, EgoState], None]
@@ -133,6 +140,7 @@ class ClosedLoop:
         vehicle: VehicleParams | None = None,
         on_tick: TickHook | None = None,
         video_path: Path | None = None,
+        record_traffic_path: Path | None = None,
     ) -> None:
         self.variation = variation
         self.policy = policy
@@ -141,6 +149,17 @@ class ClosedLoop:
         self.vehicle = vehicle or VehicleParams()
         self.on_tick = on_tick
         self.video_path = video_path
+        replayed = variation.scenario.traffic.replay is not None
+        # A replay run's traffic is already a log (SUMO holds none of it to record).
+        self.record_traffic_path = None if replayed else record_traffic_path
+
+    def _traffic(self) -> dict[str, object]:
+        """What the results say of the traffic: reactive (SUMO's drivers) or a replayed log."""
+        replay = self.variation.scenario.traffic.replay
+        if replay is not None:
+            return {"reactive": False, "replay": str(self.variation.resolve(replay))}
+        recorded = {"recording": str(self.record_traffic_path)} if self.record_traffic_path else {}
+        return {"reactive": True, **recorded}
 
     def _route_files(self) -> tuple[Path, ...]:
         traffic = self.variation.scenario.traffic
@@ -153,14 +172,21 @@ class ClosedLoop:
         # SUMO's own driver (the expert) keeps to the limits; a moved ego must never be capped.
         return 1.0 if self.policy.drives_itself else 2.0
 
-    def _session_config(self) -> SessionConfig:
+    def _session_config(self, tls_ids: tuple[str, ...]) -> SessionConfig:
         speed_factor = self._speed_factor()
+        record, additional = self.record_traffic_path, ()
+        if record is not None and tls_ids:
+            self.out_dir.mkdir(parents=True, exist_ok=True)
+            add = self.out_dir / "record_lights.add.xml"
+            additional = (lights_recording_file(add, tls_ids, lights_path_for(record)),)
         return SessionConfig(
             net_path=self.variation.net_path,
             out_dir=self.out_dir,
             route_files=self._route_files(),
+            additional_files=additional,
             seed=self.seed,
             ego=EgoSpec(self.vehicle.length_m, self.vehicle.width_m, speed_factor),
+            extra_args=fcd_output_args(record) if record else (),
         )
 
     def _insert_ego(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> EgoState:
@@ -264,7 +290,7 @@ class ClosedLoop:
         log = EpisodeLog(
             v.name, roadmap, route, dims, TICK_S, stuck_after_s=v.scenario.stuck_after_s
         )
-        config = self._session_config()
+        config = self._session_config(tuple(t.getID() for t in roadmap.net.getTrafficLights()))
         times = StageTimes()
         context = ScenarioContext(
             v.name,
@@ -287,6 +313,10 @@ class ClosedLoop:
             else None
         )
         with Session(config) as session, video or contextlib.nullcontext():
+            if v.scenario.traffic.replay is not None:
+                # a lights table stresses the lights: then SUMO's (stressed) program runs
+                replay = load_replay(v.resolve(v.scenario.traffic.replay))
+                session.replay_log(replay, with_lights=v.scenario.lights is None)
             for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
                 session.step()
             if self.policy.drives_itself:  # SUMO's own insertion keeps its gaps
@@ -369,6 +399,8 @@ class ClosedLoop:
                     ended_by = "route_complete" if s + 15.0 >= route.length_m else "ego_lost"
                     break
             command_line = list(session.command)
+            if self.record_traffic_path is not None:
+                write_vehicle_types(vtypes_path_for(self.record_traffic_path))
         vtype = {
             "length_m": config.ego.length_m,
             "width_m": config.ego.width_m,
@@ -376,7 +408,7 @@ class ClosedLoop:
             "speed_dev": 0.0,
             "sigma": 0.0,
         }
-        return Episode(log, command_line, config.log_path, times, ended_by, vtype)
+        return Episode(log, command_line, config.log_path, times, ended_by, vtype, self._traffic())
 
 
 def controller_path(
