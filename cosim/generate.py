@@ -203,7 +203,13 @@ def _header(opts: GenerateOptions, stem: str) -> list[str]:
 
 
 def _scenario_block(
-    roadmap: RoadMap, edges: list[str], route: EgoRoute, opts: GenerateOptions, name: str, i: int
+    roadmap: RoadMap,
+    edges: list[str],
+    route: EgoRoute,
+    opts: GenerateOptions,
+    name: str,
+    i: int,
+    net_ref: str,
 ) -> list[str]:
     depart = _start_pos_m(roadmap, edges[0])
     to_drive = route.length_m - depart
@@ -215,7 +221,7 @@ def _scenario_block(
     return [
         "[[scenario]]",
         f'name = "{name}"',
-        f"net = {_toml_str(net_reference(opts.net, opts.out))}",
+        f"net = {_toml_str(net_ref)}",
         f"# {to_drive:.0f} m, {len(route.links)} junction links, {_n_signals(route)} signals",
         f"duration_s = {duration:g}",
         f"ego = {{ edges = [{edge_list}], depart_pos_m = {depart:g}, "
@@ -228,9 +234,10 @@ def _scenario_block(
     ]
 
 
-def _expert_passes(header: list[str], block: list[str], work_dir: Path) -> bool:
-    """Run the scenario once with SUMO's own driver (in this process) and check its
-    expectations: routes blocked by SUMO's traffic or signal programs are no test of an ego."""
+def _expert_failure(header: list[str], block: list[str], work_dir: Path) -> str | None:
+    """Run the scenario once with SUMO's own driver (in this process); None when it meets the
+    expectations, else why not. Routes blocked by SUMO's traffic or signal programs are no
+    test of an ego."""
     from cosim.agents import AgentSpec, make_policy
     from cosim.metrics.outcome import check_expectations, evaluate
     from cosim.runner import ClosedLoop
@@ -240,10 +247,11 @@ def _expert_passes(header: list[str], block: list[str], work_dir: Path) -> bool:
     variation = load_scenarios(path)[0]
     try:
         episode = ClosedLoop(variation, make_policy(AgentSpec.parse("expert")), work_dir).run()
-    except Exception:  # noqa: BLE001 - any failure of the candidate disqualifies it
-        return False
+    except Exception as exc:  # noqa: BLE001 - any failure of the candidate disqualifies it
+        return f"error: {type(exc).__name__}: {exc}"
     expect = {"outcome": "passes", "metrics": variation.scenario.expect.metrics}
-    return not check_expectations(evaluate(episode.log), expect)
+    failures = check_expectations(evaluate(episode.log), expect)
+    return "; ".join(failures) if failures else None
 
 
 def generate(opts: GenerateOptions) -> tuple[Path, int, int]:
@@ -260,18 +268,25 @@ def generate(opts: GenerateOptions) -> tuple[Path, int, int]:
     header = _header(opts, stem)
     blocks: list[str] = []
     n, tried = 0, 0
+    errors: list[str] = []  # candidates whose check raised: a harness fault, shown to the user
+    net_ref = net_reference(opts.net, opts.out)
     with tempfile.TemporaryDirectory(prefix="cosim_generate_") as work:
         for edges, route in candidate_routes(roadmap, opts):
             if n == opts.count or tried >= EXPERT_TRIES_PER_ROUTE * opts.count:
                 break
-            block = _scenario_block(
-                roadmap, edges, route, opts, f"{stem}_{opts.through}_{opts.seed}_{n:03d}", n
-            )
+            name = f"{stem}_{opts.through}_{opts.seed}_{n:03d}"
             if opts.expert_check:
                 tried += 1
-                if not _expert_passes(header, block, Path(work)):
+                # The check's file lives elsewhere: it names the net by its absolute path.
+                probe = _scenario_block(
+                    roadmap, edges, route, opts, name, n, str(opts.net.resolve())
+                )
+                failure = _expert_failure(header, probe, Path(work))
+                if failure is not None:
+                    if failure.startswith("error:"):
+                        errors.append(failure)
                     continue
-            blocks += block
+            blocks += _scenario_block(roadmap, edges, route, opts, name, n, net_ref)
             n += 1
     if n < opts.count:
         why = "try fewer routes, a wider length window or --through any"
@@ -280,6 +295,8 @@ def generate(opts: GenerateOptions) -> tuple[Path, int, int]:
                 f"SUMO's own driver failed {tried - n} of the {tried} tried: its traffic or "
                 f"signal programs block them; {why}, or --no-expert-check"
             )
+        if errors:
+            why += f"; {len(errors)} of the runs failed, the first with {errors[0]}"
         raise ConfigError(
             f"{opts.net}: found {n} of {opts.count} routes through {opts.through} "
             f"of {opts.min_length_m:g}-{opts.max_length_m:g} m on passenger-car lanes ({why})"

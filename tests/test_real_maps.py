@@ -196,3 +196,21 @@ def test_the_signal_the_route_reads_is_the_one_sumo_drives_by(tmp_path, agent):
     assert len({(t, i) for t, i, _, _ in seen}) >= 1
     assert {(t, i) for t, i, _, _ in seen} <= route_links
     assert all(sumo == ours for _, _, sumo, ours in seen)
+
+
+def test_generate_checks_a_net_outside_the_output_folder(tmp_path):
+    # The expert's check runs from a scratch folder: a net named relative to the output file
+    # must still be found there (it once was not, and every candidate "failed").
+    import shutil
+
+    from cosim.paths import NETS_DIR
+
+    (tmp_path / "nets").mkdir()
+    net = tmp_path / "nets" / "cross.net.xml"
+    shutil.copy(NETS_DIR / "signalized_intersection.net.xml", net)
+    out = tmp_path / "suites" / "cross.toml"
+    argv = ["generate", str(net), "--count", "1", "--min-length-m", "100", "--out", str(out)]
+    assert main(argv) == 0
+    variation = load_scenarios(out)[0]
+    assert variation.scenario.net == "../nets/cross.net.xml"
+    assert variation.net_path == net.resolve()
