@@ -15,6 +15,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
+import shapely
+from shapely.geometry.base import BaseGeometry
 
 from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
@@ -24,7 +26,7 @@ from cosim.actors import place_actors
 from cosim.agents import AgentSpec, make_policy
 from cosim.demand import random_trips
 from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
-from cosim.geometry import box_corners, boxes_overlap
+from cosim.geometry import box_corners
 from cosim.history import History
 from cosim.lights import LightsController
 from cosim.perception import Perception
@@ -40,6 +42,7 @@ from cosim.session.recording import (
     lights_recording_file,
     write_vehicle_types,
 )
+from cosim.start_zone import start_zone
 from cosim.video import VideoWriter
 from cosim.world import EgoState, Snapshot
 
@@ -165,9 +168,12 @@ class ClosedLoop:
             files.append(random_trips(self.variation.net_path, traffic.random, self.out_dir))
         return tuple(files)
 
-    def _session_config(self, tls_ids: tuple[str, ...]) -> SessionConfig:
+    def _speed_factor(self) -> float:
         # SUMO's own driver (the expert) keeps to the limits; a moved ego must never be capped.
-        speed_factor = 1.0 if self.policy.drives_itself else 2.0
+        return 1.0 if self.policy.drives_itself else 2.0
+
+    def _session_config(self, tls_ids: tuple[str, ...]) -> SessionConfig:
+        speed_factor = self._speed_factor()
         record, additional = self.record_traffic_path, ()
         if record is not None and tls_ids:
             self.out_dir.mkdir(parents=True, exist_ok=True)
@@ -193,30 +199,56 @@ class ClosedLoop:
                 v.scenario.ego.depart_pos_m + self.vehicle.length_m / 2, first_lane.length_m - 0.1
             ),
             depart_lane=first_lane.index,
-            depart_speed_mps=ego.speed_mps,
+            # SUMO refuses a departure above the lane's limit x speed factor.
+            depart_speed_mps=min(ego.speed_mps, first_lane.speed_limit_mps * self._speed_factor()),
             pose=None if self.policy.drives_itself else ego,
             sumo_drives=self.policy.drives_itself,
         )
         return ego
 
-    def _await_free_start(self, session: Session, start: EgoState) -> None:
+    def _start_zone(self, roadmap: RoadMap, route: EgoRoute) -> BaseGeometry:
+        ego = self.variation.scenario.ego
+        s = min(ego.depart_pos_m, route.length_m - 1.0)
+        half = 0.5 * self.vehicle.length_m
+        zone = start_zone(roadmap, route.lane_at(s), s, START_BEHIND_M + half, START_AHEAD_M + half)
+        shapely.prepare(zone)
+        return zone
+
+    @staticmethod
+    def _zone_taken(session: Session, zone: BaseGeometry) -> bool:
+        actors = session.snapshot(0).actors
+        if len(actors) == 0:
+            return False
+        boxes = box_corners(actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m)
+        return bool(np.any(shapely.intersects(zone, shapely.polygons(boxes))))
+
+    def _await_free_start(self, session: Session, zone: BaseGeometry) -> None:
         """Like SUMO's own insertion, wait (bounded) until the start is free: no car on the
-        ego's spot, nor in the START_BEHIND_M behind it that could run into it at once."""
-        length = self.vehicle.length_m + START_AHEAD_M + START_BEHIND_M
-        back = 0.5 * (START_BEHIND_M - START_AHEAD_M)
-        heading = np.array([start.heading_rad])
-        centre = start.xy_m - back * np.array(
-            [np.cos(start.heading_rad), np.sin(start.heading_rad)]
-        )
-        zone = box_corners(
-            centre[None], heading, np.array([length]), np.array([self.vehicle.width_m + 1.0])
-        )[0]
+        ego's spot, nor on the START_BEHIND_M of lanes behind it (through the junction behind,
+        cosim.start_zone) from where one could run into it at once."""
         for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
-            actors = session.snapshot(0).actors
-            boxes = box_corners(actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m)
-            if len(actors) == 0 or not np.any(boxes_overlap(zone, boxes)):
+            if not self._zone_taken(session, zone):
                 return
             session.step()
+
+    def _settle_start(self, session: Session, roadmap: RoadMap, route: EgoRoute) -> None:
+        """Put the ego into SUMO one step ahead and keep it only if the start is still free
+        after that step. SUMO inserts its own cars without seeing an ego added in the same
+        step (one may appear on top of it at its edge's start); once the ego is there, SUMO's
+        insertion keeps its gaps to it. Bounded like _await_free_start."""
+        zone = self._start_zone(roadmap, route)
+        deadline = int(EXPERT_INSERT_WAIT_S / TICK_S)
+        steps = 0
+        while steps < deadline:
+            self._await_free_start(session, zone)
+            self._insert_ego(session, roadmap, route)
+            session.step()
+            steps += 1
+            if not self._zone_taken(session, zone):
+                return
+            session.remove_ego()
+            session.step()
+            steps += 1
 
     def _await_expert(self, session: Session, ego: EgoState) -> EgoState:
         """SUMO delays inserting its own ego while the spot is taken: wait a little for it."""
@@ -287,7 +319,10 @@ class ClosedLoop:
                 session.replay_log(replay, with_lights=v.scenario.lights is None)
             for _ in range(int(round(v.scenario.warmup_s / TICK_S))):
                 session.step()
-            self._await_free_start(session, initial_ego(route, v))
+            if self.policy.drives_itself:  # SUMO's own insertion keeps its gaps
+                self._await_free_start(session, self._start_zone(roadmap, route))
+            else:
+                self._settle_start(session, roadmap, route)
             ego = self._insert_ego(session, roadmap, route)
             place_actors(session, v, roadmap, route)
             lights = None

@@ -22,6 +22,8 @@ import tomllib
 from cosim.outcomes import ALL_OUTCOMES
 from cosim.tomlschema import ConfigError, Limit, Where, check_partial, from_table
 
+# A path starting so names a file inside the installed SUMO package (SUMO_HOME).
+SUMO_PREFIX = "sumo://"
 ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian", "crossing_pedestrian")
 # Variation names become file and folder names (records, run folders, videos, frames) with up
 # to ~30 characters added: 200 keeps every one under the 255 bytes a file name may have.
@@ -356,6 +358,12 @@ class Variation:
     base_dir: Path  # the TOML file's folder: relative paths resolve from here
 
     def resolve(self, relative: str) -> Path:
+        """A path of the file: absolute, relative to the file's folder, or `sumo://rel` for a
+        file inside the installed SUMO package (its networks, e.g. sumo://tools/game/...)."""
+        if relative.startswith(SUMO_PREFIX):
+            from cosim.sumo_home import sumo_home
+
+            return sumo_home() / relative[len(SUMO_PREFIX) :]
         p = Path(relative)
         return p if p.is_absolute() else (self.base_dir / p).resolve()
 
