@@ -201,3 +201,24 @@ stop_s = 6.0
     ego = np.array([t.ego.speed_mps for t in episode.log.ticks])
     assert min(lead) < 0.1 and lead[-1] > 5.0  # the leader stopped and went on
     assert ego.min() < 0.1 and ego[-1] > 4.0  # so did the ego, behind it
+
+
+def test_idm_waits_before_a_junction_whose_far_side_is_blocked(tmp_path) -> None:
+    """A car stands just past the junction on the ego's exit lane, green for the ego: it
+    stops before the stop line instead of inside the junction, across crossing traffic."""
+    text = f"""
+[[scenario]]
+name = "blocked_exit"
+net = "{net("signalized_intersection")}"
+warmup_s = 44.0
+duration_s = 25.0
+ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 100, depart_speed_mps = 8 }}
+actor = [{{ kind = "parked", id = "blocker", edge = "e_out", lane = 1, pos_m = 3.0 }}]
+"""
+    episode = run_one(text, "idm", tmp_path)
+    log = episode.log
+    s_line = next(s for s, link in log.route.links if link.tls_id)
+    front = [log.route.project(t.ego.xy_m)[0] + 2.25 for t in log.ticks]
+    assert evaluate(log).metrics["collisions"] == 0
+    assert log.ticks[-1].ego.speed_mps < 0.1
+    assert s_line - 3.0 < front[-1] <= s_line  # waiting at the line, not in the junction

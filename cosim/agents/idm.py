@@ -26,6 +26,7 @@ PROFILE_STEP_M = 1.0
 CURVATURE_WINDOW_M = 4.0
 CROSSWALK_MARGIN_M = 2.0  # a walking pedestrian this close to a crosswalk is about to use it
 WALKING_MPS = 0.3  # slower, a pedestrian beside a crosswalk is standing there
+QUEUE_MPS = 2.0  # a leader slower than this beyond a junction may not leave room to clear it
 KERB_WAIT_S = 4.0  # a pedestrian who stands at the kerb this long is waiting, not crossing
 STOP_LETTERS = frozenset("ru")  # red, red+amber
 YIELD_STOP_LETTERS = frozenset(
@@ -66,6 +67,19 @@ def speed_profile(route: EgoRoute, params: IdmParams) -> tuple[np.ndarray, np.nd
     for i in range(len(s) - 2, -1, -1):  # brake into curves in time
         v[i] = min(v[i], np.sqrt(v[i + 1] ** 2 + 2 * params.curve_decel_mps2 * (s[i + 1] - s[i])))
     return s, np.maximum(v, 1.0)
+
+
+def junction_spans(route: EgoRoute) -> list[tuple[float, float]]:
+    """(s of the stop line, s where the route leaves the junction) for each link passed."""
+    spans = []
+    for s_line, _ in route.links:
+        later = [
+            float(s0)
+            for s0, edge in zip(route.lane_start_s_m, route.lane_edge_ids, strict=True)
+            if s0 > s_line + 0.1 and not edge.startswith(":")
+        ]
+        spans.append((s_line, later[0] if later else route.length_m))
+    return spans
 
 
 def crosswalks_on_route(
@@ -117,6 +131,7 @@ class IdmAgent:
         self._crosswalks = crosswalks_on_route(context)
         self._kerb_waited: set[int] = set()  # crosswalks where standing pedestrians were waited for
         self._profile_s_m, self._profile_mps = speed_profile(context.route, self.params)
+        self._junctions = junction_spans(context.route)
         self._s_hint = None
         self._stop_served = set()
         self._stopped_since_s = None
@@ -237,6 +252,28 @@ class IdmAgent:
                 return max(stop_at - s_front_m, 0.0)
         return np.inf
 
+    def _blocked_junction_gap(
+        self, s_front_m: float, v_mps: float, lead_gap_m: float, lead_v_mps: float
+    ) -> float:
+        """Gap to the stop line of a junction ahead whose far side a slow leader blocks
+        (inf if none): the ego waits before the line rather than stopping inside the
+        junction, across the paths of crossing traffic. Only while it can still stop there
+        comfortably; a car already too close drives on behind its leader."""
+        p = self.params
+        if not np.isfinite(lead_gap_m) or lead_v_mps >= QUEUE_MPS:
+            return np.inf
+        lead_rear_s = s_front_m + lead_gap_m
+        for s_line, s_exit in self._junctions:
+            dist = s_line - s_front_m
+            if dist < 0.0 or dist > p.look_ahead_m:
+                continue
+            blocked = s_line < lead_rear_s < s_exit + self._ego_length_m + p.min_gap_m
+            can_stop = v_mps * v_mps / (2 * p.comfort_decel_mps2) <= dist
+            if blocked and can_stop:
+                return max(dist - p.stop_line_margin_m, 0.0)
+            break  # only the next junction matters
+        return np.inf
+
     # ---- the model ------------------------------------------------------------------
     def _idm_accel(self, v: float, v0: float, gap: float, v_lead: float, min_gap: float) -> float:
         p = self.params
@@ -276,7 +313,9 @@ class IdmAgent:
         plan = self._nudge.update(near_actors, s, float(ego.speed_mps), prints, corridor_actors)
         lead_gap, lead_v = self._leader_gap(observation, near, prints, s_front, plan)
         line_gap = min(
-            self._stop_line_gap(observation, s_front), self._crosswalk_gap(observation, s_front)
+            self._stop_line_gap(observation, s_front),
+            self._crosswalk_gap(observation, s_front),
+            self._blocked_junction_gap(s_front, float(ego.speed_mps), lead_gap, lead_v),
         )
         if lead_gap <= line_gap:
             gap, v_lead, min_gap = lead_gap, lead_v, self.params.min_gap_m
