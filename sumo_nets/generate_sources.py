@@ -220,8 +220,8 @@ def procedural_town(name: str, seed: int, cols: int, rows: int) -> dict[str, str
     or 2 lanes each way at 30-50 km/h, and border nodes on every side."""
     rng = random.Random(seed)
     block = [rng.uniform(120.0, 200.0) for _ in range(max(cols, rows) + 1)]
-    xs = [100.0 + sum(block[:i]) for i in range(cols)]
-    ys = [100.0 + sum(block[::-1][:j]) for j in range(rows)]
+    xs = [250.0 + sum(block[:i]) for i in range(cols)]  # border nodes stay at x, y > 0
+    ys = [250.0 + sum(block[::-1][:j]) for j in range(rows)]
     pos = {
         f"J{c}{r}": (xs[c] + rng.uniform(-25, 25), ys[r] + rng.uniform(-25, 25))
         for c in range(cols)
@@ -248,8 +248,13 @@ def procedural_town(name: str, seed: int, cols: int, rows: int) -> dict[str, str
         for a, b in pairwise(line):
             for u, v in ((a, b), (b, a)):
                 edges.append(edge_xml(f"{u}_{v}", u, v, lanes, speed, priority=priority))
+    flows = []
+    for line in lines:  # traffic along every street, both ways, border to border
+        for path in (line, line[::-1]):
+            first, last = f"{path[0]}_{path[1]}", f"{path[-2]}_{path[-1]}"
+            flows.append(flow_xml(f"{path[0]}_to_{path[-1]}", first, last, 120))
     args = ["--tls.green.time 25", "--tls.allred.time 2", "--junctions.corner-detail 5"]
-    return write_net_sources(name, nodes, edges, args, {})
+    return write_net_sources(name, nodes, edges, args, {"": [CAR_VTYPE, *flows]})
 
 
 def town_a() -> dict[str, str]:

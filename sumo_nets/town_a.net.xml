@@ -1,733 +1,733 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- cosim.netbuild sources_sha256=48a8727d8b95189eee8c2c0c0a644d738abb52f18f9170bb89234c136f23fcd9 netconvert="Eclipse SUMO netconvert 1.28.0"
+<!-- cosim.netbuild sources_sha256=ce8702adc3c6ec74cc4aafc43c168118649f0eb5d5f2e6e02270a321b8d4fa8c netconvert="Eclipse SUMO netconvert 1.28.0"
      netconvert flags (leading dashes dropped): offset.disable-normalization no-turnarounds tls.green.time 25 tls.allred.time 2 junctions.corner-detail 5
      Built file, do not edit: change the sources, then run python -m cosim.netbuild -->
 
 <net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-19.40,-40.47,733.11,561.99" origBoundary="-19.40,-40.47,733.11,561.99" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="130.60,109.53,883.11,711.99" origBoundary="130.60,109.53,883.11,711.99" projParameter="!"/>
 
     <edge id=":J00_0" function="internal">
-        <lane id=":J00_0_0" index="0" speed="6.84" length="9.67" shape="111.94,88.78 109.28,89.23 107.36,90.37 106.18,92.20 105.75,94.73"/>
+        <lane id=":J00_0_0" index="0" speed="6.84" length="9.67" shape="261.94,238.78 259.28,239.23 257.36,240.37 256.18,242.20 255.75,244.73"/>
     </edge>
     <edge id=":J00_1" function="internal">
-        <lane id=":J00_1_0" index="0" speed="11.11" length="14.85" shape="111.94,88.78 97.04,89.03"/>
-        <lane id=":J00_1_1" index="1" speed="11.11" length="14.85" shape="111.83,85.58 97.04,85.83"/>
+        <lane id=":J00_1_0" index="0" speed="11.11" length="14.85" shape="261.94,238.78 247.04,239.03"/>
+        <lane id=":J00_1_1" index="1" speed="11.11" length="14.85" shape="261.83,235.58 247.04,235.83"/>
     </edge>
     <edge id=":J00_3" function="internal">
-        <lane id=":J00_3_0" index="0" speed="8.62" length="3.88" shape="111.83,85.58 108.00,84.98"/>
+        <lane id=":J00_3_0" index="0" speed="8.62" length="3.88" shape="261.83,235.58 258.00,234.98"/>
     </edge>
     <edge id=":J00_14" function="internal">
-        <lane id=":J00_14_0" index="0" speed="8.62" length="13.16" shape="108.00,84.98 107.87,84.95 105.04,82.77 103.34,79.02 102.77,73.72"/>
+        <lane id=":J00_14_0" index="0" speed="8.62" length="13.16" shape="258.00,234.98 257.87,234.95 255.04,232.77 253.34,229.02 252.77,223.72"/>
     </edge>
     <edge id=":J00_4" function="internal">
-        <lane id=":J00_4_0" index="0" speed="6.44" length="9.03" shape="105.97,73.72 106.32,76.18 107.38,77.91 109.15,78.92 111.62,79.19"/>
+        <lane id=":J00_4_0" index="0" speed="6.44" length="9.03" shape="255.97,223.72 256.32,226.18 257.38,227.91 259.15,228.92 261.62,229.19"/>
     </edge>
     <edge id=":J00_5" function="internal">
-        <lane id=":J00_5_0" index="0" speed="11.11" length="21.01" shape="105.97,73.72 105.75,94.73"/>
+        <lane id=":J00_5_0" index="0" speed="11.11" length="21.01" shape="255.97,223.72 255.75,244.73"/>
     </edge>
     <edge id=":J00_6" function="internal">
-        <lane id=":J00_6_0" index="0" speed="8.72" length="5.73" shape="105.97,73.72 105.41,79.02 105.25,79.38"/>
+        <lane id=":J00_6_0" index="0" speed="8.72" length="5.73" shape="255.97,223.72 255.41,229.02 255.25,229.38"/>
     </edge>
     <edge id=":J00_15" function="internal">
-        <lane id=":J00_15_0" index="0" speed="8.72" length="11.32" shape="105.25,79.38 103.74,82.80 100.95,85.07 97.04,85.83"/>
+        <lane id=":J00_15_0" index="0" speed="8.72" length="11.32" shape="255.25,229.38 253.74,232.80 250.95,235.07 247.04,235.83"/>
     </edge>
     <edge id=":J00_7" function="internal">
-        <lane id=":J00_7_0" index="0" speed="6.57" length="9.23" shape="97.04,79.43 99.55,79.07 101.34,78.00 102.41,76.22 102.77,73.72"/>
+        <lane id=":J00_7_0" index="0" speed="6.57" length="9.23" shape="247.04,229.43 249.55,229.07 251.34,228.00 252.41,226.22 252.77,223.72"/>
     </edge>
     <edge id=":J00_8" function="internal">
-        <lane id=":J00_8_0" index="0" speed="11.11" length="14.64" shape="97.04,79.43 111.62,79.19"/>
-        <lane id=":J00_8_1" index="1" speed="11.11" length="14.64" shape="97.04,82.63 111.73,82.39"/>
+        <lane id=":J00_8_0" index="0" speed="11.11" length="14.64" shape="247.04,229.43 261.62,229.19"/>
+        <lane id=":J00_8_1" index="1" speed="11.11" length="14.64" shape="247.04,232.63 261.73,232.39"/>
     </edge>
     <edge id=":J00_10" function="internal">
-        <lane id=":J00_10_0" index="0" speed="8.64" length="3.48" shape="97.04,82.63 100.46,83.29"/>
+        <lane id=":J00_10_0" index="0" speed="8.64" length="3.48" shape="247.04,232.63 250.46,233.29"/>
     </edge>
     <edge id=":J00_16" function="internal">
-        <lane id=":J00_16_0" index="0" speed="8.64" length="13.48" shape="100.46,83.29 100.94,83.39 103.70,85.65 105.30,89.44 105.75,94.73"/>
+        <lane id=":J00_16_0" index="0" speed="8.64" length="13.48" shape="250.46,233.29 250.94,233.39 253.70,235.65 255.30,239.44 255.75,244.73"/>
     </edge>
     <edge id=":J00_11" function="internal">
-        <lane id=":J00_11_0" index="0" speed="6.46" length="9.03" shape="102.55,94.66 102.25,92.20 101.23,90.44 99.49,89.38 97.04,89.03"/>
+        <lane id=":J00_11_0" index="0" speed="6.46" length="9.03" shape="252.55,244.66 252.25,242.20 251.23,240.44 249.49,239.38 247.04,239.03"/>
     </edge>
     <edge id=":J00_12" function="internal">
-        <lane id=":J00_12_0" index="0" speed="11.11" length="20.94" shape="102.55,94.66 102.77,73.72"/>
+        <lane id=":J00_12_0" index="0" speed="11.11" length="20.94" shape="252.55,244.66 252.77,223.72"/>
     </edge>
     <edge id=":J00_13" function="internal">
-        <lane id=":J00_13_0" index="0" speed="8.93" length="5.43" shape="102.55,94.66 103.22,89.40 103.28,89.28"/>
+        <lane id=":J00_13_0" index="0" speed="8.93" length="5.43" shape="252.55,244.66 253.22,239.40 253.28,239.28"/>
     </edge>
     <edge id=":J00_17" function="internal">
-        <lane id=":J00_17_0" index="0" speed="8.93" length="11.75" shape="103.28,89.28 104.97,85.60 107.81,83.26 111.73,82.39"/>
+        <lane id=":J00_17_0" index="0" speed="8.93" length="11.75" shape="253.28,239.28 254.97,235.60 257.81,233.26 261.73,232.39"/>
     </edge>
     <edge id=":J01_0" function="internal">
-        <lane id=":J01_0_0" index="0" speed="7.04" length="9.87" shape="99.83,274.88 99.18,272.18 97.90,270.26 96.00,269.10 93.47,268.72"/>
+        <lane id=":J01_0_0" index="0" speed="7.04" length="9.87" shape="249.83,424.88 249.18,422.18 247.90,420.26 246.00,419.10 243.47,418.72"/>
     </edge>
     <edge id=":J01_1" function="internal">
-        <lane id=":J01_1_0" index="0" speed="11.11" length="15.02" shape="99.83,274.88 99.48,271.14 99.25,267.39 99.14,263.64 99.15,259.88"/>
+        <lane id=":J01_1_0" index="0" speed="11.11" length="15.02" shape="249.83,424.88 249.48,421.14 249.25,417.39 249.14,413.64 249.15,409.88"/>
     </edge>
     <edge id=":J01_2" function="internal">
-        <lane id=":J01_2_0" index="0" speed="7.79" length="14.69" shape="99.83,274.88 99.97,270.78 101.43,267.88 104.19,266.17 108.26,265.66"/>
+        <lane id=":J01_2_0" index="0" speed="7.79" length="14.69" shape="249.83,424.88 249.97,420.78 251.43,417.88 254.19,416.17 258.26,415.66"/>
     </edge>
     <edge id=":J01_3" function="internal">
-        <lane id=":J01_3_0" index="0" speed="6.25" length="9.05" shape="108.20,268.86 105.69,269.18 103.99,270.23 103.10,272.01 103.01,274.54"/>
+        <lane id=":J01_3_0" index="0" speed="6.25" length="9.05" shape="258.20,418.86 255.69,419.18 253.99,420.23 253.10,422.01 253.01,424.54"/>
     </edge>
     <edge id=":J01_4" function="internal">
-        <lane id=":J01_4_0" index="0" speed="13.89" length="14.73" shape="108.20,268.86 93.47,268.72"/>
+        <lane id=":J01_4_0" index="0" speed="13.89" length="14.73" shape="258.20,418.86 243.47,418.72"/>
     </edge>
     <edge id=":J01_5" function="internal">
-        <lane id=":J01_5_0" index="0" speed="8.09" length="4.19" shape="108.20,268.86 104.17,268.24 104.07,268.18"/>
+        <lane id=":J01_5_0" index="0" speed="8.09" length="4.19" shape="258.20,418.86 254.17,418.24 254.07,418.18"/>
     </edge>
     <edge id=":J01_12" function="internal">
-        <lane id=":J01_12_0" index="0" speed="8.09" length="10.35" shape="104.07,268.18 101.32,266.53 99.65,263.75 99.15,259.88"/>
+        <lane id=":J01_12_0" index="0" speed="8.09" length="10.35" shape="254.07,418.18 251.32,416.53 249.65,413.75 249.15,409.88"/>
     </edge>
     <edge id=":J01_6" function="internal">
-        <lane id=":J01_6_0" index="0" speed="6.61" length="9.38" shape="102.35,259.95 102.67,262.41 103.77,264.18 105.63,265.26 108.26,265.66"/>
+        <lane id=":J01_6_0" index="0" speed="6.61" length="9.38" shape="252.35,409.95 252.67,412.41 253.77,414.18 255.63,415.26 258.26,415.66"/>
     </edge>
     <edge id=":J01_7" function="internal">
-        <lane id=":J01_7_0" index="0" speed="11.11" length="14.61" shape="102.35,259.95 102.33,263.64 102.44,267.25 102.66,270.86 103.01,274.54"/>
+        <lane id=":J01_7_0" index="0" speed="11.11" length="14.61" shape="252.35,409.95 252.33,413.64 252.44,417.25 252.66,420.86 253.01,424.54"/>
     </edge>
     <edge id=":J01_8" function="internal">
-        <lane id=":J01_8_0" index="0" speed="8.06" length="14.17" shape="102.35,259.95 101.73,263.79 100.04,266.53 97.28,268.17 93.47,268.72"/>
+        <lane id=":J01_8_0" index="0" speed="8.06" length="14.17" shape="252.35,409.95 251.73,413.79 250.04,416.53 247.28,418.17 243.47,418.72"/>
     </edge>
     <edge id=":J01_9" function="internal">
-        <lane id=":J01_9_0" index="0" speed="6.57" length="9.09" shape="93.47,265.52 95.91,265.17 97.67,264.11 98.75,262.35 99.15,259.88"/>
+        <lane id=":J01_9_0" index="0" speed="6.57" length="9.09" shape="243.47,415.52 245.91,415.17 247.67,414.11 248.75,412.35 249.15,409.88"/>
     </edge>
     <edge id=":J01_10" function="internal">
-        <lane id=":J01_10_0" index="0" speed="13.89" length="14.79" shape="93.47,265.52 108.26,265.66"/>
+        <lane id=":J01_10_0" index="0" speed="13.89" length="14.79" shape="243.47,415.52 258.26,415.66"/>
     </edge>
     <edge id=":J01_11" function="internal">
-        <lane id=":J01_11_0" index="0" speed="8.45" length="4.09" shape="93.47,265.52 97.28,266.08 97.48,266.20"/>
+        <lane id=":J01_11_0" index="0" speed="8.45" length="4.09" shape="243.47,415.52 247.28,416.08 247.48,416.20"/>
     </edge>
     <edge id=":J01_13" function="internal">
-        <lane id=":J01_13_0" index="0" speed="8.45" length="10.55" shape="97.48,266.20 100.14,267.77 102.05,270.59 103.01,274.54"/>
+        <lane id=":J01_13_0" index="0" speed="8.45" length="10.55" shape="247.48,416.20 250.14,417.77 252.05,420.59 253.01,424.54"/>
     </edge>
     <edge id=":J02_0" function="internal">
-        <lane id=":J02_0_0" index="0" speed="6.96" length="10.48" shape="113.05,406.20 112.68,403.14 111.56,400.94 109.70,399.63 107.09,399.19"/>
+        <lane id=":J02_0_0" index="0" speed="6.96" length="10.48" shape="263.05,556.20 262.68,553.14 261.56,550.94 259.70,549.63 257.09,549.19"/>
     </edge>
     <edge id=":J02_1" function="internal">
-        <lane id=":J02_1_0" index="0" speed="11.11" length="15.99" shape="113.05,406.20 113.00,402.30 112.85,398.21 112.60,394.13 112.25,390.24"/>
+        <lane id=":J02_1_0" index="0" speed="11.11" length="15.99" shape="263.05,556.20 263.00,552.30 262.85,548.21 262.60,544.13 262.25,540.24"/>
     </edge>
     <edge id=":J02_2" function="internal">
-        <lane id=":J02_2_0" index="0" speed="7.51" length="4.43" shape="113.05,406.20 113.67,401.82"/>
+        <lane id=":J02_2_0" index="0" speed="7.51" length="4.43" shape="263.05,556.20 263.67,551.82"/>
     </edge>
     <edge id=":J02_12" function="internal">
-        <lane id=":J02_12_0" index="0" speed="7.51" length="11.36" shape="113.67,401.82 113.69,401.67 115.61,398.97 118.80,398.12 123.28,399.11"/>
+        <lane id=":J02_12_0" index="0" speed="7.51" length="11.36" shape="263.67,551.82 263.69,551.67 265.61,548.97 268.80,548.12 273.28,549.11"/>
     </edge>
     <edge id=":J02_3" function="internal">
-        <lane id=":J02_3_0" index="0" speed="5.87" length="9.11" shape="122.16,402.11 119.57,401.54 117.73,402.03 116.62,403.58 116.25,406.20"/>
+        <lane id=":J02_3_0" index="0" speed="5.87" length="9.11" shape="272.16,552.11 269.57,551.54 267.73,552.03 266.62,553.58 266.25,556.20"/>
     </edge>
     <edge id=":J02_4" function="internal">
-        <lane id=":J02_4_0" index="0" speed="8.33" length="15.42" shape="122.16,402.11 118.53,400.91 114.74,399.99 110.89,399.40 107.09,399.19"/>
+        <lane id=":J02_4_0" index="0" speed="8.33" length="15.42" shape="272.16,552.11 268.53,550.91 264.74,549.99 260.89,549.40 257.09,549.19"/>
     </edge>
     <edge id=":J02_5" function="internal">
-        <lane id=":J02_5_0" index="0" speed="9.72" length="4.38" shape="122.16,402.11 118.78,400.14 118.44,399.82"/>
+        <lane id=":J02_5_0" index="0" speed="9.72" length="4.38" shape="272.16,552.11 268.78,550.14 268.44,549.82"/>
     </edge>
     <edge id=":J02_13" function="internal">
-        <lane id=":J02_13_0" index="0" speed="9.72" length="11.62" shape="118.44,399.82 115.69,397.14 113.36,393.65 112.25,390.24"/>
+        <lane id=":J02_13_0" index="0" speed="9.72" length="11.62" shape="268.44,549.82 265.69,547.14 263.36,543.65 262.25,540.24"/>
     </edge>
     <edge id=":J02_6" function="internal">
-        <lane id=":J02_6_0" index="0" speed="9.37" length="12.78" shape="115.43,389.90 116.19,392.93 117.75,395.47 120.11,397.53 123.28,399.11"/>
+        <lane id=":J02_6_0" index="0" speed="9.37" length="12.78" shape="265.43,539.90 266.19,542.93 267.75,545.47 270.11,547.53 273.28,549.11"/>
     </edge>
     <edge id=":J02_7" function="internal">
-        <lane id=":J02_7_0" index="0" speed="11.11" length="16.33" shape="115.43,389.90 115.78,393.84 116.04,398.04 116.20,402.25 116.25,406.20"/>
+        <lane id=":J02_7_0" index="0" speed="11.11" length="16.33" shape="265.43,539.90 265.78,543.84 266.04,548.04 266.20,552.25 266.25,556.20"/>
     </edge>
     <edge id=":J02_8" function="internal">
-        <lane id=":J02_8_0" index="0" speed="7.82" length="4.30" shape="115.43,389.90 115.28,393.96 115.18,394.17"/>
+        <lane id=":J02_8_0" index="0" speed="7.82" length="4.30" shape="265.43,539.90 265.28,543.96 265.18,544.17"/>
     </edge>
     <edge id=":J02_14" function="internal">
-        <lane id=":J02_14_0" index="0" speed="7.82" length="10.32" shape="115.18,394.17 113.85,396.87 111.11,398.61 107.09,399.19"/>
+        <lane id=":J02_14_0" index="0" speed="7.82" length="10.32" shape="265.18,544.17 263.85,546.87 261.11,548.61 257.09,549.19"/>
     </edge>
     <edge id=":J02_9" function="internal">
-        <lane id=":J02_9_0" index="0" speed="6.29" length="9.04" shape="107.09,395.99 109.58,395.63 111.27,394.55 112.16,392.76 112.25,390.24"/>
+        <lane id=":J02_9_0" index="0" speed="6.29" length="9.04" shape="257.09,545.99 259.58,545.63 261.27,544.55 262.16,542.76 262.25,540.24"/>
     </edge>
     <edge id=":J02_10" function="internal">
-        <lane id=":J02_10_0" index="0" speed="8.33" length="16.56" shape="107.09,395.99 111.07,396.23 115.30,396.89 119.48,397.88 123.28,399.11"/>
+        <lane id=":J02_10_0" index="0" speed="8.33" length="16.56" shape="257.09,545.99 261.07,546.23 265.30,546.89 269.48,547.88 273.28,549.11"/>
     </edge>
     <edge id=":J02_11" function="internal">
-        <lane id=":J02_11_0" index="0" speed="8.37" length="4.50" shape="107.09,395.99 111.10,396.63 111.46,396.87"/>
+        <lane id=":J02_11_0" index="0" speed="8.37" length="4.50" shape="257.09,545.99 261.10,546.63 261.46,546.87"/>
     </edge>
     <edge id=":J02_15" function="internal">
-        <lane id=":J02_15_0" index="0" speed="8.37" length="11.13" shape="111.46,396.87 113.96,398.54 115.68,401.74 116.25,406.20"/>
+        <lane id=":J02_15_0" index="0" speed="8.37" length="11.13" shape="261.46,546.87 263.96,548.54 265.68,551.74 266.25,556.20"/>
     </edge>
     <edge id=":J10_0" function="internal">
-        <lane id=":J10_0_0" index="0" speed="7.24" length="10.56" shape="246.29,91.18 245.53,88.21 244.15,86.12 242.15,84.90 239.53,84.56"/>
+        <lane id=":J10_0_0" index="0" speed="7.24" length="10.56" shape="396.29,241.18 395.53,238.21 394.15,236.12 392.15,234.90 389.53,234.56"/>
     </edge>
     <edge id=":J10_1" function="internal">
-        <lane id=":J10_1_0" index="0" speed="11.11" length="22.01" shape="246.29,91.18 245.78,86.37 245.28,80.22 244.91,74.07 244.76,69.23"/>
+        <lane id=":J10_1_0" index="0" speed="11.11" length="22.01" shape="396.29,241.18 395.78,236.37 395.28,230.22 394.91,224.07 394.76,219.23"/>
     </edge>
     <edge id=":J10_2" function="internal">
-        <lane id=":J10_2_0" index="0" speed="8.30" length="18.54" shape="246.29,91.18 246.20,85.36 247.72,81.43 250.86,79.38 255.61,79.23"/>
+        <lane id=":J10_2_0" index="0" speed="8.30" length="18.54" shape="396.29,241.18 396.20,235.36 397.72,231.43 400.86,229.38 405.61,229.23"/>
     </edge>
     <edge id=":J10_3" function="internal">
-        <lane id=":J10_3_0" index="0" speed="6.00" length="9.08" shape="254.71,85.57 252.11,85.57 250.37,86.44 249.49,88.17 249.46,90.76"/>
+        <lane id=":J10_3_0" index="0" speed="6.00" length="9.08" shape="404.71,235.57 402.11,235.57 400.37,236.44 399.49,238.17 399.46,240.76"/>
     </edge>
     <edge id=":J10_4" function="internal">
-        <lane id=":J10_4_0" index="0" speed="11.11" length="15.53" shape="254.71,85.57 250.23,84.92 247.15,84.57 244.05,84.46 239.53,84.56"/>
-        <lane id=":J10_4_1" index="1" speed="11.11" length="15.53" shape="255.16,82.40 250.52,81.73 247.32,81.37 244.11,81.26 239.43,81.36"/>
+        <lane id=":J10_4_0" index="0" speed="11.11" length="15.53" shape="404.71,235.57 400.23,234.92 397.15,234.57 394.05,234.46 389.53,234.56"/>
+        <lane id=":J10_4_1" index="1" speed="11.11" length="15.53" shape="405.16,232.40 400.52,231.73 397.32,231.37 394.11,231.26 389.43,231.36"/>
     </edge>
     <edge id=":J10_6" function="internal">
-        <lane id=":J10_6_0" index="0" speed="9.59" length="4.61" shape="255.16,82.40 250.74,81.06"/>
+        <lane id=":J10_6_0" index="0" speed="9.59" length="4.61" shape="405.16,232.40 400.74,231.06"/>
     </edge>
     <edge id=":J10_14" function="internal">
-        <lane id=":J10_14_0" index="0" speed="9.59" length="13.97" shape="250.74,81.06 250.61,81.02 247.36,78.37 245.41,74.44 244.76,69.23"/>
+        <lane id=":J10_14_0" index="0" speed="9.59" length="13.97" shape="400.74,231.06 400.61,231.02 397.36,228.37 395.41,224.44 394.76,219.23"/>
     </edge>
     <edge id=":J10_7" function="internal">
-        <lane id=":J10_7_0" index="0" speed="7.70" length="11.66" shape="247.96,69.23 248.47,71.79 249.99,73.78 252.52,75.20 256.06,76.06"/>
+        <lane id=":J10_7_0" index="0" speed="7.70" length="11.66" shape="397.96,219.23 398.47,221.79 399.99,223.78 402.52,225.20 406.06,226.06"/>
     </edge>
     <edge id=":J10_8" function="internal">
-        <lane id=":J10_8_0" index="0" speed="11.11" length="21.59" shape="247.96,69.23 248.10,74.01 248.47,80.01 248.95,86.01 249.46,90.76"/>
+        <lane id=":J10_8_0" index="0" speed="11.11" length="21.59" shape="397.96,219.23 398.10,224.01 398.47,230.01 398.95,236.01 399.46,240.76"/>
     </edge>
     <edge id=":J10_9" function="internal">
-        <lane id=":J10_9_0" index="0" speed="8.73" length="16.67" shape="247.96,69.23 247.43,74.43 245.83,78.19 243.16,80.50 239.43,81.36"/>
+        <lane id=":J10_9_0" index="0" speed="8.73" length="16.67" shape="397.96,219.23 397.43,224.43 395.83,228.19 393.16,230.50 389.43,231.36"/>
     </edge>
     <edge id=":J10_10" function="internal">
-        <lane id=":J10_10_0" index="0" speed="6.58" length="9.03" shape="239.22,74.96 241.64,74.54 243.37,73.44 244.41,71.67 244.76,69.23"/>
+        <lane id=":J10_10_0" index="0" speed="6.58" length="9.03" shape="389.22,224.96 391.64,224.54 393.37,223.44 394.41,221.67 394.76,219.23"/>
     </edge>
     <edge id=":J10_11" function="internal">
-        <lane id=":J10_11_0" index="0" speed="11.11" length="16.64" shape="239.22,74.96 244.23,74.85 247.67,74.96 251.09,75.35 256.06,76.06"/>
-        <lane id=":J10_11_1" index="1" speed="11.11" length="16.64" shape="239.32,78.16 244.17,78.05 247.50,78.16 250.80,78.54 255.61,79.23"/>
+        <lane id=":J10_11_0" index="0" speed="11.11" length="16.64" shape="389.22,224.96 394.23,224.85 397.67,224.96 401.09,225.35 406.06,226.06"/>
+        <lane id=":J10_11_1" index="1" speed="11.11" length="16.64" shape="389.32,228.16 394.17,228.05 397.50,228.16 400.80,228.54 405.61,229.23"/>
     </edge>
     <edge id=":J10_13" function="internal">
-        <lane id=":J10_13_0" index="0" speed="9.26" length="3.61" shape="239.32,78.16 242.87,78.80"/>
+        <lane id=":J10_13_0" index="0" speed="9.26" length="3.61" shape="389.32,228.16 392.87,228.80"/>
     </edge>
     <edge id=":J10_15" function="internal">
-        <lane id=":J10_15_0" index="0" speed="9.26" length="14.27" shape="242.87,78.80 243.12,78.84 246.07,81.17 248.19,85.15 249.46,90.76"/>
+        <lane id=":J10_15_0" index="0" speed="9.26" length="14.27" shape="392.87,228.80 393.12,228.84 396.07,231.17 398.19,235.15 399.46,240.76"/>
     </edge>
     <edge id=":J11_0" function="internal">
-        <lane id=":J11_0_0" index="0" speed="8.60" length="11.62" shape="279.16,270.63 276.37,271.51 274.17,273.10 272.54,275.39 271.50,278.38"/>
+        <lane id=":J11_0_0" index="0" speed="8.60" length="11.62" shape="429.16,420.63 426.37,421.51 424.17,423.10 422.54,425.39 421.50,428.38"/>
     </edge>
     <edge id=":J11_1" function="internal">
-        <lane id=":J11_1_0" index="0" speed="13.89" length="15.50" shape="279.16,270.63 275.38,271.18 271.47,271.54 267.55,271.74 263.72,271.75"/>
+        <lane id=":J11_1_0" index="0" speed="13.89" length="15.50" shape="429.16,420.63 425.38,421.18 421.47,421.54 417.55,421.74 413.72,421.75"/>
     </edge>
     <edge id=":J11_2" function="internal">
-        <lane id=":J11_2_0" index="0" speed="8.01" length="14.66" shape="279.16,270.63 275.21,270.72 272.21,269.45 270.16,266.83 269.07,262.86"/>
+        <lane id=":J11_2_0" index="0" speed="8.01" length="14.66" shape="429.16,420.63 425.21,420.72 422.21,419.45 420.16,416.83 419.07,412.86"/>
     </edge>
     <edge id=":J11_3" function="internal">
-        <lane id=":J11_3_0" index="0" speed="6.52" length="9.35" shape="272.24,262.43 272.94,265.00 274.23,266.70 276.13,267.52 278.62,267.48"/>
+        <lane id=":J11_3_0" index="0" speed="6.52" length="9.35" shape="422.24,412.43 422.94,415.00 424.23,416.70 426.13,417.52 428.62,417.48"/>
     </edge>
     <edge id=":J11_4" function="internal">
-        <lane id=":J11_4_0" index="0" speed="11.11" length="16.03" shape="272.24,262.43 272.56,266.33 272.53,270.44 272.17,274.53 271.50,278.38"/>
+        <lane id=":J11_4_0" index="0" speed="11.11" length="16.03" shape="422.24,412.43 422.56,416.33 422.53,420.44 422.17,424.53 421.50,428.38"/>
     </edge>
     <edge id=":J11_5" function="internal">
-        <lane id=":J11_5_0" index="0" speed="7.79" length="14.95" shape="272.24,262.43 272.18,266.58 270.74,269.51 267.92,271.24 263.72,271.75"/>
+        <lane id=":J11_5_0" index="0" speed="7.79" length="14.95" shape="422.24,412.43 422.18,416.58 420.74,419.51 417.92,421.24 413.72,421.75"/>
     </edge>
     <edge id=":J11_6" function="internal">
-        <lane id=":J11_6_0" index="0" speed="6.25" length="9.20" shape="263.78,268.55 266.38,268.24 268.13,267.19 269.03,265.39 269.07,262.86"/>
+        <lane id=":J11_6_0" index="0" speed="6.25" length="9.20" shape="413.78,418.55 416.38,418.24 418.13,417.19 419.03,415.39 419.07,412.86"/>
     </edge>
     <edge id=":J11_7" function="internal">
-        <lane id=":J11_7_0" index="0" speed="13.89" length="14.90" shape="263.78,268.55 267.52,268.54 271.23,268.37 274.92,268.02 278.62,267.48"/>
+        <lane id=":J11_7_0" index="0" speed="13.89" length="14.90" shape="413.78,418.55 417.52,418.54 421.23,418.37 424.92,418.02 428.62,417.48"/>
     </edge>
     <edge id=":J11_8" function="internal">
-        <lane id=":J11_8_0" index="0" speed="7.69" length="15.02" shape="263.78,268.55 267.97,269.24 270.65,271.10 271.83,274.15 271.50,278.38"/>
+        <lane id=":J11_8_0" index="0" speed="7.69" length="15.02" shape="413.78,418.55 417.97,419.24 420.65,421.10 421.83,424.15 421.50,428.38"/>
     </edge>
     <edge id=":J11_9" function="internal">
-        <lane id=":J11_9_0" index="0" speed="6.11" length="9.06" shape="268.38,277.68 268.58,275.13 267.87,273.29 266.25,272.16 263.72,271.75"/>
+        <lane id=":J11_9_0" index="0" speed="6.11" length="9.06" shape="418.38,427.68 418.58,425.13 417.87,423.29 416.25,422.16 413.72,421.75"/>
     </edge>
     <edge id=":J11_10" function="internal">
-        <lane id=":J11_10_0" index="0" speed="11.11" length="14.91" shape="268.38,277.68 269.04,274.00 269.38,270.30 269.39,266.58 269.07,262.86"/>
+        <lane id=":J11_10_0" index="0" speed="11.11" length="14.91" shape="418.38,427.68 419.04,424.00 419.38,420.30 419.39,416.58 419.07,412.86"/>
     </edge>
     <edge id=":J11_11" function="internal">
-        <lane id=":J11_11_0" index="0" speed="9.84" length="15.41" shape="268.38,277.68 269.76,273.75 271.92,270.74 274.88,268.65 278.62,267.48"/>
+        <lane id=":J11_11_0" index="0" speed="9.84" length="15.41" shape="418.38,427.68 419.76,423.75 421.92,420.74 424.88,418.65 428.62,417.48"/>
     </edge>
     <edge id=":J12_0" function="internal">
-        <lane id=":J12_0_0" index="0" speed="8.17" length="10.78" shape="231.68,448.78 231.30,446.15 230.14,443.94 228.22,442.16 225.53,440.80"/>
+        <lane id=":J12_0_0" index="0" speed="8.17" length="10.78" shape="381.68,598.78 381.30,596.15 380.14,593.94 378.22,592.16 375.53,590.80"/>
     </edge>
     <edge id=":J12_1" function="internal">
-        <lane id=":J12_1_0" index="0" speed="11.11" length="15.69" shape="231.68,448.78 231.83,444.92 232.23,440.96 232.84,437.02 233.60,433.23"/>
+        <lane id=":J12_1_0" index="0" speed="11.11" length="15.69" shape="381.68,598.78 381.83,594.92 382.23,590.96 382.84,587.02 383.60,583.23"/>
     </edge>
     <edge id=":J12_2" function="internal">
-        <lane id=":J12_2_0" index="0" speed="8.71" length="3.99" shape="231.68,448.78 232.30,445.11 232.45,444.88"/>
+        <lane id=":J12_2_0" index="0" speed="8.71" length="3.99" shape="381.68,598.78 382.30,595.11 382.45,594.88"/>
     </edge>
     <edge id=":J12_12" function="internal">
-        <lane id=":J12_12_0" index="0" speed="8.71" length="11.24" shape="232.45,444.88 234.16,442.30 237.26,440.33 241.59,439.22"/>
+        <lane id=":J12_12_0" index="0" speed="8.71" length="11.24" shape="382.45,594.88 384.16,592.30 387.26,590.33 391.59,589.22"/>
     </edge>
     <edge id=":J12_3" function="internal">
-        <lane id=":J12_3_0" index="0" speed="7.36" length="10.58" shape="242.03,442.39 238.90,443.16 236.67,444.48 235.33,446.35 234.88,448.78"/>
+        <lane id=":J12_3_0" index="0" speed="7.36" length="10.58" shape="392.03,592.39 388.90,593.16 386.67,594.48 385.33,596.35 384.88,598.78"/>
     </edge>
     <edge id=":J12_4" function="internal">
-        <lane id=":J12_4_0" index="0" speed="8.33" length="16.71" shape="242.03,442.39 238.02,442.68 233.68,442.51 229.39,441.88 225.53,440.80"/>
+        <lane id=":J12_4_0" index="0" speed="8.33" length="16.71" shape="392.03,592.39 388.02,592.68 383.68,592.51 379.39,591.88 375.53,590.80"/>
     </edge>
     <edge id=":J12_5" function="internal">
-        <lane id=":J12_5_0" index="0" speed="7.51" length="5.17" shape="242.03,442.39 237.45,442.38 236.93,442.11"/>
+        <lane id=":J12_5_0" index="0" speed="7.51" length="5.17" shape="392.03,592.39 387.45,592.38 386.93,592.11"/>
     </edge>
     <edge id=":J12_13" function="internal">
-        <lane id=":J12_13_0" index="0" speed="7.51" length="10.62" shape="236.93,442.11 234.52,440.85 233.23,437.80 233.60,433.23"/>
+        <lane id=":J12_13_0" index="0" speed="7.51" length="10.62" shape="386.93,592.11 384.52,590.85 383.23,587.80 383.60,583.23"/>
     </edge>
     <edge id=":J12_6" function="internal">
-        <lane id=":J12_6_0" index="0" speed="5.87" length="9.11" shape="236.72,433.93 236.51,436.57 237.25,438.33 238.94,439.22 241.59,439.22"/>
+        <lane id=":J12_6_0" index="0" speed="5.87" length="9.11" shape="386.72,583.93 386.51,586.57 387.25,588.33 388.94,589.22 391.59,589.22"/>
     </edge>
     <edge id=":J12_7" function="internal">
-        <lane id=":J12_7_0" index="0" speed="11.11" length="14.99" shape="236.72,433.93 235.97,437.61 235.39,441.31 235.01,445.03 234.88,448.78"/>
+        <lane id=":J12_7_0" index="0" speed="11.11" length="14.99" shape="386.72,583.93 385.97,587.61 385.39,591.31 385.01,595.03 384.88,598.78"/>
     </edge>
     <edge id=":J12_8" function="internal">
-        <lane id=":J12_8_0" index="0" speed="7.95" length="4.40" shape="236.72,433.93 235.21,438.07"/>
+        <lane id=":J12_8_0" index="0" speed="7.95" length="4.40" shape="386.72,583.93 385.21,588.07"/>
     </edge>
     <edge id=":J12_14" function="internal">
-        <lane id=":J12_14_0" index="0" speed="7.95" length="11.07" shape="235.21,438.07 235.17,438.19 232.78,440.75 229.57,441.62 225.53,440.80"/>
+        <lane id=":J12_14_0" index="0" speed="7.95" length="11.07" shape="385.21,588.07 385.17,588.19 382.78,590.75 379.57,591.62 375.53,590.80"/>
     </edge>
     <edge id=":J12_9" function="internal">
-        <lane id=":J12_9_0" index="0" speed="6.45" length="9.79" shape="226.65,437.80 229.14,438.28 231.12,437.68 232.61,436.00 233.60,433.23"/>
+        <lane id=":J12_9_0" index="0" speed="6.45" length="9.79" shape="376.65,587.80 379.14,588.28 381.12,587.68 382.61,586.00 383.60,583.23"/>
     </edge>
     <edge id=":J12_10" function="internal">
-        <lane id=":J12_10_0" index="0" speed="8.33" length="15.15" shape="226.65,437.80 230.27,438.86 234.02,439.43 237.83,439.54 241.59,439.22"/>
+        <lane id=":J12_10_0" index="0" speed="8.33" length="15.15" shape="376.65,587.80 380.27,588.86 384.02,589.43 387.83,589.54 391.59,589.22"/>
     </edge>
     <edge id=":J12_11" function="internal">
-        <lane id=":J12_11_0" index="0" speed="9.45" length="3.58" shape="226.65,437.80 229.84,439.43"/>
+        <lane id=":J12_11_0" index="0" speed="9.45" length="3.58" shape="376.65,587.80 379.84,589.43"/>
     </edge>
     <edge id=":J12_15" function="internal">
-        <lane id=":J12_15_0" index="0" speed="9.45" length="11.10" shape="229.84,439.43 230.25,439.64 232.82,442.08 234.37,445.13 234.88,448.78"/>
+        <lane id=":J12_15_0" index="0" speed="9.45" length="11.10" shape="379.84,589.43 380.25,589.64 382.82,592.08 384.37,595.13 384.88,598.78"/>
     </edge>
     <edge id=":J20_0" function="internal">
-        <lane id=":J20_0_0" index="0" speed="8.28" length="11.97" shape="453.09,111.17 449.60,112.07 447.00,113.54 445.29,115.57 444.48,118.18"/>
+        <lane id=":J20_0_0" index="0" speed="8.28" length="11.97" shape="603.09,261.17 599.60,262.07 597.00,263.54 595.29,265.57 594.48,268.18"/>
     </edge>
     <edge id=":J20_1" function="internal">
-        <lane id=":J20_1_0" index="0" speed="11.11" length="17.26" shape="453.09,111.17 447.89,111.94 444.29,112.21 440.68,112.00 435.47,111.30"/>
-        <lane id=":J20_1_1" index="1" speed="11.11" length="17.26" shape="452.60,108.01 447.68,108.74 444.26,109.00 440.85,108.79 435.92,108.14"/>
+        <lane id=":J20_1_0" index="0" speed="11.11" length="17.26" shape="603.09,261.17 597.89,261.94 594.29,262.21 590.68,262.00 585.47,261.30"/>
+        <lane id=":J20_1_1" index="1" speed="11.11" length="17.26" shape="602.60,258.01 597.68,258.74 594.26,259.00 590.85,258.79 585.92,258.14"/>
     </edge>
     <edge id=":J20_3" function="internal">
-        <lane id=":J20_3_0" index="0" speed="8.43" length="4.11" shape="452.60,108.01 448.49,107.90"/>
+        <lane id=":J20_3_0" index="0" speed="8.43" length="4.11" shape="602.60,258.01 598.49,257.90"/>
     </edge>
     <edge id=":J20_14" function="internal">
-        <lane id=":J20_14_0" index="0" speed="8.43" length="13.65" shape="448.49,107.90 448.23,107.89 445.11,105.97 443.23,102.25 442.61,96.72"/>
+        <lane id=":J20_14_0" index="0" speed="8.43" length="13.65" shape="598.49,257.90 598.23,257.89 595.11,255.97 593.23,252.25 592.61,246.72"/>
     </edge>
     <edge id=":J20_4" function="internal">
-        <lane id=":J20_4_0" index="0" speed="6.20" length="9.05" shape="445.81,96.72 446.17,99.23 447.26,100.90 449.07,101.72 451.61,101.69"/>
+        <lane id=":J20_4_0" index="0" speed="6.20" length="9.05" shape="595.81,246.72 596.17,249.23 597.26,250.90 599.07,251.72 601.61,251.69"/>
     </edge>
     <edge id=":J20_5" function="internal">
-        <lane id=":J20_5_0" index="0" speed="13.89" length="21.50" shape="445.81,96.72 445.69,101.49 445.38,107.47 444.95,113.44 444.48,118.18"/>
+        <lane id=":J20_5_0" index="0" speed="13.89" length="21.50" shape="595.81,246.72 595.69,251.49 595.38,257.47 594.95,263.44 594.48,268.18"/>
     </edge>
     <edge id=":J20_6" function="internal">
-        <lane id=":J20_6_0" index="0" speed="8.46" length="6.02" shape="445.81,96.72 445.19,102.24 444.99,102.66"/>
+        <lane id=":J20_6_0" index="0" speed="8.46" length="6.02" shape="595.81,246.72 595.19,252.24 594.99,252.66"/>
     </edge>
     <edge id=":J20_15" function="internal">
-        <lane id=":J20_15_0" index="0" speed="8.46" length="11.71" shape="444.99,102.66 443.34,105.99 440.25,107.95 435.92,108.14"/>
+        <lane id=":J20_15_0" index="0" speed="8.46" length="11.71" shape="594.99,252.66 593.34,255.99 590.25,257.95 585.92,258.14"/>
     </edge>
     <edge id=":J20_7" function="internal">
-        <lane id=":J20_7_0" index="0" speed="6.24" length="9.09" shape="436.82,101.80 439.36,101.79 441.16,100.94 442.25,99.25 442.61,96.72"/>
+        <lane id=":J20_7_0" index="0" speed="6.24" length="9.09" shape="586.82,251.80 589.36,251.79 591.16,250.94 592.25,249.25 592.61,246.72"/>
     </edge>
     <edge id=":J20_8" function="internal">
-        <lane id=":J20_8_0" index="0" speed="11.11" length="15.36" shape="436.82,101.80 441.19,102.38 444.22,102.56 447.25,102.33 451.61,101.69"/>
-        <lane id=":J20_8_1" index="1" speed="11.11" length="15.36" shape="436.37,104.97 441.02,105.59 444.24,105.78 447.46,105.54 452.10,104.85"/>
+        <lane id=":J20_8_0" index="0" speed="11.11" length="15.36" shape="586.82,251.80 591.19,252.38 594.22,252.56 597.25,252.33 601.61,251.69"/>
+        <lane id=":J20_8_1" index="1" speed="11.11" length="15.36" shape="586.37,254.97 591.02,255.59 594.24,255.78 597.46,255.54 602.10,254.85"/>
     </edge>
     <edge id=":J20_10" function="internal">
-        <lane id=":J20_10_0" index="0" speed="8.89" length="3.95" shape="436.37,104.97 440.13,106.19"/>
+        <lane id=":J20_10_0" index="0" speed="8.89" length="3.95" shape="586.37,254.97 590.13,256.19"/>
     </edge>
     <edge id=":J20_16" function="internal">
-        <lane id=":J20_16_0" index="0" speed="8.89" length="13.62" shape="440.13,106.19 440.49,106.31 443.21,108.96 444.54,112.91 444.48,118.18"/>
+        <lane id=":J20_16_0" index="0" speed="8.89" length="13.62" shape="590.13,256.19 590.49,256.31 593.21,258.96 594.54,262.91 594.48,268.18"/>
     </edge>
     <edge id=":J20_11" function="internal">
-        <lane id=":J20_11_0" index="0" speed="6.81" length="9.88" shape="441.30,117.77 441.20,115.29 440.20,113.39 438.29,112.06 435.47,111.30"/>
+        <lane id=":J20_11_0" index="0" speed="6.81" length="9.88" shape="591.30,267.77 591.20,265.29 590.20,263.39 588.29,262.06 585.47,261.30"/>
     </edge>
     <edge id=":J20_12" function="internal">
-        <lane id=":J20_12_0" index="0" speed="13.89" length="21.09" shape="441.30,117.77 441.78,113.09 442.20,107.26 442.50,101.42 442.61,96.72"/>
+        <lane id=":J20_12_0" index="0" speed="13.89" length="21.09" shape="591.30,267.77 591.78,263.09 592.20,257.26 592.50,251.42 592.61,246.72"/>
     </edge>
     <edge id=":J20_13" function="internal">
-        <lane id=":J20_13_0" index="0" speed="10.10" length="5.14" shape="441.30,117.77 442.50,112.77"/>
+        <lane id=":J20_13_0" index="0" speed="10.10" length="5.14" shape="591.30,267.77 592.50,262.77"/>
     </edge>
     <edge id=":J20_17" function="internal">
-        <lane id=":J20_17_0" index="0" speed="10.10" length="13.06" shape="442.50,112.77 442.53,112.66 444.74,108.81 447.93,106.20 452.10,104.85"/>
+        <lane id=":J20_17_0" index="0" speed="10.10" length="13.06" shape="592.50,262.77 592.53,262.66 594.74,258.81 597.93,256.20 602.10,254.85"/>
     </edge>
     <edge id=":J21_0" function="internal">
-        <lane id=":J21_0_0" index="0" speed="7.90" length="11.65" shape="434.58,244.82 431.67,245.36 429.42,246.77 427.83,249.04 426.89,252.18"/>
+        <lane id=":J21_0_0" index="0" speed="7.90" length="11.65" shape="584.58,394.82 581.67,395.36 579.42,396.77 577.83,399.04 576.89,402.18"/>
     </edge>
     <edge id=":J21_1" function="internal">
-        <lane id=":J21_1_0" index="0" speed="13.89" length="16.06" shape="434.58,244.82 430.67,245.04 426.57,245.42 422.49,245.93 418.62,246.53"/>
+        <lane id=":J21_1_0" index="0" speed="13.89" length="16.06" shape="584.58,394.82 580.67,395.04 576.57,395.42 572.49,395.93 568.62,396.53"/>
     </edge>
     <edge id=":J21_2" function="internal">
-        <lane id=":J21_2_0" index="0" speed="7.74" length="14.86" shape="434.58,244.82 430.43,244.37 427.64,242.68 426.22,239.76 426.15,235.59"/>
+        <lane id=":J21_2_0" index="0" speed="7.74" length="14.86" shape="584.58,394.82 580.43,394.37 577.64,392.68 576.22,389.76 576.15,385.59"/>
     </edge>
     <edge id=":J21_3" function="internal">
-        <lane id=":J21_3_0" index="0" speed="6.18" length="9.05" shape="429.33,235.99 429.37,238.53 430.24,240.32 431.93,241.35 434.46,241.62"/>
+        <lane id=":J21_3_0" index="0" speed="6.18" length="9.05" shape="579.33,385.99 579.37,388.53 580.24,390.32 581.93,391.35 584.46,391.62"/>
     </edge>
     <edge id=":J21_4" function="internal">
-        <lane id=":J21_4_0" index="0" speed="13.89" length="16.36" shape="429.33,235.99 426.89,252.18"/>
+        <lane id=":J21_4_0" index="0" speed="13.89" length="16.36" shape="579.33,385.99 576.89,402.18"/>
     </edge>
     <edge id=":J21_5" function="internal">
-        <lane id=":J21_5_0" index="0" speed="9.63" length="16.22" shape="429.33,235.99 428.23,239.98 426.08,243.07 422.88,245.25 418.62,246.53"/>
+        <lane id=":J21_5_0" index="0" speed="9.63" length="16.22" shape="579.33,385.99 578.23,389.98 576.08,393.07 572.88,395.25 568.62,396.53"/>
     </edge>
     <edge id=":J21_6" function="internal">
-        <lane id=":J21_6_0" index="0" speed="8.39" length="12.12" shape="418.07,243.38 421.29,242.42 423.71,240.80 425.33,238.52 426.15,235.59"/>
+        <lane id=":J21_6_0" index="0" speed="8.39" length="12.12" shape="568.07,393.38 571.29,392.42 573.71,390.80 575.33,388.52 576.15,385.59"/>
     </edge>
     <edge id=":J21_7" function="internal">
-        <lane id=":J21_7_0" index="0" speed="13.89" length="16.49" shape="418.07,243.38 422.01,242.77 426.24,242.25 430.49,241.85 434.46,241.62"/>
+        <lane id=":J21_7_0" index="0" speed="13.89" length="16.49" shape="568.07,393.38 572.01,392.77 576.24,392.25 580.49,391.85 584.46,391.62"/>
     </edge>
     <edge id=":J21_8" function="internal">
-        <lane id=":J21_8_0" index="0" speed="7.53" length="15.69" shape="418.07,243.38 422.61,243.24 425.60,244.66 427.02,247.64 426.89,252.18"/>
+        <lane id=":J21_8_0" index="0" speed="7.53" length="15.69" shape="568.07,393.38 572.61,393.24 575.60,394.66 577.02,397.64 576.89,402.18"/>
     </edge>
     <edge id=":J21_9" function="internal">
-        <lane id=":J21_9_0" index="0" speed="5.90" length="9.11" shape="423.74,251.64 423.81,249.00 422.98,247.27 421.25,246.45 418.62,246.53"/>
+        <lane id=":J21_9_0" index="0" speed="5.90" length="9.11" shape="573.74,401.64 573.81,399.00 572.98,397.27 571.25,396.45 568.62,396.53"/>
     </edge>
     <edge id=":J21_10" function="internal">
-        <lane id=":J21_10_0" index="0" speed="13.89" length="16.23" shape="423.74,251.64 426.15,235.59"/>
+        <lane id=":J21_10_0" index="0" speed="13.89" length="16.23" shape="573.74,401.64 576.15,385.59"/>
     </edge>
     <edge id=":J21_11" function="internal">
-        <lane id=":J21_11_0" index="0" speed="9.19" length="16.08" shape="423.74,251.64 425.03,247.38 427.25,244.29 430.39,242.37 434.46,241.62"/>
+        <lane id=":J21_11_0" index="0" speed="9.19" length="16.08" shape="573.74,401.64 575.03,397.38 577.25,394.29 580.39,392.37 584.46,391.62"/>
     </edge>
     <edge id=":J22_0" function="internal">
-        <lane id=":J22_0_0" index="0" speed="6.23" length="9.05" shape="395.12,426.97 394.76,424.47 393.67,422.80 391.87,421.95 389.34,421.94"/>
+        <lane id=":J22_0_0" index="0" speed="6.23" length="9.05" shape="545.12,576.97 544.76,574.47 543.67,572.80 541.87,571.95 539.34,571.94"/>
     </edge>
     <edge id=":J22_1" function="internal">
-        <lane id=":J22_1_0" index="0" speed="13.89" length="15.78" shape="395.12,426.97 395.21,423.10 395.48,419.10 395.90,415.10 396.47,411.27"/>
+        <lane id=":J22_1_0" index="0" speed="13.89" length="15.78" shape="545.12,576.97 545.21,573.10 545.48,569.10 545.90,565.10 546.47,561.27"/>
     </edge>
     <edge id=":J22_2" function="internal">
-        <lane id=":J22_2_0" index="0" speed="8.31" length="15.15" shape="395.12,426.97 395.71,422.92 397.48,419.99 400.43,418.20 404.56,417.54"/>
+        <lane id=":J22_2_0" index="0" speed="8.31" length="15.15" shape="545.12,576.97 545.71,572.92 547.48,569.99 550.43,568.20 554.56,567.54"/>
     </edge>
     <edge id=":J22_3" function="internal">
-        <lane id=":J22_3_0" index="0" speed="6.88" length="10.06" shape="404.62,420.74 401.87,421.18 399.90,422.36 398.71,424.30 398.32,426.97"/>
+        <lane id=":J22_3_0" index="0" speed="6.88" length="10.06" shape="554.62,570.74 551.87,571.18 549.90,572.36 548.71,574.30 548.32,576.97"/>
     </edge>
     <edge id=":J22_4" function="internal">
-        <lane id=":J22_4_0" index="0" speed="8.33" length="15.34" shape="404.62,420.74 400.82,420.87 396.96,421.12 393.11,421.48 389.34,421.94"/>
+        <lane id=":J22_4_0" index="0" speed="8.33" length="15.34" shape="554.62,570.74 550.82,570.87 546.96,571.12 543.11,571.48 539.34,571.94"/>
     </edge>
     <edge id=":J22_5" function="internal">
-        <lane id=":J22_5_0" index="0" speed="7.70" length="4.22" shape="404.62,420.74 400.44,420.22"/>
+        <lane id=":J22_5_0" index="0" speed="7.70" length="4.22" shape="554.62,570.74 550.44,570.22"/>
     </edge>
     <edge id=":J22_12" function="internal">
-        <lane id=":J22_12_0" index="0" speed="7.70" length="10.75" shape="400.44,420.22 397.68,418.47 396.36,415.49 396.47,411.27"/>
+        <lane id=":J22_12_0" index="0" speed="7.70" length="10.75" shape="550.44,570.22 547.68,568.47 546.36,565.49 546.47,561.27"/>
     </edge>
     <edge id=":J22_6" function="internal">
-        <lane id=":J22_6_0" index="0" speed="6.14" length="9.06" shape="399.62,411.81 399.56,414.36 400.36,416.17 402.02,417.23 404.56,417.54"/>
+        <lane id=":J22_6_0" index="0" speed="6.14" length="9.06" shape="549.62,561.81 549.56,564.36 550.36,566.17 552.02,567.23 554.56,567.54"/>
     </edge>
     <edge id=":J22_7" function="internal">
-        <lane id=":J22_7_0" index="0" speed="13.89" length="15.24" shape="399.62,411.81 399.06,415.56 398.66,419.37 398.41,423.19 398.32,426.97"/>
+        <lane id=":J22_7_0" index="0" speed="13.89" length="15.24" shape="549.62,561.81 549.06,565.56 548.66,569.37 548.41,573.19 548.32,576.97"/>
     </edge>
     <edge id=":J22_8" function="internal">
-        <lane id=":J22_8_0" index="0" speed="9.48" length="15.57" shape="399.62,411.81 398.41,415.79 396.29,418.80 393.27,420.85 389.34,421.94"/>
+        <lane id=":J22_8_0" index="0" speed="9.48" length="15.57" shape="549.62,561.81 548.41,565.79 546.29,568.80 543.27,570.85 539.34,571.94"/>
     </edge>
     <edge id=":J22_9" function="internal">
-        <lane id=":J22_9_0" index="0" speed="8.22" length="11.49" shape="388.90,418.77 391.79,417.97 394.01,416.45 395.57,414.22 396.47,411.27"/>
+        <lane id=":J22_9_0" index="0" speed="8.22" length="11.49" shape="538.90,568.77 541.79,567.97 544.01,566.45 545.57,564.22 546.47,561.27"/>
     </edge>
     <edge id=":J22_10" function="internal">
-        <lane id=":J22_10_0" index="0" speed="8.33" length="15.72" shape="388.90,418.77 392.73,418.30 396.71,417.94 400.70,417.68 404.56,417.54"/>
+        <lane id=":J22_10_0" index="0" speed="8.33" length="15.72" shape="538.90,568.77 542.73,568.30 546.71,567.94 550.70,567.68 554.56,567.54"/>
     </edge>
     <edge id=":J22_11" function="internal">
-        <lane id=":J22_11_0" index="0" speed="7.77" length="4.33" shape="388.90,418.77 393.02,418.79 393.21,418.88"/>
+        <lane id=":J22_11_0" index="0" speed="7.77" length="4.33" shape="538.90,568.77 543.02,568.79 543.21,568.88"/>
     </edge>
     <edge id=":J22_13" function="internal">
-        <lane id=":J22_13_0" index="0" speed="7.77" length="10.41" shape="393.21,418.88 395.96,420.17 397.73,422.90 398.32,426.97"/>
+        <lane id=":J22_13_0" index="0" speed="7.77" length="10.41" shape="543.21,568.88 545.96,570.17 547.73,572.90 548.32,576.97"/>
     </edge>
     <edge id=":J30_0" function="internal">
-        <lane id=":J30_0_0" index="0" speed="6.31" length="9.04" shape="591.93,95.32 591.43,92.86 590.25,91.23 588.41,90.43 585.90,90.46"/>
+        <lane id=":J30_0_0" index="0" speed="6.31" length="9.04" shape="741.93,245.32 741.43,242.86 740.25,241.23 738.41,240.43 735.90,240.46"/>
     </edge>
     <edge id=":J30_1" function="internal">
-        <lane id=":J30_1_0" index="0" speed="8.33" length="21.22" shape="591.93,95.32 591.29,74.11"/>
+        <lane id=":J30_1_0" index="0" speed="8.33" length="21.22" shape="741.93,245.32 741.29,224.11"/>
     </edge>
     <edge id=":J30_2" function="internal">
-        <lane id=":J30_2_0" index="0" speed="8.60" length="17.30" shape="591.93,95.32 592.19,89.89 593.70,86.01 596.46,83.69 600.48,82.91"/>
+        <lane id=":J30_2_0" index="0" speed="8.60" length="17.30" shape="741.93,245.32 742.19,239.89 743.70,236.01 746.46,233.69 750.48,232.91"/>
     </edge>
     <edge id=":J30_3" function="internal">
-        <lane id=":J30_3_0" index="0" speed="6.41" length="9.14" shape="600.48,89.31 598.01,89.67 596.29,90.76 595.33,92.58 595.13,95.13"/>
+        <lane id=":J30_3_0" index="0" speed="6.41" length="9.14" shape="750.48,239.31 748.01,239.67 746.29,240.76 745.33,242.58 745.13,245.13"/>
     </edge>
     <edge id=":J30_4" function="internal">
-        <lane id=":J30_4_0" index="0" speed="11.11" length="14.90" shape="600.48,89.31 596.13,89.33 593.16,89.46 590.20,89.80 585.90,90.46"/>
-        <lane id=":J30_4_1" index="1" speed="11.11" length="14.90" shape="600.48,86.11 595.98,86.13 592.91,86.27 589.85,86.62 585.41,87.30"/>
+        <lane id=":J30_4_0" index="0" speed="11.11" length="14.90" shape="750.48,239.31 746.13,239.33 743.16,239.46 740.20,239.80 735.90,240.46"/>
+        <lane id=":J30_4_1" index="1" speed="11.11" length="14.90" shape="750.48,236.11 745.98,236.13 742.91,236.27 739.85,236.62 735.41,237.30"/>
     </edge>
     <edge id=":J30_6" function="internal">
-        <lane id=":J30_6_0" index="0" speed="8.74" length="17.15" shape="600.48,86.11 596.46,85.36 593.59,83.11 591.86,79.36 591.29,74.11"/>
+        <lane id=":J30_6_0" index="0" speed="8.74" length="17.15" shape="750.48,236.11 746.46,235.36 743.59,233.11 741.86,229.36 741.29,224.11"/>
     </edge>
     <edge id=":J30_7" function="internal">
-        <lane id=":J30_7_0" index="0" speed="6.61" length="9.35" shape="594.49,74.11 594.86,76.56 595.99,78.31 597.86,79.36 600.48,79.71"/>
+        <lane id=":J30_7_0" index="0" speed="6.61" length="9.35" shape="744.49,224.11 744.86,226.56 745.99,228.31 747.86,229.36 750.48,229.71"/>
     </edge>
     <edge id=":J30_8" function="internal">
-        <lane id=":J30_8_0" index="0" speed="8.33" length="21.03" shape="594.49,74.11 595.13,95.13"/>
+        <lane id=":J30_8_0" index="0" speed="8.33" length="21.03" shape="744.49,224.11 745.13,245.13"/>
     </edge>
     <edge id=":J30_9" function="internal">
-        <lane id=":J30_9_0" index="0" speed="9.41" length="17.65" shape="594.49,74.11 593.92,79.35 592.22,83.29 589.38,85.94 585.41,87.30"/>
+        <lane id=":J30_9_0" index="0" speed="9.41" length="17.65" shape="744.49,224.11 743.92,229.35 742.22,233.29 739.38,235.94 735.41,237.30"/>
     </edge>
     <edge id=":J30_10" function="internal">
-        <lane id=":J30_10_0" index="0" speed="7.45" length="10.72" shape="584.42,80.97 587.43,80.14 589.57,78.72 590.86,76.71 591.29,74.11"/>
+        <lane id=":J30_10_0" index="0" speed="7.45" length="10.72" shape="734.42,230.97 737.43,230.14 739.57,228.72 740.86,226.71 741.29,224.11"/>
     </edge>
     <edge id=":J30_11" function="internal">
-        <lane id=":J30_11_0" index="0" speed="11.11" length="15.89" shape="584.42,80.97 589.15,80.25 592.41,79.88 595.69,79.73 600.48,79.71"/>
-        <lane id=":J30_11_1" index="1" speed="11.11" length="15.89" shape="584.91,84.13 589.50,83.44 592.66,83.07 595.84,82.93 600.48,82.91"/>
+        <lane id=":J30_11_0" index="0" speed="11.11" length="15.89" shape="734.42,230.97 739.15,230.25 742.41,229.88 745.69,229.73 750.48,229.71"/>
+        <lane id=":J30_11_1" index="1" speed="11.11" length="15.89" shape="734.91,234.13 739.50,233.44 742.66,233.07 745.84,232.93 750.48,232.91"/>
     </edge>
     <edge id=":J30_13" function="internal">
-        <lane id=":J30_13_0" index="0" speed="8.52" length="17.40" shape="584.91,84.13 589.10,84.27 592.20,86.15 594.21,89.77 595.13,95.13"/>
+        <lane id=":J30_13_0" index="0" speed="8.52" length="17.40" shape="734.91,234.13 739.10,234.27 742.20,236.15 744.21,239.77 745.13,245.13"/>
     </edge>
     <edge id=":J31_0" function="internal">
-        <lane id=":J31_0_0" index="0" speed="6.68" length="9.39" shape="600.87,244.62 600.36,242.08 599.17,240.30 597.32,239.27 594.80,238.99"/>
+        <lane id=":J31_0_0" index="0" speed="6.68" length="9.39" shape="750.87,394.62 750.36,392.08 749.17,390.30 747.32,389.27 744.80,388.99"/>
     </edge>
     <edge id=":J31_1" function="internal">
-        <lane id=":J31_1_0" index="0" speed="8.33" length="14.69" shape="600.87,244.62 599.98,229.96"/>
+        <lane id=":J31_1_0" index="0" speed="8.33" length="14.69" shape="750.87,394.62 749.98,379.96"/>
     </edge>
     <edge id=":J31_2" function="internal">
-        <lane id=":J31_2_0" index="0" speed="7.89" length="14.43" shape="600.87,244.62 601.20,240.64 602.73,237.80 605.47,236.10 609.42,235.53"/>
+        <lane id=":J31_2_0" index="0" speed="7.89" length="14.43" shape="750.87,394.62 751.20,390.64 752.73,387.80 755.47,386.10 759.42,385.53"/>
     </edge>
     <edge id=":J31_3" function="internal">
-        <lane id=":J31_3_0" index="0" speed="6.38" length="9.04" shape="609.42,238.73 606.94,239.09 605.23,240.15 604.27,241.93 604.07,244.42"/>
+        <lane id=":J31_3_0" index="0" speed="6.38" length="9.04" shape="759.42,388.73 756.94,389.09 755.23,390.15 754.27,391.93 754.07,394.42"/>
     </edge>
     <edge id=":J31_4" function="internal">
-        <lane id=":J31_4_0" index="0" speed="13.89" length="14.62" shape="609.42,238.73 594.80,238.99"/>
+        <lane id=":J31_4_0" index="0" speed="13.89" length="14.62" shape="759.42,388.73 744.80,388.99"/>
     </edge>
     <edge id=":J31_5" function="internal">
-        <lane id=":J31_5_0" index="0" speed="8.26" length="3.97" shape="609.42,238.73 605.48,238.18"/>
+        <lane id=":J31_5_0" index="0" speed="8.26" length="3.97" shape="759.42,388.73 755.48,388.18"/>
     </edge>
     <edge id=":J31_12" function="internal">
-        <lane id=":J31_12_0" index="0" speed="8.26" length="10.53" shape="605.48,238.18 602.60,236.54 600.77,233.80 599.98,229.96"/>
+        <lane id=":J31_12_0" index="0" speed="8.26" length="10.53" shape="755.48,388.18 752.60,386.54 750.77,383.80 749.98,379.96"/>
     </edge>
     <edge id=":J31_6" function="internal">
-        <lane id=":J31_6_0" index="0" speed="6.82" length="9.56" shape="603.17,229.77 603.69,232.29 604.91,234.09 606.81,235.17 609.42,235.53"/>
+        <lane id=":J31_6_0" index="0" speed="6.82" length="9.56" shape="753.17,379.77 753.69,382.29 754.91,384.09 756.81,385.17 759.42,385.53"/>
     </edge>
     <edge id=":J31_7" function="internal">
-        <lane id=":J31_7_0" index="0" speed="8.33" length="14.68" shape="603.17,229.77 604.07,244.42"/>
+        <lane id=":J31_7_0" index="0" speed="8.33" length="14.68" shape="753.17,379.77 754.07,394.42"/>
     </edge>
     <edge id=":J31_8" function="internal">
-        <lane id=":J31_8_0" index="0" speed="7.96" length="14.28" shape="603.17,229.77 602.85,233.68 601.35,236.53 598.66,238.30 594.80,238.99"/>
+        <lane id=":J31_8_0" index="0" speed="7.96" length="14.28" shape="753.17,379.77 752.85,383.68 751.35,386.53 748.66,388.30 744.80,388.99"/>
     </edge>
     <edge id=":J31_9" function="internal">
-        <lane id=":J31_9_0" index="0" speed="6.46" length="9.03" shape="594.68,235.80 597.12,235.35 598.82,234.23 599.77,232.44 599.98,229.96"/>
+        <lane id=":J31_9_0" index="0" speed="6.46" length="9.03" shape="744.68,385.80 747.12,385.35 748.82,384.23 749.77,382.44 749.98,379.96"/>
     </edge>
     <edge id=":J31_10" function="internal">
-        <lane id=":J31_10_0" index="0" speed="13.89" length="14.74" shape="594.68,235.80 609.42,235.53"/>
+        <lane id=":J31_10_0" index="0" speed="13.89" length="14.74" shape="744.68,385.80 759.42,385.53"/>
     </edge>
     <edge id=":J31_11" function="internal">
-        <lane id=":J31_11_0" index="0" speed="8.15" length="4.22" shape="594.68,235.80 598.58,236.21 598.84,236.36"/>
+        <lane id=":J31_11_0" index="0" speed="8.15" length="4.22" shape="744.68,385.80 748.58,386.21 748.84,386.36"/>
     </edge>
     <edge id=":J31_13" function="internal">
-        <lane id=":J31_13_0" index="0" speed="8.15" length="10.23" shape="598.84,236.36 601.44,237.79 603.27,240.53 604.07,244.42"/>
+        <lane id=":J31_13_0" index="0" speed="8.15" length="10.23" shape="748.84,386.36 751.44,387.79 753.27,390.53 754.07,394.42"/>
     </edge>
     <edge id=":J32_0" function="internal">
-        <lane id=":J32_0_0" index="0" speed="6.48" length="9.09" shape="611.51,422.18 611.15,419.72 610.08,417.98 608.30,416.96 605.81,416.66"/>
+        <lane id=":J32_0_0" index="0" speed="6.48" length="9.09" shape="761.51,572.18 761.15,569.72 760.08,567.98 758.30,566.96 755.81,566.66"/>
     </edge>
     <edge id=":J32_1" function="internal">
-        <lane id=":J32_1_0" index="0" speed="8.33" length="14.50" shape="611.51,422.18 611.06,407.69"/>
+        <lane id=":J32_1_0" index="0" speed="8.33" length="14.50" shape="761.51,572.18 761.06,557.69"/>
     </edge>
     <edge id=":J32_2" function="internal">
-        <lane id=":J32_2_0" index="0" speed="8.02" length="3.92" shape="611.51,422.18 612.06,418.30"/>
+        <lane id=":J32_2_0" index="0" speed="8.02" length="3.92" shape="761.51,572.18 762.06,568.30"/>
     </edge>
     <edge id=":J32_12" function="internal">
-        <lane id=":J32_12_0" index="0" speed="8.02" length="10.33" shape="612.06,418.30 613.71,415.53 616.46,413.86 620.31,413.31"/>
+        <lane id=":J32_12_0" index="0" speed="8.02" length="10.33" shape="762.06,568.30 763.71,565.53 766.46,563.86 770.31,563.31"/>
     </edge>
     <edge id=":J32_3" function="internal">
-        <lane id=":J32_3_0" index="0" speed="6.52" length="9.08" shape="620.31,416.51 617.86,416.86 616.11,417.93 615.06,419.70 614.71,422.18"/>
+        <lane id=":J32_3_0" index="0" speed="6.52" length="9.08" shape="770.31,566.51 767.86,566.86 766.11,567.93 765.06,569.70 764.71,572.18"/>
     </edge>
     <edge id=":J32_4" function="internal">
-        <lane id=":J32_4_0" index="0" speed="8.33" length="14.50" shape="620.31,416.51 605.81,416.66"/>
+        <lane id=":J32_4_0" index="0" speed="8.33" length="14.50" shape="770.31,566.51 755.81,566.66"/>
     </edge>
     <edge id=":J32_5" function="internal">
-        <lane id=":J32_5_0" index="0" speed="8.24" length="3.99" shape="620.31,416.51 616.47,415.96 616.37,415.90"/>
+        <lane id=":J32_5_0" index="0" speed="8.24" length="3.99" shape="770.31,566.51 766.47,565.96 766.37,565.90"/>
     </edge>
     <edge id=":J32_13" function="internal">
-        <lane id=":J32_13_0" index="0" speed="8.24" length="10.40" shape="616.37,415.90 613.64,414.30 611.84,411.55 611.06,407.69"/>
+        <lane id=":J32_13_0" index="0" speed="8.24" length="10.40" shape="766.37,565.90 763.64,564.30 761.84,561.55 761.06,557.69"/>
     </edge>
     <edge id=":J32_6" function="internal">
-        <lane id=":J32_6_0" index="0" speed="6.79" length="9.46" shape="614.25,407.49 614.76,410.03 615.95,411.85 617.79,412.95 620.31,413.31"/>
+        <lane id=":J32_6_0" index="0" speed="6.79" length="9.46" shape="764.25,557.49 764.76,560.03 765.95,561.85 767.79,562.95 770.31,563.31"/>
     </edge>
     <edge id=":J32_7" function="internal">
-        <lane id=":J32_7_0" index="0" speed="8.33" length="14.70" shape="614.25,407.49 614.71,422.18"/>
+        <lane id=":J32_7_0" index="0" speed="8.33" length="14.70" shape="764.25,557.49 764.71,572.18"/>
     </edge>
     <edge id=":J32_8" function="internal">
-        <lane id=":J32_8_0" index="0" speed="7.93" length="4.34" shape="614.25,407.49 613.93,411.43 613.75,411.77"/>
+        <lane id=":J32_8_0" index="0" speed="7.93" length="4.34" shape="764.25,557.49 763.93,561.43 763.75,561.77"/>
     </edge>
     <edge id=":J32_14" function="internal">
-        <lane id=":J32_14_0" index="0" speed="7.93" length="10.01" shape="613.75,411.77 612.42,414.27 609.71,416.02 605.81,416.66"/>
+        <lane id=":J32_14_0" index="0" speed="7.93" length="10.01" shape="763.75,561.77 762.42,564.27 759.71,566.02 755.81,566.66"/>
     </edge>
     <edge id=":J32_9" function="internal">
-        <lane id=":J32_9_0" index="0" speed="6.42" length="9.04" shape="605.74,413.46 608.20,413.06 609.90,411.96 610.86,410.17 611.06,407.69"/>
+        <lane id=":J32_9_0" index="0" speed="6.42" length="9.04" shape="755.74,563.46 758.20,563.06 759.90,561.96 760.86,560.17 761.06,557.69"/>
     </edge>
     <edge id=":J32_10" function="internal">
-        <lane id=":J32_10_0" index="0" speed="8.33" length="14.57" shape="605.74,413.46 620.31,413.31"/>
+        <lane id=":J32_10_0" index="0" speed="8.33" length="14.57" shape="755.74,563.46 770.31,563.31"/>
     </edge>
     <edge id=":J32_11" function="internal">
-        <lane id=":J32_11_0" index="0" speed="7.98" length="4.19" shape="605.74,413.46 609.67,413.94 609.87,414.06"/>
+        <lane id=":J32_11_0" index="0" speed="7.98" length="4.19" shape="755.74,563.46 759.67,563.94 759.87,564.06"/>
     </edge>
     <edge id=":J32_15" function="internal">
-        <lane id=":J32_15_0" index="0" speed="7.98" length="10.13" shape="609.87,414.06 612.47,415.55 614.15,418.29 614.71,422.18"/>
+        <lane id=":J32_15_0" index="0" speed="7.98" length="10.13" shape="759.87,564.06 762.47,565.55 764.15,568.29 764.71,572.18"/>
     </edge>
 
     <edge id="E0_J30" from="E0" to="J30" priority="2">
-        <lane id="E0_J30_0" index="0" speed="11.11" length="112.41" shape="712.89,89.31 600.48,89.31"/>
-        <lane id="E0_J30_1" index="1" speed="11.11" length="112.41" shape="712.89,86.11 600.48,86.11"/>
+        <lane id="E0_J30_0" index="0" speed="11.11" length="112.41" shape="862.89,239.31 750.48,239.31"/>
+        <lane id="E0_J30_1" index="1" speed="11.11" length="112.41" shape="862.89,236.11 750.48,236.11"/>
     </edge>
     <edge id="E1_J31" from="E1" to="J31" priority="2">
-        <lane id="E1_J31_0" index="0" speed="13.89" length="112.59" shape="722.01,238.73 609.42,238.73"/>
+        <lane id="E1_J31_0" index="0" speed="13.89" length="112.59" shape="872.01,388.73 759.42,388.73"/>
     </edge>
     <edge id="E2_J32" from="E2" to="J32" priority="3">
-        <lane id="E2_J32_0" index="0" speed="8.33" length="112.80" shape="733.11,416.51 620.31,416.51"/>
+        <lane id="E2_J32_0" index="0" speed="8.33" length="112.80" shape="883.11,566.51 770.31,566.51"/>
     </edge>
     <edge id="J00_J01" from="J00" to="J01" priority="1">
-        <lane id="J00_J01_0" index="0" speed="11.11" length="165.26" shape="105.75,94.73 102.35,259.95"/>
+        <lane id="J00_J01_0" index="0" speed="11.11" length="165.26" shape="255.75,244.73 252.35,409.95"/>
     </edge>
     <edge id="J00_J10" from="J00" to="J10" priority="2">
-        <lane id="J00_J10_0" index="0" speed="11.11" length="127.66" shape="111.62,79.19 239.22,74.96"/>
-        <lane id="J00_J10_1" index="1" speed="11.11" length="127.66" shape="111.73,82.39 239.32,78.16"/>
+        <lane id="J00_J10_0" index="0" speed="11.11" length="127.66" shape="261.62,229.19 389.22,224.96"/>
+        <lane id="J00_J10_1" index="1" speed="11.11" length="127.66" shape="261.73,232.39 389.32,228.16"/>
     </edge>
     <edge id="J00_S0" from="J00" to="S0" priority="1">
-        <lane id="J00_S0_0" index="0" speed="11.11" length="109.49" shape="102.77,73.72 102.77,-35.77"/>
+        <lane id="J00_S0_0" index="0" speed="11.11" length="109.49" shape="252.77,223.72 252.77,114.23"/>
     </edge>
     <edge id="J00_W0" from="J00" to="W0" priority="2">
-        <lane id="J00_W0_0" index="0" speed="11.11" length="112.67" shape="97.04,89.03 -15.63,89.03"/>
-        <lane id="J00_W0_1" index="1" speed="11.11" length="112.67" shape="97.04,85.83 -15.63,85.83"/>
+        <lane id="J00_W0_0" index="0" speed="11.11" length="112.67" shape="247.04,239.03 134.37,239.03"/>
+        <lane id="J00_W0_1" index="1" speed="11.11" length="112.67" shape="247.04,235.83 134.37,235.83"/>
     </edge>
     <edge id="J01_J00" from="J01" to="J00" priority="1">
-        <lane id="J01_J00_0" index="0" speed="11.11" length="165.26" shape="99.15,259.88 102.55,94.66"/>
+        <lane id="J01_J00_0" index="0" speed="11.11" length="165.26" shape="249.15,409.88 252.55,244.66"/>
     </edge>
     <edge id="J01_J02" from="J01" to="J02" priority="1">
-        <lane id="J01_J02_0" index="0" speed="11.11" length="116.03" shape="103.01,274.54 115.43,389.90"/>
+        <lane id="J01_J02_0" index="0" speed="11.11" length="116.03" shape="253.01,424.54 265.43,539.90"/>
     </edge>
     <edge id="J01_J11" from="J01" to="J11" priority="2">
-        <lane id="J01_J11_0" index="0" speed="13.89" length="155.55" shape="108.26,265.66 263.78,268.55"/>
+        <lane id="J01_J11_0" index="0" speed="13.89" length="155.55" shape="258.26,415.66 413.78,418.55"/>
     </edge>
     <edge id="J01_W1" from="J01" to="W1" priority="2">
-        <lane id="J01_W1_0" index="0" speed="13.89" length="112.87" shape="93.47,268.72 -19.40,268.72"/>
+        <lane id="J01_W1_0" index="0" speed="13.89" length="112.87" shape="243.47,418.72 130.60,418.72"/>
     </edge>
     <edge id="J02_J01" from="J02" to="J01" priority="1">
-        <lane id="J02_J01_0" index="0" speed="11.11" length="116.03" shape="112.25,390.24 99.83,274.88"/>
+        <lane id="J02_J01_0" index="0" speed="11.11" length="116.03" shape="262.25,540.24 249.83,424.88"/>
     </edge>
     <edge id="J02_J12" from="J02" to="J12" priority="3">
-        <lane id="J02_J12_0" index="0" speed="8.33" length="110.38" shape="123.28,399.11 226.65,437.80"/>
+        <lane id="J02_J12_0" index="0" speed="8.33" length="110.38" shape="273.28,549.11 376.65,587.80"/>
     </edge>
     <edge id="J02_N0" from="J02" to="N0" priority="1">
-        <lane id="J02_N0_0" index="0" speed="11.11" length="111.39" shape="116.25,406.20 116.25,517.59"/>
+        <lane id="J02_N0_0" index="0" speed="11.11" length="111.39" shape="266.25,556.20 266.25,667.59"/>
     </edge>
     <edge id="J02_W2" from="J02" to="W2" priority="3">
-        <lane id="J02_W2_0" index="0" speed="8.33" length="112.44" shape="107.09,399.19 -5.35,399.19"/>
+        <lane id="J02_W2_0" index="0" speed="8.33" length="112.44" shape="257.09,549.19 144.65,549.19"/>
     </edge>
     <edge id="J10_J00" from="J10" to="J00" priority="2">
-        <lane id="J10_J00_0" index="0" speed="11.11" length="127.66" shape="239.53,84.56 111.94,88.78"/>
-        <lane id="J10_J00_1" index="1" speed="11.11" length="127.66" shape="239.43,81.36 111.83,85.58"/>
+        <lane id="J10_J00_0" index="0" speed="11.11" length="127.66" shape="389.53,234.56 261.94,238.78"/>
+        <lane id="J10_J00_1" index="1" speed="11.11" length="127.66" shape="389.43,231.36 261.83,235.58"/>
     </edge>
     <edge id="J10_J11" from="J10" to="J11" priority="1">
-        <lane id="J10_J11_0" index="0" speed="11.11" length="173.18" shape="249.46,90.76 272.24,262.43"/>
+        <lane id="J10_J11_0" index="0" speed="11.11" length="173.18" shape="399.46,240.76 422.24,412.43"/>
     </edge>
     <edge id="J10_J20" from="J10" to="J20" priority="2">
-        <lane id="J10_J20_0" index="0" speed="11.11" length="182.58" shape="256.06,76.06 436.82,101.80"/>
-        <lane id="J10_J20_1" index="1" speed="11.11" length="182.58" shape="255.61,79.23 436.37,104.97"/>
+        <lane id="J10_J20_0" index="0" speed="11.11" length="182.58" shape="406.06,226.06 586.82,251.80"/>
+        <lane id="J10_J20_1" index="1" speed="11.11" length="182.58" shape="405.61,229.23 586.37,254.97"/>
     </edge>
     <edge id="J10_S1" from="J10" to="S1" priority="1">
-        <lane id="J10_S1_0" index="0" speed="11.11" length="109.70" shape="244.76,69.23 244.76,-40.47"/>
+        <lane id="J10_S1_0" index="0" speed="11.11" length="109.70" shape="394.76,219.23 394.76,109.53"/>
     </edge>
     <edge id="J11_J01" from="J11" to="J01" priority="2">
-        <lane id="J11_J01_0" index="0" speed="13.89" length="155.55" shape="263.72,271.75 108.20,268.86"/>
+        <lane id="J11_J01_0" index="0" speed="13.89" length="155.55" shape="413.72,421.75 258.20,418.86"/>
     </edge>
     <edge id="J11_J10" from="J11" to="J10" priority="1">
-        <lane id="J11_J10_0" index="0" speed="11.11" length="173.18" shape="269.07,262.86 246.29,91.18"/>
+        <lane id="J11_J10_0" index="0" speed="11.11" length="173.18" shape="419.07,412.86 396.29,241.18"/>
     </edge>
     <edge id="J11_J12" from="J11" to="J12" priority="1">
-        <lane id="J11_J12_0" index="0" speed="11.11" length="159.40" shape="271.50,278.38 236.72,433.93"/>
+        <lane id="J11_J12_0" index="0" speed="11.11" length="159.40" shape="421.50,428.38 386.72,583.93"/>
     </edge>
     <edge id="J11_J21" from="J11" to="J21" priority="2">
-        <lane id="J11_J21_0" index="0" speed="13.89" length="141.52" shape="278.62,267.48 418.07,243.38"/>
+        <lane id="J11_J21_0" index="0" speed="13.89" length="141.52" shape="428.62,417.48 568.07,393.38"/>
     </edge>
     <edge id="J12_J02" from="J12" to="J02" priority="3">
-        <lane id="J12_J02_0" index="0" speed="8.33" length="110.38" shape="225.53,440.80 122.16,402.11"/>
+        <lane id="J12_J02_0" index="0" speed="8.33" length="110.38" shape="375.53,590.80 272.16,552.11"/>
     </edge>
     <edge id="J12_J11" from="J12" to="J11" priority="1">
-        <lane id="J12_J11_0" index="0" speed="11.11" length="159.40" shape="233.60,433.23 268.38,277.68"/>
+        <lane id="J12_J11_0" index="0" speed="11.11" length="159.40" shape="383.60,583.23 418.38,427.68"/>
     </edge>
     <edge id="J12_J22" from="J12" to="J22" priority="3">
-        <lane id="J12_J22_0" index="0" speed="8.33" length="148.72" shape="241.59,439.22 388.90,418.77"/>
+        <lane id="J12_J22_0" index="0" speed="8.33" length="148.72" shape="391.59,589.22 538.90,568.77"/>
     </edge>
     <edge id="J12_N1" from="J12" to="N1" priority="1">
-        <lane id="J12_N1_0" index="0" speed="11.11" length="113.21" shape="234.88,448.78 234.88,561.99"/>
+        <lane id="J12_N1_0" index="0" speed="11.11" length="113.21" shape="384.88,598.78 384.88,711.99"/>
     </edge>
     <edge id="J20_J10" from="J20" to="J10" priority="2">
-        <lane id="J20_J10_0" index="0" speed="11.11" length="182.58" shape="435.47,111.30 254.71,85.57"/>
-        <lane id="J20_J10_1" index="1" speed="11.11" length="182.58" shape="435.92,108.14 255.16,82.40"/>
+        <lane id="J20_J10_0" index="0" speed="11.11" length="182.58" shape="585.47,261.30 404.71,235.57"/>
+        <lane id="J20_J10_1" index="1" speed="11.11" length="182.58" shape="585.92,258.14 405.16,232.40"/>
     </edge>
     <edge id="J20_J21" from="J20" to="J21" priority="1">
-        <lane id="J20_J21_0" index="0" speed="13.89" length="118.79" shape="444.48,118.18 429.33,235.99"/>
+        <lane id="J20_J21_0" index="0" speed="13.89" length="118.79" shape="594.48,268.18 579.33,385.99"/>
     </edge>
     <edge id="J20_J30" from="J20" to="J30" priority="2">
-        <lane id="J20_J30_0" index="0" speed="11.11" length="134.42" shape="451.61,101.69 584.42,80.97"/>
-        <lane id="J20_J30_1" index="1" speed="11.11" length="134.42" shape="452.10,104.85 584.91,84.13"/>
+        <lane id="J20_J30_0" index="0" speed="11.11" length="134.42" shape="601.61,251.69 734.42,230.97"/>
+        <lane id="J20_J30_1" index="1" speed="11.11" length="134.42" shape="602.10,254.85 734.91,234.13"/>
     </edge>
     <edge id="J20_S2" from="J20" to="S2" priority="1">
-        <lane id="J20_S2_0" index="0" speed="13.89" length="109.02" shape="442.61,96.72 442.61,-12.30"/>
+        <lane id="J20_S2_0" index="0" speed="13.89" length="109.02" shape="592.61,246.72 592.61,137.70"/>
     </edge>
     <edge id="J21_J11" from="J21" to="J11" priority="2">
-        <lane id="J21_J11_0" index="0" speed="13.89" length="141.52" shape="418.62,246.53 279.16,270.63"/>
+        <lane id="J21_J11_0" index="0" speed="13.89" length="141.52" shape="568.62,396.53 429.16,420.63"/>
     </edge>
     <edge id="J21_J20" from="J21" to="J20" priority="1">
-        <lane id="J21_J20_0" index="0" speed="13.89" length="118.79" shape="426.15,235.59 441.30,117.77"/>
+        <lane id="J21_J20_0" index="0" speed="13.89" length="118.79" shape="576.15,385.59 591.30,267.77"/>
     </edge>
     <edge id="J21_J22" from="J21" to="J22" priority="1">
-        <lane id="J21_J22_0" index="0" speed="13.89" length="161.95" shape="426.89,252.18 399.62,411.81"/>
+        <lane id="J21_J22_0" index="0" speed="13.89" length="161.95" shape="576.89,402.18 549.62,561.81"/>
     </edge>
     <edge id="J21_J31" from="J21" to="J31" priority="2">
-        <lane id="J21_J31_0" index="0" speed="13.89" length="160.33" shape="434.46,241.62 594.68,235.80"/>
+        <lane id="J21_J31_0" index="0" speed="13.89" length="160.33" shape="584.46,391.62 744.68,385.80"/>
     </edge>
     <edge id="J22_J12" from="J22" to="J12" priority="3">
-        <lane id="J22_J12_0" index="0" speed="8.33" length="148.72" shape="389.34,421.94 242.03,442.39"/>
+        <lane id="J22_J12_0" index="0" speed="8.33" length="148.72" shape="539.34,571.94 392.03,592.39"/>
     </edge>
     <edge id="J22_J21" from="J22" to="J21" priority="1">
-        <lane id="J22_J21_0" index="0" speed="13.89" length="161.95" shape="396.47,411.27 423.74,251.64"/>
+        <lane id="J22_J21_0" index="0" speed="13.89" length="161.95" shape="546.47,561.27 573.74,401.64"/>
     </edge>
     <edge id="J22_J32" from="J22" to="J32" priority="3">
-        <lane id="J22_J32_0" index="0" speed="8.33" length="201.23" shape="404.56,417.54 605.74,413.46"/>
+        <lane id="J22_J32_0" index="0" speed="8.33" length="201.23" shape="554.56,567.54 755.74,563.46"/>
     </edge>
     <edge id="J22_N2" from="J22" to="N2" priority="1">
-        <lane id="J22_N2_0" index="0" speed="13.89" length="112.33" shape="398.32,426.97 398.32,539.30"/>
+        <lane id="J22_N2_0" index="0" speed="13.89" length="112.33" shape="548.32,576.97 548.32,689.30"/>
     </edge>
     <edge id="J30_E0" from="J30" to="E0" priority="2">
-        <lane id="J30_E0_0" index="0" speed="11.11" length="112.41" shape="600.48,79.71 712.89,79.71"/>
-        <lane id="J30_E0_1" index="1" speed="11.11" length="112.41" shape="600.48,82.91 712.89,82.91"/>
+        <lane id="J30_E0_0" index="0" speed="11.11" length="112.41" shape="750.48,229.71 862.89,229.71"/>
+        <lane id="J30_E0_1" index="1" speed="11.11" length="112.41" shape="750.48,232.91 862.89,232.91"/>
     </edge>
     <edge id="J30_J20" from="J30" to="J20" priority="2">
-        <lane id="J30_J20_0" index="0" speed="11.11" length="134.42" shape="585.90,90.46 453.09,111.17"/>
-        <lane id="J30_J20_1" index="1" speed="11.11" length="134.42" shape="585.41,87.30 452.60,108.01"/>
+        <lane id="J30_J20_0" index="0" speed="11.11" length="134.42" shape="735.90,240.46 603.09,261.17"/>
+        <lane id="J30_J20_1" index="1" speed="11.11" length="134.42" shape="735.41,237.30 602.60,258.01"/>
     </edge>
     <edge id="J30_J31" from="J30" to="J31" priority="1">
-        <lane id="J30_J31_0" index="0" speed="8.33" length="134.88" shape="595.13,95.13 603.17,229.77"/>
+        <lane id="J30_J31_0" index="0" speed="8.33" length="134.88" shape="745.13,245.13 753.17,379.77"/>
     </edge>
     <edge id="J30_S3" from="J30" to="S3" priority="1">
-        <lane id="J30_S3_0" index="0" speed="8.33" length="109.60" shape="591.29,74.11 591.29,-35.49"/>
+        <lane id="J30_S3_0" index="0" speed="8.33" length="109.60" shape="741.29,224.11 741.29,114.51"/>
     </edge>
     <edge id="J31_E1" from="J31" to="E1" priority="2">
-        <lane id="J31_E1_0" index="0" speed="13.89" length="112.59" shape="609.42,235.53 722.01,235.53"/>
+        <lane id="J31_E1_0" index="0" speed="13.89" length="112.59" shape="759.42,385.53 872.01,385.53"/>
     </edge>
     <edge id="J31_J21" from="J31" to="J21" priority="2">
-        <lane id="J31_J21_0" index="0" speed="13.89" length="160.33" shape="594.80,238.99 434.58,244.82"/>
+        <lane id="J31_J21_0" index="0" speed="13.89" length="160.33" shape="744.80,388.99 584.58,394.82"/>
     </edge>
     <edge id="J31_J30" from="J31" to="J30" priority="1">
-        <lane id="J31_J30_0" index="0" speed="8.33" length="134.88" shape="599.98,229.96 591.93,95.32"/>
+        <lane id="J31_J30_0" index="0" speed="8.33" length="134.88" shape="749.98,379.96 741.93,245.32"/>
     </edge>
     <edge id="J31_J32" from="J31" to="J32" priority="1">
-        <lane id="J31_J32_0" index="0" speed="8.33" length="163.38" shape="604.07,244.42 614.25,407.49"/>
+        <lane id="J31_J32_0" index="0" speed="8.33" length="163.38" shape="754.07,394.42 764.25,557.49"/>
     </edge>
     <edge id="J32_E2" from="J32" to="E2" priority="3">
-        <lane id="J32_E2_0" index="0" speed="8.33" length="112.80" shape="620.31,413.31 733.11,413.31"/>
+        <lane id="J32_E2_0" index="0" speed="8.33" length="112.80" shape="770.31,563.31 883.11,563.31"/>
     </edge>
     <edge id="J32_J22" from="J32" to="J22" priority="3">
-        <lane id="J32_J22_0" index="0" speed="8.33" length="201.23" shape="605.81,416.66 404.62,420.74"/>
+        <lane id="J32_J22_0" index="0" speed="8.33" length="201.23" shape="755.81,566.66 554.62,570.74"/>
     </edge>
     <edge id="J32_J31" from="J32" to="J31" priority="1">
-        <lane id="J32_J31_0" index="0" speed="8.33" length="163.38" shape="611.06,407.69 600.87,244.62"/>
+        <lane id="J32_J31_0" index="0" speed="8.33" length="163.38" shape="761.06,557.69 750.87,394.62"/>
     </edge>
     <edge id="J32_N3" from="J32" to="N3" priority="1">
-        <lane id="J32_N3_0" index="0" speed="8.33" length="112.73" shape="614.71,422.18 614.71,534.91"/>
+        <lane id="J32_N3_0" index="0" speed="8.33" length="112.73" shape="764.71,572.18 764.71,684.91"/>
     </edge>
     <edge id="N0_J02" from="N0" to="J02" priority="1">
-        <lane id="N0_J02_0" index="0" speed="11.11" length="111.39" shape="113.05,517.59 113.05,406.20"/>
+        <lane id="N0_J02_0" index="0" speed="11.11" length="111.39" shape="263.05,667.59 263.05,556.20"/>
     </edge>
     <edge id="N1_J12" from="N1" to="J12" priority="1">
-        <lane id="N1_J12_0" index="0" speed="11.11" length="113.21" shape="231.68,561.99 231.68,448.78"/>
+        <lane id="N1_J12_0" index="0" speed="11.11" length="113.21" shape="381.68,711.99 381.68,598.78"/>
     </edge>
     <edge id="N2_J22" from="N2" to="J22" priority="1">
-        <lane id="N2_J22_0" index="0" speed="13.89" length="112.33" shape="395.12,539.30 395.12,426.97"/>
+        <lane id="N2_J22_0" index="0" speed="13.89" length="112.33" shape="545.12,689.30 545.12,576.97"/>
     </edge>
     <edge id="N3_J32" from="N3" to="J32" priority="1">
-        <lane id="N3_J32_0" index="0" speed="8.33" length="112.73" shape="611.51,534.91 611.51,422.18"/>
+        <lane id="N3_J32_0" index="0" speed="8.33" length="112.73" shape="761.51,684.91 761.51,572.18"/>
     </edge>
     <edge id="S0_J00" from="S0" to="J00" priority="1">
-        <lane id="S0_J00_0" index="0" speed="11.11" length="109.49" shape="105.97,-35.77 105.97,73.72"/>
+        <lane id="S0_J00_0" index="0" speed="11.11" length="109.49" shape="255.97,114.23 255.97,223.72"/>
     </edge>
     <edge id="S1_J10" from="S1" to="J10" priority="1">
-        <lane id="S1_J10_0" index="0" speed="11.11" length="109.70" shape="247.96,-40.47 247.96,69.23"/>
+        <lane id="S1_J10_0" index="0" speed="11.11" length="109.70" shape="397.96,109.53 397.96,219.23"/>
     </edge>
     <edge id="S2_J20" from="S2" to="J20" priority="1">
-        <lane id="S2_J20_0" index="0" speed="13.89" length="109.02" shape="445.81,-12.30 445.81,96.72"/>
+        <lane id="S2_J20_0" index="0" speed="13.89" length="109.02" shape="595.81,137.70 595.81,246.72"/>
     </edge>
     <edge id="S3_J30" from="S3" to="J30" priority="1">
-        <lane id="S3_J30_0" index="0" speed="8.33" length="109.60" shape="594.49,-35.49 594.49,74.11"/>
+        <lane id="S3_J30_0" index="0" speed="8.33" length="109.60" shape="744.49,114.51 744.49,224.11"/>
     </edge>
     <edge id="W0_J00" from="W0" to="J00" priority="2">
-        <lane id="W0_J00_0" index="0" speed="11.11" length="112.67" shape="-15.63,79.43 97.04,79.43"/>
-        <lane id="W0_J00_1" index="1" speed="11.11" length="112.67" shape="-15.63,82.63 97.04,82.63"/>
+        <lane id="W0_J00_0" index="0" speed="11.11" length="112.67" shape="134.37,229.43 247.04,229.43"/>
+        <lane id="W0_J00_1" index="1" speed="11.11" length="112.67" shape="134.37,232.63 247.04,232.63"/>
     </edge>
     <edge id="W1_J01" from="W1" to="J01" priority="2">
-        <lane id="W1_J01_0" index="0" speed="13.89" length="112.87" shape="-19.40,265.52 93.47,265.52"/>
+        <lane id="W1_J01_0" index="0" speed="13.89" length="112.87" shape="130.60,415.52 243.47,415.52"/>
     </edge>
     <edge id="W2_J02" from="W2" to="J02" priority="3">
-        <lane id="W2_J02_0" index="0" speed="8.33" length="112.44" shape="-5.35,395.99 107.09,395.99"/>
+        <lane id="W2_J02_0" index="0" speed="8.33" length="112.44" shape="144.65,545.99 257.09,545.99"/>
     </edge>
 
     <tlLogic id="J00" type="static" programID="0" offset="0">
@@ -771,10 +771,10 @@
         <phase duration="2"  state="rrrrrrrrrrrr"/>
     </tlLogic>
 
-    <junction id="E0" type="dead_end" x="712.89" y="84.51" incLanes="J30_E0_0 J30_E0_1" intLanes="" shape="712.89,84.51 712.89,78.11 712.89,84.51"/>
-    <junction id="E1" type="dead_end" x="722.01" y="237.13" incLanes="J31_E1_0" intLanes="" shape="722.01,237.13 722.01,233.93 722.01,237.13"/>
-    <junction id="E2" type="dead_end" x="733.11" y="414.91" incLanes="J32_E2_0" intLanes="" shape="733.11,414.91 733.11,411.71 733.11,414.91"/>
-    <junction id="J00" type="traffic_light" x="104.37" y="84.23" incLanes="J10_J00_0 J10_J00_1 S0_J00_0 W0_J00_0 W0_J00_1 J01_J00_0" intLanes=":J00_0_0 :J00_1_0 :J00_1_1 :J00_14_0 :J00_4_0 :J00_5_0 :J00_15_0 :J00_7_0 :J00_8_0 :J00_8_1 :J00_16_0 :J00_11_0 :J00_12_0 :J00_17_0" shape="111.99,90.38 111.57,77.59 109.35,77.22 108.57,76.69 108.01,75.93 107.68,74.94 107.57,73.72 101.17,73.72 100.71,76.00 100.14,76.80 99.33,77.37 98.30,77.72 97.04,77.83 97.04,90.63 99.25,91.07 100.02,91.63 100.56,92.41 100.87,93.41 100.95,94.63 107.35,94.76 107.91,92.39 108.56,91.55 109.45,90.93 110.60,90.54">
+    <junction id="E0" type="dead_end" x="862.89" y="234.51" incLanes="J30_E0_0 J30_E0_1" intLanes="" shape="862.89,234.51 862.89,228.11 862.89,234.51"/>
+    <junction id="E1" type="dead_end" x="872.01" y="387.13" incLanes="J31_E1_0" intLanes="" shape="872.01,387.13 872.01,383.93 872.01,387.13"/>
+    <junction id="E2" type="dead_end" x="883.11" y="564.91" incLanes="J32_E2_0" intLanes="" shape="883.11,564.91 883.11,561.71 883.11,564.91"/>
+    <junction id="J00" type="traffic_light" x="254.37" y="234.23" incLanes="J10_J00_0 J10_J00_1 S0_J00_0 W0_J00_0 W0_J00_1 J01_J00_0" intLanes=":J00_0_0 :J00_1_0 :J00_1_1 :J00_14_0 :J00_4_0 :J00_5_0 :J00_15_0 :J00_7_0 :J00_8_0 :J00_8_1 :J00_16_0 :J00_11_0 :J00_12_0 :J00_17_0" shape="261.99,240.38 261.57,227.59 259.35,227.22 258.57,226.69 258.01,225.93 257.68,224.94 257.57,223.72 251.17,223.72 250.71,226.00 250.14,226.80 249.33,227.37 248.30,227.72 247.04,227.83 247.04,240.63 249.25,241.07 250.02,241.63 250.56,242.41 250.87,243.41 250.95,244.63 257.35,244.76 257.91,242.39 258.56,241.55 259.45,240.93 260.60,240.54">
         <request index="0"  response="00000000000000" foes="00010000100000" cont="0"/>
         <request index="1"  response="10000000000000" foes="11110001100000" cont="0"/>
         <request index="2"  response="10000001000000" foes="11110001100000" cont="0"/>
@@ -790,7 +790,7 @@
         <request index="12" response="00011110001110" foes="00011111001110" cont="0"/>
         <request index="13" response="00011100101110" foes="00011100101110" cont="1"/>
     </junction>
-    <junction id="J01" type="priority" x="100.60" y="267.12" incLanes="J02_J01_0 J11_J01_0 J00_J01_0 W1_J01_0" intLanes=":J01_0_0 :J01_1_0 :J01_2_0 :J01_3_0 :J01_4_0 :J01_12_0 :J01_6_0 :J01_7_0 :J01_8_0 :J01_9_0 :J01_10_0 :J01_13_0" shape="98.24,275.05 104.60,274.36 104.81,272.16 105.28,271.40 106.00,270.86 106.96,270.55 108.17,270.46 108.29,264.06 105.84,263.57 104.99,263.00 104.39,262.21 104.05,261.21 103.95,259.98 97.55,259.85 97.06,262.11 96.49,262.90 95.70,263.47 94.69,263.81 93.47,263.92 93.47,270.32 95.89,270.85 96.79,271.50 97.48,272.42 97.96,273.60">
+    <junction id="J01" type="priority" x="250.60" y="417.12" incLanes="J02_J01_0 J11_J01_0 J00_J01_0 W1_J01_0" intLanes=":J01_0_0 :J01_1_0 :J01_2_0 :J01_3_0 :J01_4_0 :J01_12_0 :J01_6_0 :J01_7_0 :J01_8_0 :J01_9_0 :J01_10_0 :J01_13_0" shape="248.24,425.05 254.60,424.36 254.81,422.16 255.28,421.40 256.00,420.86 256.96,420.55 258.17,420.46 258.29,414.06 255.84,413.57 254.99,413.00 254.39,412.21 254.05,411.21 253.95,409.98 247.55,409.85 247.06,412.11 246.49,412.90 245.70,413.47 244.69,413.81 243.47,413.92 243.47,420.32 245.89,420.85 246.79,421.50 247.48,422.42 247.96,423.60">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
@@ -804,7 +804,7 @@
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000011000" foes="000110111110" cont="1"/>
     </junction>
-    <junction id="J02" type="traffic_light" x="114.65" y="397.59" incLanes="N0_J02_0 J12_J02_0 J01_J02_0 W2_J02_0" intLanes=":J02_0_0 :J02_1_0 :J02_12_0 :J02_3_0 :J02_4_0 :J02_13_0 :J02_6_0 :J02_7_0 :J02_14_0 :J02_9_0 :J02_10_0 :J02_15_0" shape="111.45,406.20 117.85,406.20 118.27,404.14 118.79,403.55 119.51,403.27 120.45,403.29 121.60,403.61 123.84,397.61 121.92,396.75 120.32,395.70 119.03,394.48 118.05,393.07 117.38,391.49 117.02,389.73 110.66,390.41 110.45,392.62 109.98,393.40 109.26,393.95 108.30,394.28 107.09,394.39 107.09,400.79 109.51,401.39 110.36,402.14 110.97,403.20 111.33,404.55">
+    <junction id="J02" type="traffic_light" x="264.65" y="547.59" incLanes="N0_J02_0 J12_J02_0 J01_J02_0 W2_J02_0" intLanes=":J02_0_0 :J02_1_0 :J02_12_0 :J02_3_0 :J02_4_0 :J02_13_0 :J02_6_0 :J02_7_0 :J02_14_0 :J02_9_0 :J02_10_0 :J02_15_0" shape="261.45,556.20 267.85,556.20 268.27,554.14 268.79,553.55 269.51,553.27 270.45,553.29 271.60,553.61 273.84,547.61 271.92,546.75 270.32,545.70 269.03,544.48 268.05,543.07 267.38,541.49 267.02,539.73 260.66,540.41 260.45,542.62 259.98,543.40 259.26,543.95 258.30,544.28 257.09,544.39 257.09,550.79 259.51,551.39 260.36,552.14 260.97,553.20 261.33,554.55">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110011110000" cont="1"/>
@@ -818,7 +818,7 @@
         <request index="10" response="000100000100" foes="000111100110" cont="0"/>
         <request index="11" response="000100011100" foes="000110111110" cont="1"/>
     </junction>
-    <junction id="J10" type="priority_stop" x="246.36" y="79.53" incLanes="J11_J10_0 J20_J10_0 J20_J10_1 S1_J10_0 J00_J10_0 J00_J10_1" intLanes=":J10_0_0 :J10_1_0 :J10_2_0 :J10_3_0 :J10_4_0 :J10_4_1 :J10_14_0 :J10_7_0 :J10_8_0 :J10_9_0 :J10_10_0 :J10_11_0 :J10_11_1 :J10_15_0" shape="244.71,91.39 251.05,90.55 251.20,88.41 251.65,87.72 252.34,87.28 253.29,87.09 254.48,87.15 256.29,74.48 254.23,74.07 252.55,73.47 251.24,72.69 250.31,71.72 249.75,70.57 249.56,69.23 243.16,69.23 242.72,71.47 242.16,72.27 241.38,72.85 240.38,73.21 239.16,73.36 239.59,86.16 242.11,86.67 243.07,87.39 243.82,88.42 244.37,89.75">
+    <junction id="J10" type="priority_stop" x="396.36" y="229.53" incLanes="J11_J10_0 J20_J10_0 J20_J10_1 S1_J10_0 J00_J10_0 J00_J10_1" intLanes=":J10_0_0 :J10_1_0 :J10_2_0 :J10_3_0 :J10_4_0 :J10_4_1 :J10_14_0 :J10_7_0 :J10_8_0 :J10_9_0 :J10_10_0 :J10_11_0 :J10_11_1 :J10_15_0" shape="394.71,241.39 401.05,240.55 401.20,238.41 401.65,237.72 402.34,237.28 403.29,237.09 404.48,237.15 406.29,224.48 404.23,224.07 402.55,223.47 401.24,222.69 400.31,221.72 399.75,220.57 399.56,219.23 393.16,219.23 392.72,221.47 392.16,222.27 391.38,222.85 390.38,223.21 389.16,223.36 389.59,236.16 392.11,236.67 393.07,237.39 393.82,238.42 394.37,239.75">
         <request index="0"  response="00000000110000" foes="00000000110000" cont="0"/>
         <request index="1"  response="11110001110000" foes="11111001110000" cont="0"/>
         <request index="2"  response="11100101110000" foes="11100101110000" cont="0"/>
@@ -834,7 +834,7 @@
         <request index="12" response="00000000000000" foes="00001111000110" cont="0"/>
         <request index="13" response="00000000111000" foes="00001100111110" cont="1"/>
     </junction>
-    <junction id="J11" type="allway_stop" x="271.67" y="270.30" incLanes="J21_J11_0 J10_J11_0 J01_J11_0 J12_J11_0" intLanes=":J11_0_0 :J11_1_0 :J11_2_0 :J11_3_0 :J11_4_0 :J11_5_0 :J11_6_0 :J11_7_0 :J11_8_0 :J11_9_0 :J11_10_0 :J11_11_0" shape="279.44,272.21 278.35,265.90 276.09,265.79 275.25,265.32 274.59,264.57 274.11,263.54 273.83,262.22 267.48,263.07 267.31,265.26 266.83,266.02 266.08,266.56 265.08,266.87 263.81,266.95 263.69,273.35 265.82,273.83 266.47,274.38 266.86,275.15 266.97,276.14 266.82,277.33 273.06,278.73 274.33,275.50 275.29,274.28 276.46,273.32 277.84,272.63">
+    <junction id="J11" type="allway_stop" x="421.67" y="420.30" incLanes="J21_J11_0 J10_J11_0 J01_J11_0 J12_J11_0" intLanes=":J11_0_0 :J11_1_0 :J11_2_0 :J11_3_0 :J11_4_0 :J11_5_0 :J11_6_0 :J11_7_0 :J11_8_0 :J11_9_0 :J11_10_0 :J11_11_0" shape="429.44,422.21 428.35,415.90 426.09,415.79 425.25,415.32 424.59,414.57 424.11,413.54 423.83,412.22 417.48,413.07 417.31,415.26 416.83,416.02 416.08,416.56 415.08,416.87 413.81,416.95 413.69,423.35 415.82,423.83 416.47,424.38 416.86,425.15 416.97,426.14 416.82,427.33 423.06,428.73 424.33,425.50 425.29,424.28 426.46,423.32 427.84,422.63">
         <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111100110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
@@ -848,7 +848,7 @@
         <request index="10" response="000111100110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="J12" type="traffic_light" x="233.28" y="441.99" incLanes="N1_J12_0 J22_J12_0 J11_J12_0 J02_J12_0" intLanes=":J12_0_0 :J12_1_0 :J12_12_0 :J12_3_0 :J12_4_0 :J12_13_0 :J12_6_0 :J12_7_0 :J12_14_0 :J12_9_0 :J12_10_0 :J12_15_0" shape="230.08,448.78 236.48,448.78 237.12,446.47 237.92,445.58 239.05,444.86 240.49,444.33 242.25,443.98 241.37,437.64 239.27,437.51 238.62,437.07 238.24,436.39 238.13,435.46 238.28,434.28 232.04,432.89 231.02,435.41 230.29,436.15 229.41,436.55 228.39,436.60 227.21,436.30 224.97,442.30 227.81,443.87 228.80,444.87 229.51,446.03 229.94,447.33">
+    <junction id="J12" type="traffic_light" x="383.28" y="591.99" incLanes="N1_J12_0 J22_J12_0 J11_J12_0 J02_J12_0" intLanes=":J12_0_0 :J12_1_0 :J12_12_0 :J12_3_0 :J12_4_0 :J12_13_0 :J12_6_0 :J12_7_0 :J12_14_0 :J12_9_0 :J12_10_0 :J12_15_0" shape="380.08,598.78 386.48,598.78 387.12,596.47 387.92,595.58 389.05,594.86 390.49,594.33 392.25,593.98 391.37,587.64 389.27,587.51 388.62,587.07 388.24,586.39 388.13,585.46 388.28,584.28 382.04,582.89 381.02,585.41 380.29,586.15 379.41,586.55 378.39,586.60 377.21,586.30 374.97,592.30 377.81,593.87 378.80,594.87 379.51,596.03 379.94,597.33">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110111110000" cont="1"/>
@@ -862,7 +862,7 @@
         <request index="10" response="000100000100" foes="000111100110" cont="0"/>
         <request index="11" response="000100111100" foes="000110111110" cont="1"/>
     </junction>
-    <junction id="J20" type="traffic_light" x="444.21" y="107.70" incLanes="J30_J20_0 J30_J20_1 S2_J20_0 J10_J20_0 J10_J20_1 J21_J20_0" intLanes=":J20_0_0 :J20_1_0 :J20_1_1 :J20_14_0 :J20_4_0 :J20_5_0 :J20_15_0 :J20_7_0 :J20_8_0 :J20_8_1 :J20_16_0 :J20_11_0 :J20_12_0 :J20_17_0" shape="453.33,112.75 451.36,100.11 449.17,100.01 448.40,99.57 447.85,98.88 447.52,97.93 447.41,96.72 441.01,96.72 440.57,98.91 440.02,99.62 439.25,100.08 438.26,100.28 437.05,100.22 435.25,112.89 437.96,113.72 438.85,114.41 439.45,115.28 439.73,116.33 439.72,117.56 446.06,118.38 447.13,115.72 448.18,114.68 449.56,113.84 451.28,113.20">
+    <junction id="J20" type="traffic_light" x="594.21" y="257.70" incLanes="J30_J20_0 J30_J20_1 S2_J20_0 J10_J20_0 J10_J20_1 J21_J20_0" intLanes=":J20_0_0 :J20_1_0 :J20_1_1 :J20_14_0 :J20_4_0 :J20_5_0 :J20_15_0 :J20_7_0 :J20_8_0 :J20_8_1 :J20_16_0 :J20_11_0 :J20_12_0 :J20_17_0" shape="603.33,262.75 601.36,250.11 599.17,250.01 598.40,249.57 597.85,248.88 597.52,247.93 597.41,246.72 591.01,246.72 590.57,248.91 590.02,249.62 589.25,250.08 588.26,250.28 587.05,250.22 585.25,262.89 587.96,263.72 588.85,264.41 589.45,265.28 589.73,266.33 589.72,267.56 596.06,268.38 597.13,265.72 598.18,264.68 599.56,263.84 601.28,263.20">
         <request index="0"  response="00000000000000" foes="00010000100000" cont="0"/>
         <request index="1"  response="10000000000000" foes="11110001100000" cont="0"/>
         <request index="2"  response="10000001000000" foes="11110001100000" cont="0"/>
@@ -878,7 +878,7 @@
         <request index="12" response="00011110001110" foes="00011111001110" cont="0"/>
         <request index="13" response="00011100101110" foes="00011100101110" cont="1"/>
     </junction>
-    <junction id="J21" type="allway_stop" x="426.75" y="243.50" incLanes="J31_J21_0 J20_J21_0 J11_J21_0 J22_J21_0" intLanes=":J21_0_0 :J21_1_0 :J21_2_0 :J21_3_0 :J21_4_0 :J21_5_0 :J21_6_0 :J21_7_0 :J21_8_0 :J21_9_0 :J21_10_0 :J21_11_0" shape="434.63,246.42 434.40,240.02 432.24,239.66 431.53,239.14 431.08,238.39 430.87,237.41 430.92,236.20 424.57,235.38 423.51,238.48 422.53,239.67 421.25,240.62 419.68,241.33 417.80,241.80 418.89,248.11 421.01,248.17 421.68,248.58 422.10,249.25 422.26,250.18 422.16,251.37 428.47,252.44 429.60,249.18 430.51,248.02 431.65,247.17 433.03,246.64">
+    <junction id="J21" type="allway_stop" x="576.75" y="393.50" incLanes="J31_J21_0 J20_J21_0 J11_J21_0 J22_J21_0" intLanes=":J21_0_0 :J21_1_0 :J21_2_0 :J21_3_0 :J21_4_0 :J21_5_0 :J21_6_0 :J21_7_0 :J21_8_0 :J21_9_0 :J21_10_0 :J21_11_0" shape="584.63,396.42 584.40,390.02 582.24,389.66 581.53,389.14 581.08,388.39 580.87,387.41 580.92,386.20 574.57,385.38 573.51,388.48 572.53,389.67 571.25,390.62 569.68,391.33 567.80,391.80 568.89,398.11 571.01,398.17 571.68,398.58 572.10,399.25 572.26,400.18 572.16,401.37 578.47,402.44 579.60,399.18 580.51,398.02 581.65,397.17 583.03,396.64">
         <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111100110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110011110000" cont="0"/>
@@ -892,7 +892,7 @@
         <request index="10" response="000111100110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="J22" type="priority_stop" x="396.72" y="419.30" incLanes="N2_J22_0 J32_J22_0 J21_J22_0 J12_J22_0" intLanes=":J22_0_0 :J22_1_0 :J22_2_0 :J22_3_0 :J22_4_0 :J22_12_0 :J22_6_0 :J22_7_0 :J22_8_0 :J22_9_0 :J22_10_0 :J22_13_0" shape="393.52,426.97 399.92,426.97 400.45,424.44 401.10,423.55 402.02,422.90 403.21,422.50 404.66,422.34 404.53,415.94 402.38,415.55 401.69,415.02 401.27,414.26 401.11,413.28 401.20,412.08 394.89,411.00 393.79,414.11 392.87,415.27 391.72,416.17 390.32,416.81 388.68,417.19 389.56,423.52 391.76,423.66 392.53,424.11 393.08,424.81 393.41,425.77">
+    <junction id="J22" type="priority_stop" x="546.72" y="569.30" incLanes="N2_J22_0 J32_J22_0 J21_J22_0 J12_J22_0" intLanes=":J22_0_0 :J22_1_0 :J22_2_0 :J22_3_0 :J22_4_0 :J22_12_0 :J22_6_0 :J22_7_0 :J22_8_0 :J22_9_0 :J22_10_0 :J22_13_0" shape="543.52,576.97 549.92,576.97 550.45,574.44 551.10,573.55 552.02,572.90 553.21,572.50 554.66,572.34 554.53,565.94 552.38,565.55 551.69,565.02 551.27,564.26 551.11,563.28 551.20,562.08 544.89,561.00 543.79,564.11 542.87,565.27 541.72,566.17 540.32,566.81 538.68,567.19 539.56,573.52 541.76,573.66 542.53,574.11 543.08,574.81 543.41,575.77">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
@@ -906,7 +906,7 @@
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000111000" foes="000110111110" cont="1"/>
     </junction>
-    <junction id="J30" type="allway_stop" x="592.89" y="84.51" incLanes="J31_J30_0 E0_J30_0 E0_J30_1 S3_J30_0 J20_J30_0 J20_J30_1" intLanes=":J30_0_0 :J30_1_0 :J30_2_0 :J30_3_0 :J30_4_0 :J30_4_1 :J30_6_0 :J30_7_0 :J30_8_0 :J30_9_0 :J30_10_0 :J30_11_0 :J30_11_1 :J30_13_0" shape="590.34,95.42 596.72,95.03 597.03,92.74 597.54,91.94 598.28,91.37 599.26,91.02 600.48,90.91 600.48,78.11 598.04,77.67 597.19,77.11 596.58,76.33 596.21,75.33 596.09,74.11 589.69,74.11 589.08,76.66 588.31,77.64 587.24,78.42 585.86,79.01 584.17,79.39 586.15,92.04 588.37,92.14 589.17,92.58 589.76,93.27 590.15,94.21">
+    <junction id="J30" type="allway_stop" x="742.89" y="234.51" incLanes="J31_J30_0 E0_J30_0 E0_J30_1 S3_J30_0 J20_J30_0 J20_J30_1" intLanes=":J30_0_0 :J30_1_0 :J30_2_0 :J30_3_0 :J30_4_0 :J30_4_1 :J30_6_0 :J30_7_0 :J30_8_0 :J30_9_0 :J30_10_0 :J30_11_0 :J30_11_1 :J30_13_0" shape="740.34,245.42 746.72,245.03 747.03,242.74 747.54,241.94 748.28,241.37 749.26,241.02 750.48,240.91 750.48,228.11 748.04,227.67 747.19,227.11 746.58,226.33 746.21,225.33 746.09,224.11 739.69,224.11 739.08,226.66 738.31,227.64 737.24,228.42 735.86,229.01 734.17,229.39 736.15,242.04 738.37,242.14 739.17,242.58 739.76,243.27 740.15,244.21">
         <request index="0"  response="00000000110000" foes="00000000110000" cont="0"/>
         <request index="1"  response="11111001110000" foes="11111001110000" cont="0"/>
         <request index="2"  response="11100101110000" foes="11100101110000" cont="0"/>
@@ -922,7 +922,7 @@
         <request index="12" response="00001111000110" foes="00001111000110" cont="0"/>
         <request index="13" response="00001100111110" foes="00001100111110" cont="0"/>
     </junction>
-    <junction id="J31" type="priority" x="602.01" y="237.13" incLanes="J32_J31_0 E1_J31_0 J30_J31_0 J21_J31_0" intLanes=":J31_0_0 :J31_1_0 :J31_2_0 :J31_3_0 :J31_4_0 :J31_12_0 :J31_6_0 :J31_7_0 :J31_8_0 :J31_9_0 :J31_10_0 :J31_13_0" shape="599.28,244.72 605.67,244.32 605.97,242.10 606.48,241.33 607.22,240.77 608.20,240.44 609.42,240.33 609.42,233.93 606.95,233.46 606.06,232.87 605.40,232.04 604.97,230.98 604.77,229.68 598.38,230.06 598.07,232.29 597.56,233.09 596.82,233.67 595.84,234.04 594.62,234.20 594.86,240.59 597.19,240.98 598.04,241.55 598.67,242.36 599.08,243.42">
+    <junction id="J31" type="priority" x="752.01" y="387.13" incLanes="J32_J31_0 E1_J31_0 J30_J31_0 J21_J31_0" intLanes=":J31_0_0 :J31_1_0 :J31_2_0 :J31_3_0 :J31_4_0 :J31_12_0 :J31_6_0 :J31_7_0 :J31_8_0 :J31_9_0 :J31_10_0 :J31_13_0" shape="749.28,394.72 755.67,394.32 755.97,392.10 756.48,391.33 757.22,390.77 758.20,390.44 759.42,390.33 759.42,383.93 756.95,383.46 756.06,382.87 755.40,382.04 754.97,380.98 754.77,379.68 748.38,380.06 748.07,382.29 747.56,383.09 746.82,383.67 745.84,384.04 744.62,384.20 744.86,390.59 747.19,390.98 748.04,391.55 748.67,392.36 749.08,393.42">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
@@ -936,7 +936,7 @@
         <request index="10" response="000000000000" foes="000111100110" cont="0"/>
         <request index="11" response="000000011000" foes="000110111110" cont="1"/>
     </junction>
-    <junction id="J32" type="traffic_light" x="613.11" y="414.91" incLanes="N3_J32_0 E2_J32_0 J31_J32_0 J22_J32_0" intLanes=":J32_0_0 :J32_1_0 :J32_12_0 :J32_3_0 :J32_4_0 :J32_13_0 :J32_6_0 :J32_7_0 :J32_14_0 :J32_9_0 :J32_10_0 :J32_15_0" shape="609.91,422.18 616.31,422.18 616.75,419.92 617.31,419.13 618.09,418.56 619.09,418.22 620.31,418.11 620.31,411.71 617.95,411.23 617.10,410.63 616.46,409.79 616.05,408.71 615.85,407.39 609.46,407.79 609.15,410.01 608.65,410.80 607.90,411.37 606.92,411.72 605.71,411.86 605.84,418.26 608.10,418.66 608.89,419.20 609.46,419.96 609.80,420.96">
+    <junction id="J32" type="traffic_light" x="763.11" y="564.91" incLanes="N3_J32_0 E2_J32_0 J31_J32_0 J22_J32_0" intLanes=":J32_0_0 :J32_1_0 :J32_12_0 :J32_3_0 :J32_4_0 :J32_13_0 :J32_6_0 :J32_7_0 :J32_14_0 :J32_9_0 :J32_10_0 :J32_15_0" shape="759.91,572.18 766.31,572.18 766.75,569.92 767.31,569.13 768.09,568.56 769.09,568.22 770.31,568.11 770.31,561.71 767.95,561.23 767.10,560.63 766.46,559.79 766.05,558.71 765.85,557.39 759.46,557.79 759.15,560.01 758.65,560.80 757.90,561.37 756.92,561.72 755.71,561.86 755.84,568.26 758.10,568.66 758.89,569.20 759.46,569.96 759.80,570.96">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110111110000" cont="1"/>
@@ -950,46 +950,46 @@
         <request index="10" response="000100000100" foes="000111100110" cont="0"/>
         <request index="11" response="000100011100" foes="000110111110" cont="1"/>
     </junction>
-    <junction id="N0" type="dead_end" x="114.65" y="517.59" incLanes="J02_N0_0" intLanes="" shape="114.65,517.59 117.85,517.59 114.65,517.59"/>
-    <junction id="N1" type="dead_end" x="233.28" y="561.99" incLanes="J12_N1_0" intLanes="" shape="233.28,561.99 236.48,561.99 233.28,561.99"/>
-    <junction id="N2" type="dead_end" x="396.72" y="539.30" incLanes="J22_N2_0" intLanes="" shape="396.72,539.30 399.92,539.30 396.72,539.30"/>
-    <junction id="N3" type="dead_end" x="613.11" y="534.91" incLanes="J32_N3_0" intLanes="" shape="613.11,534.91 616.31,534.91 613.11,534.91"/>
-    <junction id="S0" type="dead_end" x="104.37" y="-35.77" incLanes="J00_S0_0" intLanes="" shape="104.37,-35.77 101.17,-35.77 104.37,-35.77"/>
-    <junction id="S1" type="dead_end" x="246.36" y="-40.47" incLanes="J10_S1_0" intLanes="" shape="246.36,-40.47 243.16,-40.47 246.36,-40.47"/>
-    <junction id="S2" type="dead_end" x="444.21" y="-12.30" incLanes="J20_S2_0" intLanes="" shape="444.21,-12.30 441.01,-12.30 444.21,-12.30"/>
-    <junction id="S3" type="dead_end" x="592.89" y="-35.49" incLanes="J30_S3_0" intLanes="" shape="592.89,-35.49 589.69,-35.49 592.89,-35.49"/>
-    <junction id="W0" type="dead_end" x="-15.63" y="84.23" incLanes="J00_W0_0 J00_W0_1" intLanes="" shape="-15.63,84.23 -15.63,90.63 -15.63,84.23"/>
-    <junction id="W1" type="dead_end" x="-19.40" y="267.12" incLanes="J01_W1_0" intLanes="" shape="-19.40,267.12 -19.40,270.32 -19.40,267.12"/>
-    <junction id="W2" type="dead_end" x="-5.35" y="397.59" incLanes="J02_W2_0" intLanes="" shape="-5.35,397.59 -5.35,400.79 -5.35,397.59"/>
+    <junction id="N0" type="dead_end" x="264.65" y="667.59" incLanes="J02_N0_0" intLanes="" shape="264.65,667.59 267.85,667.59 264.65,667.59"/>
+    <junction id="N1" type="dead_end" x="383.28" y="711.99" incLanes="J12_N1_0" intLanes="" shape="383.28,711.99 386.48,711.99 383.28,711.99"/>
+    <junction id="N2" type="dead_end" x="546.72" y="689.30" incLanes="J22_N2_0" intLanes="" shape="546.72,689.30 549.92,689.30 546.72,689.30"/>
+    <junction id="N3" type="dead_end" x="763.11" y="684.91" incLanes="J32_N3_0" intLanes="" shape="763.11,684.91 766.31,684.91 763.11,684.91"/>
+    <junction id="S0" type="dead_end" x="254.37" y="114.23" incLanes="J00_S0_0" intLanes="" shape="254.37,114.23 251.17,114.23 254.37,114.23"/>
+    <junction id="S1" type="dead_end" x="396.36" y="109.53" incLanes="J10_S1_0" intLanes="" shape="396.36,109.53 393.16,109.53 396.36,109.53"/>
+    <junction id="S2" type="dead_end" x="594.21" y="137.70" incLanes="J20_S2_0" intLanes="" shape="594.21,137.70 591.01,137.70 594.21,137.70"/>
+    <junction id="S3" type="dead_end" x="742.89" y="114.51" incLanes="J30_S3_0" intLanes="" shape="742.89,114.51 739.69,114.51 742.89,114.51"/>
+    <junction id="W0" type="dead_end" x="134.37" y="234.23" incLanes="J00_W0_0 J00_W0_1" intLanes="" shape="134.37,234.23 134.37,240.63 134.37,234.23"/>
+    <junction id="W1" type="dead_end" x="130.60" y="417.12" incLanes="J01_W1_0" intLanes="" shape="130.60,417.12 130.60,420.32 130.60,417.12"/>
+    <junction id="W2" type="dead_end" x="144.65" y="547.59" incLanes="J02_W2_0" intLanes="" shape="144.65,547.59 144.65,550.79 144.65,547.59"/>
 
-    <junction id=":J00_14_0" type="internal" x="108.00" y="84.98" incLanes=":J00_3_0 W0_J00_0 W0_J00_1" intLanes=":J00_5_0 :J00_6_0 :J00_7_0 :J00_8_0 :J00_8_1 :J00_12_0 :J00_13_0"/>
-    <junction id=":J00_15_0" type="internal" x="105.25" y="79.38" incLanes=":J00_6_0 J01_J00_0" intLanes=":J00_1_0 :J00_1_1 :J00_3_0 :J00_8_0 :J00_8_1 :J00_10_0 :J00_11_0 :J00_12_0"/>
-    <junction id=":J00_16_0" type="internal" x="100.46" y="83.29" incLanes=":J00_10_0 J10_J00_0 J10_J00_1" intLanes=":J00_0_0 :J00_1_0 :J00_1_1 :J00_5_0 :J00_6_0 :J00_12_0 :J00_13_0"/>
-    <junction id=":J00_17_0" type="internal" x="103.28" y="89.28" incLanes=":J00_13_0 S0_J00_0" intLanes=":J00_1_0 :J00_1_1 :J00_3_0 :J00_4_0 :J00_5_0 :J00_8_0 :J00_8_1 :J00_10_0"/>
-    <junction id=":J01_12_0" type="internal" x="104.07" y="268.18" incLanes=":J01_5_0 W1_J01_0" intLanes=":J01_1_0 :J01_2_0 :J01_7_0 :J01_8_0 :J01_9_0 :J01_10_0"/>
-    <junction id=":J01_13_0" type="internal" x="97.48" y="266.20" incLanes=":J01_11_0 J11_J01_0" intLanes=":J01_1_0 :J01_2_0 :J01_3_0 :J01_4_0 :J01_7_0 :J01_8_0"/>
-    <junction id=":J02_12_0" type="internal" x="113.67" y="401.82" incLanes=":J02_2_0 J01_J02_0" intLanes=":J02_4_0 :J02_5_0 :J02_6_0 :J02_7_0 :J02_10_0 :J02_11_0"/>
-    <junction id=":J02_13_0" type="internal" x="118.44" y="399.82" incLanes=":J02_5_0 W2_J02_0" intLanes=":J02_1_0 :J02_2_0 :J02_7_0 :J02_8_0 :J02_9_0 :J02_10_0"/>
-    <junction id=":J02_14_0" type="internal" x="115.18" y="394.17" incLanes=":J02_8_0 N0_J02_0" intLanes=":J02_0_0 :J02_1_0 :J02_4_0 :J02_5_0 :J02_10_0 :J02_11_0"/>
-    <junction id=":J02_15_0" type="internal" x="111.46" y="396.87" incLanes=":J02_11_0 J12_J02_0" intLanes=":J02_1_0 :J02_2_0 :J02_3_0 :J02_4_0 :J02_7_0 :J02_8_0"/>
-    <junction id=":J10_14_0" type="internal" x="250.74" y="81.06" incLanes=":J10_6_0 J00_J10_0 J00_J10_1" intLanes=":J10_1_0 :J10_2_0 :J10_8_0 :J10_9_0 :J10_10_0 :J10_11_0 :J10_11_1"/>
-    <junction id=":J10_15_0" type="internal" x="242.87" y="78.80" incLanes=":J10_13_0 J20_J10_0 J20_J10_1" intLanes=":J10_1_0 :J10_2_0 :J10_3_0 :J10_4_0 :J10_4_1 :J10_8_0 :J10_9_0"/>
-    <junction id=":J12_12_0" type="internal" x="232.45" y="444.88" incLanes=":J12_2_0 J11_J12_0" intLanes=":J12_4_0 :J12_5_0 :J12_6_0 :J12_7_0 :J12_10_0 :J12_11_0"/>
-    <junction id=":J12_13_0" type="internal" x="236.93" y="442.11" incLanes=":J12_5_0 J02_J12_0" intLanes=":J12_1_0 :J12_2_0 :J12_7_0 :J12_8_0 :J12_9_0 :J12_10_0"/>
-    <junction id=":J12_14_0" type="internal" x="235.21" y="438.07" incLanes=":J12_8_0 N1_J12_0" intLanes=":J12_0_0 :J12_1_0 :J12_4_0 :J12_5_0 :J12_10_0 :J12_11_0"/>
-    <junction id=":J12_15_0" type="internal" x="229.84" y="439.43" incLanes=":J12_11_0 J22_J12_0" intLanes=":J12_1_0 :J12_2_0 :J12_3_0 :J12_4_0 :J12_7_0 :J12_8_0"/>
-    <junction id=":J20_14_0" type="internal" x="448.49" y="107.90" incLanes=":J20_3_0 J10_J20_0 J10_J20_1" intLanes=":J20_5_0 :J20_6_0 :J20_7_0 :J20_8_0 :J20_8_1 :J20_12_0 :J20_13_0"/>
-    <junction id=":J20_15_0" type="internal" x="444.99" y="102.66" incLanes=":J20_6_0 J21_J20_0" intLanes=":J20_1_0 :J20_1_1 :J20_3_0 :J20_8_0 :J20_8_1 :J20_10_0 :J20_11_0 :J20_12_0"/>
-    <junction id=":J20_16_0" type="internal" x="440.13" y="106.19" incLanes=":J20_10_0 J30_J20_0 J30_J20_1" intLanes=":J20_0_0 :J20_1_0 :J20_1_1 :J20_5_0 :J20_6_0 :J20_12_0 :J20_13_0"/>
-    <junction id=":J20_17_0" type="internal" x="442.50" y="112.77" incLanes=":J20_13_0 S2_J20_0" intLanes=":J20_1_0 :J20_1_1 :J20_3_0 :J20_4_0 :J20_5_0 :J20_8_0 :J20_8_1 :J20_10_0"/>
-    <junction id=":J22_12_0" type="internal" x="400.44" y="420.22" incLanes=":J22_5_0 J12_J22_0" intLanes=":J22_1_0 :J22_2_0 :J22_7_0 :J22_8_0 :J22_9_0 :J22_10_0"/>
-    <junction id=":J22_13_0" type="internal" x="393.21" y="418.88" incLanes=":J22_11_0 J32_J22_0" intLanes=":J22_1_0 :J22_2_0 :J22_3_0 :J22_4_0 :J22_7_0 :J22_8_0"/>
-    <junction id=":J31_12_0" type="internal" x="605.48" y="238.18" incLanes=":J31_5_0 J21_J31_0" intLanes=":J31_1_0 :J31_2_0 :J31_7_0 :J31_8_0 :J31_9_0 :J31_10_0"/>
-    <junction id=":J31_13_0" type="internal" x="598.84" y="236.36" incLanes=":J31_11_0 E1_J31_0" intLanes=":J31_1_0 :J31_2_0 :J31_3_0 :J31_4_0 :J31_7_0 :J31_8_0"/>
-    <junction id=":J32_12_0" type="internal" x="612.06" y="418.30" incLanes=":J32_2_0 J31_J32_0" intLanes=":J32_4_0 :J32_5_0 :J32_6_0 :J32_7_0 :J32_10_0 :J32_11_0"/>
-    <junction id=":J32_13_0" type="internal" x="616.37" y="415.90" incLanes=":J32_5_0 J22_J32_0" intLanes=":J32_1_0 :J32_2_0 :J32_7_0 :J32_8_0 :J32_9_0 :J32_10_0"/>
-    <junction id=":J32_14_0" type="internal" x="613.75" y="411.77" incLanes=":J32_8_0 N3_J32_0" intLanes=":J32_0_0 :J32_1_0 :J32_4_0 :J32_5_0 :J32_10_0 :J32_11_0"/>
-    <junction id=":J32_15_0" type="internal" x="609.87" y="414.06" incLanes=":J32_11_0 E2_J32_0" intLanes=":J32_1_0 :J32_2_0 :J32_3_0 :J32_4_0 :J32_7_0 :J32_8_0"/>
+    <junction id=":J00_14_0" type="internal" x="258.00" y="234.98" incLanes=":J00_3_0 W0_J00_0 W0_J00_1" intLanes=":J00_5_0 :J00_6_0 :J00_7_0 :J00_8_0 :J00_8_1 :J00_12_0 :J00_13_0"/>
+    <junction id=":J00_15_0" type="internal" x="255.25" y="229.38" incLanes=":J00_6_0 J01_J00_0" intLanes=":J00_1_0 :J00_1_1 :J00_3_0 :J00_8_0 :J00_8_1 :J00_10_0 :J00_11_0 :J00_12_0"/>
+    <junction id=":J00_16_0" type="internal" x="250.46" y="233.29" incLanes=":J00_10_0 J10_J00_0 J10_J00_1" intLanes=":J00_0_0 :J00_1_0 :J00_1_1 :J00_5_0 :J00_6_0 :J00_12_0 :J00_13_0"/>
+    <junction id=":J00_17_0" type="internal" x="253.28" y="239.28" incLanes=":J00_13_0 S0_J00_0" intLanes=":J00_1_0 :J00_1_1 :J00_3_0 :J00_4_0 :J00_5_0 :J00_8_0 :J00_8_1 :J00_10_0"/>
+    <junction id=":J01_12_0" type="internal" x="254.07" y="418.18" incLanes=":J01_5_0 W1_J01_0" intLanes=":J01_1_0 :J01_2_0 :J01_7_0 :J01_8_0 :J01_9_0 :J01_10_0"/>
+    <junction id=":J01_13_0" type="internal" x="247.48" y="416.20" incLanes=":J01_11_0 J11_J01_0" intLanes=":J01_1_0 :J01_2_0 :J01_3_0 :J01_4_0 :J01_7_0 :J01_8_0"/>
+    <junction id=":J02_12_0" type="internal" x="263.67" y="551.82" incLanes=":J02_2_0 J01_J02_0" intLanes=":J02_4_0 :J02_5_0 :J02_6_0 :J02_7_0 :J02_10_0 :J02_11_0"/>
+    <junction id=":J02_13_0" type="internal" x="268.44" y="549.82" incLanes=":J02_5_0 W2_J02_0" intLanes=":J02_1_0 :J02_2_0 :J02_7_0 :J02_8_0 :J02_9_0 :J02_10_0"/>
+    <junction id=":J02_14_0" type="internal" x="265.18" y="544.17" incLanes=":J02_8_0 N0_J02_0" intLanes=":J02_0_0 :J02_1_0 :J02_4_0 :J02_5_0 :J02_10_0 :J02_11_0"/>
+    <junction id=":J02_15_0" type="internal" x="261.46" y="546.87" incLanes=":J02_11_0 J12_J02_0" intLanes=":J02_1_0 :J02_2_0 :J02_3_0 :J02_4_0 :J02_7_0 :J02_8_0"/>
+    <junction id=":J10_14_0" type="internal" x="400.74" y="231.06" incLanes=":J10_6_0 J00_J10_0 J00_J10_1" intLanes=":J10_1_0 :J10_2_0 :J10_8_0 :J10_9_0 :J10_10_0 :J10_11_0 :J10_11_1"/>
+    <junction id=":J10_15_0" type="internal" x="392.87" y="228.80" incLanes=":J10_13_0 J20_J10_0 J20_J10_1" intLanes=":J10_1_0 :J10_2_0 :J10_3_0 :J10_4_0 :J10_4_1 :J10_8_0 :J10_9_0"/>
+    <junction id=":J12_12_0" type="internal" x="382.45" y="594.88" incLanes=":J12_2_0 J11_J12_0" intLanes=":J12_4_0 :J12_5_0 :J12_6_0 :J12_7_0 :J12_10_0 :J12_11_0"/>
+    <junction id=":J12_13_0" type="internal" x="386.93" y="592.11" incLanes=":J12_5_0 J02_J12_0" intLanes=":J12_1_0 :J12_2_0 :J12_7_0 :J12_8_0 :J12_9_0 :J12_10_0"/>
+    <junction id=":J12_14_0" type="internal" x="385.21" y="588.07" incLanes=":J12_8_0 N1_J12_0" intLanes=":J12_0_0 :J12_1_0 :J12_4_0 :J12_5_0 :J12_10_0 :J12_11_0"/>
+    <junction id=":J12_15_0" type="internal" x="379.84" y="589.43" incLanes=":J12_11_0 J22_J12_0" intLanes=":J12_1_0 :J12_2_0 :J12_3_0 :J12_4_0 :J12_7_0 :J12_8_0"/>
+    <junction id=":J20_14_0" type="internal" x="598.49" y="257.90" incLanes=":J20_3_0 J10_J20_0 J10_J20_1" intLanes=":J20_5_0 :J20_6_0 :J20_7_0 :J20_8_0 :J20_8_1 :J20_12_0 :J20_13_0"/>
+    <junction id=":J20_15_0" type="internal" x="594.99" y="252.66" incLanes=":J20_6_0 J21_J20_0" intLanes=":J20_1_0 :J20_1_1 :J20_3_0 :J20_8_0 :J20_8_1 :J20_10_0 :J20_11_0 :J20_12_0"/>
+    <junction id=":J20_16_0" type="internal" x="590.13" y="256.19" incLanes=":J20_10_0 J30_J20_0 J30_J20_1" intLanes=":J20_0_0 :J20_1_0 :J20_1_1 :J20_5_0 :J20_6_0 :J20_12_0 :J20_13_0"/>
+    <junction id=":J20_17_0" type="internal" x="592.50" y="262.77" incLanes=":J20_13_0 S2_J20_0" intLanes=":J20_1_0 :J20_1_1 :J20_3_0 :J20_4_0 :J20_5_0 :J20_8_0 :J20_8_1 :J20_10_0"/>
+    <junction id=":J22_12_0" type="internal" x="550.44" y="570.22" incLanes=":J22_5_0 J12_J22_0" intLanes=":J22_1_0 :J22_2_0 :J22_7_0 :J22_8_0 :J22_9_0 :J22_10_0"/>
+    <junction id=":J22_13_0" type="internal" x="543.21" y="568.88" incLanes=":J22_11_0 J32_J22_0" intLanes=":J22_1_0 :J22_2_0 :J22_3_0 :J22_4_0 :J22_7_0 :J22_8_0"/>
+    <junction id=":J31_12_0" type="internal" x="755.48" y="388.18" incLanes=":J31_5_0 J21_J31_0" intLanes=":J31_1_0 :J31_2_0 :J31_7_0 :J31_8_0 :J31_9_0 :J31_10_0"/>
+    <junction id=":J31_13_0" type="internal" x="748.84" y="386.36" incLanes=":J31_11_0 E1_J31_0" intLanes=":J31_1_0 :J31_2_0 :J31_3_0 :J31_4_0 :J31_7_0 :J31_8_0"/>
+    <junction id=":J32_12_0" type="internal" x="762.06" y="568.30" incLanes=":J32_2_0 J31_J32_0" intLanes=":J32_4_0 :J32_5_0 :J32_6_0 :J32_7_0 :J32_10_0 :J32_11_0"/>
+    <junction id=":J32_13_0" type="internal" x="766.37" y="565.90" incLanes=":J32_5_0 J22_J32_0" intLanes=":J32_1_0 :J32_2_0 :J32_7_0 :J32_8_0 :J32_9_0 :J32_10_0"/>
+    <junction id=":J32_14_0" type="internal" x="763.75" y="561.77" incLanes=":J32_8_0 N3_J32_0" intLanes=":J32_0_0 :J32_1_0 :J32_4_0 :J32_5_0 :J32_10_0 :J32_11_0"/>
+    <junction id=":J32_15_0" type="internal" x="759.87" y="564.06" incLanes=":J32_11_0 E2_J32_0" intLanes=":J32_1_0 :J32_2_0 :J32_3_0 :J32_4_0 :J32_7_0 :J32_8_0"/>
 
     <connection from="E0_J30" to="J30_J31" fromLane="0" toLane="0" via=":J30_3_0" dir="r" state="w"/>
     <connection from="E0_J30" to="J30_J20" fromLane="0" toLane="0" via=":J30_4_0" dir="s" state="w"/>

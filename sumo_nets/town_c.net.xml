@@ -1,967 +1,967 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- cosim.netbuild sources_sha256=e0ba9f459eefe82e8504e66981ab0ce4ff61963d5ca53ecf476498df57d3542a netconvert="Eclipse SUMO netconvert 1.28.0"
+<!-- cosim.netbuild sources_sha256=9e0b7545002dc92efda8601edd935097fbf14a22d32becbb52d405380fcbdf1e netconvert="Eclipse SUMO netconvert 1.28.0"
      netconvert flags (leading dashes dropped): offset.disable-normalization no-turnarounds tls.green.time 25 tls.allred.time 2 junctions.corner-detail 5
      Built file, do not edit: change the sources, then run python -m cosim.netbuild -->
 
 <net version="1.20" junctionCornerDetail="5" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-38.49,-37.64,723.02,733.51" origBoundary="-38.49,-37.64,723.02,733.51" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="111.51,112.36,873.02,883.51" origBoundary="111.51,112.36,873.02,883.51" projParameter="!"/>
 
     <edge id=":J00_0" function="internal">
-        <lane id=":J00_0_0" index="0" speed="6.08" length="9.07" shape="93.98,85.71 91.42,85.50 89.59,86.20 88.49,87.83 88.12,90.37"/>
+        <lane id=":J00_0_0" index="0" speed="6.08" length="9.07" shape="243.98,235.71 241.42,235.50 239.59,236.20 238.49,237.83 238.12,240.37"/>
     </edge>
     <edge id=":J00_1" function="internal">
-        <lane id=":J00_1_0" index="0" speed="11.11" length="14.79" shape="93.98,85.71 90.34,84.96 86.70,84.42 83.04,84.08 79.32,83.96"/>
+        <lane id=":J00_1_0" index="0" speed="11.11" length="14.79" shape="243.98,235.71 240.34,234.96 236.70,234.42 233.04,234.08 229.32,233.96"/>
     </edge>
     <edge id=":J00_2" function="internal">
-        <lane id=":J00_2_0" index="0" speed="9.02" length="4.21" shape="93.98,85.71 90.02,84.27"/>
+        <lane id=":J00_2_0" index="0" speed="9.02" length="4.21" shape="243.98,235.71 240.02,234.27"/>
     </edge>
     <edge id=":J00_12" function="internal">
-        <lane id=":J00_12_0" index="0" speed="9.02" length="10.96" shape="90.02,84.27 87.19,82.03 85.50,79.00 84.93,75.16"/>
+        <lane id=":J00_12_0" index="0" speed="9.02" length="10.96" shape="240.02,234.27 237.19,232.03 235.50,229.00 234.93,225.16"/>
     </edge>
     <edge id=":J00_3" function="internal">
-        <lane id=":J00_3_0" index="0" speed="7.70" length="10.82" shape="88.13,75.16 88.54,77.85 89.77,79.98 91.82,81.56 94.69,82.59"/>
+        <lane id=":J00_3_0" index="0" speed="7.70" length="10.82" shape="238.13,225.16 238.54,227.85 239.77,229.98 241.82,231.56 244.69,232.59"/>
     </edge>
     <edge id=":J00_4" function="internal">
-        <lane id=":J00_4_0" index="0" speed="13.89" length="15.21" shape="88.13,75.16 88.12,90.37"/>
+        <lane id=":J00_4_0" index="0" speed="13.89" length="15.21" shape="238.13,225.16 238.12,240.37"/>
     </edge>
     <edge id=":J00_5" function="internal">
-        <lane id=":J00_5_0" index="0" speed="8.00" length="14.20" shape="88.13,75.16 87.58,79.01 85.93,81.76 83.18,83.41 79.32,83.96"/>
+        <lane id=":J00_5_0" index="0" speed="8.00" length="14.20" shape="238.13,225.16 237.58,229.01 235.93,231.76 233.18,233.41 229.32,233.96"/>
     </edge>
     <edge id=":J00_6" function="internal">
-        <lane id=":J00_6_0" index="0" speed="6.51" length="9.04" shape="79.32,80.76 81.78,80.41 83.53,79.36 84.58,77.61 84.93,75.16"/>
+        <lane id=":J00_6_0" index="0" speed="6.51" length="9.04" shape="229.32,230.76 231.78,230.41 233.53,229.36 234.58,227.61 234.93,225.16"/>
     </edge>
     <edge id=":J00_7" function="internal">
-        <lane id=":J00_7_0" index="0" speed="11.11" length="15.51" shape="79.32,80.76 83.15,80.89 87.06,81.26 90.94,81.83 94.69,82.59"/>
+        <lane id=":J00_7_0" index="0" speed="11.11" length="15.51" shape="229.32,230.76 233.15,230.89 237.06,231.26 240.94,231.83 244.69,232.59"/>
     </edge>
     <edge id=":J00_8" function="internal">
-        <lane id=":J00_8_0" index="0" speed="8.17" length="4.20" shape="79.32,80.76 83.18,81.36 83.43,81.52"/>
+        <lane id=":J00_8_0" index="0" speed="8.17" length="4.20" shape="229.32,230.76 233.18,231.36 233.43,231.52"/>
     </edge>
     <edge id=":J00_13" function="internal">
-        <lane id=":J00_13_0" index="0" speed="8.17" length="10.66" shape="83.43,81.52 85.93,83.16 87.57,86.17 88.12,90.37"/>
+        <lane id=":J00_13_0" index="0" speed="8.17" length="10.66" shape="233.43,231.52 235.93,233.16 237.57,236.17 238.12,240.37"/>
     </edge>
     <edge id=":J00_9" function="internal">
-        <lane id=":J00_9_0" index="0" speed="6.71" length="9.69" shape="84.92,90.37 84.57,87.56 83.52,85.56 81.78,84.36 79.32,83.96"/>
+        <lane id=":J00_9_0" index="0" speed="6.71" length="9.69" shape="234.92,240.37 234.57,237.56 233.52,235.56 231.78,234.36 229.32,233.96"/>
     </edge>
     <edge id=":J00_10" function="internal">
-        <lane id=":J00_10_0" index="0" speed="13.89" length="15.21" shape="84.92,90.37 84.93,75.16"/>
+        <lane id=":J00_10_0" index="0" speed="13.89" length="15.21" shape="234.92,240.37 234.93,225.16"/>
     </edge>
     <edge id=":J00_11" function="internal">
-        <lane id=":J00_11_0" index="0" speed="7.66" length="15.12" shape="84.92,90.37 85.53,86.13 87.37,83.41 90.42,82.24 94.69,82.59"/>
+        <lane id=":J00_11_0" index="0" speed="7.66" length="15.12" shape="234.92,240.37 235.53,236.13 237.37,233.41 240.42,232.24 244.69,232.59"/>
     </edge>
     <edge id=":J01_0" function="internal">
-        <lane id=":J01_0_0" index="0" speed="7.84" length="11.00" shape="94.42,246.36 91.53,247.39 89.44,248.99 88.15,251.15 87.66,253.89"/>
+        <lane id=":J01_0_0" index="0" speed="7.84" length="11.00" shape="244.42,396.36 241.53,397.39 239.44,398.99 238.15,401.15 237.66,403.89"/>
     </edge>
     <edge id=":J01_1" function="internal">
-        <lane id=":J01_1_0" index="0" speed="11.11" length="15.58" shape="94.42,246.36 90.65,247.11 86.74,247.67 82.81,248.03 78.97,248.16"/>
+        <lane id=":J01_1_0" index="0" speed="11.11" length="15.58" shape="244.42,396.36 240.65,397.11 236.74,397.67 232.81,398.03 228.97,398.16"/>
     </edge>
     <edge id=":J01_2" function="internal">
-        <lane id=":J01_2_0" index="0" speed="7.66" length="15.12" shape="94.42,246.36 90.15,246.70 87.10,245.51 85.28,242.79 84.67,238.55"/>
+        <lane id=":J01_2_0" index="0" speed="7.66" length="15.12" shape="244.42,396.36 240.15,396.70 237.10,395.51 235.28,392.79 234.67,388.55"/>
     </edge>
     <edge id=":J01_3" function="internal">
-        <lane id=":J01_3_0" index="0" speed="6.08" length="9.07" shape="87.87,238.56 88.23,241.10 89.33,242.73 91.16,243.44 93.72,243.24"/>
+        <lane id=":J01_3_0" index="0" speed="6.08" length="9.07" shape="237.87,388.56 238.23,391.10 239.33,392.73 241.16,393.44 243.72,393.24"/>
     </edge>
     <edge id=":J01_4" function="internal">
-        <lane id=":J01_4_0" index="0" speed="13.89" length="15.33" shape="87.87,238.56 87.66,253.89"/>
+        <lane id=":J01_4_0" index="0" speed="13.89" length="15.33" shape="237.87,388.56 237.66,403.89"/>
     </edge>
     <edge id=":J01_5" function="internal">
-        <lane id=":J01_5_0" index="0" speed="8.20" length="14.92" shape="87.87,238.56 87.31,242.76 85.64,245.76 82.86,247.56 78.97,248.16"/>
+        <lane id=":J01_5_0" index="0" speed="8.20" length="14.92" shape="237.87,388.56 237.31,392.76 235.64,395.76 232.86,397.56 228.97,398.16"/>
     </edge>
     <edge id=":J01_6" function="internal">
-        <lane id=":J01_6_0" index="0" speed="6.74" length="9.77" shape="78.97,244.96 81.46,244.56 83.24,243.36 84.31,241.35 84.67,238.55"/>
+        <lane id=":J01_6_0" index="0" speed="6.74" length="9.77" shape="228.97,394.96 231.46,394.56 233.24,393.36 234.31,391.35 234.67,388.55"/>
     </edge>
     <edge id=":J01_7" function="internal">
-        <lane id=":J01_7_0" index="0" speed="11.11" length="14.88" shape="78.97,244.96 82.70,244.85 86.39,244.51 90.06,243.97 93.72,243.24"/>
+        <lane id=":J01_7_0" index="0" speed="11.11" length="14.88" shape="228.97,394.96 232.70,394.85 236.39,394.51 240.06,393.97 243.72,393.24"/>
     </edge>
     <edge id=":J01_8" function="internal">
-        <lane id=":J01_8_0" index="0" speed="7.95" length="14.30" shape="78.97,244.96 82.87,245.52 85.61,247.19 87.21,249.98 87.66,253.89"/>
+        <lane id=":J01_8_0" index="0" speed="7.95" length="14.30" shape="228.97,394.96 232.87,395.52 235.61,397.19 237.21,399.98 237.66,403.89"/>
     </edge>
     <edge id=":J01_9" function="internal">
-        <lane id=":J01_9_0" index="0" speed="6.45" length="9.03" shape="84.47,253.80 84.18,251.33 83.17,249.57 81.43,248.51 78.97,248.16"/>
+        <lane id=":J01_9_0" index="0" speed="6.45" length="9.03" shape="234.47,403.80 234.18,401.33 233.17,399.57 231.43,398.51 228.97,398.16"/>
     </edge>
     <edge id=":J01_10" function="internal">
-        <lane id=":J01_10_0" index="0" speed="13.89" length="15.25" shape="84.47,253.80 84.67,238.55"/>
+        <lane id=":J01_10_0" index="0" speed="13.89" length="15.25" shape="234.47,403.80 234.67,388.55"/>
     </edge>
     <edge id=":J01_11" function="internal">
-        <lane id=":J01_11_0" index="0" speed="9.14" length="15.28" shape="84.47,253.80 85.13,249.94 86.89,246.90 89.76,244.66 93.72,243.24"/>
+        <lane id=":J01_11_0" index="0" speed="9.14" length="15.28" shape="234.47,403.80 235.13,399.94 236.89,396.90 239.76,394.66 243.72,393.24"/>
     </edge>
     <edge id=":J02_0" function="internal">
-        <lane id=":J02_0_0" index="0" speed="6.56" length="9.03" shape="80.18,434.73 79.77,432.30 78.68,430.56 76.91,429.52 74.47,429.17"/>
+        <lane id=":J02_0_0" index="0" speed="6.56" length="9.03" shape="230.18,584.73 229.77,582.30 228.68,580.56 226.91,579.52 224.47,579.17"/>
     </edge>
     <edge id=":J02_1" function="internal">
-        <lane id=":J02_1_0" index="0" speed="13.89" length="21.38" shape="80.18,434.73 80.20,413.35"/>
+        <lane id=":J02_1_0" index="0" speed="13.89" length="21.38" shape="230.18,584.73 230.20,563.35"/>
     </edge>
     <edge id=":J02_2" function="internal">
-        <lane id=":J02_2_0" index="0" speed="9.25" length="17.81" shape="80.18,434.73 80.64,429.51 82.35,425.60 85.30,423.00 89.48,421.72"/>
+        <lane id=":J02_2_0" index="0" speed="9.25" length="17.81" shape="230.18,584.73 230.64,579.51 232.35,575.60 235.30,573.00 239.48,571.72"/>
     </edge>
     <edge id=":J02_3" function="internal">
-        <lane id=":J02_3_0" index="0" speed="7.27" length="10.63" shape="90.31,428.07 87.22,428.82 85.03,430.17 83.75,432.11 83.37,434.65"/>
+        <lane id=":J02_3_0" index="0" speed="7.27" length="10.63" shape="240.31,578.07 237.22,578.82 235.03,580.17 233.75,582.11 233.37,584.65"/>
     </edge>
     <edge id=":J02_4" function="internal">
-        <lane id=":J02_4_0" index="0" speed="11.11" length="15.68" shape="90.31,428.07 85.63,428.67 82.41,429.00 79.19,429.14 74.47,429.17"/>
-        <lane id=":J02_4_1" index="1" speed="11.11" length="15.68" shape="89.89,424.89 85.34,425.48 82.21,425.81 79.07,425.94 74.47,425.97"/>
+        <lane id=":J02_4_0" index="0" speed="11.11" length="15.68" shape="240.31,578.07 235.63,578.67 232.41,579.00 229.19,579.14 224.47,579.17"/>
+        <lane id=":J02_4_1" index="1" speed="11.11" length="15.68" shape="239.89,574.89 235.34,575.48 232.21,575.81 229.07,575.94 224.47,575.97"/>
     </edge>
     <edge id=":J02_6" function="internal">
-        <lane id=":J02_6_0" index="0" speed="8.43" length="3.96" shape="89.89,424.89 85.94,424.68"/>
+        <lane id=":J02_6_0" index="0" speed="8.43" length="3.96" shape="239.89,574.89 235.94,574.68"/>
     </edge>
     <edge id=":J02_14" function="internal">
-        <lane id=":J02_14_0" index="0" speed="8.43" length="13.81" shape="85.94,424.68 85.53,424.66 82.45,422.66 80.68,418.89 80.20,413.35"/>
+        <lane id=":J02_14_0" index="0" speed="8.43" length="13.81" shape="235.94,574.68 235.53,574.66 232.45,572.66 230.68,568.89 230.20,563.35"/>
     </edge>
     <edge id=":J02_7" function="internal">
-        <lane id=":J02_7_0" index="0" speed="6.20" length="9.05" shape="83.40,413.44 83.70,415.96 84.74,417.65 86.53,418.51 89.07,418.55"/>
+        <lane id=":J02_7_0" index="0" speed="6.20" length="9.05" shape="233.40,563.44 233.70,565.96 234.74,567.65 236.53,568.51 239.07,568.55"/>
     </edge>
     <edge id=":J02_8" function="internal">
-        <lane id=":J02_8_0" index="0" speed="13.89" length="21.21" shape="83.40,413.44 83.37,434.65"/>
+        <lane id=":J02_8_0" index="0" speed="13.89" length="21.21" shape="233.40,563.44 233.37,584.65"/>
     </edge>
     <edge id=":J02_9" function="internal">
-        <lane id=":J02_9_0" index="0" speed="8.86" length="17.28" shape="83.40,413.44 82.72,418.92 81.00,422.84 78.25,425.19 74.47,425.97"/>
+        <lane id=":J02_9_0" index="0" speed="8.86" length="17.28" shape="233.40,563.44 232.72,568.92 231.00,572.84 228.25,575.19 224.47,575.97"/>
     </edge>
     <edge id=":J02_10" function="internal">
-        <lane id=":J02_10_0" index="0" speed="6.74" length="9.58" shape="74.47,419.57 76.92,419.18 78.69,418.01 79.78,416.07 80.20,413.35"/>
+        <lane id=":J02_10_0" index="0" speed="6.74" length="9.58" shape="224.47,569.57 226.92,569.18 228.69,568.01 229.78,566.07 230.20,563.35"/>
     </edge>
     <edge id=":J02_11" function="internal">
-        <lane id=":J02_11_0" index="0" speed="11.11" length="14.86" shape="74.47,419.57 78.82,419.54 81.79,419.41 84.76,419.10 89.07,418.55"/>
-        <lane id=":J02_11_1" index="1" speed="11.11" length="14.86" shape="74.47,422.77 78.94,422.74 82.00,422.61 85.05,422.29 89.48,421.72"/>
+        <lane id=":J02_11_0" index="0" speed="11.11" length="14.86" shape="224.47,569.57 228.82,569.54 231.79,569.41 234.76,569.10 239.07,568.55"/>
+        <lane id=":J02_11_1" index="1" speed="11.11" length="14.86" shape="224.47,572.77 228.94,572.74 232.00,572.61 235.05,572.29 239.48,571.72"/>
     </edge>
     <edge id=":J02_13" function="internal">
-        <lane id=":J02_13_0" index="0" speed="8.72" length="3.61" shape="74.47,422.77 78.02,423.47"/>
+        <lane id=":J02_13_0" index="0" speed="8.72" length="3.61" shape="224.47,572.77 228.02,573.47"/>
     </edge>
     <edge id=":J02_15" function="internal">
-        <lane id=":J02_15_0" index="0" speed="8.72" length="13.10" shape="78.02,423.47 78.25,423.51 81.00,425.74 82.70,429.45 83.37,434.65"/>
+        <lane id=":J02_15_0" index="0" speed="8.72" length="13.10" shape="228.02,573.47 228.25,573.51 231.00,575.74 232.70,579.45 233.37,584.65"/>
     </edge>
     <edge id=":J03_0" function="internal">
-        <lane id=":J03_0_0" index="0" speed="6.66" length="9.51" shape="84.10,594.97 83.74,592.30 82.68,590.39 80.90,589.24 78.42,588.86"/>
+        <lane id=":J03_0_0" index="0" speed="6.66" length="9.51" shape="234.10,744.97 233.74,742.30 232.68,740.39 230.90,739.24 228.42,738.86"/>
     </edge>
     <edge id=":J03_1" function="internal">
-        <lane id=":J03_1_0" index="0" speed="13.89" length="14.95" shape="84.10,594.97 83.91,580.02"/>
+        <lane id=":J03_1_0" index="0" speed="13.89" length="14.95" shape="234.10,744.97 233.91,730.02"/>
     </edge>
     <edge id=":J03_2" function="internal">
-        <lane id=":J03_2_0" index="0" speed="7.76" length="4.14" shape="84.10,594.97 84.69,590.87"/>
+        <lane id=":J03_2_0" index="0" speed="7.76" length="4.14" shape="234.10,744.97 234.69,740.87"/>
     </edge>
     <edge id=":J03_12" function="internal">
-        <lane id=":J03_12_0" index="0" speed="7.76" length="10.64" shape="84.69,590.87 86.47,588.15 89.42,586.79 93.56,586.81"/>
+        <lane id=":J03_12_0" index="0" speed="7.76" length="10.64" shape="234.69,740.87 236.47,738.15 239.42,736.79 243.56,736.81"/>
     </edge>
     <edge id=":J03_3" function="internal">
-        <lane id=":J03_3_0" index="0" speed="6.21" length="9.05" shape="93.09,589.97 90.56,589.96 88.75,590.79 87.66,592.46 87.30,594.97"/>
+        <lane id=":J03_3_0" index="0" speed="6.21" length="9.05" shape="243.09,739.97 240.56,739.96 238.75,740.79 237.66,742.46 237.30,744.97"/>
     </edge>
     <edge id=":J03_4" function="internal">
-        <lane id=":J03_4_0" index="0" speed="13.89" length="14.73" shape="93.09,589.97 89.42,589.49 85.77,589.14 82.12,588.93 78.42,588.86"/>
+        <lane id=":J03_4_0" index="0" speed="13.89" length="14.73" shape="243.09,739.97 239.42,739.49 235.77,739.14 232.12,738.93 228.42,738.86"/>
     </edge>
     <edge id=":J03_5" function="internal">
-        <lane id=":J03_5_0" index="0" speed="8.75" length="14.92" shape="93.09,589.97 89.16,588.85 86.32,586.82 84.57,583.88 83.91,580.02"/>
+        <lane id=":J03_5_0" index="0" speed="8.75" length="14.92" shape="243.09,739.97 239.16,738.85 236.32,736.82 234.57,733.88 233.91,730.02"/>
     </edge>
     <edge id=":J03_6" function="internal">
-        <lane id=":J03_6_0" index="0" speed="7.39" length="10.38" shape="87.11,579.94 87.57,582.59 88.80,584.62 90.80,586.03 93.56,586.81"/>
+        <lane id=":J03_6_0" index="0" speed="7.39" length="10.38" shape="237.11,729.94 237.57,732.59 238.80,734.62 240.80,736.03 243.56,736.81"/>
     </edge>
     <edge id=":J03_7" function="internal">
-        <lane id=":J03_7_0" index="0" speed="13.89" length="15.03" shape="87.11,579.94 87.30,594.97"/>
+        <lane id=":J03_7_0" index="0" speed="13.89" length="15.03" shape="237.11,729.94 237.30,744.97"/>
     </edge>
     <edge id=":J03_8" function="internal">
-        <lane id=":J03_8_0" index="0" speed="7.96" length="4.19" shape="87.11,579.94 86.65,583.84 86.53,584.06"/>
+        <lane id=":J03_8_0" index="0" speed="7.96" length="4.19" shape="237.11,729.94 236.65,733.84 236.53,734.06"/>
     </edge>
     <edge id=":J03_13" function="internal">
-        <lane id=":J03_13_0" index="0" speed="7.96" length="10.10" shape="86.53,584.06 85.05,586.63 82.31,588.30 78.42,588.86"/>
+        <lane id=":J03_13_0" index="0" speed="7.96" length="10.10" shape="236.53,734.06 235.05,736.63 232.31,738.30 228.42,738.86"/>
     </edge>
     <edge id=":J03_9" function="internal">
-        <lane id=":J03_9_0" index="0" speed="6.45" length="9.03" shape="78.42,585.66 80.88,585.31 82.61,584.25 83.62,582.49 83.91,580.02"/>
+        <lane id=":J03_9_0" index="0" speed="6.45" length="9.03" shape="228.42,735.66 230.88,735.31 232.61,734.25 233.62,732.49 233.91,730.02"/>
     </edge>
     <edge id=":J03_10" function="internal">
-        <lane id=":J03_10_0" index="0" speed="13.89" length="15.20" shape="78.42,585.66 82.20,585.74 86.01,585.96 89.81,586.32 93.56,586.81"/>
+        <lane id=":J03_10_0" index="0" speed="13.89" length="15.20" shape="228.42,735.66 232.20,735.74 236.01,735.96 239.81,736.32 243.56,736.81"/>
     </edge>
     <edge id=":J03_11" function="internal">
-        <lane id=":J03_11_0" index="0" speed="8.13" length="14.67" shape="78.42,585.66 82.30,586.24 85.08,587.99 86.74,590.90 87.30,594.97"/>
+        <lane id=":J03_11_0" index="0" speed="8.13" length="14.67" shape="228.42,735.66 232.30,736.24 235.08,737.99 236.74,740.90 237.30,744.97"/>
     </edge>
     <edge id=":J10_0" function="internal">
-        <lane id=":J10_0_0" index="0" speed="8.27" length="11.53" shape="236.41,124.50 235.73,121.64 234.29,119.38 232.09,117.72 229.13,116.65"/>
+        <lane id=":J10_0_0" index="0" speed="8.27" length="11.53" shape="386.41,274.50 385.73,271.64 384.29,269.38 382.09,267.72 379.13,266.65"/>
     </edge>
     <edge id=":J10_1" function="internal">
-        <lane id=":J10_1_0" index="0" speed="8.33" length="15.66" shape="236.41,124.50 236.10,120.66 235.88,116.69 235.75,112.72 235.70,108.86"/>
+        <lane id=":J10_1_0" index="0" speed="8.33" length="15.66" shape="386.41,274.50 386.10,270.66 385.88,266.69 385.75,262.72 385.70,258.86"/>
     </edge>
     <edge id=":J10_2" function="internal">
-        <lane id=":J10_2_0" index="0" speed="7.85" length="4.26" shape="236.41,124.50 236.61,120.47 236.71,120.28"/>
+        <lane id=":J10_2_0" index="0" speed="7.85" length="4.26" shape="386.41,274.50 386.61,270.47 386.71,270.28"/>
     </edge>
     <edge id=":J10_12" function="internal">
-        <lane id=":J10_12_0" index="0" speed="7.85" length="10.30" shape="236.71,120.28 238.07,117.58 240.80,115.85 244.80,115.26"/>
+        <lane id=":J10_12_0" index="0" speed="7.85" length="10.30" shape="386.71,270.28 388.07,267.58 390.80,265.85 394.80,265.26"/>
     </edge>
     <edge id=":J10_3" function="internal">
-        <lane id=":J10_3_0" index="0" speed="6.32" length="9.04" shape="244.81,118.46 242.33,118.82 240.63,119.90 239.72,121.70 239.60,124.20"/>
+        <lane id=":J10_3_0" index="0" speed="6.32" length="9.04" shape="394.81,268.46 392.33,268.82 390.63,269.90 389.72,271.70 389.60,274.20"/>
     </edge>
     <edge id=":J10_4" function="internal">
-        <lane id=":J10_4_0" index="0" speed="11.11" length="15.81" shape="244.81,118.46 240.94,118.34 236.92,117.98 232.93,117.41 229.13,116.65"/>
+        <lane id=":J10_4_0" index="0" speed="11.11" length="15.81" shape="394.81,268.46 390.94,268.34 386.92,267.98 382.93,267.41 379.13,266.65"/>
     </edge>
     <edge id=":J10_5" function="internal">
-        <lane id=":J10_5_0" index="0" speed="8.23" length="4.36" shape="244.81,118.46 240.82,117.87 240.54,117.69"/>
+        <lane id=":J10_5_0" index="0" speed="8.23" length="4.36" shape="394.81,268.46 390.82,267.87 390.54,267.69"/>
     </edge>
     <edge id=":J10_13" function="internal">
-        <lane id=":J10_13_0" index="0" speed="8.23" length="10.73" shape="240.54,117.69 237.98,116.07 236.27,113.07 235.70,108.86"/>
+        <lane id=":J10_13_0" index="0" speed="8.23" length="10.73" shape="390.54,267.69 387.98,266.07 386.27,263.07 385.70,258.86"/>
     </edge>
     <edge id=":J10_6" function="internal">
-        <lane id=":J10_6_0" index="0" speed="6.78" length="9.92" shape="238.90,108.86 239.27,111.67 240.38,113.67 242.22,114.87 244.80,115.26"/>
+        <lane id=":J10_6_0" index="0" speed="6.78" length="9.92" shape="388.90,258.86 389.27,261.67 390.38,263.67 392.22,264.87 394.80,265.26"/>
     </edge>
     <edge id=":J10_7" function="internal">
-        <lane id=":J10_7_0" index="0" speed="8.33" length="15.36" shape="238.90,108.86 238.94,112.67 239.07,116.54 239.29,120.41 239.60,124.20"/>
+        <lane id=":J10_7_0" index="0" speed="8.33" length="15.36" shape="388.90,258.86 388.94,262.67 389.07,266.54 389.29,270.41 389.60,274.20"/>
     </edge>
     <edge id=":J10_8" function="internal">
-        <lane id=":J10_8_0" index="0" speed="7.66" length="4.29" shape="238.90,108.86 238.29,113.11"/>
+        <lane id=":J10_8_0" index="0" speed="7.66" length="4.29" shape="388.90,258.86 388.29,263.11"/>
     </edge>
     <edge id=":J10_14" function="internal">
-        <lane id=":J10_14_0" index="0" speed="7.66" length="10.84" shape="238.29,113.11 236.46,115.82 233.40,117.00 229.13,116.65"/>
+        <lane id=":J10_14_0" index="0" speed="7.66" length="10.84" shape="388.29,263.11 386.46,265.82 383.40,267.00 379.13,266.65"/>
     </edge>
     <edge id=":J10_9" function="internal">
-        <lane id=":J10_9_0" index="0" speed="6.07" length="9.07" shape="229.84,113.53 232.41,113.74 234.24,113.04 235.33,111.41 235.70,108.86"/>
+        <lane id=":J10_9_0" index="0" speed="6.07" length="9.07" shape="379.84,263.53 382.41,263.74 384.24,263.04 385.33,261.41 385.70,258.86"/>
     </edge>
     <edge id=":J10_10" function="internal">
-        <lane id=":J10_10_0" index="0" speed="11.11" length="15.09" shape="229.84,113.53 233.53,114.27 237.28,114.82 241.04,115.15 244.80,115.26"/>
+        <lane id=":J10_10_0" index="0" speed="11.11" length="15.09" shape="379.84,263.53 383.53,264.27 387.28,264.82 391.04,265.15 394.80,265.26"/>
     </edge>
     <edge id=":J10_11" function="internal">
-        <lane id=":J10_11_0" index="0" speed="9.53" length="4.21" shape="229.84,113.53 233.81,114.97"/>
+        <lane id=":J10_11_0" index="0" speed="9.53" length="4.21" shape="379.84,263.53 383.81,264.97"/>
     </edge>
     <edge id=":J10_15" function="internal">
-        <lane id=":J10_15_0" index="0" speed="9.53" length="11.35" shape="233.81,114.97 236.75,117.22 238.68,120.30 239.60,124.20"/>
+        <lane id=":J10_15_0" index="0" speed="9.53" length="11.35" shape="383.81,264.97 386.75,267.22 388.68,270.30 389.60,274.20"/>
     </edge>
     <edge id=":J11_0" function="internal">
-        <lane id=":J11_0_0" index="0" speed="6.31" length="9.51" shape="253.28,214.07 250.75,213.83 248.86,214.58 247.62,216.32 247.02,219.06"/>
+        <lane id=":J11_0_0" index="0" speed="6.31" length="9.51" shape="403.28,364.07 400.75,363.83 398.86,364.58 397.62,366.32 397.02,369.06"/>
     </edge>
     <edge id=":J11_1" function="internal">
-        <lane id=":J11_1_0" index="0" speed="11.11" length="15.08" shape="253.28,214.07 249.59,213.37 245.82,213.14 242.04,213.35 238.33,213.98"/>
+        <lane id=":J11_1_0" index="0" speed="11.11" length="15.08" shape="403.28,364.07 399.59,363.37 395.82,363.14 392.04,363.35 388.33,363.98"/>
     </edge>
     <edge id=":J11_2" function="internal">
-        <lane id=":J11_2_0" index="0" speed="9.43" length="14.79" shape="253.28,214.07 249.46,212.60 246.62,210.43 244.77,207.54 243.91,203.94"/>
+        <lane id=":J11_2_0" index="0" speed="9.43" length="14.79" shape="403.28,364.07 399.46,362.60 396.62,360.43 394.77,357.54 393.91,353.94"/>
     </edge>
     <edge id=":J11_3" function="internal">
-        <lane id=":J11_3_0" index="0" speed="8.15" length="10.85" shape="247.09,203.64 247.73,206.23 249.11,208.31 251.22,209.89 254.08,210.97"/>
+        <lane id=":J11_3_0" index="0" speed="8.15" length="10.85" shape="397.09,353.64 397.73,356.23 399.11,358.31 401.22,359.89 404.08,360.97"/>
     </edge>
     <edge id=":J11_4" function="internal">
-        <lane id=":J11_4_0" index="0" speed="8.33" length="15.43" shape="247.09,203.64 247.34,207.45 247.39,211.35 247.28,215.25 247.02,219.06"/>
+        <lane id=":J11_4_0" index="0" speed="8.33" length="15.43" shape="397.09,353.64 397.34,357.45 397.39,361.35 397.28,365.25 397.02,369.06"/>
     </edge>
     <edge id=":J11_5" function="internal">
-        <lane id=":J11_5_0" index="0" speed="8.62" length="15.03" shape="247.09,203.64 246.83,207.36 245.29,210.32 242.45,212.53 238.33,213.98"/>
+        <lane id=":J11_5_0" index="0" speed="8.62" length="15.03" shape="397.09,353.64 396.83,357.36 395.29,360.32 392.45,362.53 388.33,363.98"/>
     </edge>
     <edge id=":J11_6" function="internal">
-        <lane id=":J11_6_0" index="0" speed="7.25" length="10.34" shape="237.62,210.86 240.56,209.85 242.59,208.36 243.70,206.40 243.91,203.94"/>
+        <lane id=":J11_6_0" index="0" speed="7.25" length="10.34" shape="387.62,360.86 390.56,359.85 392.59,358.36 393.70,356.40 393.91,353.94"/>
     </edge>
     <edge id=":J11_7" function="internal">
-        <lane id=":J11_7_0" index="0" speed="11.11" length="16.57" shape="237.62,210.86 241.57,210.24 245.86,210.03 250.15,210.27 254.08,210.97"/>
+        <lane id=":J11_7_0" index="0" speed="11.11" length="16.57" shape="387.62,360.86 391.57,360.24 395.86,360.03 400.15,360.27 404.08,360.97"/>
     </edge>
     <edge id=":J11_8" function="internal">
-        <lane id=":J11_8_0" index="0" speed="7.56" length="15.52" shape="237.62,210.86 242.07,210.50 245.12,211.75 246.77,214.60 247.02,219.06"/>
+        <lane id=":J11_8_0" index="0" speed="7.56" length="15.52" shape="387.62,360.86 392.07,360.50 395.12,361.75 396.77,364.60 397.02,369.06"/>
     </edge>
     <edge id=":J11_9" function="internal">
-        <lane id=":J11_9_0" index="0" speed="5.95" length="9.09" shape="243.83,218.78 243.69,216.17 242.72,214.50 240.93,213.77 238.33,213.98"/>
+        <lane id=":J11_9_0" index="0" speed="5.95" length="9.09" shape="393.83,368.78 393.69,366.17 392.72,364.50 390.93,363.77 388.33,363.98"/>
     </edge>
     <edge id=":J11_10" function="internal">
-        <lane id=":J11_10_0" index="0" speed="8.33" length="14.86" shape="243.83,218.78 244.09,215.06 244.21,211.36 244.15,207.66 243.91,203.94"/>
+        <lane id=":J11_10_0" index="0" speed="8.33" length="14.86" shape="393.83,368.78 394.09,365.06 394.21,361.36 394.15,357.66 393.91,353.94"/>
     </edge>
     <edge id=":J11_11" function="internal">
-        <lane id=":J11_11_0" index="0" speed="7.84" length="15.32" shape="243.83,218.78 244.80,214.46 246.83,211.72 249.92,210.55 254.08,210.97"/>
+        <lane id=":J11_11_0" index="0" speed="7.84" length="15.32" shape="393.83,368.78 394.80,364.46 396.83,361.72 399.92,360.55 404.08,360.97"/>
     </edge>
     <edge id=":J12_0" function="internal">
-        <lane id=":J12_0_0" index="0" speed="6.72" length="9.59" shape="229.49,416.30 228.76,413.63 227.44,411.83 225.55,410.89 223.07,410.82"/>
+        <lane id=":J12_0_0" index="0" speed="6.72" length="9.59" shape="379.49,566.30 378.76,563.63 377.44,561.83 375.55,560.89 373.07,560.82"/>
     </edge>
     <edge id=":J12_1" function="internal">
-        <lane id=":J12_1_0" index="0" speed="8.33" length="21.88" shape="229.49,416.30 229.03,411.49 228.73,405.38 228.64,399.27 228.82,394.45"/>
+        <lane id=":J12_1_0" index="0" speed="8.33" length="21.88" shape="379.49,566.30 379.03,561.49 378.73,555.38 378.64,549.27 378.82,544.45"/>
     </edge>
     <edge id=":J12_2" function="internal">
-        <lane id=":J12_2_0" index="0" speed="8.41" length="17.85" shape="229.49,416.30 229.33,410.71 230.67,406.76 233.53,404.45 237.89,403.77"/>
+        <lane id=":J12_2_0" index="0" speed="8.41" length="17.85" shape="379.49,566.30 379.33,560.71 380.67,556.76 383.53,554.45 387.89,553.77"/>
     </edge>
     <edge id=":J12_3" function="internal">
-        <lane id=":J12_3_0" index="0" speed="6.17" length="9.05" shape="237.72,410.17 235.19,410.46 233.51,411.51 232.66,413.30 232.66,415.84"/>
+        <lane id=":J12_3_0" index="0" speed="6.17" length="9.05" shape="387.72,560.17 385.19,560.46 383.51,561.51 382.66,563.30 382.66,565.84"/>
     </edge>
     <edge id=":J12_4" function="internal">
-        <lane id=":J12_4_0" index="0" speed="11.11" length="14.94" shape="237.72,410.17 233.36,410.05 230.37,410.06 227.40,410.29 223.07,410.82"/>
-        <lane id=":J12_4_1" index="1" speed="11.11" length="14.94" shape="237.81,406.97 233.30,406.85 230.21,406.86 227.13,407.10 222.66,407.64"/>
+        <lane id=":J12_4_0" index="0" speed="11.11" length="14.94" shape="387.72,560.17 383.36,560.05 380.37,560.06 377.40,560.29 373.07,560.82"/>
+        <lane id=":J12_4_1" index="1" speed="11.11" length="14.94" shape="387.81,556.97 383.30,556.85 380.21,556.86 377.13,557.10 372.66,557.64"/>
     </edge>
     <edge id=":J12_6" function="internal">
-        <lane id=":J12_6_0" index="0" speed="8.71" length="17.75" shape="237.81,406.97 233.48,406.08 230.54,403.70 228.99,399.82 228.82,394.45"/>
+        <lane id=":J12_6_0" index="0" speed="8.71" length="17.75" shape="387.81,556.97 383.48,556.08 380.54,553.70 378.99,549.82 378.82,544.45"/>
     </edge>
     <edge id=":J12_7" function="internal">
-        <lane id=":J12_7_0" index="0" speed="6.58" length="9.65" shape="232.01,394.72 232.20,397.21 233.26,399.02 235.19,400.14 237.98,400.57"/>
+        <lane id=":J12_7_0" index="0" speed="6.58" length="9.65" shape="382.01,544.72 382.20,547.21 383.26,549.02 385.19,550.14 387.98,550.57"/>
     </edge>
     <edge id=":J12_8" function="internal">
-        <lane id=":J12_8_0" index="0" speed="8.33" length="21.16" shape="232.01,394.72 231.83,399.42 231.91,405.29 232.20,411.15 232.66,415.84"/>
+        <lane id=":J12_8_0" index="0" speed="8.33" length="21.16" shape="382.01,544.72 381.83,549.42 381.91,555.29 382.20,561.15 382.66,565.84"/>
     </edge>
     <edge id=":J12_9" function="internal">
-        <lane id=":J12_9_0" index="0" speed="9.57" length="17.36" shape="232.01,394.72 231.04,399.97 229.16,403.87 226.37,406.43 222.66,407.64"/>
+        <lane id=":J12_9_0" index="0" speed="9.57" length="17.36" shape="382.01,544.72 381.04,549.97 379.16,553.87 376.37,556.43 372.66,557.64"/>
     </edge>
     <edge id=":J12_10" function="internal">
-        <lane id=":J12_10_0" index="0" speed="7.63" length="10.70" shape="221.83,401.30 224.70,400.55 226.82,399.16 228.19,397.13 228.82,394.45"/>
+        <lane id=":J12_10_0" index="0" speed="7.63" length="10.70" shape="371.83,551.30 374.70,550.55 376.82,549.16 378.19,547.13 378.82,544.45"/>
     </edge>
     <edge id=":J12_11" function="internal">
-        <lane id=":J12_11_0" index="0" speed="11.11" length="15.94" shape="221.83,401.30 226.60,400.71 229.88,400.46 233.18,400.44 237.98,400.57"/>
-        <lane id=":J12_11_1" index="1" speed="11.11" length="15.94" shape="222.25,404.47 226.87,403.90 230.05,403.66 233.24,403.65 237.89,403.77"/>
+        <lane id=":J12_11_0" index="0" speed="11.11" length="15.94" shape="371.83,551.30 376.60,550.71 379.88,550.46 383.18,550.44 387.98,550.57"/>
+        <lane id=":J12_11_1" index="1" speed="11.11" length="15.94" shape="372.25,554.47 376.87,553.90 380.05,553.66 383.24,553.65 387.89,553.77"/>
     </edge>
     <edge id=":J12_13" function="internal">
-        <lane id=":J12_13_0" index="0" speed="8.84" length="17.36" shape="222.25,404.47 226.13,404.76 229.16,406.75 231.34,410.45 232.66,415.84"/>
+        <lane id=":J12_13_0" index="0" speed="8.84" length="17.36" shape="372.25,554.47 376.13,554.76 379.16,556.75 381.34,560.45 382.66,565.84"/>
     </edge>
     <edge id=":J13_0" function="internal">
-        <lane id=":J13_0_0" index="0" speed="7.34" length="10.46" shape="257.68,619.94 257.25,617.45 255.97,615.53 253.83,614.18 250.84,613.39"/>
+        <lane id=":J13_0_0" index="0" speed="7.34" length="10.46" shape="407.68,769.94 407.25,767.45 405.97,765.53 403.83,764.18 400.84,763.39"/>
     </edge>
     <edge id=":J13_1" function="internal">
-        <lane id=":J13_1_0" index="0" speed="8.33" length="14.96" shape="257.68,619.94 257.60,616.20 257.37,612.47 257.00,608.75 256.52,605.04"/>
+        <lane id=":J13_1_0" index="0" speed="8.33" length="14.96" shape="407.68,769.94 407.60,766.20 407.37,762.47 407.00,758.75 406.52,755.04"/>
     </edge>
     <edge id=":J13_2" function="internal">
-        <lane id=":J13_2_0" index="0" speed="8.22" length="3.75" shape="257.68,619.94 258.21,616.22"/>
+        <lane id=":J13_2_0" index="0" speed="8.22" length="3.75" shape="407.68,769.94 408.21,766.22"/>
     </edge>
     <edge id=":J13_12" function="internal">
-        <lane id=":J13_12_0" index="0" speed="8.22" length="10.20" shape="258.21,616.22 259.80,613.46 262.44,611.64 266.15,610.77"/>
+        <lane id=":J13_12_0" index="0" speed="8.22" length="10.20" shape="408.21,766.22 409.80,763.46 412.44,761.64 416.15,760.77"/>
     </edge>
     <edge id=":J13_3" function="internal">
-        <lane id=":J13_3_0" index="0" speed="6.76" length="9.13" shape="266.44,613.96 264.01,614.53 262.27,615.71 261.23,617.52 260.88,619.94"/>
+        <lane id=":J13_3_0" index="0" speed="6.76" length="9.13" shape="416.44,763.96 414.01,764.53 412.27,765.71 411.23,767.52 410.88,769.94"/>
     </edge>
     <edge id=":J13_4" function="internal">
-        <lane id=":J13_4_0" index="0" speed="13.89" length="15.64" shape="266.44,613.96 262.60,614.17 258.63,614.12 254.67,613.85 250.84,613.39"/>
+        <lane id=":J13_4_0" index="0" speed="13.89" length="15.64" shape="416.44,763.96 412.60,764.17 408.63,764.12 404.67,763.85 400.84,763.39"/>
     </edge>
     <edge id=":J13_5" function="internal">
-        <lane id=":J13_5_0" index="0" speed="8.37" length="15.04" shape="266.44,613.96 262.62,613.70 259.70,612.13 257.66,609.24 256.52,605.04"/>
+        <lane id=":J13_5_0" index="0" speed="8.37" length="15.04" shape="416.44,763.96 412.62,763.70 409.70,762.13 407.66,759.24 406.52,755.04"/>
     </edge>
     <edge id=":J13_6" function="internal">
-        <lane id=":J13_6_0" index="0" speed="6.95" length="10.07" shape="259.69,604.58 260.45,607.48 261.78,609.48 263.68,610.58 266.15,610.77"/>
+        <lane id=":J13_6_0" index="0" speed="6.95" length="10.07" shape="409.69,754.58 410.45,757.48 411.78,759.48 413.68,760.58 416.15,760.77"/>
     </edge>
     <edge id=":J13_7" function="internal">
-        <lane id=":J13_7_0" index="0" speed="8.33" length="15.41" shape="259.69,604.58 260.17,608.37 260.55,612.24 260.79,616.12 260.88,619.94"/>
+        <lane id=":J13_7_0" index="0" speed="8.33" length="15.41" shape="409.69,754.58 410.17,758.37 410.55,762.24 410.79,766.12 410.88,769.94"/>
     </edge>
     <edge id=":J13_8" function="internal">
-        <lane id=":J13_8_0" index="0" speed="7.58" length="4.54" shape="259.69,604.58 259.69,609.01 259.64,609.11"/>
+        <lane id=":J13_8_0" index="0" speed="7.58" length="4.54" shape="409.69,754.58 409.69,759.01 409.64,759.11"/>
     </edge>
     <edge id=":J13_13" function="internal">
-        <lane id=":J13_13_0" index="0" speed="7.58" length="10.89" shape="259.64,609.11 258.22,611.95 255.27,613.41 250.84,613.39"/>
+        <lane id=":J13_13_0" index="0" speed="7.58" length="10.89" shape="409.64,759.11 408.22,761.95 405.27,763.41 400.84,763.39"/>
     </edge>
     <edge id=":J13_9" function="internal">
-        <lane id=":J13_9_0" index="0" speed="5.97" length="9.09" shape="251.31,610.22 253.92,610.23 255.65,609.38 256.52,607.64 256.52,605.04"/>
+        <lane id=":J13_9_0" index="0" speed="5.97" length="9.09" shape="401.31,760.22 403.92,760.23 405.65,759.38 406.52,757.64 406.52,755.04"/>
     </edge>
     <edge id=":J13_10" function="internal">
-        <lane id=":J13_10_0" index="0" speed="13.89" length="14.88" shape="251.31,610.22 255.02,610.68 258.72,610.95 262.42,610.99 266.15,610.77"/>
+        <lane id=":J13_10_0" index="0" speed="13.89" length="14.88" shape="401.31,760.22 405.02,760.68 408.72,760.95 412.42,760.99 416.15,760.77"/>
     </edge>
     <edge id=":J13_11" function="internal">
-        <lane id=":J13_11_0" index="0" speed="8.71" length="15.08" shape="251.31,610.22 255.50,611.36 258.49,613.36 260.28,616.22 260.88,619.94"/>
+        <lane id=":J13_11_0" index="0" speed="8.71" length="15.08" shape="401.31,760.22 405.50,761.36 408.49,763.36 410.28,766.22 410.88,769.94"/>
     </edge>
     <edge id=":J20_0" function="internal">
-        <lane id=":J20_0_0" index="0" speed="7.09" length="10.11" shape="441.59,117.11 438.97,117.69 437.08,119.00 435.91,121.03 435.48,123.78"/>
+        <lane id=":J20_0_0" index="0" speed="7.09" length="10.11" shape="591.59,267.11 588.97,267.69 587.08,269.00 585.91,271.03 585.48,273.78"/>
     </edge>
     <edge id=":J20_1" function="internal">
-        <lane id=":J20_1_0" index="0" speed="11.11" length="21.25" shape="441.59,117.11 420.36,117.95"/>
+        <lane id=":J20_1_0" index="0" speed="11.11" length="21.25" shape="591.59,267.11 570.36,267.95"/>
     </edge>
     <edge id=":J20_2" function="internal">
-        <lane id=":J20_2_0" index="0" speed="8.55" length="6.07" shape="441.59,117.11 436.19,116.93 435.57,116.69"/>
+        <lane id=":J20_2_0" index="0" speed="8.55" length="6.07" shape="591.59,267.11 586.19,266.93 585.57,266.69"/>
     </edge>
     <edge id=":J20_14" function="internal">
-        <lane id=":J20_14_0" index="0" speed="8.55" length="11.22" shape="435.57,116.69 432.33,115.46 430.01,112.69 429.24,108.62"/>
+        <lane id=":J20_14_0" index="0" speed="8.55" length="11.22" shape="585.57,266.69 582.33,265.46 580.01,262.69 579.24,258.62"/>
     </edge>
     <edge id=":J20_3" function="internal">
-        <lane id=":J20_3_0" index="0" speed="6.35" length="9.04" shape="435.64,108.62 436.00,111.10 437.07,112.81 438.85,113.75 441.35,113.92"/>
+        <lane id=":J20_3_0" index="0" speed="6.35" length="9.04" shape="585.64,258.62 586.00,261.10 587.07,262.81 588.85,263.75 591.35,263.92"/>
     </edge>
     <edge id=":J20_4" function="internal">
-        <lane id=":J20_4_0" index="0" speed="13.89" length="15.12" shape="435.64,108.62 435.48,123.78"/>
-        <lane id=":J20_4_1" index="1" speed="13.89" length="15.12" shape="432.44,108.62 432.28,123.71"/>
+        <lane id=":J20_4_0" index="0" speed="13.89" length="15.12" shape="585.64,258.62 585.48,273.78"/>
+        <lane id=":J20_4_1" index="1" speed="13.89" length="15.12" shape="582.44,258.62 582.28,273.71"/>
     </edge>
     <edge id=":J20_6" function="internal">
-        <lane id=":J20_6_0" index="0" speed="8.79" length="3.98" shape="432.44,108.62 431.71,112.54"/>
+        <lane id=":J20_6_0" index="0" speed="8.79" length="3.98" shape="582.44,258.62 581.71,262.54"/>
     </edge>
     <edge id=":J20_15" function="internal">
-        <lane id=":J20_15_0" index="0" speed="8.79" length="13.32" shape="431.71,112.54 431.69,112.69 429.42,115.60 425.65,117.35 420.36,117.95"/>
+        <lane id=":J20_15_0" index="0" speed="8.79" length="13.32" shape="581.71,262.54 581.69,262.69 579.42,265.60 575.65,267.35 570.36,267.95"/>
     </edge>
     <edge id=":J20_7" function="internal">
-        <lane id=":J20_7_0" index="0" speed="6.67" length="9.52" shape="420.35,114.75 422.84,114.36 424.62,113.21 425.68,111.30 426.04,108.62"/>
+        <lane id=":J20_7_0" index="0" speed="6.67" length="9.52" shape="570.35,264.75 572.84,264.36 574.62,263.21 575.68,261.30 576.04,258.62"/>
     </edge>
     <edge id=":J20_8" function="internal">
-        <lane id=":J20_8_0" index="0" speed="11.11" length="21.01" shape="420.35,114.75 441.35,113.92"/>
+        <lane id=":J20_8_0" index="0" speed="11.11" length="21.01" shape="570.35,264.75 591.35,263.92"/>
     </edge>
     <edge id=":J20_9" function="internal">
-        <lane id=":J20_9_0" index="0" speed="8.63" length="4.97" shape="420.35,114.75 425.30,115.26"/>
+        <lane id=":J20_9_0" index="0" speed="8.63" length="4.97" shape="570.35,264.75 575.30,265.26"/>
     </edge>
     <edge id=":J20_16" function="internal">
-        <lane id=":J20_16_0" index="0" speed="8.63" length="12.02" shape="425.30,115.26 425.65,115.30 429.40,116.97 431.61,119.78 432.28,123.71"/>
+        <lane id=":J20_16_0" index="0" speed="8.63" length="12.02" shape="575.30,265.26 575.65,265.30 579.40,266.97 581.61,269.78 582.28,273.71"/>
     </edge>
     <edge id=":J20_10" function="internal">
-        <lane id=":J20_10_0" index="0" speed="6.45" length="9.03" shape="425.88,123.57 425.58,121.11 424.56,119.35 422.82,118.30 420.36,117.95"/>
+        <lane id=":J20_10_0" index="0" speed="6.45" length="9.03" shape="575.88,273.57 575.58,271.11 574.56,269.35 572.82,268.30 570.36,267.95"/>
     </edge>
     <edge id=":J20_11" function="internal">
-        <lane id=":J20_11_0" index="0" speed="13.89" length="14.98" shape="425.88,123.57 426.04,108.62"/>
-        <lane id=":J20_11_1" index="1" speed="13.89" length="14.98" shape="429.08,123.64 429.24,108.62"/>
+        <lane id=":J20_11_0" index="0" speed="13.89" length="14.98" shape="575.88,273.57 576.04,258.62"/>
+        <lane id=":J20_11_1" index="1" speed="13.89" length="14.98" shape="579.08,273.64 579.24,258.62"/>
     </edge>
     <edge id=":J20_13" function="internal">
-        <lane id=":J20_13_0" index="0" speed="9.13" length="3.60" shape="429.08,123.64 429.84,120.12"/>
+        <lane id=":J20_13_0" index="0" speed="9.13" length="3.60" shape="579.08,273.64 579.84,270.12"/>
     </edge>
     <edge id=":J20_17" function="internal">
-        <lane id=":J20_17_0" index="0" speed="9.13" length="13.79" shape="429.84,120.12 429.92,119.73 432.24,116.81 436.05,114.87 441.35,113.92"/>
+        <lane id=":J20_17_0" index="0" speed="9.13" length="13.79" shape="579.84,270.12 579.92,269.73 582.24,266.81 586.05,264.87 591.35,263.92"/>
     </edge>
     <edge id=":J21_0" function="internal">
-        <lane id=":J21_0_0" index="0" speed="7.87" length="10.89" shape="423.08,263.57 422.63,260.91 421.37,258.77 419.30,257.15 416.42,256.05"/>
+        <lane id=":J21_0_0" index="0" speed="7.87" length="10.89" shape="573.08,413.57 572.63,410.91 571.37,408.77 569.30,407.15 566.42,406.05"/>
     </edge>
     <edge id=":J21_1" function="internal">
-        <lane id=":J21_1_0" index="0" speed="13.89" length="15.08" shape="423.08,263.57 423.17,248.43"/>
-        <lane id=":J21_1_1" index="1" speed="13.89" length="15.08" shape="426.28,263.52 426.37,248.50"/>
+        <lane id=":J21_1_0" index="0" speed="13.89" length="15.08" shape="573.08,413.57 573.17,398.43"/>
+        <lane id=":J21_1_1" index="1" speed="13.89" length="15.08" shape="576.28,413.52 576.37,398.50"/>
     </edge>
     <edge id=":J21_3" function="internal">
-        <lane id=":J21_3_0" index="0" speed="9.30" length="3.39" shape="426.28,263.52 426.97,260.20"/>
+        <lane id=":J21_3_0" index="0" speed="9.30" length="3.39" shape="576.28,413.52 576.97,410.20"/>
     </edge>
     <edge id=":J21_14" function="internal">
-        <lane id=":J21_14_0" index="0" speed="9.30" length="13.68" shape="426.97,260.20 427.00,260.08 429.27,257.31 433.11,255.18 438.50,253.72"/>
+        <lane id=":J21_14_0" index="0" speed="9.30" length="13.68" shape="576.97,410.20 577.00,410.08 579.27,407.31 583.11,405.18 588.50,403.72"/>
     </edge>
     <edge id=":J21_4" function="internal">
-        <lane id=":J21_4_0" index="0" speed="7.27" length="10.08" shape="439.08,256.87 436.25,257.72 434.24,259.10 433.05,261.00 432.68,263.41"/>
+        <lane id=":J21_4_0" index="0" speed="7.27" length="10.08" shape="589.08,406.87 586.25,407.72 584.24,409.10 583.05,411.00 582.68,413.41"/>
     </edge>
     <edge id=":J21_5" function="internal">
-        <lane id=":J21_5_0" index="0" speed="11.11" length="22.76" shape="439.08,256.87 434.15,257.30 427.72,257.26 421.31,256.83 416.42,256.05"/>
+        <lane id=":J21_5_0" index="0" speed="11.11" length="22.76" shape="589.08,406.87 584.15,407.30 577.72,407.26 571.31,406.83 566.42,406.05"/>
     </edge>
     <edge id=":J21_6" function="internal">
-        <lane id=":J21_6_0" index="0" speed="8.40" length="18.21" shape="439.08,256.87 433.43,257.24 429.43,255.97 427.08,253.05 426.37,248.50"/>
+        <lane id=":J21_6_0" index="0" speed="8.40" length="18.21" shape="589.08,406.87 583.43,407.24 579.43,405.97 577.08,403.05 576.37,398.50"/>
     </edge>
     <edge id=":J21_7" function="internal">
-        <lane id=":J21_7_0" index="0" speed="6.16" length="9.21" shape="432.77,248.64 433.08,251.27 434.14,252.99 435.94,253.81 438.50,253.72"/>
+        <lane id=":J21_7_0" index="0" speed="6.16" length="9.21" shape="582.77,398.64 583.08,401.27 584.14,402.99 585.94,403.81 588.50,403.72"/>
     </edge>
     <edge id=":J21_8" function="internal">
-        <lane id=":J21_8_0" index="0" speed="13.89" length="14.84" shape="432.77,248.64 432.68,263.41"/>
-        <lane id=":J21_8_1" index="1" speed="13.89" length="14.84" shape="429.57,248.57 429.48,263.47"/>
+        <lane id=":J21_8_0" index="0" speed="13.89" length="14.84" shape="582.77,398.64 582.68,413.41"/>
+        <lane id=":J21_8_1" index="1" speed="13.89" length="14.84" shape="579.57,398.57 579.48,413.47"/>
     </edge>
     <edge id=":J21_10" function="internal">
-        <lane id=":J21_10_0" index="0" speed="8.34" length="3.74" shape="429.57,248.57 428.83,252.24"/>
+        <lane id=":J21_10_0" index="0" speed="8.34" length="3.74" shape="579.57,398.57 578.83,402.24"/>
     </edge>
     <edge id=":J21_15" function="internal">
-        <lane id=":J21_15_0" index="0" speed="8.34" length="14.50" shape="428.83,252.24 428.66,253.09 426.16,255.84 422.08,256.83 416.42,256.05"/>
+        <lane id=":J21_15_0" index="0" speed="8.34" length="14.50" shape="578.83,402.24 578.66,403.09 576.16,405.84 572.08,406.83 566.42,406.05"/>
     </edge>
     <edge id=":J21_11" function="internal">
-        <lane id=":J21_11_0" index="0" speed="6.07" length="9.07" shape="417.21,252.95 419.77,253.23 421.62,252.57 422.75,250.97 423.17,248.43"/>
+        <lane id=":J21_11_0" index="0" speed="6.07" length="9.07" shape="567.21,402.95 569.77,403.23 571.62,402.57 572.75,400.97 573.17,398.43"/>
     </edge>
     <edge id=":J21_12" function="internal">
-        <lane id=":J21_12_0" index="0" speed="11.11" length="21.39" shape="417.21,252.95 421.89,253.72 427.83,254.14 433.78,254.16 438.50,253.72"/>
+        <lane id=":J21_12_0" index="0" speed="11.11" length="21.39" shape="567.21,402.95 571.89,403.72 577.83,404.14 583.78,404.16 588.50,403.72"/>
     </edge>
     <edge id=":J21_13" function="internal">
-        <lane id=":J21_13_0" index="0" speed="9.80" length="17.35" shape="417.21,252.95 422.53,254.78 426.35,257.14 428.67,260.04 429.48,263.47"/>
+        <lane id=":J21_13_0" index="0" speed="9.80" length="17.35" shape="567.21,402.95 572.53,404.78 576.35,407.14 578.67,410.04 579.48,413.47"/>
     </edge>
     <edge id=":J22_0" function="internal">
-        <lane id=":J22_0_0" index="0" speed="6.87" length="9.87" shape="425.59,421.33 425.17,418.69 424.00,416.77 422.08,415.59 419.42,415.15"/>
+        <lane id=":J22_0_0" index="0" speed="6.87" length="9.87" shape="575.59,571.33 575.17,568.69 574.00,566.77 572.08,565.59 569.42,565.15"/>
     </edge>
     <edge id=":J22_1" function="internal">
-        <lane id=":J22_1_0" index="0" speed="13.89" length="21.30" shape="425.59,421.33 425.26,400.03"/>
-        <lane id=":J22_1_1" index="1" speed="13.89" length="21.30" shape="428.79,421.28 428.46,399.98"/>
+        <lane id=":J22_1_0" index="0" speed="13.89" length="21.30" shape="575.59,571.33 575.26,550.03"/>
+        <lane id=":J22_1_1" index="1" speed="13.89" length="21.30" shape="578.79,571.28 578.46,549.98"/>
     </edge>
     <edge id=":J22_3" function="internal">
-        <lane id=":J22_3_0" index="0" speed="9.21" length="4.98" shape="428.79,421.28 429.42,416.34"/>
+        <lane id=":J22_3_0" index="0" speed="9.21" length="4.98" shape="578.79,571.28 579.42,566.34"/>
     </edge>
     <edge id=":J22_16" function="internal">
-        <lane id=":J22_16_0" index="0" speed="9.21" length="14.63" shape="429.42,416.34 429.48,415.93 431.72,412.13 435.52,409.90 440.87,409.23"/>
+        <lane id=":J22_16_0" index="0" speed="9.21" length="14.63" shape="579.42,566.34 579.48,565.93 581.72,562.13 585.52,559.90 590.87,559.23"/>
     </edge>
     <edge id=":J22_4" function="internal">
-        <lane id=":J22_4_0" index="0" speed="6.44" length="9.03" shape="440.76,415.63 438.29,415.94 436.54,416.97 435.51,418.72 435.19,421.18"/>
+        <lane id=":J22_4_0" index="0" speed="6.44" length="9.03" shape="590.76,565.63 588.29,565.94 586.54,566.97 585.51,568.72 585.19,571.18"/>
     </edge>
     <edge id=":J22_5" function="internal">
-        <lane id=":J22_5_0" index="0" speed="11.11" length="21.33" shape="440.76,415.63 419.42,415.15"/>
-        <lane id=":J22_5_1" index="1" speed="11.11" length="21.33" shape="440.82,412.43 419.51,411.95"/>
+        <lane id=":J22_5_0" index="0" speed="11.11" length="21.33" shape="590.76,565.63 569.42,565.15"/>
+        <lane id=":J22_5_1" index="1" speed="11.11" length="21.33" shape="590.82,562.43 569.51,561.95"/>
     </edge>
     <edge id=":J22_7" function="internal">
-        <lane id=":J22_7_0" index="0" speed="9.49" length="5.18" shape="440.82,412.43 435.71,411.61"/>
+        <lane id=":J22_7_0" index="0" speed="9.49" length="5.18" shape="590.82,562.43 585.71,561.61"/>
     </edge>
     <edge id=":J22_17" function="internal">
-        <lane id=":J22_17_0" index="0" speed="9.49" length="14.68" shape="435.71,411.61 435.48,411.57 431.65,409.21 429.31,405.35 428.46,399.98"/>
+        <lane id=":J22_17_0" index="0" speed="9.49" length="14.68" shape="585.71,561.61 585.48,561.57 581.65,559.21 579.31,555.35 578.46,549.98"/>
     </edge>
     <edge id=":J22_8" function="internal">
-        <lane id=":J22_8_0" index="0" speed="6.83" length="9.79" shape="434.86,399.88 435.27,402.53 436.43,404.44 438.31,405.61 440.93,406.03"/>
+        <lane id=":J22_8_0" index="0" speed="6.83" length="9.79" shape="584.86,549.88 585.27,552.53 586.43,554.44 588.31,555.61 590.93,556.03"/>
     </edge>
     <edge id=":J22_9" function="internal">
-        <lane id=":J22_9_0" index="0" speed="13.89" length="21.30" shape="434.86,399.88 435.19,421.18"/>
-        <lane id=":J22_9_1" index="1" speed="13.89" length="21.30" shape="431.66,399.93 431.99,421.23"/>
+        <lane id=":J22_9_0" index="0" speed="13.89" length="21.30" shape="584.86,549.88 585.19,571.18"/>
+        <lane id=":J22_9_1" index="1" speed="13.89" length="21.30" shape="581.66,549.93 581.99,571.23"/>
     </edge>
     <edge id=":J22_11" function="internal">
-        <lane id=":J22_11_0" index="0" speed="9.19" length="5.00" shape="431.66,399.93 431.03,404.90"/>
+        <lane id=":J22_11_0" index="0" speed="9.19" length="5.00" shape="581.66,549.93 581.03,554.90"/>
     </edge>
     <edge id=":J22_18" function="internal">
-        <lane id=":J22_18_0" index="0" speed="9.19" length="14.68" shape="431.03,404.90 430.97,405.32 428.72,409.11 424.90,411.32 419.51,411.95"/>
+        <lane id=":J22_18_0" index="0" speed="9.19" length="14.68" shape="581.03,554.90 580.97,555.32 578.72,559.11 574.90,561.32 569.51,561.95"/>
     </edge>
     <edge id=":J22_12" function="internal">
-        <lane id=":J22_12_0" index="0" speed="6.41" length="9.04" shape="419.68,405.55 422.16,405.26 423.91,404.25 424.95,402.51 425.26,400.03"/>
+        <lane id=":J22_12_0" index="0" speed="6.41" length="9.04" shape="569.68,555.55 572.16,555.26 573.91,554.25 574.95,552.51 575.26,550.03"/>
     </edge>
     <edge id=":J22_13" function="internal">
-        <lane id=":J22_13_0" index="0" speed="11.11" length="21.27" shape="419.68,405.55 440.93,406.03"/>
-        <lane id=":J22_13_1" index="1" speed="11.11" length="21.27" shape="419.59,408.75 440.87,409.23"/>
+        <lane id=":J22_13_0" index="0" speed="11.11" length="21.27" shape="569.68,555.55 590.93,556.03"/>
+        <lane id=":J22_13_1" index="1" speed="11.11" length="21.27" shape="569.59,558.75 590.87,559.23"/>
     </edge>
     <edge id=":J22_15" function="internal">
-        <lane id=":J22_15_0" index="0" speed="9.52" length="4.92" shape="419.59,408.75 424.44,409.57"/>
+        <lane id=":J22_15_0" index="0" speed="9.52" length="4.92" shape="569.59,558.75 574.44,559.57"/>
     </edge>
     <edge id=":J22_19" function="internal">
-        <lane id=":J22_19_0" index="0" speed="9.52" length="14.96" shape="424.44,409.57 424.95,409.65 428.80,412.04 431.15,415.90 431.99,421.23"/>
+        <lane id=":J22_19_0" index="0" speed="9.52" length="14.96" shape="574.44,559.57 574.95,559.65 578.80,562.04 581.15,565.90 581.99,571.23"/>
     </edge>
     <edge id=":J23_0" function="internal">
-        <lane id=":J23_0_0" index="0" speed="6.36" length="9.19" shape="428.24,604.86 427.88,602.30 426.81,600.54 425.02,599.59 422.51,599.46"/>
+        <lane id=":J23_0_0" index="0" speed="6.36" length="9.19" shape="578.24,754.86 577.88,752.30 576.81,750.54 575.02,749.59 572.51,749.46"/>
     </edge>
     <edge id=":J23_1" function="internal">
-        <lane id=":J23_1_0" index="0" speed="13.89" length="14.66" shape="428.24,604.86 428.14,590.23"/>
-        <lane id=":J23_1_1" index="1" speed="13.89" length="14.66" shape="431.44,604.86 431.34,590.18"/>
+        <lane id=":J23_1_0" index="0" speed="13.89" length="14.66" shape="578.24,754.86 578.14,740.23"/>
+        <lane id=":J23_1_1" index="1" speed="13.89" length="14.66" shape="581.44,754.86 581.34,740.18"/>
     </edge>
     <edge id=":J23_3" function="internal">
-        <lane id=":J23_3_0" index="0" speed="8.48" length="3.76" shape="431.44,604.86 432.13,601.17"/>
+        <lane id=":J23_3_0" index="0" speed="8.48" length="3.76" shape="581.44,754.86 582.13,751.17"/>
     </edge>
     <edge id=":J23_14" function="internal">
-        <lane id=":J23_14_0" index="0" speed="8.48" length="13.79" shape="432.13,601.17 432.22,600.67 434.58,597.89 438.50,596.53 443.99,596.58"/>
+        <lane id=":J23_14_0" index="0" speed="8.48" length="13.79" shape="582.13,751.17 582.22,750.67 584.58,747.89 588.50,746.53 593.99,746.58"/>
     </edge>
     <edge id=":J23_4" function="internal">
-        <lane id=":J23_4_0" index="0" speed="6.26" length="9.04" shape="443.60,599.75 441.08,599.81 439.28,600.68 438.20,602.37 437.84,604.86"/>
+        <lane id=":J23_4_0" index="0" speed="6.26" length="9.04" shape="593.60,749.75 591.08,749.81 589.28,750.68 588.20,752.37 587.84,754.86"/>
     </edge>
     <edge id=":J23_5" function="internal">
-        <lane id=":J23_5_0" index="0" speed="13.89" length="21.12" shape="443.60,599.75 438.91,599.39 433.06,599.21 427.21,599.22 422.51,599.46"/>
+        <lane id=":J23_5_0" index="0" speed="13.89" length="21.12" shape="593.60,749.75 588.91,749.39 583.06,749.21 577.21,749.22 572.51,749.46"/>
     </edge>
     <edge id=":J23_6" function="internal">
-        <lane id=":J23_6_0" index="0" speed="9.20" length="5.09" shape="443.60,599.75 438.62,598.68"/>
+        <lane id=":J23_6_0" index="0" speed="9.20" length="5.09" shape="593.60,749.75 588.62,748.68"/>
     </edge>
     <edge id=":J23_15" function="internal">
-        <lane id=":J23_15_0" index="0" speed="9.20" length="12.01" shape="438.62,598.68 438.28,598.61 434.47,596.63 432.15,593.82 431.34,590.18"/>
+        <lane id=":J23_15_0" index="0" speed="9.20" length="12.01" shape="588.62,748.68 588.28,748.61 584.47,746.63 582.15,743.82 581.34,740.18"/>
     </edge>
     <edge id=":J23_7" function="internal">
-        <lane id=":J23_7_0" index="0" speed="7.16" length="9.99" shape="437.74,590.09 438.16,592.65 439.34,594.58 441.28,595.89 443.99,596.58"/>
+        <lane id=":J23_7_0" index="0" speed="7.16" length="9.99" shape="587.74,740.09 588.16,742.65 589.34,744.58 591.28,745.89 593.99,746.58"/>
     </edge>
     <edge id=":J23_8" function="internal">
-        <lane id=":J23_8_0" index="0" speed="13.89" length="14.75" shape="437.74,590.09 437.84,604.86"/>
-        <lane id=":J23_8_1" index="1" speed="13.89" length="14.75" shape="434.54,590.13 434.64,604.86"/>
+        <lane id=":J23_8_0" index="0" speed="13.89" length="14.75" shape="587.74,740.09 587.84,754.86"/>
+        <lane id=":J23_8_1" index="1" speed="13.89" length="14.75" shape="584.54,740.13 584.64,754.86"/>
     </edge>
     <edge id=":J23_10" function="internal">
-        <lane id=":J23_10_0" index="0" speed="8.94" length="3.55" shape="434.54,590.13 433.87,593.62"/>
+        <lane id=":J23_10_0" index="0" speed="8.94" length="3.55" shape="584.54,740.13 583.87,743.62"/>
     </edge>
     <edge id=":J23_16" function="internal">
-        <lane id=":J23_16_0" index="0" speed="8.94" length="13.36" shape="433.87,593.62 433.83,593.79 431.59,596.56 427.82,598.45 422.51,599.46"/>
+        <lane id=":J23_16_0" index="0" speed="8.94" length="13.36" shape="583.87,743.62 583.83,743.79 581.59,746.56 577.82,748.45 572.51,749.46"/>
     </edge>
     <edge id=":J23_11" function="internal">
-        <lane id=":J23_11_0" index="0" speed="6.84" length="9.49" shape="422.21,596.27 424.84,595.68 426.70,594.48 427.80,592.66 428.14,590.23"/>
+        <lane id=":J23_11_0" index="0" speed="6.84" length="9.49" shape="572.21,746.27 574.84,745.68 576.70,744.48 577.80,742.66 578.14,740.23"/>
     </edge>
     <edge id=":J23_12" function="internal">
-        <lane id=":J23_12_0" index="0" speed="13.89" length="21.79" shape="422.21,596.27 427.02,596.04 433.10,596.03 439.19,596.21 443.99,596.58"/>
+        <lane id=":J23_12_0" index="0" speed="13.89" length="21.79" shape="572.21,746.27 577.02,746.04 583.10,746.03 589.19,746.21 593.99,746.58"/>
     </edge>
     <edge id=":J23_13" function="internal">
-        <lane id=":J23_13_0" index="0" speed="8.55" length="6.27" shape="422.21,596.27 427.65,596.37 428.43,596.67"/>
+        <lane id=":J23_13_0" index="0" speed="8.55" length="6.27" shape="572.21,746.27 577.65,746.37 578.43,746.67"/>
     </edge>
     <edge id=":J23_17" function="internal">
-        <lane id=":J23_17_0" index="0" speed="8.55" length="11.25" shape="428.43,596.67 431.53,597.84 433.86,600.67 434.64,604.86"/>
+        <lane id=":J23_17_0" index="0" speed="8.55" length="11.25" shape="578.43,746.67 581.53,747.84 583.86,750.67 584.64,754.86"/>
     </edge>
     <edge id=":J30_0" function="internal">
-        <lane id=":J30_0_0" index="0" speed="7.24" length="10.29" shape="610.22,104.81 607.63,105.21 605.66,106.43 604.31,108.45 603.58,111.29"/>
+        <lane id=":J30_0_0" index="0" speed="7.24" length="10.29" shape="760.22,254.81 757.63,255.21 755.66,256.43 754.31,258.45 753.58,261.29"/>
     </edge>
     <edge id=":J30_1" function="internal">
-        <lane id=":J30_1_0" index="0" speed="11.11" length="15.00" shape="610.22,104.81 595.23,105.41"/>
+        <lane id=":J30_1_0" index="0" speed="11.11" length="15.00" shape="760.22,254.81 745.23,255.41"/>
     </edge>
     <edge id=":J30_2" function="internal">
-        <lane id=":J30_2_0" index="0" speed="8.00" length="3.78" shape="610.22,104.81 606.47,104.27"/>
+        <lane id=":J30_2_0" index="0" speed="8.00" length="3.78" shape="760.22,254.81 756.47,254.27"/>
     </edge>
     <edge id=":J30_12" function="internal">
-        <lane id=":J30_12_0" index="0" speed="8.00" length="10.41" shape="606.47,104.27 606.37,104.26 603.62,102.61 601.97,99.86 601.42,96.01"/>
+        <lane id=":J30_12_0" index="0" speed="8.00" length="10.41" shape="756.47,254.27 756.37,254.26 753.62,252.61 751.97,249.86 751.42,246.01"/>
     </edge>
     <edge id=":J30_3" function="internal">
-        <lane id=":J30_3_0" index="0" speed="6.51" length="9.03" shape="604.62,96.01 604.97,98.46 606.02,100.21 607.77,101.26 610.22,101.61"/>
+        <lane id=":J30_3_0" index="0" speed="6.51" length="9.03" shape="754.62,246.01 754.97,248.46 756.02,250.21 757.77,251.26 760.22,251.61"/>
     </edge>
     <edge id=":J30_4" function="internal">
-        <lane id=":J30_4_0" index="0" speed="8.33" length="15.32" shape="604.62,96.01 604.55,99.81 604.34,103.66 604.02,107.51 603.58,111.29"/>
+        <lane id=":J30_4_0" index="0" speed="8.33" length="15.32" shape="754.62,246.01 754.55,249.81 754.34,253.66 754.02,257.51 753.58,261.29"/>
     </edge>
     <edge id=":J30_5" function="internal">
-        <lane id=":J30_5_0" index="0" speed="8.42" length="14.90" shape="604.62,96.01 604.03,99.85 602.27,102.70 599.34,104.55 595.23,105.41"/>
+        <lane id=":J30_5_0" index="0" speed="8.42" length="14.90" shape="754.62,246.01 754.03,249.85 752.27,252.70 749.34,254.55 745.23,255.41"/>
     </edge>
     <edge id=":J30_6" function="internal">
-        <lane id=":J30_6_0" index="0" speed="7.01" length="10.02" shape="594.99,102.22 597.80,101.65 599.81,100.42 601.02,98.54 601.42,96.01"/>
+        <lane id=":J30_6_0" index="0" speed="7.01" length="10.02" shape="744.99,252.22 747.80,251.65 749.81,250.42 751.02,248.54 751.42,246.01"/>
     </edge>
     <edge id=":J30_7" function="internal">
-        <lane id=":J30_7_0" index="0" speed="11.11" length="15.25" shape="594.99,102.22 610.22,101.61"/>
+        <lane id=":J30_7_0" index="0" speed="11.11" length="15.25" shape="744.99,252.22 760.22,251.61"/>
     </edge>
     <edge id=":J30_8" function="internal">
-        <lane id=":J30_8_0" index="0" speed="7.68" length="4.56" shape="594.99,102.22 599.23,102.50 599.50,102.66"/>
+        <lane id=":J30_8_0" index="0" speed="7.68" length="4.56" shape="744.99,252.22 749.23,252.50 749.50,252.66"/>
     </edge>
     <edge id=":J30_13" function="internal">
-        <lane id=":J30_13_0" index="0" speed="7.68" length="10.48" shape="599.50,102.66 602.07,104.11 603.52,107.04 603.58,111.29"/>
+        <lane id=":J30_13_0" index="0" speed="7.68" length="10.48" shape="749.50,252.66 752.07,254.11 753.52,257.04 753.58,261.29"/>
     </edge>
     <edge id=":J30_9" function="internal">
-        <lane id=":J30_9_0" index="0" speed="6.11" length="9.06" shape="600.41,110.87 600.37,108.31 599.50,106.55 597.78,105.58 595.23,105.41"/>
+        <lane id=":J30_9_0" index="0" speed="6.11" length="9.06" shape="750.41,260.87 750.37,258.31 749.50,256.55 747.78,255.58 745.23,255.41"/>
     </edge>
     <edge id=":J30_10" function="internal">
-        <lane id=":J30_10_0" index="0" speed="8.33" length="14.91" shape="600.41,110.87 600.84,107.16 601.16,103.46 601.35,99.74 601.42,96.01"/>
+        <lane id=":J30_10_0" index="0" speed="8.33" length="14.91" shape="750.41,260.87 750.84,257.16 751.16,253.46 751.35,249.74 751.42,246.01"/>
     </edge>
     <edge id=":J30_11" function="internal">
-        <lane id=":J30_11_0" index="0" speed="8.62" length="14.98" shape="600.41,110.87 601.47,106.82 603.46,103.93 606.38,102.19 610.22,101.61"/>
+        <lane id=":J30_11_0" index="0" speed="8.62" length="14.98" shape="750.41,260.87 751.47,256.82 753.46,253.93 756.38,252.19 760.22,251.61"/>
     </edge>
     <edge id=":J31_0" function="internal">
-        <lane id=":J31_0_0" index="0" speed="6.15" length="9.06" shape="585.15,235.91 584.79,233.39 583.69,231.74 581.87,230.96 579.33,231.06"/>
+        <lane id=":J31_0_0" index="0" speed="6.15" length="9.06" shape="735.15,385.91 734.79,383.39 733.69,381.74 731.87,380.96 729.33,381.06"/>
     </edge>
     <edge id=":J31_1" function="internal">
-        <lane id=":J31_1_0" index="0" speed="8.33" length="15.67" shape="585.15,235.91 585.22,232.06 585.41,228.08 585.72,224.11 586.15,220.28"/>
+        <lane id=":J31_1_0" index="0" speed="8.33" length="15.67" shape="735.15,385.91 735.22,382.06 735.41,378.08 735.72,374.11 736.15,370.28"/>
     </edge>
     <edge id=":J31_2" function="internal">
-        <lane id=":J31_2_0" index="0" speed="8.23" length="4.46" shape="585.15,235.91 585.73,231.78 585.87,231.53"/>
+        <lane id=":J31_2_0" index="0" speed="8.23" length="4.46" shape="735.15,385.91 735.73,381.78 735.87,381.53"/>
     </edge>
     <edge id=":J31_12" function="internal">
-        <lane id=":J31_12_0" index="0" speed="8.23" length="10.61" shape="585.87,231.53 587.46,228.83 590.35,227.06 594.39,226.47"/>
+        <lane id=":J31_12_0" index="0" speed="8.23" length="10.61" shape="735.87,381.53 737.46,378.83 740.35,377.06 744.39,376.47"/>
     </edge>
     <edge id=":J31_3" function="internal">
-        <lane id=":J31_3_0" index="0" speed="6.78" length="9.91" shape="594.39,229.67 591.75,230.06 589.86,231.23 588.73,233.18 588.35,235.91"/>
+        <lane id=":J31_3_0" index="0" speed="6.78" length="9.91" shape="744.39,379.67 741.75,380.06 739.86,381.23 738.73,383.18 738.35,385.91"/>
     </edge>
     <edge id=":J31_4" function="internal">
-        <lane id=":J31_4_0" index="0" speed="11.11" length="15.15" shape="594.39,229.67 590.62,229.76 586.83,230.03 583.05,230.46 579.33,231.06"/>
+        <lane id=":J31_4_0" index="0" speed="11.11" length="15.15" shape="744.39,379.67 740.62,379.76 736.83,380.03 733.05,380.46 729.33,381.06"/>
     </edge>
     <edge id=":J31_5" function="internal">
-        <lane id=":J31_5_0" index="0" speed="7.79" length="14.71" shape="594.39,229.67 590.33,229.08 587.60,227.32 586.21,224.39 586.15,220.28"/>
+        <lane id=":J31_5_0" index="0" speed="7.79" length="14.71" shape="744.39,379.67 740.33,379.08 737.60,377.32 736.21,374.39 736.15,370.28"/>
     </edge>
     <edge id=":J31_6" function="internal">
-        <lane id=":J31_6_0" index="0" speed="6.24" length="9.05" shape="589.32,220.70 589.36,223.22 590.22,225.03 591.89,226.11 594.39,226.47"/>
+        <lane id=":J31_6_0" index="0" speed="6.24" length="9.05" shape="739.32,370.70 739.36,373.22 740.22,375.03 741.89,376.11 744.39,376.47"/>
     </edge>
     <edge id=":J31_7" function="internal">
-        <lane id=":J31_7_0" index="0" speed="8.33" length="15.26" shape="589.32,220.70 588.90,224.46 588.59,228.29 588.41,232.12 588.35,235.91"/>
+        <lane id=":J31_7_0" index="0" speed="8.33" length="15.26" shape="739.32,370.70 738.90,374.46 738.59,378.29 738.41,382.12 738.35,385.91"/>
     </edge>
     <edge id=":J31_8" function="internal">
-        <lane id=":J31_8_0" index="0" speed="9.49" length="4.17" shape="589.32,220.70 588.27,224.62 588.21,224.71"/>
+        <lane id=":J31_8_0" index="0" speed="9.49" length="4.17" shape="739.32,370.70 738.27,374.62 738.21,374.71"/>
     </edge>
     <edge id=":J31_13" function="internal">
-        <lane id=":J31_13_0" index="0" speed="9.49" length="11.35" shape="588.21,224.71 586.26,227.66 583.27,229.80 579.33,231.06"/>
+        <lane id=":J31_13_0" index="0" speed="9.49" length="11.35" shape="738.21,374.71 736.26,377.66 733.27,379.80 729.33,381.06"/>
     </edge>
     <edge id=":J31_9" function="internal">
-        <lane id=":J31_9_0" index="0" speed="8.22" length="11.46" shape="578.75,227.92 581.67,226.99 583.88,225.40 585.37,223.17 586.15,220.28"/>
+        <lane id=":J31_9_0" index="0" speed="8.22" length="11.46" shape="728.75,377.92 731.67,376.99 733.88,375.40 735.37,373.17 736.15,370.28"/>
     </edge>
     <edge id=":J31_10" function="internal">
-        <lane id=":J31_10_0" index="0" speed="11.11" length="15.73" shape="578.75,227.92 582.56,227.31 586.54,226.85 590.53,226.57 594.39,226.47"/>
+        <lane id=":J31_10_0" index="0" speed="11.11" length="15.73" shape="728.75,377.92 732.56,377.31 736.54,376.85 740.53,376.57 744.39,376.47"/>
     </edge>
     <edge id=":J31_11" function="internal">
-        <lane id=":J31_11_0" index="0" speed="7.71" length="14.93" shape="578.75,227.92 582.95,227.75 585.95,229.03 587.75,231.75 588.35,235.91"/>
+        <lane id=":J31_11_0" index="0" speed="7.71" length="14.93" shape="728.75,377.92 732.95,377.75 735.95,379.03 737.75,381.75 738.35,385.91"/>
     </edge>
     <edge id=":J32_0" function="internal">
-        <lane id=":J32_0_0" index="0" speed="6.94" length="9.79" shape="593.96,418.29 591.32,418.66 589.37,419.76 588.10,421.61 587.53,424.19"/>
+        <lane id=":J32_0_0" index="0" speed="6.94" length="9.79" shape="743.96,568.29 741.32,568.66 739.37,569.76 738.10,571.61 737.53,574.19"/>
     </edge>
     <edge id=":J32_1" function="internal">
-        <lane id=":J32_1_0" index="0" speed="11.11" length="14.85" shape="593.96,418.29 579.09,418.15"/>
-        <lane id=":J32_1_1" index="1" speed="11.11" length="14.85" shape="593.96,415.09 579.14,414.95"/>
+        <lane id=":J32_1_0" index="0" speed="11.11" length="14.85" shape="743.96,568.29 729.09,568.15"/>
+        <lane id=":J32_1_1" index="1" speed="11.11" length="14.85" shape="743.96,565.09 729.14,564.95"/>
     </edge>
     <edge id=":J32_3" function="internal">
-        <lane id=":J32_3_0" index="0" speed="8.68" length="3.76" shape="593.96,415.09 590.27,414.37"/>
+        <lane id=":J32_3_0" index="0" speed="8.68" length="3.76" shape="743.96,565.09 740.27,564.37"/>
     </edge>
     <edge id=":J32_14" function="internal">
-        <lane id=":J32_14_0" index="0" speed="8.68" length="13.14" shape="590.27,414.37 590.11,414.34 587.36,412.08 585.71,408.31 585.16,403.03"/>
+        <lane id=":J32_14_0" index="0" speed="8.68" length="13.14" shape="740.27,564.37 740.11,564.34 737.36,562.08 735.71,558.31 735.16,553.03"/>
     </edge>
     <edge id=":J32_4" function="internal">
-        <lane id=":J32_4_0" index="0" speed="6.52" length="9.08" shape="588.36,403.03 588.71,405.51 589.76,407.28 591.51,408.34 593.96,408.69"/>
+        <lane id=":J32_4_0" index="0" speed="6.52" length="9.08" shape="738.36,553.03 738.71,555.51 739.76,557.28 741.51,558.34 743.96,558.69"/>
     </edge>
     <edge id=":J32_5" function="internal">
-        <lane id=":J32_5_0" index="0" speed="8.33" length="21.17" shape="588.36,403.03 587.53,424.19"/>
+        <lane id=":J32_5_0" index="0" speed="8.33" length="21.17" shape="738.36,553.03 737.53,574.19"/>
     </edge>
     <edge id=":J32_6" function="internal">
-        <lane id=":J32_6_0" index="0" speed="8.69" length="17.16" shape="588.36,403.03 587.78,408.31 586.06,412.06 583.18,414.27 579.14,414.95"/>
+        <lane id=":J32_6_0" index="0" speed="8.69" length="17.16" shape="738.36,553.03 737.78,558.31 736.06,562.06 733.18,564.27 729.14,564.95"/>
     </edge>
     <edge id=":J32_7" function="internal">
-        <lane id=":J32_7_0" index="0" speed="6.54" length="9.25" shape="579.26,408.55 581.84,408.25 583.68,407.23 584.79,405.49 585.16,403.03"/>
+        <lane id=":J32_7_0" index="0" speed="6.54" length="9.25" shape="729.26,558.55 731.84,558.25 733.68,557.23 734.79,555.49 735.16,553.03"/>
     </edge>
     <edge id=":J32_8" function="internal">
-        <lane id=":J32_8_0" index="0" speed="11.11" length="14.73" shape="579.26,408.55 593.96,408.69"/>
-        <lane id=":J32_8_1" index="1" speed="11.11" length="14.73" shape="579.20,411.75 593.96,411.89"/>
+        <lane id=":J32_8_0" index="0" speed="11.11" length="14.73" shape="729.26,558.55 743.96,558.69"/>
+        <lane id=":J32_8_1" index="1" speed="11.11" length="14.73" shape="729.20,561.75 743.96,561.89"/>
     </edge>
     <edge id=":J32_10" function="internal">
-        <lane id=":J32_10_0" index="0" speed="8.57" length="3.65" shape="579.20,411.75 582.78,412.50"/>
+        <lane id=":J32_10_0" index="0" speed="8.57" length="3.65" shape="729.20,561.75 732.78,562.50"/>
     </edge>
     <edge id=":J32_15" function="internal">
-        <lane id=":J32_15_0" index="0" speed="8.57" length="13.54" shape="582.78,412.50 583.20,412.59 585.93,414.94 587.37,418.81 587.53,424.19"/>
+        <lane id=":J32_15_0" index="0" speed="8.57" length="13.54" shape="732.78,562.50 733.20,562.59 735.93,564.94 737.37,568.81 737.53,574.19"/>
     </edge>
     <edge id=":J32_11" function="internal">
-        <lane id=":J32_11_0" index="0" speed="6.38" length="9.04" shape="584.34,423.94 584.18,421.44 583.25,419.65 581.55,418.55 579.09,418.15"/>
+        <lane id=":J32_11_0" index="0" speed="6.38" length="9.04" shape="734.34,573.94 734.18,571.44 733.25,569.65 731.55,568.55 729.09,568.15"/>
     </edge>
     <edge id=":J32_12" function="internal">
-        <lane id=":J32_12_0" index="0" speed="8.33" length="20.92" shape="584.34,423.94 585.16,403.03"/>
+        <lane id=":J32_12_0" index="0" speed="8.33" length="20.92" shape="734.34,573.94 735.16,553.03"/>
     </edge>
     <edge id=":J32_13" function="internal">
-        <lane id=":J32_13_0" index="0" speed="9.01" length="17.18" shape="584.34,423.94 585.29,418.67 587.21,414.90 590.10,412.64 593.96,411.89"/>
+        <lane id=":J32_13_0" index="0" speed="9.01" length="17.18" shape="734.34,573.94 735.29,568.67 737.21,564.90 740.10,562.64 743.96,561.89"/>
     </edge>
     <edge id=":J33_0" function="internal">
-        <lane id=":J33_0_0" index="0" speed="7.03" length="9.74" shape="569.54,620.71 569.17,618.14 568.07,616.20 566.23,614.89 563.66,614.22"/>
+        <lane id=":J33_0_0" index="0" speed="7.03" length="9.74" shape="719.54,770.71 719.17,768.14 718.07,766.20 716.23,764.89 713.66,764.22"/>
     </edge>
     <edge id=":J33_1" function="internal">
-        <lane id=":J33_1_0" index="0" speed="8.33" length="14.77" shape="569.54,620.71 570.13,605.95"/>
+        <lane id=":J33_1_0" index="0" speed="8.33" length="14.77" shape="719.54,770.71 720.13,755.95"/>
     </edge>
     <edge id=":J33_2" function="internal">
-        <lane id=":J33_2_0" index="0" speed="8.06" length="4.33" shape="569.54,620.71 570.11,616.86 570.34,616.48"/>
+        <lane id=":J33_2_0" index="0" speed="8.06" length="4.33" shape="719.54,770.71 720.11,766.86 720.34,766.48"/>
     </edge>
     <edge id=":J33_12" function="internal">
-        <lane id=":J33_12_0" index="0" speed="8.06" length="10.07" shape="570.34,616.48 571.80,614.11 574.64,612.46 578.60,611.91"/>
+        <lane id=":J33_12_0" index="0" speed="8.06" length="10.07" shape="720.34,766.48 721.80,764.11 724.64,762.46 728.60,761.91"/>
     </edge>
     <edge id=":J33_3" function="internal">
-        <lane id=":J33_3_0" index="0" speed="6.58" length="9.24" shape="578.60,615.11 576.04,615.46 574.20,616.51 573.11,618.26 572.74,620.71"/>
+        <lane id=":J33_3_0" index="0" speed="6.58" length="9.24" shape="728.60,765.11 726.04,765.46 724.20,766.51 723.11,768.26 722.74,770.71"/>
     </edge>
     <edge id=":J33_4" function="internal">
-        <lane id=":J33_4_0" index="0" speed="13.89" length="14.97" shape="578.60,615.11 574.85,615.06 571.12,614.89 567.39,614.61 563.66,614.22"/>
+        <lane id=":J33_4_0" index="0" speed="13.89" length="14.97" shape="728.60,765.11 724.85,765.06 721.12,764.89 717.39,764.61 713.66,764.22"/>
     </edge>
     <edge id=":J33_5" function="internal">
-        <lane id=":J33_5_0" index="0" speed="7.87" length="14.50" shape="578.60,615.11 574.62,614.54 571.89,612.82 570.39,609.96 570.13,605.95"/>
+        <lane id=":J33_5_0" index="0" speed="7.87" length="14.50" shape="728.60,765.11 724.62,764.54 721.89,762.82 720.39,759.96 720.13,755.95"/>
     </edge>
     <edge id=":J33_6" function="internal">
-        <lane id=":J33_6_0" index="0" speed="6.34" length="9.04" shape="573.32,606.20 573.48,608.70 574.41,610.48 576.12,611.55 578.60,611.91"/>
+        <lane id=":J33_6_0" index="0" speed="6.34" length="9.04" shape="723.32,756.20 723.48,758.70 724.41,760.48 726.12,761.55 728.60,761.91"/>
     </edge>
     <edge id=":J33_7" function="internal">
-        <lane id=":J33_7_0" index="0" speed="8.33" length="14.52" shape="573.32,606.20 572.74,620.71"/>
+        <lane id=":J33_7_0" index="0" speed="8.33" length="14.52" shape="723.32,756.20 722.74,770.71"/>
     </edge>
     <edge id=":J33_8" function="internal">
-        <lane id=":J33_8_0" index="0" speed="7.95" length="3.88" shape="573.32,606.20 572.47,609.99"/>
+        <lane id=":J33_8_0" index="0" speed="7.95" length="3.88" shape="723.32,756.20 722.47,759.99"/>
     </edge>
     <edge id=":J33_13" function="internal">
-        <lane id=":J33_13_0" index="0" speed="7.95" length="10.57" shape="572.47,609.99 572.45,610.11 570.55,612.75 567.62,614.12 563.66,614.22"/>
+        <lane id=":J33_13_0" index="0" speed="7.95" length="10.57" shape="722.47,759.99 722.45,760.11 720.55,762.75 717.62,764.12 713.66,764.22"/>
     </edge>
     <edge id=":J33_9" function="internal">
-        <lane id=":J33_9_0" index="0" speed="6.45" length="9.13" shape="564.05,611.04 566.54,610.98 568.38,610.11 569.58,608.43 570.13,605.95"/>
+        <lane id=":J33_9_0" index="0" speed="6.45" length="9.13" shape="714.05,761.04 716.54,760.98 718.38,760.11 719.58,758.43 720.13,755.95"/>
     </edge>
     <edge id=":J33_10" function="internal">
-        <lane id=":J33_10_0" index="0" speed="13.89" length="14.59" shape="564.05,611.04 567.71,611.43 571.31,611.70 574.91,611.86 578.60,611.91"/>
+        <lane id=":J33_10_0" index="0" speed="13.89" length="14.59" shape="714.05,761.04 717.71,761.43 721.31,761.70 724.91,761.86 728.60,761.91"/>
     </edge>
     <edge id=":J33_11" function="internal">
-        <lane id=":J33_11_0" index="0" speed="8.44" length="14.46" shape="564.05,611.04 567.85,612.04 570.57,613.98 572.20,616.87 572.74,620.71"/>
+        <lane id=":J33_11_0" index="0" speed="8.44" length="14.46" shape="714.05,761.04 717.85,762.04 720.57,763.98 722.20,766.87 722.74,770.71"/>
     </edge>
 
     <edge id="E0_J30" from="E0" to="J30" priority="3">
-        <lane id="E0_J30_0" index="0" speed="11.11" length="112.80" shape="723.02,104.81 610.22,104.81"/>
+        <lane id="E0_J30_0" index="0" speed="11.11" length="112.80" shape="873.02,254.81 760.22,254.81"/>
     </edge>
     <edge id="E1_J31" from="E1" to="J31" priority="1">
-        <lane id="E1_J31_0" index="0" speed="11.11" length="112.36" shape="706.75,229.67 594.39,229.67"/>
+        <lane id="E1_J31_0" index="0" speed="11.11" length="112.36" shape="856.75,379.67 744.39,379.67"/>
     </edge>
     <edge id="E2_J32" from="E2" to="J32" priority="3">
-        <lane id="E2_J32_0" index="0" speed="11.11" length="112.80" shape="706.76,418.29 593.96,418.29"/>
-        <lane id="E2_J32_1" index="1" speed="11.11" length="112.80" shape="706.76,415.09 593.96,415.09"/>
+        <lane id="E2_J32_0" index="0" speed="11.11" length="112.80" shape="856.76,568.29 743.96,568.29"/>
+        <lane id="E2_J32_1" index="1" speed="11.11" length="112.80" shape="856.76,565.09 743.96,565.09"/>
     </edge>
     <edge id="E3_J33" from="E3" to="J33" priority="1">
-        <lane id="E3_J33_0" index="0" speed="13.89" length="112.54" shape="691.14,615.11 578.60,615.11"/>
+        <lane id="E3_J33_0" index="0" speed="13.89" length="112.54" shape="841.14,765.11 728.60,765.11"/>
     </edge>
     <edge id="J00_J01" from="J00" to="J01" priority="2">
-        <lane id="J00_J01_0" index="0" speed="13.89" length="148.18" shape="88.12,90.37 87.87,238.56"/>
+        <lane id="J00_J01_0" index="0" speed="13.89" length="148.18" shape="238.12,240.37 237.87,388.56"/>
     </edge>
     <edge id="J00_J10" from="J00" to="J10" priority="3">
-        <lane id="J00_J10_0" index="0" speed="11.11" length="138.65" shape="94.69,82.59 229.84,113.53"/>
+        <lane id="J00_J10_0" index="0" speed="11.11" length="138.65" shape="244.69,232.59 379.84,263.53"/>
     </edge>
     <edge id="J00_S0" from="J00" to="S0" priority="2">
-        <lane id="J00_S0_0" index="0" speed="13.89" length="112.80" shape="84.93,75.16 84.93,-37.64"/>
+        <lane id="J00_S0_0" index="0" speed="13.89" length="112.80" shape="234.93,225.16 234.93,112.36"/>
     </edge>
     <edge id="J00_W0" from="J00" to="W0" priority="3">
-        <lane id="J00_W0_0" index="0" speed="11.11" length="112.79" shape="79.32,83.96 -33.47,83.96"/>
+        <lane id="J00_W0_0" index="0" speed="11.11" length="112.79" shape="229.32,233.96 116.53,233.96"/>
     </edge>
     <edge id="J01_J00" from="J01" to="J00" priority="2">
-        <lane id="J01_J00_0" index="0" speed="13.89" length="148.18" shape="84.67,238.55 84.92,90.37"/>
+        <lane id="J01_J00_0" index="0" speed="13.89" length="148.18" shape="234.67,388.55 234.92,240.37"/>
     </edge>
     <edge id="J01_J02" from="J01" to="J02" priority="2">
-        <lane id="J01_J02_0" index="0" speed="13.89" length="159.61" shape="87.66,253.89 83.40,413.44"/>
+        <lane id="J01_J02_0" index="0" speed="13.89" length="159.61" shape="237.66,403.89 233.40,563.44"/>
     </edge>
     <edge id="J01_J11" from="J01" to="J11" priority="1">
-        <lane id="J01_J11_0" index="0" speed="11.11" length="147.50" shape="93.72,243.24 237.62,210.86"/>
+        <lane id="J01_J11_0" index="0" speed="11.11" length="147.50" shape="243.72,393.24 387.62,360.86"/>
     </edge>
     <edge id="J01_W1" from="J01" to="W1" priority="1">
-        <lane id="J01_W1_0" index="0" speed="11.11" length="112.71" shape="78.97,248.16 -33.74,248.16"/>
+        <lane id="J01_W1_0" index="0" speed="11.11" length="112.71" shape="228.97,398.16 116.26,398.16"/>
     </edge>
     <edge id="J02_J01" from="J02" to="J01" priority="2">
-        <lane id="J02_J01_0" index="0" speed="13.89" length="159.61" shape="80.20,413.35 84.47,253.80"/>
+        <lane id="J02_J01_0" index="0" speed="13.89" length="159.61" shape="230.20,563.35 234.47,403.80"/>
     </edge>
     <edge id="J02_J03" from="J02" to="J03" priority="2">
-        <lane id="J02_J03_0" index="0" speed="13.89" length="145.34" shape="83.37,434.65 87.11,579.94"/>
+        <lane id="J02_J03_0" index="0" speed="13.89" length="145.34" shape="233.37,584.65 237.11,729.94"/>
     </edge>
     <edge id="J02_J12" from="J02" to="J12" priority="3">
-        <lane id="J02_J12_0" index="0" speed="11.11" length="133.88" shape="89.07,418.55 221.83,401.30"/>
-        <lane id="J02_J12_1" index="1" speed="11.11" length="133.88" shape="89.48,421.72 222.25,404.47"/>
+        <lane id="J02_J12_0" index="0" speed="11.11" length="133.88" shape="239.07,568.55 371.83,551.30"/>
+        <lane id="J02_J12_1" index="1" speed="11.11" length="133.88" shape="239.48,571.72 372.25,554.47"/>
     </edge>
     <edge id="J02_W2" from="J02" to="W2" priority="3">
-        <lane id="J02_W2_0" index="0" speed="11.11" length="112.96" shape="74.47,429.17 -38.49,429.17"/>
-        <lane id="J02_W2_1" index="1" speed="11.11" length="112.96" shape="74.47,425.97 -38.49,425.97"/>
+        <lane id="J02_W2_0" index="0" speed="11.11" length="112.96" shape="224.47,579.17 111.51,579.17"/>
+        <lane id="J02_W2_1" index="1" speed="11.11" length="112.96" shape="224.47,575.97 111.51,575.97"/>
     </edge>
     <edge id="J03_J02" from="J03" to="J02" priority="2">
-        <lane id="J03_J02_0" index="0" speed="13.89" length="145.34" shape="83.91,580.02 80.18,434.73"/>
+        <lane id="J03_J02_0" index="0" speed="13.89" length="145.34" shape="233.91,730.02 230.18,584.73"/>
     </edge>
     <edge id="J03_J13" from="J03" to="J13" priority="1">
-        <lane id="J03_J13_0" index="0" speed="13.89" length="159.48" shape="93.56,586.81 251.31,610.22"/>
+        <lane id="J03_J13_0" index="0" speed="13.89" length="159.48" shape="243.56,736.81 401.31,760.22"/>
     </edge>
     <edge id="J03_N0" from="J03" to="N0" priority="2">
-        <lane id="J03_N0_0" index="0" speed="13.89" length="112.29" shape="87.30,594.97 87.30,707.26"/>
+        <lane id="J03_N0_0" index="0" speed="13.89" length="112.29" shape="237.30,744.97 237.30,857.26"/>
     </edge>
     <edge id="J03_W3" from="J03" to="W3" priority="1">
-        <lane id="J03_W3_0" index="0" speed="13.89" length="112.72" shape="78.42,588.86 -34.30,588.86"/>
+        <lane id="J03_W3_0" index="0" speed="13.89" length="112.72" shape="228.42,738.86 115.70,738.86"/>
     </edge>
     <edge id="J10_J00" from="J10" to="J00" priority="3">
-        <lane id="J10_J00_0" index="0" speed="11.11" length="138.65" shape="229.13,116.65 93.98,85.71"/>
+        <lane id="J10_J00_0" index="0" speed="11.11" length="138.65" shape="379.13,266.65 243.98,235.71"/>
     </edge>
     <edge id="J10_J11" from="J10" to="J11" priority="2">
-        <lane id="J10_J11_0" index="0" speed="8.33" length="79.79" shape="239.60,124.20 247.09,203.64"/>
+        <lane id="J10_J11_0" index="0" speed="8.33" length="79.79" shape="389.60,274.20 397.09,353.64"/>
     </edge>
     <edge id="J10_J20" from="J10" to="J20" priority="3">
-        <lane id="J10_J20_0" index="0" speed="11.11" length="175.55" shape="244.80,115.26 420.35,114.75"/>
+        <lane id="J10_J20_0" index="0" speed="11.11" length="175.55" shape="394.80,265.26 570.35,264.75"/>
     </edge>
     <edge id="J10_S1" from="J10" to="S1" priority="2">
-        <lane id="J10_S1_0" index="0" speed="8.33" length="111.98" shape="235.70,108.86 235.70,-3.12"/>
+        <lane id="J10_S1_0" index="0" speed="8.33" length="111.98" shape="385.70,258.86 385.70,146.88"/>
     </edge>
     <edge id="J11_J01" from="J11" to="J01" priority="1">
-        <lane id="J11_J01_0" index="0" speed="11.11" length="147.50" shape="238.33,213.98 94.42,246.36"/>
+        <lane id="J11_J01_0" index="0" speed="11.11" length="147.50" shape="388.33,363.98 244.42,396.36"/>
     </edge>
     <edge id="J11_J10" from="J11" to="J10" priority="2">
-        <lane id="J11_J10_0" index="0" speed="8.33" length="79.79" shape="243.91,203.94 236.41,124.50"/>
+        <lane id="J11_J10_0" index="0" speed="8.33" length="79.79" shape="393.91,353.94 386.41,274.50"/>
     </edge>
     <edge id="J11_J12" from="J11" to="J12" priority="2">
-        <lane id="J11_J12_0" index="0" speed="8.33" length="176.30" shape="247.02,219.06 232.01,394.72"/>
+        <lane id="J11_J12_0" index="0" speed="8.33" length="176.30" shape="397.02,369.06 382.01,544.72"/>
     </edge>
     <edge id="J11_J21" from="J11" to="J21" priority="1">
-        <lane id="J11_J21_0" index="0" speed="11.11" length="168.45" shape="254.08,210.97 417.21,252.95"/>
+        <lane id="J11_J21_0" index="0" speed="11.11" length="168.45" shape="404.08,360.97 567.21,402.95"/>
     </edge>
     <edge id="J12_J02" from="J12" to="J02" priority="3">
-        <lane id="J12_J02_0" index="0" speed="11.11" length="133.88" shape="223.07,410.82 90.31,428.07"/>
-        <lane id="J12_J02_1" index="1" speed="11.11" length="133.88" shape="222.66,407.64 89.89,424.89"/>
+        <lane id="J12_J02_0" index="0" speed="11.11" length="133.88" shape="373.07,560.82 240.31,578.07"/>
+        <lane id="J12_J02_1" index="1" speed="11.11" length="133.88" shape="372.66,557.64 239.89,574.89"/>
     </edge>
     <edge id="J12_J11" from="J12" to="J11" priority="2">
-        <lane id="J12_J11_0" index="0" speed="8.33" length="176.30" shape="228.82,394.45 243.83,218.78"/>
+        <lane id="J12_J11_0" index="0" speed="8.33" length="176.30" shape="378.82,544.45 393.83,368.78"/>
     </edge>
     <edge id="J12_J13" from="J12" to="J13" priority="2">
-        <lane id="J12_J13_0" index="0" speed="8.33" length="190.67" shape="232.66,415.84 259.69,604.58"/>
+        <lane id="J12_J13_0" index="0" speed="8.33" length="190.67" shape="382.66,565.84 409.69,754.58"/>
     </edge>
     <edge id="J12_J22" from="J12" to="J22" priority="3">
-        <lane id="J12_J22_0" index="0" speed="11.11" length="181.77" shape="237.98,400.57 419.68,405.55"/>
-        <lane id="J12_J22_1" index="1" speed="11.11" length="181.77" shape="237.89,403.77 419.59,408.75"/>
+        <lane id="J12_J22_0" index="0" speed="11.11" length="181.77" shape="387.98,550.57 569.68,555.55"/>
+        <lane id="J12_J22_1" index="1" speed="11.11" length="181.77" shape="387.89,553.77 569.59,558.75"/>
     </edge>
     <edge id="J13_J03" from="J13" to="J03" priority="1">
-        <lane id="J13_J03_0" index="0" speed="13.89" length="159.48" shape="250.84,613.39 93.09,589.97"/>
+        <lane id="J13_J03_0" index="0" speed="13.89" length="159.48" shape="400.84,763.39 243.09,739.97"/>
     </edge>
     <edge id="J13_J12" from="J13" to="J12" priority="2">
-        <lane id="J13_J12_0" index="0" speed="8.33" length="190.67" shape="256.52,605.04 229.49,416.30"/>
+        <lane id="J13_J12_0" index="0" speed="8.33" length="190.67" shape="406.52,755.04 379.49,566.30"/>
     </edge>
     <edge id="J13_J23" from="J13" to="J23" priority="1">
-        <lane id="J13_J23_0" index="0" speed="13.89" length="156.74" shape="266.15,610.77 422.21,596.27"/>
+        <lane id="J13_J23_0" index="0" speed="13.89" length="156.74" shape="416.15,760.77 572.21,746.27"/>
     </edge>
     <edge id="J13_N1" from="J13" to="N1" priority="2">
-        <lane id="J13_N1_0" index="0" speed="8.33" length="113.08" shape="260.88,619.94 260.88,733.02"/>
+        <lane id="J13_N1_0" index="0" speed="8.33" length="113.08" shape="410.88,769.94 410.88,883.02"/>
     </edge>
     <edge id="J20_J10" from="J20" to="J10" priority="3">
-        <lane id="J20_J10_0" index="0" speed="11.11" length="175.55" shape="420.36,117.95 244.81,118.46"/>
+        <lane id="J20_J10_0" index="0" speed="11.11" length="175.55" shape="570.36,267.95 394.81,268.46"/>
     </edge>
     <edge id="J20_J21" from="J20" to="J21" priority="2">
-        <lane id="J20_J21_0" index="0" speed="13.89" length="124.89" shape="435.48,123.78 432.77,248.64"/>
-        <lane id="J20_J21_1" index="1" speed="13.89" length="124.89" shape="432.28,123.71 429.57,248.57"/>
+        <lane id="J20_J21_0" index="0" speed="13.89" length="124.89" shape="585.48,273.78 582.77,398.64"/>
+        <lane id="J20_J21_1" index="1" speed="13.89" length="124.89" shape="582.28,273.71 579.57,398.57"/>
     </edge>
     <edge id="J20_J30" from="J20" to="J30" priority="3">
-        <lane id="J20_J30_0" index="0" speed="11.11" length="154.08" shape="441.35,113.92 594.99,102.22"/>
+        <lane id="J20_J30_0" index="0" speed="11.11" length="154.08" shape="591.35,263.92 744.99,252.22"/>
     </edge>
     <edge id="J20_S2" from="J20" to="S2" priority="2">
-        <lane id="J20_S2_0" index="0" speed="13.89" length="112.30" shape="426.04,108.62 426.04,-3.68"/>
-        <lane id="J20_S2_1" index="1" speed="13.89" length="112.30" shape="429.24,108.62 429.24,-3.68"/>
+        <lane id="J20_S2_0" index="0" speed="13.89" length="112.30" shape="576.04,258.62 576.04,146.32"/>
+        <lane id="J20_S2_1" index="1" speed="13.89" length="112.30" shape="579.24,258.62 579.24,146.32"/>
     </edge>
     <edge id="J21_J11" from="J21" to="J11" priority="1">
-        <lane id="J21_J11_0" index="0" speed="11.11" length="168.45" shape="416.42,256.05 253.28,214.07"/>
+        <lane id="J21_J11_0" index="0" speed="11.11" length="168.45" shape="566.42,406.05 403.28,364.07"/>
     </edge>
     <edge id="J21_J20" from="J21" to="J20" priority="2">
-        <lane id="J21_J20_0" index="0" speed="13.89" length="124.89" shape="423.17,248.43 425.88,123.57"/>
-        <lane id="J21_J20_1" index="1" speed="13.89" length="124.89" shape="426.37,248.50 429.08,123.64"/>
+        <lane id="J21_J20_0" index="0" speed="13.89" length="124.89" shape="573.17,398.43 575.88,273.57"/>
+        <lane id="J21_J20_1" index="1" speed="13.89" length="124.89" shape="576.37,398.50 579.08,273.64"/>
     </edge>
     <edge id="J21_J22" from="J21" to="J22" priority="2">
-        <lane id="J21_J22_0" index="0" speed="13.89" length="136.48" shape="432.68,263.41 434.86,399.88"/>
-        <lane id="J21_J22_1" index="1" speed="13.89" length="136.48" shape="429.48,263.47 431.66,399.93"/>
+        <lane id="J21_J22_0" index="0" speed="13.89" length="136.48" shape="582.68,413.41 584.86,549.88"/>
+        <lane id="J21_J22_1" index="1" speed="13.89" length="136.48" shape="579.48,413.47 581.66,549.93"/>
     </edge>
     <edge id="J21_J31" from="J21" to="J31" priority="1">
-        <lane id="J21_J31_0" index="0" speed="11.11" length="142.60" shape="438.50,253.72 578.75,227.92"/>
+        <lane id="J21_J31_0" index="0" speed="11.11" length="142.60" shape="588.50,403.72 728.75,377.92"/>
     </edge>
     <edge id="J22_J12" from="J22" to="J12" priority="3">
-        <lane id="J22_J12_0" index="0" speed="11.11" length="181.77" shape="419.42,415.15 237.72,410.17"/>
-        <lane id="J22_J12_1" index="1" speed="11.11" length="181.77" shape="419.51,411.95 237.81,406.97"/>
+        <lane id="J22_J12_0" index="0" speed="11.11" length="181.77" shape="569.42,565.15 387.72,560.17"/>
+        <lane id="J22_J12_1" index="1" speed="11.11" length="181.77" shape="569.51,561.95 387.81,556.97"/>
     </edge>
     <edge id="J22_J21" from="J22" to="J21" priority="2">
-        <lane id="J22_J21_0" index="0" speed="13.89" length="136.48" shape="425.26,400.03 423.08,263.57"/>
-        <lane id="J22_J21_1" index="1" speed="13.89" length="136.48" shape="428.46,399.98 426.28,263.52"/>
+        <lane id="J22_J21_0" index="0" speed="13.89" length="136.48" shape="575.26,550.03 573.08,413.57"/>
+        <lane id="J22_J21_1" index="1" speed="13.89" length="136.48" shape="578.46,549.98 576.28,413.52"/>
     </edge>
     <edge id="J22_J23" from="J22" to="J23" priority="2">
-        <lane id="J22_J23_0" index="0" speed="13.89" length="168.92" shape="435.19,421.18 437.74,590.09"/>
-        <lane id="J22_J23_1" index="1" speed="13.89" length="168.92" shape="431.99,421.23 434.54,590.13"/>
+        <lane id="J22_J23_0" index="0" speed="13.89" length="168.92" shape="585.19,571.18 587.74,740.09"/>
+        <lane id="J22_J23_1" index="1" speed="13.89" length="168.92" shape="581.99,571.23 584.54,740.13"/>
     </edge>
     <edge id="J22_J32" from="J22" to="J32" priority="3">
-        <lane id="J22_J32_0" index="0" speed="11.11" length="138.35" shape="440.93,406.03 579.26,408.55"/>
-        <lane id="J22_J32_1" index="1" speed="11.11" length="138.35" shape="440.87,409.23 579.20,411.75"/>
+        <lane id="J22_J32_0" index="0" speed="11.11" length="138.35" shape="590.93,556.03 729.26,558.55"/>
+        <lane id="J22_J32_1" index="1" speed="11.11" length="138.35" shape="590.87,559.23 729.20,561.75"/>
     </edge>
     <edge id="J23_J13" from="J23" to="J13" priority="1">
-        <lane id="J23_J13_0" index="0" speed="13.89" length="156.74" shape="422.51,599.46 266.44,613.96"/>
+        <lane id="J23_J13_0" index="0" speed="13.89" length="156.74" shape="572.51,749.46 416.44,763.96"/>
     </edge>
     <edge id="J23_J22" from="J23" to="J22" priority="2">
-        <lane id="J23_J22_0" index="0" speed="13.89" length="168.92" shape="428.14,590.23 425.59,421.33"/>
-        <lane id="J23_J22_1" index="1" speed="13.89" length="168.92" shape="431.34,590.18 428.79,421.28"/>
+        <lane id="J23_J22_0" index="0" speed="13.89" length="168.92" shape="578.14,740.23 575.59,571.33"/>
+        <lane id="J23_J22_1" index="1" speed="13.89" length="168.92" shape="581.34,740.18 578.79,571.28"/>
     </edge>
     <edge id="J23_J33" from="J23" to="J33" priority="1">
-        <lane id="J23_J33_0" index="0" speed="13.89" length="120.93" shape="443.99,596.58 564.05,611.04"/>
+        <lane id="J23_J33_0" index="0" speed="13.89" length="120.93" shape="593.99,746.58 714.05,761.04"/>
     </edge>
     <edge id="J23_N2" from="J23" to="N2" priority="2">
-        <lane id="J23_N2_0" index="0" speed="13.89" length="112.01" shape="437.84,604.86 437.84,716.87"/>
-        <lane id="J23_N2_1" index="1" speed="13.89" length="112.01" shape="434.64,604.86 434.64,716.87"/>
+        <lane id="J23_N2_0" index="0" speed="13.89" length="112.01" shape="587.84,754.86 587.84,866.87"/>
+        <lane id="J23_N2_1" index="1" speed="13.89" length="112.01" shape="584.64,754.86 584.64,866.87"/>
     </edge>
     <edge id="J30_E0" from="J30" to="E0" priority="3">
-        <lane id="J30_E0_0" index="0" speed="11.11" length="112.80" shape="610.22,101.61 723.02,101.61"/>
+        <lane id="J30_E0_0" index="0" speed="11.11" length="112.80" shape="760.22,251.61 873.02,251.61"/>
     </edge>
     <edge id="J30_J20" from="J30" to="J20" priority="3">
-        <lane id="J30_J20_0" index="0" speed="11.11" length="154.08" shape="595.23,105.41 441.59,117.11"/>
+        <lane id="J30_J20_0" index="0" speed="11.11" length="154.08" shape="745.23,255.41 591.59,267.11"/>
     </edge>
     <edge id="J30_J31" from="J30" to="J31" priority="3">
-        <lane id="J30_J31_0" index="0" speed="8.33" length="110.34" shape="603.58,111.29 589.32,220.70"/>
+        <lane id="J30_J31_0" index="0" speed="8.33" length="110.34" shape="753.58,261.29 739.32,370.70"/>
     </edge>
     <edge id="J30_S3" from="J30" to="S3" priority="3">
-        <lane id="J30_S3_0" index="0" speed="8.33" length="112.80" shape="601.42,96.01 601.42,-16.79"/>
+        <lane id="J30_S3_0" index="0" speed="8.33" length="112.80" shape="751.42,246.01 751.42,133.21"/>
     </edge>
     <edge id="J31_E1" from="J31" to="E1" priority="1">
-        <lane id="J31_E1_0" index="0" speed="11.11" length="112.36" shape="594.39,226.47 706.75,226.47"/>
+        <lane id="J31_E1_0" index="0" speed="11.11" length="112.36" shape="744.39,376.47 856.75,376.47"/>
     </edge>
     <edge id="J31_J21" from="J31" to="J21" priority="1">
-        <lane id="J31_J21_0" index="0" speed="11.11" length="142.60" shape="579.33,231.06 439.08,256.87"/>
+        <lane id="J31_J21_0" index="0" speed="11.11" length="142.60" shape="729.33,381.06 589.08,406.87"/>
     </edge>
     <edge id="J31_J30" from="J31" to="J30" priority="3">
-        <lane id="J31_J30_0" index="0" speed="8.33" length="110.34" shape="586.15,220.28 600.41,110.87"/>
+        <lane id="J31_J30_0" index="0" speed="8.33" length="110.34" shape="736.15,370.28 750.41,260.87"/>
     </edge>
     <edge id="J31_J32" from="J31" to="J32" priority="3">
-        <lane id="J31_J32_0" index="0" speed="8.33" length="167.12" shape="588.35,235.91 588.36,403.03"/>
+        <lane id="J31_J32_0" index="0" speed="8.33" length="167.12" shape="738.35,385.91 738.36,553.03"/>
     </edge>
     <edge id="J32_E2" from="J32" to="E2" priority="3">
-        <lane id="J32_E2_0" index="0" speed="11.11" length="112.80" shape="593.96,408.69 706.76,408.69"/>
-        <lane id="J32_E2_1" index="1" speed="11.11" length="112.80" shape="593.96,411.89 706.76,411.89"/>
+        <lane id="J32_E2_0" index="0" speed="11.11" length="112.80" shape="743.96,558.69 856.76,558.69"/>
+        <lane id="J32_E2_1" index="1" speed="11.11" length="112.80" shape="743.96,561.89 856.76,561.89"/>
     </edge>
     <edge id="J32_J22" from="J32" to="J22" priority="3">
-        <lane id="J32_J22_0" index="0" speed="11.11" length="138.35" shape="579.09,418.15 440.76,415.63"/>
-        <lane id="J32_J22_1" index="1" speed="11.11" length="138.35" shape="579.14,414.95 440.82,412.43"/>
+        <lane id="J32_J22_0" index="0" speed="11.11" length="138.35" shape="729.09,568.15 590.76,565.63"/>
+        <lane id="J32_J22_1" index="1" speed="11.11" length="138.35" shape="729.14,564.95 590.82,562.43"/>
     </edge>
     <edge id="J32_J31" from="J32" to="J31" priority="3">
-        <lane id="J32_J31_0" index="0" speed="8.33" length="167.12" shape="585.16,403.03 585.15,235.91"/>
+        <lane id="J32_J31_0" index="0" speed="8.33" length="167.12" shape="735.16,553.03 735.15,385.91"/>
     </edge>
     <edge id="J32_J33" from="J32" to="J33" priority="3">
-        <lane id="J32_J33_0" index="0" speed="8.33" length="182.57" shape="587.53,424.19 573.32,606.20"/>
+        <lane id="J32_J33_0" index="0" speed="8.33" length="182.57" shape="737.53,574.19 723.32,756.20"/>
     </edge>
     <edge id="J33_E3" from="J33" to="E3" priority="1">
-        <lane id="J33_E3_0" index="0" speed="13.89" length="112.54" shape="578.60,611.91 691.14,611.91"/>
+        <lane id="J33_E3_0" index="0" speed="13.89" length="112.54" shape="728.60,761.91 841.14,761.91"/>
     </edge>
     <edge id="J33_J23" from="J33" to="J23" priority="1">
-        <lane id="J33_J23_0" index="0" speed="13.89" length="120.93" shape="563.66,614.22 443.60,599.75"/>
+        <lane id="J33_J23_0" index="0" speed="13.89" length="120.93" shape="713.66,764.22 593.60,749.75"/>
     </edge>
     <edge id="J33_J32" from="J33" to="J32" priority="3">
-        <lane id="J33_J32_0" index="0" speed="8.33" length="182.57" shape="570.13,605.95 584.34,423.94"/>
+        <lane id="J33_J32_0" index="0" speed="8.33" length="182.57" shape="720.13,755.95 734.34,573.94"/>
     </edge>
     <edge id="J33_N3" from="J33" to="N3" priority="3">
-        <lane id="J33_N3_0" index="0" speed="8.33" length="112.80" shape="572.74,620.71 572.74,733.51"/>
+        <lane id="J33_N3_0" index="0" speed="8.33" length="112.80" shape="722.74,770.71 722.74,883.51"/>
     </edge>
     <edge id="N0_J03" from="N0" to="J03" priority="2">
-        <lane id="N0_J03_0" index="0" speed="13.89" length="112.29" shape="84.10,707.26 84.10,594.97"/>
+        <lane id="N0_J03_0" index="0" speed="13.89" length="112.29" shape="234.10,857.26 234.10,744.97"/>
     </edge>
     <edge id="N1_J13" from="N1" to="J13" priority="2">
-        <lane id="N1_J13_0" index="0" speed="8.33" length="113.08" shape="257.68,733.02 257.68,619.94"/>
+        <lane id="N1_J13_0" index="0" speed="8.33" length="113.08" shape="407.68,883.02 407.68,769.94"/>
     </edge>
     <edge id="N2_J23" from="N2" to="J23" priority="2">
-        <lane id="N2_J23_0" index="0" speed="13.89" length="112.01" shape="428.24,716.87 428.24,604.86"/>
-        <lane id="N2_J23_1" index="1" speed="13.89" length="112.01" shape="431.44,716.87 431.44,604.86"/>
+        <lane id="N2_J23_0" index="0" speed="13.89" length="112.01" shape="578.24,866.87 578.24,754.86"/>
+        <lane id="N2_J23_1" index="1" speed="13.89" length="112.01" shape="581.44,866.87 581.44,754.86"/>
     </edge>
     <edge id="N3_J33" from="N3" to="J33" priority="3">
-        <lane id="N3_J33_0" index="0" speed="8.33" length="112.80" shape="569.54,733.51 569.54,620.71"/>
+        <lane id="N3_J33_0" index="0" speed="8.33" length="112.80" shape="719.54,883.51 719.54,770.71"/>
     </edge>
     <edge id="S0_J00" from="S0" to="J00" priority="2">
-        <lane id="S0_J00_0" index="0" speed="13.89" length="112.80" shape="88.13,-37.64 88.13,75.16"/>
+        <lane id="S0_J00_0" index="0" speed="13.89" length="112.80" shape="238.13,112.36 238.13,225.16"/>
     </edge>
     <edge id="S1_J10" from="S1" to="J10" priority="2">
-        <lane id="S1_J10_0" index="0" speed="8.33" length="111.98" shape="238.90,-3.12 238.90,108.86"/>
+        <lane id="S1_J10_0" index="0" speed="8.33" length="111.98" shape="388.90,146.88 388.90,258.86"/>
     </edge>
     <edge id="S2_J20" from="S2" to="J20" priority="2">
-        <lane id="S2_J20_0" index="0" speed="13.89" length="112.30" shape="435.64,-3.68 435.64,108.62"/>
-        <lane id="S2_J20_1" index="1" speed="13.89" length="112.30" shape="432.44,-3.68 432.44,108.62"/>
+        <lane id="S2_J20_0" index="0" speed="13.89" length="112.30" shape="585.64,146.32 585.64,258.62"/>
+        <lane id="S2_J20_1" index="1" speed="13.89" length="112.30" shape="582.44,146.32 582.44,258.62"/>
     </edge>
     <edge id="S3_J30" from="S3" to="J30" priority="3">
-        <lane id="S3_J30_0" index="0" speed="8.33" length="112.80" shape="604.62,-16.79 604.62,96.01"/>
+        <lane id="S3_J30_0" index="0" speed="8.33" length="112.80" shape="754.62,133.21 754.62,246.01"/>
     </edge>
     <edge id="W0_J00" from="W0" to="J00" priority="3">
-        <lane id="W0_J00_0" index="0" speed="11.11" length="112.79" shape="-33.47,80.76 79.32,80.76"/>
+        <lane id="W0_J00_0" index="0" speed="11.11" length="112.79" shape="116.53,230.76 229.32,230.76"/>
     </edge>
     <edge id="W1_J01" from="W1" to="J01" priority="1">
-        <lane id="W1_J01_0" index="0" speed="11.11" length="112.71" shape="-33.74,244.96 78.97,244.96"/>
+        <lane id="W1_J01_0" index="0" speed="11.11" length="112.71" shape="116.26,394.96 228.97,394.96"/>
     </edge>
     <edge id="W2_J02" from="W2" to="J02" priority="3">
-        <lane id="W2_J02_0" index="0" speed="11.11" length="112.96" shape="-38.49,419.57 74.47,419.57"/>
-        <lane id="W2_J02_1" index="1" speed="11.11" length="112.96" shape="-38.49,422.77 74.47,422.77"/>
+        <lane id="W2_J02_0" index="0" speed="11.11" length="112.96" shape="111.51,569.57 224.47,569.57"/>
+        <lane id="W2_J02_1" index="1" speed="11.11" length="112.96" shape="111.51,572.77 224.47,572.77"/>
     </edge>
     <edge id="W3_J03" from="W3" to="J03" priority="1">
-        <lane id="W3_J03_0" index="0" speed="13.89" length="112.72" shape="-34.30,585.66 78.42,585.66"/>
+        <lane id="W3_J03_0" index="0" speed="13.89" length="112.72" shape="115.70,735.66 228.42,735.66"/>
     </edge>
 
     <tlLogic id="J10" type="static" programID="0" offset="0">
@@ -997,11 +997,11 @@
         <phase duration="2"  state="rrrrrrrrrrrrrr"/>
     </tlLogic>
 
-    <junction id="E0" type="dead_end" x="723.02" y="103.21" incLanes="J30_E0_0" intLanes="" shape="723.02,103.21 723.02,100.01 723.02,103.21"/>
-    <junction id="E1" type="dead_end" x="706.75" y="228.07" incLanes="J31_E1_0" intLanes="" shape="706.75,228.07 706.75,224.87 706.75,228.07"/>
-    <junction id="E2" type="dead_end" x="706.76" y="413.49" incLanes="J32_E2_0 J32_E2_1" intLanes="" shape="706.76,413.49 706.76,407.09 706.76,413.49"/>
-    <junction id="E3" type="dead_end" x="691.14" y="613.51" incLanes="J33_E3_0" intLanes="" shape="691.14,613.51 691.14,610.31 691.14,613.51"/>
-    <junction id="J00" type="priority_stop" x="86.53" y="82.36" incLanes="J10_J00_0 S0_J00_0 W0_J00_0 J01_J00_0" intLanes=":J00_0_0 :J00_1_0 :J00_12_0 :J00_3_0 :J00_4_0 :J00_5_0 :J00_6_0 :J00_7_0 :J00_13_0 :J00_9_0 :J00_10_0 :J00_11_0" shape="93.62,87.27 95.05,81.03 92.09,79.83 91.06,78.95 90.32,77.88 89.88,76.61 89.73,75.16 83.33,75.16 82.88,77.38 82.33,78.16 81.55,78.72 80.55,79.05 79.32,79.16 79.32,85.56 81.55,86.09 82.32,86.76 82.88,87.69 83.21,88.90 83.32,90.36 89.72,90.37 90.15,88.25 90.70,87.60 91.46,87.22 92.43,87.11">
+    <junction id="E0" type="dead_end" x="873.02" y="253.21" incLanes="J30_E0_0" intLanes="" shape="873.02,253.21 873.02,250.01 873.02,253.21"/>
+    <junction id="E1" type="dead_end" x="856.75" y="378.07" incLanes="J31_E1_0" intLanes="" shape="856.75,378.07 856.75,374.87 856.75,378.07"/>
+    <junction id="E2" type="dead_end" x="856.76" y="563.49" incLanes="J32_E2_0 J32_E2_1" intLanes="" shape="856.76,563.49 856.76,557.09 856.76,563.49"/>
+    <junction id="E3" type="dead_end" x="841.14" y="763.51" incLanes="J33_E3_0" intLanes="" shape="841.14,763.51 841.14,760.31 841.14,763.51"/>
+    <junction id="J00" type="priority_stop" x="236.53" y="232.36" incLanes="J10_J00_0 S0_J00_0 W0_J00_0 J01_J00_0" intLanes=":J00_0_0 :J00_1_0 :J00_12_0 :J00_3_0 :J00_4_0 :J00_5_0 :J00_6_0 :J00_7_0 :J00_13_0 :J00_9_0 :J00_10_0 :J00_11_0" shape="243.62,237.27 245.05,231.03 242.09,229.83 241.06,228.95 240.32,227.88 239.88,226.61 239.73,225.16 233.33,225.16 232.88,227.38 232.33,228.16 231.55,228.72 230.55,229.05 229.32,229.16 229.32,235.56 231.55,236.09 232.32,236.76 232.88,237.69 233.21,238.90 233.32,240.36 239.72,240.37 240.15,238.25 240.70,237.60 241.46,237.22 242.43,237.11">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
@@ -1015,7 +1015,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110111110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="J01" type="allway_stop" x="86.26" y="246.56" incLanes="J11_J01_0 J00_J01_0 W1_J01_0 J02_J01_0" intLanes=":J01_0_0 :J01_1_0 :J01_2_0 :J01_3_0 :J01_4_0 :J01_5_0 :J01_6_0 :J01_7_0 :J01_8_0 :J01_9_0 :J01_10_0 :J01_11_0" shape="94.77,247.92 93.37,241.68 91.20,241.72 90.44,241.34 89.90,240.68 89.58,239.76 89.47,238.56 83.07,238.55 82.61,241.22 82.04,242.16 81.25,242.83 80.22,243.23 78.97,243.36 78.97,249.76 81.18,250.20 81.95,250.76 82.48,251.54 82.79,252.54 82.87,253.76 89.26,253.93 89.93,251.13 90.71,250.03 91.77,249.13 93.13,248.43">
+    <junction id="J01" type="allway_stop" x="236.26" y="396.56" incLanes="J11_J01_0 J00_J01_0 W1_J01_0 J02_J01_0" intLanes=":J01_0_0 :J01_1_0 :J01_2_0 :J01_3_0 :J01_4_0 :J01_5_0 :J01_6_0 :J01_7_0 :J01_8_0 :J01_9_0 :J01_10_0 :J01_11_0" shape="244.77,397.92 243.37,391.68 241.20,391.72 240.44,391.34 239.90,390.68 239.58,389.76 239.47,388.56 233.07,388.55 232.61,391.22 232.04,392.16 231.25,392.83 230.22,393.23 228.97,393.36 228.97,399.76 231.18,400.20 231.95,400.76 232.48,401.54 232.79,402.54 232.87,403.76 239.26,403.93 239.93,401.13 240.71,400.03 241.77,399.13 243.13,398.43">
         <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111100110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110111110000" foes="110111110000" cont="0"/>
@@ -1029,7 +1029,7 @@
         <request index="10" response="000111100110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="J02" type="priority" x="81.51" y="424.37" incLanes="J03_J02_0 J12_J02_0 J12_J02_1 J01_J02_0 W2_J02_0 W2_J02_1" intLanes=":J02_0_0 :J02_1_0 :J02_2_0 :J02_3_0 :J02_4_0 :J02_4_1 :J02_14_0 :J02_7_0 :J02_8_0 :J02_9_0 :J02_10_0 :J02_11_0 :J02_11_1 :J02_15_0" shape="78.58,434.77 84.97,434.60 85.54,432.18 86.30,431.26 87.39,430.53 88.79,430.00 90.51,429.65 88.86,416.96 86.67,416.80 85.91,416.35 85.38,415.64 85.08,414.69 85.00,413.48 78.60,413.31 78.09,415.90 77.51,416.80 76.71,417.45 75.70,417.84 74.47,417.97 74.47,430.77 76.71,431.21 77.50,431.77 78.07,432.55 78.43,433.55">
+    <junction id="J02" type="priority" x="231.51" y="574.37" incLanes="J03_J02_0 J12_J02_0 J12_J02_1 J01_J02_0 W2_J02_0 W2_J02_1" intLanes=":J02_0_0 :J02_1_0 :J02_2_0 :J02_3_0 :J02_4_0 :J02_4_1 :J02_14_0 :J02_7_0 :J02_8_0 :J02_9_0 :J02_10_0 :J02_11_0 :J02_11_1 :J02_15_0" shape="228.58,584.77 234.97,584.60 235.54,582.18 236.30,581.26 237.39,580.53 238.79,580.00 240.51,579.65 238.86,566.96 236.67,566.80 235.91,566.35 235.38,565.64 235.08,564.69 235.00,563.48 228.60,563.31 228.09,565.90 227.51,566.80 226.71,567.45 225.70,567.84 224.47,567.97 224.47,580.77 226.71,581.21 227.50,581.77 228.07,582.55 228.43,583.55">
         <request index="0"  response="00000000110000" foes="00000000110000" cont="0"/>
         <request index="1"  response="11110001110000" foes="11111001110000" cont="0"/>
         <request index="2"  response="11100101110000" foes="11100101110000" cont="0"/>
@@ -1045,7 +1045,7 @@
         <request index="12" response="00000000000000" foes="00001111000110" cont="0"/>
         <request index="13" response="00000000111000" foes="00001100111110" cont="1"/>
     </junction>
-    <junction id="J03" type="priority" x="85.70" y="587.26" incLanes="N0_J03_0 J13_J03_0 J02_J03_0 W3_J03_0" intLanes=":J03_0_0 :J03_1_0 :J03_12_0 :J03_3_0 :J03_4_0 :J03_5_0 :J03_6_0 :J03_7_0 :J03_13_0 :J03_9_0 :J03_10_0 :J03_11_0" shape="82.50,594.97 88.90,594.97 89.34,592.81 89.89,592.12 90.66,591.68 91.65,591.49 92.86,591.56 93.80,585.23 91.02,584.31 90.04,583.53 89.33,582.53 88.89,581.32 88.71,579.90 82.31,580.06 81.93,582.28 81.39,583.06 80.63,583.62 79.64,583.95 78.42,584.06 78.42,590.46 80.69,590.96 81.48,591.59 82.05,592.46 82.39,593.59">
+    <junction id="J03" type="priority" x="235.70" y="737.26" incLanes="N0_J03_0 J13_J03_0 J02_J03_0 W3_J03_0" intLanes=":J03_0_0 :J03_1_0 :J03_12_0 :J03_3_0 :J03_4_0 :J03_5_0 :J03_6_0 :J03_7_0 :J03_13_0 :J03_9_0 :J03_10_0 :J03_11_0" shape="232.50,744.97 238.90,744.97 239.34,742.81 239.89,742.12 240.66,741.68 241.65,741.49 242.86,741.56 243.80,735.23 241.02,734.31 240.04,733.53 239.33,732.53 238.89,731.32 238.71,729.90 232.31,730.06 231.93,732.28 231.39,733.06 230.63,733.62 229.64,733.95 228.42,734.06 228.42,740.46 230.69,740.96 231.48,741.59 232.05,742.46 232.39,743.59">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
@@ -1059,7 +1059,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="J10" type="traffic_light" x="237.30" y="116.88" incLanes="J11_J10_0 J20_J10_0 S1_J10_0 J00_J10_0" intLanes=":J10_0_0 :J10_1_0 :J10_12_0 :J10_3_0 :J10_4_0 :J10_13_0 :J10_6_0 :J10_7_0 :J10_14_0 :J10_9_0 :J10_10_0 :J10_15_0" shape="234.82,124.65 241.19,124.05 241.43,121.84 241.91,121.06 242.63,120.51 243.60,120.17 244.82,120.06 244.80,113.66 242.41,113.13 241.57,112.47 240.98,111.53 240.62,110.33 240.50,108.86 234.10,108.86 233.67,110.99 233.13,111.64 232.37,112.02 231.39,112.13 230.20,111.97 228.77,118.21 231.91,119.49 233.06,120.46 233.93,121.64 234.52,123.04">
+    <junction id="J10" type="traffic_light" x="387.30" y="266.88" incLanes="J11_J10_0 J20_J10_0 S1_J10_0 J00_J10_0" intLanes=":J10_0_0 :J10_1_0 :J10_12_0 :J10_3_0 :J10_4_0 :J10_13_0 :J10_6_0 :J10_7_0 :J10_14_0 :J10_9_0 :J10_10_0 :J10_15_0" shape="384.82,274.65 391.19,274.05 391.43,271.84 391.91,271.06 392.63,270.51 393.60,270.17 394.82,270.06 394.80,263.66 392.41,263.13 391.57,262.47 390.98,261.53 390.62,260.33 390.50,258.86 384.10,258.86 383.67,260.99 383.13,261.64 382.37,262.02 381.39,262.13 380.20,261.97 378.77,268.21 381.91,269.49 383.06,270.46 383.93,271.64 384.52,273.04">
         <request index="0"  response="000000010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111000110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110111110000" foes="110111110000" cont="1"/>
@@ -1073,7 +1073,7 @@
         <request index="10" response="000100000100" foes="000111100110" cont="0"/>
         <request index="11" response="000100111100" foes="000110111110" cont="1"/>
     </junction>
-    <junction id="J11" type="allway_stop" x="246.14" y="210.58" incLanes="J21_J11_0 J10_J11_0 J01_J11_0 J12_J11_0" intLanes=":J11_0_0 :J11_1_0 :J11_2_0 :J11_3_0 :J11_4_0 :J11_5_0 :J11_6_0 :J11_7_0 :J11_8_0 :J11_9_0 :J11_10_0 :J11_11_0" shape="252.88,215.62 254.47,209.42 251.45,208.15 250.35,207.25 249.52,206.17 248.97,204.92 248.69,203.49 242.31,204.09 241.92,206.44 241.24,207.39 240.24,208.18 238.92,208.81 237.27,209.30 238.68,215.54 240.81,215.49 241.52,215.88 241.99,216.53 242.23,217.45 242.24,218.65 248.62,219.19 249.26,216.76 249.88,216.01 250.68,215.57 251.69,215.44">
+    <junction id="J11" type="allway_stop" x="396.14" y="360.58" incLanes="J21_J11_0 J10_J11_0 J01_J11_0 J12_J11_0" intLanes=":J11_0_0 :J11_1_0 :J11_2_0 :J11_3_0 :J11_4_0 :J11_5_0 :J11_6_0 :J11_7_0 :J11_8_0 :J11_9_0 :J11_10_0 :J11_11_0" shape="402.88,365.62 404.47,359.42 401.45,358.15 400.35,357.25 399.52,356.17 398.97,354.92 398.69,353.49 392.31,354.09 391.92,356.44 391.24,357.39 390.24,358.18 388.92,358.81 387.27,359.30 388.68,365.54 390.81,365.49 391.52,365.88 391.99,366.53 392.23,367.45 392.24,368.65 398.62,369.19 399.26,366.76 399.88,366.01 400.68,365.57 401.69,365.44">
         <request index="0"  response="000100010000" foes="000100010000" cont="0"/>
         <request index="1"  response="111100110000" foes="111100110000" cont="0"/>
         <request index="2"  response="110011110000" foes="110111110000" cont="0"/>
@@ -1087,7 +1087,7 @@
         <request index="10" response="000111100110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="J12" type="allway_stop" x="229.51" y="405.14" incLanes="J13_J12_0 J22_J12_0 J22_J12_1 J11_J12_0 J02_J12_0 J02_J12_1" intLanes=":J12_0_0 :J12_1_0 :J12_2_0 :J12_3_0 :J12_4_0 :J12_4_1 :J12_6_0 :J12_7_0 :J12_8_0 :J12_9_0 :J12_10_0 :J12_11_0 :J12_11_1 :J12_13_0" shape="227.91,416.52 234.24,415.62 234.37,413.43 234.82,412.67 235.52,412.15 236.47,411.84 237.67,411.77 238.02,398.97 235.42,398.46 234.54,397.88 233.94,397.08 233.63,396.08 233.60,394.85 227.22,394.31 226.42,397.01 225.62,398.02 224.56,398.81 223.23,399.37 221.63,399.71 223.28,412.40 225.55,412.63 226.42,413.18 227.10,414.01 227.59,415.12">
+    <junction id="J12" type="allway_stop" x="379.51" y="555.14" incLanes="J13_J12_0 J22_J12_0 J22_J12_1 J11_J12_0 J02_J12_0 J02_J12_1" intLanes=":J12_0_0 :J12_1_0 :J12_2_0 :J12_3_0 :J12_4_0 :J12_4_1 :J12_6_0 :J12_7_0 :J12_8_0 :J12_9_0 :J12_10_0 :J12_11_0 :J12_11_1 :J12_13_0" shape="377.91,566.52 384.24,565.62 384.37,563.43 384.82,562.67 385.52,562.15 386.47,561.84 387.67,561.77 388.02,548.97 385.42,548.46 384.54,547.88 383.94,547.08 383.63,546.08 383.60,544.85 377.22,544.31 376.42,547.01 375.62,548.02 374.56,548.81 373.23,549.37 371.63,549.71 373.28,562.40 375.55,562.63 376.42,563.18 377.10,564.01 377.59,565.12">
         <request index="0"  response="00000000110000" foes="00000000110000" cont="0"/>
         <request index="1"  response="11111001110000" foes="11111001110000" cont="0"/>
         <request index="2"  response="11100101110000" foes="11100101110000" cont="0"/>
@@ -1103,7 +1103,7 @@
         <request index="12" response="00001111000110" foes="00001111000110" cont="0"/>
         <request index="13" response="00001100111110" foes="00001100111110" cont="0"/>
     </junction>
-    <junction id="J13" type="priority" x="259.28" y="613.02" incLanes="N1_J13_0 J23_J13_0 J12_J13_0 J03_J13_0" intLanes=":J13_0_0 :J13_1_0 :J13_12_0 :J13_3_0 :J13_4_0 :J13_5_0 :J13_6_0 :J13_7_0 :J13_13_0 :J13_9_0 :J13_10_0 :J13_11_0" shape="256.08,619.94 262.48,619.94 262.94,617.67 263.51,616.84 264.31,616.21 265.33,615.78 266.59,615.55 266.00,609.18 263.70,608.81 262.83,608.16 262.13,607.20 261.61,605.93 261.27,604.36 254.94,605.26 254.81,607.40 254.37,608.09 253.68,608.52 252.74,608.71 251.55,608.64 250.61,614.97 253.65,615.88 254.71,616.62 255.47,617.54 255.93,618.64">
+    <junction id="J13" type="priority" x="409.28" y="763.02" incLanes="N1_J13_0 J23_J13_0 J12_J13_0 J03_J13_0" intLanes=":J13_0_0 :J13_1_0 :J13_12_0 :J13_3_0 :J13_4_0 :J13_5_0 :J13_6_0 :J13_7_0 :J13_13_0 :J13_9_0 :J13_10_0 :J13_11_0" shape="406.08,769.94 412.48,769.94 412.94,767.67 413.51,766.84 414.31,766.21 415.33,765.78 416.59,765.55 416.00,759.18 413.70,758.81 412.83,758.16 412.13,757.20 411.61,755.93 411.27,754.36 404.94,755.26 404.81,757.40 404.37,758.09 403.68,758.52 402.74,758.71 401.55,758.64 400.61,764.97 403.65,765.88 404.71,766.62 405.47,767.54 405.93,768.64">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
@@ -1117,7 +1117,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110111110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="J20" type="traffic_light" x="430.84" y="116.32" incLanes="J30_J20_0 S2_J20_0 S2_J20_1 J10_J20_0 J21_J20_0 J21_J20_1" intLanes=":J20_0_0 :J20_1_0 :J20_14_0 :J20_3_0 :J20_4_0 :J20_4_1 :J20_15_0 :J20_7_0 :J20_8_0 :J20_16_0 :J20_10_0 :J20_11_0 :J20_11_1 :J20_17_0" shape="441.71,118.70 441.23,112.32 439.01,112.04 438.24,111.55 437.68,110.81 437.35,109.84 437.24,108.62 424.44,108.62 423.99,111.13 423.42,112.01 422.62,112.64 421.60,113.02 420.35,113.15 420.37,119.55 422.58,119.99 423.35,120.54 423.89,121.32 424.20,122.32 424.28,123.54 437.08,123.82 437.64,121.13 438.29,120.15 439.19,119.42 440.33,118.94">
+    <junction id="J20" type="traffic_light" x="580.84" y="266.32" incLanes="J30_J20_0 S2_J20_0 S2_J20_1 J10_J20_0 J21_J20_0 J21_J20_1" intLanes=":J20_0_0 :J20_1_0 :J20_14_0 :J20_3_0 :J20_4_0 :J20_4_1 :J20_15_0 :J20_7_0 :J20_8_0 :J20_16_0 :J20_10_0 :J20_11_0 :J20_11_1 :J20_17_0" shape="591.71,268.70 591.23,262.32 589.01,262.04 588.24,261.55 587.68,260.81 587.35,259.84 587.24,258.62 574.44,258.62 573.99,261.13 573.42,262.01 572.62,262.64 571.60,263.02 570.35,263.15 570.37,269.55 572.58,269.99 573.35,270.54 573.89,271.32 574.20,272.32 574.28,273.54 587.08,273.82 587.64,271.13 588.29,270.15 589.19,269.42 590.33,268.94">
         <request index="0"  response="00000000000000" foes="00000000110000" cont="0"/>
         <request index="1"  response="10000001000000" foes="11111001110000" cont="0"/>
         <request index="2"  response="10000101000000" foes="11100101110000" cont="1"/>
@@ -1133,7 +1133,7 @@
         <request index="12" response="00001110000110" foes="00001111000110" cont="0"/>
         <request index="13" response="00001100111110" foes="00001100111110" cont="1"/>
     </junction>
-    <junction id="J21" type="priority_stop" x="427.78" y="257.32" incLanes="J22_J21_0 J22_J21_1 J31_J21_0 J20_J21_0 J20_J21_1 J11_J21_0" intLanes=":J21_0_0 :J21_1_0 :J21_1_1 :J21_14_0 :J21_4_0 :J21_5_0 :J21_6_0 :J21_7_0 :J21_8_0 :J21_8_1 :J21_15_0 :J21_11_0 :J21_12_0 :J21_13_0" shape="421.48,263.59 434.28,263.39 434.82,261.06 435.52,260.15 436.51,259.41 437.80,258.84 439.37,258.44 438.21,252.15 436.04,252.08 435.28,251.64 434.76,250.93 434.45,249.94 434.37,248.67 421.57,248.40 421.09,250.51 420.54,251.15 419.77,251.51 418.80,251.59 417.61,251.40 416.02,257.60 419.02,258.88 420.08,259.79 420.84,260.88 421.31,262.15">
+    <junction id="J21" type="priority_stop" x="577.78" y="407.32" incLanes="J22_J21_0 J22_J21_1 J31_J21_0 J20_J21_0 J20_J21_1 J11_J21_0" intLanes=":J21_0_0 :J21_1_0 :J21_1_1 :J21_14_0 :J21_4_0 :J21_5_0 :J21_6_0 :J21_7_0 :J21_8_0 :J21_8_1 :J21_15_0 :J21_11_0 :J21_12_0 :J21_13_0" shape="571.48,413.59 584.28,413.39 584.82,411.06 585.52,410.15 586.51,409.41 587.80,408.84 589.37,408.44 588.21,402.15 586.04,402.08 585.28,401.64 584.76,400.93 584.45,399.94 584.37,398.67 571.57,398.40 571.09,400.51 570.54,401.15 569.77,401.51 568.80,401.59 567.61,401.40 566.02,407.60 569.02,408.88 570.08,409.79 570.84,410.88 571.31,412.15">
         <request index="0"  response="00000000000000" foes="00010000100000" cont="0"/>
         <request index="1"  response="00000000000000" foes="11110001100000" cont="0"/>
         <request index="2"  response="00000000000000" foes="11110001100000" cont="0"/>
@@ -1149,7 +1149,7 @@
         <request index="12" response="00011110001110" foes="00011111001110" cont="0"/>
         <request index="13" response="00011100101110" foes="00011100101110" cont="0"/>
     </junction>
-    <junction id="J22" type="traffic_light" x="430.23" y="410.64" incLanes="J23_J22_0 J23_J22_1 J32_J22_0 J32_J22_1 J21_J22_0 J21_J22_1 J12_J22_0 J12_J22_1" intLanes=":J22_0_0 :J22_1_0 :J22_1_1 :J22_16_0 :J22_4_0 :J22_5_0 :J22_5_1 :J22_17_0 :J22_8_0 :J22_9_0 :J22_9_1 :J22_18_0 :J22_12_0 :J22_13_0 :J22_13_1 :J22_19_0" shape="423.99,421.35 436.79,421.16 437.20,418.95 437.74,418.18 438.51,417.64 439.51,417.32 440.73,417.23 440.96,404.43 438.49,403.89 437.62,403.25 436.99,402.36 436.60,401.23 436.46,399.86 423.66,400.06 423.25,402.27 422.71,403.03 421.94,403.57 420.95,403.87 419.73,403.95 419.37,416.74 421.91,417.31 422.80,417.96 423.45,418.85 423.84,419.98">
+    <junction id="J22" type="traffic_light" x="580.23" y="560.64" incLanes="J23_J22_0 J23_J22_1 J32_J22_0 J32_J22_1 J21_J22_0 J21_J22_1 J12_J22_0 J12_J22_1" intLanes=":J22_0_0 :J22_1_0 :J22_1_1 :J22_16_0 :J22_4_0 :J22_5_0 :J22_5_1 :J22_17_0 :J22_8_0 :J22_9_0 :J22_9_1 :J22_18_0 :J22_12_0 :J22_13_0 :J22_13_1 :J22_19_0" shape="573.99,571.35 586.79,571.16 587.20,568.95 587.74,568.18 588.51,567.64 589.51,567.32 590.73,567.23 590.96,554.43 588.49,553.89 587.62,553.25 586.99,552.36 586.60,551.23 586.46,549.86 573.66,550.06 573.25,552.27 572.71,553.03 571.94,553.57 570.95,553.87 569.73,553.95 569.37,566.74 571.91,567.31 572.80,567.96 573.45,568.85 573.84,569.98">
         <request index="0"  response="0000000001100000" foes="0000000001100000" cont="0"/>
         <request index="1"  response="1111000011100000" foes="1111100011100000" cont="0"/>
         <request index="2"  response="1111000011100000" foes="1111100011100000" cont="0"/>
@@ -1167,7 +1167,7 @@
         <request index="14" response="0000100000001000" foes="0000111110001110" cont="0"/>
         <request index="15" response="0000100001101000" foes="0000111001101110" cont="1"/>
     </junction>
-    <junction id="J23" type="traffic_light" x="433.04" y="596.87" incLanes="N2_J23_0 N2_J23_1 J33_J23_0 J22_J23_0 J22_J23_1 J13_J23_0" intLanes=":J23_0_0 :J23_1_0 :J23_1_1 :J23_14_0 :J23_4_0 :J23_5_0 :J23_15_0 :J23_7_0 :J23_8_0 :J23_8_1 :J23_16_0 :J23_11_0 :J23_12_0 :J23_17_0" shape="426.64,604.86 439.44,604.86 439.88,602.70 440.43,601.98 441.21,601.52 442.20,601.31 443.41,601.34 444.18,594.99 441.52,594.19 440.58,593.47 439.90,592.54 439.49,591.41 439.34,590.06 426.54,590.26 426.07,592.52 425.45,593.36 424.58,594.00 423.45,594.44 422.06,594.68 422.66,601.05 424.87,601.31 425.64,601.82 426.20,602.58 426.53,603.60">
+    <junction id="J23" type="traffic_light" x="583.04" y="746.87" incLanes="N2_J23_0 N2_J23_1 J33_J23_0 J22_J23_0 J22_J23_1 J13_J23_0" intLanes=":J23_0_0 :J23_1_0 :J23_1_1 :J23_14_0 :J23_4_0 :J23_5_0 :J23_15_0 :J23_7_0 :J23_8_0 :J23_8_1 :J23_16_0 :J23_11_0 :J23_12_0 :J23_17_0" shape="576.64,754.86 589.44,754.86 589.88,752.70 590.43,751.98 591.21,751.52 592.20,751.31 593.41,751.34 594.18,744.99 591.52,744.19 590.58,743.47 589.90,742.54 589.49,741.41 589.34,740.06 576.54,740.26 576.07,742.52 575.45,743.36 574.58,744.00 573.45,744.44 572.06,744.68 572.66,751.05 574.87,751.31 575.64,751.82 576.20,752.58 576.53,753.60">
         <request index="0"  response="00000000000000" foes="00010000100000" cont="0"/>
         <request index="1"  response="10000000000000" foes="11110001100000" cont="0"/>
         <request index="2"  response="10000001000000" foes="11110001100000" cont="0"/>
@@ -1183,7 +1183,7 @@
         <request index="12" response="00011110001110" foes="00011111001110" cont="0"/>
         <request index="13" response="00011100101110" foes="00011100101110" cont="1"/>
     </junction>
-    <junction id="J30" type="priority" x="603.02" y="103.21" incLanes="E0_J30_0 S3_J30_0 J20_J30_0 J31_J30_0" intLanes=":J30_0_0 :J30_1_0 :J30_12_0 :J30_3_0 :J30_4_0 :J30_5_0 :J30_6_0 :J30_7_0 :J30_13_0 :J30_9_0 :J30_10_0 :J30_11_0" shape="610.22,106.41 610.22,100.01 608.00,99.57 607.22,99.01 606.66,98.23 606.33,97.23 606.22,96.01 599.82,96.01 599.27,98.40 598.58,99.28 597.62,99.94 596.38,100.39 594.86,100.62 595.35,107.00 597.51,107.28 598.21,107.77 598.67,108.50 598.87,109.46 598.82,110.67 605.17,111.49 606.02,108.67 606.76,107.68 607.71,106.97 608.86,106.55">
+    <junction id="J30" type="priority" x="753.02" y="253.21" incLanes="E0_J30_0 S3_J30_0 J20_J30_0 J31_J30_0" intLanes=":J30_0_0 :J30_1_0 :J30_12_0 :J30_3_0 :J30_4_0 :J30_5_0 :J30_6_0 :J30_7_0 :J30_13_0 :J30_9_0 :J30_10_0 :J30_11_0" shape="760.22,256.41 760.22,250.01 758.00,249.57 757.22,249.01 756.66,248.23 756.33,247.23 756.22,246.01 749.82,246.01 749.27,248.40 748.58,249.28 747.62,249.94 746.38,250.39 744.86,250.62 745.35,257.00 747.51,257.28 748.21,257.77 748.67,258.50 748.87,259.46 748.82,260.67 755.17,261.49 756.02,258.67 756.76,257.68 757.71,256.97 758.86,256.55">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000111000000" foes="110111110000" cont="1"/>
@@ -1197,7 +1197,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110111110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="J31" type="priority_stop" x="586.75" y="228.07" incLanes="J32_J31_0 E1_J31_0 J30_J31_0 J21_J31_0" intLanes=":J31_0_0 :J31_1_0 :J31_12_0 :J31_3_0 :J31_4_0 :J31_5_0 :J31_6_0 :J31_7_0 :J31_13_0 :J31_9_0 :J31_10_0 :J31_11_0" shape="583.55,235.91 589.95,235.91 590.44,233.33 591.06,232.43 591.93,231.79 593.04,231.40 594.39,231.27 594.39,224.87 592.23,224.43 591.52,223.88 591.07,223.11 590.86,222.12 590.91,220.90 584.56,220.08 583.58,223.11 582.69,224.28 581.55,225.20 580.13,225.89 578.46,226.34 579.62,232.64 581.80,232.68 582.57,233.09 583.11,233.77 583.44,234.71">
+    <junction id="J31" type="priority_stop" x="736.75" y="378.07" incLanes="J32_J31_0 E1_J31_0 J30_J31_0 J21_J31_0" intLanes=":J31_0_0 :J31_1_0 :J31_12_0 :J31_3_0 :J31_4_0 :J31_5_0 :J31_6_0 :J31_7_0 :J31_13_0 :J31_9_0 :J31_10_0 :J31_11_0" shape="733.55,385.91 739.95,385.91 740.44,383.33 741.06,382.43 741.93,381.79 743.04,381.40 744.39,381.27 744.39,374.87 742.23,374.43 741.52,373.88 741.07,373.11 740.86,372.12 740.91,370.90 734.56,370.08 733.58,373.11 732.69,374.28 731.55,375.20 730.13,375.89 728.46,376.34 729.62,382.64 731.80,382.68 732.57,383.09 733.11,383.77 733.44,384.71">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
@@ -1211,7 +1211,7 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="J32" type="priority_stop" x="586.76" y="413.49" incLanes="E2_J32_0 E2_J32_1 J31_J32_0 J22_J32_0 J22_J32_1 J33_J32_0" intLanes=":J32_0_0 :J32_1_0 :J32_1_1 :J32_14_0 :J32_4_0 :J32_5_0 :J32_6_0 :J32_7_0 :J32_8_0 :J32_8_1 :J32_15_0 :J32_11_0 :J32_12_0 :J32_13_0" shape="593.96,419.89 593.96,407.09 591.74,406.64 590.96,406.08 590.40,405.29 590.07,404.27 589.96,403.03 583.56,403.03 583.09,405.24 582.49,406.01 581.66,406.55 580.59,406.87 579.29,406.95 579.06,419.75 581.24,420.23 581.98,420.80 582.47,421.59 582.73,422.59 582.74,423.81 589.12,424.31 589.82,421.85 590.51,420.99 591.43,420.38 592.58,420.01">
+    <junction id="J32" type="priority_stop" x="736.76" y="563.49" incLanes="E2_J32_0 E2_J32_1 J31_J32_0 J22_J32_0 J22_J32_1 J33_J32_0" intLanes=":J32_0_0 :J32_1_0 :J32_1_1 :J32_14_0 :J32_4_0 :J32_5_0 :J32_6_0 :J32_7_0 :J32_8_0 :J32_8_1 :J32_15_0 :J32_11_0 :J32_12_0 :J32_13_0" shape="743.96,569.89 743.96,557.09 741.74,556.64 740.96,556.08 740.40,555.29 740.07,554.27 739.96,553.03 733.56,553.03 733.09,555.24 732.49,556.01 731.66,556.55 730.59,556.87 729.29,556.95 729.06,569.75 731.24,570.23 731.98,570.80 732.47,571.59 732.73,572.59 732.74,573.81 739.12,574.31 739.82,571.85 740.51,570.99 741.43,570.38 742.58,570.01">
         <request index="0"  response="00000000000000" foes="00010000100000" cont="0"/>
         <request index="1"  response="00000000000000" foes="11110001100000" cont="0"/>
         <request index="2"  response="00000000000000" foes="11110001100000" cont="0"/>
@@ -1227,7 +1227,7 @@
         <request index="12" response="00011110001110" foes="00011111001110" cont="0"/>
         <request index="13" response="00011100101110" foes="00011100101110" cont="0"/>
     </junction>
-    <junction id="J33" type="priority_stop" x="571.14" y="613.51" incLanes="N3_J33_0 E3_J33_0 J32_J33_0 J23_J33_0" intLanes=":J33_0_0 :J33_1_0 :J33_12_0 :J33_3_0 :J33_4_0 :J33_5_0 :J33_6_0 :J33_7_0 :J33_13_0 :J33_9_0 :J33_10_0 :J33_11_0" shape="567.94,620.71 574.34,620.71 574.81,618.49 575.40,617.71 576.23,617.15 577.30,616.82 578.60,616.71 578.60,610.31 576.41,609.87 575.68,609.31 575.18,608.54 574.93,607.54 574.91,606.32 568.53,605.82 567.91,608.05 567.30,608.79 566.48,609.26 565.46,609.49 564.24,609.46 563.47,615.81 565.95,616.59 566.82,617.30 567.44,618.23 567.82,619.36">
+    <junction id="J33" type="priority_stop" x="721.14" y="763.51" incLanes="N3_J33_0 E3_J33_0 J32_J33_0 J23_J33_0" intLanes=":J33_0_0 :J33_1_0 :J33_12_0 :J33_3_0 :J33_4_0 :J33_5_0 :J33_6_0 :J33_7_0 :J33_13_0 :J33_9_0 :J33_10_0 :J33_11_0" shape="717.94,770.71 724.34,770.71 724.81,768.49 725.40,767.71 726.23,767.15 727.30,766.82 728.60,766.71 728.60,760.31 726.41,759.87 725.68,759.31 725.18,758.54 724.93,757.54 724.91,756.32 718.53,755.82 717.91,758.05 717.30,758.79 716.48,759.26 715.46,759.49 714.24,759.46 713.47,765.81 715.95,766.59 716.82,767.30 717.44,768.23 717.82,769.36">
         <request index="0"  response="000000000000" foes="000100010000" cont="0"/>
         <request index="1"  response="000000000000" foes="111100110000" cont="0"/>
         <request index="2"  response="000011000000" foes="110111110000" cont="1"/>
@@ -1241,53 +1241,53 @@
         <request index="10" response="000111000110" foes="000111100110" cont="0"/>
         <request index="11" response="000110011110" foes="000110111110" cont="0"/>
     </junction>
-    <junction id="N0" type="dead_end" x="85.70" y="707.26" incLanes="J03_N0_0" intLanes="" shape="85.70,707.26 88.90,707.26 85.70,707.26"/>
-    <junction id="N1" type="dead_end" x="259.28" y="733.02" incLanes="J13_N1_0" intLanes="" shape="259.28,733.02 262.48,733.02 259.28,733.02"/>
-    <junction id="N2" type="dead_end" x="433.04" y="716.87" incLanes="J23_N2_0 J23_N2_1" intLanes="" shape="433.04,716.87 439.44,716.87 433.04,716.87"/>
-    <junction id="N3" type="dead_end" x="571.14" y="733.51" incLanes="J33_N3_0" intLanes="" shape="571.14,733.51 574.34,733.51 571.14,733.51"/>
-    <junction id="S0" type="dead_end" x="86.53" y="-37.64" incLanes="J00_S0_0" intLanes="" shape="86.53,-37.64 83.33,-37.64 86.53,-37.64"/>
-    <junction id="S1" type="dead_end" x="237.30" y="-3.12" incLanes="J10_S1_0" intLanes="" shape="237.30,-3.12 234.10,-3.12 237.30,-3.12"/>
-    <junction id="S2" type="dead_end" x="430.84" y="-3.68" incLanes="J20_S2_0 J20_S2_1" intLanes="" shape="430.84,-3.68 424.44,-3.68 430.84,-3.68"/>
-    <junction id="S3" type="dead_end" x="603.02" y="-16.79" incLanes="J30_S3_0" intLanes="" shape="603.02,-16.79 599.82,-16.79 603.02,-16.79"/>
-    <junction id="W0" type="dead_end" x="-33.47" y="82.36" incLanes="J00_W0_0" intLanes="" shape="-33.47,82.36 -33.47,85.56 -33.47,82.36"/>
-    <junction id="W1" type="dead_end" x="-33.74" y="246.56" incLanes="J01_W1_0" intLanes="" shape="-33.74,246.56 -33.74,249.76 -33.74,246.56"/>
-    <junction id="W2" type="dead_end" x="-38.49" y="424.37" incLanes="J02_W2_0 J02_W2_1" intLanes="" shape="-38.49,424.37 -38.49,430.77 -38.49,424.37"/>
-    <junction id="W3" type="dead_end" x="-34.30" y="587.26" incLanes="J03_W3_0" intLanes="" shape="-34.30,587.26 -34.30,590.46 -34.30,587.26"/>
+    <junction id="N0" type="dead_end" x="235.70" y="857.26" incLanes="J03_N0_0" intLanes="" shape="235.70,857.26 238.90,857.26 235.70,857.26"/>
+    <junction id="N1" type="dead_end" x="409.28" y="883.02" incLanes="J13_N1_0" intLanes="" shape="409.28,883.02 412.48,883.02 409.28,883.02"/>
+    <junction id="N2" type="dead_end" x="583.04" y="866.87" incLanes="J23_N2_0 J23_N2_1" intLanes="" shape="583.04,866.87 589.44,866.87 583.04,866.87"/>
+    <junction id="N3" type="dead_end" x="721.14" y="883.51" incLanes="J33_N3_0" intLanes="" shape="721.14,883.51 724.34,883.51 721.14,883.51"/>
+    <junction id="S0" type="dead_end" x="236.53" y="112.36" incLanes="J00_S0_0" intLanes="" shape="236.53,112.36 233.33,112.36 236.53,112.36"/>
+    <junction id="S1" type="dead_end" x="387.30" y="146.88" incLanes="J10_S1_0" intLanes="" shape="387.30,146.88 384.10,146.88 387.30,146.88"/>
+    <junction id="S2" type="dead_end" x="580.84" y="146.32" incLanes="J20_S2_0 J20_S2_1" intLanes="" shape="580.84,146.32 574.44,146.32 580.84,146.32"/>
+    <junction id="S3" type="dead_end" x="753.02" y="133.21" incLanes="J30_S3_0" intLanes="" shape="753.02,133.21 749.82,133.21 753.02,133.21"/>
+    <junction id="W0" type="dead_end" x="116.53" y="232.36" incLanes="J00_W0_0" intLanes="" shape="116.53,232.36 116.53,235.56 116.53,232.36"/>
+    <junction id="W1" type="dead_end" x="116.26" y="396.56" incLanes="J01_W1_0" intLanes="" shape="116.26,396.56 116.26,399.76 116.26,396.56"/>
+    <junction id="W2" type="dead_end" x="111.51" y="574.37" incLanes="J02_W2_0 J02_W2_1" intLanes="" shape="111.51,574.37 111.51,580.77 111.51,574.37"/>
+    <junction id="W3" type="dead_end" x="115.70" y="737.26" incLanes="J03_W3_0" intLanes="" shape="115.70,737.26 115.70,740.46 115.70,737.26"/>
 
-    <junction id=":J00_12_0" type="internal" x="90.02" y="84.27" incLanes=":J00_2_0 W0_J00_0" intLanes=":J00_4_0 :J00_5_0 :J00_6_0 :J00_7_0 :J00_10_0 :J00_11_0"/>
-    <junction id=":J00_13_0" type="internal" x="83.43" y="81.52" incLanes=":J00_8_0 J10_J00_0" intLanes=":J00_0_0 :J00_1_0 :J00_4_0 :J00_5_0 :J00_10_0 :J00_11_0"/>
-    <junction id=":J02_14_0" type="internal" x="85.94" y="424.68" incLanes=":J02_6_0 W2_J02_0 W2_J02_1" intLanes=":J02_1_0 :J02_2_0 :J02_8_0 :J02_9_0 :J02_10_0 :J02_11_0 :J02_11_1"/>
-    <junction id=":J02_15_0" type="internal" x="78.02" y="423.47" incLanes=":J02_13_0 J12_J02_0 J12_J02_1" intLanes=":J02_1_0 :J02_2_0 :J02_3_0 :J02_4_0 :J02_4_1 :J02_8_0 :J02_9_0"/>
-    <junction id=":J03_12_0" type="internal" x="84.69" y="590.87" incLanes=":J03_2_0 J02_J03_0" intLanes=":J03_4_0 :J03_5_0 :J03_6_0 :J03_7_0 :J03_10_0 :J03_11_0"/>
-    <junction id=":J03_13_0" type="internal" x="86.53" y="584.06" incLanes=":J03_8_0 N0_J03_0" intLanes=":J03_0_0 :J03_1_0 :J03_4_0 :J03_5_0 :J03_10_0 :J03_11_0"/>
-    <junction id=":J10_12_0" type="internal" x="236.71" y="120.28" incLanes=":J10_2_0 S1_J10_0" intLanes=":J10_4_0 :J10_5_0 :J10_6_0 :J10_7_0 :J10_10_0 :J10_11_0"/>
-    <junction id=":J10_13_0" type="internal" x="240.54" y="117.69" incLanes=":J10_5_0 J00_J10_0" intLanes=":J10_1_0 :J10_2_0 :J10_7_0 :J10_8_0 :J10_9_0 :J10_10_0"/>
-    <junction id=":J10_14_0" type="internal" x="238.29" y="113.11" incLanes=":J10_8_0 J11_J10_0" intLanes=":J10_0_0 :J10_1_0 :J10_4_0 :J10_5_0 :J10_10_0 :J10_11_0"/>
-    <junction id=":J10_15_0" type="internal" x="233.81" y="114.97" incLanes=":J10_11_0 J20_J10_0" intLanes=":J10_1_0 :J10_2_0 :J10_3_0 :J10_4_0 :J10_7_0 :J10_8_0"/>
-    <junction id=":J13_12_0" type="internal" x="258.21" y="616.22" incLanes=":J13_2_0 J12_J13_0" intLanes=":J13_4_0 :J13_5_0 :J13_6_0 :J13_7_0 :J13_10_0 :J13_11_0"/>
-    <junction id=":J13_13_0" type="internal" x="259.64" y="609.11" incLanes=":J13_8_0 N1_J13_0" intLanes=":J13_0_0 :J13_1_0 :J13_4_0 :J13_5_0 :J13_10_0 :J13_11_0"/>
-    <junction id=":J20_14_0" type="internal" x="435.57" y="116.69" incLanes=":J20_2_0 J10_J20_0" intLanes=":J20_4_0 :J20_4_1 :J20_6_0 :J20_7_0 :J20_8_0 :J20_11_0 :J20_11_1 :J20_13_0"/>
-    <junction id=":J20_15_0" type="internal" x="431.71" y="112.54" incLanes=":J20_6_0 J21_J20_0 J21_J20_1" intLanes=":J20_1_0 :J20_2_0 :J20_8_0 :J20_9_0 :J20_10_0 :J20_11_0 :J20_11_1"/>
-    <junction id=":J20_16_0" type="internal" x="425.30" y="115.26" incLanes=":J20_9_0 J30_J20_0" intLanes=":J20_0_0 :J20_1_0 :J20_4_0 :J20_4_1 :J20_6_0 :J20_11_0 :J20_11_1 :J20_13_0"/>
-    <junction id=":J20_17_0" type="internal" x="429.84" y="120.12" incLanes=":J20_13_0 S2_J20_0 S2_J20_1" intLanes=":J20_1_0 :J20_2_0 :J20_3_0 :J20_4_0 :J20_4_1 :J20_8_0 :J20_9_0"/>
-    <junction id=":J21_14_0" type="internal" x="426.97" y="260.20" incLanes=":J21_3_0 J20_J21_0 J20_J21_1" intLanes=":J21_5_0 :J21_6_0 :J21_7_0 :J21_8_0 :J21_8_1 :J21_12_0 :J21_13_0"/>
-    <junction id=":J21_15_0" type="internal" x="428.83" y="252.24" incLanes=":J21_10_0 J22_J21_0 J22_J21_1" intLanes=":J21_0_0 :J21_1_0 :J21_1_1 :J21_5_0 :J21_6_0 :J21_12_0 :J21_13_0"/>
-    <junction id=":J22_16_0" type="internal" x="429.42" y="416.34" incLanes=":J22_3_0 J21_J22_0 J21_J22_1" intLanes=":J22_5_0 :J22_5_1 :J22_7_0 :J22_8_0 :J22_9_0 :J22_9_1 :J22_13_0 :J22_13_1 :J22_15_0"/>
-    <junction id=":J22_17_0" type="internal" x="435.71" y="411.61" incLanes=":J22_7_0 J12_J22_0 J12_J22_1" intLanes=":J22_1_0 :J22_1_1 :J22_3_0 :J22_9_0 :J22_9_1 :J22_11_0 :J22_12_0 :J22_13_0 :J22_13_1"/>
-    <junction id=":J22_18_0" type="internal" x="431.03" y="404.90" incLanes=":J22_11_0 J23_J22_0 J23_J22_1" intLanes=":J22_0_0 :J22_1_0 :J22_1_1 :J22_5_0 :J22_5_1 :J22_7_0 :J22_13_0 :J22_13_1 :J22_15_0"/>
-    <junction id=":J22_19_0" type="internal" x="424.44" y="409.57" incLanes=":J22_15_0 J32_J22_0 J32_J22_1" intLanes=":J22_1_0 :J22_1_1 :J22_3_0 :J22_4_0 :J22_5_0 :J22_5_1 :J22_9_0 :J22_9_1 :J22_11_0"/>
-    <junction id=":J23_14_0" type="internal" x="432.13" y="601.17" incLanes=":J23_3_0 J22_J23_0 J22_J23_1" intLanes=":J23_5_0 :J23_6_0 :J23_7_0 :J23_8_0 :J23_8_1 :J23_12_0 :J23_13_0"/>
-    <junction id=":J23_15_0" type="internal" x="438.62" y="598.68" incLanes=":J23_6_0 J13_J23_0" intLanes=":J23_1_0 :J23_1_1 :J23_3_0 :J23_8_0 :J23_8_1 :J23_10_0 :J23_11_0 :J23_12_0"/>
-    <junction id=":J23_16_0" type="internal" x="433.87" y="593.62" incLanes=":J23_10_0 N2_J23_0 N2_J23_1" intLanes=":J23_0_0 :J23_1_0 :J23_1_1 :J23_5_0 :J23_6_0 :J23_12_0 :J23_13_0"/>
-    <junction id=":J23_17_0" type="internal" x="428.43" y="596.67" incLanes=":J23_13_0 J33_J23_0" intLanes=":J23_1_0 :J23_1_1 :J23_3_0 :J23_4_0 :J23_5_0 :J23_8_0 :J23_8_1 :J23_10_0"/>
-    <junction id=":J30_12_0" type="internal" x="606.47" y="104.27" incLanes=":J30_2_0 J20_J30_0" intLanes=":J30_4_0 :J30_5_0 :J30_6_0 :J30_7_0 :J30_10_0 :J30_11_0"/>
-    <junction id=":J30_13_0" type="internal" x="599.50" y="102.66" incLanes=":J30_8_0 E0_J30_0" intLanes=":J30_0_0 :J30_1_0 :J30_4_0 :J30_5_0 :J30_10_0 :J30_11_0"/>
-    <junction id=":J31_12_0" type="internal" x="585.87" y="231.53" incLanes=":J31_2_0 J30_J31_0" intLanes=":J31_4_0 :J31_5_0 :J31_6_0 :J31_7_0 :J31_10_0 :J31_11_0"/>
-    <junction id=":J31_13_0" type="internal" x="588.21" y="224.71" incLanes=":J31_8_0 J32_J31_0" intLanes=":J31_0_0 :J31_1_0 :J31_4_0 :J31_5_0 :J31_10_0 :J31_11_0"/>
-    <junction id=":J32_14_0" type="internal" x="590.27" y="414.37" incLanes=":J32_3_0 J22_J32_0 J22_J32_1" intLanes=":J32_5_0 :J32_6_0 :J32_7_0 :J32_8_0 :J32_8_1 :J32_12_0 :J32_13_0"/>
-    <junction id=":J32_15_0" type="internal" x="582.78" y="412.50" incLanes=":J32_10_0 E2_J32_0 E2_J32_1" intLanes=":J32_0_0 :J32_1_0 :J32_1_1 :J32_5_0 :J32_6_0 :J32_12_0 :J32_13_0"/>
-    <junction id=":J33_12_0" type="internal" x="570.34" y="616.48" incLanes=":J33_2_0 J32_J33_0" intLanes=":J33_4_0 :J33_5_0 :J33_6_0 :J33_7_0 :J33_10_0 :J33_11_0"/>
-    <junction id=":J33_13_0" type="internal" x="572.47" y="609.99" incLanes=":J33_8_0 N3_J33_0" intLanes=":J33_0_0 :J33_1_0 :J33_4_0 :J33_5_0 :J33_10_0 :J33_11_0"/>
+    <junction id=":J00_12_0" type="internal" x="240.02" y="234.27" incLanes=":J00_2_0 W0_J00_0" intLanes=":J00_4_0 :J00_5_0 :J00_6_0 :J00_7_0 :J00_10_0 :J00_11_0"/>
+    <junction id=":J00_13_0" type="internal" x="233.43" y="231.52" incLanes=":J00_8_0 J10_J00_0" intLanes=":J00_0_0 :J00_1_0 :J00_4_0 :J00_5_0 :J00_10_0 :J00_11_0"/>
+    <junction id=":J02_14_0" type="internal" x="235.94" y="574.68" incLanes=":J02_6_0 W2_J02_0 W2_J02_1" intLanes=":J02_1_0 :J02_2_0 :J02_8_0 :J02_9_0 :J02_10_0 :J02_11_0 :J02_11_1"/>
+    <junction id=":J02_15_0" type="internal" x="228.02" y="573.47" incLanes=":J02_13_0 J12_J02_0 J12_J02_1" intLanes=":J02_1_0 :J02_2_0 :J02_3_0 :J02_4_0 :J02_4_1 :J02_8_0 :J02_9_0"/>
+    <junction id=":J03_12_0" type="internal" x="234.69" y="740.87" incLanes=":J03_2_0 J02_J03_0" intLanes=":J03_4_0 :J03_5_0 :J03_6_0 :J03_7_0 :J03_10_0 :J03_11_0"/>
+    <junction id=":J03_13_0" type="internal" x="236.53" y="734.06" incLanes=":J03_8_0 N0_J03_0" intLanes=":J03_0_0 :J03_1_0 :J03_4_0 :J03_5_0 :J03_10_0 :J03_11_0"/>
+    <junction id=":J10_12_0" type="internal" x="386.71" y="270.28" incLanes=":J10_2_0 S1_J10_0" intLanes=":J10_4_0 :J10_5_0 :J10_6_0 :J10_7_0 :J10_10_0 :J10_11_0"/>
+    <junction id=":J10_13_0" type="internal" x="390.54" y="267.69" incLanes=":J10_5_0 J00_J10_0" intLanes=":J10_1_0 :J10_2_0 :J10_7_0 :J10_8_0 :J10_9_0 :J10_10_0"/>
+    <junction id=":J10_14_0" type="internal" x="388.29" y="263.11" incLanes=":J10_8_0 J11_J10_0" intLanes=":J10_0_0 :J10_1_0 :J10_4_0 :J10_5_0 :J10_10_0 :J10_11_0"/>
+    <junction id=":J10_15_0" type="internal" x="383.81" y="264.97" incLanes=":J10_11_0 J20_J10_0" intLanes=":J10_1_0 :J10_2_0 :J10_3_0 :J10_4_0 :J10_7_0 :J10_8_0"/>
+    <junction id=":J13_12_0" type="internal" x="408.21" y="766.22" incLanes=":J13_2_0 J12_J13_0" intLanes=":J13_4_0 :J13_5_0 :J13_6_0 :J13_7_0 :J13_10_0 :J13_11_0"/>
+    <junction id=":J13_13_0" type="internal" x="409.64" y="759.11" incLanes=":J13_8_0 N1_J13_0" intLanes=":J13_0_0 :J13_1_0 :J13_4_0 :J13_5_0 :J13_10_0 :J13_11_0"/>
+    <junction id=":J20_14_0" type="internal" x="585.57" y="266.69" incLanes=":J20_2_0 J10_J20_0" intLanes=":J20_4_0 :J20_4_1 :J20_6_0 :J20_7_0 :J20_8_0 :J20_11_0 :J20_11_1 :J20_13_0"/>
+    <junction id=":J20_15_0" type="internal" x="581.71" y="262.54" incLanes=":J20_6_0 J21_J20_0 J21_J20_1" intLanes=":J20_1_0 :J20_2_0 :J20_8_0 :J20_9_0 :J20_10_0 :J20_11_0 :J20_11_1"/>
+    <junction id=":J20_16_0" type="internal" x="575.30" y="265.26" incLanes=":J20_9_0 J30_J20_0" intLanes=":J20_0_0 :J20_1_0 :J20_4_0 :J20_4_1 :J20_6_0 :J20_11_0 :J20_11_1 :J20_13_0"/>
+    <junction id=":J20_17_0" type="internal" x="579.84" y="270.12" incLanes=":J20_13_0 S2_J20_0 S2_J20_1" intLanes=":J20_1_0 :J20_2_0 :J20_3_0 :J20_4_0 :J20_4_1 :J20_8_0 :J20_9_0"/>
+    <junction id=":J21_14_0" type="internal" x="576.97" y="410.20" incLanes=":J21_3_0 J20_J21_0 J20_J21_1" intLanes=":J21_5_0 :J21_6_0 :J21_7_0 :J21_8_0 :J21_8_1 :J21_12_0 :J21_13_0"/>
+    <junction id=":J21_15_0" type="internal" x="578.83" y="402.24" incLanes=":J21_10_0 J22_J21_0 J22_J21_1" intLanes=":J21_0_0 :J21_1_0 :J21_1_1 :J21_5_0 :J21_6_0 :J21_12_0 :J21_13_0"/>
+    <junction id=":J22_16_0" type="internal" x="579.42" y="566.34" incLanes=":J22_3_0 J21_J22_0 J21_J22_1" intLanes=":J22_5_0 :J22_5_1 :J22_7_0 :J22_8_0 :J22_9_0 :J22_9_1 :J22_13_0 :J22_13_1 :J22_15_0"/>
+    <junction id=":J22_17_0" type="internal" x="585.71" y="561.61" incLanes=":J22_7_0 J12_J22_0 J12_J22_1" intLanes=":J22_1_0 :J22_1_1 :J22_3_0 :J22_9_0 :J22_9_1 :J22_11_0 :J22_12_0 :J22_13_0 :J22_13_1"/>
+    <junction id=":J22_18_0" type="internal" x="581.03" y="554.90" incLanes=":J22_11_0 J23_J22_0 J23_J22_1" intLanes=":J22_0_0 :J22_1_0 :J22_1_1 :J22_5_0 :J22_5_1 :J22_7_0 :J22_13_0 :J22_13_1 :J22_15_0"/>
+    <junction id=":J22_19_0" type="internal" x="574.44" y="559.57" incLanes=":J22_15_0 J32_J22_0 J32_J22_1" intLanes=":J22_1_0 :J22_1_1 :J22_3_0 :J22_4_0 :J22_5_0 :J22_5_1 :J22_9_0 :J22_9_1 :J22_11_0"/>
+    <junction id=":J23_14_0" type="internal" x="582.13" y="751.17" incLanes=":J23_3_0 J22_J23_0 J22_J23_1" intLanes=":J23_5_0 :J23_6_0 :J23_7_0 :J23_8_0 :J23_8_1 :J23_12_0 :J23_13_0"/>
+    <junction id=":J23_15_0" type="internal" x="588.62" y="748.68" incLanes=":J23_6_0 J13_J23_0" intLanes=":J23_1_0 :J23_1_1 :J23_3_0 :J23_8_0 :J23_8_1 :J23_10_0 :J23_11_0 :J23_12_0"/>
+    <junction id=":J23_16_0" type="internal" x="583.87" y="743.62" incLanes=":J23_10_0 N2_J23_0 N2_J23_1" intLanes=":J23_0_0 :J23_1_0 :J23_1_1 :J23_5_0 :J23_6_0 :J23_12_0 :J23_13_0"/>
+    <junction id=":J23_17_0" type="internal" x="578.43" y="746.67" incLanes=":J23_13_0 J33_J23_0" intLanes=":J23_1_0 :J23_1_1 :J23_3_0 :J23_4_0 :J23_5_0 :J23_8_0 :J23_8_1 :J23_10_0"/>
+    <junction id=":J30_12_0" type="internal" x="756.47" y="254.27" incLanes=":J30_2_0 J20_J30_0" intLanes=":J30_4_0 :J30_5_0 :J30_6_0 :J30_7_0 :J30_10_0 :J30_11_0"/>
+    <junction id=":J30_13_0" type="internal" x="749.50" y="252.66" incLanes=":J30_8_0 E0_J30_0" intLanes=":J30_0_0 :J30_1_0 :J30_4_0 :J30_5_0 :J30_10_0 :J30_11_0"/>
+    <junction id=":J31_12_0" type="internal" x="735.87" y="381.53" incLanes=":J31_2_0 J30_J31_0" intLanes=":J31_4_0 :J31_5_0 :J31_6_0 :J31_7_0 :J31_10_0 :J31_11_0"/>
+    <junction id=":J31_13_0" type="internal" x="738.21" y="374.71" incLanes=":J31_8_0 J32_J31_0" intLanes=":J31_0_0 :J31_1_0 :J31_4_0 :J31_5_0 :J31_10_0 :J31_11_0"/>
+    <junction id=":J32_14_0" type="internal" x="740.27" y="564.37" incLanes=":J32_3_0 J22_J32_0 J22_J32_1" intLanes=":J32_5_0 :J32_6_0 :J32_7_0 :J32_8_0 :J32_8_1 :J32_12_0 :J32_13_0"/>
+    <junction id=":J32_15_0" type="internal" x="732.78" y="562.50" incLanes=":J32_10_0 E2_J32_0 E2_J32_1" intLanes=":J32_0_0 :J32_1_0 :J32_1_1 :J32_5_0 :J32_6_0 :J32_12_0 :J32_13_0"/>
+    <junction id=":J33_12_0" type="internal" x="720.34" y="766.48" incLanes=":J33_2_0 J32_J33_0" intLanes=":J33_4_0 :J33_5_0 :J33_6_0 :J33_7_0 :J33_10_0 :J33_11_0"/>
+    <junction id=":J33_13_0" type="internal" x="722.47" y="759.99" incLanes=":J33_8_0 N3_J33_0" intLanes=":J33_0_0 :J33_1_0 :J33_4_0 :J33_5_0 :J33_10_0 :J33_11_0"/>
 
     <connection from="E0_J30" to="J30_J31" fromLane="0" toLane="0" via=":J30_0_0" dir="r" state="M"/>
     <connection from="E0_J30" to="J30_J20" fromLane="0" toLane="0" via=":J30_1_0" dir="s" state="M"/>

@@ -323,7 +323,9 @@ def test_idm_expert_episodes_pass_the_parked_cars_they_meet(tmp_path):
     """datagen with the idm expert: the harness drives the ego with the planner; where the
     logged ego got past a parked car, it left the lane centre to do so."""
     args = _datagen_args(tmp_path)
-    args.expert, args.nets, args.episodes, args.duration_s = "idm", "straight_road", 6, 30.0
+    # Seed 528 on straight_road draws a parked car the ego reaches within seconds.
+    args.expert, args.nets, args.episodes, args.duration_s = "idm", "straight_road", 1, 20.0
+    args.seed = 528
     assert datagen_command(args) == 0
     rows = read_index(tmp_path)
     assert all(r["expert"] == "idm" and "faults" in r for r in rows)

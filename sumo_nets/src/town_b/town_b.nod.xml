@@ -1,29 +1,29 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <nodes>
-    <node id="J00" x="93.74" y="88.70" type="allway_stop"/>
-    <node id="J01" x="115.52" y="230.40" type="traffic_light"/>
-    <node id="J02" x="105.07" y="355.19" type="allway_stop"/>
-    <node id="J03" x="108.07" y="507.85" type="traffic_light"/>
-    <node id="J10" x="254.97" y="83.11" type="priority"/>
-    <node id="J11" x="278.26" y="198.81" type="priority_stop"/>
-    <node id="J12" x="273.91" y="331.01" type="priority"/>
-    <node id="J13" x="267.31" y="517.44" type="priority"/>
-    <node id="J20" x="425.79" y="117.12" type="traffic_light"/>
-    <node id="J21" x="406.49" y="198.91" type="traffic_light"/>
-    <node id="J22" x="451.32" y="352.72" type="priority"/>
-    <node id="J23" x="410.11" y="549.95" type="traffic_light"/>
-    <node id="W0" x="-26.26" y="88.70"/>
-    <node id="E0" x="545.79" y="117.12"/>
-    <node id="W1" x="-4.48" y="230.40"/>
-    <node id="E1" x="526.49" y="198.91"/>
-    <node id="W2" x="-14.93" y="355.19"/>
-    <node id="E2" x="571.32" y="352.72"/>
-    <node id="W3" x="-11.93" y="507.85"/>
-    <node id="E3" x="530.11" y="549.95"/>
-    <node id="S0" x="93.74" y="-31.30"/>
-    <node id="N0" x="108.07" y="627.85"/>
-    <node id="S1" x="254.97" y="-36.89"/>
-    <node id="N1" x="267.31" y="637.44"/>
-    <node id="S2" x="425.79" y="-2.88"/>
-    <node id="N2" x="410.11" y="669.95"/>
+    <node id="J00" x="243.74" y="238.70" type="allway_stop"/>
+    <node id="J01" x="265.52" y="380.40" type="traffic_light"/>
+    <node id="J02" x="255.07" y="505.19" type="allway_stop"/>
+    <node id="J03" x="258.07" y="657.85" type="traffic_light"/>
+    <node id="J10" x="404.97" y="233.11" type="priority"/>
+    <node id="J11" x="428.26" y="348.81" type="priority_stop"/>
+    <node id="J12" x="423.91" y="481.01" type="priority"/>
+    <node id="J13" x="417.31" y="667.44" type="priority"/>
+    <node id="J20" x="575.79" y="267.12" type="traffic_light"/>
+    <node id="J21" x="556.49" y="348.91" type="traffic_light"/>
+    <node id="J22" x="601.32" y="502.72" type="priority"/>
+    <node id="J23" x="560.11" y="699.95" type="traffic_light"/>
+    <node id="W0" x="123.74" y="238.70"/>
+    <node id="E0" x="695.79" y="267.12"/>
+    <node id="W1" x="145.52" y="380.40"/>
+    <node id="E1" x="676.49" y="348.91"/>
+    <node id="W2" x="135.07" y="505.19"/>
+    <node id="E2" x="721.32" y="502.72"/>
+    <node id="W3" x="138.07" y="657.85"/>
+    <node id="E3" x="680.11" y="699.95"/>
+    <node id="S0" x="243.74" y="118.70"/>
+    <node id="N0" x="258.07" y="777.85"/>
+    <node id="S1" x="404.97" y="113.11"/>
+    <node id="N1" x="417.31" y="787.44"/>
+    <node id="S2" x="575.79" y="147.12"/>
+    <node id="N2" x="560.11" y="819.95"/>
 </nodes>
