@@ -2,6 +2,7 @@
 
 cosim report DIR          write DIR/report.html from DIR/results.json
 cosim diff A.json B.json  what got worse / better in B against A (exit 1 if B regressed)
+cosim ablation DIR        write DIR/ablation.png and .html: the paper's model ablation beside ours
 cosim net from-osm F.osm  build a SUMO network for driving tests from OpenStreetMap data
 """
 
@@ -14,6 +15,8 @@ from pathlib import Path
 COMMANDS: dict[str, str] = {
     "report": "write DIR/report.html (outcome pies, driving score, events) from DIR/results.json",
     "diff": "compare two results.json files; exit 1 if the second regressed against the first",
+    "ablation": "write DIR/ablation.png and DIR/ablation.html: the paper's model-ablation pies "
+    "beside ours, from DIR/results.json",
 }
 
 
@@ -33,21 +36,40 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("diff", help=COMMANDS["diff"])
     p.add_argument("baseline", type=Path, help="the older results.json (A)")
     p.add_argument("current", type=Path, help="the newer results.json (B)")
+    p = sub.add_parser("ablation", help=COMMANDS["ablation"])
+    p.add_argument("dir", type=Path, help="a run folder holding results.json")
 
 
-def _report(args: argparse.Namespace) -> int:
+def _checked_results(folder: Path, role: str) -> tuple[Path, dict]:
+    """FOLDER/results.json (or FOLDER itself when it is a file), checked, and its folder
+    writable: one ConfigError otherwise."""
     from cosim.regression import load_checked
-    from cosim.report import write_report
     from cosim.results import RESULTS_FILE
     from cosim.tomlschema import ConfigError
     from cosim.validate import check_outputs
 
-    if not args.dir.exists():
-        raise ConfigError(f"{args.dir}: no such run folder")
-    source = args.dir / RESULTS_FILE if args.dir.is_dir() else args.dir
+    if not folder.exists():
+        raise ConfigError(f"{folder}: no such run folder")
+    source = folder / RESULTS_FILE if folder.is_dir() else folder
     doc = load_checked(source)
-    check_outputs(source.parent, "report folder")
+    check_outputs(source.parent, role)
+    return source, doc
+
+
+def _report(args: argparse.Namespace) -> int:
+    from cosim.report import write_report
+
+    source, doc = _checked_results(args.dir, "report folder")
     print(f"report: {write_report(source.parent, doc)}")
+    return 0
+
+
+def _ablation(args: argparse.Namespace) -> int:
+    from cosim.report.model_ablation import write_ablation
+
+    source, doc = _checked_results(args.dir, "ablation folder")
+    for path in write_ablation(source.parent, doc, source):
+        print(f"ablation: {path}")
     return 0
 
 
@@ -121,6 +143,7 @@ def dispatch(args: argparse.Namespace) -> int:
     handlers = {
         "report": _report,
         "diff": _diff,
+        "ablation": _ablation,
         "datagen": _datagen,
         "render": _render,
         "train": _train,
