@@ -21,6 +21,7 @@ from cosim.metrics.registry import clean
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario import Variation
 from cosim.session import sumo_version
+from cosim.trace import TRACE_FILE, build_trace, save_trace
 
 TRAFFIC_FILE = "traffic.fcd.xml"  # --record-traffic: each run's traffic, for replay
 
@@ -53,8 +54,14 @@ class Job:
 
     @property
     def run_dir(self) -> Path:
-        agent_dir = re.sub(r"[^A-Za-z0-9_.-]+", "_", self.agent.label)
-        return self.out_root / "runs" / agent_dir / self.variation.name
+        return run_folder(self.out_root, self.agent.label, self.variation.name)
+
+
+def run_folder(out_root: Path, agent_label: str, variation_name: str) -> Path:
+    """OUT/runs/<agent>/<variation>: the agent label with what a folder name cannot hold
+    replaced (the report finds a run's trace here from its record)."""
+    agent_dir = re.sub(r"[^A-Za-z0-9_.-]+", "_", agent_label)
+    return Path(out_root) / "runs" / agent_dir / variation_name
 
 
 def _base_record(job: Job) -> dict[str, Any]:
@@ -166,7 +173,10 @@ def run_job(job: Job) -> dict[str, Any]:
             video_path=job.video_path,
             record_traffic_path=job.traffic_path,
         ).run()
-        return record_from_episode(job, episode, time.perf_counter() - t0)
+        record = record_from_episode(job, episode, time.perf_counter() - t0)
+        # what the report draws of this run (the log itself is not kept)
+        save_trace(build_trace(episode.log), job.run_dir / TRACE_FILE)
+        return record
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # noqa: BLE001 - any failure of one run is that run's error

@@ -1,5 +1,6 @@
-"""The report as one self-contained HTML page: inline CSS, pies as base64 PNG, no scripts, no
-external assets. Videos, when recorded, are linked relative to the report's folder."""
+"""The report as one HTML page: inline CSS, pies as base64 PNG, no scripts, no external assets.
+Each run's picture (OUT/pictures/...) and video, where there is one, is linked relative to the
+report's folder: the page and those files travel together."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from typing import Any
 
 from cosim.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.report.charts import OUTCOME_COLOURS, pie_png
+from cosim.report.pictures import picture_path
 from cosim.report.score import PENALTIES, driving_score, summarize
 
 Group = tuple[str, str]  # (family, agent)
@@ -47,6 +49,7 @@ summary .name { font-family: ui-monospace, monospace; font-weight: 600; }
 .formula { background: #f4f6f8; padding: 8px 12px; border-radius: 6px;
            font-family: ui-monospace, monospace; }
 .metrics { columns: 3; font-size: 12px; font-family: ui-monospace, monospace; margin: 6px 0; }
+img.run { width: 100%; max-width: 1150px; display: block; margin: 6px 0; }
 pre { background: #f4f6f8; padding: 6px; overflow-x: auto; font-size: 12px; }
 """
 
@@ -168,6 +171,14 @@ def video_href(out_dir: Path, agent: str, name: str) -> str | None:
     return None
 
 
+def picture_href(out_dir: Path, agent: str, name: str) -> str | None:
+    """Relative link to the run's picture, when one was drawn."""
+    path = picture_path(out_dir, agent, name)
+    if not path.is_file():
+        return None
+    return "/".join(urllib.parse.quote(p) for p in path.relative_to(out_dir).parts)
+
+
 def _events_table(events: list[dict[str, Any]]) -> str:
     if not events:
         return "<p class=meta>no events</p>"
@@ -186,7 +197,7 @@ def _events_table(events: list[dict[str, Any]]) -> str:
     )
 
 
-def _variation(r: dict[str, Any], out_dir: Path) -> str:
+def _variation(r: dict[str, Any], out_dir: Path, picture_problem: str | None = None) -> str:
     ds = driving_score(r)
     met = r.get("expectations_met")
     mark = '<span class="ok">&#10003;</span>' if met else '<span class="fail">&#10007;</span>'
@@ -204,6 +215,15 @@ def _variation(r: dict[str, Any], out_dir: Path) -> str:
             "<p>traffic: non-reactive, replayed from "
             f"<code>{escape(str(traffic.get('replay')))}</code> (it does not yield to the ego)</p>"
         )
+    picture = picture_href(out_dir, r["agent"], r["name"])
+    if picture:
+        alt = f"{r['name']} @ {r['agent']}: bird's-eye view, speed, signal and gap over time"
+        parts.append(
+            f'<a href="{escape(picture)}"><img class="run" loading="lazy" '
+            f'src="{escape(picture)}" alt="{escape(alt)}"></a>'
+        )
+    elif picture_problem:
+        parts.append(f'<p class="fail">no picture: {escape(picture_problem)}</p>')
     href = video_href(out_dir, r["agent"], r["name"])
     if href:
         parts.append(f'<p><a href="{escape(href)}">video</a></p>')
@@ -225,7 +245,10 @@ def _variation(r: dict[str, Any], out_dir: Path) -> str:
     )
 
 
-def render(doc: dict[str, Any], out_dir: Path) -> str:
+def render(
+    doc: dict[str, Any], out_dir: Path, picture_problems: dict[tuple[str, str], str] | None = None
+) -> str:
+    problems = picture_problems or {}
     records = list(doc.get("results") or [])
     groups = _groups(records)
     present = {r["outcome"] for r in records}
@@ -243,7 +266,8 @@ def render(doc: dict[str, Any], out_dir: Path) -> str:
     )
     by_family: dict[str, list[str]] = {}
     for r in sorted(records, key=lambda r: (_family(r), r["name"], r["agent"])):
-        by_family.setdefault(_family(r), []).append(_variation(r, out_dir))
+        problem = problems.get((r["name"], r["agent"]))
+        by_family.setdefault(_family(r), []).append(_variation(r, out_dir, problem))
     variations = "".join(
         f"<h3>{escape(fam)}</h3>{''.join(items)}" for fam, items in by_family.items()
     )
