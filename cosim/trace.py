@@ -171,9 +171,12 @@ def load_trace(path: Path) -> RunTrace:
     try:
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
-            if meta.get("format") != FORMAT:
-                raise ValueError(f"{path}: not a cosim trace (format {meta.get('format')!r})")
             arrays = {f.name: z[f.name] for f in fields(RunTrace) if f.name in z.files}
-    except (OSError, KeyError, json.JSONDecodeError) as exc:
-        raise ValueError(f"{path}: not a readable cosim trace ({exc})") from exc
+    except OSError as exc:
+        raise ValueError(f"{path}: not a readable cosim trace ({exc.strerror or exc})") from exc
+    except (KeyError, ValueError) as exc:  # numpy's own words would suggest unpickling it
+        raise ValueError(f"{path}: not a readable cosim trace (no {FORMAT} arrays)") from exc
+    found = meta.get("format") if isinstance(meta, dict) else type(meta).__name__
+    if found != FORMAT:
+        raise ValueError(f"{path}: not a cosim trace (format {found!r}, want {FORMAT!r})")
     return RunTrace(**arrays, ego_length_m=meta["ego_length_m"], ego_width_m=meta["ego_width_m"])

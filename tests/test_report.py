@@ -71,6 +71,9 @@ def test_report_is_one_self_contained_page(real: Path) -> None:
     assert not re.search(r"""(src|href)\s*=\s*["']?(https?:)?//""", html)
     assert "<script" not in html and "<link" not in html
     for src in re.findall(r'src="([^"]+)"', html):
+        if src.startswith("pictures/"):  # the run pictures: files beside the page
+            assert (real.parent / src).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+            continue
         assert src.startswith("data:image/png;base64,")
         assert base64.b64decode(src.split(",", 1)[1])[:8] == b"\x89PNG\r\n\x1a\n"
 
@@ -118,7 +121,8 @@ def test_recorded_videos_are_linked_relative(real: Path) -> None:
         html = _report(real)
     finally:
         video.unlink()
-    assert re.findall(r'href="([^"]+)"', html) == ["videos/idm/stop.mp4"]
+    videos = [h for h in re.findall(r'href="([^"]+)"', html) if not h.startswith("pictures/")]
+    assert videos == ["videos/idm/stop.mp4"]
 
 
 def test_cli_report_and_finish_run(real: Path, tmp_path: Path, capsys) -> None:
