@@ -33,8 +33,17 @@ EVENT_STYLES: dict[str, tuple[str, str]] = {  # kind -> (marker, colour)
 }
 MINOR_EVENT_STYLE = ("o", "#3a6ea5")
 KEY_EVENTS = tuple(EVENT_STYLES)  # the first of these fixes the moment the boxes are drawn
-LIGHT_COLOURS = {"G": "#2a9d56", "g": "#7bc96f", "y": "#f4c430", "r": "#d62828", "u": "#f08080",
-                 "s": "#e76f51", "o": "#bfc5ca", "O": "#e4e7ea", NO_LIGHT: "#ffffff"}  # fmt: skip
+LIGHT_COLOURS = {
+    "G": "#2a9d56",
+    "g": "#7bc96f",
+    "y": "#f4c430",
+    "r": "#d62828",
+    "u": "#f08080",
+    "s": "#e76f51",
+    "o": "#bfc5ca",
+    "O": "#e4e7ea",
+    NO_LIGHT: "#ffffff",
+}
 ACTOR_COLOURS = {
     int(ActorKind.VEHICLE): "#e07a1f",
     int(ActorKind.CYCLIST): "#2a9d8f",
@@ -73,15 +82,18 @@ def event_marks(record: dict[str, Any]) -> list[EventMark]:
                 marker,
                 colour,
                 kind in EVENT_STYLES,
-            )  # fmt: skip
+            )
         )
     return marks
 
 
 def speed_range_mps(trace: RunTrace) -> tuple[float, float]:
     """The colour scale of the ego's path: 0 to the fastest of the ego and the limit."""
-    top = max(float(np.max(trace.ego_speed_mps, initial=0.0)),
-              float(np.max(trace.speed_limit_mps, initial=0.0)), 1.0)  # fmt: skip
+    top = max(
+        float(np.max(trace.ego_speed_mps, initial=0.0)),
+        float(np.max(trace.speed_limit_mps, initial=0.0)),
+        1.0,
+    )
     return 0.0, top
 
 
@@ -102,11 +114,6 @@ def view_box_m(trace: RunTrace, marks: list[EventMark]) -> tuple[np.ndarray, np.
     if len(xy) == 0:
         xy = trace.route_xy_m
     return xy.min(axis=0) - VIEW_MARGIN_M, xy.max(axis=0) + VIEW_MARGIN_M
-
-
-def _boxes(xy: np.ndarray, heading: np.ndarray, length: np.ndarray, width: np.ndarray) -> Any:
-    return box_corners(np.asarray(xy, float), np.asarray(heading, float),
-                       np.asarray(length, float), np.asarray(width, float))  # fmt: skip
 
 
 def detail_box_m(trace: RunTrace, marks: list[EventMark]) -> tuple[np.ndarray, np.ndarray]:
@@ -130,62 +137,89 @@ def _show(ax: Any, box: tuple[np.ndarray, np.ndarray]) -> None:
     ax.tick_params(labelsize=8)
 
 
-def _draw_scene(ax: Any, trace: RunTrace, marks: list[EventMark], labels: bool) -> Any:
-    polys = trace.road_polygons()
+def _draw_road(ax: Any, trace: RunTrace) -> None:
     colours = ["#d5d9dd" if v else "#eef0f2" for v in trace.road_vehicle]
-    ax.add_collection(PolyCollection(polys, facecolors=colours, edgecolors="#bcc2c8",
-                                     linewidths=0.4, zorder=0))  # fmt: skip
-    ax.plot(*trace.route_xy_m.T, color="#6c757d", lw=0.9, ls=(0, (4, 3)), zorder=1,
-            label="route")  # fmt: skip
+    ax.add_collection(
+        PolyCollection(
+            trace.road_polygons(), facecolors=colours, edgecolors="#bcc2c8", linewidths=0.4
+        )
+    )
+    ax.plot(*trace.route_xy_m.T, color="#6c757d", lw=0.9, ls=(0, (4, 3)), zorder=1)
     for line, kind in zip(trace.stop_lines_m, trace.stop_line_kind, strict=True):
         ax.plot(*line.T, color="#c1121f" if kind == "stop_sign" else "#1d2228", lw=2.2, zorder=2)
-    k = key_tick(trace, marks)
-    # other actors: their paths, and their boxes at the key moment (parked ones where they stand)
+
+
+def _draw_actors(ax: Any, trace: RunTrace, tick: int) -> None:
+    """Each actor's path, and its box at `tick` (a parked one where it stands)."""
     for idx in np.unique(trace.actor_id):
         rows = np.nonzero(trace.actor_id == idx)[0]
         parked = bool(trace.actor_parked[rows[0]])
-        colour = PARKED_COLOUR if parked else ACTOR_COLOURS.get(int(trace.actor_kind[rows[0]]),
-                                                                "#888888")  # fmt: skip
+        colour = PARKED_COLOUR if parked else ACTOR_COLOURS.get(int(trace.actor_kind[rows[0]]))
         if not parked and len(rows) > 1:
             ax.plot(*trace.actor_xy_m[rows].T, color=colour, lw=1.0, alpha=0.7, zorder=3)
-        at = rows[trace.actor_tick[rows] == k]
-        row = at[0] if len(at) else (rows[0] if parked else None)
-        if row is None:
-            continue
-        box = _boxes(trace.actor_xy_m[row], trace.actor_heading_rad[row],
-                     trace.actor_length_m[row], trace.actor_width_m[row])[0]  # fmt: skip
+        at = rows[trace.actor_tick[rows] == tick]
+        if len(at) == 0 and not parked:
+            continue  # not in the scene at that moment
+        row = at[0] if len(at) else rows[0]
+        box = box_corners(
+            trace.actor_xy_m[row],
+            trace.actor_heading_rad[row],
+            trace.actor_length_m[row],
+            trace.actor_width_m[row],
+        )[0]
         ax.fill(*box.T, color=colour, alpha=0.9 if parked else 0.6, zorder=4)
-    # the ego: faint boxes every EGO_BOX_EVERY_S, its path coloured by speed, a box at the key
+
+
+def _draw_ego(ax: Any, trace: RunTrace, tick: int) -> Any:
+    """Faint outlines every EGO_BOX_EVERY_S, the path coloured by speed, the box at `tick`;
+    returns the path (for its colour bar)."""
     n = len(trace.time_s)
-    lo, hi = speed_range_mps(trace)
-    if n:
-        step = max(int(round(EGO_BOX_EVERY_S / max(float(np.diff(trace.time_s[:2]).sum()) or 0.2,
-                                                   1e-3))), 1)  # fmt: skip
-        ticks = np.arange(0, n, step)
-        boxes = _boxes(trace.ego_xy_m[ticks], trace.ego_heading_rad[ticks],
-                       np.full(len(ticks), trace.ego_length_m),
-                       np.full(len(ticks), trace.ego_width_m))  # fmt: skip
-        ax.add_collection(PolyCollection(list(boxes), facecolors="none", edgecolors="#9aa3ab",
-                                         linewidths=0.5, zorder=5))  # fmt: skip
-        segments = np.stack([trace.ego_xy_m[:-1], trace.ego_xy_m[1:]], axis=1)
-        path = LineCollection(segments, cmap="viridis", norm=plt.Normalize(lo, hi), lw=3.0,
-                              zorder=6)  # fmt: skip
-        path.set_array(0.5 * (trace.ego_speed_mps[:-1] + trace.ego_speed_mps[1:]))
-        ax.add_collection(path)
-        key_box = _boxes(trace.ego_xy_m[k], trace.ego_heading_rad[k], trace.ego_length_m,
-                         trace.ego_width_m)[0]  # fmt: skip
-        ax.fill(*key_box.T, facecolor="none", edgecolor="black", lw=1.6, zorder=7)
-        ax.plot(*trace.ego_xy_m[0], "o", color="black", ms=5, zorder=7)
-        ax.annotate("start", trace.ego_xy_m[0], xytext=(4, 4), textcoords="offset points",
-                    fontsize=8)  # fmt: skip
+    tick_s = float(trace.time_s[1] - trace.time_s[0]) if n > 1 else 0.2
+    every = np.arange(0, n, max(int(round(EGO_BOX_EVERY_S / tick_s)), 1))
+    length, width = np.full(n, trace.ego_length_m), np.full(n, trace.ego_width_m)
+    corners = box_corners(trace.ego_xy_m, trace.ego_heading_rad, length, width)
+    ax.add_collection(
+        PolyCollection(
+            list(corners[every]), facecolors="none", edgecolors="#9aa3ab", linewidths=0.5, zorder=5
+        )
+    )
+    segments = np.stack([trace.ego_xy_m[:-1], trace.ego_xy_m[1:]], axis=1)
+    path = LineCollection(segments, cmap="viridis", norm=plt.Normalize(*speed_range_mps(trace)))
+    path.set(linewidth=3.0, zorder=6)
+    path.set_array(0.5 * (trace.ego_speed_mps[:-1] + trace.ego_speed_mps[1:]))
+    ax.add_collection(path)
+    ax.fill(*corners[tick].T, facecolor="none", edgecolor="black", lw=1.6, zorder=7)
+    ax.plot(*trace.ego_xy_m[0], "o", color="black", ms=5, zorder=7)
+    ax.annotate("start", trace.ego_xy_m[0], xytext=(4, 4), textcoords="offset points", fontsize=8)
+    return path
+
+
+def _draw_events(ax: Any, marks: list[EventMark], labels: bool) -> None:
     for m in marks:
-        ax.plot(*m.xy_m, m.marker, color=m.colour, ms=13 if m.major else 7, mec="white",
-                mew=1.2, zorder=9)  # fmt: skip
+        size = 13 if m.major else 7
+        ax.plot(*m.xy_m, m.marker, color=m.colour, ms=size, mec="white", mew=1.2, zorder=9)
         if labels:
-            ax.annotate(f"{m.kind.replace('_', ' ')} {m.time_s:.1f} s", m.xy_m, xytext=(8, -12),
-                        textcoords="offset points", fontsize=8, color=m.colour, zorder=9,
-                        fontweight="bold" if m.major else "normal", clip_on=True)  # fmt: skip
-    return path if n else None
+            ax.annotate(
+                f"{m.kind.replace('_', ' ')} {m.time_s:.1f} s",
+                m.xy_m,
+                xytext=(8, -12),
+                textcoords="offset points",
+                fontsize=8,
+                color=m.colour,
+                zorder=9,
+                fontweight="bold" if m.major else "normal",
+                clip_on=True,
+            )
+
+
+def _draw_scene(ax: Any, trace: RunTrace, marks: list[EventMark], labels: bool) -> Any:
+    """The bird's-eye view, boxes at the key moment; returns the ego's path (None: no ticks)."""
+    _draw_road(ax, trace)
+    tick = key_tick(trace, marks)
+    _draw_actors(ax, trace, tick)
+    path = _draw_ego(ax, trace, tick) if len(trace.time_s) else None
+    _draw_events(ax, marks, labels)
+    return path
 
 
 def _draw_time_plots(axes: list[Any], trace: RunTrace, marks: list[EventMark]) -> None:
@@ -198,36 +232,70 @@ def _draw_time_plots(axes: list[Any], trace: RunTrace, marks: list[EventMark]) -
     speed_ax.set_ylabel("speed (m/s)")
     speed_ax.set_ylim(bottom=0.0)
     speed_ax.legend(fontsize=8, loc="upper right")
-    colours = np.array([matplotlib.colors.to_rgb(LIGHT_COLOURS.get(str(c), "#ffffff"))
-                        for c in trace.light_letter]).reshape(1, -1, 3)  # fmt: skip
+    colours = np.array(
+        [matplotlib.colors.to_rgb(LIGHT_COLOURS.get(str(c), "#ffffff")) for c in trace.light_letter]
+    ).reshape(1, -1, 3)
     if len(t):
-        light_ax.imshow(colours, aspect="auto", extent=(t[0], t[-1] + (t[1] - t[0] if len(t) > 1
-                        else 0.2), 0, 1), interpolation="nearest")  # fmt: skip
+        light_ax.imshow(
+            colours,
+            aspect="auto",
+            extent=(t[0], t[-1] + (t[1] - t[0] if len(t) > 1 else 0.2), 0, 1),
+            interpolation="nearest",
+        )
     if np.all(trace.light_letter == NO_LIGHT):
-        light_ax.text(0.5, 0.5, "no signal on the route ahead", ha="center", va="center",
-                      fontsize=8, color="#5c6670", transform=light_ax.transAxes)  # fmt: skip
+        light_ax.text(
+            0.5,
+            0.5,
+            "no signal on the route ahead",
+            ha="center",
+            va="center",
+            fontsize=8,
+            color="#5c6670",
+            transform=light_ax.transAxes,
+        )
     light_ax.set_yticks([])
     light_ax.set_ylabel("signal\nahead", fontsize=8, rotation=0, ha="right", va="center")
     if np.any(np.isfinite(trace.gap_m)):
         gap_ax.plot(t, trace.gap_m, color="#e07a1f", lw=1.4, label="gap to leader")
     if np.any(np.isfinite(trace.light_distance_m)):
-        gap_ax.plot(t, trace.light_distance_m, color="#1d2228", lw=1.0, ls=":",
-                    label="to signal's stop line")  # fmt: skip
+        gap_ax.plot(
+            t,
+            trace.light_distance_m,
+            color="#1d2228",
+            lw=1.0,
+            ls=":",
+            label="to signal's stop line",
+        )
     if gap_ax.lines:
         gap_ax.legend(fontsize=8, loc="upper right")
         gap_ax.set_ylim(bottom=0.0)
     else:
         note = "no leader in the path, no signal ahead"
-        gap_ax.text(0.5, 0.5, note, ha="center", va="center", fontsize=8, color="#5c6670",
-                    transform=gap_ax.transAxes)  # fmt: skip
+        gap_ax.text(
+            0.5,
+            0.5,
+            note,
+            ha="center",
+            va="center",
+            fontsize=8,
+            color="#5c6670",
+            transform=gap_ax.transAxes,
+        )
     gap_ax.set_ylabel("distance (m)")
     gap_ax.set_xlabel("time (s)")
     for m in marks:
         for ax in axes:
             ax.axvline(m.time_s, color=m.colour, lw=1.5 if m.major else 0.8, alpha=0.8)
-        speed_ax.annotate(m.kind.replace("_", " "), (m.time_s, 1.0), xycoords=("data",
-                          "axes fraction"), rotation=90, va="top", ha="right", fontsize=7,
-                          color=m.colour)  # fmt: skip
+        speed_ax.annotate(
+            m.kind.replace("_", " "),
+            (m.time_s, 1.0),
+            xycoords=("data", "axes fraction"),
+            rotation=90,
+            va="top",
+            ha="right",
+            fontsize=7,
+            color=m.colour,
+        )
     for ax in (speed_ax, gap_ax):
         ax.grid(alpha=0.3)
 
@@ -246,18 +314,25 @@ def run_png(trace: RunTrace, record: dict[str, Any], dpi: int = 100) -> bytes:
         path = _draw_scene(detail, trace, marks, labels=True)
         box = detail_box_m(trace, marks)
         _show(detail, box)
-        overview.add_patch(matplotlib.patches.Rectangle(box[0], *(box[1] - box[0]), fill=False,
-                                                        ec="black", lw=0.8, ls="--"))  # fmt: skip
+        overview.add_patch(
+            matplotlib.patches.Rectangle(
+                box[0], *(box[1] - box[0]), fill=False, ec="black", lw=0.8, ls="--"
+            )
+        )
         k = key_tick(trace, marks)
         t_key = float(trace.time_s[k]) if len(trace.time_s) else 0.0
-        detail.set_title(f"close-up, boxes at {t_key:.1f} s (black outline: ego; dark grey: "
-                         "parked)", fontsize=9)  # fmt: skip
+        detail.set_title(
+            f"close-up, boxes at {t_key:.1f} s (black outline: ego; dark grey: parked)", fontsize=9
+        )
         if path is not None:
             fig.colorbar(path, ax=detail, fraction=0.04, pad=0.02, label="ego speed (m/s)")
         grid_t = grid[0, 2].subgridspec(3, 1, height_ratios=(3.0, 0.5, 2.2), hspace=0.12)
         speed_ax = fig.add_subplot(grid_t[0])
-        axes = [speed_ax, fig.add_subplot(grid_t[1], sharex=speed_ax),
-                fig.add_subplot(grid_t[2], sharex=speed_ax)]  # fmt: skip
+        axes = [
+            speed_ax,
+            fig.add_subplot(grid_t[1], sharex=speed_ax),
+            fig.add_subplot(grid_t[2], sharex=speed_ax),
+        ]
         _draw_time_plots(axes, trace, marks)
         for ax in axes[:2]:
             ax.tick_params(labelbottom=False)
