@@ -136,3 +136,16 @@ def test_bad_folders_are_refused_with_exit_2_naming_the_file(tmp_path: Path, cap
     assert f"{empty / 'results.json'}: no records of the ablation families" in err
     assert "found stop_sign" in err
     assert not (empty / "ablation.html").exists() and not (empty / "ablation.png").exists()
+
+
+def test_input_ablation_alone_makes_a_page(tmp_path: Path) -> None:
+    records = [
+        *_records("idm", "ablation_vehicles_present", {"passes": 2}),
+        *_records("idm", "ablation_vehicles_removed", {"collides": 2}),
+    ]
+    write_results(tmp_path, records, {})
+    assert main(["ablation", str(tmp_path)]) == 0
+    html = (tmp_path / "ablation.html").read_text()
+    assert "<td>ablation_vehicles</td><td>present</td><td>passes 2</td>" in html
+    assert "<td>ablation_vehicles</td><td>removed</td><td>collides 2</td>" in html
+    assert (tmp_path / "ablation.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"

@@ -251,6 +251,11 @@ def figure_png(table: AblationTable, dpi: int = 110) -> bytes:
                     0.5, 0.02, "\n".join(lines), ha="center", va="bottom",
                     transform=ax.transAxes, fontsize=7.5, family="monospace",
                 )  # fmt: skip
+        if not table.families:
+            axes[0][0].axis("off")
+            axes[0][0].text(0.5, 0.5, "no model-ablation families in these results\n(the "
+                            "input ablation is in the page's table)", ha="center", va="center",
+                            transform=axes[0][0].transAxes)  # fmt: skip
         handles = [
             Patch(color=CLASS_COLOURS[c], label=CLASS_TITLES[c])
             for c in ("passes", "collides", "stuck", OTHER)
