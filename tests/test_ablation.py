@@ -76,6 +76,7 @@ def test_table_holds_the_exact_percentages_and_the_paper_numbers(folder) -> None
     assert nudge_m4.counts == {"passes": 4, "collides": 0, "stuck": 0, "other": 1}
     assert nudge_m4.percent["passes"] == 80.0 and nudge_m4.percent["other"] == 20.0
     assert nudge_m4.diff_points()["passes"] == -10.0
+    assert nudge_m4.other == {"off_road": 1} and nudge_m0.other == {}
     assert table.cells[("nudge_parked_car", "idm")].paper is None  # no paper column for idm
     assert table.cells[("recover_perturbation", "M0")].percent["stuck"] == 100.0
     assert table.cells[("recover_perturbation", "M4")].percent["recovers"] == 100.0
@@ -106,7 +107,7 @@ def test_command_writes_the_figure_and_a_page_with_ours_beside_the_paper(folder,
     # 20 points or more off the paper's is flagged (M4 collides with the slow car: 25 % vs 5 %)
     assert '<td class="num differs">25% (1/4)<br><small>paper 5%, +20 pts</small>' in html
     assert '<td class="num">80% (4/5)' in html  # -10 points: not flagged
-    assert "Other" in html  # the off-road run of M4
+    assert "20% (1/5)<br><small>off_road 1</small>" in html  # M4's off-road run, as 'Other'
     assert "<td>ablation_stop_sign</td><td>removed</td><td>passes 1, ran_stop_sign 1</td>" in html
     for model, numbers in PAPER_PERCENT["nudge_parked_car"].items():
         if model in ("M0", "M4"):

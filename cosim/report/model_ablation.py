@@ -86,6 +86,7 @@ class Cell:
     counts: dict[str, int]
     percent: dict[str, float]
     paper: dict[str, float] | None
+    other: dict[str, int]  # what the 'other' runs' outcomes were
 
     @property
     def runs(self) -> int:
@@ -150,6 +151,7 @@ def _variant(r: dict[str, Any], family: str) -> str:
 def build_table(records: list[dict[str, Any]]) -> AblationTable:
     labels = column_labels(sorted({str(r["agent"]) for r in records}))
     by_cell: dict[tuple[str, str], Counter[str]] = {}
+    others: dict[tuple[str, str], Counter[str]] = {}
     inputs: dict[tuple[str, str, str], dict[str, int]] = {}
     used: set[str] = set()
     for r in records:
@@ -157,6 +159,8 @@ def build_table(records: list[dict[str, Any]]) -> AblationTable:
         if family in PAPER_CLASSES:
             cls = r["outcome"] if r["outcome"] in PAPER_CLASSES[family] else OTHER
             by_cell.setdefault((family, column), Counter())[cls] += 1
+            if cls == OTHER:
+                others.setdefault((family, column), Counter())[r["outcome"]] += 1
             used.add(column)
         elif family in INPUT_ABLATION_FAMILIES:
             key = (family, _variant(r, family), column)
@@ -174,6 +178,7 @@ def build_table(records: list[dict[str, Any]]) -> AblationTable:
             {c: counts.get(c, 0) for c in classes},
             {c: 100.0 * counts.get(c, 0) / total for c in classes},
             None if paper is None else dict(zip(PAPER_CLASSES[family], paper, strict=True)),
+            dict(sorted(others.get((family, column), Counter()).items())),
         )
     families = tuple(f for f in PAPER_CLASSES if any(k[0] == f for k in cells))
     return AblationTable(
@@ -295,6 +300,9 @@ def _cell_html(cell: Cell | None, cls: str) -> str:
     if cell is None:
         return '<td class="num">&ndash;</td>'
     ours = f"{cell.percent[cls]:.0f}% ({cell.counts[cls]}/{cell.runs})"
+    if cls == OTHER and cell.other:
+        ours += "<br><small>" + escape(", ".join(f"{o} {n}" for o, n in cell.other.items()))
+        ours += "</small>"
     if cell.paper is None:
         return f'<td class="num">{ours}</td>'
     diff = (cell.diff_points() or {})[cls]
