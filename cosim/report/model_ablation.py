@@ -248,6 +248,8 @@ def figure_png(table: AblationTable, dpi: int = 110) -> bytes:
                 ax.set_ylim(-1.45, 1.1)
                 ax.set_aspect("equal")
                 lines = [f"ours  {_numbers(cell.percent, classes)}  (n={cell.runs})"]
+                if cell.other:  # name what 'other' was: an error is no driving result
+                    lines.append("other: " + ", ".join(f"{o} {n}" for o, n in cell.other.items()))
                 if cell.paper is not None:
                     diff = cell.diff_points() or {}
                     lines.append(f"paper {_numbers(cell.paper, classes)}")
