@@ -119,9 +119,10 @@ def waypoint_speeds(
 
     Waypoints that come to rest (the last two steps cover under STOP_TAIL_M together) are a
     stop at their arc length d: with the ego's speed v known the profile brakes uniformly,
-    a = -v^2 / (2 d), so that the tracker stops where the model stops; with `creep` (an aid,
-    off by default) a (nearly) standing ego (below CREEP_BELOW_MPS: short of its line) gets a
-    triangle of speeds that covers d by the time the waypoints rest. Otherwise: a
+    a = -v^2 / (2 d), so that the tracker stops where the model stops; a (nearly) standing ego
+    (below CREEP_BELOW_MPS) gets the speeds of the waypoints' own spacing (braking from v would
+    be no move at all), or with `creep` (an aid, off by default) a triangle of speeds that
+    covers d by the time the waypoints rest. Otherwise: a
     constant-acceleration fit s(t) = v0 t + a t^2 / 2 to the arc length along ego, p_1 .. p_K
     (a fit through a stop would overshoot it by a metre or two).
     """
@@ -131,11 +132,14 @@ def waypoint_speeds(
     at_rest = len(xy_m) >= 3 and s[-1] - s[-3] < STOP_TAIL_M and s[-1] > MIN_STOP_DISTANCE_M
     if ego_speed_mps is not None and at_rest:
         v, d = max(float(ego_speed_mps), 0.0), float(s[-1])
-        if v >= CREEP_BELOW_MPS or not creep:
+        if v >= CREEP_BELOW_MPS:
             return np.maximum(v - v * v / (2.0 * d) * t[1:], 0.0)
-        # A (nearly) standing ego and a stop d ahead: a move up to it (a car standing short of
-        # its line creeps up to it). Braking from v would be no move at all; a triangle of
-        # speeds covers d by the time the waypoints rest.
+        if not creep:
+            # A (nearly) standing ego whose waypoints move d ahead and rest: braking from v
+            # would be no move at all, against what the waypoints say. Their own spacing gives
+            # the speeds (the model's trajectory as drawn: a slow start, a short move up).
+            return np.maximum(np.diff(s) / dt_s, 0.0)
+        # The creep aid: a triangle of speeds that covers d by the time the waypoints rest.
         k_rest = int(np.argmax(s >= d - REST_TOLERANCE_M))
         t_rest = max(float(t[k_rest]), 2.0 * dt_s)
         peak = 2.0 * d / t_rest

@@ -255,9 +255,10 @@ def test_waypoints_that_creep_up_to_a_stop_move_a_standing_ego_there():
         travelled = np.sum(0.5 * (profile[1:] + profile[:-1]) * 0.2)
         assert abs(travelled - 1.0) < 0.05 and speeds.max() > 0.3  # above the tracker's stop
         assert np.all(speeds[t >= 1.2] == 0.0)
-        # Without the creep aid (the default) the profile only brakes from v: no move.
+        # Without the creep aid (the default) the waypoints' own spacing gives the speeds:
+        # they move the ego the 1 m the model drew, on the model's timing.
         plain = waypoint_speeds(np.zeros(2), xy, 0.2, ego_speed_mps=v)
-        assert plain.max() <= v and np.all(np.diff(plain) <= 0.0)
+        assert np.allclose(plain, np.diff(np.concatenate([[0.0], s])) / 0.2)
     # A moving ego is braking, never creeping: from 10 m/s for a stop 12.5 m ahead (the model
     # brakes harder than the uniform 4 m/s^2 that reaches it), speeds only fall.
     fast = np.stack([12.5 * s, np.zeros(10)], axis=1)
