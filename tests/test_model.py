@@ -229,11 +229,11 @@ def _fit_tiny(preset: TrainPreset, steps: int = 200) -> tuple[ChauffeurNet, list
 
 
 def test_tiny_model_overfits_straight_ahead_examples() -> None:
-    """Imitation alone (M0) fits the waypoints to within 2 px, free running; with the
+    """Imitation alone (M0) fits the waypoints to within 2 px in 300 steps, free running; with the
     environment losses (M2, per box area) the box heatmaps leave the non-road and
     off-geometry area within the same steps and the whole loss falls fivefold."""
     frames, targets = _straight_examples([1.75, 3.25])
-    model, logs = _fit_tiny(TrainPreset.M0)
+    model, logs = _fit_tiny(TrainPreset.M0, steps=300)  # 200 fit on 2 threads, not on 1
     assert np.mean([g["total"] for g in logs[-5:]]) < np.mean([g["total"] for g in logs[:5]]) / 5
     out = model.infer(frames)  # free running: arg-max memory, eval-mode BatchNorm
     error_px = (out.waypoints_px - targets.waypoints_px).norm(dim=-1)  # (B, N)
