@@ -22,7 +22,9 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from agent.situations import draw_situations
+from cosim import cli_types
 from cosim.paths import NETS_DIR
+from cosim.tomlschema import ConfigError
 
 DEFAULT_NETS = (
     "grid_signalized",
@@ -176,12 +178,17 @@ def datagen_command(args: argparse.Namespace) -> int:
     from rich.progress import Progress
 
     out_dir: Path = args.out
-    out_dir.mkdir(parents=True, exist_ok=True)
     nets = [n.strip() for n in args.nets.split(",")] if args.nets else list(DEFAULT_NETS)
-    for n in nets:
-        if not (NETS_DIR / f"{n}.net.xml").is_file():
-            raise SystemExit(f"cosim datagen: unknown network {n!r} (in {NETS_DIR})")
     holdout = {n.strip() for n in (args.holdout_nets or "").split(",") if n.strip()}
+    for option, names in (("--nets", nets), ("--holdout-nets", sorted(holdout))):
+        for n in names:
+            if not (NETS_DIR / f"{n}.net.xml").is_file():
+                shipped = (f.name.removesuffix(".net.xml") for f in NETS_DIR.glob("*.net.xml"))
+                known = ", ".join(sorted(shipped))
+                raise ConfigError(f"{option} {n}: unknown network (expected one of: {known})")
+    if out_dir.exists() and not out_dir.is_dir():
+        raise ConfigError(f"--out {out_dir}: is a file, expected a folder")
+    out_dir.mkdir(parents=True, exist_ok=True)
     done = {r["episode"] for r in read_index(out_dir)}
     todo = [
         s
@@ -218,12 +225,12 @@ def datagen_command(args: argparse.Namespace) -> int:
 def add_datagen_parser(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("datagen", help="log expert episodes for training")
     p.add_argument("--out", type=Path, required=True)
-    p.add_argument("--episodes", type=int, default=60)
-    p.add_argument("--duration-s", type=float, default=60.0)
-    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--episodes", type=cli_types.int_in(1, 1_000_000), default=60)
+    p.add_argument("--duration-s", type=cli_types.float_in(0.0, 3600.0), default=60.0)
+    p.add_argument("--seed", type=cli_types.seed, default=1)
     p.add_argument("--nets", default=None, help=f"comma list (default: {','.join(DEFAULT_NETS)})")
     p.add_argument("--holdout-nets", default="", help="networks used only for validation")
-    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--workers", type=cli_types.int_in(1, cli_types.MAX_WORKERS), default=2)
     p.add_argument(
         "--expert",
         choices=sorted(EXPERTS),

@@ -653,3 +653,19 @@ def test_the_learning_commands_check_their_inputs_first(tmp_path, capsys):
     refused([*train, "--init", str(corrupt)], capsys, "not a readable torch weights file", out)
     evaluate = ["eval-open-loop", "--data", str(data), "--out", str(out), "--weights", str(corrupt)]
     refused(evaluate, capsys, "w.pt: not a readable torch weights file", out)
+
+
+@pytest.mark.parametrize(
+    ("argv", "expected"),
+    [
+        (["--episodes", "-1"], "--episodes"),
+        (["--duration-s", "nan"], "--duration-s"),
+        (["--seed", "-1"], "--seed"),
+        (["--workers", "0"], "--workers"),
+        (["--nets", "nowhere"], "--nets nowhere: unknown network"),
+        (["--holdout-nets", "nowhere"], "--holdout-nets nowhere: unknown network"),
+    ],
+)
+def test_datagen_refuses_bad_arguments_before_running(tmp_path, capsys, argv, expected):
+    out = tmp_path / "data"
+    refused(["datagen", "--out", str(out), *argv], capsys, expected, out)
