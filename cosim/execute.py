@@ -18,6 +18,7 @@ from cosim.agents import AgentSpec, make_policy
 from cosim.families import family_of, family_outcome
 from cosim.metrics import check_expectations, evaluate
 from cosim.metrics.registry import clean
+from cosim.policy_guard import PolicyError
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario import Variation
 from cosim.session import sumo_version
@@ -172,6 +173,7 @@ def run_job(job: Job) -> dict[str, Any]:
             seed=job.seed,
             video_path=job.video_path,
             record_traffic_path=job.traffic_path,
+            label=job.agent.label,
         ).run()
         record = record_from_episode(job, episode, time.perf_counter() - t0)
         # what the report draws of this run (the log itself is not kept)
@@ -180,6 +182,8 @@ def run_job(job: Job) -> dict[str, Any]:
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # noqa: BLE001 - any failure of one run is that run's error
-        last = traceback.extract_tb(exc.__traceback__)[-1] if exc.__traceback__ else None
+        # a policy's failure is placed where the policy raised, not where it was called
+        cause = exc.__cause__ if isinstance(exc, PolicyError) and exc.__cause__ else exc
+        last = traceback.extract_tb(cause.__traceback__)[-1] if cause.__traceback__ else None
         where = f" (at {Path(last.filename).name}:{last.lineno})" if last else ""
         return error_record(job, f"{type(exc).__name__}: {exc}{where}", time.perf_counter() - t0)

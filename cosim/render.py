@@ -17,19 +17,17 @@ import cv2
 import numpy as np
 
 from cosim import cli_types
-from cosim.agents import AgentSpec, make_policy
-from cosim.history import History
-from cosim.perception import Perception
+from cosim.agents import AgentSpec, make_policy, scenario_agent
+from cosim.loop_callbacks import Tick
 from cosim.policy import TICK_S
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import montage
 from cosim.raster.rasterizer import Rasterizer
-from cosim.roadmap import RoadMap
-from cosim.runner import ClosedLoop, route_for
+from cosim.runner import ClosedLoop
 from cosim.scenario import Variation, load_scenarios
+from cosim.simulation import Simulation
 from cosim.tomlschema import ConfigError
 from cosim.validate import check_outputs, validate_variation
-from cosim.world import EgoState, Snapshot
 
 
 def add_render_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
@@ -70,6 +68,49 @@ def _config(px: int, m_per_px: float) -> RasterConfig:
     )
 
 
+class FrameWriter:
+    """Loop callback: the chosen ticks' input frames, drawn from the policy's own observation
+    (the Simulation's history, after perception and ablation)."""
+
+    def __init__(
+        self,
+        variation: Variation,
+        out_dir: Path,
+        ticks: set[int] | None,
+        every: int | None,
+        config: RasterConfig,
+    ) -> None:
+        self.variation = variation
+        self.out_dir = out_dir
+        self.ticks = ticks
+        self.every = every
+        self.config = config
+        self.rasterizer: Rasterizer | None = None
+        self.written: list[Path] = []
+
+    def on_start(self, sim: Simulation) -> None:
+        length_m, width_m = sim.dims.length_m, sim.dims.width_m
+        self.rasterizer = Rasterizer(sim.roadmap, sim.route, self.config, length_m, width_m)
+
+    def on_tick(self, tick: Tick) -> None:
+        k = tick.index
+        wanted = k in self.ticks if self.ticks else (self.every is not None and k % self.every == 0)
+        if not wanted or self.rasterizer is None:
+            return
+        scenario = self.variation.scenario
+        frame = self.rasterizer.render(tick.observation.history, ablation=scenario.ablation)
+        # Variation names hold dots ("speed-8.0"): never derive paths with with_suffix.
+        stem = f"{self.variation.name}_tick{k:04d}"
+        np.save(self.out_dir / f"{stem}.npy", frame)
+        ego = tick.observation.ego
+        title = (
+            f"{self.variation.name}  tick {k}  t={tick.snapshot.time_s:.1f} s  "
+            f"ego {ego.speed_mps:.1f} m/s"
+        )
+        cv2.imwrite(str(self.out_dir / f"{stem}.png"), montage(frame, self.config, title))
+        self.written.append(self.out_dir / f"{stem}.npy")
+
+
 def render_variation(
     variation: Variation,
     out_dir: Path,
@@ -86,32 +127,21 @@ def render_variation(
         # Stop the run just after the last tick asked for.
         scenario = replace(scenario, duration_s=min(scenario.duration_s, (max(ticks) + 1) * TICK_S))
         variation = replace(variation, scenario=scenario)
-    roadmap = RoadMap.load(variation.net_path)
-    route = route_for(variation, roadmap)
-    run_seed = scenario.seed if seed is None else seed
-    rasterizer = Rasterizer(roadmap, route, config)
-    perception = Perception(scenario.perception, run_seed, roadmap)
-    history = History(config)
     out_dir.mkdir(parents=True, exist_ok=True)
-    written: list[Path] = []
-
-    def on_tick(tick: int, snap: Snapshot, ego: EgoState) -> None:
-        history.push(perception.observe(snap, ego), ego)
-        wanted = tick in ticks if ticks else (every is not None and tick % every == 0)
-        if not wanted:
-            return
-        frame = rasterizer.render(history, ablation=scenario.ablation)
-        # Variation names hold dots ("speed-8.0"): never derive paths with with_suffix.
-        stem = f"{variation.name}_tick{tick:04d}"
-        np.save(out_dir / f"{stem}.npy", frame)
-        title = f"{variation.name}  tick {tick}  t={snap.time_s:.1f} s  ego {ego.speed_mps:.1f} m/s"
-        cv2.imwrite(str(out_dir / f"{stem}.png"), montage(frame, config, title))
-        written.append(out_dir / f"{stem}.npy")
-
-    policy = make_policy(agent or AgentSpec(scenario.agent, scenario.weights))
+    frames = FrameWriter(variation, out_dir, ticks, every, config)
+    spec = agent or scenario_agent(variation)
     with tempfile.TemporaryDirectory() as tmp:
-        ClosedLoop(variation, policy, Path(tmp), seed=seed, on_tick=on_tick).run()
-    return written
+        loop = ClosedLoop(
+            variation,
+            make_policy(spec),
+            Path(tmp),
+            seed=seed,
+            callbacks=[frames],
+            label=spec.label,
+            history_config=config,
+        )
+        loop.run()
+    return frames.written
 
 
 def render_command(args: argparse.Namespace) -> int:
@@ -125,8 +155,7 @@ def render_command(args: argparse.Namespace) -> int:
     if agents is not None and len(agents) != 1:
         raise ConfigError(f"--agent {args.agent}: render drives one agent, got {len(agents)}")
     scenario = variation.scenario
-    weights = str(variation.resolve(scenario.weights)) if scenario.weights else None
-    agent = agents[0] if agents else AgentSpec(scenario.agent, weights)
+    agent = agents[0] if agents else scenario_agent(variation)
     validate_variation(variation, [agent], source)  # what `cosim run` checks, before running
     last_tick = int(round(scenario.duration_s / TICK_S))
     if args.tick is not None and args.tick > last_tick:

@@ -22,7 +22,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 import cosim
-from cosim.agents import AGENTS, AgentSpec
+from cosim.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
 from cosim.execute import Job, run_job
 from cosim.finish import check_baseline, finish_run
 from cosim.replay import lights_path_for, vtypes_path_for
@@ -38,19 +38,18 @@ RECORD_SCHEMA = "cosim.record/1"
 
 
 def parse_agents(text: str | None) -> list[AgentSpec] | None:
-    """--agent NAME[:WEIGHTS][,NAME...]: known names, each (name, weights) once."""
+    """--agent AGENT[,AGENT...]: each NAME[:WEIGHTS], FILE.py:ATTR or package.module:ATTR
+    known, each once."""
     if text is None:
         return None
     specs = []
     for part in text.split(","):
-        spec = AgentSpec.parse(part)
-        if spec.name not in AGENTS:
-            raise ConfigError(
-                f"--agent {text}: unknown agent {spec.name!r} "
-                f"(expected one of: {', '.join(sorted(AGENTS))})"
-            )
-        if spec.weights:  # weights given on the command line are relative to the cwd
-            spec = AgentSpec(spec.name, str(Path(spec.weights).resolve()))
+        # files named on the command line (weights, a policy's .py) are relative to the cwd
+        spec = AgentSpec.parse(part).resolved(Path.cwd())
+        try:
+            check_known(spec)  # a reference is imported now: its errors come before any run
+        except UnknownAgentError as exc:
+            raise ConfigError(f"--agent {text}: {exc}") from exc
         if spec in specs:
             raise ConfigError(f"--agent {text}: {spec.label} is named twice")
         specs.append(spec)
@@ -67,9 +66,7 @@ def plan_jobs(
 ) -> list[Job]:
     jobs = []
     for v in variations:
-        # weights named in the file are relative to the file, as its other paths are
-        weights = str(v.resolve(v.scenario.weights)) if v.scenario.weights else None
-        specs = agents or [AgentSpec(v.scenario.agent, weights)]
+        specs = agents or [scenario_agent(v)]
         jobs.extend(Job(v, spec, out_root, seed, video, record_traffic) for spec in specs)
     return jobs
 
@@ -116,6 +113,8 @@ def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
         files += [log, vtypes_path_for(log), lights_path_for(log)]
     if job.agent.weights:
         files.append(Path(job.agent.weights))
+    if job.agent.source_file is not None:  # a user's policy file: changed, run again
+        files.append(job.agent.source_file)
     identity = {
         "job": job.key,
         "seed": job.seed,

@@ -15,11 +15,18 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from cosim.actors import actor_id_of
-from cosim.agents import AGENTS, OPTIONS, AgentSpec, make_policy
+from cosim.agents import (
+    AgentSpec,
+    UnknownAgentError,
+    check_known,
+    declares_options,
+    make_policy,
+)
+from cosim.agents import options_type as agent_options_type
+from cosim.ego_start import route_for
 from cosim.replay import ReplayError, lights_path_for, load_replay
 from cosim.roadmap import RoadMap
 from cosim.route import RouteError, resolve_route
-from cosim.runner import route_for
 from cosim.scenario import ActorConfig, Variation
 from cosim.tomlschema import ConfigError, Where, from_table
 
@@ -104,32 +111,37 @@ def _actor_problem(actor: ActorConfig, roadmap: RoadMap) -> tuple[str, str] | No
 
 
 def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str) -> None:
-    if spec.name not in AGENTS:
-        raise ConfigError(
-            f"{where}: agent: unknown agent {spec.name!r} "
-            f"(expected one of: {', '.join(sorted(AGENTS))})"
-        )
+    try:
+        check_known(spec)
+    except UnknownAgentError as exc:
+        raise ConfigError(f"{where}: agent: {exc}") from exc
     weights = str(variation.resolve(spec.weights)) if spec.weights is not None else None
     if weights is not None and not Path(weights).is_file():
         raise ConfigError(f"{where}: weights: file not found: {weights}")
     options = dict(variation.scenario.agent_options)
-    options_type = OPTIONS[spec.name]() if spec.name in OPTIONS else None
+    options_type = agent_options_type(spec)
     if options_type is not None:
         text = source.read_text(errors="replace")
         from_table(options_type, options, Where(source, text, "agent_options"))
-    elif options and spec.name == variation.scenario.agent:
+    elif options and spec.name == variation.scenario.agent and not declares_options(spec):
         raise ConfigError(
             f"{where}: agent_options: unknown key {sorted(options)[0]!r} "
             f"(agent {spec.name!r} takes no options)"
         )
     files = (Path(weights), Path(weights).with_suffix(".json")) if weights else ()
+    files += (spec.source_file,) if spec.source_file is not None else ()
     key = (spec.name, weights, *(_file_state(f) for f in files))
     if key not in _agents_checked:  # load the weights (tensors only, shapes) once
         try:
             make_policy(AgentSpec(spec.name, weights))
             _agents_checked[key] = None
+        except UnknownAgentError as exc:
+            _agents_checked[key] = str(exc)
         except Exception as exc:  # noqa: BLE001 - whatever stops the agent from being made
-            _agents_checked[key] = f"{type(exc).__name__}: {exc}" if not str(exc) else str(exc)
+            problem = f"{type(exc).__name__}: {exc}" if not str(exc) else str(exc)
+            if spec.is_reference:  # a user's policy: name it and say what it raised
+                problem = f"{spec.label} failed: {type(exc).__name__}: {exc}"
+            _agents_checked[key] = problem
     problem = _agents_checked[key]
     if problem is not None:
         raise ConfigError(f"{where}: {'weights' if weights else 'agent'}: {problem}")

@@ -1,84 +1,171 @@
-"""Reference agents and the name registry for every agent `cosim run` can use.
+"""The agents `cosim run` can drive, and how a name or reference becomes a policy.
 
-Learned agents are loaded lazily by name so the harness runs without importing torch.
+An agent is one of:
+- a built-in reference agent: `idm`, `constant-velocity`, `expert`;
+- a name registered by an installed package through the `cosim.agents` entry-point group, with
+  optional weights: `chauffeurnet:path/to/weights.pt` (the learned agent registers itself so);
+- a reference to a user's policy: `path/to/file.py:ATTR` or `package.module:ATTR` (cosim.plugins).
+
+Agents are made lazily, so the harness runs without importing torch.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
 
+from cosim.plugins import (
+    AgentFactory,
+    PluginError,
+    as_factory,
+    checked_policy,
+    entry_points,
+    is_reference,
+    load_entry_point,
+    load_reference,
+    resolve_reference,
+)
 from cosim.policy import Policy
+
+if TYPE_CHECKING:
+    from cosim.scenario import Variation
 
 
 class UnknownAgentError(ValueError):
     pass
 
 
+def _idm(_weights: str | None) -> Policy:
+    from cosim.agents.idm import IdmAgent
+
+    return IdmAgent()
+
+
+def _constant_velocity(_weights: str | None) -> Policy:
+    from cosim.agents.constant_velocity import ConstantVelocityAgent
+
+    return ConstantVelocityAgent()
+
+
+def _expert(_weights: str | None) -> Policy:
+    from cosim.agents.expert import ExpertAgent
+
+    return ExpertAgent()
+
+
+# The reference agents shipped with the harness; packages add theirs through entry points.
+AGENTS: dict[str, AgentFactory] = {
+    "idm": AgentFactory(_idm),
+    "constant-velocity": AgentFactory(_constant_velocity),
+    "expert": AgentFactory(_expert),
+}
+
+
+def registered_names() -> list[str]:
+    """Every name an agent can be given: the built-in ones and the entry points'."""
+    return sorted({*AGENTS, *entry_points()})
+
+
+def _expected() -> str:
+    return (
+        f"expected one of: {', '.join(registered_names())}, "
+        "or a reference path/to/file.py:ATTR or package.module:ATTR"
+    )
+
+
 @dataclass(frozen=True)
 class AgentSpec:
-    """An agent by name, with optional weights: 'chauffeurnet:path/to/weights.pt'."""
+    """An agent by name, with optional weights ('chauffeurnet:path/to/weights.pt'), or by
+    reference ('path/to/file.py:ATTR', 'package.module:ATTR'; then name is the reference)."""
 
     name: str
     weights: str | None = None
 
     @staticmethod
     def parse(text: str) -> AgentSpec:
+        text = text.strip()
         name, _, weights = text.partition(":")
-        return AgentSpec(name.strip(), weights.strip() or None)
+        name = name.strip()
+        registered = name in AGENTS or name in entry_points()
+        if not registered and is_reference(text):
+            return AgentSpec(text)
+        return AgentSpec(name, weights.strip() or None)
+
+    @property
+    def is_reference(self) -> bool:
+        return self.name not in AGENTS and is_reference(self.name)
 
     @property
     def label(self) -> str:
         return self.name if not self.weights else f"{self.name}:{self.weights}"
 
+    def resolved(self, base_dir: Path) -> AgentSpec:
+        """Files (a reference's, the weights) made absolute against base_dir."""
+        name = resolve_reference(self.name, base_dir) if self.is_reference else self.name
+        weights = self.weights
+        if weights is not None:
+            weights = str((base_dir / Path(weights).expanduser()).resolve())
+        return AgentSpec(name, weights)
 
-def _idm(spec: AgentSpec) -> Policy:
-    from cosim.agents.idm import IdmAgent
-
-    return IdmAgent()
-
-
-def _constant_velocity(spec: AgentSpec) -> Policy:
-    from cosim.agents.constant_velocity import ConstantVelocityAgent
-
-    return ConstantVelocityAgent()
-
-
-def _expert(spec: AgentSpec) -> Policy:
-    from cosim.agents.expert import ExpertAgent
-
-    return ExpertAgent()
+    @property
+    def source_file(self) -> Path | None:
+        """The file a `path/to/file.py:ATTR` reference loads (its state is part of a job)."""
+        target = self.name.rpartition(":")[0]
+        return Path(target) if self.is_reference and target.endswith(".py") else None
 
 
-def _chauffeurnet(spec: AgentSpec) -> Policy:
-    from agent.policy import ChauffeurNetPolicy  # torch is imported only here
-
-    return ChauffeurNetPolicy.from_weights(spec.weights)
-
-
-AGENTS: dict[str, Callable[[AgentSpec], Policy]] = {
-    "idm": _idm,
-    "constant-velocity": _constant_velocity,
-    "expert": _expert,
-    "chauffeurnet": _chauffeurnet,
-}
+def scenario_agent(variation: Variation) -> AgentSpec:
+    """The agent a variation names (`agent`, `weights`), its files relative to the scenario
+    file as its other paths are."""
+    scenario = variation.scenario
+    spec = AgentSpec.parse(scenario.agent)
+    if spec.is_reference:
+        return spec.resolved(variation.base_dir)
+    weights = str(variation.resolve(scenario.weights)) if scenario.weights else None
+    return AgentSpec(scenario.agent, weights)
 
 
-def _chauffeurnet_options() -> type:
-    from agent.policy import PolicyOptions  # torch is imported only here
+def factory_for(spec: AgentSpec) -> AgentFactory:
+    """The factory of a spec; UnknownAgentError (a one-line reason) if there is none."""
+    try:
+        if spec.name in AGENTS:
+            return AGENTS[spec.name]
+        if spec.name in entry_points():
+            return load_entry_point(spec.name)
+        if spec.is_reference:
+            return as_factory(load_reference(spec.name))
+    except PluginError as exc:
+        raise UnknownAgentError(f"agent {spec.name!r}: {exc}") from exc
+    raise UnknownAgentError(f"unknown agent {spec.name!r} ({_expected()})")
 
-    return PolicyOptions
+
+def check_known(spec: AgentSpec) -> None:
+    """Raise UnknownAgentError unless the spec names an agent (a reference is imported)."""
+    factory_for(spec)
 
 
-# The dataclass of each agent's `agent_options` (checked before anything runs, strictly, like
-# any scenario table); an agent not named here takes no options.
-OPTIONS: dict[str, Callable[[], type]] = {"chauffeurnet": _chauffeurnet_options}
+def options_type(spec: AgentSpec) -> type | None:
+    """The dataclass the agent's `agent_options` must fit; None: it declares none."""
+    factory = factory_for(spec)
+    return factory.options() if factory.options is not None else None
+
+
+def declares_options(spec: AgentSpec) -> bool:
+    """Whether the agent takes options: a declared type, or a user's own policy (whose options
+    are passed to it unchecked when it declares no `options_type`)."""
+    return factory_for(spec).options is not None or spec.is_reference
 
 
 def make_policy(spec: AgentSpec) -> Policy:
-    factory = AGENTS.get(spec.name)
-    if factory is None:
-        raise UnknownAgentError(
-            f"unknown agent {spec.name!r} (expected one of: {', '.join(sorted(AGENTS))})"
-        )
-    return factory(spec)
+    factory = factory_for(spec)
+    try:
+        policy = factory.make(spec.weights)
+    except PluginError as exc:
+        raise UnknownAgentError(f"agent {spec.name!r}: {exc}") from exc
+    if spec.name in AGENTS:
+        return policy
+    try:
+        return checked_policy(policy, spec.label)
+    except PluginError as exc:
+        raise UnknownAgentError(str(exc)) from exc

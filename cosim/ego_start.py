@@ -1,0 +1,151 @@
+"""Where the ego starts and how it enters SUMO.
+
+`route_for` and `initial_ego` are pure functions of the scenario and the map (validation uses
+them without starting SUMO); `EgoStart` puts the ego into a running session on a free start.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import TYPE_CHECKING
+
+import numpy as np
+import shapely
+from shapely.geometry.base import BaseGeometry
+
+from controllers.vehicle import VehicleParams
+from cosim.geometry import box_corners
+from cosim.policy import TICK_S
+from cosim.roadmap import RoadMap
+from cosim.route import EgoRoute, resolve_route
+from cosim.scenario import Variation
+from cosim.start_zone import start_zone
+from cosim.world import EgoState
+
+if TYPE_CHECKING:  # the session imports libsumo; validation must not
+    from cosim.session import Session
+
+EXPERT_INSERT_WAIT_S = 20.0
+START_AHEAD_M = 3.0  # free road ahead of the ego's start pose before it is inserted ...
+START_BEHIND_M = 25.0  # ... and behind it
+
+
+def route_for(variation: Variation, roadmap: RoadMap) -> EgoRoute:
+    ego = variation.scenario.ego
+    if ego.edges is not None:
+        return resolve_route(roadmap, edges=list(ego.edges))
+    return resolve_route(roadmap, from_edge=ego.from_edge, to_edge=ego.to_edge)
+
+
+def initial_ego(route: EgoRoute, variation: Variation) -> EgoState:
+    """Box centre at depart_pos_m along the route, shifted and turned by the scenario's offsets."""
+    ego = variation.scenario.ego
+    s = min(ego.depart_pos_m, route.length_m - 1.0)
+    heading = route.heading_at(s)
+    left = np.array([-math.sin(heading), math.cos(heading)])
+    xy = route.point_at(s) + ego.lateral_offset_m * left
+    return EgoState(
+        xy_m=xy, heading_rad=heading + ego.heading_offset_rad, speed_mps=ego.depart_speed_mps
+    )
+
+
+class EgoStart:
+    """Inserts the ego: placed by the harness (a policy drives) or by SUMO (the expert)."""
+
+    def __init__(
+        self,
+        session: Session,
+        variation: Variation,
+        roadmap: RoadMap,
+        route: EgoRoute,
+        vehicle: VehicleParams,
+        sumo_drives: bool,
+        speed_factor: float,
+    ) -> None:
+        self.session = session
+        self.variation = variation
+        self.roadmap = roadmap
+        self.route = route
+        self.vehicle = vehicle
+        self.sumo_drives = sumo_drives
+        self.speed_factor = speed_factor
+
+    def insert(self) -> EgoState:
+        """Put the ego in after a free start; returns its initial state."""
+        zone = self._start_zone()
+        if self.sumo_drives:  # SUMO's own insertion keeps its gaps
+            self._await_free_start(zone)
+        else:
+            self._settle_start(zone)
+        return self._insert_ego()
+
+    def _insert_ego(self) -> EgoState:
+        v = self.variation
+        ego = initial_ego(self.route, v)
+        first_lane = self.roadmap.lanes[self.route.lane_ids[0]]
+        self.session.insert_ego(
+            self.route.edges,
+            depart_pos_m=min(
+                v.scenario.ego.depart_pos_m + self.vehicle.length_m / 2, first_lane.length_m - 0.1
+            ),
+            depart_lane=first_lane.index,
+            # SUMO refuses a departure above the lane's limit x speed factor.
+            depart_speed_mps=min(ego.speed_mps, first_lane.speed_limit_mps * self.speed_factor),
+            pose=None if self.sumo_drives else ego,
+            sumo_drives=self.sumo_drives,
+        )
+        return ego
+
+    def _start_zone(self) -> BaseGeometry:
+        ego = self.variation.scenario.ego
+        s = min(ego.depart_pos_m, self.route.length_m - 1.0)
+        half = 0.5 * self.vehicle.length_m
+        lane = self.route.lane_at(s)
+        zone = start_zone(self.roadmap, lane, s, START_BEHIND_M + half, START_AHEAD_M + half)
+        shapely.prepare(zone)
+        return zone
+
+    def _zone_taken(self, zone: BaseGeometry) -> bool:
+        actors = self.session.snapshot(0).actors
+        if len(actors) == 0:
+            return False
+        boxes = box_corners(actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m)
+        return bool(np.any(shapely.intersects(zone, shapely.polygons(boxes))))
+
+    def _await_free_start(self, zone: BaseGeometry) -> None:
+        """Like SUMO's own insertion, wait (bounded) until the start is free: no car on the
+        ego's spot, nor on the START_BEHIND_M of lanes behind it (through the junction behind,
+        cosim.start_zone) from where one could run into it at once."""
+        for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
+            if not self._zone_taken(zone):
+                return
+            self.session.step()
+
+    def _settle_start(self, zone: BaseGeometry) -> None:
+        """Put the ego into SUMO one step ahead and keep it only if the start is still free
+        after that step. SUMO inserts its own cars without seeing an ego added in the same
+        step (one may appear on top of it at its edge's start); once the ego is there, SUMO's
+        insertion keeps its gaps to it. Bounded like _await_free_start."""
+        deadline = int(EXPERT_INSERT_WAIT_S / TICK_S)
+        steps = 0
+        while steps < deadline:
+            self._await_free_start(zone)
+            self._insert_ego()
+            self.session.step()
+            steps += 1
+            if not self._zone_taken(zone):
+                return
+            self.session.remove_ego()
+            self.session.step()
+            steps += 1
+
+    def await_expert(self, ego: EgoState) -> EgoState:
+        """SUMO delays inserting its own ego while the spot is taken: wait a little for it."""
+        for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
+            if self.session.ego_present():
+                return self.session.read_ego_from_sumo()
+            self.session.step()
+        raise RuntimeError(
+            f"SUMO did not insert the ego within {EXPERT_INSERT_WAIT_S:.0f} s "
+            "(its start position stayed occupied)"
+        )

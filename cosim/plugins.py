@@ -1,0 +1,173 @@
+"""Users' own policies: by reference (`path/to/file.py:ATTR`, `package.module:ATTR`) and by name
+through the `cosim.agents` entry-point group.
+
+A reference's ATTR is a class or a factory called with no arguments that returns a Policy. An
+entry point names either an `AgentFactory` (a policy made from optional weights, with the
+dataclass its `agent_options` must fit) or, like a reference, a class or factory.
+
+A source checkout whose installed metadata predates an entry point of its own pyproject.toml
+(an editable install made before the entry point was added) still finds it: the checkout's
+pyproject.toml is read when the installed metadata lacks the name.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import importlib
+import importlib.metadata
+import importlib.util
+import inspect
+import re
+import sys
+from collections.abc import Callable
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+from types import ModuleType
+from typing import Any
+
+import tomllib
+
+from cosim.paths import REPO_ROOT
+from cosim.policy import Policy
+
+ENTRY_POINT_GROUP = "cosim.agents"
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+_MODULE = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*")
+
+
+class PluginError(ValueError):
+    """A reference or entry point that does not give a policy (the message says why)."""
+
+
+@dataclass(frozen=True)
+class AgentFactory:
+    """How a registered name makes its policy.
+
+    make: weights path (or None) -> the policy; options: the dataclass its `agent_options` must
+    fit, returned by a call so that heavy imports (torch) wait until options are checked.
+    """
+
+    make: Callable[[str | None], Policy]
+    options: Callable[[], type] | None = None
+
+
+def is_reference(text: str) -> bool:
+    """`FILE.py:ATTR` or `package.module:ATTR` (ATTR an identifier)."""
+    target, sep, attr = text.rpartition(":")
+    if not sep or not _IDENTIFIER.fullmatch(attr):
+        return False
+    return target.endswith(".py") or bool(_MODULE.fullmatch(target))
+
+
+def resolve_reference(text: str, base_dir: Path) -> str:
+    """A file reference with its path made absolute against base_dir; others unchanged."""
+    target, _, attr = text.rpartition(":")
+    if not target.endswith(".py"):
+        return text
+    return f"{(base_dir / Path(target).expanduser()).resolve()}:{attr}"
+
+
+def _module_from_file(path: Path) -> ModuleType:
+    # One module per file and process, under a name no other import can take.
+    name = "cosim_plugin_" + hashlib.sha1(str(path).encode()).hexdigest()[:12]
+    if name in sys.modules:
+        return sys.modules[name]
+    spec = importlib.util.spec_from_file_location(name, path)
+    if spec is None or spec.loader is None:
+        raise PluginError(f"{path} cannot be loaded as a Python module")
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # dataclasses and pickling look their module up here
+    try:
+        spec.loader.exec_module(module)
+    except Exception as exc:
+        del sys.modules[name]
+        raise PluginError(f"importing {path} failed: {type(exc).__name__}: {exc}") from exc
+    return module
+
+
+def load_reference(text: str) -> Callable[[], Any]:
+    """The class or factory a reference names (imported now: errors come before any run)."""
+    target, _, attr = text.rpartition(":")
+    if target.endswith(".py"):
+        path = Path(target)
+        if not path.is_file():
+            raise PluginError(f"file not found: {path}")
+        module, where = _module_from_file(path), str(path)
+    else:
+        try:
+            module = importlib.import_module(target)
+        except Exception as exc:
+            raise PluginError(
+                f"cannot import module {target!r} ({type(exc).__name__}: {exc})"
+            ) from exc
+        where = f"module {target!r}"
+    if not hasattr(module, attr):
+        raise PluginError(f"{where} defines no {attr!r}")
+    obj = getattr(module, attr)
+    if not callable(obj):
+        raise PluginError(f"{attr!r} in {where} is a {type(obj).__name__}, not a class or factory")
+    return obj
+
+
+def as_factory(obj: Any) -> AgentFactory:
+    """An AgentFactory as is; a class or factory wrapped (it takes no weights)."""
+    if isinstance(obj, AgentFactory):
+        return obj
+    options = getattr(obj, "options_type", None)
+    return AgentFactory(
+        make=lambda _weights: obj(),
+        options=(lambda: options) if inspect.isclass(options) else None,
+    )
+
+
+def checked_policy(policy: Any, label: str) -> Policy:
+    """What a factory returned, if it can be driven (act, and reset when it has one)."""
+    if not callable(getattr(policy, "act", None)):
+        raise PluginError(
+            f"{label} made a {type(policy).__name__}, not a Policy "
+            "(it needs a method act(observation) -> Trajectory)"
+        )
+    reset = getattr(policy, "reset", None)
+    if reset is not None and not callable(reset):
+        raise PluginError(f"{label}: its reset is not a method")
+    return policy
+
+
+def _checkout_entry_points() -> dict[str, str]:
+    """name -> 'module:attr' of this source checkout's pyproject.toml (empty when installed
+    from a wheel, where metadata is all there is)."""
+    pyproject = REPO_ROOT / "pyproject.toml"
+    try:
+        doc = tomllib.loads(pyproject.read_text())
+    except (OSError, tomllib.TOMLDecodeError):
+        return {}
+    if doc.get("project", {}).get("name") != "cosim":
+        return {}
+    table = doc["project"].get("entry-points", {}).get(ENTRY_POINT_GROUP, {})
+    return {str(k): str(v) for k, v in table.items()}
+
+
+@lru_cache(maxsize=1)
+def entry_points() -> dict[str, str]:
+    """name -> 'module:attr' of every `cosim.agents` entry point (read once per process;
+    `entry_points.cache_clear()` re-reads)."""
+    found = _checkout_entry_points()
+    for ep in importlib.metadata.entry_points(group=ENTRY_POINT_GROUP):
+        found[ep.name] = ep.value  # installed metadata wins over the checkout's own file
+    return found
+
+
+def load_entry_point(name: str) -> AgentFactory:
+    value = entry_points()[name]
+    module, _, attr = value.partition(":")
+    try:
+        obj = importlib.import_module(module)
+        for part in attr.split(".") if attr else ():
+            obj = getattr(obj, part)
+    except Exception as exc:
+        raise PluginError(
+            f"entry point {name} = {value!r} ({ENTRY_POINT_GROUP}) does not load "
+            f"({type(exc).__name__}: {exc})"
+        ) from exc
+    return as_factory(obj)

@@ -1,0 +1,75 @@
+"""The harness calls a policy only through here. What it raises, and a trajectory the harness
+cannot drive (not a Trajectory, arrays of the wrong shape or type, non-finite values, a dt_s
+that is not a positive number), become a PolicyError naming the policy: the run ends as an
+`error` record and the suite goes on.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+from typing import Any
+
+import numpy as np
+
+from cosim.policy import Observation, Policy, ScenarioContext, Trajectory
+
+
+class PolicyError(RuntimeError):
+    """A policy failed; the message names it and says how."""
+
+
+def _array_problem(name: str, value: Any, shape: tuple[int, ...]) -> str | None:
+    if not isinstance(value, np.ndarray):
+        return f"{name} is a {type(value).__name__}, expected a numpy array of shape {shape}"
+    if value.shape != shape:
+        return f"{name} has shape {value.shape}, expected {shape}"
+    if not (np.issubdtype(value.dtype, np.floating) or np.issubdtype(value.dtype, np.integer)):
+        return f"{name} has dtype {value.dtype}, expected numbers"
+    if not np.all(np.isfinite(value)):
+        return f"{name} holds non-finite values"
+    return None
+
+
+def trajectory_problem(value: Any) -> str | None:
+    """Why the harness cannot drive `value` as a trajectory, or None."""
+    if not isinstance(value, Trajectory):
+        return f"returned a {type(value).__name__}, expected a cosim.Trajectory"
+    xy = value.xy_m
+    k = len(xy) if isinstance(xy, np.ndarray) and xy.ndim >= 1 else 0
+    if k == 0:
+        return "returned a trajectory without waypoints (xy_m must be (K, 2), K >= 1)"
+    for name, shape in (("xy_m", (k, 2)), ("heading_rad", (k,)), ("speed_mps", (k,))):
+        problem = _array_problem(name, getattr(value, name), shape)
+        if problem:
+            return f"returned a bad trajectory: {problem}"
+    dt = value.dt_s
+    if isinstance(dt, bool) or not isinstance(dt, numbers.Real) or not math.isfinite(dt) or dt <= 0:
+        return f"returned a bad trajectory: dt_s is {dt!r}, expected a positive number of seconds"
+    return None
+
+
+def reset_policy(policy: Policy, label: str, context: ScenarioContext) -> None:
+    reset = getattr(policy, "reset", None)
+    if reset is None:
+        return
+    try:
+        reset(context)
+    except Exception as exc:  # noqa: BLE001 - any failure of the policy is the policy's
+        raise PolicyError(f"agent {label!r} raised in reset: {type(exc).__name__}: {exc}") from exc
+
+
+def act(policy: Policy, label: str, observation: Observation, drives_itself: bool) -> Any:
+    """The policy's trajectory (None allowed only for a policy that lets SUMO drive)."""
+    try:
+        trajectory = policy.act(observation)
+    except Exception as exc:  # noqa: BLE001 - any failure of the policy is the policy's
+        raise PolicyError(f"agent {label!r} raised in act: {type(exc).__name__}: {exc}") from exc
+    if drives_itself:
+        return trajectory
+    if trajectory is None:
+        raise PolicyError(f"agent {label!r} returned no trajectory")
+    problem = trajectory_problem(trajectory)
+    if problem:
+        raise PolicyError(f"agent {label!r} {problem}")
+    return trajectory
