@@ -87,7 +87,9 @@ class Simulation:
         drives_itself: bool = False,
         record_traffic_path: Path | None = None,
         history_config: RasterConfig | None = None,
+        roadmap: RoadMap | None = None,
     ) -> None:
+        """roadmap: the variation's net already loaded (an env resetting often keeps one)."""
         v = variation
         self.variation = v
         self.out_dir = out_dir
@@ -97,7 +99,7 @@ class Simulation:
         # A replay run's traffic is already a log (SUMO holds none of it to record).
         replayed = v.scenario.traffic.replay is not None
         self.record_traffic_path = None if replayed else record_traffic_path
-        self.roadmap = RoadMap.load(v.net_path)
+        self.roadmap = roadmap or RoadMap.load(v.net_path)
         self.route = route_for(v, self.roadmap)
         self.dims = EgoDimensions(self.vehicle.length_m, self.vehicle.width_m)
         self.log = EpisodeLog(
