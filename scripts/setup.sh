@@ -18,5 +18,5 @@ if ! .venv/bin/python -c "import torch" >/dev/null 2>&1; then
   .venv/bin/python -m pip install --quiet --disable-pip-version-check \
     "${TORCH_SPEC:-torch==2.13.0}" ${TORCH_PIP_ARGS:-}
 fi
-.venv/bin/python -m pip install --quiet --disable-pip-version-check -e ".[test,ray]"
-.venv/bin/python -c "import cosim, libsumo, torch; print('cosim set up: torch', torch.__version__)"
+.venv/bin/python -m pip install --quiet --disable-pip-version-check -e ".[test,ray,gym]"
+.venv/bin/python -c "import cosim, gymnasium, libsumo, torch; print('cosim set up: torch', torch.__version__)"

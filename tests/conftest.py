@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
@@ -39,12 +40,59 @@ def variations_from(text: str, tmp_path: Path) -> list[Variation]:
     return load_scenarios(path)
 
 
-def run_one(text: str, agent: str | Policy, tmp_path: Path) -> Episode:
-    """Run the first variation of a scenario text with an agent (by name or as a Policy)."""
+def run_one(text: str, agent: str | Policy, tmp_path: Path, **loop: Any) -> Episode:
+    """Run the first variation of a scenario text with an agent (by name or as a Policy);
+    `loop` goes to ClosedLoop (callbacks, on_tick, seed, ...)."""
     variation = variations_from(text, tmp_path)[0]
     policy = make_policy(AgentSpec.parse(agent)) if isinstance(agent, str) else agent
     label = agent if isinstance(agent, str) else policy.name
-    return ClosedLoop(variation, policy, tmp_path / "run" / label).run()
+    return ClosedLoop(variation, policy, tmp_path / "run" / label, **loop).run()
+
+
+# A small real suite run once per test session (results files, report, regression, pictures):
+# a constant-velocity ego hits the parked car and runs the stop sign; idm does neither.
+REAL_SUITE = f"""
+[[scenario]]
+name = "parked"
+family = "parked_car"
+net = "{net("two_way_stop_straight")}"
+duration_s = 7.0
+ego = {{ edges = ["main0", "main1", "main2"], depart_pos_m = 90.0, depart_speed_mps = 8.0 }}
+expect = {{ outcome = ["passes", "timeout", "stuck"] }}
+[[scenario.actor]]
+kind = "parked"
+edge = "main0"
+pos_m = 120
+
+[[scenario]]
+name = "stop"
+family = "stop_sign"
+net = "{net("two_way_stop_straight")}"
+duration_s = 6.0
+ego = {{ edges = ["main0", "main1", "main2"], depart_pos_m = 160.0, depart_speed_mps = 10.0 }}
+"""
+REAL_SUITE_AGENTS = ("idm", "constant-velocity")
+
+
+def run_real_suite(out_dir: Path) -> Path:
+    """Run REAL_SUITE with both agents in this process and write out_dir/results.json."""
+    from cosim.execute import Job, run_job
+    from cosim.results import write_results
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    toml = out_dir / "suite.toml"
+    toml.write_text(REAL_SUITE)
+    variations = load_scenarios(toml)
+    jobs = [Job(v, AgentSpec(a), out_dir) for v in variations for a in REAL_SUITE_AGENTS]
+    header = {"scenario_file": str(toml), "sumo_version": "", "seed_override": None}
+    return write_results(out_dir, [run_job(j) for j in jobs], header)
+
+
+@pytest.fixture(scope="session")
+def real_suite(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """results.json of REAL_SUITE, run once for the reports', regression and pictures' tests
+    (they may write reports beside it, never change the records or traces)."""
+    return run_real_suite(tmp_path_factory.mktemp("real_suite"))
 
 
 def stop_sign_px_near(frame: np.ndarray, raster_from_world: np.ndarray, link: Link) -> int:

@@ -16,6 +16,7 @@ import re
 from pathlib import Path
 from typing import Any
 
+import pytest
 from conftest import net
 from hypothesis import HealthCheck, event, given, settings
 from hypothesis import strategies as st
@@ -185,6 +186,7 @@ def mutate_bytes(text: str, data: st.DataObject) -> bytes:
     return raw
 
 
+@pytest.mark.slow
 @settings(
     max_examples=500,
     deadline=None,

@@ -358,6 +358,7 @@ def test_tracker_commands_stay_finite_and_within_limits(data, repeat, speed, ste
         ego = step(ego, c, P)
 
 
+@pytest.mark.slow
 def test_gain_table_cached_on_disk_equals_the_designed_one(tmp_path, monkeypatch):
     from controllers.lqr import LateralWeights, _cache_file, cached_schedule, design_schedule
 

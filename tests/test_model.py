@@ -228,6 +228,7 @@ def _fit_tiny(preset: TrainPreset, steps: int = 200) -> tuple[ChauffeurNet, list
     return model, logs
 
 
+@pytest.mark.slow
 def test_tiny_model_overfits_straight_ahead_examples() -> None:
     """Imitation alone (M0) fits the waypoints to within 2 px in 300 steps, free running; with the
     environment losses (M2, per box area) the box heatmaps leave the non-road and

@@ -150,6 +150,7 @@ def test_missing_ray_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
         import_ray()
 
 
+@pytest.mark.slow
 def test_dead_hung_and_raising_workers_fail_only_their_variation(
     suite: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -234,6 +235,7 @@ def interrupted(tmp_path_factory: pytest.TempPathFactory) -> Interrupted:
     return Interrupted(suite, out, sigint_rc, left, records, counts, v1 + v2 + v3, final_rc)
 
 
+@pytest.mark.slow
 def test_ctrl_c_stops_the_workers_and_keeps_what_finished(interrupted: Interrupted) -> None:
     assert interrupted.sigint_rc == 130
     assert interrupted.workers_left_after["SIGINT"] == []
@@ -260,11 +262,13 @@ def test_a_sigkilled_run_resumes_without_losing_or_rerunning_anything(
     assert all(r["outcome"] != "error" for r in doc["results"])
 
 
+@pytest.mark.slow
 def test_results_json_is_valid_at_every_moment(interrupted: Interrupted) -> None:
     # watch() parsed every version it saw while the three runs were writing
     assert interrupted.versions_seen >= 3
 
 
+@pytest.mark.slow
 def test_results_are_identical_for_one_worker_two_workers_and_ray(
     interrupted: Interrupted, tmp_path: Path
 ) -> None:

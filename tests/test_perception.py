@@ -2,17 +2,15 @@
 Kalman tracker beats raw noisy detections on a real logged episode."""
 
 from dataclasses import replace
-from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import run_one
 
-from cosim.agents import AgentSpec, make_policy
 from cosim.paths import NETS_DIR
 from cosim.perception import Perception
 from cosim.raster.config import UNKNOWN_LIGHT
-from cosim.runner import ClosedLoop
-from cosim.scenario import PerceptionConfig, load_scenarios
+from cosim.scenario import PerceptionConfig
 from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 GRID = NETS_DIR / "grid_signalized.net.xml"
@@ -105,10 +103,7 @@ def test_seeded_and_deterministic() -> None:
 
 @pytest.fixture(scope="module")
 def grid_ticks(tmp_path_factory) -> list:
-    tmp = tmp_path_factory.mktemp("perc_ep")
-    toml = tmp / "s.toml"
-    toml.write_text(
-        f"""
+    text = f"""
 [[scenario]]
 name = "grid"
 net = "{GRID}"
@@ -118,9 +113,7 @@ seed = 5
 ego = {{ from_edge = "W1_J01", to_edge = "J31_E1", depart_pos_m = 20.0, depart_speed_mps = 8.0 }}
 traffic = {{ route_files = ["{NETS_DIR}/src/grid_signalized/grid_signalized.rou.xml"] }}
 """
-    )
-    v = load_scenarios(toml)[0]
-    return ClosedLoop(v, make_policy(AgentSpec("idm")), Path(tmp)).run().log.ticks
+    return run_one(text, "idm", tmp_path_factory.mktemp("perc_ep")).log.ticks
 
 
 def test_tracker_reduces_position_error_on_a_real_episode(grid_ticks) -> None:

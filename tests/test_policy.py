@@ -3,13 +3,12 @@
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 import pytest
 import torch
-from conftest import net, variations_from
+from conftest import net, run_one
 
 from agent import policy as policy_mod
 from agent.checkpoint import raster_config_for, save_checkpoint
@@ -28,7 +27,6 @@ from cosim.policy import Observation, ScenarioContext
 from cosim.raster.transform import apply, raster_from_world
 from cosim.roadmap import RoadMap
 from cosim.route import resolve_route
-from cosim.runner import ClosedLoop
 from cosim.world import Actors, EgoState, LightStates
 
 STRAIGHT = f"""
@@ -83,12 +81,12 @@ def _observations(road, n: int = 4) -> list[Observation]:
     return out
 
 
+@pytest.mark.slow
 def test_drives_a_short_closed_loop_scenario(weights, tmp_path):
-    variation = variations_from(STRAIGHT, tmp_path)[0]
     # the scenario's agent_options reach the policy (one thread: the machine may be shared)
-    scenario = replace(variation.scenario, agent_options={"threads": 1, "limit_speed": True})
+    text = STRAIGHT + "agent_options = { threads = 1, limit_speed = true }\n"
     policy = ChauffeurNetPolicy.from_weights(weights)
-    episode = ClosedLoop(replace(variation, scenario=scenario), policy, tmp_path / "run").run()
+    episode = run_one(text, policy, tmp_path)
     assert episode.ended_by in ("duration", "route_complete", "ego_lost")
     assert len(episode.log.ticks) >= 2
     assert evaluate(episode.log).outcome != "error"

@@ -1,15 +1,12 @@
 """Rasterized inputs and targets on real SUMO nets: exact transforms, every channel on hand-built
 scenes, ablations, and the alignment of inputs and targets under view rotation."""
 
-from pathlib import Path
-
 import cv2
 import numpy as np
 import pytest
-from conftest import stop_sign_px_near
+from conftest import run_one, stop_sign_px_near
 
-from cosim.agents import AgentSpec, make_policy
-from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
+from cosim.episode import EpisodeLog
 from cosim.history import History
 from cosim.paths import NETS_DIR
 from cosim.raster import config as cfg
@@ -19,8 +16,6 @@ from cosim.raster.targets import smooth_curve, targets_from_log
 from cosim.raster.transform import apply, raster_from_world, world_from_raster
 from cosim.roadmap import RoadMap
 from cosim.route import resolve_route
-from cosim.runner import ClosedLoop
-from cosim.scenario import load_scenarios
 from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 SIGNAL_NET = NETS_DIR / "signalized_intersection.net.xml"
@@ -311,12 +306,20 @@ def test_past_pose_trail_and_dropout(signal_map) -> None:
 # ---------------------------------------------------------------- targets on a real log
 
 
+class SeenHistories:
+    """Loop callback: a copy of the history the policy was handed, per tick."""
+
+    def __init__(self) -> None:
+        self.by_tick: dict[int, History] = {}
+
+    def on_tick(self, tick) -> None:
+        self.by_tick[tick.index] = tick.observation.history.copy()
+
+
 @pytest.fixture(scope="module")
-def logged(tmp_path_factory) -> EpisodeLog:
-    tmp = tmp_path_factory.mktemp("raster_ep")
-    toml = tmp / "s.toml"
-    toml.write_text(
-        f"""
+def drive(tmp_path_factory) -> tuple[EpisodeLog, dict[int, History]]:
+    """idm through the signalized junction in traffic: its log and what it was shown."""
+    text = f"""
 [[scenario]]
 name = "sig"
 net = "{SIGNAL_NET}"
@@ -326,9 +329,14 @@ seed = 3
 ego = {{ from_edge = "w_in", to_edge = "n_out", depart_pos_m = 120.0, depart_speed_mps = 8.0 }}
 traffic = {{ route_files = ["{SIGNAL_ROUTES}"] }}
 """
-    )
-    v = load_scenarios(toml)[0]
-    return ClosedLoop(v, make_policy(AgentSpec("idm")), Path(tmp)).run().log
+    seen = SeenHistories()
+    episode = run_one(text, "idm", tmp_path_factory.mktemp("raster_ep"), callbacks=[seen])
+    return episode.log, seen.by_tick
+
+
+@pytest.fixture(scope="module")
+def logged(drive) -> EpisodeLog:
+    return drive[0]
 
 
 def _centroid(mask: np.ndarray) -> np.ndarray:
@@ -441,10 +449,18 @@ def test_a_repeated_view_reuses_its_map_cut_out_only_when_nothing_changed(
     assert np.array_equal(kept.road_mask(m), rasterizer_for_log(logged).road_mask(m))
 
 
-def test_episode_log_types_are_what_the_renderer_reads() -> None:
-    # TickRecord/EpisodeLog fields the renderer relies on
-    assert {"ego", "actors", "lights", "time_s"} <= set(TickRecord.__dataclass_fields__)
-    assert EgoDimensions().width_m > 0
+def test_a_logged_tick_renders_the_frame_the_policy_was_shown(drive) -> None:
+    # Training and the report draw ticks from the log; the policy drew them from the history
+    # the loop handed it. With perfect perception and no ablation the two are one frame.
+    log, seen = drive
+    assert sorted(seen) == list(range(len(log.ticks)))
+    r = rasterizer_for_log(log)
+    busy = [t for t in range(len(log.ticks)) if len(log.ticks[t].actors) > 0]
+    for tick in (0, 1, busy[len(busy) // 2], len(log.ticks) - 1):
+        assert np.array_equal(r.render_from_log(log, tick), r.render(seen[tick])), tick
+        # the history runs on SUMO's clock (warm-up included), the log from the ego's start
+        assert seen[tick].time_s - seen[0].time_s == pytest.approx(log.ticks[tick].time_s)
+    assert len(log.ticks[busy[0]].actors) > 0 and log.ticks[-1].lights.states
 
 
 def test_compiled_box_fill_covers_exactly_the_pixel_centres_inside() -> None:

@@ -36,6 +36,7 @@ def _route_boxes_outside_m(rm: RoadMap, route, step_m: float = 0.5) -> float:
     return max(rm.distance_outside_drivable_m(c) for c in corners)
 
 
+@pytest.mark.slow
 def test_lane_change_moves_off_a_3_m_edge(drt):
     # 670062907#5 is 3.2 m long; the route must reach lane 2 of 670062907#6. The old rule
     # changed lanes on the 3 m edge (a 3.2 m sideways jump); the lane change now happens on
@@ -48,6 +49,7 @@ def test_lane_change_moves_off_a_3_m_edge(drt):
     assert _route_boxes_outside_m(drt, route) <= 0.1
 
 
+@pytest.mark.slow
 def test_sharp_lane_corner_becomes_a_drivable_curve(drt):
     # 180789857#5_0 turns by about 90 degrees 5.8 m after its junction: no car turns so tight.
     raw = drt.lanes["180789857#5_0"].centerline_m
@@ -74,6 +76,7 @@ def test_route_never_ends_on_a_bus_lane():
     assert _route_boxes_outside_m(rm, route) <= 0.1
 
 
+@pytest.mark.slow
 def test_start_zone_reaches_through_the_junction_behind(drt):
     # A start 5 m into an edge: the 25 m behind it lie mostly on the lanes before the junction.
     lane = drt.lanes["143308493#2_1"]
@@ -125,6 +128,7 @@ def test_generate_refuses_bad_arguments(tmp_path, capsys, args, message):
     assert not out.exists()
 
 
+@pytest.mark.slow
 def test_generate_keeps_only_routes_sumos_driver_completes(tmp_path, capsys):
     # RiLSA1: its signal routes are clean; bs3d: its programs hold red for 1000 s, so SUMO's own
     # driver completes none of them and no route is written.
@@ -155,6 +159,7 @@ def test_shipped_real_suite_is_valid():
     assert all(v.net_path.is_file() for v in variations)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["drt_signals_1_002", "a10kw_signals_1_003"])
 def test_idm_meets_the_real_suite(tmp_path, name):
     """CI's share of scenarios_real.toml: one route on each OSM net, through its signals."""
@@ -171,6 +176,7 @@ def test_idm_meets_the_real_suite(tmp_path, name):
     assert any(lk.tls_id for _, lk in episode.log.route.links)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("agent", ["expert", "idm"])
 def test_the_signal_the_route_reads_is_the_one_sumo_drives_by(tmp_path, agent):
     """Long waits at real signals are SUMO's programs, not a wrong link: at every tick, SUMO's

@@ -8,54 +8,17 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import net
 
-from cosim.agents import AgentSpec
 from cosim.cli import main
-from cosim.execute import Job, run_job
 from cosim.finish import check_baseline, finish_run
 from cosim.regression import compare_records, load_checked
-from cosim.results import load_results, write_results
-from cosim.scenario import load_scenarios
+from cosim.results import load_results
 from cosim.tomlschema import ConfigError
 
-# A constant-velocity ego hits the parked car and runs the stop sign; IDM does neither.
-SUITE = f"""
-[[scenario]]
-name = "parked"
-family = "parked_car"
-net = "{net("two_way_stop_straight")}"
-duration_s = 7.0
-ego = {{ edges = ["main0", "main1", "main2"], depart_pos_m = 90.0, depart_speed_mps = 8.0 }}
-expect = {{ outcome = ["passes", "timeout", "stuck"] }}
-[[scenario.actor]]
-kind = "parked"
-edge = "main0"
-pos_m = 120
 
-[[scenario]]
-name = "stop"
-family = "stop_sign"
-net = "{net("two_way_stop_straight")}"
-duration_s = 6.0
-ego = {{ edges = ["main0", "main1", "main2"], depart_pos_m = 160.0, depart_speed_mps = 10.0 }}
-"""
-AGENTS = ("idm", "constant-velocity")
-
-
-def run_real_suite(out_dir: Path) -> Path:
-    """Run SUITE with both agents in this process and write out_dir/results.json."""
-    out_dir.mkdir(parents=True, exist_ok=True)
-    toml = out_dir / "suite.toml"
-    toml.write_text(SUITE)
-    jobs = [Job(v, AgentSpec(a), out_dir) for v in load_scenarios(toml) for a in AGENTS]
-    header = {"scenario_file": str(toml), "sumo_version": "", "seed_override": None}
-    return write_results(out_dir, [run_job(j) for j in jobs], header)
-
-
-@pytest.fixture(scope="module")
-def real(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return run_real_suite(tmp_path_factory.mktemp("real"))
+@pytest.fixture
+def real(real_suite: Path) -> Path:
+    return real_suite
 
 
 def _record(doc: dict[str, Any], name: str, agent: str) -> dict[str, Any]:

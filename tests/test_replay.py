@@ -197,6 +197,7 @@ def test_off_grid_samples_are_interpolated_and_long_gaps_are_absences(tmp_path: 
     assert load_replay(packed).actors_at(0.4).xy_m.tolist() == at_02.xy_m.tolist()
 
 
+@pytest.mark.slow
 def test_record_traffic_on_the_command_line_and_the_results_say_non_reactive(
     tmp_path: Path,
 ) -> None:

@@ -12,7 +12,6 @@ from typing import Any
 import matplotlib.image
 import numpy as np
 import pytest
-from test_regression import run_real_suite
 
 from cosim.agents import AgentSpec
 from cosim.cli import main
@@ -26,9 +25,9 @@ from cosim.results import load_results
 from cosim.scenario import load_scenarios
 
 
-@pytest.fixture(scope="module")
-def real(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    return run_real_suite(tmp_path_factory.mktemp("real"))
+@pytest.fixture
+def real(real_suite: Path) -> Path:
+    return real_suite
 
 
 def _crashed(real: Path) -> dict[str, Any]:

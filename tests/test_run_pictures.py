@@ -10,7 +10,6 @@ import matplotlib.image
 import numpy as np
 import pytest
 from conftest import net, run_one
-from test_regression import run_real_suite
 
 from cosim.cli import main
 from cosim.execute import run_folder
@@ -28,10 +27,10 @@ from cosim.trace import NO_LIGHT, TRACE_FILE, build_trace, load_trace
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 
 
-@pytest.fixture(scope="module")
-def real(tmp_path_factory: pytest.TempPathFactory) -> Path:
+@pytest.fixture
+def real(real_suite: Path) -> Path:
     """parked and stop, each by idm and constant-velocity (the latter hits the parked car)."""
-    return run_real_suite(tmp_path_factory.mktemp("pictures"))
+    return real_suite
 
 
 def _record(real: Path, name: str, agent: str) -> dict:

@@ -46,7 +46,8 @@ CV_EXPECTED = {
 def test_the_suite_has_twenty_variations_of_each_family():
     counts: dict[str, int] = {}
     for v in SUITE:
-        counts[family_of(v.name, v.scenario.family)] = counts.get(family_of(v.name), 0) + 1
+        family = family_of(v.name, v.scenario.family)  # one key to count and to look up
+        counts[family] = counts.get(family, 0) + 1
     assert counts == {family: 20 for family in KNOWN_FAMILIES}
 
 

@@ -24,6 +24,7 @@ from agent.dataset import (
     ChauffeurDataset,
     EpisodeStore,
     approaching_stop_line,
+    collate,
     lights_the_expert_saw,
     make_example,
     perturbed_log,
@@ -39,6 +40,7 @@ from cosim.raster.config import LIGHT_LEVELS, MARK_STOP_SIGN, ChannelIndex
 from cosim.raster.rasterizer import history_from_log, rasterizer_for_log
 
 RASTER = raster_config_for(ModelConfig.default())
+pytestmark = pytest.mark.slow  # expert episodes for the data, then torch training steps
 
 
 def _datagen_args(out):
@@ -57,6 +59,21 @@ def _datagen_args(out):
 def _train_argv(preset: str, data_dir, out) -> list[str]:
     return ["train", "--preset", preset, "--data", str(data_dir), "--out", str(out),
             "--batch", "2", "--loader-workers", "0", "--threads", "1", "--seed", "0"]  # fmt: skip
+
+
+STOP_SIGN_AHEAD = f"""
+[[scenario]]
+name = "stop_sign_ahead"
+net = "{net("two_way_stop_straight")}"
+ego = {{ edges = ["main0", "main1"], depart_pos_m = 150.0, depart_speed_mps = 8.0 }}
+duration_s = 16.0
+"""
+
+
+@pytest.fixture(scope="module")
+def stop_sign_log(tmp_path_factory):
+    """SUMO's own driver (the expert) up to a stop sign, its stop and on."""
+    return run_one(STOP_SIGN_AHEAD, "expert", tmp_path_factory.mktemp("stop_sign")).log
 
 
 @pytest.fixture(scope="module")
@@ -107,13 +124,13 @@ def test_emphasis_draws_braking_starting_and_turning_ticks_more_often(data_dir):
     assert abs(share - expected) < 0.05
 
 
-def test_junction_emphasis_weights_ticks_before_a_stop_sign_line(data_dir):
-    store = EpisodeStore(data_dir, "train", RASTER)
-    i = next(i for i, e in enumerate(store.entries) if e["net"] == "two_way_stop_straight")
-    log, _, ticks = store.episode(i)
+def test_junction_emphasis_weights_ticks_before_a_stop_sign_line(stop_sign_log):
+    # A route known to pass a stop sign (not one drawn by the data's seed), driven by the
+    # expert as the training data is.
+    log = stop_sign_log
+    ticks = usable_ticks(log, RASTER.n_waypoints)
     controlled = [link for _, link in log.route.links if link.is_stop_sign or link.tls_id]
-    if not controlled:
-        pytest.skip("this route passes no stop line")  # the seeded route is fixed; see datagen
+    assert [link.is_stop_sign for link in controlled] == [True]
     near = approaching_stop_line(log, ticks)
     # Independent of the route's arc length: the ego front's straight-line distance to a line.
     front_xy = np.array(
@@ -252,24 +269,30 @@ def test_eval_open_loop_writes_json_and_a_plot(data_dir, tmp_path):
     entry = result["weights"][str(out / "model.pt")]
     assert entry["unperturbed"]["examples"] == 4
     assert len(entry["unperturbed"]["mean_l2_px"]) == 10
-    assert all(x >= 0 for x in entry["unperturbed"]["mean_l2_px"])
+    # Each figure is the mean over the examples of one waypoint's distance (px) to the
+    # expert's: recomputed here one example at a time, from the same held examples.
+    model, raster, _ = load_model(out / "model.pt")
+    store = EpisodeStore(data_dir, "train", raster)
+    examples = ChauffeurDataset(
+        store, train_preset("M1"), 0, length=4, augment=False, perturb_fraction=0.0
+    )
+    errors = []
+    for i in range(4):
+        inputs, _, targets, _ = collate([examples[i]])
+        predicted = model.infer(inputs).waypoints_px
+        errors.append(torch.linalg.norm(predicted - targets.waypoints_px, dim=-1)[0].numpy())
+    mean = np.mean(errors, axis=0)
+    assert (mean > 0.0).all()  # one training step: no waypoint is exact
+    np.testing.assert_allclose(entry["unperturbed"]["mean_l2_px"], mean, atol=2e-3)
+    assert entry["unperturbed"]["mean_l2_px_all"] == pytest.approx(float(mean.mean()), abs=2e-3)
     assert (ev / "open_loop.png").stat().st_size > 1000
 
 
-STOP_SIGN_AHEAD = f"""
-[[scenario]]
-name = "stop_sign_ahead"
-net = "{net("two_way_stop_straight")}"
-ego = {{ edges = ["main0", "main1"], depart_pos_m = 150.0, depart_speed_mps = 8.0 }}
-duration_s = 16.0
-"""
-
-
-def test_training_frames_show_a_stop_sign_served_once_the_expert_stopped(tmp_path):
+def test_training_frames_show_a_stop_sign_served_once_the_expert_stopped(stop_sign_log):
     # With the stop_sign_state aid the bridge draws a stop sign as to be served until the
     # judge's stop rule holds (cosim.stop_rule); examples rendered from a logged expert show it
     # served from the very tick it stops. Without it (the default) the line stays drawn.
-    log = run_one(STOP_SIGN_AHEAD, "expert", tmp_path).log
+    log = stop_sign_log
     rasterizer = rasterizer_for_log(log, RASTER, stop_sign_state=True)
     (line_s, link), *_ = [(s, lk) for s, lk in log.route.links if lk.is_stop_sign]
     front = route_front_s(log, np.arange(len(log.ticks)))
