@@ -161,3 +161,17 @@ def test_ego_frame_waypoints_become_the_world_trajectory_the_tracker_drives() ->
     assert np.allclose(t.xy_m, [[10, 6], [10, 7], [10, 7], [11, 7]])
     assert np.allclose(t.heading_rad, [np.pi / 2, np.pi / 2, np.pi / 2, 0.0])  # a rest keeps it
     assert np.allclose(t.speed_mps, [5.0, 5.0, 0.0, 5.0]) and t.dt_s == 0.2
+
+
+def test_the_readme_example_runs(monkeypatch) -> None:
+    import re
+
+    from cosim.paths import REPO_ROOT
+
+    readme = (REPO_ROOT / "README.md").read_text()
+    code = re.search(r"<!-- gym example -->\n```python\n(.*?)```", readme, re.S).group(1)
+    monkeypatch.chdir(REPO_ROOT)  # it names scenarios.toml as a user in the checkout would
+    scope: dict = {}
+    exec(compile(code, "README.md", "exec"), scope)
+    assert scope["obs"]["raster"].shape == (17, 400, 400) and scope["info"]["tick"] == 20
+    assert scope["env"].unwrapped.sim is None  # closed: SUMO is gone
