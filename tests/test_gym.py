@@ -163,6 +163,7 @@ def test_ego_frame_waypoints_become_the_world_trajectory_the_tracker_drives() ->
     assert np.allclose(t.speed_mps, [5.0, 5.0, 0.0, 5.0]) and t.dt_s == 0.2
 
 
+@pytest.mark.slow
 def test_the_readme_example_runs(monkeypatch) -> None:
     import re
 

@@ -293,3 +293,16 @@ def test_failing_policies_end_their_own_run_as_an_error_naming_them(
         if name in ("Raises", "BadReset"):  # placed where the policy raised
             assert "(at policies.py:" in record["error"]
     assert records["idm"]["outcome"] != "error" and records["idm"]["expectations_met"]
+
+
+def test_a_changed_policy_file_is_a_changed_job_for_resume(write_toml, policies) -> None:
+    from cosim.execute import Job
+    from cosim.scenario import load_scenarios
+    from cosim.suite import job_key
+
+    variation = load_scenarios(write_toml(ROAD))[0]
+    job = Job(variation, AgentSpec.parse(f"{policies}:Steady"), policies.parent / "out")
+    before = job_key(job)
+    assert job_key(job) == before
+    policies.write_text(POLICIES.replace("0.2 * np.arange", "0.2 * 1.0 * np.arange"))
+    assert job_key(job) != before  # --resume runs it again

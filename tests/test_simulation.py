@@ -1,0 +1,133 @@
+"""The Simulation seam on real libsumo runs: the closed loop is observe -> act -> propagate and
+nothing else, callbacks see start, every tick and end, the expert is a mode of the Simulation,
+and a direct command drives the bicycle model."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from conftest import net, run_one, variations_from
+
+from controllers.vehicle import Command
+from cosim.agents.constant_velocity import ConstantVelocityAgent
+from cosim.policy_guard import PolicyError
+from cosim.scene_record import record_scene
+from cosim.simulation import Simulation
+
+ROAD = f"""
+[[scenario]]
+name = "road"
+net = "{net("straight_road")}"
+duration_s = 3.0
+ego = {{ edges = ["road"], depart_pos_m = 10.0, depart_speed_mps = 8.0 }}
+perception = {{ position_noise_m = 0.3, latency_ticks = 1 }}
+[[scenario.actor]]
+kind = "slow_vehicle"
+edge = "road"
+pos_m = 80.0
+speed_mps = 4.0
+"""
+
+
+class Recorder:
+    def __init__(self) -> None:
+        self.calls: list[tuple] = []
+
+    def on_start(self, sim) -> None:
+        self.calls.append(("start", sim.tick))
+
+    def on_tick(self, tick) -> None:
+        self.calls.append(("tick", tick.index, tick.final, tick.trajectory is None, tick.policy_s))
+
+    def on_end(self, episode) -> None:
+        self.calls.append(("end", None if episode is None else len(episode.log.ticks)))
+
+
+class RaisesAtTick3(ConstantVelocityAgent):
+    def act(self, observation):
+        if len(observation.history) > 3:
+            raise RuntimeError("tick 3")
+        return super().act(observation)
+
+
+def test_the_closed_loop_is_observe_act_propagate(tmp_path) -> None:
+    looped = run_one(ROAD, "constant-velocity", tmp_path / "loop")
+    sim = Simulation(variations_from(ROAD, tmp_path / "hand")[0], tmp_path / "hand" / "run")
+    policy = ConstantVelocityAgent()
+    policy.reset(sim.context)
+    with sim:
+        sim.start()
+        while True:
+            obs = sim.observe()
+            if sim.done:
+                break
+            sim.propagate(policy.act(obs))
+        by_hand = sim.finish()
+    assert by_hand.ended_by == looped.ended_by == "duration"
+    assert len(by_hand.log.ticks) == len(looped.log.ticks) == 16
+    for a, b in zip(by_hand.log.ticks, looped.log.ticks, strict=True):
+        assert np.array_equal(a.ego.xy_m, b.ego.xy_m) and a.ego.speed_mps == b.ego.speed_mps
+        assert np.array_equal(a.actors.xy_m, b.actors.xy_m)
+
+
+def test_callbacks_see_the_start_every_tick_and_the_end(tmp_path) -> None:
+    recorder = Recorder()
+    episode = run_one(ROAD, "constant-velocity", tmp_path, callbacks=[recorder])
+    calls = recorder.calls
+    assert calls[0] == ("start", 0) and calls[-1] == ("end", 16)
+    ticks = calls[1:-1]
+    assert [c[1] for c in ticks] == list(range(16))
+    assert [c[2] for c in ticks] == [False] * 15 + [True]  # the last tick is not acted on
+    assert [c[3] for c in ticks] == [False] * 15 + [True]
+    assert all(c[4] > 0.0 for c in ticks[:-1])
+    assert len(episode.stage_times.agent) == 15 == len(episode.stage_times.sumo_step)
+
+
+def test_a_failing_policy_ends_the_run_and_the_session(tmp_path) -> None:
+    recorder = Recorder()
+    with pytest.raises(PolicyError, match="agent 'cv-raises' raised in act: RuntimeError: tick 3"):
+        run_one(ROAD, RaisesAtTick3(), tmp_path / "a", callbacks=[recorder], label="cv-raises")
+    assert recorder.calls[-1] == ("end", None)
+    assert [c[1] for c in recorder.calls if c[0] == "tick"] == [0, 1, 2]
+    # SUMO was closed: the next run in this process starts its own simulation
+    assert run_one(ROAD, "constant-velocity", tmp_path / "b").ended_by == "duration"
+
+
+def test_the_expert_is_a_mode_of_the_simulation(tmp_path) -> None:
+    variation = variations_from(ROAD, tmp_path)[0]
+    with Simulation(variation, tmp_path / "expert", drives_itself=True) as sim:
+        sim.start()
+        first = sim.observe().ego
+        for _ in range(5):
+            sim.propagate(None)  # SUMO drives: the ego is read back from it
+            ego = sim.observe().ego
+        assert ego.xy_m[0] - first.xy_m[0] > 5 * 0.2 * 5.0 and ego.speed_mps > 5.0
+    with Simulation(variation, tmp_path / "driven") as sim:
+        sim.start()
+        sim.observe()
+        with pytest.raises(TypeError, match="expected a Trajectory or a Command, got NoneType"):
+            sim.propagate(None)
+
+
+def test_a_command_drives_the_bicycle_model_without_the_tracker(tmp_path) -> None:
+    with Simulation(variations_from(ROAD, tmp_path)[0], tmp_path / "run") as sim:
+        sim.start()
+        start = sim.observe().ego
+        for _ in range(5):
+            sim.propagate(Command(accel_mps2=1.0, steer_rad=0.0))
+            ego = sim.observe().ego
+    assert ego.speed_mps == pytest.approx(start.speed_mps + 1.0)
+    assert ego.accel_mps2 == pytest.approx(1.0) and ego.heading_rad == start.heading_rad
+
+
+def test_a_recorded_scene_keeps_every_tick_as_the_policy_met_it(write_toml) -> None:
+    episode, ticks = record_scene(write_toml(ROAD), duration_s=2.0)
+    assert len(ticks) == len(episode.log.ticks) == 11
+    for k, (tick, logged) in enumerate(zip(ticks, episode.log.ticks, strict=True)):
+        assert tick.snapshot.tick == k and tick.observation.history.ego is logged.ego
+        assert np.array_equal(tick.snapshot.actors.xy_m, logged.actors.xy_m)  # the truth
+    # the perceived scene is the noisy one, a tick late (latency_ticks = 1)
+    seen = ticks[5].observation.snapshot.actors.xy_m
+    assert not np.array_equal(seen, ticks[5].snapshot.actors.xy_m)
+    assert np.linalg.norm(seen - ticks[4].snapshot.actors.xy_m) < 2.0
+    assert len(ticks[2].observation.history) == 3 and len(ticks[10].observation.history) == 11
