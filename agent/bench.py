@@ -1,7 +1,7 @@
 """CPU timing of ChauffeurNet's parts at batch 1 and of the whole closed-loop policy per tick.
 
 .venv/bin/python -m agent.bench --preset default --threads 2   (model parts only)
-.venv/bin/cosim bench model [--json]                           (parts + policy on a real scene)
+.venv/bin/cosim bench model [--json]     (parts + policy on a real scene, reference vs fast path)
 """
 
 from __future__ import annotations
@@ -92,29 +92,18 @@ def _scene_histories(ticks: int) -> tuple[EpisodeLog, list[Frame]]:
     return episode.log, out
 
 
-def _policy_times(
-    policy: ChauffeurNetPolicy, log: EpisodeLog, frames: list[Frame], threads: int, repeats: int = 2
-) -> dict[str, float]:
-    """Median and spread (ms) of policy.act per tick and of its render / infer / decode parts."""
-    policy.reset(
-        ScenarioContext(
-            log.scenario_name,
-            log.roadmap,
-            log.route,
-            0,
-            {"ego_length_m": log.ego_dims.length_m, "agent_options": {"threads": threads}},
-        )
+def _context(log: EpisodeLog, threads: int, inference: str) -> ScenarioContext:
+    options = {"threads": threads, "inference": inference}
+    return ScenarioContext(
+        log.scenario_name,
+        log.roadmap,
+        log.route,
+        0,
+        {"ego_length_m": log.ego_dims.length_m, "agent_options": options},
     )
-    observations = [Observation(snap, ego, h) for snap, ego, h in frames]
-    for obs in observations:  # untimed: static tiles, oneDNN kernels
-        policy.act(obs)
-    total, parts = [], []
-    for _ in range(repeats):
-        for obs in observations:
-            t0 = time.perf_counter()
-            policy.act(obs)
-            total.append((time.perf_counter() - t0) * 1e3)
-            parts.append(np.asarray(policy.last_times_s) * 1e3)
+
+
+def _summary_ms(total: list[float], parts: list[np.ndarray]) -> dict[str, float]:
     p = np.median(np.asarray(parts), axis=0)
     return {
         "policy_act_ms": round(float(np.median(total)), 3),
@@ -127,30 +116,81 @@ def _policy_times(
     }
 
 
-def bench_model_command(threads: int = 2, ticks: int = POLICY_TICKS) -> dict:
-    """`cosim bench model`: per-stage medians of the model (shipped weights' config, else the
-    default), and the whole policy per tick (render + infer + decode) on the dense scene.
+def policy_times_side_by_side(
+    policies: dict[str, ChauffeurNetPolicy],
+    log: EpisodeLog,
+    frames: list[Frame],
+    threads: int,
+    repeats: int = 2,
+) -> tuple[dict[str, dict[str, float]], float]:
+    """Median and spread (ms) of policy.act per tick and of its render / infer / decode parts
+    for each (inference path name -> policy), the paths taking turns tick by tick so that a
+    change in the machine's load reaches all alike; and the largest distance (m) between the
+    paths' waypoints on the same tick."""
+    for inference, policy in policies.items():
+        policy.reset(_context(log, threads, inference))
+    observations = [Observation(snap, ego, h) for snap, ego, h in frames]
+    apart_m = 0.0
+    for obs in observations:  # untimed: static tiles, oneDNN kernels, ONNX Runtime arenas
+        xy = [policy.act(obs).xy_m for policy in policies.values()]
+        apart_m = max([apart_m] + [float(np.abs(a - xy[0]).max()) for a in xy[1:]])
+    total: dict[str, list[float]] = {name: [] for name in policies}
+    parts: dict[str, list[np.ndarray]] = {name: [] for name in policies}
+    for _ in range(repeats):
+        for obs in observations:
+            for name, policy in policies.items():
+                t0 = time.perf_counter()
+                policy.act(obs)
+                total[name].append((time.perf_counter() - t0) * 1e3)
+                parts[name].append(np.asarray(policy.last_times_s) * 1e3)
+    return {name: _summary_ms(total[name], parts[name]) for name in policies}, apart_m
 
-    The policy is also timed on one thread: on a machine shared with other work, a second
-    torch thread waiting for a busy core costs more than it gains.
-    """
+
+def _policy_times(
+    policy: ChauffeurNetPolicy,
+    log: EpisodeLog,
+    frames: list[Frame],
+    threads: int,
+    repeats: int = 2,
+    inference: str = "onnx",
+) -> dict[str, float]:
+    """policy_times_side_by_side of one policy on one inference path."""
+    times, _ = policy_times_side_by_side({inference: policy}, log, frames, threads, repeats)
+    return times[inference]
+
+
+def _load_policy() -> tuple[ChauffeurNetPolicy, str]:
     from agent.policy import DEFAULT_WEIGHTS, ChauffeurNetPolicy
 
     if DEFAULT_WEIGHTS.is_file():
-        policy = ChauffeurNetPolicy.from_weights(None)
-        weights = str(DEFAULT_WEIGHTS)
-    else:
-        torch.manual_seed(0)
-        config = ModelConfig.default()
-        policy = ChauffeurNetPolicy(ChauffeurNet(config), raster_config_for(config), "random-init")
-        weights = "random-init"
-    config = policy.model.cfg
+        return ChauffeurNetPolicy.from_weights(None), str(DEFAULT_WEIGHTS)
+    torch.manual_seed(0)
+    config = ModelConfig.default()
+    model = ChauffeurNet(config)
+    return ChauffeurNetPolicy(model, raster_config_for(config), "random-init"), "random-init"
+
+
+def bench_model_command(threads: int = 2, ticks: int = POLICY_TICKS) -> dict:
+    """`cosim bench model`: per-stage medians of the reference model (shipped weights' config,
+    else the default), then the whole policy per tick (render + infer + decode) on the dense
+    scene, the reference path ("torch") and the fast one ("onnx") side by side in one run.
+
+    The policy is also timed on one thread: on a machine shared with other work, a second
+    thread waiting for a busy core costs more than it gains.
+    """
+    reference, weights = _load_policy()
+    fast, _ = _load_policy()
+    config = reference.model.cfg
     previous_threads = torch.get_num_threads()
     try:
         stages = bench_model(config, threads=threads)
         log, frames = _scene_histories(ticks)
-        on_n = _policy_times(policy, log, frames, threads)
-        on_1 = _policy_times(policy, log, frames, 1)
+        t0 = time.perf_counter()
+        fast.reset(_context(log, threads, "onnx"))  # the graph: exported, or read from cache
+        fast_load_s = time.perf_counter() - t0
+        policies = {"torch": reference, "onnx": fast}
+        on_n, apart_n = policy_times_side_by_side(policies, log, frames, threads)
+        on_1, apart_1 = policy_times_side_by_side(policies, log, frames, 1)
     finally:
         torch.set_num_threads(previous_threads)
     result: dict = {
@@ -170,9 +210,20 @@ def bench_model_command(threads: int = 2, ticks: int = POLICY_TICKS) -> dict:
         "scene": "benchmarks/dense_grid.toml",
         "scene_ticks": len(frames),
         "actors_median": int(np.median([len(s.actors) for s, _, _ in frames])),
+        "fast_path": "onnx",
+        "fast_load_s": round(fast_load_s, 3),
+        "reference": on_n["torch"],
+        "fast": on_n["onnx"],
+        "policy_speedup": round(on_n["torch"]["policy_act_ms"] / on_n["onnx"]["policy_act_ms"], 2),
+        "infer_speedup": round(on_n["torch"]["infer_ms"] / on_n["onnx"]["infer_ms"], 2),
+        "reference_one_thread": on_1["torch"],
+        "fast_one_thread": on_1["onnx"],
+        "policy_speedup_one_thread": round(
+            on_1["torch"]["policy_act_ms"] / on_1["onnx"]["policy_act_ms"], 2
+        ),
+        # The two paths' waypoints on the same ticks (the tolerance is 1e-3 m).
+        "waypoints_apart_max_m": float(f"{max(apart_n, apart_1):.2e}"),
     }
-    result.update(on_n)
-    result["one_thread"] = on_1
     # Figures from a busy machine mean little: say how busy it was.
     result["load_average_1min"] = round(os.getloadavg()[0], 2)
     result["cpu_count"] = os.cpu_count()

@@ -1,12 +1,13 @@
 """The closed-loop ChauffeurNet driver: render the history, run the model, decode to the world.
 
-Per tick: Rasterizer.render(history) -> (C, H, W) uint8 -> model.infer (no auxiliary heads) ->
-waypoints_px (N, 2), heading (relative to the view's up axis), speed -> world frame with the
-inverse of the raster transform the frame was drawn with (rotation 0 at inference).
+Per tick: Rasterizer.render(history) -> (C, H, W) uint8 -> the model without its auxiliary
+heads (agent.inference's graph on ONNX Runtime, or the reference forward) -> waypoints_px
+(N, 2), heading (relative to the view's up axis), speed -> world frame with the inverse of the
+raster transform the frame was drawn with (rotation 0 at inference).
 
 Agent options (the scenario's `agent_options` table), all optional:
-  threads       torch CPU threads (default: OMP_NUM_THREADS, which `cosim run` sets to
-                cores / workers in each worker, else 2)
+  threads       CPU threads of torch and ONNX Runtime (default: OMP_NUM_THREADS, which
+                `cosim run` sets to cores / workers in each worker, else 2)
   sample_speed  sample the first waypoint's cell from P_1 (the paper's "Sampling Speed
                 Profiles"), seeded by the episode seed; later waypoints follow from the sample
   limit_speed   hard limit: no waypoint-to-waypoint speed above the route's limit + 0.5 m/s
@@ -22,6 +23,10 @@ Agent options (the scenario's `agent_options` table), all optional:
                 model whether it has stopped; false draws stop signs as map elements only
   creep         (aid, default false) true turns waypoints that rest ahead of a (nearly)
                 standing ego into a creep up to them (waypoint_speeds); false brakes uniformly
+  inference     "onnx" (default): the inference-only graph (agent.inference) on ONNX Runtime,
+                about a third of the reference's cost; "torch": the reference, the trained
+                model's own forward in torch. Same outputs within the tolerance of
+                docs/performance.md ("Inference"); sample_speed always runs in torch
 
 Defaults are the paper's inputs and outputs; the weights' sidecar (NAME.json, table `policy`)
 records the options the weights are driven with, and the scenario's agent_options override it.
@@ -43,6 +48,7 @@ from torch import Tensor
 
 from agent.checkpoint import load_model
 from agent.model import ChauffeurNet, _gather_window, _k_plane, area_pool
+from agent.onnx_runtime import OnnxChauffeurNet
 from controllers.vehicle import VehicleParams
 from cosim.geometry import wrap_angle
 from cosim.history import History
@@ -60,6 +66,8 @@ REST_TOLERANCE_M = 0.1  # waypoints this near the last one have come to rest
 CREEP_BELOW_MPS = 0.5  # slower than this, waypoints that rest ahead are a creep up to there
 # The tightest turn of the car the harness drives (full steer): bounds sideways offsets.
 MAX_CURVATURE_1PM = VehicleParams().max_curvature_1pm
+# "onnx": agent.inference's graph on ONNX Runtime (the default); "torch": the reference forward.
+INFERENCE_PATHS = ("onnx", "torch")
 
 
 @dataclass(frozen=True)
@@ -80,10 +88,16 @@ class PolicyOptions:
     # Aids, off by default: each hands the model something the paper's inputs do not hold.
     stop_sign_state: bool = False
     creep: bool = False
+    # Which engine runs the model: not a driving option, the outputs are the same.
+    inference: str = "onnx"
 
     def __post_init__(self) -> None:
         if self.speed_from not in ("waypoints", "head"):
             raise ValueError("agent_options.speed_from must be 'waypoints' or 'head'")
+        if self.inference not in INFERENCE_PATHS:
+            raise ValueError(
+                f"agent_options.inference must be one of {', '.join(map(repr, INFERENCE_PATHS))}"
+            )
         if self.threads is not None and self.threads < 1:
             raise ValueError("agent_options.threads must be at least 1")
         if self.corridor_m is not None and self.corridor_m <= 0:
@@ -319,6 +333,10 @@ class ChauffeurNetPolicy:
         self._history: History | None = None  # only when observations carry none
         self._generator: torch.Generator | None = None
         self._ablation: tuple[str, ...] = ()
+        # The ONNX Runtime path (options.inference = "onnx"), made at the first reset that
+        # asks for it; the graph is built from self.model as it is then.
+        self._onnx: OnnxChauffeurNet | None = None
+        self._graph_key: str | None = None
         # Seconds spent in the last act(): render, infer, decode (for `cosim bench model`).
         self.last_times_s: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
@@ -344,7 +362,12 @@ class ChauffeurNetPolicy:
         self.options = PolicyOptions.from_dict(
             dict(opts.get("agent_options", {}) or {}), self.weights_options
         )
-        torch.set_num_threads(self.options.threads or int(os.environ.get("OMP_NUM_THREADS", 2)))
+        threads = self.options.threads or int(os.environ.get("OMP_NUM_THREADS", 2))
+        torch.set_num_threads(threads)
+        self._onnx = None
+        if self.options.inference == "onnx" and not self.options.sample_speed:
+            self._onnx = OnnxChauffeurNet(self.model, threads, self._graph_key)
+            self._graph_key = self._onnx.key
         self._context = context
         self._ablation = tuple(opts.get("ablation", ()) or ())
         self._rasterizer = Rasterizer(
@@ -372,6 +395,19 @@ class ChauffeurNetPolicy:
             history, ablation=self._ablation, past_dropout=not self.options.past_motion
         )  # (C, H, W) uint8
         t1 = time.perf_counter()
+        if self._onnx is not None:
+            wp, heading, speed = self._onnx(frame)
+        else:
+            wp, heading, speed = self._infer_torch(frame)
+        t2 = time.perf_counter()
+        trajectory = self._decode(
+            history.ego.xy_m, history.ego.heading_rad, history.ego.speed_mps, wp, heading, speed
+        )
+        self.last_times_s = (t1 - t0, t2 - t1, time.perf_counter() - t2)
+        return trajectory
+
+    def _infer_torch(self, frame: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The reference: (C, H, W) uint8 -> waypoints_px (N, 2), heading (N,), speed (N,)."""
         batch = torch.from_numpy(frame).unsqueeze(0)  # (1, C, H, W), no copy
         if self._generator is not None:
             wp, heading, speed = infer_sampled(self.model, batch, self._generator)
@@ -381,17 +417,7 @@ class ChauffeurNetPolicy:
             with torch.inference_mode():
                 out = self.model(batch, with_perception=False, with_road=False)
             wp, heading, speed = out.waypoints_px, out.heading, out.speed
-        t2 = time.perf_counter()
-        trajectory = self._decode(
-            history.ego.xy_m,
-            history.ego.heading_rad,
-            history.ego.speed_mps,
-            wp[0].numpy(),
-            heading[0].numpy(),
-            speed[0].numpy(),
-        )
-        self.last_times_s = (t1 - t0, t2 - t1, time.perf_counter() - t2)
-        return trajectory
+        return wp[0].numpy(), heading[0].numpy(), speed[0].numpy()
 
     def _decode(
         self,

@@ -19,4 +19,4 @@ if ! .venv/bin/python -c "import torch" >/dev/null 2>&1; then
     "${TORCH_SPEC:-torch==2.13.0}" ${TORCH_PIP_ARGS:-}
 fi
 .venv/bin/python -m pip install --quiet --disable-pip-version-check -e ".[test,ray]"
-.venv/bin/python -c "import cosim, libsumo, torch; print('cosim set up: torch', torch.__version__)"
+.venv/bin/python -c "import cosim, libsumo, onnxruntime, torch; print('cosim set up: torch', torch.__version__)"

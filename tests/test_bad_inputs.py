@@ -372,6 +372,12 @@ FILE_CASES = [
         "agent_options.threads: expected an integer, got 'two'",
     ),
     (
+        "chauffeurnet_inference_path",
+        STOP,
+        ('agent = "idm"', 'agent = "chauffeurnet"\nagent_options = { inference = "gpu" }'),
+        "agent_options.inference must be one of 'onnx', 'torch'",
+    ),
+    (
         "lights_only_unknown",
         LIGHTS,
         ("offset_s = 50.0", 'only = ["Q"]'),
