@@ -32,6 +32,9 @@ from torch.nn.utils.fusion import fuse_conv_bn_eval
 from agent.model import ChauffeurNet, FeatureNet, ResBlock
 
 CHANNELS_LAST = torch.channels_last
+# Input channels per chunk of the first conv in the exported graph: a multiple of ONNX
+# Runtime's NCHWc block on AVX2 (8), fewer than its block on AVX-512 (16).
+FIRST_CONV_CHUNK = 8
 
 
 def _fold(conv: nn.Conv2d, bn: nn.BatchNorm2d) -> nn.Conv2d:
@@ -65,11 +68,30 @@ class FoldedFeatureNet(nn.Module):
         self.lateral = copy.deepcopy(net.lateral)
         self.fuse = nn.ModuleList(_FoldedResBlock(f[0]) for f in net.fuse)
 
-    def forward(self, x: Tensor) -> Tensor:
-        skips = []
-        for down, blocks in zip(self.downs, self.blocks, strict=True):
-            x = blocks(torch.relu(down(x)))
-            skips.append(x)
+    def _first_conv_split(self, frame_u8: Tensor) -> Tensor:
+        """The first conv as a sum of convs over chunks of FIRST_CONV_CHUNK input channels.
+        Same function; ONNX Runtime runs its blocked-layout (NCHWc) convs only on inputs of
+        fewer channels than its block or a multiple of it, and 17 is neither: one conv over
+        all 17 falls back to a far slower path, the chunks each take the fast one."""
+        conv = self.downs[0]
+        y = None
+        for c0 in range(0, frame_u8.shape[1], FIRST_CONV_CHUNK):
+            part = frame_u8[:, c0 : c0 + FIRST_CONV_CHUNK].float()
+            weight = conv.weight[:, c0 : c0 + FIRST_CONV_CHUNK]
+            bias = conv.bias if y is None else None
+            z = nnf.conv2d(part, weight, bias, conv.stride, conv.padding)
+            y = z if y is None else z + y
+        return torch.relu(y)
+
+    def forward(self, frame_u8: Tensor, split_first_conv: bool = False) -> Tensor:
+        """frame (1, C, H, W) uint8 -> F (1, Cf, h, w)."""
+        if split_first_conv:
+            x = self._first_conv_split(frame_u8)
+        else:
+            x = torch.relu(self.downs[0](frame_u8.to(torch.float32, memory_format=CHANNELS_LAST)))
+        skips = [self.blocks[0](x)]
+        for down, blocks in zip(self.downs[1:], self.blocks[1:], strict=True):
+            skips.append(blocks(torch.relu(down(skips[-1]))))
         y = self.top(skips[-1])
         for lateral, fuse, skip in zip(self.lateral, self.fuse, reversed(skips[:-1]), strict=False):
             y = nnf.interpolate(y, size=skip.shape[-2:], mode="nearest")
@@ -115,7 +137,9 @@ class FastChauffeurNet(nn.Module):
             self.heads = copy.deepcopy(rnn.heads)
             self.meta_conv = copy.deepcopy(rnn.meta_conv)
             self.meta_fc = copy.deepcopy(rnn.meta_fc)
-            self.register_buffer("windows_of", window_table(h, w, self.window_px))
+            table = window_table(h, w, self.window_px)
+            self.register_buffer("windows_of", table.clamp(max=h * w - 1))
+            self.register_buffer("inside_of", (table < h * w).float())
         self.to(memory_format=CHANNELS_LAST)
         self.eval()
         self.requires_grad_(False)
@@ -129,7 +153,8 @@ class FastChauffeurNet(nn.Module):
         """One AgentRNN iteration without its meta-prediction: the agent features x
         (1, W, h, w) and the logits (1, 2, h, w)."""
         state = torch.cat([memory, box], dim=1)  # (1, 2, h, w)
-        x = torch.relu(base + self.in_state(state) + self.k_bias[k].view(1, -1, 1, 1))
+        # conv + add + relu, in the order ONNX Runtime fuses into one blocked-layout conv.
+        x = torch.relu(nnf.conv2d(state, self.in_state.weight, self.k_bias[k]) + base)
         for conv in self.body:
             x = torch.relu(conv(x) + x)
         return x, self.heads(x)
@@ -144,22 +169,21 @@ class FastChauffeurNet(nn.Module):
         return waypoints_px, meta[:, 2], meta[:, 3]
 
     def forward(self, frame_u8: Tensor) -> tuple[Tensor, Tensor, Tensor]:
-        x_in = frame_u8.to(dtype=torch.float32, memory_format=CHANNELS_LAST)
-        features = self.feature_net(x_in)
+        features = self.feature_net(frame_u8, split_first_conv=True)
         _, _, h, w = features.shape
         width, s = self.k_bias.shape[1], self.window_px
         base = self.in_features(features)
         box = self._box0(frame_u8)
         memory = torch.zeros_like(box)
         cell_ids = torch.arange(h * w)
-        pad = torch.zeros(1, width, 1)
         windows, means, flats = [], [], []
         for k in range(self.n):
             x, logits = self._step(base, k, memory, box)
             flat = logits[0, 0].reshape(-1).argmax()
-            # The window: one gather from the map plus a zero cell for what lies outside.
-            padded = torch.cat([x.reshape(1, width, h * w), pad], dim=2)
-            windows.append(padded[0].index_select(1, self.windows_of[flat]).view(width, s, s))
+            # The window: a gather of its cells, zero where it leaves the map.
+            cells, inside = self.windows_of[flat], self.inside_of[flat]
+            window = x.reshape(width, h * w).index_select(1, cells) * inside
+            windows.append(window.view(width, s, s))
             means.append(x.mean(dim=(2, 3))[0])
             flats.append(flat)
             memory = memory + (cell_ids == flat).float().view(1, 1, h, w)
@@ -170,8 +194,7 @@ class FastChauffeurNet(nn.Module):
 
     def forward_eager(self, frame_u8: Tensor) -> tuple[Tensor, Tensor, Tensor]:
         """forward for torch eager: the arg-max read as Python ints, windows sliced."""
-        x_in = frame_u8.to(dtype=torch.float32, memory_format=CHANNELS_LAST)
-        features = self.feature_net(x_in)
+        features = self.feature_net(frame_u8)
         _, _, h, w = features.shape
         width, r = self.k_bias.shape[1], self.window_px // 2
         base = self.in_features(features)
