@@ -1,22 +1,28 @@
 """Throughput of `cosim run`: variations per minute at 1 and 2 local workers, and on Ray.
 
-    .venv/bin/python benchmarks/throughput.py [--variations 48] [--no-ray] [--json]
+    .venv/bin/python benchmarks/throughput.py [--variations 48] [--agent idm] [--no-ray] [--json]
 
 The suite is `--variations` seeds of a 4x4 signalized grid with background traffic (60 s of
-warm-up, 20 s driven by the IDM agent: about 0.6 s of work each). Two rates per backend:
-end to end (starting the workers included) and steady (after every worker finished its first
-job: the rate a long suite approaches). Results of all backends are checked to be identical.
+warm-up, 20 s driven by the agent: about 0.6 s of work each with idm; `--agent chauffeurnet`
+drives it with the shipped learned driver). Two rates per backend: end to end (starting the
+workers included) and steady (after every worker finished its first job: the rate a long suite
+approaches), and each worker's real-time factor (the 20 s driven over its mean job time, set-up
+included). Results of all backends are checked to be identical. Each worker gets
+cpu_count // workers math threads, as `cosim run` gives them (cosim.parallel); so do the two
+processes of the machine ceiling.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import statistics
 import sys
 import tempfile
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -32,13 +38,15 @@ SUITE = """
 [[scenario]]
 name = "grid"
 net = "{nets}/grid_signalized.net.xml"
-agent = "idm"
+agent = "{agent}"
 warmup_s = 60.0
-duration_s = 20.0
+duration_s = {duration_s}
 ego = {{ from_edge = "W1_J01", to_edge = "J31_E1", depart_pos_m = 20.0, depart_speed_mps = 8.0 }}
 traffic = {{ route_files = ["{nets}/src/grid_signalized/grid_signalized.rou.xml"] }}
 vary = {{ seed = {seeds} }}
 """
+DURATION_S = 20.0
+THREAD_VARS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")
 
 
 @dataclass(frozen=True)
@@ -92,6 +100,23 @@ def _time_jobs(jobs: list[Job], out: Any) -> None:
     out.put(times)
 
 
+@contextlib.contextmanager
+def threads_per_process(n_procs: int) -> Iterator[None]:
+    """Spawned children get cpu_count // n_procs math threads (what LocalPool gives its
+    workers), unless the caller set them."""
+    threads = str(max(1, (os.cpu_count() or 1) // n_procs))
+    saved = {k: os.environ.get(k) for k in THREAD_VARS}
+    for k in THREAD_VARS:
+        if saved[k] is None:
+            os.environ[k] = threads
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+
+
 def machine_ceiling(suite: Path, out: Path, jobs_each: int) -> dict[str, float]:
     """What two independent processes get out of this machine's cores on the same work, no
     pool involved: mean job time alone against two at once (the best a 2-worker pool can do)."""
@@ -112,7 +137,10 @@ def machine_ceiling(suite: Path, out: Path, jobs_each: int) -> dict[str, float]:
             p.join()
         return statistics.fmean(times)
 
-    alone_s, together_s = run(1), run(2)
+    with threads_per_process(1):
+        alone_s = run(1)
+    with threads_per_process(2):
+        together_s = run(2)
     return {
         "job_alone_s": round(alone_s, 3),
         "job_two_at_once_s": round(together_s, 3),
@@ -141,6 +169,9 @@ def run_ray(suite: Path, out: Path, slots: int) -> tuple[Timing, float]:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--variations", type=int, default=48)
+    parser.add_argument(
+        "--agent", default="idm", help="the agent of the suite (chauffeurnet: the shipped driver)"
+    )
     parser.add_argument("--no-ray", action="store_true", help="local workers only")
     parser.add_argument("--json", action="store_true", help="end with one JSON line")
     args = parser.parse_args()
@@ -149,7 +180,11 @@ def main() -> int:
         root = Path(tmp)
         suite = root / "suite.toml"
         seeds = list(range(1, args.variations + 1))
-        suite.write_text(SUITE.format(nets=NETS_DIR.as_posix(), seeds=seeds))
+        suite.write_text(
+            SUITE.format(
+                nets=NETS_DIR.as_posix(), seeds=seeds, agent=args.agent, duration_s=DURATION_S
+            )
+        )
         timings = [
             run_timed(f"local x{n}", n, LocalPool(n), _jobs(suite, root / f"w{n}")) for n in (1, 2)
         ]
@@ -161,15 +196,26 @@ def main() -> int:
     one, two = timings[0], timings[1]
     identical = all(t.document == one.document for t in timings)
     load = f"{load_before:.1f} -> {os.getloadavg()[0]:.1f}"
-    print(f"{args.variations} variations, {os.cpu_count()} CPUs, 1-min load average {load}")
-    print(f"{'backend':<10} {'wall s':>8} {'var/min':>8} {'steady var/min':>15} {'job s':>7}")
+    print(
+        f"{args.variations} variations ({args.agent}), {os.cpu_count()} CPUs, "
+        f"1-min load average {load}"
+    )
+    print(
+        f"{'backend':<10} {'wall s':>8} {'var/min':>8} {'steady var/min':>15} {'job s':>7}"
+        f" {'x real time':>12}"
+    )
     for t in timings:
         print(
             f"{t.backend:<10} {t.wall_s:8.1f} {t.per_minute:8.1f} {t.steady_per_minute:15.1f}"
-            f" {t.job_mean_s:7.2f}"
+            f" {t.job_mean_s:7.2f} {DURATION_S / t.job_mean_s:12.1f}"
         )
     summary: dict[str, Any] = {
         "variations": args.variations,
+        "agent": args.agent,
+        # Per worker: the 20 s driven over the mean job time inside a worker (set-up included).
+        "realtime_factor_per_worker": {
+            t.backend: round(DURATION_S / t.job_mean_s, 1) for t in timings
+        },
         "cpus": os.cpu_count(),
         "load_average": [round(load_before, 2), round(os.getloadavg()[0], 2)],
         "per_minute": {t.backend: round(t.per_minute, 1) for t in timings},

@@ -9,6 +9,8 @@ from pathlib import Path
 
 from cosim import cli_types
 
+MAX_BENCH_ACTORS = 2000  # cosim.bench_traffic.MAX_ACTORS: the grid holds about 3,500 cars
+
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("run", help="run a scenario suite in closed loop")
@@ -74,6 +76,19 @@ def _add_bench(sub: argparse._SubParsersAction) -> None:
     p.add_argument("what", choices=["loop", "raster", "model"])
     p.add_argument("--json", action="store_true", help="end with one JSON line")
     p.add_argument("--ticks", type=cli_types.int_in(1, 10**6), default=300)
+    p.add_argument(
+        "--actors",
+        type=cli_types.int_in(1, MAX_BENCH_ACTORS),
+        default=None,
+        metavar="N",
+        help=f"loop: N background cars on the grid instead of its flows (1 to {MAX_BENCH_ACTORS})",
+    )
+    p.add_argument(
+        "--agent",
+        default="idm",
+        metavar="NAME[:WEIGHTS]",
+        help="loop: the agent driving the ego (default: idm; chauffeurnet: the shipped driver)",
+    )
 
 
 def build_parser() -> argparse.ArgumentParser:

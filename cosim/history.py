@@ -26,6 +26,41 @@ class SceneFrame:
     lights: LightStates
 
 
+class _PoseArrays:
+    """The ego entries' times (K,), positions (K, 2) and headings (K,) as arrays, appended at
+    the end and dropped at the front, so that the trail (read every frame) is a slice."""
+
+    def __init__(self, capacity: int = 64) -> None:
+        self.time_s = np.empty(capacity)
+        self.xy_m = np.empty((capacity, 2))
+        self.heading_rad = np.empty(capacity)
+        self.lo = self.hi = 0
+
+    def copy(self) -> _PoseArrays:
+        out = _PoseArrays(max(2 * (self.hi - self.lo), 16))
+        n = out.hi = self.hi - self.lo
+        out.time_s[:n] = self.time_s[self.lo : self.hi]
+        out.xy_m[:n] = self.xy_m[self.lo : self.hi]
+        out.heading_rad[:n] = self.heading_rad[self.lo : self.hi]
+        return out
+
+    def append(self, time_s: float, ego: EgoState) -> None:
+        if self.hi == len(self.time_s):  # full: the live entries to the front of new arrays
+            live = self.copy()
+            self.time_s, self.xy_m, self.heading_rad = live.time_s, live.xy_m, live.heading_rad
+            self.lo, self.hi = 0, live.hi
+        self.time_s[self.hi] = time_s
+        self.xy_m[self.hi] = np.asarray(ego.xy_m, dtype=float).reshape(2)
+        self.heading_rad[self.hi] = ego.heading_rad
+        self.hi += 1
+
+    def popleft(self) -> None:
+        self.lo += 1
+
+    def clear(self) -> None:
+        self.lo = self.hi = 0
+
+
 class History:
     """Ring of the last T_scene of perceived snapshots and the last T_pose of ego states."""
 
@@ -33,6 +68,9 @@ class History:
         self.config = config
         self._scenes: deque[SceneFrame] = deque()
         self._egos: deque[tuple[float, EgoState]] = deque()
+        self._poses = _PoseArrays()  # the same entries as _egos
+        # Trail sample times relative to now, oldest first.
+        self._trail_offsets_s = -config.dt_s * np.arange(config.n_pose_points - 1, -1, -1)
 
     def __len__(self) -> int:
         return len(self._egos)
@@ -42,11 +80,13 @@ class History:
         out = History(self.config)
         out._scenes = deque(self._scenes)
         out._egos = deque(self._egos)
+        out._poses = self._poses.copy()
         return out
 
     def clear(self) -> None:
         self._scenes.clear()
         self._egos.clear()
+        self._poses.clear()
 
     def push(self, snapshot: Snapshot, ego: EgoState) -> None:
         """Add one tick (times must increase)."""
@@ -57,11 +97,13 @@ class History:
             raise ValueError(f"history times must increase ({time_s} after {self._egos[-1][0]})")
         self._scenes.append(SceneFrame(time_s, actors, lights))
         self._egos.append((time_s, ego))
+        self._poses.append(time_s, ego)
         # Keep one entry older than the window so that the oldest frame is exact.
         while len(self._scenes) > 1 and self._scenes[1].time_s <= time_s - self.config.t_scene_s:
             self._scenes.popleft()
         while len(self._egos) > 1 and self._egos[1][0] <= time_s - self.config.t_pose_s:
             self._egos.popleft()
+            self._poses.popleft()
 
     @property
     def time_s(self) -> float:
@@ -99,11 +141,9 @@ class History:
         """Ego poses sampled every dt_s over T_pose, oldest first, current last, only where the
         history reaches: xy_m (K, 2), heading_rad (K,)."""
         now = self.time_s
-        times = np.array([t for t, _ in self._egos])
-        xy = np.array([e.xy_m for _, e in self._egos], dtype=float).reshape(-1, 2)
-        hd = np.array([e.heading_rad for _, e in self._egos], dtype=float)
-        n = self.config.n_pose_points
-        want = now - self.config.dt_s * np.arange(n - 1, -1, -1)
+        p = self._poses
+        times = p.time_s[p.lo : p.hi]
+        want = now + self._trail_offsets_s
         want = want[want >= times[0] - _EPS_S]
-        idx = np.searchsorted(times, want + _EPS_S, side="right") - 1
-        return xy[idx], hd[idx]
+        idx = np.searchsorted(times, want + _EPS_S, side="right") - 1 + p.lo
+        return p.xy_m[idx], p.heading_rad[idx]

@@ -19,7 +19,7 @@ from cosim.raster.box_fill import fill_box_array
 from cosim.raster.config import RasterConfig
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
 from cosim.roadmap import RoadMap
-from cosim.world import ActorKind, Actors, LightStates
+from cosim.world import LightStates
 
 # Light letter (ASCII code) -> grey level.
 LETTER_LUT = np.full(256, cfg.LIGHT_DEFAULT_LEVEL, dtype=np.uint8)
@@ -135,6 +135,10 @@ class LightsSelection:
     def n_pieces(self) -> int:
         return len(self.cuts)
 
+    def states_of(self, lights: LightStates) -> tuple[str, ...]:
+        """The state string of each selected signal ("" when the snapshot lacks it)."""
+        return tuple(lights.states.get(t, "") for t in self.tls)
+
     def covers(self, centre_m: np.ndarray) -> bool:
         d = np.asarray(centre_m, dtype=float) - self.centre_m
         return float(d @ d) <= self.reach_m * self.reach_m
@@ -185,11 +189,15 @@ class LightsPainter:
         return out
 
     def draw(self, plane: np.ndarray, lights: LightStates) -> None:
-        if self.n_pieces == 0:
-            return
-        states = tuple(lights.states.get(t, "") for t in self.sel.tls)
+        self.draw_states(plane, self.sel.states_of(lights))
+
+    def draw_states(self, plane: np.ndarray, states: tuple[str, ...]) -> None:
+        """The pieces at these states (one per selected signal) into `plane`, overwritten."""
         if self._last is not None and states == self._last[0]:
             np.copyto(plane, self._last[1])
+            return
+        plane[...] = 0
+        if self.n_pieces == 0:
             return
         self._last = (states, plane)
         levels = self.piece_levels(states)
@@ -278,71 +286,6 @@ def draw_ego_box(
 
 
 _ZERO_ID = np.zeros(1, dtype=np.int64)
-
-
-def visible(xy_m: np.ndarray, centre_m: np.ndarray, radius_m: float) -> np.ndarray:
-    """(N,) bool: within radius_m of centre_m (a cheap cull before drawing)."""
-    d = np.asarray(xy_m).reshape(-1, 2) - np.asarray(centre_m)[None, :]
-    return np.einsum("ij,ij->i", d, d) <= radius_m * radius_m
-
-
-KIND_LUT = np.zeros(256, dtype=np.uint8)
-for _kind, _level in cfg.KIND_LEVELS.items():
-    KIND_LUT[_kind] = _level
-
-
-def draw_actors(
-    plane: np.ndarray,
-    raster_from_world: np.ndarray,
-    actors: Actors,
-    config: RasterConfig,
-    centre_m: np.ndarray,
-    *,
-    drop_vehicles: bool = False,
-    binary: bool = False,
-) -> int:
-    """Boxes of the actors in view (level by kind, or 1 when binary); returns how many."""
-    return draw_actor_frames(
-        plane[None],
-        raster_from_world,
-        [actors],
-        config,
-        centre_m,
-        drop_vehicles=drop_vehicles,
-        binary=binary,
-    )[0]
-
-
-def draw_actor_frames(
-    planes: np.ndarray,
-    raster_from_world: np.ndarray,
-    frames: list[Actors],
-    config: RasterConfig,
-    centre_m: np.ndarray,
-    *,
-    drop_vehicles: bool = False,
-    binary: bool = False,
-) -> list[int]:
-    """draw_actors for several frames at once, frame k into planes[k] of (K, H, W)."""
-    sizes = [len(a) for a in frames]
-    if sum(sizes) == 0:
-        return [0] * len(frames)
-    table = np.concatenate([a.boxes_table for a in frames])  # x, y, heading, length, width, kind
-    keep = visible(table[:, 0:2], centre_m, config.view_radius_m + 5.0)
-    if drop_vehicles:
-        keep &= table[:, 5] != int(ActorKind.VEHICLE)
-    idx = np.flatnonzero(keep)
-    frame_id = np.repeat(np.arange(len(frames)), sizes)[idx]
-    counts = np.bincount(frame_id, minlength=len(frames)).tolist()
-    if len(idx) == 0:
-        return counts
-    table = table[idx]
-    sizes_m = np.maximum(table[:, 3:5], config.min_box_m)
-    boxes = box_rows(raster_from_world, table[:, 0:2], table[:, 2], sizes_m[:, 0], sizes_m[:, 1])
-    kind = table[:, 5].astype(np.int64) & 0xFF
-    level = np.ones(len(idx), dtype=np.int64) if binary else KIND_LUT[kind].astype(np.int64)
-    fill_boxes(planes, frame_id, boxes, level)
-    return counts
 
 
 def draw_route(
