@@ -1,7 +1,7 @@
 """Harness cost against traffic: `cosim bench loop --actors N` for several N, one process each.
 
     .venv/bin/python benchmarks/loop_scaling.py [--actors 50,100,200,400,800] [--ticks 300]
-        [--plot docs/harness_vs_traffic.png] [--json]
+        [--repeats 3] [--plot docs/harness_vs_traffic.png] [--json]
 
 Each N runs in a fresh process, so that its peak memory (ru_maxrss) is its own. Per N: the cars
 SUMO really had (median over the ticks), the share standing, the median wall time per tick of
@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 from pathlib import Path
@@ -53,6 +54,14 @@ def rows_of(results: list[dict[str, Any]]) -> list[dict[str, Any]]:
     return rows
 
 
+def median_rows(repeats: list[list[dict[str, Any]]]) -> list[dict[str, Any]]:
+    """Per N, the median of each figure over the repeats."""
+    out = []
+    for same_n in zip(*repeats, strict=True):
+        out.append({k: round(statistics.median(r[k] for r in same_n), 4) for k in same_n[0]})
+    return out
+
+
 def growth(rows: list[dict[str, Any]], key: str) -> dict[int, float]:
     """key at each N over key at the reference N (the smallest N >= 100)."""
     ref = next((r for r in rows if r["actors"] >= 100), rows[0])
@@ -83,6 +92,7 @@ def markdown(rows: list[dict[str, Any]]) -> str:
 
 def plot(rows: list[dict[str, Any]], path: Path) -> None:
     import matplotlib
+    import matplotlib.ticker
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -106,6 +116,7 @@ def plot(rows: list[dict[str, Any]], path: Path) -> None:
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xticks(n, [str(k) for k in n])
+    ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
     ax.set_xlabel("background cars on the 4x4 signalized grid")
     ax.set_ylabel("ms per 0.2 s tick")
     ax.set_title("cosim bench loop --actors N (shared 2-core machine)")
@@ -120,6 +131,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--actors", default="50,100,200,400,800", help="comma-separated N")
     parser.add_argument("--ticks", type=int, default=300)
+    parser.add_argument("--repeats", type=int, default=1, help="runs per N (medians are shown)")
     parser.add_argument("--plot", type=Path, default=None, help="write the curve as a PNG here")
     parser.add_argument("--json", action="store_true", help="print one JSON document only")
     args = parser.parse_args()
@@ -127,12 +139,16 @@ def main() -> int:
         counts = sorted({int(x) for x in args.actors.split(",") if x.strip()})
     except ValueError:
         parser.error(f"--actors: expected comma-separated integers, got {args.actors!r}")
-    if not counts or args.ticks < 1:
-        parser.error("--actors needs at least one N and --ticks at least 1")
-    rows = rows_of([run_one(n, args.ticks) for n in counts])
+    if not counts or args.ticks < 1 or args.repeats < 1:
+        parser.error("--actors needs at least one N, --ticks and --repeats at least 1")
+    # Repeats go round all N in turn, so that a drift of the machine's speed hits every N.
+    repeats = [rows_of([run_one(n, args.ticks) for n in counts]) for _ in range(args.repeats)]
+    rows = median_rows(repeats)
     summary = {
         "ticks": args.ticks,
+        "repeats": args.repeats,
         "rows": rows,
+        "harness_cpu_growth_each_repeat": [growth(r, "harness_cpu_ms") for r in repeats],
         "growth": {
             key: growth(rows, key)
             for key in ("harness_cpu_ms", "sumo_alone_cpu_ms", "harness_ms", "peak_memory_mb")

@@ -9,7 +9,8 @@ workers included) and steady (after every worker finished its first job: the rat
 approaches), and each worker's real-time factor (the 20 s driven over its mean job time, set-up
 included). Results of all backends are checked to be identical. Each worker gets
 cpu_count // workers math threads, as `cosim run` gives them (cosim.parallel); so do the two
-processes of the machine ceiling.
+processes of the machine ceiling. `--threads N` gives every worker N instead: a learned agent's
+outputs depend on its thread count, so only then are its results identical across backends.
 """
 
 from __future__ import annotations
@@ -172,9 +173,20 @@ def main() -> int:
     parser.add_argument(
         "--agent", default="idm", help="the agent of the suite (chauffeurnet: the shipped driver)"
     )
+    parser.add_argument(
+        "--threads",
+        type=int,
+        default=None,
+        help="math threads of every worker (default: cpu_count // workers, as `cosim run`)",
+    )
     parser.add_argument("--no-ray", action="store_true", help="local workers only")
     parser.add_argument("--json", action="store_true", help="end with one JSON line")
     args = parser.parse_args()
+    if args.threads is not None:
+        if args.threads < 1:
+            parser.error(f"--threads: expected an integer >= 1, got {args.threads}")
+        for name in THREAD_VARS:  # the workers and the ceiling's processes inherit these
+            os.environ[name] = str(args.threads)
     load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory(prefix="cosim_throughput_") as tmp:
         root = Path(tmp)
@@ -212,6 +224,7 @@ def main() -> int:
     summary: dict[str, Any] = {
         "variations": args.variations,
         "agent": args.agent,
+        "threads_per_worker": args.threads or "cpu_count // workers",
         # Per worker: the 20 s driven over the mean job time inside a worker (set-up included).
         "realtime_factor_per_worker": {
             t.backend: round(DURATION_S / t.job_mean_s, 1) for t in timings
@@ -248,6 +261,11 @@ def main() -> int:
             f"{overhead_s:+.3f} s/variation end to end, {steady_overhead_s:+.3f} s steady"
         )
     print(f"identical results across backends: {'yes' if identical else 'NO'}")
+    if not identical and args.threads is None and args.agent != "idm":
+        print(
+            "  (a learned agent's outputs depend on its math threads, which differ with the "
+            "worker count here: compare with --threads 1)"
+        )
     if args.json:
         print(json.dumps(summary))
     return 0 if identical else 1

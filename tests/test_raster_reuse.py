@@ -11,6 +11,7 @@ from conftest import net, run_one
 from cosim.episode import EpisodeLog
 from cosim.history import History
 from cosim.paths import NETS_DIR
+from cosim.raster import route_projection
 from cosim.raster.actor_boxes import draw_actor_frames
 from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.dynamic_layers import draw_boxes
@@ -20,17 +21,19 @@ from cosim.raster.transform import raster_from_world
 from cosim.world import ActorKind, Actors, EgoState, LightStates
 
 IX = ChannelIndex.of(RasterConfig())
+SIGNAL_ROUTES = NETS_DIR / "src/signalized_intersection/signalized_intersection.rou.xml"
 
-# Rush hour at the signalized junction: the ego drives up, waits at the red light, drives on.
+# The signalized junction with its flows: the ego drives up, waits at the red light (about 9 s),
+# drives on.
 WAITS_AT_A_LIGHT = f"""
 [[scenario]]
 name = "waits"
 net = "{net("signalized_intersection")}"
-warmup_s = 60.0
-duration_s = 24.0
+warmup_s = 20.0
+duration_s = 20.0
 seed = 7
 ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 100.0, depart_speed_mps = 6.0 }}
-traffic = {{ route_files = ["{NETS_DIR.parent / "benchmarks/rush_hour.rou.xml"}"] }}
+traffic = {{ route_files = ["{SIGNAL_ROUTES}"] }}
 """
 
 STOP_SIGN = f"""
@@ -63,7 +66,7 @@ def still_ticks(log: EpisodeLog) -> int:
 
 def test_kept_frames_equal_full_redraws_along_a_real_run(waiting_log: EpisodeLog) -> None:
     log = waiting_log
-    assert still_ticks(log) >= 10 and still_ticks(log) < len(log.ticks) - 30  # waits, drives
+    assert 20 <= still_ticks(log) <= len(log.ticks) - 30  # it waits, and it drives
     kept, redrawn = rasterizer_for_log(log), rasterizer_for_log(log)
     kept_planes = []
     for k, h in enumerate(live_histories(log, kept.config)):
@@ -226,3 +229,18 @@ def test_the_object_pass_fills_what_one_box_at_a_time_fills() -> None:
                            levels[kind])  # fmt: skip
         assert counts == want_counts
         assert np.array_equal(got, want), trial
+
+
+def test_the_compiled_route_projection_is_the_route_s_own(waiting_log: EpisodeLog) -> None:
+    # Bit for bit: arc length and lateral offset of route.project (with and without a search
+    # hint), and route.point_at, on points around a real route and beyond its ends.
+    route = waiting_log.route
+    rng = np.random.default_rng(4)
+    for k in range(3000):
+        s = float(rng.uniform(-20.0, route.length_m + 20.0))
+        xy = route.point_at(min(max(s, 0.0), route.length_m)) + rng.normal(0.0, 4.0, 2)
+        hint = None if k % 3 == 0 else s + float(rng.normal(0.0, 10.0))
+        assert route_projection.project_s(route, xy, hint) == route.project(xy, s_hint=hint)[:2]
+        assert np.array_equal(route_projection.point_at(route, s), route.point_at(s))
+    for s in route.s_m:  # exactly on the vertices
+        assert np.array_equal(route_projection.point_at(route, s), route.point_at(s))

@@ -37,13 +37,15 @@ _BINARY_ORDER = np.ones(1)
 def actor_table(actors: Actors, config: RasterConfig, binary: bool = False) -> np.ndarray:
     """(N, 8) float world boxes of one tick's actors (columns X ... IS_VEHICLE): sizes at least
     config.min_box_m, level by kind (1 when binary)."""
-    b = actors.boxes_table  # x, y, heading, length, width, kind
-    out = np.empty((len(b), 8))
-    out[:, X:Y + 1] = b[:, 0:2]  # fmt: skip
-    out[:, COS] = np.cos(b[:, 2])
-    out[:, SIN] = np.sin(b[:, 2])
-    out[:, LENGTH:WIDTH + 1] = np.maximum(b[:, 3:5], config.min_box_m)  # fmt: skip
-    kind = b[:, 5].astype(np.int64)
+    n = len(actors)
+    out = np.empty((n, 8))
+    out[:, X:Y + 1] = np.asarray(actors.xy_m, dtype=float).reshape(n, 2)  # fmt: skip
+    heading = np.asarray(actors.heading_rad, dtype=float)
+    out[:, COS] = np.cos(heading)
+    out[:, SIN] = np.sin(heading)
+    out[:, LENGTH] = np.maximum(actors.length_m, config.min_box_m)
+    out[:, WIDTH] = np.maximum(actors.width_m, config.min_box_m)
+    kind = np.asarray(actors.kind).astype(np.int64)
     out[:, LEVEL] = 1.0 if binary else KIND_LUT[kind & 0xFF]
     out[:, IS_VEHICLE] = kind == int(ActorKind.VEHICLE)
     return out

@@ -8,6 +8,7 @@ sub-pixel part, as are the trail's dots; boxes by pixel-centre tests in one comp
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -309,9 +310,16 @@ def draw_points(
     weights were trained on these dots, hence cv2 here and not box_fill's exact discs."""
     if len(xy_m) == 0:
         return
-    ang = np.arange(8) * (np.pi / 4.0) + np.pi / 8.0
-    ring = radius_px * np.stack([np.cos(ang), np.sin(ang)], axis=1)  # (8, 2)
     centres = apply(raster_from_world, xy_m)
     cv2.fillPoly(
-        plane, list(to_fixed(centres[:, None, :] + ring[None])), level, cv2.LINE_8, SHIFT_BITS
+        plane, list(to_fixed(centres[:, None, :] + _ring(radius_px))), level, cv2.LINE_8, SHIFT_BITS
     )
+
+
+@functools.cache
+def _ring(radius_px: float) -> np.ndarray:
+    """(1, 8, 2) octagon corners around a dot's centre (made once per radius)."""
+    ang = np.arange(8) * (np.pi / 4.0) + np.pi / 8.0
+    ring = radius_px * np.stack([np.cos(ang), np.sin(ang)], axis=1)
+    ring.flags.writeable = False
+    return ring[None]

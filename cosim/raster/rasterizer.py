@@ -10,6 +10,7 @@ import numpy as np
 from cosim.episode import EpisodeLog
 from cosim.history import History, SceneFrame
 from cosim.raster import config as cfg
+from cosim.raster import route_projection
 from cosim.raster.actor_boxes import actor_table, draw_table_frames
 from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.dynamic_layers import (
@@ -92,12 +93,13 @@ class Rasterizer:
 
     def route_s(self, xy_m: np.ndarray) -> float:
         """Arc length of the ego's projection on the route (windowed near the last answer)."""
+        # route_projection gives route.project's answer, compiled.
         if self._s_hint is not None:
-            s, lat, _ = self.route.project(xy_m, s_hint=self._s_hint)
+            s, lat = route_projection.project_s(self.route, xy_m, self._s_hint)
             if abs(lat) < 5.0:
                 self._s_hint = s
                 return s
-        s, _, _ = self.route.project(xy_m)
+        s, _ = route_projection.project_s(self.route, xy_m, None)
         self._s_hint = s
         return s
 
@@ -112,7 +114,7 @@ class Rasterizer:
         s1 = s0 + self.config.view_radius_m
         i0 = int(np.searchsorted(r.s_m, s0, side="right"))
         i1 = int(np.searchsorted(r.s_m, s1, side="right"))
-        pts = np.concatenate([r.point_at(s0)[None, :], r.centerline_m[i0:i1]])
+        pts = np.concatenate([route_projection.point_at(r, s0)[None, :], r.centerline_m[i0:i1]])
         pts.flags.writeable = False
         self._route_ahead = (key, pts)  # the answer for this position and search hint
         return pts
