@@ -22,6 +22,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
+from controllers.vehicle import VehicleParams
 from cosim.roadmap import Link, RoadMap
 from cosim.route import EgoRoute, RouteError, resolve_route
 from cosim.scenario import SUMO_PREFIX, load_scenarios
@@ -127,8 +128,13 @@ def _cut_to_window(
 
 
 def _acceptable(route: EgoRoute) -> bool:
-    # SUMO's turnarounds are tighter than a car can turn: no generated route uses one.
-    return not any(link.direction in ("t", "T") for _, link in route.links)
+    """No turnaround and no bend a car cannot turn: SUMO's turnarounds are tighter than a car
+    turns, and it names some of them left turns (a junction split by an internal junction),
+    so the path's own radius over a car length decides as well."""
+    if any(link.direction in ("t", "T") for _, link in route.links):
+        return False
+    car = VehicleParams()
+    return route.tightest_radius_m(car.length_m) >= 1.0 / car.max_curvature_1pm
 
 
 def candidate_routes(
@@ -152,13 +158,15 @@ def candidate_routes(
             full = resolve_route(roadmap, edges=path)
         except RouteError:
             continue
-        if not _acceptable(full):
+        if any(link.direction in ("t", "T") for _, link in full.links):
             continue
         cut = _cut_to_window(roadmap, full, opts, rng)
         if cut is None or tuple(cut) in seen:
             continue
         seen.add(tuple(cut))
-        yield cut, resolve_route(roadmap, edges=cut)
+        route = resolve_route(roadmap, edges=cut)
+        if _acceptable(route):
+            yield cut, route
 
 
 def net_reference(net: Path, out: Path) -> str:

@@ -343,25 +343,45 @@ def _lane_part(lane: Lane, from_s: float, to_s: float) -> np.ndarray:
     return dedupe_polyline(np.concatenate([ends[:1], inner, ends[1:]]))
 
 
+def _passage_chains(lanes: dict[str, Lane], links: list[Link]) -> list[tuple[Link, ...]]:
+    """Each vehicle link, and each pair of links joined by a lane too short to smooth on its
+    own (OSM puts junctions a few metres apart): a route through both is smoothed over both
+    turns at once, and its path must lie inside a passage of its own."""
+    veh_links = [lk for lk in links if lk.allows_vehicles]
+    onward: dict[str, list[Link]] = {}
+    for lk in veh_links:
+        onward.setdefault(lk.from_lane, []).append(lk)
+    chains: list[tuple[Link, ...]] = [(lk,) for lk in veh_links]
+    for lk in veh_links:
+        if lanes[lk.to_lane].s_m[-1] < 2.0 * _PASSAGE_MARGIN_M:
+            chains += [(lk, nxt) for nxt in onward.get(lk.to_lane, [])]
+    return chains
+
+
 def _smoothed_passages(
     lanes: dict[str, Lane], links: list[Link], veh: list[Lane]
 ) -> list[BaseGeometry]:
-    """Each vehicle lane, and each junction passage with the lane ends around it, smoothed as
-    the route is (PATH_SMOOTHING_M) and buffered to lane width where that moves it."""
+    """Each vehicle lane, and each junction passage (one link, or two joined by a short lane)
+    with the lane ends around it, smoothed as the route is (smooth_lane_path) and buffered to
+    lane width where that moves it."""
     paths: list[np.ndarray] = []
     widths: list[float] = []
     for ln in veh:
         paths.append(ln.centerline_m)
         widths.append(ln.width_m)
-    for lk in links:
-        if not lk.allows_vehicles:
-            continue
-        a, b = lanes[lk.from_lane], lanes[lk.to_lane]
+    for seq in _passage_chains(lanes, links):
+        a, b = lanes[seq[0].from_lane], lanes[seq[-1].to_lane]
         chain = [_lane_part(a, a.s_m[-1] - _PASSAGE_MARGIN_M, a.s_m[-1])]
-        chain += [lanes[v].centerline_m for v in lk.via_lane_ids]
+        used = [a, b]
+        for k, lk in enumerate(seq):
+            chain += [lanes[v].centerline_m for v in lk.via_lane_ids]
+            used += [lanes[v] for v in lk.via_lane_ids]
+            if k + 1 < len(seq):  # the short lane between two junctions, whole
+                chain.append(lanes[lk.to_lane].centerline_m)
+                used.append(lanes[lk.to_lane])
         chain.append(_lane_part(b, 0.0, _PASSAGE_MARGIN_M))
         paths.append(dedupe_polyline(np.concatenate(chain)))
-        widths.append(min([a.width_m, b.width_m] + [lanes[v].width_m for v in lk.via_lane_ids]))
+        widths.append(min(ln.width_m for ln in used))
     out: list[BaseGeometry] = []
     for pts, width in zip(paths, widths, strict=True):
         if len(pts) < 3:

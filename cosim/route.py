@@ -92,6 +92,17 @@ class EgoRoute:
         d = self.centerline_m[seg + 1] - self.centerline_m[seg]
         return s, lat, float(np.arctan2(d[1], d[0]))
 
+    def tightest_radius_m(self, window_m: float) -> float:
+        """Smallest radius of the path, as its heading change over any window_m of it."""
+        step_m = 0.5
+        n = max(1, int(round(window_m / step_m)))
+        s = np.arange(0.0, self.length_m, step_m)
+        if len(s) <= n:
+            return np.inf
+        heading = np.unwrap([self.heading_at(float(x)) for x in s])
+        turn_rad = np.abs(heading[n:] - heading[:-n]).max()
+        return n * step_m / turn_rad if turn_rad > 0.0 else np.inf
+
     def remaining_edges(self, from_edge: str) -> tuple[str, ...]:
         """Route edges from from_edge on; an internal edge gives the edges after its junction."""
         if from_edge in self.edges:

@@ -62,6 +62,26 @@ def test_sharp_lane_corner_becomes_a_drivable_curve(drt):
     assert _route_boxes_outside_m(drt, route) <= 0.1
 
 
+def _shifted_boxes_outside_m(rm: RoadMap, route, shift_m: float) -> float:
+    """Max distance off the drivable area of the car moved shift_m sideways from the path."""
+    s = np.arange(3.0, route.length_m - 3.0, 0.25)
+    heading = np.array([route.heading_at(x) for x in s])
+    left = np.stack([-np.sin(heading), np.cos(heading)], axis=1)
+    xy = np.array([route.point_at(x) for x in s]) + shift_m * left
+    corners = box_corners(xy, heading, np.full(len(s), 4.5), np.full(len(s), 1.8))
+    return max(rm.distance_outside_drivable_m(c) for c in corners)
+
+
+def test_two_junctions_a_few_metres_apart_are_one_smoothed_passage(drt):
+    # Junctions 1523542379 and 1560224383 are joined by a 0.2 m lane; the route smooths both
+    # turns as one curve, which once left the road by 0.18 m on its own path (each junction's
+    # passage was smoothed alone) and by 0.51 m half a metre inside it.
+    route = resolve_route(drt, edges=["143308542#11", "143308542#13", "142575704#0"])
+    assert drt.lanes["143308542#13_1"].length_m < 1.0
+    for shift_m in (0.0, -0.5, 0.5):
+        assert _shifted_boxes_outside_m(drt, route, shift_m) <= 0.01
+
+
 def test_route_never_ends_on_a_bus_lane():
     # fokr_bs edge 7: sidewalk, bike lane, bus lane (index 2), then two car lanes. The junction
     # connection from 2_3 lands on the bus lane too; a route must take the car lanes.

@@ -16,8 +16,9 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
-from cosim.agents.nudge import Footprint, LateralPlan, NudgePlanner, footprints
-from cosim.agents.path import N_WAYPOINTS, trajectory_along_route
+from cosim.agents.junction_paths import Relation, route_junctions
+from cosim.agents.nudge import STANDING_MPS, Footprint, LateralPlan, NudgePlanner, footprints
+from cosim.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.route import EgoRoute
 from cosim.world import ActorKind, Actors
@@ -46,11 +47,17 @@ class IdmParams:
     look_ahead_m: float = 70.0
     path_half_width_m: float = 1.6  # a pedestrian whose centre is this close to the path blocks it
     band_margin_m: float = 0.4  # a vehicle this close to the band the ego sweeps blocks it
+    # ... but one standing inside a junction on a connection that gives way to the ego's (or
+    # does not meet it) blocks only where its box is this close to the ego's own box.
+    waiting_clearance_m: float = 0.2
     stop_line_margin_m: float = 0.5  # stop with the front bumper this far before the line
     line_min_gap_m: float = 0.3  # IDM standstill gap to a stop line (min_gap_m is for cars)
     stop_sign_wait_s: float = 1.0
     junction_clear_radius_m: float = 12.0
     junction_gap_s: float = 4.0  # a car that reaches the junction sooner is waited for
+    # The ego this close to where its last plan put it goes on with that plan (the tracker
+    # corrects the difference); farther, the plan starts again from where the ego is.
+    stitch_tolerance_m: float = 0.5
 
 
 def speed_profile(route: EgoRoute, params: IdmParams) -> tuple[np.ndarray, np.ndarray]:
@@ -67,19 +74,6 @@ def speed_profile(route: EgoRoute, params: IdmParams) -> tuple[np.ndarray, np.nd
     for i in range(len(s) - 2, -1, -1):  # brake into curves in time
         v[i] = min(v[i], np.sqrt(v[i + 1] ** 2 + 2 * params.curve_decel_mps2 * (s[i + 1] - s[i])))
     return s, np.maximum(v, 1.0)
-
-
-def junction_spans(route: EgoRoute) -> list[tuple[float, float]]:
-    """(s of the stop line, s where the route leaves the junction) for each link passed."""
-    spans = []
-    for s_line, _ in route.links:
-        later = [
-            float(s0)
-            for s0, edge in zip(route.lane_start_s_m, route.lane_edge_ids, strict=True)
-            if s0 > s_line + 0.1 and not edge.startswith(":")
-        ]
-        spans.append((s_line, later[0] if later else route.length_m))
-    return spans
 
 
 def crosswalks_on_route(
@@ -131,8 +125,10 @@ class IdmAgent:
         self._crosswalks = crosswalks_on_route(context)
         self._kerb_waited: set[int] = set()  # crosswalks where standing pedestrians were waited for
         self._profile_s_m, self._profile_mps = speed_profile(context.route, self.params)
-        self._junctions = junction_spans(context.route)
+        self._route_junctions = route_junctions(context.roadmap, context.route)
+        self._junctions = [(j.s_line_m, j.s_exit_m) for j in self._route_junctions]
         self._s_hint = None
+        self._lateral_anchor: tuple[float, float] | None = None  # (time, planned offset error)
         self._stop_served = set()
         self._stopped_since_s = None
         self._time_s = 0.0
@@ -163,10 +159,10 @@ class IdmAgent:
                     continue
             else:
                 offsets = plan.offset_at([fp.s_min_m, fp.s_max_m]) if plan else np.zeros(2)
-                if (
-                    fp.lat_max_m < offsets.min() - half_band
-                    or fp.lat_min_m > offsets.max() + half_band
-                ):
+                half = half_band
+                if self._waits_beside_path(actors, i, fp):
+                    half = 0.5 * self._ego_width_m + self.params.waiting_clearance_m
+                if fp.lat_max_m < offsets.min() - half or fp.lat_min_m > offsets.max() + half:
                     continue
             gap = fp.s_min_m - s_front_m
             if -actors.length_m[i] < gap < best[0]:
@@ -174,6 +170,24 @@ class IdmAgent:
                 along = actors.speed_mps[i] * np.cos(actors.heading_rad[i] - path_heading)
                 best = (max(gap, 0.0), max(along, 0.0))
         return best
+
+    def _waits_beside_path(self, actors: Actors, i: int, fp: Footprint) -> bool:
+        """Whether vehicle i stands inside a junction of the route on a connection that gives
+        way to the ego's there, or does not meet it (cosim.agents.junction_paths): it stays
+        where it is while the ego passes, so only its box counts, not the band's margin."""
+        if actors.speed_mps[i] >= STANDING_MPS:
+            return False
+        heading = float(actors.heading_rad[i])
+        front = actors.xy_m[i] + 0.5 * actors.length_m[i] * np.array(
+            [np.cos(heading), np.sin(heading)]
+        )
+        for junction in self._route_junctions:
+            if fp.s_max_m < junction.s_line_m or fp.s_min_m > junction.s_exit_m:
+                continue
+            found = junction.relations(front, heading)
+            if found:
+                return found <= {Relation.EGO_FIRST, Relation.APART}
+        return False
 
     def _junction_clear(self, obs: Observation, junction_xy_m: np.ndarray) -> bool:
         """No one moving in the junction, and no one who would reach it within
@@ -327,6 +341,10 @@ class IdmAgent:
         s_k = s
         for k in range(N_WAYPOINTS):
             a = self._idm_accel(v, self._desired_speed(s_k), gap, v_lead, min_gap)
+            # The curve speeds are a limit, not only a wish: the IDM's free term alone runs
+            # ~20 % over a profile that falls at the curve deceleration.
+            v_profile = self._desired_speed(s_k + v * TICK_S)
+            a = min(a, max((v_profile - v) / TICK_S, -self.params.comfort_decel_mps2))
             a = float(np.clip(a, -8.0, self.params.max_accel_mps2))
             v_next = max(v + a * TICK_S, 0.0)
             gap += (v_lead - 0.5 * (v + v_next)) * TICK_S
@@ -335,4 +353,20 @@ class IdmAgent:
             speeds[k] = v
         if np.isfinite(line_gap) and line_gap <= 0.3 and lead_gap > line_gap:
             speeds[:] = 0.0  # hold at the line
+        lateral = self._stitched_lateral(s, lateral, plan)
         return trajectory_along_route(route, s, lateral, speeds, lateral_plan=plan)
+
+    def _stitched_lateral(self, s_m: float, lateral_m: float, plan: LateralPlan | None) -> float:
+        """The lateral offset the new plan starts from: where the last plan put the ego now
+        while the ego is within stitch_tolerance_m of it, else where the ego is. Starting each
+        plan from the measured offset would leave the tracker nothing to correct, and its small
+        errors would add up tick by tick (0.8 m in a 5 m radius turn)."""
+        target = float(plan.offset_at(s_m)) if plan is not None else 0.0
+        error = lateral_m - target
+        if self._lateral_anchor is not None:
+            t0, e0 = self._lateral_anchor
+            planned = e0 * float(np.exp(-(self._time_s - t0) / LATERAL_RECOVERY_S))
+            if abs(error - planned) <= self.params.stitch_tolerance_m:
+                return target + planned
+        self._lateral_anchor = (self._time_s, error)
+        return lateral_m

@@ -106,11 +106,28 @@ def footprints(actors: Actors, route: EgoRoute, s_hint_m: float) -> list[Footpri
     window_m = float(reach) + 10.0
     out = []
     for box in corners:
-        proj = [route.project(c, s_hint=s_hint_m, window_m=window_m) for c in box]
+        proj = [_project_extended(route, c, s_hint_m, window_m) for c in box]
         s = [p[0] for p in proj]
         lat = [p[1] for p in proj]
         out.append(Footprint(min(s), max(s), min(lat), max(lat)))
     return out
+
+
+def _project_extended(
+    route: EgoRoute, xy_m: np.ndarray, s_hint_m: float, window_m: float
+) -> tuple[float, float]:
+    """(s, lateral) of a point on the route, continued straight past its ends: a point beyond
+    the end projects onto the end itself, and its distance from there is no lateral offset
+    (a car 25 m past the end would span the band from -25 to +25 m)."""
+    s, lat, _ = route.project(xy_m, s_hint=s_hint_m, window_m=window_m)
+    for end_s in (0.0, route.length_m):
+        if abs(s - end_s) < 1e-6:
+            heading = route.heading_at(end_s)
+            d = np.asarray(xy_m, dtype=float) - route.point_at(end_s)
+            along = d[0] * math.cos(heading) + d[1] * math.sin(heading)
+            if (along > 0.0) == (end_s > 0.0):
+                return end_s + along, -d[0] * math.sin(heading) + d[1] * math.cos(heading)
+    return s, lat
 
 
 class NudgePlanner:

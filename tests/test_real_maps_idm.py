@@ -1,0 +1,213 @@
+"""The reference driver on real networks that ship inside eclipse-sumo: vehicles standing inside
+a junction judged by their own connection (RiLSA1), tight junction turns (A10KW), and routes no
+car can drive left out of generated suites."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from cosim.agents.idm import IdmAgent, IdmParams, speed_profile
+from cosim.agents.junction_paths import Relation, relation
+from cosim.agents.nudge import footprints
+from cosim.metrics.outcome import evaluate
+from cosim.policy import Observation, ScenarioContext
+from cosim.roadmap import RoadMap
+from cosim.route import resolve_route
+from cosim.runner import ClosedLoop
+from cosim.scenario import load_scenarios
+from cosim.sumo_home import sumo_home
+from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
+
+RILSA1 = "tools/sumolib/scenario/scenarios/RiLSA1/rilsa1.net.xml"
+A10KW = "tools/game/A10KW/osm.net.xml"
+EGO_L, EGO_W = 4.5, 1.8
+
+
+@pytest.fixture(scope="module")
+def rilsa() -> RoadMap:
+    return RoadMap.load(sumo_home() / RILSA1)
+
+
+def test_right_of_way_between_connections_comes_from_the_network(rilsa):
+    # RiLSA1's four-arm signalised junction "0"; the ego goes straight on from west to east.
+    ego = rilsa.link_between("wm_1", "me_1")
+    assert relation(rilsa, ego, ego) is Relation.SAME_PATH
+    assert relation(rilsa, ego, rilsa.link_between("sm_1", "me_1")) is Relation.SAME_PATH
+    # The oncoming left turn crosses the ego's path and gives way to it.
+    assert relation(rilsa, ego, rilsa.link_between("em_2", "ms_1")) is Relation.EGO_FIRST
+    # Oncoming straight on and the ego's own right turn's neighbour do not meet it.
+    assert relation(rilsa, ego, rilsa.link_between("em_1", "mw_1")) is Relation.APART
+    # ... and the ego's left turn gives way to the oncoming straight on.
+    left = rilsa.link_between("wm_2", "mn_1")
+    assert relation(rilsa, left, rilsa.link_between("em_1", "mw_1")) is Relation.OTHER_FIRST
+
+
+def _car_at_lane_end(
+    rm: RoadMap, lane_id: str, speed_mps: float, shift_to_ego_path_m: float = 0.0
+) -> Actors:
+    """A car whose front bumper is at the end of a lane (SUMO's waiting position on an
+    internal lane), heading along its last segment; moved towards the ego's path (the car
+    stands on the left of the ego's route wm -> me, whose heading is east: towards -y)."""
+    pts = rm.lanes[lane_id].centerline_m
+    d = pts[-1] - pts[-2]
+    heading = math.atan2(d[1], d[0])
+    along = np.array([math.cos(heading), math.sin(heading)])
+    centre = pts[-1] - 0.5 * EGO_L * along - np.array([0.0, shift_to_ego_path_m])
+    return Actors(
+        ids=np.array(["turner"], dtype=object),
+        kind=np.array([int(ActorKind.VEHICLE)], dtype=np.int8),
+        xy_m=centre[None],
+        heading_rad=np.array([heading]),
+        speed_mps=np.array([speed_mps]),
+        length_m=np.array([EGO_L]),
+        width_m=np.array([EGO_W]),
+        parked=np.zeros(1, dtype=bool),
+    )
+
+
+def _leader_gap(rm: RoadMap, actors: Actors) -> tuple[float, float]:
+    """The gap idm keeps to the nearest actor, the ego 10 m before the stop line at 6 m/s."""
+    route = resolve_route(rm, edges=["wm", "me"])
+    agent = IdmAgent()
+    agent.reset(ScenarioContext("rilsa", rm, route, 0))
+    s_line = route.links[0][0]
+    s = s_line - 10.0 - EGO_L / 2
+    ego = EgoState(route.point_at(s), route.heading_at(s), 6.0)
+    snap = Snapshot(
+        0.0, 0, actors, LightStates({"0": "G" * 20}), SumoEgoView(True, ego.xy_m, "", 6)
+    )
+    prints = footprints(actors, route, s)
+    assert prints[0].s_min_m > s_line  # inside the junction
+    gap = agent._leader_gap(Observation(snap, ego), np.arange(len(actors)), prints, s + 2.25, None)
+    return gap, prints[0]
+
+
+def test_a_left_turner_waiting_for_the_ego_beside_its_path_is_no_leader(rilsa):
+    # The deadlock of a generated RiLSA1 route: the oncoming left turner stands at its waiting
+    # point with its box 0.3 m from the ego's side (inside the band's margin); it waits for the
+    # ego, and an ego that waited for it waited for ever.
+    (gap, _), fp = _leader_gap(rilsa, _car_at_lane_end(rilsa, ":0_5_0", 0.0))
+    assert EGO_W / 2 < fp.lat_min_m < EGO_W / 2 + IdmParams().band_margin_m
+    assert gap == np.inf
+    # The same car moving crosses the ego's path: it is followed (here, stopped for).
+    (gap, _), _ = _leader_gap(rilsa, _car_at_lane_end(rilsa, ":0_5_0", 3.0))
+    assert np.isfinite(gap)
+    # Standing half a metre further over, its box is in the ego's way: a leader again.
+    (gap, _), fp = _leader_gap(rilsa, _car_at_lane_end(rilsa, ":0_5_0", 0.0, 0.5))
+    assert fp.lat_min_m < EGO_W / 2 + IdmParams().waiting_clearance_m
+    assert np.isfinite(gap)
+
+
+def test_a_car_standing_on_the_egos_own_connection_is_a_leader(rilsa):
+    (gap, _), _ = _leader_gap(rilsa, _car_at_lane_end(rilsa, ":0_10_0", 0.0))
+    assert np.isfinite(gap)
+
+
+def test_a_car_beyond_the_route_end_is_judged_on_the_road_straight_on(rilsa):
+    # Past its end the route goes straight on: a car 20 m beyond it and 8 m to the side is
+    # 8 m to the side (the end point itself once gave it a footprint from -20 to +20 m, and
+    # the ego stopped short of its route's end for a car on another road).
+    route = resolve_route(rilsa, edges=["wm", "me"])
+    heading = route.heading_at(route.length_m)
+    along = np.array([math.cos(heading), math.sin(heading)])
+    left = np.array([-along[1], along[0]])
+    centre = route.point_at(route.length_m) + 20.0 * along + 8.0 * left
+    car = Actors(
+        ids=np.array(["beyond"], dtype=object),
+        kind=np.array([int(ActorKind.VEHICLE)], dtype=np.int8),
+        xy_m=centre[None],
+        heading_rad=np.array([heading + 0.5 * math.pi]),
+        speed_mps=np.zeros(1),
+        length_m=np.array([EGO_L]),
+        width_m=np.array([EGO_W]),
+        parked=np.zeros(1, dtype=bool),
+    )
+    (fp,) = footprints(car, route, route.length_m - 30.0)
+    assert route.length_m + 17.0 < fp.s_min_m < fp.s_max_m < route.length_m + 23.0
+    assert 5.5 < fp.lat_min_m < fp.lat_max_m < 10.5
+
+
+RILSA_ROUTE = f"""
+[[scenario]]
+name = "rilsa1_left_turner"
+net = "sumo://{RILSA1}"
+warmup_s = 30
+seed = 11
+duration_s = 230
+ego = {{ edges = ["wm", "me"], depart_pos_m = 40, depart_speed_mps = 5 }}
+traffic = {{ random = {{ period_s = 3, seed = 11001, end_s = 320 }} }}
+"""
+
+
+def test_idm_passes_a_turning_car_that_waits_for_it_in_sumo(tmp_path):
+    """Generated route rilsa1_signals_11_001: the ego once waited at the line for ever."""
+    path = tmp_path / "s.toml"
+    path.write_text(RILSA_ROUTE)
+    log = ClosedLoop(load_scenarios(path)[0], IdmAgent(), tmp_path / "run").run().log
+    result = evaluate(log)
+    assert result.outcome == "passes", (result.outcome, result.events[:3])
+    assert result.metrics["collisions"] == 0
+    # The situation happened: while the ego drove through the junction, a vehicle stood
+    # beside its path, inside the band's margin.
+    half_band = EGO_W / 2 + IdmParams().band_margin_m
+    s_line = log.route.links[0][0]
+    beside = 0
+    for tick in log.ticks:
+        s, _, _ = log.route.project(tick.ego.xy_m)
+        standing = tick.actors.select(tick.actors.speed_mps < 0.3)
+        if tick.ego.speed_mps < 1.0 or not len(standing) or not s_line < s < s_line + 25:
+            continue
+        for fp in footprints(standing, log.route, s):
+            near_s = fp.s_min_m - 3.0 < s < fp.s_max_m + 3.0
+            beside += near_s and EGO_W / 2 < min(abs(fp.lat_min_m), abs(fp.lat_max_m)) < half_band
+    assert beside > 0
+
+
+TURN_ROUTE = f"""
+[[scenario]]
+name = "a10kw_tight_turn"
+net = "sumo://{A10KW}"
+warmup_s = 0
+duration_s = 90
+ego = {{ edges = ["151495016#0", "308396219", "256366921#0", "38234312", "225981818#1"], depart_pos_m = 37.3, depart_speed_mps = 5 }}
+"""  # noqa: E501
+
+
+def test_idm_holds_its_path_and_curve_speed_in_a_5_m_radius_turn(tmp_path):
+    """A10KW, the right turn of a generated route (radius 5.6 m at its tightest): idm once
+    entered it 1 m/s above its own curve speed and ran 0.76 m inside the path, its wheel off
+    the road. Each plan started from where the ego was, so the tracker's small errors added
+    up; now the plan goes on from where the last one put the ego."""
+    path = tmp_path / "s.toml"
+    path.write_text(TURN_ROUTE)
+    log = ClosedLoop(load_scenarios(path)[0], IdmAgent(), tmp_path / "run").run().log
+    result = evaluate(log)
+    assert result.outcome == "passes" and result.metrics["off_road_s"] == 0.0
+    route = log.route
+    profile_s, profile_mps = speed_profile(route, IdmParams())
+    s_turn = 729.5  # the tightest point of the turn
+    lateral, over = [], []
+    for tick in log.ticks:
+        s, lat, _ = route.project(tick.ego.xy_m)
+        if abs(s - s_turn) < 15.0:
+            lateral.append(abs(lat))
+            over.append(tick.ego.speed_mps - np.interp(s, profile_s, profile_mps))
+    assert len(lateral) > 10
+    assert max(lateral) < 0.6
+    assert max(over) < 0.3
+
+
+def test_generate_leaves_out_a_turnaround_that_sumo_calls_a_left_turn():
+    from cosim.generate import _acceptable
+
+    rm = RoadMap.load(sumo_home() / A10KW)
+    # Junction 59909485: 225981818#3 back onto the other carriageway, 180 degrees between
+    # lanes 5 m apart (tighter than a car turns); SUMO names the connection 'l'.
+    turnaround = resolve_route(rm, edges=["225981818#3", "-256366931#3"])
+    assert [lk.direction for _, lk in turnaround.links] == ["l"]
+    assert not _acceptable(turnaround)
+    right_turn = resolve_route(rm, edges=["38234312", "225981818#1"])
+    assert _acceptable(right_turn)
