@@ -2,7 +2,8 @@
 of some scenario files, driven alone (no traffic; every signal green): the harness's own
 tracker and bicycle model at the closed-loop tick, without SUMO. Per route: the largest
 lateral deviation from the route path, the largest distance of the car's box outside the
-drivable area, and the time to the route's end. Routes from `cosim generate` on real nets:
+drivable area, the time to the route's end, and how far a car placed on the route path is
+off the road (the drivable area's own share). Routes from `cosim generate` on real nets:
 
     cosim generate sumo://tools/game/DRT/osm.net.xml --count 25 --seed 5 --through any \\
         --no-expert-check --prefix drt --out tracking/drt.toml    (and so on per net)
@@ -32,8 +33,22 @@ MAX_TICKS = 3000
 END_MARGIN_M = 3.0
 
 
+def path_off_road_m(roadmap: RoadMap, route, vehicle: VehicleParams) -> float:
+    """Largest distance off the drivable area of the car placed on the route path (every
+    0.5 m): what the drivable area leaves for a car on its route."""
+    s = np.arange(3.0, route.length_m - 3.0, 0.5)
+    xy = np.array([route.point_at(x) for x in s])
+    heading = np.array([route.heading_at(x) for x in s])
+    size = (np.full(len(s), vehicle.length_m), np.full(len(s), vehicle.width_m))
+    corners = box_corners(xy, heading, *size)
+    inside = roadmap.is_drivable_xy(corners.reshape(-1, 2)).reshape(-1, 4).all(axis=1)
+    return max([roadmap.distance_outside_drivable_m(corners[i]) for i in np.flatnonzero(~inside)]
+               or [0.0])  # fmt: skip
+
+
 def drive(roadmap: RoadMap, edges: list[str], depart_pos_m: float, depart_speed_mps: float):
-    """(largest |lateral| m, largest distance off the road m, time to the end s) of one route."""
+    """(largest |lateral| m, largest distance off the road m, time to the end s, largest
+    distance off the road of a car on the path m) of one route."""
     route = resolve_route(roadmap, edges=edges)
     agent = IdmAgent()
     agent.reset(ScenarioContext("tracking", roadmap, route, 0))
@@ -62,7 +77,7 @@ def drive(roadmap: RoadMap, edges: list[str], depart_pos_m: float, depart_speed_
         traj = agent.act(Observation(snap, ego, None))
         command = tracker.command(state, traj.xy_m, traj.heading_rad, traj.speed_mps, traj.dt_s)
         state = bicycle.step(state, command, vehicle, TICK_S)
-    return worst_lat_m, worst_out_m, tick * TICK_S
+    return worst_lat_m, worst_out_m, tick * TICK_S, path_off_road_m(roadmap, route, vehicle)
 
 
 def main() -> None:
@@ -85,6 +100,7 @@ def main() -> None:
                           "max": round(float(lat.max()), 3)},
         "off_road_over_0.1_m": int((out > 0.1).sum()),
         "drive_time_s": round(float(sum(r[2] for r in rows.values())), 1),
+        "path_off_road_max_m": round(max(r[3] for r in rows.values()), 3),
         "most_off_road": {k: [round(x, 3) for x in r] for k, r in worst if r[1] > 0.0},
     }, indent=1))  # fmt: skip
 
