@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import functools
 import json
 import os
 import statistics
@@ -180,7 +181,9 @@ def main() -> int:
         help="math threads of every worker (default: cpu_count // workers, as `cosim run`)",
     )
     parser.add_argument("--no-ray", action="store_true", help="local workers only")
-    parser.add_argument("--json", action="store_true", help="end with one JSON line")
+    parser.add_argument(
+        "--json", action="store_true", help="stdout: one JSON document (the table goes to stderr)"
+    )
     args = parser.parse_args()
     if args.threads is not None:
         if args.threads < 1:
@@ -207,17 +210,19 @@ def main() -> int:
             timings.append(ray_timing)
     one, two = timings[0], timings[1]
     identical = all(t.document == one.document for t in timings)
+    # With --json stdout is the JSON document alone; the human-readable lines go to stderr.
+    say = functools.partial(print, file=sys.stderr if args.json else sys.stdout)
     load = f"{load_before:.1f} -> {os.getloadavg()[0]:.1f}"
-    print(
+    say(
         f"{args.variations} variations ({args.agent}), {os.cpu_count()} CPUs, "
         f"1-min load average {load}"
     )
-    print(
+    say(
         f"{'backend':<10} {'wall s':>8} {'var/min':>8} {'steady var/min':>15} {'job s':>7}"
         f" {'x real time':>12}"
     )
     for t in timings:
-        print(
+        say(
             f"{t.backend:<10} {t.wall_s:8.1f} {t.per_minute:8.1f} {t.steady_per_minute:15.1f}"
             f" {t.job_mean_s:7.2f} {DURATION_S / t.job_mean_s:12.1f}"
         )
@@ -238,11 +243,11 @@ def main() -> int:
         "identical_results": identical,
         **ceiling,
     }
-    print(
+    say(
         f"speed-up at 2 workers: {summary['speedup_2_workers']:.2f}x end to end, "
         f"{summary['steady_speedup_2_workers']:.2f}x steady"
     )
-    print(
+    say(
         f"machine ceiling (two independent processes, no pool): job {ceiling['job_alone_s']:.2f} s "
         f"alone, {ceiling['job_two_at_once_s']:.2f} s two at once: "
         f"{ceiling['ceiling_speedup_2']:.2f}x"
@@ -256,13 +261,13 @@ def main() -> int:
             "ray_overhead_per_variation_s": round(overhead_s, 3),
             "ray_steady_overhead_per_variation_s": round(steady_overhead_s, 3),
         }
-        print(
+        say(
             f"ray: init {ray_init_s:.1f} s (not in its wall); overhead vs 2 local workers "
             f"{overhead_s:+.3f} s/variation end to end, {steady_overhead_s:+.3f} s steady"
         )
-    print(f"identical results across backends: {'yes' if identical else 'NO'}")
+    say(f"identical results across backends: {'yes' if identical else 'NO'}")
     if not identical and args.threads is None and args.agent != "idm":
-        print(
+        say(
             "  (a learned agent's outputs depend on its math threads, which differ with the "
             "worker count here: compare with --threads 1)"
         )
