@@ -40,6 +40,18 @@ def variations_from(text: str, tmp_path: Path) -> list[Variation]:
     return load_scenarios(path)
 
 
+@pytest.fixture
+def one_thread():
+    """One torch intra-op thread: a second one only waits when the machine is shared, and the
+    numbers stay the same run to run."""
+    import torch  # only the tests that ask for it pay torch's import
+
+    previous = torch.get_num_threads()
+    torch.set_num_threads(1)
+    yield
+    torch.set_num_threads(previous)
+
+
 def run_one(text: str, agent: str | Policy, tmp_path: Path, **loop: Any) -> Episode:
     """Run the first variation of a scenario text with an agent (by name or as a Policy);
     `loop` goes to ClosedLoop (callbacks, on_tick, seed, ...)."""

@@ -20,14 +20,7 @@ from agent.config import (
 from agent.losses import Targets, total_loss
 from agent.model import ChauffeurNet, ChauffeurNetOutput
 
-
-@pytest.fixture(autouse=True)
-def _one_thread():
-    """One intra-op thread: steady timings on a shared 2-core machine, same numbers run to run."""
-    previous = torch.get_num_threads()
-    torch.set_num_threads(1)
-    yield
-    torch.set_num_threads(previous)
+pytestmark = pytest.mark.usefixtures("one_thread")
 
 
 TINY = ModelConfig(

@@ -47,14 +47,6 @@ def weights(tmp_path_factory) -> str:
     return str(path)
 
 
-@pytest.fixture
-def one_thread():
-    previous = torch.get_num_threads()
-    torch.set_num_threads(1)  # a second thread only waits when the machine is shared
-    yield
-    torch.set_num_threads(previous)
-
-
 @pytest.fixture(scope="module")
 def road():
     roadmap = RoadMap.load(net("straight_road"))
