@@ -21,6 +21,7 @@ from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 
+from agent.reaction import ReactionDelay
 from agent.situations import draw_situations
 from cosim import cli_types
 from cosim.paths import NETS_DIR
@@ -55,6 +56,7 @@ class EpisodeSpec:
     out_dir: Path
     split: str
     expert: str = "idm"  # an agent name: "idm", or "expert" (SUMO's own driver)
+    max_reaction_s: float = 0.0  # drive-off delay drawn in [0, this] (agent.reaction)
 
     @property
     def episode_id(self) -> str:
@@ -127,7 +129,10 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     )
     variation = Variation(spec.episode_id, scenario, {}, NETS_DIR)
     work = spec.out_dir / "work" / spec.episode_id
-    episode = ClosedLoop(variation, make_policy(AgentSpec(spec.expert)), work).run()
+    policy = make_policy(AgentSpec(spec.expert))
+    if spec.max_reaction_s > 0.0 and not policy.drives_itself:
+        policy = ReactionDelay(policy, spec.max_reaction_s)
+    episode = ClosedLoop(variation, policy, work).run()
     rel = Path("episodes") / f"{spec.episode_id}.npz"
     meta = {"seed": spec.seed, "split": spec.split, "agent": spec.expert}
     save_episode(episode.log, spec.out_dir / rel, meta)
@@ -143,6 +148,7 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         "moving_ticks": moving,
         "route_edges": route,
         "expert": spec.expert,
+        "max_reaction_s": spec.max_reaction_s,
         "actors": [a.kind for a in actors],
         "outcome": judged.outcome,
         "faults": {k: judged.metrics.get(k) for k in EXPERT_FAULTS},
@@ -157,13 +163,14 @@ def plan(
     out_dir: Path,
     holdout_nets: set[str],
     expert: str = "idm",
+    max_reaction_s: float = 0.0,
 ) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
         net = nets[i % len(nets)]
         seed = base_seed + i
         split = "val" if net in holdout_nets or seed % VAL_EVERY == 0 else "train"
-        specs.append(EpisodeSpec(i, net, seed, duration_s, out_dir, split, expert))
+        specs.append(EpisodeSpec(i, net, seed, duration_s, out_dir, split, expert, max_reaction_s))
     return specs
 
 
@@ -193,7 +200,14 @@ def datagen_command(args: argparse.Namespace) -> int:
     todo = [
         s
         for s in plan(
-            nets, args.episodes, args.seed, args.duration_s, out_dir, holdout, EXPERTS[args.expert]
+            nets,
+            args.episodes,
+            args.seed,
+            args.duration_s,
+            out_dir,
+            holdout,
+            EXPERTS[args.expert],
+            args.max_reaction_s,
         )
         if s.episode_id not in done
     ]
@@ -236,4 +250,11 @@ def add_datagen_parser(sub: argparse._SubParsersAction) -> None:
         choices=sorted(EXPERTS),
         default="idm",
         help="idm: the reference planner, driven as in closed loop (nudges); sumo: SUMO's driver",
+    )
+    p.add_argument(
+        "--max-reaction-s",
+        type=cli_types.float_in(0.0, 5.0),
+        default=0.0,
+        help="the planner waits a delay drawn in [0, this] before it drives off from a stand "
+        "(agent.reaction; 0: none)",
     )

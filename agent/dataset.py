@@ -70,6 +70,15 @@ def lights_the_expert_saw(log: EpisodeLog) -> EpisodeLog:
     return dataclasses.replace(log, ticks=ticks + log.ticks[-1:])
 
 
+def expert_moves_with_sumo(entry: dict[str, Any]) -> bool:
+    """Whether an index entry's expert is SUMO's own driver (`expert`; entries made before the
+    index recorded the expert were all SUMO's). It moves within the step that switches the
+    signals, so its ticks are drawn with the next tick's signals (lights_the_expert_saw). A
+    planner driven by the harness (`idm`) chose tick i's trajectory seeing tick i's signals,
+    as the learned driver does in closed loop: its ticks are drawn as logged."""
+    return entry.get("expert", "expert") == "expert"
+
+
 def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
     """Ticks with a full future; of a long stop only its first KEEP_STOPPED_S and the ticks
     whose future holds the start again are kept (the latter teach when to go on green)."""
@@ -229,7 +238,10 @@ class EpisodeStore:
         self._load = lru_cache(maxsize=None)(self._load_uncached)
 
     def _load_uncached(self, i: int) -> tuple[EpisodeLog, Rasterizer, np.ndarray]:
-        log = lights_the_expert_saw(load_episode(self.data_dir / self.entries[i]["file"]))
+        entry = self.entries[i]
+        log = load_episode(self.data_dir / entry["file"])
+        if expert_moves_with_sumo(entry):
+            log = lights_the_expert_saw(log)
         return log, rasterizer_for_log(log, self.raster), usable_ticks(log, self.raster.n_waypoints)
 
     def episode(self, i: int) -> tuple[EpisodeLog, Rasterizer, np.ndarray]:

@@ -20,7 +20,7 @@ import torch
 
 from agent.checkpoint import load_model
 from agent.datagen import read_index
-from agent.dataset import lights_the_expert_saw, route_front_s
+from agent.dataset import expert_moves_with_sumo, lights_the_expert_saw, route_front_s
 from cosim.episode_io import load_episode
 from cosim.raster.rasterizer import rasterizer_for_log
 from cosim.stop_rule import FULL_STOP_MPS, in_stop_window
@@ -43,7 +43,9 @@ def main() -> None:
     for entry in read_index(args.data):
         if entry["split"] != args.split:
             continue
-        log = lights_the_expert_saw(load_episode(args.data / entry["file"]))
+        log = load_episode(args.data / entry["file"])
+        if expert_moves_with_sumo(entry):
+            log = lights_the_expert_saw(log)
         signs = [s for s, link in log.route.links if link.is_stop_sign]
         if not signs:
             continue

@@ -1,0 +1,50 @@
+"""The expert's drive-off delay for its data (agent.reaction), on a real SUMO run."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from agent.dataset import expert_moves_with_sumo
+from agent.reaction import ReactionDelay
+from cosim.agents import AgentSpec, make_policy
+from tests.conftest import net, run_one
+
+RED_THEN_GREEN = f"""
+[[scenario]]
+name = "red_then_green"
+net = "{net("signalized_intersection")}"
+ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 60.0, depart_speed_mps = 10.0 }}
+duration_s = 48.0
+seed = 5
+"""
+
+
+def _drives_off_s(log, after_s: float) -> float:
+    """The first time after after_s that the ego is faster than 0.5 m/s."""
+    return next(t.time_s for t in log.ticks if t.time_s > after_s and t.ego.speed_mps > 0.5)
+
+
+def test_the_delay_holds_the_stand_for_the_drawn_time_then_drives_off(tmp_path):
+    plain = run_one(RED_THEN_GREEN, "idm", tmp_path / "plain").log
+    delayed_policy = ReactionDelay(make_policy(AgentSpec("idm")), max_reaction_s=1.2)
+    delayed = run_one(RED_THEN_GREEN, delayed_policy, tmp_path / "delayed").log
+    again = run_one(
+        RED_THEN_GREEN, ReactionDelay(make_policy(AgentSpec("idm")), 1.2), tmp_path / "again"
+    ).log
+    # One stand on this route (the red): one delay, drawn when the planner drives off.
+    ((decided_s, delay_s),) = delayed_policy.delays_s.items()
+    assert 0.0 <= delay_s <= 1.2
+    stood_s = 20.0  # the ego stands at the red from well before the green
+    ticks_later = round((_drives_off_s(delayed, stood_s) - _drives_off_s(plain, stood_s)) / 0.2)
+    assert ticks_later == int(np.ceil(delay_s / 0.2 - 1e-9))
+    assert decided_s < _drives_off_s(delayed, stood_s)
+    # seeded by the scenario: the same run twice gives the same poses
+    assert np.allclose(
+        [t.ego.xy_m for t in delayed.ticks], [t.ego.xy_m for t in again.ticks], atol=1e-9
+    )
+
+
+def test_only_sumos_own_driver_gets_the_next_ticks_signals():
+    assert expert_moves_with_sumo({"expert": "expert"})
+    assert expert_moves_with_sumo({})  # index lines from before the expert was recorded
+    assert not expert_moves_with_sumo({"expert": "idm"})
