@@ -20,10 +20,10 @@ import torch
 from agent.checkpoint import raster_config_for
 from agent.config import ModelConfig
 from agent.model import ChauffeurNet, area_pool
-from cosim.episode import EpisodeLog
 from cosim.history import History
 from cosim.policy import Observation, ScenarioContext
-from cosim.world import EgoState, Snapshot
+from cosim.world.episode import EpisodeLog
+from cosim.world.state import EgoState, Snapshot
 
 if TYPE_CHECKING:
     from agent.policy import ChauffeurNetPolicy

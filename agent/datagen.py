@@ -3,7 +3,7 @@
 Each episode picks a network, a random route (shortest path between two random edges, at least
 MIN_ROUTE_M long), a random start position and speed, a seeded background demand and warm-up,
 randomized situations on the route (agent.situations: parked cars, slow and stopping leaders,
-crossing pedestrians), runs the expert, and writes one .npz chunk (cosim.episode_io) plus a
+crossing pedestrians), runs the expert, and writes one .npz chunk (cosim.world.episode_io) plus a
 line in `index.jsonl`. The expert is the `idm` reference planner driven by the harness as in
 closed loop (`--expert idm`, the default: it nudges past parked cars), or SUMO's own driver
 (`--expert sumo`, the `expert` agent: it never leaves its lane). Episodes are split into
@@ -80,10 +80,7 @@ def _random_route(roadmap, rng: random.Random) -> list[str]:
 def run_episode_spec(spec: EpisodeSpec) -> dict:
     """Run one expert episode and save it; returns its index line."""
     from cosim.agents import AgentSpec, make_policy
-    from cosim.episode_io import save_episode
     from cosim.metrics import evaluate
-    from cosim.roadmap import RoadMap
-    from cosim.route import resolve_route
     from cosim.runner import ClosedLoop
     from cosim.scenario import (
         EgoConfig,
@@ -92,6 +89,9 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         TrafficConfig,
         Variation,
     )
+    from cosim.world.episode_io import save_episode
+    from cosim.world.roadmap import RoadMap
+    from cosim.world.route import resolve_route
 
     rng = random.Random(spec.seed)
     net_path = NETS_DIR / f"{spec.net}.net.xml"

@@ -25,12 +25,12 @@ from agent.config import LossConfig
 from agent.datagen import read_index
 from agent.losses import Targets
 from agent.perturb import perturb
-from cosim.episode import EpisodeLog, TickRecord
-from cosim.episode_io import load_episode
 from cosim.raster.config import RasterConfig
 from cosim.raster.rasterizer import Rasterizer, rasterizer_for_log
 from cosim.raster.targets import targets_from_log
-from cosim.world import ActorKind
+from cosim.world.episode import EpisodeLog, TickRecord
+from cosim.world.episode_io import load_episode
+from cosim.world.state import ActorKind
 
 MAX_ROTATION_RAD = math.radians(25.0)
 PERTURB_FRACTION = 0.5  # of examples, for presets that use perturbations

@@ -12,9 +12,9 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass
 
-from cosim.roadmap import RoadMap
-from cosim.route import EgoRoute
 from cosim.scenario import ActorConfig
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import EgoRoute
 
 PARKED_LATERAL_M = (-1.8, -0.6)
 SLOW_LEADER_MPS = (2.0, 8.0)

@@ -22,12 +22,12 @@ from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import VehicleParams, VehicleState
 from cosim.agents.idm import IdmAgent
-from cosim.geometry import box_corners
 from cosim.policy import TICK_S, Observation, ScenarioContext
-from cosim.roadmap import RoadMap
-from cosim.route import resolve_route
 from cosim.scenario import load_scenarios
-from cosim.world import Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.world.geometry import box_corners
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import resolve_route
+from cosim.world.state import Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 MAX_TICKS = 3000
 END_MARGIN_M = 3.0

@@ -3,7 +3,7 @@ there: the figures behind docs/raster.md, "Stop signs".
 
     .venv/bin/python benchmarks/stop_signs_in_data.py DATA [--split train] [--weights W.pt]
 
-For every stop (cosim.stop_rule) at a stop sign on a route: how long the expert stood, and
+For every stop (cosim.world.stop_rule) at a stop sign on a route: how long the expert stood, and
 whether it stopped again within 15 m past the line. With --weights, for each of those stops
 the model's predicted pose at 2 s from the tick the sign is served (drawn without the past
 poses, as the policy drives): a prediction farther than 3 m ahead counts as driving off.
@@ -21,9 +21,9 @@ import torch
 from agent.checkpoint import load_model
 from agent.datagen import read_index
 from agent.dataset import lights_the_expert_saw, route_front_s
-from cosim.episode_io import load_episode
 from cosim.raster.rasterizer import rasterizer_for_log
-from cosim.stop_rule import FULL_STOP_MPS, in_stop_window
+from cosim.world.episode_io import load_episode
+from cosim.world.stop_rule import FULL_STOP_MPS, in_stop_window
 
 RESTOP_WITHIN_M = 15.0
 DRIVES_OFF_M = 3.0

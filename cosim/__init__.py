@@ -6,8 +6,8 @@ light):
     from cosim import Policy, Observation, Trajectory, ScenarioContext
 
 a policy's inputs and output (cosim.policy); what it reads of the world, the map and its route:
-EgoState, Snapshot, Actors, ActorKind, LightStates (cosim.world), RoadMap, Lane, Link
-(cosim.roadmap), EgoRoute (cosim.route), and TICK_S; AgentFactory for a package that registers a
+EgoState, Snapshot, Actors, ActorKind, LightStates (cosim.world.state), RoadMap, Lane, Link
+(cosim.world.roadmap), EgoRoute (cosim.world.route), and TICK_S; AgentFactory for a package that registers a
 name with weights (cosim.plugins); Simulation, for driving the world without the closed loop
 (cosim.simulation).
 """
@@ -25,15 +25,15 @@ _PUBLIC = {
     "Trajectory": "cosim.policy",
     "ScenarioContext": "cosim.policy",
     "TICK_S": "cosim.policy",
-    "EgoState": "cosim.world",
-    "Snapshot": "cosim.world",
-    "Actors": "cosim.world",
-    "ActorKind": "cosim.world",
-    "LightStates": "cosim.world",
-    "RoadMap": "cosim.roadmap",
-    "Lane": "cosim.roadmap",
-    "Link": "cosim.roadmap",
-    "EgoRoute": "cosim.route",
+    "EgoState": "cosim.world.state",
+    "Snapshot": "cosim.world.state",
+    "Actors": "cosim.world.state",
+    "ActorKind": "cosim.world.state",
+    "LightStates": "cosim.world.state",
+    "RoadMap": "cosim.world.roadmap",
+    "Lane": "cosim.world.roadmap",
+    "Link": "cosim.world.roadmap",
+    "EgoRoute": "cosim.world.route",
     "AgentFactory": "cosim.plugins",
     "Simulation": "cosim.simulation",
 }
@@ -61,10 +61,10 @@ __all__ = [
 if TYPE_CHECKING:
     from cosim.plugins import AgentFactory
     from cosim.policy import TICK_S, Observation, Policy, ScenarioContext, Trajectory
-    from cosim.roadmap import Lane, Link, RoadMap
-    from cosim.route import EgoRoute
     from cosim.simulation import Simulation
-    from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot
+    from cosim.world.roadmap import Lane, Link, RoadMap
+    from cosim.world.route import EgoRoute
+    from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot
 
 
 def __getattr__(name: str) -> Any:

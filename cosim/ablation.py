@@ -11,7 +11,7 @@ import dataclasses
 
 import numpy as np
 
-from cosim.world import ActorKind, Snapshot
+from cosim.world.state import ActorKind, Snapshot
 
 ABLATIONS = ("stop_signs", "vehicles")
 

@@ -6,11 +6,11 @@ import math
 
 import numpy as np
 
-from cosim.geometry import heading_at_s, point_at_s
-from cosim.roadmap import RoadMap
-from cosim.route import EgoRoute
 from cosim.scenario import ActorConfig, Variation
 from cosim.session import Session
+from cosim.world.geometry import heading_at_s, point_at_s
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import EgoRoute
 
 
 class ActorError(ValueError):

@@ -32,7 +32,7 @@ from cosim.paths import BENCHMARKS_DIR
 from cosim.policy import TICK_S, Observation, Policy, ScenarioContext, Trajectory
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario import Variation, load_scenarios
-from cosim.world import EgoState, Snapshot
+from cosim.world.state import EgoState, Snapshot
 
 DENSE_SCENE = BENCHMARKS_DIR / "dense_grid.toml"  # bench loop: 150+ vehicles on a grid
 # bench raster: 100+ actors inside the ego's 80 m x 80 m view at a signalized junction
@@ -73,8 +73,8 @@ def scene_variation(
         scenario = replace(scenario, duration_s=duration_s)
     if actors is not None:
         from cosim.bench_traffic import write_background
-        from cosim.roadmap import RoadMap
         from cosim.runner import route_for
+        from cosim.world.roadmap import RoadMap
 
         if traffic_dir is None:
             raise ValueError("scene_variation: actors needs a traffic_dir")

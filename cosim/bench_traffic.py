@@ -15,7 +15,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from cosim.roadmap import RoadMap
+from cosim.world.roadmap import RoadMap
 
 MAX_ACTORS = 2000  # the 4x4 grid's 26 km of lanes hold about 3,500 cars bumper to bumper
 CAR_VTYPE = (

@@ -14,7 +14,7 @@ from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import Command, VehicleParams, VehicleState
 from cosim.policy import Trajectory
-from cosim.world import EgoState
+from cosim.world.state import EgoState
 
 
 def vehicle_state(ego: EgoState) -> VehicleState:

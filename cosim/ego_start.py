@@ -14,13 +14,13 @@ import shapely
 from shapely.geometry.base import BaseGeometry
 
 from controllers.vehicle import VehicleParams
-from cosim.geometry import box_corners
 from cosim.policy import TICK_S
-from cosim.roadmap import RoadMap
-from cosim.route import EgoRoute, resolve_route
 from cosim.scenario import Variation
 from cosim.start_zone import start_zone
-from cosim.world import EgoState
+from cosim.world.geometry import box_corners
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import EgoRoute, resolve_route
+from cosim.world.state import EgoState
 
 if TYPE_CHECKING:  # the session imports libsumo; validation must not
     from cosim.session import Session

@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.episode import EpisodeLog
 from cosim.metrics import EpisodeResult
+from cosim.world.episode import EpisodeLog
 
 RECOVERED_LATERAL_M = 0.3  # back within this of the lane centre ...
 RECOVERED_FOR_S = 2.0  # ... for this long

@@ -2,7 +2,7 @@
 
 Routes are shortest passenger-car paths between random edges, cut to the requested length
 window around a junction of the requested kind (signals, stop signs, turns or any). Every
-route resolves on passenger-car lanes (cosim.route), takes no U-turn, and each scenario gets
+route resolves on passenger-car lanes (cosim.world.route), takes no U-turn, and each scenario gets
 seeded random background traffic and the expectation a clean driver meets: `passes`, with
 no red-light, stop-sign or collision. By default each candidate is first run once with SUMO's
 own driver and kept only if it meets that: a route SUMO's traffic blocks (a jam, a signal
@@ -23,11 +23,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from controllers.vehicle import VehicleParams
-from cosim.roadmap import Link, RoadMap
-from cosim.route import EgoRoute, RouteError, resolve_route
 from cosim.scenario import SUMO_PREFIX, load_scenarios
 from cosim.sumo_home import sumo_home
 from cosim.tomlschema import ConfigError
+from cosim.world.roadmap import Link, RoadMap
+from cosim.world.route import EgoRoute, RouteError, resolve_route
 
 THROUGH_KINDS = ("signals", "stop_signs", "turns", "any")
 START_MAX_M = 40.0  # the ego starts this far into its first edge at most ...

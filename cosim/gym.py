@@ -40,16 +40,16 @@ except ImportError as exc:  # an optional extra
 
 from controllers.vehicle import Command, VehicleParams
 from cosim.ego_start import route_for
-from cosim.geometry import wrap_angle
 from cosim.metrics import evaluate
 from cosim.policy import TICK_S, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
 from cosim.raster.rasterizer import Rasterizer
-from cosim.roadmap import RoadMap
 from cosim.scenario import Variation, load_scenarios
 from cosim.simulation import Simulation
-from cosim.world import EgoState
+from cosim.world.geometry import wrap_angle
+from cosim.world.roadmap import RoadMap
+from cosim.world.state import EgoState
 
 ENV_ID = "cosim/ClosedLoop-v0"
 EGO_FIELDS = ("x_m", "y_m", "heading_rad", "speed_mps", "accel_mps2", "steer_rad", "yaw_rate_radps")

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.raster.config import RasterConfig
-from cosim.world import Actors, EgoState, LightStates, Snapshot
+from cosim.world.state import Actors, EgoState, LightStates, Snapshot
 
 _EPS_S = 1e-6
 

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Protocol
 
 from cosim.policy import Observation, Trajectory
 from cosim.raster.config import RasterConfig
-from cosim.world import EgoState, Snapshot
+from cosim.world.state import EgoState, Snapshot
 
 if TYPE_CHECKING:
     from cosim.simulation import Episode, Simulation

@@ -18,11 +18,11 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from cosim.geometry import heading_at_s, point_at_s
 from cosim.raster.config import UNKNOWN_LIGHT
-from cosim.roadmap import RoadMap
 from cosim.scenario import PerceptionConfig
-from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot
+from cosim.world.geometry import heading_at_s, point_at_s
+from cosim.world.roadmap import RoadMap
+from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot
 
 MAX_COAST_TICKS = 5
 MIN_HITS = 2

@@ -10,11 +10,11 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from cosim.world import EgoState, Snapshot
+from cosim.world.state import EgoState, Snapshot
 
 if TYPE_CHECKING:
-    from cosim.roadmap import RoadMap
-    from cosim.route import EgoRoute
+    from cosim.world.roadmap import RoadMap
+    from cosim.world.route import EgoRoute
 
 TICK_S = 0.2  # the harness's tick, the paper's delta t
 

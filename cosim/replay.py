@@ -37,7 +37,7 @@ from typing import IO
 import numpy as np
 
 from cosim.policy import TICK_S
-from cosim.world import CYCLIST_VCLASSES, ActorKind, Actors
+from cosim.world.state import CYCLIST_VCLASSES, ActorKind, Actors
 
 EGO_ID = "ego"
 MAX_GAP_S = 1.0  # the coarsest sampling interpolated onto the tick; a longer gap is an absence

@@ -15,7 +15,7 @@ from cosim.raster.config import RasterConfig
 from cosim.runner import ClosedLoop
 from cosim.scenario import load_scenarios
 from cosim.simulation import Episode
-from cosim.world import Snapshot
+from cosim.world.state import Snapshot
 
 
 @dataclass(frozen=True)

@@ -26,19 +26,19 @@ from cosim.actors import place_actors
 from cosim.demand import random_trips
 from cosim.ego_motion import actuate, controller_path, follow
 from cosim.ego_start import EgoStart, route_for
-from cosim.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord
 from cosim.history import History
 from cosim.lights import LightsController
 from cosim.perception import Perception
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.replay import lights_path_for, load_replay, vtypes_path_for
-from cosim.roadmap import RoadMap
-from cosim.route import EgoRoute
 from cosim.scenario import Variation
 from cosim.session import EgoSpec, Session, SessionConfig
 from cosim.session.recording import fcd_output_args, lights_recording_file, write_vehicle_types
-from cosim.world import EgoState, Snapshot
+from cosim.world.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import EgoRoute
+from cosim.world.state import EgoState, Snapshot
 
 ROUTE_END_MARGIN_M = 1.0  # the ego's front this close to the route's end: route complete
 EXPERT_ARRIVAL_M = 15.0  # SUMO's driver leaving within this of the route's end has arrived

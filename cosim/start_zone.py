@@ -13,8 +13,8 @@ import shapely
 from shapely.geometry.base import BaseGeometry
 from shapely.ops import substring
 
-from cosim.geometry import buffer_polyline
-from cosim.roadmap import RoadMap
+from cosim.world.geometry import buffer_polyline
+from cosim.world.roadmap import RoadMap
 
 _ZONE_PAD_M = 0.5  # each side of the lane: a car straddling its lane's edge still counts
 

@@ -15,8 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.episode import EpisodeLog
 from cosim.metrics.view import EpisodeView
+from cosim.world.episode import EpisodeLog
 
 TRACE_FILE = "trace.npz"
 FORMAT = "cosim.trace/1"

@@ -25,10 +25,10 @@ from cosim.agents import (
 from cosim.agents import options_type as agent_options_type
 from cosim.ego_start import route_for
 from cosim.replay import ReplayError, lights_path_for, load_replay
-from cosim.roadmap import RoadMap
-from cosim.route import RouteError, resolve_route
 from cosim.scenario import ActorConfig, Variation
 from cosim.tomlschema import ConfigError, Where, from_table
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import RouteError, resolve_route
 
 ROUTE_ROOTS = ("routes", "additional")  # what SUMO reads from --route-files
 MAX_FILE_NAME_BYTES = 255  # one path component, on every common file system

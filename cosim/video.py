@@ -14,8 +14,8 @@ from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
 from cosim.raster.rasterizer import Rasterizer
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
-from cosim.roadmap import RoadMap
-from cosim.route import EgoRoute
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import EgoRoute
 
 FPS = 5.0
 _TRAJ, _PATH = (0, 255, 0), (255, 255, 0)  # BGR

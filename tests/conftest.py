@@ -14,9 +14,9 @@ from cosim.paths import NETS_DIR
 from cosim.policy import Policy
 from cosim.raster.config import MARK_STOP_SIGN
 from cosim.raster.transform import apply
-from cosim.roadmap import Link
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario import Variation, load_scenarios
+from cosim.world.roadmap import Link
 
 
 def net(name: str) -> str:

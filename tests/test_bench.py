@@ -8,8 +8,8 @@ import pytest
 from cosim import bench_traffic, cli
 from cosim.bench import bench_loop
 from cosim.paths import NETS_DIR
-from cosim.roadmap import RoadMap
 from cosim.session import Session, SessionConfig
+from cosim.world.roadmap import RoadMap
 
 GRID = NETS_DIR / "grid_signalized.net.xml"
 

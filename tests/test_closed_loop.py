@@ -187,7 +187,7 @@ traffic = {{ random = {{ period_s = 1.0, seed = 3, end_s = 100 }} }}
 
 
 def test_an_episode_survives_a_round_trip_to_disk(tmp_path):
-    from cosim.episode_io import load_episode, save_episode
+    from cosim.world.episode_io import load_episode, save_episode
 
     episode = run_one(PEDESTRIAN, "idm", tmp_path)
     save_episode(episode.log, tmp_path / "ep.npz", {"seed": 1})

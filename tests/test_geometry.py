@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from cosim.geometry import (
+from cosim.world.geometry import (
     arc_length_m,
     bounding_radius_m,
     box_corners,
@@ -153,7 +153,7 @@ def test_projection_window():
 
 
 def test_drivable_path_rounds_a_right_angle_and_leaves_straights_alone():
-    from cosim.geometry import drivable_path, point_at_s, polyline_curvature_1pm
+    from cosim.world.geometry import drivable_path, point_at_s, polyline_curvature_1pm
 
     corner = np.array([[0.0, 0.0], [30.0, 0.0], [30.0, 30.0]])
     fine = point_at_s(corner, arc_length_m(corner), np.linspace(0.0, 60.0, 241))

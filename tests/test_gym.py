@@ -13,7 +13,7 @@ from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 from cosim.gym import EGO_FIELDS, ENV_ID, CosimEnv, trajectory_in_world  # noqa: E402
 from cosim.raster.config import RasterConfig  # noqa: E402
-from cosim.world import EgoState  # noqa: E402
+from cosim.world.state import EgoState  # noqa: E402
 
 # A small frame keeps the tests quick; the default is the model's 400 x 400.
 SMALL = RasterConfig(width_px=96, height_px=96, m_per_px=0.5, ego_px=(48.0, 77.0))

@@ -13,9 +13,9 @@ from cosim.agents.idm import IdmAgent, IdmParams
 from cosim.agents.nudge import LateralPlan, NudgeParams, NudgePlanner, footprints, ramp_length_m
 from cosim.families import family_outcome
 from cosim.metrics import evaluate
-from cosim.roadmap import RoadMap
-from cosim.route import resolve_route
-from cosim.world import ActorKind, Actors
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import resolve_route
+from cosim.world.state import ActorKind, Actors
 
 EGO_L, EGO_W = 4.5, 1.8
 

@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 import sumo
 
-from cosim.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord
 from cosim.metrics import check_expectations, evaluate, outcome_of, registered
 from cosim.metrics.signals import COMFORT_DECEL_MPS2
 from cosim.netbuild import build_net
-from cosim.roadmap import RoadMap
-from cosim.route import EgoRoute, resolve_route
-from cosim.world import ActorKind, Actors, EgoState, LightStates, SumoEgoView
+from cosim.world.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import EgoRoute, resolve_route
+from cosim.world.state import ActorKind, Actors, EgoState, LightStates, SumoEgoView
 
 DT = 0.2
 HALF_L = 2.25

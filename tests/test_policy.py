@@ -25,9 +25,9 @@ from cosim.history import History
 from cosim.metrics import evaluate
 from cosim.policy import Observation, ScenarioContext
 from cosim.raster.transform import apply, raster_from_world
-from cosim.roadmap import RoadMap
-from cosim.route import resolve_route
-from cosim.world import Actors, EgoState, LightStates
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import resolve_route
+from cosim.world.state import Actors, EgoState, LightStates
 
 STRAIGHT = f"""
 [[scenario]]

@@ -6,7 +6,6 @@ import numpy as np
 import pytest
 from conftest import run_one, stop_sign_px_near
 
-from cosim.episode import EpisodeLog
 from cosim.history import History
 from cosim.paths import NETS_DIR
 from cosim.raster import config as cfg
@@ -14,9 +13,10 @@ from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.rasterizer import Rasterizer, rasterizer_for_log
 from cosim.raster.targets import smooth_curve, targets_from_log
 from cosim.raster.transform import apply, raster_from_world, world_from_raster
-from cosim.roadmap import RoadMap
-from cosim.route import resolve_route
-from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.world.episode import EpisodeLog
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import resolve_route
+from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 SIGNAL_NET = NETS_DIR / "signalized_intersection.net.xml"
 SIGNAL_ROUTES = NETS_DIR / "src/signalized_intersection/signalized_intersection.rou.xml"
@@ -236,7 +236,7 @@ def test_stop_sign_ablation_removes_stop_lines() -> None:
 
 
 def test_stop_sign_drawn_to_serve_until_the_stop_is_made() -> None:
-    """The judge's rule (cosim.stop_rule): a full stop with the front within 6 m before to 1 m
+    """The judge's rule (cosim.world.stop_rule): a full stop with the front within 6 m before to 1 m
     past the line serves the sign: its line is cleared and its lanes in the lights frames turn
     from 's' (stop, then go) to 'g' (yield) from that tick on. Rolling through the window or
     standing farther back does not serve it."""

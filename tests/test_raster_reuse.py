@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 from conftest import net, run_one
 
-from cosim.episode import EpisodeLog
 from cosim.history import History
 from cosim.paths import NETS_DIR
 from cosim.raster import route_projection
@@ -18,7 +17,8 @@ from cosim.raster.dynamic_layers import draw_boxes
 from cosim.raster.frame_planes import FramePlanes
 from cosim.raster.rasterizer import rasterizer_for_log
 from cosim.raster.transform import raster_from_world
-from cosim.world import ActorKind, Actors, EgoState, LightStates
+from cosim.world.episode import EpisodeLog
+from cosim.world.state import ActorKind, Actors, EgoState, LightStates
 
 IX = ChannelIndex.of(RasterConfig())
 SIGNAL_ROUTES = NETS_DIR / "src/signalized_intersection/signalized_intersection.rou.xml"

@@ -11,12 +11,12 @@ import pytest
 import shapely
 
 from cosim.cli import main
-from cosim.geometry import box_corners, polyline_curvature_1pm
-from cosim.roadmap import RoadMap
-from cosim.route import resolve_route
 from cosim.scenario import load_scenarios
 from cosim.start_zone import start_zone
 from cosim.sumo_home import sumo_home
+from cosim.world.geometry import box_corners, polyline_curvature_1pm
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import resolve_route
 
 DRT = sumo_home() / "tools/game/DRT/osm.net.xml"
 A10KW = sumo_home() / "tools/game/A10KW/osm.net.xml"

@@ -14,12 +14,12 @@ from cosim.agents.junction_paths import Relation, relation
 from cosim.agents.nudge import footprints
 from cosim.metrics.outcome import evaluate
 from cosim.policy import Observation, ScenarioContext
-from cosim.roadmap import RoadMap
-from cosim.route import resolve_route
 from cosim.runner import ClosedLoop
 from cosim.scenario import load_scenarios
 from cosim.sumo_home import sumo_home
-from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import resolve_route
+from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 RILSA1 = "tools/sumolib/scenario/scenarios/RiLSA1/rilsa1.net.xml"
 A10KW = "tools/game/A10KW/osm.net.xml"

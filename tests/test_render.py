@@ -11,10 +11,10 @@ from cosim.paths import NETS_DIR
 from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.montage import composite, montage
 from cosim.render import add_render_parser, render_command
-from cosim.roadmap import RoadMap
-from cosim.route import resolve_route
 from cosim.video import VideoWriter
-from cosim.world import Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import resolve_route
+from cosim.world.state import Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 NET = NETS_DIR / "signalized_intersection.net.xml"
 SIGNAL_ROUTES = NETS_DIR / "src/signalized_intersection/signalized_intersection.rou.xml"

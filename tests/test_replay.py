@@ -16,7 +16,7 @@ from cosim.metrics import evaluate
 from cosim.replay import load_replay
 from cosim.runner import ClosedLoop
 from cosim.scenario import load_scenarios
-from cosim.world import ActorKind, Snapshot
+from cosim.world.state import ActorKind, Snapshot
 from tests.conftest import net
 
 GRID = f"""

@@ -10,9 +10,9 @@ import sumo
 import sumolib
 from shapely.geometry import Polygon
 
-from cosim.geometry import box_corners, point_at_s, wrap_angle
-from cosim.roadmap import RoadMap
-from cosim.route import MAX_SPACING_M, RouteError, resolve_route
+from cosim.world.geometry import box_corners, point_at_s, wrap_angle
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import MAX_SPACING_M, RouteError, resolve_route
 
 GAME = Path(sumo.SUMO_HOME) / "tools" / "game"
 CROSS = GAME / "cross" / "cross.net.xml"
@@ -232,7 +232,7 @@ def test_route_through_cross_signal(cross):
     assert lk.tls_id == "0" and (lk.from_lane, lk.to_lane) == ("1si_0", "3o_0")
     programs = sumolib.net.readNet(str(CROSS), withPrograms=True).getTLS("0").getPrograms()
     assert 0 <= lk.link_index < len(programs["0"].getPhases()[0].state)
-    # The route is its lanes smoothed past corners (cosim.roadmap.smooth_lane_path): the stop
+    # The route is its lanes smoothed past corners (cosim.world.roadmap.smooth_lane_path): the stop
     # line's point moves by centimetres where the lane meets the junction at an angle.
     np.testing.assert_allclose(r.point_at(s_stop), lk.stop_xy_m, atol=0.15)
     assert [s for s, _ in r.links] == sorted(s for s, _ in r.links)

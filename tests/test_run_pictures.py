@@ -21,8 +21,8 @@ from cosim.report.pictures import (
     write_pictures,
 )
 from cosim.results import load_results
-from cosim.roadmap import RoadMap
 from cosim.trace import NO_LIGHT, TRACE_FILE, build_trace, load_trace
+from cosim.world.roadmap import RoadMap
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"
 

@@ -35,9 +35,9 @@ from agent.dataset import (
 )
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
 from cosim.cli import main
-from cosim.episode_io import load_episode
 from cosim.raster.config import LIGHT_LEVELS, MARK_STOP_SIGN, ChannelIndex
 from cosim.raster.rasterizer import history_from_log, rasterizer_for_log
+from cosim.world.episode_io import load_episode
 
 RASTER = raster_config_for(ModelConfig.default())
 pytestmark = pytest.mark.slow  # expert episodes for the data, then torch training steps
@@ -290,7 +290,7 @@ def test_eval_open_loop_writes_json_and_a_plot(data_dir, tmp_path):
 
 def test_training_frames_show_a_stop_sign_served_once_the_expert_stopped(stop_sign_log):
     # With the stop_sign_state aid the bridge draws a stop sign as to be served until the
-    # judge's stop rule holds (cosim.stop_rule); examples rendered from a logged expert show it
+    # judge's stop rule holds (cosim.world.stop_rule); examples rendered from a logged expert show it
     # served from the very tick it stops. Without it (the default) the line stays drawn.
     log = stop_sign_log
     rasterizer = rasterizer_for_log(log, RASTER, stop_sign_state=True)
@@ -323,8 +323,8 @@ def test_situations_are_drawn_on_the_route_ahead_and_away_from_junctions():
     import random
 
     from agent.situations import JUNCTION_KEEP_OUT_M, PARKED_LATERAL_M, draw_situations
-    from cosim.roadmap import RoadMap
-    from cosim.route import resolve_route
+    from cosim.world.roadmap import RoadMap
+    from cosim.world.route import resolve_route
 
     roadmap = RoadMap.load(net("town_a"))
     route = resolve_route(roadmap, edges=["W0_J00", "J00_J10", "J10_J20", "J20_J30"])

@@ -20,8 +20,8 @@ from cosim.agents.junction_paths import Relation, route_junctions
 from cosim.agents.nudge import STANDING_MPS, Footprint, LateralPlan, NudgePlanner, footprints
 from cosim.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
-from cosim.route import EgoRoute
-from cosim.world import ActorKind, Actors
+from cosim.world.route import EgoRoute
+from cosim.world.state import ActorKind, Actors
 
 PROFILE_STEP_M = 1.0
 CURVATURE_WINDOW_M = 4.0

@@ -24,9 +24,9 @@ from enum import Enum
 
 import numpy as np
 
-from cosim.geometry import project_to_polyline
-from cosim.roadmap import Link, RoadMap
-from cosim.route import EgoRoute
+from cosim.world.geometry import project_to_polyline
+from cosim.world.roadmap import Link, RoadMap
+from cosim.world.route import EgoRoute
 
 MATCH_LATERAL_M = 1.0  # the front bumper this close to an internal lane's centre is on it
 MATCH_HEADING_RAD = 0.6  # ... and heading along it within this

@@ -25,10 +25,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.geometry import box_corners
-from cosim.roadmap import RoadMap
-from cosim.route import EgoRoute
-from cosim.world import ActorKind, Actors
+from cosim.world.geometry import box_corners
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import EgoRoute
+from cosim.world.state import ActorKind, Actors
 
 STANDING_MPS = 0.3
 DRIVABLE_TOLERANCE_M = 0.05  # corners this close to the drivable area count as on it

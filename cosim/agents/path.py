@@ -6,7 +6,7 @@ import numpy as np
 
 from cosim.agents.nudge import LateralPlan
 from cosim.policy import TICK_S, Trajectory
-from cosim.route import EgoRoute
+from cosim.world.route import EgoRoute
 
 N_WAYPOINTS = 10
 LATERAL_RECOVERY_S = 1.5  # time constant with which waypoints return to the lane centre

@@ -15,10 +15,10 @@ from __future__ import annotations
 import numpy as np
 import shapely
 
-from cosim.geometry import bounding_radius_m, box_corners
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.view import EpisodeView
-from cosim.world import ActorKind
+from cosim.world.geometry import bounding_radius_m, box_corners
+from cosim.world.state import ActorKind
 
 MOVING_MPS = 0.1  # below this the ego counts as stopped for fault
 CLOSING_MPS = 0.1  # along-heading closing speed that makes a contact a rear-end
@@ -49,7 +49,7 @@ def contacts(view: EpisodeView) -> np.ndarray:
 def pairs_overlap(corners_a: np.ndarray, corners_b: np.ndarray) -> np.ndarray:
     """Separating-axis test of box pairs: A[i] (K, 4, 2) against B[i] (K, 4, 2) -> (K,) bool.
 
-    Boxes that only touch count as overlapping (as cosim.geometry.boxes_overlap).
+    Boxes that only touch count as overlapping (as cosim.world.geometry.boxes_overlap).
     """
 
     def axes(c: np.ndarray) -> np.ndarray:  # (K, 2, 2) unit edge directions of each box

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.geometry import wrap_angle
 from cosim.metrics.registry import MetricOutput, register
 from cosim.metrics.view import EpisodeView
+from cosim.world.geometry import wrap_angle
 
 
 def _max_abs(x: np.ndarray) -> float:

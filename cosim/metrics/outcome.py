@@ -12,10 +12,10 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from cosim.episode import EpisodeLog
 from cosim.metrics.registry import Event, clean, registered
 from cosim.metrics.view import EpisodeView
 from cosim.outcomes import HARNESS_OUTCOMES
+from cosim.world.episode import EpisodeLog
 
 OUTCOMES = HARNESS_OUTCOMES
 

@@ -10,7 +10,7 @@ s > r u): a light that changes in the same 0.2 s as the crossing is not held aga
 - 's' (stop, then go: right on red) and stop-sign links: the ego must have come to a full stop
   (speed < FULL_STOP_MPS) while its front was within [line - STOP_WINDOW_BEFORE_M,
   line + STOP_WINDOW_AFTER_M]; otherwise a violation (red_light for 's', stop_sign otherwise).
-  The rule lives in cosim.stop_rule: the rasterizer draws a stop-sign line only until it holds.
+  The rule lives in cosim.world.stop_rule: the rasterizer draws a stop-sign line only until it holds.
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ import numpy as np
 
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.view import EpisodeView
-from cosim.roadmap import Link
-from cosim.stop_rule import FULL_STOP_MPS, STOP_WINDOW_AFTER_M, in_stop_window
+from cosim.world.roadmap import Link
+from cosim.world.stop_rule import FULL_STOP_MPS, STOP_WINDOW_AFTER_M, in_stop_window
 
 COMFORT_DECEL_MPS2 = 3.0
 _RANK = {"G": 3, "g": 3, "o": 3, "O": 3, "y": 2, "s": 1, "r": 0, "u": 0}

@@ -12,9 +12,9 @@ from functools import cached_property
 
 import numpy as np
 
-from cosim.episode import EpisodeLog
-from cosim.geometry import box_corners, project_to_polyline, wrap_angle
 from cosim.metrics.paths import corner_vertices, project_windowed
+from cosim.world.episode import EpisodeLog
+from cosim.world.geometry import box_corners, project_to_polyline, wrap_angle
 
 # Actors farther than this from the ego centre are never "in its path" for leader/TTC purposes.
 PATH_RADIUS_M = 60.0

@@ -21,7 +21,7 @@ import numpy as np
 from cosim.raster import config as cfg
 from cosim.raster.box_fill import fill_box_array
 from cosim.raster.config import RasterConfig
-from cosim.world import ActorKind, Actors
+from cosim.world.state import ActorKind, Actors
 
 # Columns of an actor table.
 X, Y, COS, SIN, LENGTH, WIDTH, LEVEL, IS_VEHICLE = range(8)

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from cosim.world import ActorKind
+from cosim.world.state import ActorKind
 
 # ---- roadmap codes (indexed representation: one channel holds several features)
 # ch0: surface

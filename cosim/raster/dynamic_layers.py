@@ -19,8 +19,8 @@ from cosim.raster import config as cfg
 from cosim.raster.box_fill import fill_box_array
 from cosim.raster.config import RasterConfig
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
-from cosim.roadmap import RoadMap
-from cosim.world import LightStates
+from cosim.world.roadmap import RoadMap
+from cosim.world.state import LightStates
 
 # Light letter (ASCII code) -> grey level.
 LETTER_LUT = np.full(256, cfg.LIGHT_DEFAULT_LEVEL, dtype=np.uint8)

@@ -7,7 +7,6 @@ from collections.abc import Iterable
 import cv2
 import numpy as np
 
-from cosim.episode import EpisodeLog
 from cosim.history import History, SceneFrame
 from cosim.raster import config as cfg
 from cosim.raster import route_projection
@@ -25,9 +24,10 @@ from cosim.raster.frame_planes import FramePlanes
 from cosim.raster.static_layers import static_layers
 from cosim.raster.stop_signs import RouteStopSigns
 from cosim.raster.transform import raster_from_world
-from cosim.roadmap import Link, RoadMap
-from cosim.route import EgoRoute
-from cosim.world import Actors, EgoState
+from cosim.world.episode import EpisodeLog
+from cosim.world.roadmap import Link, RoadMap
+from cosim.world.route import EgoRoute
+from cosim.world.state import Actors, EgoState
 
 ABLATIONS = ("stop_signs", "vehicles")
 _ROUTE_BEHIND_M = 0.0  # the route channel starts at the ego (the route ahead only)
@@ -318,7 +318,7 @@ class Rasterizer:
         planes.drawn(p, key)
 
     def served_stop_signs(self, history: History) -> list[Link]:
-        """The route's stop-sign links whose stop the history shows made (cosim.stop_rule)."""
+        """The route's stop-sign links whose stop the history shows made (cosim.world.stop_rule)."""
         since = self.stop_signs.served_since_s(history, self.ego_length_m)
         return [lk for (_, lk), t in zip(self.stop_signs.links, since, strict=True) if t < np.inf]
 

@@ -1,7 +1,7 @@
 """The ego's arc length on its route and the route point there, for the route channel:
 EgoRoute.project's and EgoRoute.point_at's answers, bit for bit, from compiled calls.
 
-EgoRoute.project (cosim.geometry.project_to_polyline) costs some thirty numpy calls on a
+EgoRoute.project (cosim.world.geometry.project_to_polyline) costs some thirty numpy calls on a
 window of the route; a moving ego's frame asks for it once. This does the same arithmetic in
 the same order per segment (each product and sum rounded on its own, the first closest segment
 winning; np.interp's formula for the point), so the answers equal the numpy ones exactly
@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from cosim.route import EgoRoute
+from cosim.world.route import EgoRoute
 
 WINDOW_M = 30.0  # EgoRoute.project's default window around the hint
 

@@ -20,7 +20,7 @@ from shapely.geometry import Polygon, box
 from cosim.raster import config as cfg
 from cosim.raster.config import RasterConfig
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
-from cosim.roadmap import RoadMap
+from cosim.world.roadmap import RoadMap
 
 N_STATIC = 4  # planes per tile: surface, lines, markings, speed limit
 MAX_TILES = 24

@@ -1,7 +1,7 @@
 """The stop signs on the ego's route as the ego faces them: to be served, or served.
 
 A stop sign asks for a full stop, then for going on when the junction is clear (SUMO's junction
-model serves it the same way). Its state follows the judge's own rule (cosim.stop_rule): the
+model serves it the same way). Its state follows the judge's own rule (cosim.world.stop_rule): the
 stop is made once the ego stood, front within the line's window, at a tick the history holds.
 Until then the sign is drawn like a signal showing 's' (stop, then go) on its approach lane and
 through the junction, and its stop line is drawn; from then on like one showing 'g' (green,
@@ -20,9 +20,9 @@ from cosim.history import History
 from cosim.raster import config as cfg
 from cosim.raster.config import RasterConfig
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
-from cosim.roadmap import Link, RoadMap
-from cosim.route import EgoRoute
-from cosim.stop_rule import FULL_STOP_MPS, in_stop_window
+from cosim.world.roadmap import Link, RoadMap
+from cosim.world.route import EgoRoute
+from cosim.world.stop_rule import FULL_STOP_MPS, in_stop_window
 
 TO_SERVE_LEVEL = cfg.LIGHT_LEVELS["s"]
 SERVED_LEVEL = cfg.LIGHT_LEVELS["g"]

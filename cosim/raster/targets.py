@@ -12,12 +12,12 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
-from cosim.episode import EpisodeLog
 from cosim.raster.actor_boxes import draw_actors
 from cosim.raster.dynamic_layers import draw_boxes
 from cosim.raster.rasterizer import Rasterizer
 from cosim.raster.transform import SHIFT_BITS, apply, heading_in_view, to_fixed
-from cosim.world import EgoState
+from cosim.world.episode import EpisodeLog
+from cosim.world.state import EgoState
 
 
 @dataclass(frozen=True)

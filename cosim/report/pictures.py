@@ -19,9 +19,9 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 
 from cosim.execute import run_folder  # noqa: E402
-from cosim.geometry import box_corners  # noqa: E402
 from cosim.trace import NO_LIGHT, TRACE_FILE, RunTrace, load_trace  # noqa: E402
-from cosim.world import ActorKind  # noqa: E402
+from cosim.world.geometry import box_corners  # noqa: E402
+from cosim.world.state import ActorKind  # noqa: E402
 
 PICTURES_DIR = "pictures"
 # Events that decide an outcome, drawn large; any other event kind is drawn small.

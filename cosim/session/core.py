@@ -17,15 +17,15 @@ from pathlib import Path
 import libsumo
 import numpy as np
 
-from cosim.episode import SumoHealth
-from cosim.geometry import compass_deg_from_heading_rad, heading_rad_from_compass_deg
 from cosim.replay import ReplayTraffic
 from cosim.session.errors import SessionError
 from cosim.session.recording import LoggedLightsHolder
 from cosim.session.scripted import ScriptedActors
 from cosim.session.signals import SignalControl
 from cosim.sumo_home import sumo_binary
-from cosim.world import (
+from cosim.world.episode import SumoHealth
+from cosim.world.geometry import compass_deg_from_heading_rad, heading_rad_from_compass_deg
+from cosim.world.state import (
     CYCLIST_VCLASSES,
     ActorKind,
     Actors,

@@ -8,8 +8,8 @@ from dataclasses import dataclass
 import libsumo
 import numpy as np
 
-from cosim.geometry import compass_deg_from_heading_rad
 from cosim.session.errors import SessionError
+from cosim.world.geometry import compass_deg_from_heading_rad
 
 
 @dataclass(frozen=True)

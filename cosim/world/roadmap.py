@@ -16,7 +16,7 @@ import sumolib
 from shapely.geometry import LineString, Point, Polygon
 from shapely.geometry.base import BaseGeometry
 
-from cosim.geometry import (
+from cosim.world.geometry import (
     arc_length_m,
     buffer_polyline,
     dedupe_polyline,

@@ -14,10 +14,10 @@ from typing import Any
 
 import numpy as np
 
-from cosim.episode import EgoDimensions, EpisodeLog, TickRecord
-from cosim.roadmap import RoadMap
-from cosim.route import resolve_route
-from cosim.world import Actors, EgoState, LightStates, SumoEgoView
+from cosim.world.episode import EgoDimensions, EpisodeLog, TickRecord
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import resolve_route
+from cosim.world.state import Actors, EgoState, LightStates, SumoEgoView
 
 FORMAT = "cosim.episode/1"
 

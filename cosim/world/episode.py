@@ -5,11 +5,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from cosim.world import Actors, EgoState, LightStates, SumoEgoView
+from cosim.world.state import Actors, EgoState, LightStates, SumoEgoView
 
 if TYPE_CHECKING:
-    from cosim.roadmap import RoadMap
-    from cosim.route import EgoRoute
+    from cosim.world.roadmap import RoadMap
+    from cosim.world.route import EgoRoute
 
 
 @dataclass(frozen=True)

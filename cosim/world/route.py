@@ -17,13 +17,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.geometry import (
+from cosim.world.geometry import (
     arc_length_m,
     heading_at_s,
     point_at_s,
     project_to_polyline,
 )
-from cosim.roadmap import Link, RoadMap, smooth_lane_path
+from cosim.world.roadmap import Link, RoadMap, smooth_lane_path
 
 # Path points are at most this far apart (vertices of the lane shapes are all kept).
 MAX_SPACING_M = 1.0
