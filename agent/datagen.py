@@ -24,7 +24,7 @@ from pathlib import Path
 from agent.situations import draw_situations
 from cosim import cli_types
 from cosim.paths import NETS_DIR
-from cosim.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError
 
 DEFAULT_NETS = (
     "grid_signalized",
@@ -82,13 +82,8 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     from cosim.agents import AgentSpec, make_policy
     from cosim.metrics import evaluate
     from cosim.runner import ClosedLoop
-    from cosim.scenario import (
-        EgoConfig,
-        RandomTrafficConfig,
-        ScenarioConfig,
-        TrafficConfig,
-        Variation,
-    )
+    from cosim.scenario.config import EgoConfig, RandomTrafficConfig, ScenarioConfig, TrafficConfig
+    from cosim.scenario.variations import Variation
     from cosim.world.episode_io import save_episode
     from cosim.world.roadmap import RoadMap
     from cosim.world.route import resolve_route

@@ -12,7 +12,7 @@ from __future__ import annotations
 import random
 from dataclasses import dataclass
 
-from cosim.scenario import ActorConfig
+from cosim.scenario.config import ActorConfig
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
 

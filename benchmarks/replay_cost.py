@@ -25,7 +25,8 @@ from cosim.agents import AgentSpec, make_policy
 from cosim.bench import DENSE_SCENE
 from cosim.replay import load_replay
 from cosim.runner import ClosedLoop, Episode
-from cosim.scenario import TrafficConfig, Variation, load_scenarios
+from cosim.scenario.config import TrafficConfig
+from cosim.scenario.variations import Variation, load_scenarios
 
 STAGES = ("sumo_step", "snapshot", "agent", "controller")
 

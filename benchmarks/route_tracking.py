@@ -23,7 +23,7 @@ from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import VehicleParams, VehicleState
 from cosim.agents.idm import IdmAgent
 from cosim.policy import TICK_S, Observation, ScenarioContext
-from cosim.scenario import load_scenarios
+from cosim.scenario.variations import load_scenarios
 from cosim.world.geometry import box_corners
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route

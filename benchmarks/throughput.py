@@ -33,7 +33,7 @@ from cosim.execute import Job
 from cosim.parallel import LocalPool
 from cosim.paths import NETS_DIR
 from cosim.results import results_document, strip_timing
-from cosim.scenario import load_scenarios
+from cosim.scenario.variations import load_scenarios
 from cosim.suite import Runner, plan_jobs
 
 SUITE = """

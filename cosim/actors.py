@@ -6,7 +6,8 @@ import math
 
 import numpy as np
 
-from cosim.scenario import ActorConfig, Variation
+from cosim.scenario.config import ActorConfig
+from cosim.scenario.variations import Variation
 from cosim.session import Session
 from cosim.world.geometry import heading_at_s, point_at_s
 from cosim.world.roadmap import RoadMap

@@ -31,7 +31,7 @@ from cosim.metrics import evaluate
 from cosim.paths import BENCHMARKS_DIR
 from cosim.policy import TICK_S, Observation, Policy, ScenarioContext, Trajectory
 from cosim.runner import ClosedLoop, Episode
-from cosim.scenario import Variation, load_scenarios
+from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.state import EgoState, Snapshot
 
 DENSE_SCENE = BENCHMARKS_DIR / "dense_grid.toml"  # bench loop: 150+ vehicles on a grid

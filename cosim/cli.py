@@ -105,7 +105,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    from cosim.tomlschema import ConfigError
+    from cosim.scenario.tomlschema import ConfigError
 
     try:
         if args.command == "run":

@@ -23,9 +23,9 @@ COMMANDS: dict[str, str] = {
 def add_commands(sub: argparse._SubParsersAction) -> None:
     from agent.cli_args import add_eval_parser, add_train_parser  # no torch here
     from agent.datagen import add_datagen_parser
-    from cosim.generate import add_generate_parser
     from cosim.netimport import add_net_parser
     from cosim.render import add_render_parser
+    from cosim.scenario.generate import add_generate_parser
 
     add_datagen_parser(sub)
     add_render_parser(sub)
@@ -47,8 +47,8 @@ def _checked_results(folder: Path, role: str) -> tuple[Path, dict]:
     writable: one ConfigError otherwise."""
     from cosim.regression import load_checked
     from cosim.results import RESULTS_FILE
-    from cosim.tomlschema import ConfigError
-    from cosim.validate import check_outputs
+    from cosim.scenario.tomlschema import ConfigError
+    from cosim.scenario.validate import check_outputs
 
     if not folder.exists():
         raise ConfigError(f"{folder}: no such run folder")
@@ -89,8 +89,8 @@ def _check_learning_inputs(args: argparse.Namespace, weights: list[Path], full: 
     """--data a folder, --out writable, weights loadable as tensors only (and, `full`, fitting
     their sidecar's model): refused before any training or evaluation starts."""
     from agent.checkpoint import WeightsError, load_model, load_state  # imports torch
-    from cosim.tomlschema import ConfigError
-    from cosim.validate import check_outputs
+    from cosim.scenario.tomlschema import ConfigError
+    from cosim.scenario.validate import check_outputs
 
     if not args.data.is_dir():
         raise ConfigError(f"--data {args.data}: no such folder (expected a `cosim datagen` one)")
@@ -107,7 +107,7 @@ def _check_learning_inputs(args: argparse.Namespace, weights: list[Path], full: 
 def _train(args: argparse.Namespace) -> int:
     from agent.config import TRAIN_PRESETS
     from agent.train import train_command  # imports torch
-    from cosim.tomlschema import ConfigError
+    from cosim.scenario.tomlschema import ConfigError
 
     if args.preset.upper() not in TRAIN_PRESETS:
         known = ", ".join(p.lower() for p in TRAIN_PRESETS)
@@ -136,7 +136,7 @@ def _render(args: argparse.Namespace) -> int:
 
 
 def _generate(args: argparse.Namespace) -> int:
-    from cosim.generate import generate_command
+    from cosim.scenario.generate import generate_command
 
     return generate_command(args)
 

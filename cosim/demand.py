@@ -6,7 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from cosim.scenario import RandomTrafficConfig
+from cosim.scenario.config import RandomTrafficConfig
 from cosim.sumo_home import sumo_home, sumo_tool
 
 

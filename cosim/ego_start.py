@@ -15,7 +15,7 @@ from shapely.geometry.base import BaseGeometry
 
 from controllers.vehicle import VehicleParams
 from cosim.policy import TICK_S
-from cosim.scenario import Variation
+from cosim.scenario.variations import Variation
 from cosim.start_zone import start_zone
 from cosim.world.geometry import box_corners
 from cosim.world.roadmap import RoadMap

@@ -15,12 +15,12 @@ from pathlib import Path
 from typing import Any
 
 from cosim.agents import AgentSpec, make_policy
-from cosim.families import family_of, family_outcome
 from cosim.metrics import check_expectations, evaluate
 from cosim.metrics.registry import clean
 from cosim.policy_guard import PolicyError
 from cosim.runner import ClosedLoop, Episode
-from cosim.scenario import Variation
+from cosim.scenario.families import family_of, family_outcome
+from cosim.scenario.variations import Variation
 from cosim.session import sumo_version
 from cosim.trace import TRACE_FILE, build_trace, save_trace
 

@@ -45,7 +45,7 @@ from cosim.policy import TICK_S, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
 from cosim.raster.rasterizer import Rasterizer
-from cosim.scenario import Variation, load_scenarios
+from cosim.scenario.variations import Variation, load_scenarios
 from cosim.simulation import Simulation
 from cosim.world.geometry import wrap_angle
 from cosim.world.roadmap import RoadMap

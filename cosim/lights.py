@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import random
 
-from cosim.scenario import LightsConfig
+from cosim.scenario.config import LightsConfig
 from cosim.session import Session
 
 DILEMMA_AMBER_S = 3.0

@@ -31,8 +31,8 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
+from cosim.scenario.tomlschema import ConfigError
 from cosim.sumo_home import sumo_binary, sumo_home
-from cosim.tomlschema import ConfigError
 
 TYPE_MAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml",
              "osmNetconvertPedestrians.typ.xml")  # fmt: skip

@@ -29,7 +29,7 @@ from multiprocessing.process import BaseProcess
 from typing import Any
 
 from cosim.execute import Job, error_record
-from cosim.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError
 
 FAULT_ENV = "COSIM_FAULT_INJECT"
 FAULTS = ("segv", "hang", "raise")

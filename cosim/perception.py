@@ -19,7 +19,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from cosim.raster.config import UNKNOWN_LIGHT
-from cosim.scenario import PerceptionConfig
+from cosim.scenario.config import PerceptionConfig
 from cosim.world.geometry import heading_at_s, point_at_s
 from cosim.world.roadmap import RoadMap
 from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot

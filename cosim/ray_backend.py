@@ -23,7 +23,7 @@ from cosim.parallel import (
     warm_up,
     work,
 )
-from cosim.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError
 
 INSTALL_HINT = "pip install 'cosim[ray]' (or: pip install 'ray[default]')"
 

@@ -17,9 +17,9 @@ from typing import Any, Literal
 from rich.console import Console
 from rich.table import Table
 
-from cosim.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.results import SCHEMA
-from cosim.tomlschema import ConfigError
+from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
+from cosim.scenario.tomlschema import ConfigError
 
 Key = tuple[str, str]  # (variation name, agent label)
 Verdict = Literal["worse", "better", "changed"]

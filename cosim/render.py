@@ -24,10 +24,10 @@ from cosim.raster.config import RasterConfig
 from cosim.raster.montage import montage
 from cosim.raster.rasterizer import Rasterizer
 from cosim.runner import ClosedLoop
-from cosim.scenario import Variation, load_scenarios
+from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.validate import check_outputs, validate_variation
+from cosim.scenario.variations import Variation, load_scenarios
 from cosim.simulation import Simulation
-from cosim.tomlschema import ConfigError
-from cosim.validate import check_outputs, validate_variation
 
 
 def add_render_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:

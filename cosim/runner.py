@@ -23,7 +23,7 @@ from cosim.ego_start import initial_ego, route_for
 from cosim.loop_callbacks import HookCallback, PolicyTimer, Tick, TickHook, VideoCallback
 from cosim.policy import Policy
 from cosim.raster.config import RasterConfig
-from cosim.scenario import Variation
+from cosim.scenario.variations import Variation
 from cosim.simulation import Episode, Simulation, StageTimes, next_light
 
 # Kept importable from here (older callers): the Simulation's parts now live apart.

@@ -13,7 +13,7 @@ from cosim.loop_callbacks import Tick
 from cosim.policy import Observation
 from cosim.raster.config import RasterConfig
 from cosim.runner import ClosedLoop
-from cosim.scenario import load_scenarios
+from cosim.scenario.variations import load_scenarios
 from cosim.simulation import Episode
 from cosim.world.state import Snapshot
 

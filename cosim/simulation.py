@@ -32,7 +32,7 @@ from cosim.perception import Perception
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.replay import lights_path_for, load_replay, vtypes_path_for
-from cosim.scenario import Variation
+from cosim.scenario.variations import Variation
 from cosim.session import EgoSpec, Session, SessionConfig
 from cosim.session.recording import fcd_output_args, lights_recording_file, write_vehicle_types
 from cosim.world.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord

@@ -15,7 +15,7 @@ from cosim.policy import Policy
 from cosim.raster.config import MARK_STOP_SIGN
 from cosim.raster.transform import apply
 from cosim.runner import ClosedLoop, Episode
-from cosim.scenario import Variation, load_scenarios
+from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.roadmap import Link
 
 

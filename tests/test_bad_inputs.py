@@ -18,8 +18,8 @@ from conftest import net
 
 from cosim.cli import main
 from cosim.paths import NETS_DIR
-from cosim.scenario import MAX_VARIATIONS, load_scenarios
-from cosim.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.variations import MAX_VARIATIONS, load_scenarios
 
 ROUTES = NETS_DIR / "src" / "two_way_stop_straight" / "two_way_stop_straight.rou.xml"
 WEIGHTS = Path(__file__).resolve().parents[1] / "agent" / "weights" / "default.pt"
@@ -599,8 +599,8 @@ def test_every_number_field_has_documented_bounds():
     import dataclasses
     import typing
 
-    from cosim import scenario as sc
-    from cosim.tomlschema import limits_of
+    from cosim.scenario import config as sc
+    from cosim.scenario.tomlschema import limits_of
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     tables = [

@@ -23,7 +23,7 @@ from cosim.execute import Job, run_job
 from cosim.paths import REPO_ROOT
 from cosim.policy import Observation, ScenarioContext
 from cosim.raster.rasterizer import Rasterizer
-from cosim.scenario import load_scenarios
+from cosim.scenario.variations import load_scenarios
 
 # The stated tolerance (docs/performance.md, "Inference"); measured differences are ~100x less.
 WAYPOINT_TOL_M = 1e-3

@@ -11,8 +11,8 @@ from conftest import net, run_one
 
 from cosim.agents.idm import IdmAgent, IdmParams
 from cosim.agents.nudge import LateralPlan, NudgeParams, NudgePlanner, footprints, ramp_length_m
-from cosim.families import family_outcome
 from cosim.metrics import evaluate
+from cosim.scenario.families import family_outcome
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
 from cosim.world.state import ActorKind, Actors

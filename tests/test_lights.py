@@ -8,7 +8,7 @@ from conftest import net, run_one
 
 from cosim.lights import stressed_program
 from cosim.metrics import evaluate
-from cosim.scenario import LightsConfig
+from cosim.scenario.config import LightsConfig
 
 PROGRAM = [(30.0, "GGrr"), (3.0, "yyrr"), (30.0, "rrGG"), (3.0, "rryy")]
 

@@ -143,7 +143,7 @@ def test_fault_spec_is_strict() -> None:
 
 def test_missing_ray_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
     from cosim.ray_backend import import_ray
-    from cosim.tomlschema import ConfigError
+    from cosim.scenario.tomlschema import ConfigError
 
     monkeypatch.setitem(sys.modules, "ray", None)  # what an environment without Ray gives
     with pytest.raises(ConfigError, match=r"cosim\[ray\]"):
@@ -173,7 +173,7 @@ def test_dead_hung_and_raising_workers_fail_only_their_variation(
 
 
 def test_resume_reuses_only_matching_completed_records(suite: Path, tmp_path: Path) -> None:
-    from cosim.scenario import load_scenarios
+    from cosim.scenario.variations import load_scenarios
     from cosim.suite import job_key, plan_jobs
 
     jobs = plan_jobs(load_scenarios(suite), None, tmp_path / "out", None)

@@ -10,7 +10,7 @@ from conftest import run_one
 from cosim.paths import NETS_DIR
 from cosim.perception import Perception
 from cosim.raster.config import UNKNOWN_LIGHT
-from cosim.scenario import PerceptionConfig
+from cosim.scenario.config import PerceptionConfig
 from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 GRID = NETS_DIR / "grid_signalized.net.xml"

@@ -297,7 +297,7 @@ def test_failing_policies_end_their_own_run_as_an_error_naming_them(
 
 def test_a_changed_policy_file_is_a_changed_job_for_resume(write_toml, policies) -> None:
     from cosim.execute import Job
-    from cosim.scenario import load_scenarios
+    from cosim.scenario.variations import load_scenarios
     from cosim.suite import job_key
 
     variation = load_scenarios(write_toml(ROAD))[0]

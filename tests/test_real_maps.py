@@ -11,7 +11,7 @@ import pytest
 import shapely
 
 from cosim.cli import main
-from cosim.scenario import load_scenarios
+from cosim.scenario.variations import load_scenarios
 from cosim.start_zone import start_zone
 from cosim.sumo_home import sumo_home
 from cosim.world.geometry import box_corners, polyline_curvature_1pm

@@ -15,7 +15,7 @@ from cosim.agents.nudge import footprints
 from cosim.metrics.outcome import evaluate
 from cosim.policy import Observation, ScenarioContext
 from cosim.runner import ClosedLoop
-from cosim.scenario import load_scenarios
+from cosim.scenario.variations import load_scenarios
 from cosim.sumo_home import sumo_home
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
@@ -201,7 +201,7 @@ def test_idm_holds_its_path_and_curve_speed_in_a_5_m_radius_turn(tmp_path):
 
 
 def test_generate_leaves_out_a_turnaround_that_sumo_calls_a_left_turn():
-    from cosim.generate import _acceptable
+    from cosim.scenario.generate import _acceptable
 
     rm = RoadMap.load(sumo_home() / A10KW)
     # Junction 59909485: 225981818#3 back onto the other carriageway, 180 degrees between

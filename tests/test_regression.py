@@ -13,7 +13,7 @@ from cosim.cli import main
 from cosim.finish import check_baseline, finish_run
 from cosim.regression import compare_records, load_checked
 from cosim.results import load_results
-from cosim.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError
 
 
 @pytest.fixture

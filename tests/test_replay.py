@@ -15,7 +15,7 @@ from cosim.cli import main
 from cosim.metrics import evaluate
 from cosim.replay import load_replay
 from cosim.runner import ClosedLoop
-from cosim.scenario import load_scenarios
+from cosim.scenario.variations import load_scenarios
 from cosim.world.state import ActorKind, Snapshot
 from tests.conftest import net
 

@@ -18,11 +18,11 @@ from cosim.cli import main
 from cosim.execute import Job, error_record
 from cosim.finish import finish_run
 from cosim.junit import write_junit
-from cosim.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.report import driving_score, summarize, write_report
 from cosim.report.charts import OUTCOME_COLOURS
 from cosim.results import load_results
-from cosim.scenario import load_scenarios
+from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
+from cosim.scenario.variations import load_scenarios
 
 
 @pytest.fixture

@@ -9,8 +9,8 @@ import pytest
 from conftest import net
 
 from cosim.cli import main
-from cosim.scenario import load_scenarios
-from cosim.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.variations import load_scenarios
 
 GOOD = f"""
 [defaults]

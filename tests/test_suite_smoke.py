@@ -7,9 +7,9 @@ import pytest
 
 from cosim.agents import AgentSpec
 from cosim.execute import Job, run_job
-from cosim.families import KNOWN_FAMILIES, family_of
 from cosim.paths import REPO_ROOT
-from cosim.scenario import load_scenarios
+from cosim.scenario.families import KNOWN_FAMILIES, family_of
+from cosim.scenario.variations import load_scenarios
 
 SUITE = load_scenarios(REPO_ROOT / "scenarios.toml")
 BY_NAME = {v.name: v for v in SUITE}

@@ -29,7 +29,7 @@ from cosim.plugins import (
 from cosim.policy import Policy
 
 if TYPE_CHECKING:
-    from cosim.scenario import Variation
+    from cosim.scenario.variations import Variation
 
 
 class UnknownAgentError(ValueError):

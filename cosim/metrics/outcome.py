@@ -4,7 +4,7 @@ Outcome, first match wins: error (set by the runner, never here) > collides (col
 off_road (off_road_s > 0) > ran_red_light (red_light_violations > 0) > ran_stop_sign
 (stop_sign_violations > 0) > stuck (stuck_s > log.stuck_after_s) > timeout (route_complete == 0)
 > passes. Amber entries and SUMO health never decide an outcome. The paper's family outcomes
-("recovers", "slows_down") are set by cosim.families on top of this one.
+("recovers", "slows_down") are set by cosim.scenario.families on top of this one.
 """
 
 from __future__ import annotations
@@ -14,7 +14,7 @@ from typing import Any
 
 from cosim.metrics.registry import Event, clean, registered
 from cosim.metrics.view import EpisodeView
-from cosim.outcomes import HARNESS_OUTCOMES
+from cosim.scenario.outcomes import HARNESS_OUTCOMES
 from cosim.world.episode import EpisodeLog
 
 OUTCOMES = HARNESS_OUTCOMES

@@ -10,7 +10,7 @@ import matplotlib
 matplotlib.use("Agg")  # files only; never a display
 import matplotlib.pyplot as plt  # noqa: E402
 
-from cosim.outcomes import ALL_OUTCOMES as OUTCOMES  # noqa: E402
+from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES  # noqa: E402
 
 # passes / collides / stuck use the paper's colours; the rest are chosen to stay distinct.
 OUTCOME_COLOURS: dict[str, str] = {

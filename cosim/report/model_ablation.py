@@ -19,8 +19,8 @@ from pathlib import Path
 from typing import Any
 
 from cosim.agents import AgentSpec
-from cosim.families import family_of
 from cosim.results import atomic_write_text
+from cosim.scenario.families import family_of
 
 FIGURE_FILE = "ablation.png"
 PAGE_FILE = "ablation.html"
@@ -371,7 +371,7 @@ def render_page(table: AblationTable, png: bytes, source: str) -> str:
 
 def write_ablation(out_dir: Path, doc: dict[str, Any], source: Path) -> tuple[Path, Path]:
     """Write out_dir/ablation.png and out_dir/ablation.html; ConfigError without family rows."""
-    from cosim.tomlschema import ConfigError
+    from cosim.scenario.tomlschema import ConfigError
 
     table = build_table(list(doc.get("results") or []))
     if not table.cells and not table.input_ablation:

@@ -12,10 +12,10 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
-from cosim.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.report.charts import OUTCOME_COLOURS, pie_png
 from cosim.report.pictures import picture_path
 from cosim.report.score import PENALTIES, driving_score, summarize
+from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
 
 Group = tuple[str, str]  # (family, agent)
 

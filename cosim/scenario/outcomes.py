@@ -1,7 +1,7 @@
 """The names of episode outcomes, in one place, most severe first.
 
 Harness outcomes are derived from the metrics of any episode (cosim.metrics.outcome); the
-family outcomes are the paper's names for a good episode of two families (cosim.families).
+family outcomes are the paper's names for a good episode of two families (cosim.scenario.families).
 """
 
 HARNESS_OUTCOMES = (

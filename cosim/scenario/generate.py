@@ -23,9 +23,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from controllers.vehicle import VehicleParams
-from cosim.scenario import SUMO_PREFIX, load_scenarios
+from cosim.scenario.config import SUMO_PREFIX
+from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.variations import load_scenarios
 from cosim.sumo_home import sumo_home
-from cosim.tomlschema import ConfigError
 from cosim.world.roadmap import Link, RoadMap
 from cosim.world.route import EgoRoute, RouteError, resolve_route
 

@@ -1,6 +1,6 @@
 """Check every variation before anything is simulated: one clear message, nothing half-done.
 
-What the schema (cosim.tomlschema) cannot know is checked here against the files themselves:
+What the schema (cosim.scenario.tomlschema) cannot know is checked here against the files themselves:
 the network (edges, lanes, positions, signals), route files, agents, their options and weights.
 `check_outputs` checks every path a run will write before the first job starts.
 """
@@ -25,8 +25,9 @@ from cosim.agents import (
 from cosim.agents import options_type as agent_options_type
 from cosim.ego_start import route_for
 from cosim.replay import ReplayError, lights_path_for, load_replay
-from cosim.scenario import ActorConfig, Variation
-from cosim.tomlschema import ConfigError, Where, from_table
+from cosim.scenario.config import ActorConfig
+from cosim.scenario.tomlschema import ConfigError, Where, from_table
+from cosim.scenario.variations import Variation
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import RouteError, resolve_route
 
