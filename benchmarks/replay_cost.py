@@ -23,10 +23,10 @@ import numpy as np
 
 from cosim.agents import AgentSpec, make_policy
 from cosim.bench import DENSE_SCENE
-from cosim.replay import load_replay
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario.config import TrafficConfig
 from cosim.scenario.variations import Variation, load_scenarios
+from cosim.sumo.replay import load_replay
 
 STAGES = ("sumo_step", "snapshot", "agent", "controller")
 

@@ -155,7 +155,7 @@ class TickClock:
 def sumo_alone_step_cpu_s(variation: Variation, steps: int) -> list[float]:
     """SUMO stepping the variation's traffic with no ego and no loop around it: the CPU time
     of each step after the warm-up (the cost that is SUMO's own)."""
-    from cosim.session import Session, SessionConfig
+    from cosim.sumo.session import Session, SessionConfig
 
     with tempfile.TemporaryDirectory() as tmp:
         config = SessionConfig(

@@ -23,9 +23,9 @@ COMMANDS: dict[str, str] = {
 def add_commands(sub: argparse._SubParsersAction) -> None:
     from agent.cli_args import add_eval_parser, add_train_parser  # no torch here
     from agent.datagen import add_datagen_parser
-    from cosim.netimport import add_net_parser
     from cosim.render import add_render_parser
     from cosim.scenario.generate import add_generate_parser
+    from cosim.sumo.netimport import add_net_parser
 
     add_datagen_parser(sub)
     add_render_parser(sub)
@@ -142,7 +142,7 @@ def _generate(args: argparse.Namespace) -> int:
 
 
 def _net(args: argparse.Namespace) -> int:
-    from cosim.netimport import net_command
+    from cosim.sumo.netimport import net_command
 
     return net_command(args)
 

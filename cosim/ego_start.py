@@ -23,7 +23,7 @@ from cosim.world.route import EgoRoute, resolve_route
 from cosim.world.state import EgoState
 
 if TYPE_CHECKING:  # the session imports libsumo; validation must not
-    from cosim.session import Session
+    from cosim.sumo.session import Session
 
 EXPERT_INSERT_WAIT_S = 20.0
 START_AHEAD_M = 3.0  # free road ahead of the ego's start pose before it is inserted ...

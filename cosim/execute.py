@@ -21,7 +21,7 @@ from cosim.policy_guard import PolicyError
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario.families import family_of, family_outcome
 from cosim.scenario.variations import Variation
-from cosim.session import sumo_version
+from cosim.sumo.session import sumo_version
 from cosim.trace import TRACE_FILE, build_trace, save_trace
 
 TRAFFIC_FILE = "traffic.fcd.xml"  # --record-traffic: each run's traffic, for replay

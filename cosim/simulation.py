@@ -22,19 +22,19 @@ import numpy as np
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import Command, VehicleParams
 from cosim.ablation import ablate_snapshot
-from cosim.actors import place_actors
-from cosim.demand import random_trips
 from cosim.ego_motion import actuate, controller_path, follow
 from cosim.ego_start import EgoStart, route_for
 from cosim.history import History
-from cosim.lights import LightsController
 from cosim.perception import Perception
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
-from cosim.replay import lights_path_for, load_replay, vtypes_path_for
 from cosim.scenario.variations import Variation
-from cosim.session import EgoSpec, Session, SessionConfig
-from cosim.session.recording import fcd_output_args, lights_recording_file, write_vehicle_types
+from cosim.sumo.actors import place_actors
+from cosim.sumo.demand import random_trips
+from cosim.sumo.lights import LightsController
+from cosim.sumo.replay import lights_path_for, load_replay, vtypes_path_for
+from cosim.sumo.session import EgoSpec, Session, SessionConfig
+from cosim.sumo.session.recording import fcd_output_args, lights_recording_file, write_vehicle_types
 from cosim.world.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute

@@ -25,12 +25,12 @@ import cosim
 from cosim.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
 from cosim.execute import Job, run_job
 from cosim.finish import check_baseline, finish_run
-from cosim.replay import lights_path_for, vtypes_path_for
 from cosim.results import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario.tomlschema import ConfigError
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
-from cosim.session import sumo_version
+from cosim.sumo.replay import lights_path_for, vtypes_path_for
+from cosim.sumo.session import sumo_version
 
 Runner = Callable[[list[Job], Callable[[dict[str, Any]], None]], None]
 RECORDS_DIR = "records"

@@ -4,7 +4,7 @@ The committed XML is what netconvert reads; this script records how the geometry
 shapes, grid coordinates) and regenerates it byte for byte:
 
     python sumo_nets/generate_sources.py [--out DIR]     # default: sumo_nets/src
-    python -m cosim.netbuild                             # then rebuild the .net.xml files
+    python -m cosim.sumo.netbuild                             # then rebuild the .net.xml files
 """
 
 from __future__ import annotations

@@ -8,7 +8,7 @@ import pytest
 from cosim import bench_traffic, cli
 from cosim.bench import bench_loop
 from cosim.paths import NETS_DIR
-from cosim.session import Session, SessionConfig
+from cosim.sumo.session import Session, SessionConfig
 from cosim.world.roadmap import RoadMap
 
 GRID = NETS_DIR / "grid_signalized.net.xml"

@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 from conftest import net, run_one
 
-from cosim.lights import stressed_program
 from cosim.metrics import evaluate
 from cosim.scenario.config import LightsConfig
+from cosim.sumo.lights import stressed_program
 
 PROGRAM = [(30.0, "GGrr"), (3.0, "yyrr"), (30.0, "rrGG"), (3.0, "rryy")]
 

@@ -16,7 +16,7 @@ import sumo
 
 from cosim.metrics import check_expectations, evaluate, outcome_of, registered
 from cosim.metrics.signals import COMFORT_DECEL_MPS2
-from cosim.netbuild import build_net
+from cosim.sumo.netbuild import build_net
 from cosim.world.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute, resolve_route

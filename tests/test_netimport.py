@@ -8,8 +8,8 @@ import pytest
 import sumolib
 
 from cosim.cli import main
-from cosim.netimport import import_osm
-from cosim.sumo_home import sumo_home
+from cosim.sumo.home import sumo_home
+from cosim.sumo.netimport import import_osm
 from tests.conftest import run_one
 
 # Two streets crossing at a mapped signal (node 2), 130 m and 110 m arms; Main Street is tagged

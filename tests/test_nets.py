@@ -16,8 +16,9 @@ import numpy as np
 import pytest
 import sumolib
 
-from cosim.netbuild import (
-    SUMO_NETS_DIR,
+from cosim.paths import NETS_DIR
+from cosim.sumo.home import sumo_binary, sumo_home, sumo_tool
+from cosim.sumo.netbuild import (
     NetBuildError,
     build_net,
     demand_files,
@@ -26,7 +27,6 @@ from cosim.netbuild import (
     source_dir,
     stored_sha256,
 )
-from cosim.sumo_home import sumo_binary, sumo_home, sumo_tool
 
 NETWORKS = [
     "curves",
@@ -116,13 +116,13 @@ def test_netconvert_error_is_raised_with_its_message(tmp_path: Path) -> None:
 
 
 def test_committed_sources_are_what_the_generator_writes(tmp_path: Path) -> None:
-    script = SUMO_NETS_DIR / "generate_sources.py"
+    script = NETS_DIR / "generate_sources.py"
     subprocess.run(
         [sys.executable, str(script), "--out", str(tmp_path)], check=True, capture_output=True
     )
     for generated in tmp_path.rglob("*"):
         if generated.is_file():
-            committed = SUMO_NETS_DIR / "src" / generated.relative_to(tmp_path)
+            committed = NETS_DIR / "src" / generated.relative_to(tmp_path)
             assert generated.read_bytes() == committed.read_bytes(), committed
 
 

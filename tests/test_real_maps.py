@@ -13,7 +13,7 @@ import shapely
 from cosim.cli import main
 from cosim.scenario.variations import load_scenarios
 from cosim.start_zone import start_zone
-from cosim.sumo_home import sumo_home
+from cosim.sumo.home import sumo_home
 from cosim.world.geometry import box_corners, polyline_curvature_1pm
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route

@@ -16,7 +16,7 @@ from cosim.metrics.outcome import evaluate
 from cosim.policy import Observation, ScenarioContext
 from cosim.runner import ClosedLoop
 from cosim.scenario.variations import load_scenarios
-from cosim.sumo_home import sumo_home
+from cosim.sumo.home import sumo_home
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
 from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView

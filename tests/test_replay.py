@@ -13,9 +13,9 @@ import pytest
 from cosim.agents import AgentSpec, make_policy
 from cosim.cli import main
 from cosim.metrics import evaluate
-from cosim.replay import load_replay
 from cosim.runner import ClosedLoop
 from cosim.scenario.variations import load_scenarios
+from cosim.sumo.replay import load_replay
 from cosim.world.state import ActorKind, Snapshot
 from tests.conftest import net
 
@@ -164,7 +164,7 @@ def test_converted_trajectory_data_at_10_hz_replays_and_the_ego_stops_behind_it(
         tmp_path / "truck.fcd.xml", "<fcd-export>\n" + "\n".join(steps) + "\n</fcd-export>\n"
     )
     replay = load_replay(log)
-    truck = replay.actors_at(0.2 + 2.0)  # log time 2.0 s, see cosim.replay
+    truck = replay.actors_at(0.2 + 2.0)  # log time 2.0 s, see cosim.sumo.replay
     assert truck.ids.tolist() == ["truck"] and truck.length_m[0] == 12.0
     assert truck.xy_m[0] == pytest.approx([100.0 - 5.0 - 6.0, 48.40])  # front 95 m, centre 6 m back
     toml = _write(tmp_path / "s.toml", SLOW_CAR + f'traffic = {{ replay = "{log}" }}\n')

@@ -89,7 +89,7 @@ class RandomTrafficConfig:
 class TrafficConfig:
     route_files: tuple[str, ...] = ()
     random: RandomTrafficConfig | None = None
-    replay: str | None = None  # an FCD log replayed on its poses, non-reactive (cosim.replay)
+    replay: str | None = None  # an FCD log replayed on its poses, non-reactive (cosim.sumo.replay)
 
     def check(self) -> tuple[str, str] | None:
         if self.replay is not None and (self.route_files or self.random is not None):

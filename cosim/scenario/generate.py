@@ -26,7 +26,7 @@ from controllers.vehicle import VehicleParams
 from cosim.scenario.config import SUMO_PREFIX
 from cosim.scenario.tomlschema import ConfigError
 from cosim.scenario.variations import load_scenarios
-from cosim.sumo_home import sumo_home
+from cosim.sumo.home import sumo_home
 from cosim.world.roadmap import Link, RoadMap
 from cosim.world.route import EgoRoute, RouteError, resolve_route
 

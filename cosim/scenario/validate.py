@@ -14,7 +14,6 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 from pathlib import Path
 
-from cosim.actors import actor_id_of
 from cosim.agents import (
     AgentSpec,
     UnknownAgentError,
@@ -24,10 +23,11 @@ from cosim.agents import (
 )
 from cosim.agents import options_type as agent_options_type
 from cosim.ego_start import route_for
-from cosim.replay import ReplayError, lights_path_for, load_replay
 from cosim.scenario.config import ActorConfig
 from cosim.scenario.tomlschema import ConfigError, Where, from_table
 from cosim.scenario.variations import Variation
+from cosim.sumo.actors import actor_id_of
+from cosim.sumo.replay import ReplayError, lights_path_for, load_replay
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import RouteError, resolve_route
 
@@ -149,7 +149,7 @@ def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str
 
 
 def _check_replay(variation: Variation, roadmap: RoadMap, where: str) -> None:
-    """The log reads (cosim.replay), its lights are the net's, no scripted actor takes a
+    """The log reads (cosim.sumo.replay), its lights are the net's, no scripted actor takes a
     logged id."""
     try:
         replay = load_replay(variation.resolve(variation.scenario.traffic.replay))

@@ -40,7 +40,7 @@ class Variation:
         """A path of the file: absolute, relative to the file's folder, or `sumo://rel` for a
         file inside the installed SUMO package (its networks, e.g. sumo://tools/game/...)."""
         if relative.startswith(SUMO_PREFIX):
-            from cosim.sumo_home import sumo_home
+            from cosim.sumo.home import sumo_home
 
             return sumo_home() / relative[len(SUMO_PREFIX) :]
         p = Path(relative)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import libsumo
 
-from cosim.session.errors import SessionError
+from cosim.sumo.session.errors import SessionError
 
 SIGNAL_LETTERS = "rygGsuoO"
 

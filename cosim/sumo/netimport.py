@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from cosim.scenario.tomlschema import ConfigError
-from cosim.sumo_home import sumo_binary, sumo_home
+from cosim.sumo.home import sumo_binary, sumo_home
 
 TYPE_MAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml",
              "osmNetconvertPedestrians.typ.xml")  # fmt: skip

@@ -5,7 +5,7 @@ with safe options, inserts the ego, moves it where the harness says, reads snaps
 closes; `session.actors` adds scripted actors, `session.signals` drives the traffic lights.
 """
 
-from cosim.session.core import EGO_ID, EgoSpec, Session, SessionConfig, sumo_version
-from cosim.session.errors import SessionError
+from cosim.sumo.session.core import EGO_ID, EgoSpec, Session, SessionConfig, sumo_version
+from cosim.sumo.session.errors import SessionError
 
 __all__ = ["EGO_ID", "EgoSpec", "Session", "SessionConfig", "SessionError", "sumo_version"]

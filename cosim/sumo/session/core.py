@@ -17,12 +17,12 @@ from pathlib import Path
 import libsumo
 import numpy as np
 
-from cosim.replay import ReplayTraffic
-from cosim.session.errors import SessionError
-from cosim.session.recording import LoggedLightsHolder
-from cosim.session.scripted import ScriptedActors
-from cosim.session.signals import SignalControl
-from cosim.sumo_home import sumo_binary
+from cosim.sumo.home import sumo_binary
+from cosim.sumo.replay import ReplayTraffic
+from cosim.sumo.session.errors import SessionError
+from cosim.sumo.session.recording import LoggedLightsHolder
+from cosim.sumo.session.scripted import ScriptedActors
+from cosim.sumo.session.signals import SignalControl
 from cosim.world.episode import SumoHealth
 from cosim.world.geometry import compass_deg_from_heading_rad, heading_rad_from_compass_deg
 from cosim.world.state import (
@@ -164,7 +164,7 @@ class Session:
 
     def replay_log(self, replay: ReplayTraffic, with_lights: bool) -> None:
         """Show a log's actors in every snapshot from now on and, `with_lights`, hold its
-        lights' logged states (cosim.replay)."""
+        lights' logged states (cosim.sumo.replay)."""
         self.replay = replay
         self._logged_lights = LoggedLightsHolder(self.signals) if with_lights else None
 

@@ -3,7 +3,7 @@
 The FCD file (`--fcd-output`) holds every vehicle's and person's pose at every step, the ego
 under its id; FCD carries no sizes, so the vType of every `type` it names is written beside it
 (`NAME.vtypes.xml`), and SUMO's SaveTLSStates output logs every light's state at every step
-(`NAME.tls.xml`): cosim.replay reads both from beside the log.
+(`NAME.tls.xml`): cosim.sumo.replay reads both from beside the log.
 """
 
 from __future__ import annotations
@@ -13,7 +13,7 @@ from xml.sax.saxutils import quoteattr
 
 import libsumo
 
-from cosim.session.signals import SignalControl
+from cosim.sumo.session.signals import SignalControl
 
 
 def fcd_output_args(fcd_path: Path) -> tuple[str, ...]:

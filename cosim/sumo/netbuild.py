@@ -9,7 +9,7 @@ Reproducible: netconvert's own header comment (build time and absolute input pat
 by a fixed one carrying a sha256 of the sources, the flags and the netconvert version; a build
 whose hash matches the existing file is skipped. Two builds of the same sources are byte-identical.
 
-CLI: ``python -m cosim.netbuild [--force] [NAME ...]`` rebuilds all networks (or the named ones).
+CLI: ``python -m cosim.sumo.netbuild [--force] [NAME ...]`` rebuilds all networks (or the named ones).
 """
 
 from __future__ import annotations
@@ -24,10 +24,10 @@ import sys
 from functools import cache
 from pathlib import Path
 
-from cosim.sumo_home import sumo_binary, sumo_home
+from cosim.paths import NETS_DIR
+from cosim.sumo.home import sumo_binary, sumo_home
 
-SUMO_NETS_DIR = Path(__file__).resolve().parents[1] / "sumo_nets"
-SOURCES_DIR = SUMO_NETS_DIR / "src"
+SOURCES_DIR = NETS_DIR / "src"
 ARGS_FILE = "netconvert.args"
 
 # Applied to every network. Coordinates stay as written in the sources (all kept positive), so
@@ -112,9 +112,9 @@ def _header(sha: str, flags: list[str]) -> str:
     # "--" is illegal inside an XML comment, so flags are listed without their leading dashes.
     listed = " ".join(flag.lstrip("-") for flag in flags).replace("--", "- -")
     return (
-        f'<!-- cosim.netbuild sources_sha256={sha} netconvert="{netconvert_version()}"\n'
+        f'<!-- cosim.sumo.netbuild sources_sha256={sha} netconvert="{netconvert_version()}"\n'
         f"     netconvert flags (leading dashes dropped): {listed}\n"
-        "     Built file, do not edit: change the sources, then run python -m cosim.netbuild -->\n"
+        "     Built file, do not edit: change the sources, then run python -m cosim.sumo.netbuild -->\n"
     )
 
 
@@ -140,9 +140,7 @@ def build_net(source_dir: Path, out_path: Path | None = None, force: bool = Fals
     already records the current sources hash (unless ``force``). Returns ``out_path``.
     """
     source_dir = Path(source_dir)
-    out_path = (
-        Path(out_path) if out_path is not None else SUMO_NETS_DIR / f"{source_dir.name}.net.xml"
-    )
+    out_path = Path(out_path) if out_path is not None else NETS_DIR / f"{source_dir.name}.net.xml"
     sha = sources_sha256(source_dir)
     if not force and stored_sha256(out_path) == sha:
         return out_path
@@ -166,7 +164,7 @@ def network_names() -> list[str]:
 
 def net_path(name: str) -> Path:
     """Committed built net of a network, ``sumo_nets/NAME.net.xml``."""
-    return SUMO_NETS_DIR / f"{name}.net.xml"
+    return NETS_DIR / f"{name}.net.xml"
 
 
 def source_dir(name: str) -> Path:
@@ -185,7 +183,7 @@ def build_all(force: bool = False) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m cosim.netbuild", description=__doc__)
+    parser = argparse.ArgumentParser(prog="python -m cosim.sumo.netbuild", description=__doc__)
     parser.add_argument("names", nargs="*", help="networks to build (default: all)")
     parser.add_argument("--force", action="store_true", help="rebuild even if up to date")
     args = parser.parse_args(argv)

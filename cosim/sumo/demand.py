@@ -7,7 +7,7 @@ import sys
 from pathlib import Path
 
 from cosim.scenario.config import RandomTrafficConfig
-from cosim.sumo_home import sumo_home, sumo_tool
+from cosim.sumo.home import sumo_home, sumo_tool
 
 
 class DemandError(RuntimeError):

@@ -3,7 +3,7 @@
 The log is a SUMO FCD file (the `--fcd-output` format): `<fcd-export>` of `<timestep time=..>`
 holding `<vehicle>` and `<person>` elements with `id x y angle [speed] [type]`, x/y SUMO's
 front-bumper position in network coordinates, angle in compass degrees. `cosim run
---record-traffic` writes one per variation (cosim.session.recording); real trajectory data
+--record-traffic` writes one per variation (cosim.sumo.session.recording); real trajectory data
 converted to the same format replays the same way. The recorded ego (id `ego`) is never replayed.
 
 Time: SUMO labels the state it reaches in the step that begins at T with `time="T"`, while

@@ -9,7 +9,7 @@ from __future__ import annotations
 import random
 
 from cosim.scenario.config import LightsConfig
-from cosim.session import Session
+from cosim.sumo.session import Session
 
 DILEMMA_AMBER_S = 3.0
 DILEMMA_RED_HOLD_S = 15.0

@@ -8,7 +8,7 @@ import numpy as np
 
 from cosim.scenario.config import ActorConfig
 from cosim.scenario.variations import Variation
-from cosim.session import Session
+from cosim.sumo.session import Session
 from cosim.world.geometry import heading_at_s, point_at_s
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute

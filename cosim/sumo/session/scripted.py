@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import libsumo
 import numpy as np
 
-from cosim.session.errors import SessionError
+from cosim.sumo.session.errors import SessionError
 from cosim.world.geometry import compass_deg_from_heading_rad
 
 
