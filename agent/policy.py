@@ -50,7 +50,7 @@ from agent.checkpoint import load_model
 from agent.model import ChauffeurNet, _gather_window, _k_plane, area_pool
 from agent.onnx_runtime import OnnxChauffeurNet
 from controllers.vehicle import VehicleParams
-from cosim.history import History
+from cosim.observe.history import History
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.rasterizer import Rasterizer

@@ -21,11 +21,11 @@ import numpy as np
 
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import Command, VehicleParams
-from cosim.ablation import ablate_snapshot
 from cosim.ego_motion import actuate, controller_path, follow
 from cosim.ego_start import EgoStart, route_for
-from cosim.history import History
-from cosim.perception import Perception
+from cosim.observe.ablation import ablate_snapshot
+from cosim.observe.history import History
+from cosim.observe.perception import Perception
 from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.scenario.variations import Variation

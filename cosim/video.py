@@ -9,7 +9,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from cosim.history import History
+from cosim.observe.history import History
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
 from cosim.raster.rasterizer import Rasterizer

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from conftest import run_one
 
+from cosim.observe.perception import Perception
 from cosim.paths import NETS_DIR
-from cosim.perception import Perception
 from cosim.raster.config import UNKNOWN_LIGHT
 from cosim.scenario.config import PerceptionConfig
 from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView

@@ -21,8 +21,8 @@ from agent.policy import (
     limit_speed,
     world_from_prediction,
 )
-from cosim.history import History
 from cosim.metrics import evaluate
+from cosim.observe.history import History
 from cosim.policy import Observation, ScenarioContext
 from cosim.raster.transform import apply, raster_from_world
 from cosim.world.roadmap import RoadMap

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from conftest import run_one, stop_sign_px_near
 
-from cosim.history import History
+from cosim.observe.history import History
 from cosim.paths import NETS_DIR
 from cosim.raster import config as cfg
 from cosim.raster.config import ChannelIndex, RasterConfig

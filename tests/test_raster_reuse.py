@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 from conftest import net, run_one
 
-from cosim.history import History
+from cosim.observe.history import History
 from cosim.paths import NETS_DIR
 from cosim.raster import route_projection
 from cosim.raster.actor_boxes import draw_actor_frames

@@ -6,7 +6,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from cosim.history import History
+from cosim.observe.history import History
 from cosim.paths import NETS_DIR
 from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.montage import composite, montage

@@ -29,7 +29,7 @@ from typing import Any, TypeVar
 import cv2
 import numpy as np
 
-from cosim.history import History
+from cosim.observe.history import History
 from cosim.raster.config import RasterConfig
 from cosim.raster.rasterizer import Rasterizer
 

@@ -7,7 +7,7 @@ from collections.abc import Iterable
 import cv2
 import numpy as np
 
-from cosim.history import History, SceneFrame
+from cosim.observe.history import History, SceneFrame
 from cosim.raster import config as cfg
 from cosim.raster import route_projection
 from cosim.raster.actor_boxes import actor_table, draw_table_frames

@@ -16,7 +16,7 @@ from collections.abc import Sequence
 import cv2
 import numpy as np
 
-from cosim.history import History
+from cosim.observe.history import History
 from cosim.raster import config as cfg
 from cosim.raster.config import RasterConfig
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
