@@ -21,7 +21,7 @@ from agent.checkpoint import raster_config_for
 from agent.config import ModelConfig
 from agent.model import ChauffeurNet, area_pool
 from cosim.observe.history import History
-from cosim.policy import Observation, ScenarioContext
+from cosim.policy.api import Observation, ScenarioContext
 from cosim.world.episode import EpisodeLog
 from cosim.world.state import EgoState, Snapshot
 

@@ -6,8 +6,8 @@ when the policy is made or its options are checked.
 
 from __future__ import annotations
 
-from cosim.plugins import AgentFactory
-from cosim.policy import Policy
+from cosim.policy.api import Policy
+from cosim.policy.plugins import AgentFactory
 
 
 def _make(weights: str | None) -> Policy:

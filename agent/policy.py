@@ -51,7 +51,7 @@ from agent.model import ChauffeurNet, _gather_window, _k_plane, area_pool
 from agent.onnx_runtime import OnnxChauffeurNet
 from controllers.vehicle import VehicleParams
 from cosim.observe.history import History
-from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
+from cosim.policy.api import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.rasterizer import Rasterizer
 from cosim.raster.transform import apply, world_from_raster

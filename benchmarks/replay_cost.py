@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.agents import AgentSpec, make_policy
 from cosim.bench import DENSE_SCENE
+from cosim.policy.agents import AgentSpec, make_policy
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario.config import TrafficConfig
 from cosim.scenario.variations import Variation, load_scenarios

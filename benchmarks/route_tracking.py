@@ -21,8 +21,8 @@ import numpy as np
 from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import VehicleParams, VehicleState
-from cosim.agents.idm import IdmAgent
-from cosim.policy import TICK_S, Observation, ScenarioContext
+from cosim.policy.agents.idm import IdmAgent
+from cosim.policy.api import TICK_S, Observation, ScenarioContext
 from cosim.scenario.variations import load_scenarios
 from cosim.world.geometry import box_corners
 from cosim.world.roadmap import RoadMap

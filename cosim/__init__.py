@@ -5,10 +5,10 @@ light):
 
     from cosim import Policy, Observation, Trajectory, ScenarioContext
 
-a policy's inputs and output (cosim.policy); what it reads of the world, the map and its route:
+a policy's inputs and output (cosim.policy.api); what it reads of the world, the map and its route:
 EgoState, Snapshot, Actors, ActorKind, LightStates (cosim.world.state), RoadMap, Lane, Link
 (cosim.world.roadmap), EgoRoute (cosim.world.route), and TICK_S; AgentFactory for a package that registers a
-name with weights (cosim.plugins); Simulation, for driving the world without the closed loop
+name with weights (cosim.policy.plugins); Simulation, for driving the world without the closed loop
 (cosim.simulation).
 """
 
@@ -20,11 +20,11 @@ from typing import TYPE_CHECKING, Any
 __version__ = "0.1.0"
 
 _PUBLIC = {
-    "Policy": "cosim.policy",
-    "Observation": "cosim.policy",
-    "Trajectory": "cosim.policy",
-    "ScenarioContext": "cosim.policy",
-    "TICK_S": "cosim.policy",
+    "Policy": "cosim.policy.api",
+    "Observation": "cosim.policy.api",
+    "Trajectory": "cosim.policy.api",
+    "ScenarioContext": "cosim.policy.api",
+    "TICK_S": "cosim.policy.api",
     "EgoState": "cosim.world.state",
     "Snapshot": "cosim.world.state",
     "Actors": "cosim.world.state",
@@ -34,7 +34,7 @@ _PUBLIC = {
     "Lane": "cosim.world.roadmap",
     "Link": "cosim.world.roadmap",
     "EgoRoute": "cosim.world.route",
-    "AgentFactory": "cosim.plugins",
+    "AgentFactory": "cosim.policy.plugins",
     "Simulation": "cosim.simulation",
 }
 
@@ -59,8 +59,8 @@ __all__ = [
 ]
 
 if TYPE_CHECKING:
-    from cosim.plugins import AgentFactory
-    from cosim.policy import TICK_S, Observation, Policy, ScenarioContext, Trajectory
+    from cosim.policy.api import TICK_S, Observation, Policy, ScenarioContext, Trajectory
+    from cosim.policy.plugins import AgentFactory
     from cosim.simulation import Simulation
     from cosim.world.roadmap import Lane, Link, RoadMap
     from cosim.world.route import EgoRoute

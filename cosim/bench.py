@@ -26,10 +26,10 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.agents import AgentSpec, UnknownAgentError, make_policy
 from cosim.metrics import evaluate
 from cosim.paths import BENCHMARKS_DIR
-from cosim.policy import TICK_S, Observation, Policy, ScenarioContext, Trajectory
+from cosim.policy.agents import AgentSpec, UnknownAgentError, make_policy
+from cosim.policy.api import TICK_S, Observation, Policy, ScenarioContext, Trajectory
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.state import EgoState, Snapshot

@@ -13,7 +13,7 @@ import numpy as np
 from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import Command, VehicleParams, VehicleState
-from cosim.policy import Trajectory
+from cosim.policy.api import Trajectory
 from cosim.world.state import EgoState
 
 

@@ -14,7 +14,7 @@ import shapely
 from shapely.geometry.base import BaseGeometry
 
 from controllers.vehicle import VehicleParams
-from cosim.policy import TICK_S
+from cosim.policy.api import TICK_S
 from cosim.scenario.variations import Variation
 from cosim.start_zone import start_zone
 from cosim.world.geometry import box_corners

@@ -14,10 +14,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from cosim.agents import AgentSpec, make_policy
 from cosim.metrics import check_expectations, evaluate
 from cosim.metrics.registry import clean
-from cosim.policy_guard import PolicyError
+from cosim.policy.agents import AgentSpec, make_policy
+from cosim.policy.guard import PolicyError
 from cosim.runner import ClosedLoop, Episode
 from cosim.scenario.families import family_of, family_outcome
 from cosim.scenario.variations import Variation

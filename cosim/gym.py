@@ -41,7 +41,7 @@ except ImportError as exc:  # an optional extra
 from controllers.vehicle import Command, VehicleParams
 from cosim.ego_start import route_for
 from cosim.metrics import evaluate
-from cosim.policy import TICK_S, Trajectory
+from cosim.policy.api import TICK_S, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
 from cosim.raster.rasterizer import Rasterizer

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Protocol
 
-from cosim.policy import Observation, Trajectory
+from cosim.policy.api import Observation, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.world.state import EgoState, Snapshot
 

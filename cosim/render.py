@@ -17,9 +17,9 @@ import cv2
 import numpy as np
 
 from cosim import cli_types
-from cosim.agents import AgentSpec, make_policy, scenario_agent
 from cosim.loop_callbacks import Tick
-from cosim.policy import TICK_S
+from cosim.policy.agents import AgentSpec, make_policy, scenario_agent
+from cosim.policy.api import TICK_S
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import montage
 from cosim.raster.rasterizer import Rasterizer

@@ -4,7 +4,7 @@
 
 every 0.2 s tick until the episode ends; callbacks (cosim.loop_callbacks) see the start, each
 tick and the end: the video writer, the policy's timing and users' own hooks. The policy is
-called through cosim.policy_guard, so a failing policy is an error naming it. Every tick is
+called through cosim.policy.guard, so a failing policy is an error naming it. Every tick is
 recorded in an EpisodeLog; metrics and the outcome are derived from it after.
 """
 
@@ -16,12 +16,12 @@ from pathlib import Path
 from typing import Any
 
 from controllers.vehicle import VehicleParams
-from cosim import policy_guard
-from cosim.agents import AgentSpec, make_policy
 from cosim.ego_motion import controller_path
 from cosim.ego_start import initial_ego, route_for
 from cosim.loop_callbacks import HookCallback, PolicyTimer, Tick, TickHook, VideoCallback
-from cosim.policy import Policy
+from cosim.policy import guard as policy_guard
+from cosim.policy.agents import AgentSpec, make_policy
+from cosim.policy.api import Policy
 from cosim.raster.config import RasterConfig
 from cosim.scenario.variations import Variation
 from cosim.simulation import Episode, Simulation, StageTimes, next_light

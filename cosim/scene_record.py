@@ -8,9 +8,9 @@ import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from cosim.agents import AgentSpec, make_policy
 from cosim.loop_callbacks import Tick
-from cosim.policy import Observation
+from cosim.policy.agents import AgentSpec, make_policy
+from cosim.policy.api import Observation
 from cosim.raster.config import RasterConfig
 from cosim.runner import ClosedLoop
 from cosim.scenario.variations import load_scenarios

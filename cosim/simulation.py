@@ -26,7 +26,7 @@ from cosim.ego_start import EgoStart, route_for
 from cosim.observe.ablation import ablate_snapshot
 from cosim.observe.history import History
 from cosim.observe.perception import Perception
-from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
+from cosim.policy.api import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.scenario.variations import Variation
 from cosim.sumo.actors import place_actors

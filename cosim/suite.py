@@ -22,9 +22,9 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 import cosim
-from cosim.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
 from cosim.execute import Job, run_job
 from cosim.finish import check_baseline, finish_run
+from cosim.policy.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
 from cosim.results import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario.tomlschema import ConfigError
 from cosim.scenario.validate import check_outputs, validate_variation

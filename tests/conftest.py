@@ -9,9 +9,9 @@ import cv2
 import numpy as np
 import pytest
 
-from cosim.agents import AgentSpec, make_policy
 from cosim.paths import NETS_DIR
-from cosim.policy import Policy
+from cosim.policy.agents import AgentSpec, make_policy
+from cosim.policy.api import Policy
 from cosim.raster.config import MARK_STOP_SIGN
 from cosim.raster.transform import apply
 from cosim.runner import ClosedLoop, Episode

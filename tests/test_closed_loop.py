@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 from conftest import net, run_one
 
-from cosim.agents.path import trajectory_along_route
 from cosim.metrics import evaluate
-from cosim.policy import Observation, ScenarioContext, Trajectory
+from cosim.policy.agents.path import trajectory_along_route
+from cosim.policy.api import Observation, ScenarioContext, Trajectory
 
 RED_LIGHT = f"""
 [[scenario]]

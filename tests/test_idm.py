@@ -9,9 +9,15 @@ import numpy as np
 import pytest
 from conftest import net, run_one
 
-from cosim.agents.idm import IdmAgent, IdmParams
-from cosim.agents.nudge import LateralPlan, NudgeParams, NudgePlanner, footprints, ramp_length_m
 from cosim.metrics import evaluate
+from cosim.policy.agents.idm import IdmAgent, IdmParams
+from cosim.policy.agents.nudge import (
+    LateralPlan,
+    NudgeParams,
+    NudgePlanner,
+    footprints,
+    ramp_length_m,
+)
 from cosim.scenario.families import family_outcome
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route

@@ -16,9 +16,9 @@ from conftest import net
 from test_bad_inputs import cli, refused, run_args
 
 import cosim
-from cosim.agents import AgentSpec, factory_for, registered_names
 from cosim.paths import REPO_ROOT
-from cosim.plugins import entry_points
+from cosim.policy.agents import AgentSpec, factory_for, registered_names
+from cosim.policy.plugins import entry_points
 
 ROAD = f"""
 [[scenario]]
@@ -127,7 +127,7 @@ import cosim
 cosim.Policy, cosim.Trajectory, cosim.RoadMap, cosim.EgoRoute
 api = sorted(watch & set(sys.modules))
 import cosim.suite, cosim.execute, cosim.render
-from cosim.agents import AgentSpec, make_policy, registered_names
+from cosim.policy.agents import AgentSpec, make_policy, registered_names
 assert "chauffeurnet" in registered_names()
 make_policy(AgentSpec.parse("idm"))
 print(json.dumps([api, sorted(watch & set(sys.modules))]))

@@ -23,7 +23,7 @@ from agent.policy import (
 )
 from cosim.metrics import evaluate
 from cosim.observe.history import History
-from cosim.policy import Observation, ScenarioContext
+from cosim.policy.api import Observation, ScenarioContext
 from cosim.raster.transform import apply, raster_from_world
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route

@@ -183,9 +183,9 @@ def test_shipped_real_suite_is_valid():
 @pytest.mark.parametrize("name", ["drt_signals_1_002", "a10kw_signals_1_003"])
 def test_idm_meets_the_real_suite(tmp_path, name):
     """CI's share of scenarios_real.toml: one route on each OSM net, through its signals."""
-    from cosim.agents import AgentSpec, make_policy
     from cosim.metrics.outcome import evaluate
     from cosim.paths import REPO_ROOT
+    from cosim.policy.agents import AgentSpec, make_policy
     from cosim.runner import ClosedLoop
 
     variation = next(v for v in load_scenarios(REPO_ROOT / "scenarios_real.toml") if v.name == name)
@@ -204,8 +204,8 @@ def test_the_signal_the_route_reads_is_the_one_sumo_drives_by(tmp_path, agent):
     reads for it is SUMO's."""
     import libsumo
 
-    from cosim.agents import AgentSpec, make_policy
     from cosim.paths import REPO_ROOT
+    from cosim.policy.agents import AgentSpec, make_policy
     from cosim.runner import ClosedLoop
 
     variation = next(

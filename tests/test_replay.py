@@ -10,9 +10,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from cosim.agents import AgentSpec, make_policy
 from cosim.cli import main
 from cosim.metrics import evaluate
+from cosim.policy.agents import AgentSpec, make_policy
 from cosim.runner import ClosedLoop
 from cosim.scenario.variations import load_scenarios
 from cosim.sumo.replay import load_replay

@@ -13,11 +13,11 @@ import matplotlib.image
 import numpy as np
 import pytest
 
-from cosim.agents import AgentSpec
 from cosim.cli import main
 from cosim.execute import Job, error_record
 from cosim.finish import finish_run
 from cosim.junit import write_junit
+from cosim.policy.agents import AgentSpec
 from cosim.report import driving_score, summarize, write_report
 from cosim.report.charts import OUTCOME_COLOURS
 from cosim.results import load_results

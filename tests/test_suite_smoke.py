@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import pytest
 
-from cosim.agents import AgentSpec
 from cosim.execute import Job, run_job
 from cosim.paths import REPO_ROOT
+from cosim.policy.agents import AgentSpec
 from cosim.scenario.families import KNOWN_FAMILIES, family_of
 from cosim.scenario.variations import load_scenarios
 

@@ -18,7 +18,7 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
-from cosim.agents import AgentSpec
+from cosim.policy.agents import AgentSpec
 from cosim.results import atomic_write_text
 from cosim.scenario.families import family_of
 

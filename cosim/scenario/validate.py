@@ -14,15 +14,15 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 from pathlib import Path
 
-from cosim.agents import (
+from cosim.ego_start import route_for
+from cosim.policy.agents import (
     AgentSpec,
     UnknownAgentError,
     check_known,
     declares_options,
     make_policy,
 )
-from cosim.agents import options_type as agent_options_type
-from cosim.ego_start import route_for
+from cosim.policy.agents import options_type as agent_options_type
 from cosim.scenario.config import ActorConfig
 from cosim.scenario.tomlschema import ConfigError, Where, from_table
 from cosim.scenario.variations import Variation

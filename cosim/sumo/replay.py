@@ -36,7 +36,7 @@ from typing import IO
 
 import numpy as np
 
-from cosim.policy import TICK_S
+from cosim.policy.api import TICK_S
 from cosim.world.state import CYCLIST_VCLASSES, ActorKind, Actors
 
 EGO_ID = "ego"

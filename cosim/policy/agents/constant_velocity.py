@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.agents.path import N_WAYPOINTS, trajectory_along_route
-from cosim.policy import Observation, ScenarioContext, Trajectory
+from cosim.policy.agents.path import N_WAYPOINTS, trajectory_along_route
+from cosim.policy.api import Observation, ScenarioContext, Trajectory
 
 
 class ConstantVelocityAgent:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from cosim.policy import Observation, ScenarioContext, Trajectory
+from cosim.policy.api import Observation, ScenarioContext, Trajectory
 
 
 class ExpertAgent:

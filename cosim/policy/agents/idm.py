@@ -1,7 +1,7 @@
 """The rule-based reference driver.
 
 Follows the route's lane centreline, moving over to pass a standing obstacle where the space
-beside it is free (cosim.agents.nudge); the Intelligent Driver Model sets its speed against the
+beside it is free (cosim.policy.agents.nudge); the Intelligent Driver Model sets its speed against the
 nearest constraint ahead: a leader in the band it sweeps (a slow or stopping car, an obstacle
 it cannot pass), a pedestrian on its path, a red light (or an amber it can stop for
 comfortably), or a stop sign it has not yet served (full stop, then go when the junction is
@@ -16,10 +16,10 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
-from cosim.agents.junction_paths import Relation, route_junctions
-from cosim.agents.nudge import STANDING_MPS, Footprint, LateralPlan, NudgePlanner, footprints
-from cosim.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
-from cosim.policy import TICK_S, Observation, ScenarioContext, Trajectory
+from cosim.policy.agents.junction_paths import Relation, route_junctions
+from cosim.policy.agents.nudge import STANDING_MPS, Footprint, LateralPlan, NudgePlanner, footprints
+from cosim.policy.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
+from cosim.policy.api import TICK_S, Observation, ScenarioContext, Trajectory
 from cosim.world.route import EgoRoute
 from cosim.world.state import ActorKind, Actors
 
@@ -173,7 +173,7 @@ class IdmAgent:
 
     def _waits_beside_path(self, actors: Actors, i: int, fp: Footprint) -> bool:
         """Whether vehicle i stands inside a junction of the route on a connection that gives
-        way to the ego's there, or does not meet it (cosim.agents.junction_paths): it stays
+        way to the ego's there, or does not meet it (cosim.policy.agents.junction_paths): it stays
         where it is while the ego passes, so only its box counts, not the band's margin."""
         if actors.speed_mps[i] >= STANDING_MPS:
             return False

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.agents.nudge import LateralPlan
-from cosim.policy import TICK_S, Trajectory
+from cosim.policy.agents.nudge import LateralPlan
+from cosim.policy.api import TICK_S, Trajectory
 from cosim.world.route import EgoRoute
 
 N_WAYPOINTS = 10

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from cosim.policy import Observation, Policy, ScenarioContext, Trajectory
+from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
 
 
 class PolicyError(RuntimeError):

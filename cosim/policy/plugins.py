@@ -29,7 +29,7 @@ from typing import Any
 import tomllib
 
 from cosim.paths import REPO_ROOT
-from cosim.policy import Policy
+from cosim.policy.api import Policy
 
 ENTRY_POINT_GROUP = "cosim.agents"
 _IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")

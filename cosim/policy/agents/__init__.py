@@ -4,7 +4,7 @@ An agent is one of:
 - a built-in reference agent: `idm`, `constant-velocity`, `expert`;
 - a name registered by an installed package through the `cosim.agents` entry-point group, with
   optional weights: `chauffeurnet:path/to/weights.pt` (the learned agent registers itself so);
-- a reference to a user's policy: `path/to/file.py:ATTR` or `package.module:ATTR` (cosim.plugins).
+- a reference to a user's policy: `path/to/file.py:ATTR` or `package.module:ATTR` (cosim.policy.plugins).
 
 Agents are made lazily, so the harness runs without importing torch.
 """
@@ -15,7 +15,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from cosim.plugins import (
+from cosim.policy.api import Policy
+from cosim.policy.plugins import (
     AgentFactory,
     PluginError,
     as_factory,
@@ -26,7 +27,6 @@ from cosim.plugins import (
     load_reference,
     resolve_reference,
 )
-from cosim.policy import Policy
 
 if TYPE_CHECKING:
     from cosim.scenario.variations import Variation
@@ -37,19 +37,19 @@ class UnknownAgentError(ValueError):
 
 
 def _idm(_weights: str | None) -> Policy:
-    from cosim.agents.idm import IdmAgent
+    from cosim.policy.agents.idm import IdmAgent
 
     return IdmAgent()
 
 
 def _constant_velocity(_weights: str | None) -> Policy:
-    from cosim.agents.constant_velocity import ConstantVelocityAgent
+    from cosim.policy.agents.constant_velocity import ConstantVelocityAgent
 
     return ConstantVelocityAgent()
 
 
 def _expert(_weights: str | None) -> Policy:
-    from cosim.agents.expert import ExpertAgent
+    from cosim.policy.agents.expert import ExpertAgent
 
     return ExpertAgent()
 
