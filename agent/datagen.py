@@ -79,9 +79,9 @@ def _random_route(roadmap, rng: random.Random) -> list[str]:
 
 def run_episode_spec(spec: EpisodeSpec) -> dict:
     """Run one expert episode and save it; returns its index line."""
+    from cosim.loop.closed_loop import ClosedLoop
     from cosim.metrics import evaluate
     from cosim.policy.agents import AgentSpec, make_policy
-    from cosim.runner import ClosedLoop
     from cosim.scenario.config import EgoConfig, RandomTrafficConfig, ScenarioConfig, TrafficConfig
     from cosim.scenario.variations import Variation
     from cosim.world.episode_io import save_episode

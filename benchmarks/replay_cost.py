@@ -22,8 +22,9 @@ from pathlib import Path
 import numpy as np
 
 from cosim.bench import DENSE_SCENE
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.loop.simulation import Episode
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.runner import ClosedLoop, Episode
 from cosim.scenario.config import TrafficConfig
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.sumo.replay import load_replay

@@ -9,7 +9,7 @@ a policy's inputs and output (cosim.policy.api); what it reads of the world, the
 EgoState, Snapshot, Actors, ActorKind, LightStates (cosim.world.state), RoadMap, Lane, Link
 (cosim.world.roadmap), EgoRoute (cosim.world.route), and TICK_S; AgentFactory for a package that registers a
 name with weights (cosim.policy.plugins); Simulation, for driving the world without the closed loop
-(cosim.simulation).
+(cosim.loop.simulation).
 """
 
 from __future__ import annotations
@@ -35,7 +35,7 @@ _PUBLIC = {
     "Link": "cosim.world.roadmap",
     "EgoRoute": "cosim.world.route",
     "AgentFactory": "cosim.policy.plugins",
-    "Simulation": "cosim.simulation",
+    "Simulation": "cosim.loop.simulation",
 }
 
 __all__ = [
@@ -59,9 +59,9 @@ __all__ = [
 ]
 
 if TYPE_CHECKING:
+    from cosim.loop.simulation import Simulation
     from cosim.policy.api import TICK_S, Observation, Policy, ScenarioContext, Trajectory
     from cosim.policy.plugins import AgentFactory
-    from cosim.simulation import Simulation
     from cosim.world.roadmap import Lane, Link, RoadMap
     from cosim.world.route import EgoRoute
     from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot

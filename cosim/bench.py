@@ -26,11 +26,12 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.loop.simulation import Episode
 from cosim.metrics import evaluate
 from cosim.paths import BENCHMARKS_DIR
 from cosim.policy.agents import AgentSpec, UnknownAgentError, make_policy
 from cosim.policy.api import TICK_S, Observation, Policy, ScenarioContext, Trajectory
-from cosim.runner import ClosedLoop, Episode
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.state import EgoState, Snapshot
 
@@ -73,7 +74,7 @@ def scene_variation(
         scenario = replace(scenario, duration_s=duration_s)
     if actors is not None:
         from cosim.bench_traffic import write_background
-        from cosim.runner import route_for
+        from cosim.loop.ego_start import route_for
         from cosim.world.roadmap import RoadMap
 
         if traffic_dir is None:

@@ -14,11 +14,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.loop.simulation import Episode
 from cosim.metrics import check_expectations, evaluate
 from cosim.metrics.registry import clean
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.policy.guard import PolicyError
-from cosim.runner import ClosedLoop, Episode
 from cosim.scenario.families import family_of, family_outcome
 from cosim.scenario.variations import Variation
 from cosim.sumo.session import sumo_version

@@ -39,14 +39,14 @@ except ImportError as exc:  # an optional extra
     raise ImportError("cosim.gym needs gymnasium: pip install 'cosim[gym]'") from exc
 
 from controllers.vehicle import Command, VehicleParams
-from cosim.ego_start import route_for
+from cosim.loop.ego_start import route_for
+from cosim.loop.simulation import Simulation
 from cosim.metrics import evaluate
 from cosim.policy.api import TICK_S, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
 from cosim.raster.rasterizer import Rasterizer
 from cosim.scenario.variations import Variation, load_scenarios
-from cosim.simulation import Simulation
 from cosim.world.geometry import wrap_angle
 from cosim.world.roadmap import RoadMap
 from cosim.world.state import EgoState

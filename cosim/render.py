@@ -17,17 +17,17 @@ import cv2
 import numpy as np
 
 from cosim import cli_types
-from cosim.loop_callbacks import Tick
+from cosim.loop.callbacks import Tick
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.loop.simulation import Simulation
 from cosim.policy.agents import AgentSpec, make_policy, scenario_agent
 from cosim.policy.api import TICK_S
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import montage
 from cosim.raster.rasterizer import Rasterizer
-from cosim.runner import ClosedLoop
 from cosim.scenario.tomlschema import ConfigError
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
-from cosim.simulation import Simulation
 
 
 def add_render_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:

@@ -8,13 +8,13 @@ import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from cosim.loop_callbacks import Tick
+from cosim.loop.callbacks import Tick
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.loop.simulation import Episode
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.policy.api import Observation
 from cosim.raster.config import RasterConfig
-from cosim.runner import ClosedLoop
 from cosim.scenario.variations import load_scenarios
-from cosim.simulation import Episode
 from cosim.world.state import Snapshot
 
 

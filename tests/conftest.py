@@ -9,12 +9,13 @@ import cv2
 import numpy as np
 import pytest
 
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.loop.simulation import Episode
 from cosim.paths import NETS_DIR
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.policy.api import Policy
 from cosim.raster.config import MARK_STOP_SIGN
 from cosim.raster.transform import apply
-from cosim.runner import ClosedLoop, Episode
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.roadmap import Link
 

@@ -11,8 +11,8 @@ import pytest
 import shapely
 
 from cosim.cli import main
+from cosim.loop.start_zone import start_zone
 from cosim.scenario.variations import load_scenarios
-from cosim.start_zone import start_zone
 from cosim.sumo.home import sumo_home
 from cosim.world.geometry import box_corners, polyline_curvature_1pm
 from cosim.world.roadmap import RoadMap
@@ -183,10 +183,10 @@ def test_shipped_real_suite_is_valid():
 @pytest.mark.parametrize("name", ["drt_signals_1_002", "a10kw_signals_1_003"])
 def test_idm_meets_the_real_suite(tmp_path, name):
     """CI's share of scenarios_real.toml: one route on each OSM net, through its signals."""
+    from cosim.loop.closed_loop import ClosedLoop
     from cosim.metrics.outcome import evaluate
     from cosim.paths import REPO_ROOT
     from cosim.policy.agents import AgentSpec, make_policy
-    from cosim.runner import ClosedLoop
 
     variation = next(v for v in load_scenarios(REPO_ROOT / "scenarios_real.toml") if v.name == name)
     episode = ClosedLoop(variation, make_policy(AgentSpec.parse("idm")), tmp_path).run()
@@ -204,9 +204,9 @@ def test_the_signal_the_route_reads_is_the_one_sumo_drives_by(tmp_path, agent):
     reads for it is SUMO's."""
     import libsumo
 
+    from cosim.loop.closed_loop import ClosedLoop
     from cosim.paths import REPO_ROOT
     from cosim.policy.agents import AgentSpec, make_policy
-    from cosim.runner import ClosedLoop
 
     variation = next(
         v for v in load_scenarios(REPO_ROOT / "scenarios_real.toml") if v.name.startswith("a10kw")

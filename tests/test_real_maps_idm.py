@@ -9,12 +9,12 @@ import math
 import numpy as np
 import pytest
 
+from cosim.loop.closed_loop import ClosedLoop
 from cosim.metrics.outcome import evaluate
 from cosim.policy.agents.idm import IdmAgent, IdmParams, speed_profile
 from cosim.policy.agents.junction_paths import Relation, relation
 from cosim.policy.agents.nudge import footprints
 from cosim.policy.api import Observation, ScenarioContext
-from cosim.runner import ClosedLoop
 from cosim.scenario.variations import load_scenarios
 from cosim.sumo.home import sumo_home
 from cosim.world.roadmap import RoadMap

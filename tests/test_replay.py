@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 
 from cosim.cli import main
+from cosim.loop.closed_loop import ClosedLoop
 from cosim.metrics import evaluate
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.runner import ClosedLoop
 from cosim.scenario.variations import load_scenarios
 from cosim.sumo.replay import load_replay
 from cosim.world.state import ActorKind, Snapshot

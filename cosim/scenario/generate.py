@@ -247,9 +247,9 @@ def _expert_failure(header: list[str], block: list[str], work_dir: Path) -> str 
     """Run the scenario once with SUMO's own driver (in this process); None when it meets the
     expectations, else why not. Routes blocked by SUMO's traffic or signal programs are no
     test of an ego."""
+    from cosim.loop.closed_loop import ClosedLoop
     from cosim.metrics.outcome import check_expectations, evaluate
     from cosim.policy.agents import AgentSpec, make_policy
-    from cosim.runner import ClosedLoop
 
     path = work_dir / "candidate.toml"
     path.write_text("\n".join(header + block))

@@ -14,7 +14,7 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 from pathlib import Path
 
-from cosim.ego_start import route_for
+from cosim.loop.ego_start import route_for
 from cosim.policy.agents import (
     AgentSpec,
     UnknownAgentError,

@@ -6,7 +6,7 @@
 
 until `sim.done`; `sim.finish()` gives the Episode (log, SUMO's command line, stage times). With
 `drives_itself` (the expert) SUMO drives the ego and propagate takes no action. The closed loop
-(cosim.runner), `cosim render`, the benches and the Gymnasium env (cosim.gym) all run this.
+(cosim.loop.closed_loop), `cosim render`, the benches and the Gymnasium env (cosim.gym) all run this.
 """
 
 from __future__ import annotations
@@ -21,8 +21,8 @@ import numpy as np
 
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import Command, VehicleParams
-from cosim.ego_motion import actuate, controller_path, follow
-from cosim.ego_start import EgoStart, route_for
+from cosim.loop.ego_motion import actuate, controller_path, follow
+from cosim.loop.ego_start import EgoStart, route_for
 from cosim.observe.ablation import ablate_snapshot
 from cosim.observe.history import History
 from cosim.observe.perception import Perception

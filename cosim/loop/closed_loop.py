@@ -2,7 +2,7 @@
 
     obs = sim.observe(); trajectory = policy.act(obs); sim.propagate(trajectory)
 
-every 0.2 s tick until the episode ends; callbacks (cosim.loop_callbacks) see the start, each
+every 0.2 s tick until the episode ends; callbacks (cosim.loop.callbacks) see the start, each
 tick and the end: the video writer, the policy's timing and users' own hooks. The policy is
 called through cosim.policy.guard, so a failing policy is an error naming it. Every tick is
 recorded in an EpisodeLog; metrics and the outcome are derived from it after.
@@ -16,28 +16,13 @@ from pathlib import Path
 from typing import Any
 
 from controllers.vehicle import VehicleParams
-from cosim.ego_motion import controller_path
-from cosim.ego_start import initial_ego, route_for
-from cosim.loop_callbacks import HookCallback, PolicyTimer, Tick, TickHook, VideoCallback
+from cosim.loop.callbacks import HookCallback, PolicyTimer, Tick, TickHook, VideoCallback
+from cosim.loop.simulation import Episode, Simulation
 from cosim.policy import guard as policy_guard
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.policy.api import Policy
 from cosim.raster.config import RasterConfig
 from cosim.scenario.variations import Variation
-from cosim.simulation import Episode, Simulation, StageTimes, next_light
-
-# Kept importable from here (older callers): the Simulation's parts now live apart.
-__all__ = [
-    "ClosedLoop",
-    "Episode",
-    "StageTimes",
-    "TickHook",
-    "controller_path",
-    "initial_ego",
-    "next_light",
-    "route_for",
-    "run_episode",
-]
 
 
 def _notify(callbacks: Sequence[Any], method: str, *args: Any) -> None:

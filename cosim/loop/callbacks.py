@@ -19,7 +19,7 @@ from cosim.raster.config import RasterConfig
 from cosim.world.state import EgoState, Snapshot
 
 if TYPE_CHECKING:
-    from cosim.simulation import Episode, Simulation
+    from cosim.loop.simulation import Episode, Simulation
     from cosim.video import VideoWriter
 
 

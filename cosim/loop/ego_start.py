@@ -14,9 +14,9 @@ import shapely
 from shapely.geometry.base import BaseGeometry
 
 from controllers.vehicle import VehicleParams
+from cosim.loop.start_zone import start_zone
 from cosim.policy.api import TICK_S
 from cosim.scenario.variations import Variation
-from cosim.start_zone import start_zone
 from cosim.world.geometry import box_corners
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute, resolve_route
@@ -115,7 +115,7 @@ class EgoStart:
     def _await_free_start(self, zone: BaseGeometry) -> None:
         """Like SUMO's own insertion, wait (bounded) until the start is free: no car on the
         ego's spot, nor on the START_BEHIND_M of lanes behind it (through the junction behind,
-        cosim.start_zone) from where one could run into it at once."""
+        cosim.loop.start_zone) from where one could run into it at once."""
         for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
             if not self._zone_taken(zone):
                 return
