@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.results import RESULTS_FILE, strip_timing
+from cosim.results.results_file import RESULTS_FILE, strip_timing
 
 
 def _canonical_results(out: Path) -> str:

@@ -32,7 +32,7 @@ from typing import Any
 from cosim.execute import Job
 from cosim.parallel import LocalPool
 from cosim.paths import NETS_DIR
-from cosim.results import results_document, strip_timing
+from cosim.results.results_file import results_document, strip_timing
 from cosim.scenario.variations import load_scenarios
 from cosim.suite import Runner, plan_jobs
 

@@ -23,7 +23,7 @@ COMMANDS: dict[str, str] = {
 def add_commands(sub: argparse._SubParsersAction) -> None:
     from agent.cli_args import add_eval_parser, add_train_parser  # no torch here
     from agent.datagen import add_datagen_parser
-    from cosim.render import add_render_parser
+    from cosim.results.render import add_render_parser
     from cosim.scenario.generate import add_generate_parser
     from cosim.sumo.netimport import add_net_parser
 
@@ -45,8 +45,8 @@ def add_commands(sub: argparse._SubParsersAction) -> None:
 def _checked_results(folder: Path, role: str) -> tuple[Path, dict]:
     """FOLDER/results.json (or FOLDER itself when it is a file), checked, and its folder
     writable: one ConfigError otherwise."""
-    from cosim.regression import load_checked
-    from cosim.results import RESULTS_FILE
+    from cosim.results.regression import load_checked
+    from cosim.results.results_file import RESULTS_FILE
     from cosim.scenario.tomlschema import ConfigError
     from cosim.scenario.validate import check_outputs
 
@@ -59,7 +59,7 @@ def _checked_results(folder: Path, role: str) -> tuple[Path, dict]:
 
 
 def _report(args: argparse.Namespace) -> int:
-    from cosim.report import write_report
+    from cosim.results.report import write_report
 
     source, doc = _checked_results(args.dir, "report folder")
     print(f"report: {write_report(source.parent, doc)}")
@@ -67,7 +67,7 @@ def _report(args: argparse.Namespace) -> int:
 
 
 def _ablation(args: argparse.Namespace) -> int:
-    from cosim.report.model_ablation import write_ablation
+    from cosim.results.report.model_ablation import write_ablation
 
     source, doc = _checked_results(args.dir, "ablation folder")
     for path in write_ablation(source.parent, doc, source):
@@ -78,7 +78,7 @@ def _ablation(args: argparse.Namespace) -> int:
 def _diff(args: argparse.Namespace) -> int:
     from rich.console import Console
 
-    from cosim.regression import compare_files, print_comparison
+    from cosim.results.regression import compare_files, print_comparison
 
     comparison = compare_files(args.baseline, args.current)
     print_comparison(comparison, Console(file=sys.stdout, width=160), str(args.baseline))
@@ -130,7 +130,7 @@ def _datagen(args: argparse.Namespace) -> int:
 
 
 def _render(args: argparse.Namespace) -> int:
-    from cosim.render import render_command
+    from cosim.results.render import render_command
 
     return render_command(args)
 

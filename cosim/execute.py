@@ -20,10 +20,10 @@ from cosim.metrics import check_expectations, evaluate
 from cosim.metrics.registry import clean
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.policy.guard import PolicyError
+from cosim.results.trace import TRACE_FILE, build_trace, save_trace
 from cosim.scenario.families import family_of, family_outcome
 from cosim.scenario.variations import Variation
 from cosim.sumo.session import sumo_version
-from cosim.trace import TRACE_FILE, build_trace, save_trace
 
 TRAFFIC_FILE = "traffic.fcd.xml"  # --record-traffic: each run's traffic, for replay
 

@@ -23,9 +23,9 @@ from rich.table import Table
 
 import cosim
 from cosim.execute import Job, run_job
-from cosim.finish import check_baseline, finish_run
 from cosim.policy.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
-from cosim.results import RESULTS_FILE, atomic_write_text, write_results
+from cosim.results.finish import check_baseline, finish_run
+from cosim.results.results_file import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario.tomlschema import ConfigError
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios

@@ -10,8 +10,8 @@ from typing import Any
 import pytest
 
 from cosim.cli import main
-from cosim.report.model_ablation import PAPER_PERCENT, build_table, column_labels
-from cosim.results import write_results
+from cosim.results.report.model_ablation import PAPER_PERCENT, build_table, column_labels
+from cosim.results.results_file import write_results
 
 
 def _weights(folder: Path, stem: str, preset: str) -> str:

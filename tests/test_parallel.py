@@ -19,7 +19,7 @@ from conftest import net
 
 from cosim.cli import build_parser
 from cosim.parallel import FAULT_ENV, parse_faults
-from cosim.results import strip_timing
+from cosim.results.results_file import strip_timing
 from cosim.suite import reusable_record, write_record
 
 SPEEDS = [4.0, 6.0, 8.0, 10.0, 12.0]

@@ -126,7 +126,7 @@ watch = {"agent", "torch", "libsumo"}
 import cosim
 cosim.Policy, cosim.Trajectory, cosim.RoadMap, cosim.EgoRoute
 api = sorted(watch & set(sys.modules))
-import cosim.suite, cosim.execute, cosim.render
+import cosim.suite, cosim.execute, cosim.results.render
 from cosim.policy.agents import AgentSpec, make_policy, registered_names
 assert "chauffeurnet" in registered_names()
 make_policy(AgentSpec.parse("idm"))

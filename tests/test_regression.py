@@ -10,9 +10,9 @@ from typing import Any
 import pytest
 
 from cosim.cli import main
-from cosim.finish import check_baseline, finish_run
-from cosim.regression import compare_records, load_checked
-from cosim.results import load_results
+from cosim.results.finish import check_baseline, finish_run
+from cosim.results.regression import compare_records, load_checked
+from cosim.results.results_file import load_results
 from cosim.scenario.tomlschema import ConfigError
 
 
@@ -163,7 +163,7 @@ def test_bad_files_are_one_error_naming_the_file_exit_2(
 def test_results_text_reads_back_as_the_document() -> None:
     import json
 
-    from cosim.results import document_text, results_document
+    from cosim.results.results_file import document_text, results_document
 
     records = [
         {"name": "b", "agent": "idm", "outcome": "stuck", "expectations_met": False, "m": [1.5]},

@@ -10,8 +10,8 @@ from cosim.observe.history import History
 from cosim.paths import NETS_DIR
 from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.montage import composite, montage
-from cosim.render import add_render_parser, render_command
-from cosim.video import VideoWriter
+from cosim.results.render import add_render_parser, render_command
+from cosim.results.video import VideoWriter
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
 from cosim.world.state import Actors, EgoState, LightStates, Snapshot, SumoEgoView

@@ -15,12 +15,12 @@ import pytest
 
 from cosim.cli import main
 from cosim.execute import Job, error_record
-from cosim.finish import finish_run
-from cosim.junit import write_junit
 from cosim.policy.agents import AgentSpec
-from cosim.report import driving_score, summarize, write_report
-from cosim.report.charts import OUTCOME_COLOURS
-from cosim.results import load_results
+from cosim.results.finish import finish_run
+from cosim.results.junit import write_junit
+from cosim.results.report import driving_score, summarize, write_report
+from cosim.results.report.charts import OUTCOME_COLOURS
+from cosim.results.results_file import load_results
 from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.scenario.variations import load_scenarios
 

@@ -13,15 +13,15 @@ from conftest import net, run_one
 
 from cosim.cli import main
 from cosim.execute import run_folder
-from cosim.report.pictures import (
+from cosim.results.report.pictures import (
     event_marks,
     key_tick,
     picture_path,
     speed_range_mps,
     write_pictures,
 )
-from cosim.results import load_results
-from cosim.trace import NO_LIGHT, TRACE_FILE, build_trace, load_trace
+from cosim.results.results_file import load_results
+from cosim.results.trace import NO_LIGHT, TRACE_FILE, build_trace, load_trace
 from cosim.world.roadmap import RoadMap
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"

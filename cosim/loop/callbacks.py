@@ -20,7 +20,7 @@ from cosim.world.state import EgoState, Snapshot
 
 if TYPE_CHECKING:
     from cosim.loop.simulation import Episode, Simulation
-    from cosim.video import VideoWriter
+    from cosim.results.video import VideoWriter
 
 
 @dataclass(frozen=True)
@@ -86,7 +86,7 @@ class VideoCallback:
         self.writer: VideoWriter | None = None
 
     def on_start(self, sim: Simulation) -> None:
-        from cosim.video import VideoWriter
+        from cosim.results.video import VideoWriter
 
         self.sim = sim
         ablation = sim.variation.scenario.ablation

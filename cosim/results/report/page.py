@@ -12,9 +12,9 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
-from cosim.report.charts import OUTCOME_COLOURS, pie_png
-from cosim.report.pictures import picture_path
-from cosim.report.score import PENALTIES, driving_score, summarize
+from cosim.results.report.charts import OUTCOME_COLOURS, pie_png
+from cosim.results.report.pictures import picture_path
+from cosim.results.report.score import PENALTIES, driving_score, summarize
 from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
 
 Group = tuple[str, str]  # (family, agent)

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from cosim.policy.agents import AgentSpec
-from cosim.results import atomic_write_text
+from cosim.results.results_file import atomic_write_text
 from cosim.scenario.families import family_of
 
 FIGURE_FILE = "ablation.png"

@@ -12,8 +12,8 @@ from typing import Any
 
 from rich.console import Console
 
-from cosim.regression import compare_records, load_checked, print_comparison
-from cosim.results import RESULTS_FILE, load_results, results_document
+from cosim.results.regression import compare_records, load_checked, print_comparison
+from cosim.results.results_file import RESULTS_FILE, load_results, results_document
 
 
 def check_baseline(baseline: Path | None) -> None:
@@ -50,11 +50,11 @@ def finish_run(
     console = console or Console(file=sys.stdout, width=160)
     out_dir = Path(out_dir)
     if junit is not None:
-        from cosim.junit import write_junit
+        from cosim.results.junit import write_junit
 
         console.print(f"junit: {write_junit(records, junit)}")
     if report:
-        from cosim.report import write_report
+        from cosim.results.report import write_report
 
         console.print(f"report: {write_report(out_dir, _document(out_dir, records))}")
     if baseline is None:

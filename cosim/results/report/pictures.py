@@ -1,4 +1,4 @@
-"""A picture per run, from its trace (cosim.trace) and its record's events: the bird's-eye view
+"""A picture per run, from its trace (cosim.results.trace) and its record's events: the bird's-eye view
 (road, route, the ego's path coloured by speed, the other actors' paths and boxes, every event
 where it happened) beside speed over time, the signal on the route ahead and the gap to the
 leader. Written as OUT/pictures/<agent>/<variation>.png; the report links them."""
@@ -19,7 +19,7 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 
 from cosim.execute import run_folder  # noqa: E402
-from cosim.trace import NO_LIGHT, TRACE_FILE, RunTrace, load_trace  # noqa: E402
+from cosim.results.trace import NO_LIGHT, TRACE_FILE, RunTrace, load_trace  # noqa: E402
 from cosim.world.geometry import box_corners  # noqa: E402
 from cosim.world.state import ActorKind  # noqa: E402
 

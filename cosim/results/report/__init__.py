@@ -7,7 +7,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from cosim.report.score import PENALTIES, DrivingScore, ScoreSummary, driving_score, summarize
+from cosim.results.report.score import (
+    PENALTIES,
+    DrivingScore,
+    ScoreSummary,
+    driving_score,
+    summarize,
+)
 
 REPORT_FILE = "report.html"
 
@@ -28,20 +34,20 @@ def render_report(
 ) -> str:
     """The page for a results document; out_dir is where it will live (for the links to the
     run pictures and videos found there); picture_problems: unreadable traces by (name, agent)."""
-    from cosim.report.page import render  # matplotlib loads only when a report is made
+    from cosim.results.report.page import render  # matplotlib loads only when a report is made
 
     return render(doc, Path(out_dir), picture_problems or {})
 
 
 def write_report(out_dir: Path, doc: dict[str, Any] | None = None) -> Path:
     """Write out_dir/report.html from doc, or from out_dir/results.json when doc is None."""
-    from cosim.regression import load_checked
-    from cosim.results import RESULTS_FILE, atomic_write_text
+    from cosim.results.regression import load_checked
+    from cosim.results.results_file import RESULTS_FILE, atomic_write_text
 
     out_dir = Path(out_dir)
     if doc is None:
         doc = load_checked(out_dir / RESULTS_FILE)
-    from cosim.report.pictures import write_pictures
+    from cosim.results.report.pictures import write_pictures
 
     path = out_dir / REPORT_FILE
     problems = write_pictures(out_dir, list(doc.get("results") or []))

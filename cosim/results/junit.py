@@ -11,7 +11,7 @@ import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
 
-from cosim.results import atomic_write_text
+from cosim.results.results_file import atomic_write_text
 
 KEY_METRICS = (
     "progress_m",

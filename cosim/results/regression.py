@@ -17,7 +17,7 @@ from typing import Any, Literal
 from rich.console import Console
 from rich.table import Table
 
-from cosim.results import SCHEMA
+from cosim.results.results_file import SCHEMA
 from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.scenario.tomlschema import ConfigError
 
