@@ -8,7 +8,7 @@ drives it with the shipped learned driver). Two rates per backend: end to end (s
 workers included) and steady (after every worker finished its first job: the rate a long suite
 approaches), and each worker's real-time factor (the 20 s driven over its mean job time, set-up
 included). Results of all backends are checked to be identical. Each worker gets
-cpu_count // workers math threads, as `cosim run` gives them (cosim.parallel); so do the two
+cpu_count // workers math threads, as `cosim run` gives them (cosim.suite.local_pool); so do the two
 processes of the machine ceiling. `--threads N` gives every worker N instead: a learned agent's
 outputs depend on its thread count, so only then are its results identical across backends.
 """
@@ -29,12 +29,12 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from cosim.execute import Job
-from cosim.parallel import LocalPool
 from cosim.paths import NETS_DIR
 from cosim.results.results_file import results_document, strip_timing
 from cosim.scenario.variations import load_scenarios
-from cosim.suite import Runner, plan_jobs
+from cosim.suite.execute import Job
+from cosim.suite.local_pool import LocalPool
+from cosim.suite.run import Runner, plan_jobs
 
 SUITE = """
 [[scenario]]
@@ -90,8 +90,8 @@ def run_timed(backend: str, slots: int, runner: Runner, jobs: list[Job]) -> Timi
 
 def _time_jobs(jobs: list[Job], out: Any) -> None:
     """In a spawned process: warm up as a worker does, then time each job's run_job."""
-    from cosim.execute import run_job
-    from cosim.parallel import warm_up
+    from cosim.suite.execute import run_job
+    from cosim.suite.local_pool import warm_up
 
     warm_up()
     times = []
@@ -157,7 +157,7 @@ def _jobs(suite: Path, out: Path) -> list[Job]:
 def run_ray(suite: Path, out: Path, slots: int) -> tuple[Timing, float]:
     import ray
 
-    from cosim.ray_backend import RayRunner
+    from cosim.suite.ray_pool import RayRunner
 
     t0 = time.perf_counter()
     ray.init(num_cpus=slots, include_dashboard=False, log_to_driver=False)

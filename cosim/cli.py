@@ -109,7 +109,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     try:
         if args.command == "run":
-            from cosim.suite import run_suite_command
+            from cosim.suite.run import run_suite_command
 
             return run_suite_command(args)
         if args.command == "bench":

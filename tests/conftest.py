@@ -89,8 +89,8 @@ REAL_SUITE_AGENTS = ("idm", "constant-velocity")
 
 def run_real_suite(out_dir: Path) -> Path:
     """Run REAL_SUITE with both agents in this process and write out_dir/results.json."""
-    from cosim.execute import Job, run_job
     from cosim.results.results_file import write_results
+    from cosim.suite.execute import Job, run_job
 
     out_dir.mkdir(parents=True, exist_ok=True)
     toml = out_dir / "suite.toml"

@@ -18,12 +18,12 @@ from agent.inference import FastChauffeurNet, window_table
 from agent.model import ChauffeurNet, _gather_window
 from agent.onnx_runtime import OnnxChauffeurNet, graph_key
 from agent.policy import ChauffeurNetPolicy, PolicyOptions
-from cosim.execute import Job, run_job
 from cosim.paths import REPO_ROOT
 from cosim.policy.agents import AgentSpec
 from cosim.policy.api import Observation, ScenarioContext
 from cosim.raster.rasterizer import Rasterizer
 from cosim.scenario.variations import load_scenarios
+from cosim.suite.execute import Job, run_job
 
 # The stated tolerance (docs/performance.md, "Inference"); measured differences are ~100x less.
 WAYPOINT_TOL_M = 1e-3

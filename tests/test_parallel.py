@@ -18,9 +18,9 @@ import pytest
 from conftest import net
 
 from cosim.cli import build_parser
-from cosim.parallel import FAULT_ENV, parse_faults
 from cosim.results.results_file import strip_timing
-from cosim.suite import reusable_record, write_record
+from cosim.suite.local_pool import FAULT_ENV, parse_faults
+from cosim.suite.run import reusable_record, write_record
 
 SPEEDS = [4.0, 6.0, 8.0, 10.0, 12.0]
 SUITE = f"""
@@ -59,7 +59,7 @@ def suite(tmp_path: Path) -> Path:
 
 
 def run_cosim(*argv: str | Path) -> int:
-    from cosim.suite import run_suite_command
+    from cosim.suite.run import run_suite_command
 
     args = ["run", *map(str, argv), "--no-report"]
     return run_suite_command(build_parser().parse_args(args))
@@ -142,8 +142,8 @@ def test_fault_spec_is_strict() -> None:
 
 
 def test_missing_ray_is_a_clear_error(monkeypatch: pytest.MonkeyPatch) -> None:
-    from cosim.ray_backend import import_ray
     from cosim.scenario.tomlschema import ConfigError
+    from cosim.suite.ray_pool import import_ray
 
     monkeypatch.setitem(sys.modules, "ray", None)  # what an environment without Ray gives
     with pytest.raises(ConfigError, match=r"cosim\[ray\]"):
@@ -174,7 +174,7 @@ def test_dead_hung_and_raising_workers_fail_only_their_variation(
 
 def test_resume_reuses_only_matching_completed_records(suite: Path, tmp_path: Path) -> None:
     from cosim.scenario.variations import load_scenarios
-    from cosim.suite import job_key, plan_jobs
+    from cosim.suite.run import job_key, plan_jobs
 
     jobs = plan_jobs(load_scenarios(suite), None, tmp_path / "out", None)
     done = {"name": jobs[0].variation.name, "agent": "idm", "outcome": "passes"}

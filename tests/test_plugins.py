@@ -126,7 +126,7 @@ watch = {"agent", "torch", "libsumo"}
 import cosim
 cosim.Policy, cosim.Trajectory, cosim.RoadMap, cosim.EgoRoute
 api = sorted(watch & set(sys.modules))
-import cosim.suite, cosim.execute, cosim.results.render
+import cosim.suite.run, cosim.suite.execute, cosim.results.render
 from cosim.policy.agents import AgentSpec, make_policy, registered_names
 assert "chauffeurnet" in registered_names()
 make_policy(AgentSpec.parse("idm"))
@@ -296,9 +296,9 @@ def test_failing_policies_end_their_own_run_as_an_error_naming_them(
 
 
 def test_a_changed_policy_file_is_a_changed_job_for_resume(write_toml, policies) -> None:
-    from cosim.execute import Job
     from cosim.scenario.variations import load_scenarios
-    from cosim.suite import job_key
+    from cosim.suite.execute import Job
+    from cosim.suite.run import job_key
 
     variation = load_scenarios(write_toml(ROAD))[0]
     job = Job(variation, AgentSpec.parse(f"{policies}:Steady"), policies.parent / "out")

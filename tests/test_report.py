@@ -14,7 +14,6 @@ import numpy as np
 import pytest
 
 from cosim.cli import main
-from cosim.execute import Job, error_record
 from cosim.policy.agents import AgentSpec
 from cosim.results.finish import finish_run
 from cosim.results.junit import write_junit
@@ -23,6 +22,7 @@ from cosim.results.report.charts import OUTCOME_COLOURS
 from cosim.results.results_file import load_results
 from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.scenario.variations import load_scenarios
+from cosim.suite.execute import Job, error_record
 
 
 @pytest.fixture

@@ -12,7 +12,6 @@ import pytest
 from conftest import net, run_one
 
 from cosim.cli import main
-from cosim.execute import run_folder
 from cosim.results.report.pictures import (
     event_marks,
     key_tick,
@@ -22,6 +21,7 @@ from cosim.results.report.pictures import (
 )
 from cosim.results.results_file import load_results
 from cosim.results.trace import NO_LIGHT, TRACE_FILE, build_trace, load_trace
+from cosim.suite.execute import run_folder
 from cosim.world.roadmap import RoadMap
 
 PNG_MAGIC = b"\x89PNG\r\n\x1a\n"

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 import pytest
 
-from cosim.execute import Job, run_job
 from cosim.paths import REPO_ROOT
 from cosim.policy.agents import AgentSpec
 from cosim.scenario.families import KNOWN_FAMILIES, family_of
 from cosim.scenario.variations import load_scenarios
+from cosim.suite.execute import Job, run_job
 
 SUITE = load_scenarios(REPO_ROOT / "scenarios.toml")
 BY_NAME = {v.name: v for v in SUITE}

@@ -145,7 +145,7 @@ def render_variation(
 
 
 def render_command(args: argparse.Namespace) -> int:
-    from cosim.suite import parse_agents
+    from cosim.suite.run import parse_agents
 
     source = args.scenarios.resolve()
     variation = _pick(load_scenarios(source), args.only)

@@ -18,8 +18,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 
-from cosim.execute import run_folder  # noqa: E402
 from cosim.results.trace import NO_LIGHT, TRACE_FILE, RunTrace, load_trace  # noqa: E402
+from cosim.suite.execute import run_folder  # noqa: E402
 from cosim.world.geometry import box_corners  # noqa: E402
 from cosim.world.state import ActorKind  # noqa: E402
 

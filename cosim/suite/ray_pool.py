@@ -14,8 +14,9 @@ import time
 from collections import deque
 from typing import Any
 
-from cosim.execute import Job, error_record
-from cosim.parallel import (
+from cosim.scenario.tomlschema import ConfigError
+from cosim.suite.execute import Job, error_record
+from cosim.suite.local_pool import (
     OnRecord,
     TimeoutFor,
     default_timeout_s,
@@ -23,7 +24,6 @@ from cosim.parallel import (
     warm_up,
     work,
 )
-from cosim.scenario.tomlschema import ConfigError
 
 INSTALL_HINT = "pip install 'cosim[ray]' (or: pip install 'ray[default]')"
 

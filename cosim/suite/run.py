@@ -22,13 +22,13 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 import cosim
-from cosim.execute import Job, run_job
 from cosim.policy.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
 from cosim.results.finish import check_baseline, finish_run
 from cosim.results.results_file import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario.tomlschema import ConfigError
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
+from cosim.suite.execute import Job, run_job
 from cosim.sumo.replay import lights_path_for, vtypes_path_for
 from cosim.sumo.session import sumo_version
 
@@ -78,14 +78,14 @@ def run_sequential(jobs: list[Job], on_record: Callable[[dict[str, Any]], None])
 
 def make_runner(args: argparse.Namespace) -> Runner:
     """--ray [ADDRESS] -> Ray tasks; --workers 0 -> this process (no isolation); else a pool."""
-    from cosim.parallel import LocalPool, timeout_rule
+    from cosim.suite.local_pool import LocalPool, timeout_rule
 
     workers = getattr(args, "workers", None)
     workers = (os.cpu_count() or 1) if workers is None else workers
     timeout_for = timeout_rule(getattr(args, "variation_timeout", None))
     address = getattr(args, "ray", None)
     if address is not None:
-        from cosim.ray_backend import RayRunner, import_ray
+        from cosim.suite.ray_pool import RayRunner, import_ray
 
         import_ray()  # a missing extra fails before anything runs
         return RayRunner(address or None, workers or os.cpu_count() or 1, timeout_for)

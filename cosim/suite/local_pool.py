@@ -28,8 +28,8 @@ from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
 from typing import Any
 
-from cosim.execute import Job, error_record
 from cosim.scenario.tomlschema import ConfigError
+from cosim.suite.execute import Job, error_record
 
 FAULT_ENV = "COSIM_FAULT_INJECT"
 FAULTS = ("segv", "hang", "raise")
@@ -83,7 +83,7 @@ def _inject(fault: str) -> None:
 
 def work(job: Job, fault: str | None = None) -> dict[str, Any]:
     """Run one job inside a worker; an exception becomes that job's error record."""
-    from cosim.execute import run_job
+    from cosim.suite.execute import run_job
 
     t0 = time.perf_counter()
     try:
@@ -121,7 +121,7 @@ def _die_with_parent(parent_pid: int) -> None:
 def warm_up() -> None:
     """Pay the imports and per-process caches (the LQR gain design: seconds) before any job,
     so that a job's wall limit measures the job."""
-    import cosim.execute  # noqa: F401
+    import cosim.suite.execute  # noqa: F401
     from controllers.tracker import TrajectoryTracker
     from controllers.vehicle import VehicleParams
     from cosim.policy.api import TICK_S
