@@ -81,7 +81,7 @@ def bench_model(config: ModelConfig, threads: int = 2, repeats: int = 20) -> dic
 def _scene_histories(ticks: int) -> tuple[EpisodeLog, list[Frame]]:
     """The dense benchmark scene driven by idm for `ticks` ticks: its log and, per tick, the
     snapshot, ego and a copy of the history the runner would hand a policy."""
-    from cosim.bench import record_scene
+    from cosim.bench.loop import record_scene
 
     episode, frames = record_scene(duration_s=ticks * 0.2)
     history = History(raster_config_for(ModelConfig.default()))

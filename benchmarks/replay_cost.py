@@ -21,9 +21,9 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.bench import DENSE_SCENE
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.loop.simulation import Episode
+from cosim.paths import DENSE_GRID_SCENE
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.scenario.config import TrafficConfig
 from cosim.scenario.variations import Variation, load_scenarios
@@ -50,7 +50,7 @@ def _per_tick_ms(episode: Episode) -> dict[str, float]:
 
 
 def bench_replay(ticks: int, repeats: int) -> dict:
-    base = load_scenarios(DENSE_SCENE)[0]
+    base = load_scenarios(DENSE_GRID_SCENE)[0]
     base = replace(base, scenario=replace(base.scenario, duration_s=ticks * 0.2))
     runs: dict[str, list[dict[str, float]]] = {"reactive": [], "recording": [], "replay": []}
     load_s, log_mb = [], 0.0

@@ -9,7 +9,7 @@ from pathlib import Path
 
 from cosim import cli_types
 
-MAX_BENCH_ACTORS = 2000  # cosim.bench_traffic.MAX_ACTORS: the grid holds about 3,500 cars
+MAX_BENCH_ACTORS = 2000  # cosim.bench.traffic.MAX_ACTORS: the grid holds about 3,500 cars
 
 
 def _add_run(sub: argparse._SubParsersAction) -> None:
@@ -113,7 +113,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 
             return run_suite_command(args)
         if args.command == "bench":
-            from cosim.bench import bench_command
+            from cosim.bench.command import bench_command
 
             return bench_command(args)
         from cosim import cli_extra

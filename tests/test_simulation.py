@@ -9,10 +9,10 @@ import pytest
 from conftest import net, run_one, variations_from
 
 from controllers.vehicle import Command
+from cosim.bench.scene_record import record_scene
 from cosim.loop.simulation import Simulation
 from cosim.policy.agents.constant_velocity import ConstantVelocityAgent
 from cosim.policy.guard import PolicyError
-from cosim.scene_record import record_scene
 
 ROAD = f"""
 [[scenario]]

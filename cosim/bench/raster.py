@@ -71,7 +71,7 @@ def _redraw(rasterizer: Rasterizer, history: History) -> np.ndarray:
 def bench_raster(scene_toml: Path, config: RasterConfig | None = None, repeats: int = 2) -> dict:
     cv2.setNumThreads(1)
     config = config or RasterConfig()
-    from cosim.bench import record_scene  # cosim.bench imports this module lazily
+    from cosim.bench.loop import record_scene  # cosim.bench imports this module lazily
 
     episode, snapshots = record_scene(scene_toml)
     log = episode.log

@@ -5,7 +5,7 @@ else (it pipes into jq).
 
 `bench loop` drives the dense grid (benchmarks/dense_grid.toml) in closed loop: by default with
 its own background flows, with `--actors N` with N cars put on the grid at the start instead
-(cosim.bench_traffic), with `--agent` any agent (`chauffeurnet`: the shipped driver). It
+(cosim.bench.traffic), with `--agent` any agent (`chauffeurnet`: the shipped driver). It
 reports each stage's time per tick, the harness's cost (every stage but the agent), the
 real-time factor of the whole loop and the process's peak memory (this process is the worker:
 libsumo runs in it).
@@ -13,8 +13,6 @@ libsumo runs in it).
 
 from __future__ import annotations
 
-import argparse
-import json
 import resource
 import statistics
 import sys
@@ -29,15 +27,12 @@ import numpy as np
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.loop.simulation import Episode
 from cosim.metrics import evaluate
-from cosim.paths import BENCHMARKS_DIR
-from cosim.policy.agents import AgentSpec, UnknownAgentError, make_policy
+from cosim.paths import DENSE_GRID_SCENE
+from cosim.policy.agents import AgentSpec, make_policy
 from cosim.policy.api import TICK_S, Observation, Policy, ScenarioContext, Trajectory
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.state import EgoState, Snapshot
 
-DENSE_SCENE = BENCHMARKS_DIR / "dense_grid.toml"  # bench loop: 150+ vehicles on a grid
-# bench raster: 100+ actors inside the ego's 80 m x 80 m view at a signalized junction
-CROWDED_VIEW_SCENE = BENCHMARKS_DIR / "dense_junction.toml"
 ACTORS_WARMUP_S = 20.0  # with --actors: SUMO inserts the cars and gets them going first
 WALK_SPEED_MPS = 14.0  # the grid's limit: background walks are long enough at this speed
 HARNESS_STAGES = ("sumo_step", "snapshot", "controller", "metrics")  # all but the agent
@@ -61,7 +56,7 @@ def _median_ms(samples_s: list[float]) -> float:
 
 
 def scene_variation(
-    scene_toml: Path = DENSE_SCENE,
+    scene_toml: Path = DENSE_GRID_SCENE,
     duration_s: float | None = None,
     actors: int | None = None,
     traffic_dir: Path | None = None,
@@ -73,7 +68,7 @@ def scene_variation(
     if duration_s is not None:
         scenario = replace(scenario, duration_s=duration_s)
     if actors is not None:
-        from cosim.bench_traffic import write_background
+        from cosim.bench.traffic import write_background
         from cosim.loop.ego_start import route_for
         from cosim.world.roadmap import RoadMap
 
@@ -101,7 +96,7 @@ def run_scene(
 
 
 def record_scene(
-    scene_toml: Path = DENSE_SCENE, duration_s: float | None = None
+    scene_toml: Path = DENSE_GRID_SCENE, duration_s: float | None = None
 ) -> tuple[Episode, list[tuple[Snapshot, EgoState]]]:
     """Drive a benchmark scene with idm; its episode and every tick's (true snapshot, ego)."""
     frames: list[tuple[Snapshot, EgoState]] = []
@@ -191,7 +186,7 @@ def bench_loop(
     timed = TimedPolicy(policy or make_policy(spec))
     clock = TickClock()
     with tempfile.TemporaryDirectory() as tmp:
-        variation = scene_variation(DENSE_SCENE, ticks * TICK_S, actors, Path(tmp))
+        variation = scene_variation(DENSE_GRID_SCENE, ticks * TICK_S, actors, Path(tmp))
         episode, wall_s = run_scene(variation, timed, on_tick=clock)
         sumo_alone = sumo_alone_step_cpu_s(variation, ticks) if actors is not None else []
     n_ticks = len(episode.log.ticks)
@@ -256,39 +251,3 @@ def bench_loop(
 
         result["torch_threads"] = torch.get_num_threads()
     return result
-
-
-def _print_human(result: dict) -> None:
-    for key, value in result.items():
-        if isinstance(value, dict):
-            print(f"{key}:")
-            for k, v in value.items():
-                print(f"  {k}: {v}")
-        else:
-            print(f"{key}: {value}")
-
-
-def bench_command(args: argparse.Namespace) -> int:
-    if args.what != "loop" and (args.actors is not None or args.agent != "idm"):
-        print("cosim: error: --actors and --agent apply to `cosim bench loop`", file=sys.stderr)
-        return 2
-    if args.what == "loop":
-        try:  # an unknown agent or missing weights are refused before SUMO runs
-            policy = make_policy(AgentSpec.parse(args.agent))
-        except (UnknownAgentError, FileNotFoundError) as exc:
-            print(f"cosim: error: --agent {args.agent}: {exc}", file=sys.stderr)
-            return 2
-        result = bench_loop(args.ticks, args.actors, args.agent, policy)
-    elif args.what == "raster":
-        from cosim.raster.bench import bench_raster
-
-        result = bench_raster(CROWDED_VIEW_SCENE)
-    else:
-        from agent.bench import bench_model_command
-
-        result = bench_model_command()
-    if args.json:
-        print(json.dumps(result, sort_keys=True))
-    else:
-        _print_human(result)
-    return 0
