@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from cosim import cli_types
+from cosim.cli import arg_types as cli_types
 
 _count = cli_types.int_in(1, 10**9)
 _threads = cli_types.int_in(1, 256)

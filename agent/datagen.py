@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from agent.situations import draw_situations
-from cosim import cli_types
+from cosim.cli import arg_types as cli_types
 from cosim.paths import NETS_DIR
 from cosim.scenario.tomlschema import ConfigError
 

@@ -5,9 +5,9 @@ from pathlib import Path
 
 import pytest
 
-from cosim import cli
 from cosim.bench import traffic as bench_traffic
 from cosim.bench.loop import bench_loop
+from cosim.cli import command_line as cli
 from cosim.paths import NETS_DIR
 from cosim.sumo.session import Session, SessionConfig
 from cosim.world.roadmap import RoadMap

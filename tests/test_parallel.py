@@ -17,7 +17,7 @@ from typing import Any
 import pytest
 from conftest import net
 
-from cosim.cli import build_parser
+from cosim.cli.command_line import build_parser
 from cosim.results.results_file import strip_timing
 from cosim.suite.local_pool import FAULT_ENV, parse_faults
 from cosim.suite.run import reusable_record, write_record
@@ -105,7 +105,16 @@ def assert_all_gone(pids: set[int], within_s: float = 10.0) -> None:
 
 
 def start_cosim(suite: Path, out: Path, *extra: str) -> subprocess.Popen:
-    args = [sys.executable, "-m", "cosim.cli", "run", str(suite), "--out", str(out), "--no-report"]
+    args = [
+        sys.executable,
+        "-m",
+        "cosim.cli",
+        "run",
+        str(suite),
+        "--out",
+        str(out),
+        "--no-report",
+    ]
     args += extra
     return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
 

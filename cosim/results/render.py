@@ -16,7 +16,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from cosim import cli_types
+from cosim.cli import arg_types
 from cosim.loop.callbacks import Tick
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.loop.simulation import Simulation
@@ -35,16 +35,16 @@ def add_render_parser(subparsers: argparse._SubParsersAction) -> argparse.Argume
     p.add_argument("scenarios", type=Path, help="scenario file (TOML)")
     p.add_argument("--only", required=True, metavar="NAME", help="variation name (or glob)")
     which = p.add_mutually_exclusive_group()
-    tick = cli_types.int_in(0, 10**6)
+    tick = arg_types.int_in(0, 10**6)
     which.add_argument("--tick", type=tick, default=None, help="render this tick only")
-    every = cli_types.int_in(1, 10**6)
+    every = arg_types.int_in(1, 10**6)
     which.add_argument("--every", type=every, default=None, help="render every N-th tick")
     p.add_argument("--out", type=Path, default=Path("out/render"), help="output folder")
     p.add_argument("--agent", default=None, metavar="NAME[:WEIGHTS]", help="override the agent")
-    p.add_argument("--seed", type=cli_types.seed, default=None, help="override the seed")
-    px = cli_types.int_in(MIN_PX, MAX_PX)
+    p.add_argument("--seed", type=arg_types.seed, default=None, help="override the seed")
+    px = arg_types.int_in(MIN_PX, MAX_PX)
     p.add_argument("--px", type=px, default=400, help="raster size in pixels (square)")
-    m_per_px = cli_types.float_in(0.0, 10.0)
+    m_per_px = arg_types.float_in(0.0, 10.0)
     p.add_argument("--m-per-px", type=m_per_px, default=0.2, help="ground sampling (m/px)")
     return p
 

@@ -7,7 +7,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from cosim import cli_types
+from cosim.cli import arg_types
 
 MAX_BENCH_ACTORS = 2000  # cosim.bench.traffic.MAX_ACTORS: the grid holds about 3,500 cars
 
@@ -30,18 +30,18 @@ def _add_run(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--out", type=Path, default=Path("out"), help="output folder (default: out)")
     p.add_argument(
-        "--seed", type=cli_types.seed, default=None, help="override every variation's seed"
+        "--seed", type=arg_types.seed, default=None, help="override every variation's seed"
     )
     p.add_argument(
         "--workers",
-        type=cli_types.workers,
+        type=arg_types.workers,
         default=None,
         metavar="N",
         help="worker processes, one SUMO each (default: CPU count; 0: in this process)",
     )
     p.add_argument(
         "--variation-timeout",
-        type=cli_types.timeout_s,
+        type=arg_types.timeout_s,
         default=None,
         metavar="S",
         help="wall limit per variation (default: max(120, 4 x (warmup_s + duration_s)))",
@@ -75,10 +75,10 @@ def _add_bench(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("bench", help="benchmarks: loop, raster, model")
     p.add_argument("what", choices=["loop", "raster", "model"])
     p.add_argument("--json", action="store_true", help="end with one JSON line")
-    p.add_argument("--ticks", type=cli_types.int_in(1, 10**6), default=300)
+    p.add_argument("--ticks", type=arg_types.int_in(1, 10**6), default=300)
     p.add_argument(
         "--actors",
-        type=cli_types.int_in(1, MAX_BENCH_ACTORS),
+        type=arg_types.int_in(1, MAX_BENCH_ACTORS),
         default=None,
         metavar="N",
         help=f"loop: N background cars on the grid instead of its flows (1 to {MAX_BENCH_ACTORS})",
@@ -96,9 +96,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True)
     _add_run(sub)
     _add_bench(sub)
-    from cosim import cli_extra
+    from cosim.cli import commands
 
-    cli_extra.add_commands(sub)
+    commands.add_commands(sub)
     return parser
 
 
@@ -116,9 +116,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             from cosim.bench.command import bench_command
 
             return bench_command(args)
-        from cosim import cli_extra
+        from cosim.cli import commands
 
-        return cli_extra.dispatch(args)
+        return commands.dispatch(args)
     except ConfigError as exc:
         print(f"cosim: error: {exc}", file=sys.stderr)
         return 2
