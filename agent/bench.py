@@ -20,15 +20,15 @@ import torch
 from agent.checkpoint import raster_config_for
 from agent.config import ModelConfig
 from agent.model import ChauffeurNet, area_pool
-from cosim.observe.history import History
-from cosim.policy.api import Observation, ScenarioContext
+from cosim.bench.scene_record import SceneTick, record_scene
+from cosim.paths import DENSE_GRID_SCENE
+from cosim.policy.api import ScenarioContext
 from cosim.world.episode import EpisodeLog
-from cosim.world.state import EgoState, Snapshot
+from cosim.world.state import TICK_S
 
 if TYPE_CHECKING:
     from agent.policy import ChauffeurNetPolicy
 
-Frame = tuple[Snapshot, EgoState, History]  # what the runner hands a policy at one tick
 POLICY_TICKS = 40  # closed-loop ticks of the dense scene whose histories the policy is timed on
 
 
@@ -78,18 +78,15 @@ def bench_model(config: ModelConfig, threads: int = 2, repeats: int = 20) -> dic
         torch.set_num_threads(previous_threads)
 
 
-def _scene_histories(ticks: int) -> tuple[EpisodeLog, list[Frame]]:
-    """The dense benchmark scene driven by idm for `ticks` ticks: its log and, per tick, the
-    snapshot, ego and a copy of the history the runner would hand a policy."""
-    from cosim.bench.loop import record_scene
-
-    episode, frames = record_scene(duration_s=ticks * 0.2)
-    history = History(raster_config_for(ModelConfig.default()))
-    out = []
-    for snap, ego in frames:
-        history.push(snap, ego)
-        out.append((snap, ego, history.copy()))
-    return episode.log, out
+def scene_ticks(ticks: int) -> tuple[EpisodeLog, list[SceneTick]]:
+    """The dense benchmark scene driven by idm for `ticks` ticks: its log and every tick as the
+    policy met it (its history in the model's raster config)."""
+    episode, frames = record_scene(
+        DENSE_GRID_SCENE,
+        duration_s=ticks * TICK_S,
+        history_config=raster_config_for(ModelConfig.default()),
+    )
+    return episode.log, frames
 
 
 def _context(log: EpisodeLog, threads: int, inference: str) -> ScenarioContext:
@@ -119,7 +116,7 @@ def _summary_ms(total: list[float], parts: list[np.ndarray]) -> dict[str, float]
 def policy_times_side_by_side(
     policies: dict[str, ChauffeurNetPolicy],
     log: EpisodeLog,
-    frames: list[Frame],
+    frames: list[SceneTick],
     threads: int,
     repeats: int = 2,
 ) -> tuple[dict[str, dict[str, float]], float]:
@@ -129,7 +126,7 @@ def policy_times_side_by_side(
     paths' waypoints on the same tick."""
     for inference, policy in policies.items():
         policy.reset(_context(log, threads, inference))
-    observations = [Observation(snap, ego, h) for snap, ego, h in frames]
+    observations = [frame.observation for frame in frames]
     apart_m = 0.0
     for obs in observations:  # untimed: static tiles, oneDNN kernels, ONNX Runtime arenas
         xy = [policy.act(obs).xy_m for policy in policies.values()]
@@ -149,7 +146,7 @@ def policy_times_side_by_side(
 def _policy_times(
     policy: ChauffeurNetPolicy,
     log: EpisodeLog,
-    frames: list[Frame],
+    frames: list[SceneTick],
     threads: int,
     repeats: int = 2,
     inference: str = "onnx",
@@ -184,7 +181,7 @@ def bench_model_command(threads: int = 2, ticks: int = POLICY_TICKS) -> dict:
     previous_threads = torch.get_num_threads()
     try:
         stages = bench_model(config, threads=threads)
-        log, frames = _scene_histories(ticks)
+        log, frames = scene_ticks(ticks)
         t0 = time.perf_counter()
         fast.reset(_context(log, threads, "onnx"))  # the graph: exported, or read from cache
         fast_load_s = time.perf_counter() - t0
@@ -209,7 +206,7 @@ def bench_model_command(threads: int = 2, ticks: int = POLICY_TICKS) -> dict:
         "total_min_ms": round(stages["total_min_ms"], 3),
         "scene": "benchmarks/dense_grid.toml",
         "scene_ticks": len(frames),
-        "actors_median": int(np.median([len(s.actors) for s, _, _ in frames])),
+        "actors_median": int(np.median([len(frame.snapshot.actors) for frame in frames])),
         "fast_path": "onnx",
         "fast_load_s": round(fast_load_s, 3),
         "reference": on_n["torch"],

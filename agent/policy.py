@@ -51,12 +51,13 @@ from agent.model import ChauffeurNet, _gather_window, _k_plane, area_pool
 from agent.onnx_runtime import OnnxChauffeurNet
 from controllers.vehicle import VehicleParams
 from cosim.observe.history import History
-from cosim.policy.api import TICK_S, Observation, ScenarioContext, Trajectory
+from cosim.policy.api import Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.rasterizer import Rasterizer
 from cosim.raster.transform import apply, world_from_raster
 from cosim.world.geometry import wrap_angle
 from cosim.world.route import EgoRoute
+from cosim.world.state import TICK_S
 
 DEFAULT_WEIGHTS = Path(__file__).resolve().parent / "weights" / "default.pt"
 SPEED_LIMIT_MARGIN_MPS = 0.5

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from agent.bench import POLICY_TICKS, _scene_histories
+from agent.bench import POLICY_TICKS, scene_ticks
 from agent.inference import FastChauffeurNet
 from agent.onnx_runtime import cached_graph
 from agent.policy import ChauffeurNetPolicy
@@ -151,9 +151,9 @@ def main() -> None:
     args = parser.parse_args()
     torch.set_num_threads(args.threads)
     policy = ChauffeurNetPolicy.from_weights(None)
-    log, scene = _scene_histories(POLICY_TICKS)
+    log, scene = scene_ticks(POLICY_TICKS)
     rasterizer = Rasterizer(log.roadmap, log.route, policy.raster, log.ego_dims.length_m)
-    frames = np.stack([rasterizer.render(h) for _, _, h in scene])
+    frames = np.stack([rasterizer.render(tick.observation.history) for tick in scene])
     paths = _candidates(policy, frames, args.threads, args.compile)
     names = list(paths)
     reference = [paths[names[0]][0](f) for f in frames]

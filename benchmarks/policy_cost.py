@@ -13,7 +13,7 @@ from pathlib import Path
 
 import torch
 
-from agent.bench import POLICY_TICKS, _policy_times, _scene_histories
+from agent.bench import POLICY_TICKS, _policy_times, scene_ticks
 from agent.policy import INFERENCE_PATHS, ChauffeurNetPolicy
 
 
@@ -23,7 +23,7 @@ def main() -> None:
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--inference", choices=INFERENCE_PATHS, default="onnx")
     args = parser.parse_args()
-    log, frames = _scene_histories(POLICY_TICKS)
+    log, frames = scene_ticks(POLICY_TICKS)
     out = {}
     for path in args.weights:
         policy = ChauffeurNetPolicy.from_weights(path)

@@ -28,6 +28,7 @@ from cosim.policy.agents import AgentSpec, make_policy
 from cosim.scenario.config import TrafficConfig
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.sumo.replay import load_replay
+from cosim.world.state import TICK_S
 
 STAGES = ("sumo_step", "snapshot", "agent", "controller")
 
@@ -51,7 +52,7 @@ def _per_tick_ms(episode: Episode) -> dict[str, float]:
 
 def bench_replay(ticks: int, repeats: int) -> dict:
     base = load_scenarios(DENSE_GRID_SCENE)[0]
-    base = replace(base, scenario=replace(base.scenario, duration_s=ticks * 0.2))
+    base = replace(base, scenario=replace(base.scenario, duration_s=ticks * TICK_S))
     runs: dict[str, list[dict[str, float]]] = {"reactive": [], "recording": [], "replay": []}
     load_s, log_mb = [], 0.0
     with tempfile.TemporaryDirectory() as tmp:

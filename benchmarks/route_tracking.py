@@ -22,12 +22,12 @@ from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import VehicleParams, VehicleState
 from cosim.policy.agents.idm import IdmAgent
-from cosim.policy.api import TICK_S, Observation, ScenarioContext
+from cosim.policy.api import Observation, ScenarioContext
 from cosim.scenario.variations import load_scenarios
 from cosim.world.geometry import box_corners
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
-from cosim.world.state import Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.world.state import TICK_S, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 MAX_TICKS = 3000
 END_MARGIN_M = 3.0

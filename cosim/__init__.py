@@ -5,11 +5,11 @@ light):
 
     from cosim import Policy, Observation, Trajectory, ScenarioContext
 
-a policy's inputs and output (cosim.policy.api); what it reads of the world, the map and its route:
-EgoState, Snapshot, Actors, ActorKind, LightStates (cosim.world.state), RoadMap, Lane, Link
-(cosim.world.roadmap), EgoRoute (cosim.world.route), and TICK_S; AgentFactory for a package that registers a
-name with weights (cosim.policy.plugins); Simulation, for driving the world without the closed loop
-(cosim.loop.simulation).
+a policy's inputs and output (cosim.policy.api); what it reads of the world, the map and its
+route: EgoState, Snapshot, Actors, ActorKind, LightStates and TICK_S (cosim.world.state), RoadMap,
+Lane, Link (cosim.world.roadmap), EgoRoute (cosim.world.route); AgentFactory for a package that
+registers a name with weights (cosim.policy.plugins); Simulation, for driving the world without
+the closed loop (cosim.loop.simulation).
 """
 
 from __future__ import annotations
@@ -24,7 +24,7 @@ _PUBLIC = {
     "Observation": "cosim.policy.api",
     "Trajectory": "cosim.policy.api",
     "ScenarioContext": "cosim.policy.api",
-    "TICK_S": "cosim.policy.api",
+    "TICK_S": "cosim.world.state",
     "EgoState": "cosim.world.state",
     "Snapshot": "cosim.world.state",
     "Actors": "cosim.world.state",
@@ -60,11 +60,11 @@ __all__ = [
 
 if TYPE_CHECKING:
     from cosim.loop.simulation import Simulation
-    from cosim.policy.api import TICK_S, Observation, Policy, ScenarioContext, Trajectory
+    from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
     from cosim.policy.plugins import AgentFactory
     from cosim.world.roadmap import Lane, Link, RoadMap
     from cosim.world.route import EgoRoute
-    from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot
+    from cosim.world.state import TICK_S, ActorKind, Actors, EgoState, LightStates, Snapshot
 
 
 def __getattr__(name: str) -> Any:

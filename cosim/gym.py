@@ -42,14 +42,14 @@ from controllers.vehicle import Command, VehicleParams
 from cosim.loop.ego_start import route_for
 from cosim.loop.simulation import Simulation
 from cosim.metrics import evaluate
-from cosim.policy.api import TICK_S, Trajectory
+from cosim.policy.api import Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
 from cosim.raster.rasterizer import Rasterizer
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.geometry import wrap_angle
 from cosim.world.roadmap import RoadMap
-from cosim.world.state import EgoState
+from cosim.world.state import TICK_S, EgoState
 
 ENV_ID = "cosim/ClosedLoop-v0"
 EGO_FIELDS = ("x_m", "y_m", "heading_rad", "speed_mps", "accel_mps2", "steer_rad", "yaw_rate_radps")

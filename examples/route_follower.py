@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from cosim import Observation, Policy, ScenarioContext, Trajectory
+from cosim import TICK_S, Observation, Policy, ScenarioContext, Trajectory
 
 
 class RouteFollower(Policy):
@@ -19,7 +19,7 @@ class RouteFollower(Policy):
                 if obs.snapshot.lights.letter(link.tls_id, link.link_index) in "rRu":
                     speed = min(speed, max(line_s - s - 4.0, 0.0) / 2.0)  # ~2 m before it
                 break
-        ahead = s + speed * 0.2 * np.arange(1, 11)  # ten waypoints, 0.2 s apart
+        ahead = s + speed * TICK_S * np.arange(1, 11)  # ten waypoints, one tick apart
         xy = np.array([self.route.point_at(a) for a in ahead])
         heading = np.array([self.route.heading_at(a) for a in ahead])
-        return Trajectory(xy, heading, np.full(10, speed), dt_s=0.2)
+        return Trajectory(xy, heading, np.full(10, speed), dt_s=TICK_S)

@@ -11,7 +11,7 @@ import pytest
 import torch
 
 from agent import onnx_runtime
-from agent.bench import _scene_histories
+from agent.bench import scene_ticks
 from agent.checkpoint import raster_config_for
 from agent.config import ModelConfig
 from agent.inference import FastChauffeurNet, window_table
@@ -20,7 +20,7 @@ from agent.onnx_runtime import OnnxChauffeurNet, graph_key
 from agent.policy import ChauffeurNetPolicy, PolicyOptions
 from cosim.paths import REPO_ROOT
 from cosim.policy.agents import AgentSpec
-from cosim.policy.api import Observation, ScenarioContext
+from cosim.policy.api import ScenarioContext
 from cosim.raster.rasterizer import Rasterizer
 from cosim.scenario.variations import load_scenarios
 from cosim.suite.execute import Job, run_job
@@ -44,7 +44,7 @@ def shipped() -> ChauffeurNetPolicy:
 def recorded(shipped):
     """Ticks of the dense benchmark scene (a 4x4 signalized grid in traffic): the context,
     the observations the runner hands a policy, and the frames the policy draws of them."""
-    log, frames = _scene_histories(TICKS)
+    log, frames = scene_ticks(TICKS)
     context = ScenarioContext(
         log.scenario_name,
         log.roadmap,
@@ -53,8 +53,10 @@ def recorded(shipped):
         {"ego_length_m": log.ego_dims.length_m, "agent_options": {"threads": 1}},
     )
     rasterizer = Rasterizer(log.roadmap, log.route, shipped.raster, log.ego_dims.length_m)
-    observations = [Observation(snap, ego, history) for snap, ego, history in frames]
-    rendered = np.stack([rasterizer.render(h) for _, _, h in frames])  # (T, C, H, W) uint8
+    observations = [frame.observation for frame in frames]
+    rendered = np.stack(
+        [rasterizer.render(frame.observation.history) for frame in frames]
+    )  # (T, C, H, W) uint8
     return context, observations, rendered
 
 

@@ -559,7 +559,8 @@ def test_check_expectations(cross):
     assert any("below min 150.0" in f for f in fails)
     with pytest.raises(ValueError):
         check_expectations(res, {"metrics": {"progress_m": {"minimum": 1}}})
-    # A family outcome (cosim.scenario.families) is met only by that outcome, never by a harness one.
+    # A family outcome (cosim.scenario.families) is met only by that outcome, never by a harness
+    # one.
     assert check_expectations(res, {"outcome": "slows_down"}) == [
         "outcome is 'timeout', expected 'slows_down'"
     ]

@@ -290,8 +290,8 @@ def test_eval_open_loop_writes_json_and_a_plot(data_dir, tmp_path):
 
 def test_training_frames_show_a_stop_sign_served_once_the_expert_stopped(stop_sign_log):
     # With the stop_sign_state aid the bridge draws a stop sign as to be served until the
-    # judge's stop rule holds (cosim.world.stop_rule); examples rendered from a logged expert show it
-    # served from the very tick it stops. Without it (the default) the line stays drawn.
+    # judge's stop rule holds (cosim.world.stop_rule); examples rendered from a logged expert show
+    # it served from the very tick it stops. Without it (the default) the line stays drawn.
     log = stop_sign_log
     rasterizer = rasterizer_for_log(log, RASTER, stop_sign_state=True)
     (line_s, link), *_ = [(s, lk) for s, lk in log.route.links if lk.is_stop_sign]

@@ -29,9 +29,9 @@ from cosim.loop.simulation import Episode
 from cosim.metrics import evaluate
 from cosim.paths import DENSE_GRID_SCENE
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.policy.api import TICK_S, Observation, Policy, ScenarioContext, Trajectory
+from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
 from cosim.scenario.variations import Variation, load_scenarios
-from cosim.world.state import EgoState, Snapshot
+from cosim.world.state import TICK_S, EgoState, Snapshot
 
 ACTORS_WARMUP_S = 20.0  # with --actors: SUMO inserts the cars and gets them going first
 WALK_SPEED_MPS = 14.0  # the grid's limit: background walks are long enough at this speed
@@ -93,19 +93,6 @@ def run_scene(
         t0 = time.perf_counter()
         episode = ClosedLoop(variation, policy, Path(tmp), on_tick=on_tick).run()
         return episode, time.perf_counter() - t0
-
-
-def record_scene(
-    scene_toml: Path = DENSE_GRID_SCENE, duration_s: float | None = None
-) -> tuple[Episode, list[tuple[Snapshot, EgoState]]]:
-    """Drive a benchmark scene with idm; its episode and every tick's (true snapshot, ego)."""
-    frames: list[tuple[Snapshot, EgoState]] = []
-    episode, _ = run_scene(
-        scene_variation(scene_toml, duration_s),
-        make_policy(AgentSpec("idm")),
-        on_tick=lambda _t, snap, ego: frames.append((snap, ego)),
-    )
-    return episode, frames
 
 
 class TimedPolicy:

@@ -1,10 +1,10 @@
 """`cosim bench raster`: time full input frames on the dense scene, on one core.
 
 The scene runs once in closed loop with the idm agent (SUMO fills the junction first); every
-tick's history is kept, the static tiles are drawn in an untimed first pass, then each frame is
-timed (wall clock and this thread's CPU time, which excludes waiting for a busy machine's
-cores) four ways, one after the other per tick so that a drift of the machine's speed hits all
-alike:
+tick's history is kept as the policy met it (cosim.bench.scene_record), the static tiles are
+drawn in an untimed first pass, then each frame is timed (wall clock and this thread's CPU time,
+which excludes waiting for a busy machine's cores) four ways, one after the other per tick so
+that a drift of the machine's speed hits all alike:
 
 - `render(history)`, a new array as callers get it (`median_ms`): planes that equal the
   previous frame's are kept (cosim.raster.frame_planes);
@@ -29,6 +29,7 @@ from typing import Any, TypeVar
 import cv2
 import numpy as np
 
+from cosim.bench.scene_record import record_scene
 from cosim.observe.history import History
 from cosim.raster.config import RasterConfig
 from cosim.raster.rasterizer import Rasterizer
@@ -71,9 +72,7 @@ def _redraw(rasterizer: Rasterizer, history: History) -> np.ndarray:
 def bench_raster(scene_toml: Path, config: RasterConfig | None = None, repeats: int = 2) -> dict:
     cv2.setNumThreads(1)
     config = config or RasterConfig()
-    from cosim.bench.loop import record_scene  # cosim.bench imports this module lazily
-
-    episode, snapshots = record_scene(scene_toml)
+    episode, ticks = record_scene(scene_toml, history_config=config)
     log = episode.log
 
     def rasterizer() -> Rasterizer:
@@ -81,11 +80,7 @@ def bench_raster(scene_toml: Path, config: RasterConfig | None = None, repeats: 
         return Rasterizer(log.roadmap, log.route, config, dims.length_m, dims.width_m)
 
     kept, buffered, redrawn = rasterizer(), rasterizer(), rasterizer()
-    history = History(config)
-    histories: list[History] = []
-    for snap, ego in snapshots:
-        history.push(snap, ego)
-        histories.append(history.copy())
+    histories: list[History] = [tick.observation.history for tick in ticks]
     t0 = time.perf_counter()
     for h in histories:
         kept.render(h)
@@ -140,7 +135,7 @@ def bench_raster(scene_toml: Path, config: RasterConfig | None = None, repeats: 
         "channels": config.n_channels,
         "size_px": [config.width_px, config.height_px],
         "m_per_px": config.m_per_px,
-        "actors_median": int(np.median([len(s.actors) for s, _ in snapshots])),
+        "actors_median": int(np.median([len(tick.snapshot.actors) for tick in ticks])),
         "visible_actors_median": int(np.median(visible)),
         "visible_actors_p10": int(np.percentile(visible, 10)),
         "scene": scene_toml.name,

@@ -15,12 +15,11 @@ from shapely.geometry.base import BaseGeometry
 
 from controllers.vehicle import VehicleParams
 from cosim.loop.start_zone import start_zone
-from cosim.policy.api import TICK_S
 from cosim.scenario.variations import Variation
 from cosim.world.geometry import box_corners
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute, resolve_route
-from cosim.world.state import EgoState
+from cosim.world.state import TICK_S, EgoState
 
 if TYPE_CHECKING:  # the session imports libsumo; validation must not
     from cosim.sumo.session import Session

@@ -6,7 +6,8 @@
 
 until `sim.done`; `sim.finish()` gives the Episode (log, SUMO's command line, stage times). With
 `drives_itself` (the expert) SUMO drives the ego and propagate takes no action. The closed loop
-(cosim.loop.closed_loop), `cosim render`, the benches and the Gymnasium env (cosim.gym) all run this.
+(cosim.loop.closed_loop), `cosim render`, the benches and the Gymnasium env (cosim.gym) all run
+this.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from cosim.loop.ego_start import EgoStart, route_for
 from cosim.observe.ablation import ablate_snapshot
 from cosim.observe.history import History
 from cosim.observe.perception import Perception
-from cosim.policy.api import TICK_S, Observation, ScenarioContext, Trajectory
+from cosim.policy.api import Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.scenario.variations import Variation
 from cosim.sumo.actors import place_actors
@@ -38,7 +39,7 @@ from cosim.sumo.session.recording import fcd_output_args, lights_recording_file,
 from cosim.world.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
-from cosim.world.state import EgoState, Snapshot
+from cosim.world.state import TICK_S, EgoState, Snapshot
 
 ROUTE_END_MARGIN_M = 1.0  # the ego's front this close to the route's end: route complete
 EXPERT_ARRIVAL_M = 15.0  # SUMO's driver leaving within this of the route's end has arrived

@@ -6,8 +6,7 @@ import numpy as np
 
 from cosim.metrics.registry import MetricOutput, register
 from cosim.metrics.view import EpisodeView
-
-EGO_ID = "ego"  # the ego's vehicle id in SUMO (cosim.sumo.session.EGO_ID; not imported: libsumo)
+from cosim.world.state import EGO_ID
 
 
 @register("health")

@@ -10,7 +10,8 @@ s > r u): a light that changes in the same 0.2 s as the crossing is not held aga
 - 's' (stop, then go: right on red) and stop-sign links: the ego must have come to a full stop
   (speed < FULL_STOP_MPS) while its front was within [line - STOP_WINDOW_BEFORE_M,
   line + STOP_WINDOW_AFTER_M]; otherwise a violation (red_light for 's', stop_sign otherwise).
-  The rule lives in cosim.world.stop_rule: the rasterizer draws a stop-sign line only until it holds.
+  The rule lives in cosim.world.stop_rule: the rasterizer draws a stop-sign line only until it
+  holds.
 """
 
 from __future__ import annotations

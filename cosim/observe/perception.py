@@ -22,7 +22,7 @@ from cosim.raster.config import UNKNOWN_LIGHT
 from cosim.scenario.config import PerceptionConfig
 from cosim.world.geometry import heading_at_s, point_at_s
 from cosim.world.roadmap import RoadMap
-from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot
+from cosim.world.state import TICK_S, ActorKind, Actors, EgoState, LightStates, Snapshot
 
 MAX_COAST_TICKS = 5
 MIN_HITS = 2
@@ -77,7 +77,7 @@ class Tracker:
         kf.predict()
 
     def step(self, time_s: float, detections: Actors) -> Actors:
-        dt = 0.2 if self.last_time_s is None else max(time_s - self.last_time_s, 1e-3)
+        dt = TICK_S if self.last_time_s is None else max(time_s - self.last_time_s, 1e-3)
         self.last_time_s = time_s
         for track in self.tracks.values():
             self._predict(track, dt)

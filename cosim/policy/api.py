@@ -10,13 +10,11 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
-from cosim.world.state import EgoState, Snapshot
+from cosim.world.state import TICK_S, EgoState, Snapshot
 
 if TYPE_CHECKING:
     from cosim.world.roadmap import RoadMap
     from cosim.world.route import EgoRoute
-
-TICK_S = 0.2  # the harness's tick, the paper's delta t
 
 
 @dataclass(frozen=True)

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from cosim.world.state import ActorKind
+from cosim.world.state import TICK_S, ActorKind
 
 # ---- roadmap codes (indexed representation: one channel holds several features)
 # ch0: surface
@@ -80,7 +80,7 @@ class RasterConfig:
     ego_px: tuple[float, float] = (200.0, 320.0)  # (u0, v0)
     t_scene_s: float = 1.0
     t_pose_s: float = 8.0
-    dt_s: float = 0.2
+    dt_s: float = TICK_S  # history sampling: one tick
     n_waypoints: int = 10
     # drawing widths (metres, converted to whole pixels, at least 1)
     line_width_m: float = 0.3  # lane lines, curbs, stop lines

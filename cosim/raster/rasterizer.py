@@ -27,7 +27,7 @@ from cosim.raster.transform import raster_from_world
 from cosim.world.episode import EpisodeLog
 from cosim.world.roadmap import Link, RoadMap
 from cosim.world.route import EgoRoute
-from cosim.world.state import Actors, EgoState
+from cosim.world.state import EGO_LENGTH_M, EGO_WIDTH_M, Actors, EgoState
 
 ABLATIONS = ("stop_signs", "vehicles")
 _ROUTE_BEHIND_M = 0.0  # the route channel starts at the ego (the route ahead only)
@@ -46,8 +46,8 @@ class Rasterizer:
         roadmap: RoadMap,
         route: EgoRoute,
         config: RasterConfig | None = None,
-        ego_length_m: float = 4.5,
-        ego_width_m: float = 1.8,
+        ego_length_m: float = EGO_LENGTH_M,
+        ego_width_m: float = EGO_WIDTH_M,
         stop_sign_state: bool = False,
     ) -> None:
         self.roadmap = roadmap

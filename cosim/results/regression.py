@@ -20,6 +20,7 @@ from rich.table import Table
 from cosim.results.results_file import SCHEMA
 from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.scenario.tomlschema import ConfigError
+from cosim.world.state import TICK_S
 
 Key = tuple[str, str]  # (variation name, agent label)
 Verdict = Literal["worse", "better", "changed"]
@@ -41,7 +42,7 @@ class MetricRule:
 METRIC_RULES: dict[str, MetricRule] = {
     "collisions": MetricRule("higher"),
     "collisions_ego_fault": MetricRule("higher"),
-    "off_road_s": MetricRule("higher", abs_tol=0.2),  # one tick
+    "off_road_s": MetricRule("higher", abs_tol=TICK_S),  # one tick
     "red_light_violations": MetricRule("higher"),
     "stop_sign_violations": MetricRule("higher"),
     "stuck_s": MetricRule("higher", abs_tol=1.0),

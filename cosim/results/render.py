@@ -21,13 +21,13 @@ from cosim.loop.callbacks import Tick
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.loop.simulation import Simulation
 from cosim.policy.agents import AgentSpec, make_policy, scenario_agent
-from cosim.policy.api import TICK_S
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import montage
 from cosim.raster.rasterizer import Rasterizer
 from cosim.scenario.tomlschema import ConfigError
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
+from cosim.world.state import TICK_S
 
 
 def add_render_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:

@@ -1,7 +1,8 @@
 """Check every variation before anything is simulated: one clear message, nothing half-done.
 
-What the schema (cosim.scenario.tomlschema) cannot know is checked here against the files themselves:
-the network (edges, lanes, positions, signals), route files, agents, their options and weights.
+What the schema (cosim.scenario.tomlschema) cannot know is checked here against the files
+themselves: the network (edges, lanes, positions, signals), route files, agents, their options
+and weights.
 `check_outputs` checks every path a run will write before the first job starts.
 """
 

@@ -124,7 +124,7 @@ def warm_up() -> None:
     import cosim.suite.execute  # noqa: F401
     from controllers.tracker import TrajectoryTracker
     from controllers.vehicle import VehicleParams
-    from cosim.policy.api import TICK_S
+    from cosim.world.state import TICK_S
 
     with contextlib.suppress(Exception):  # a real problem shows in the job's own record
         TrajectoryTracker(VehicleParams(), TICK_S)

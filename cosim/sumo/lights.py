@@ -10,6 +10,7 @@ import random
 
 from cosim.scenario.config import LightsConfig
 from cosim.sumo.session import Session
+from cosim.world.state import TICK_S
 
 DILEMMA_AMBER_S = 3.0
 DILEMMA_RED_HOLD_S = 15.0
@@ -29,7 +30,7 @@ def stressed_program(phases: list[tuple[float, str]], cfg: LightsConfig) -> list
             duration = cfg.amber_s
         elif not _is_amber(state):
             duration *= cfg.duration_scale
-        out.append((max(duration, 0.2), state))
+        out.append((max(duration, TICK_S), state))  # a phase lasts one tick at least
         if _is_amber(state) and cfg.all_red_s:
             out.append((cfg.all_red_s, "r" * len(state)))
     if cfg.amber_s == 0 and cfg.all_red_s:

@@ -9,7 +9,8 @@ Reproducible: netconvert's own header comment (build time and absolute input pat
 by a fixed one carrying a sha256 of the sources, the flags and the netconvert version; a build
 whose hash matches the existing file is skipped. Two builds of the same sources are byte-identical.
 
-CLI: ``python -m cosim.sumo.netbuild [--force] [NAME ...]`` rebuilds all networks (or the named ones).
+CLI: ``python -m cosim.sumo.netbuild [--force] [NAME ...]`` rebuilds all networks (or the named
+ones).
 """
 
 from __future__ import annotations
@@ -112,9 +113,11 @@ def _header(sha: str, flags: list[str]) -> str:
     # "--" is illegal inside an XML comment, so flags are listed without their leading dashes.
     listed = " ".join(flag.lstrip("-") for flag in flags).replace("--", "- -")
     return (
-        f'<!-- cosim.sumo.netbuild sources_sha256={sha} netconvert="{netconvert_version()}"\n'
+        # The header's words are part of the built bytes (and of the committed nets): kept as
+        # first written, the module's old name included.
+        f'<!-- cosim.netbuild sources_sha256={sha} netconvert="{netconvert_version()}"\n'
         f"     netconvert flags (leading dashes dropped): {listed}\n"
-        "     Built file, do not edit: change the sources, then run python -m cosim.sumo.netbuild -->\n"
+        "     Built file, do not edit: change the sources, then run python -m cosim.netbuild -->\n"
     )
 
 

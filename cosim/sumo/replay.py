@@ -36,10 +36,8 @@ from typing import IO
 
 import numpy as np
 
-from cosim.policy.api import TICK_S
-from cosim.world.state import CYCLIST_VCLASSES, ActorKind, Actors
+from cosim.world.state import CYCLIST_VCLASSES, EGO_ID, TICK_S, ActorKind, Actors
 
-EGO_ID = "ego"
 MAX_GAP_S = 1.0  # the coarsest sampling interpolated onto the tick; a longer gap is an absence
 FCD_SUFFIX = ".fcd.xml"
 VTYPES_SUFFIX = ".vtypes.xml"

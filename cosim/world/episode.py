@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from cosim.world.state import Actors, EgoState, LightStates, SumoEgoView
+from cosim.world.state import EGO_LENGTH_M, EGO_WIDTH_M, Actors, EgoState, LightStates, SumoEgoView
 
 if TYPE_CHECKING:
     from cosim.world.roadmap import RoadMap
@@ -41,8 +41,8 @@ class TickRecord:
 
 @dataclass(frozen=True)
 class EgoDimensions:
-    length_m: float = 4.5
-    width_m: float = 1.8
+    length_m: float = EGO_LENGTH_M
+    width_m: float = EGO_WIDTH_M
 
 
 @dataclass

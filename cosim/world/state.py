@@ -15,6 +15,12 @@ from functools import cached_property
 
 import numpy as np
 
+TICK_S = 0.2  # the harness's tick: SUMO's step length, the paper's delta t
+EGO_ID = "ego"  # the ego's vehicle id in SUMO
+# The ego's size unless a scenario says otherwise (a passenger car).
+EGO_LENGTH_M = 4.5
+EGO_WIDTH_M = 1.8
+
 CYCLIST_VCLASSES = frozenset({"bicycle", "moped", "motorcycle"})  # SUMO vClasses drawn as cyclists
 
 

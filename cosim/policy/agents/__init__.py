@@ -4,7 +4,8 @@ An agent is one of:
 - a built-in reference agent: `idm`, `constant-velocity`, `expert`;
 - a name registered by an installed package through the `cosim.agents` entry-point group, with
   optional weights: `chauffeurnet:path/to/weights.pt` (the learned agent registers itself so);
-- a reference to a user's policy: `path/to/file.py:ATTR` or `package.module:ATTR` (cosim.policy.plugins).
+- a reference to a user's policy: `path/to/file.py:ATTR` or `package.module:ATTR`
+  (cosim.policy.plugins).
 
 Agents are made lazily, so the harness runs without importing torch.
 """

@@ -1,9 +1,9 @@
 """The rule-based reference driver.
 
 Follows the route's lane centreline, moving over to pass a standing obstacle where the space
-beside it is free (cosim.policy.agents.nudge); the Intelligent Driver Model sets its speed against the
-nearest constraint ahead: a leader in the band it sweeps (a slow or stopping car, an obstacle
-it cannot pass), a pedestrian on its path, a red light (or an amber it can stop for
+beside it is free (cosim.policy.agents.nudge); the Intelligent Driver Model sets its speed
+against the nearest constraint ahead: a leader in the band it sweeps (a slow or stopping car, an
+obstacle it cannot pass), a pedestrian on its path, a red light (or an amber it can stop for
 comfortably), or a stop sign it has not yet served (full stop, then go when the junction is
 clear). It decides from the perceived actors and the map only.
 """
@@ -19,9 +19,9 @@ from shapely.geometry import LineString, Point, Polygon
 from cosim.policy.agents.junction_paths import Relation, route_junctions
 from cosim.policy.agents.nudge import STANDING_MPS, Footprint, LateralPlan, NudgePlanner, footprints
 from cosim.policy.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
-from cosim.policy.api import TICK_S, Observation, ScenarioContext, Trajectory
+from cosim.policy.api import Observation, ScenarioContext, Trajectory
 from cosim.world.route import EgoRoute
-from cosim.world.state import ActorKind, Actors
+from cosim.world.state import EGO_LENGTH_M, EGO_WIDTH_M, TICK_S, ActorKind, Actors
 
 PROFILE_STEP_M = 1.0
 CURVATURE_WINDOW_M = 4.0
@@ -117,8 +117,8 @@ class IdmAgent:
 
     def reset(self, context: ScenarioContext) -> None:
         self._context = context
-        self._ego_length_m = float(context.options.get("ego_length_m", 4.5))
-        self._ego_width_m = float(context.options.get("ego_width_m", 1.8))
+        self._ego_length_m = float(context.options.get("ego_length_m", EGO_LENGTH_M))
+        self._ego_width_m = float(context.options.get("ego_width_m", EGO_WIDTH_M))
         self._nudge = NudgePlanner(
             context.roadmap, context.route, self._ego_length_m, self._ego_width_m
         )

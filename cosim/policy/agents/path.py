@@ -5,8 +5,9 @@ from __future__ import annotations
 import numpy as np
 
 from cosim.policy.agents.nudge import LateralPlan
-from cosim.policy.api import TICK_S, Trajectory
+from cosim.policy.api import Trajectory
 from cosim.world.route import EgoRoute
+from cosim.world.state import TICK_S
 
 N_WAYPOINTS = 10
 LATERAL_RECOVERY_S = 1.5  # time constant with which waypoints return to the lane centre

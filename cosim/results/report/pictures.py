@@ -1,5 +1,5 @@
-"""A picture per run, from its trace (cosim.results.trace) and its record's events: the bird's-eye view
-(road, route, the ego's path coloured by speed, the other actors' paths and boxes, every event
+"""A picture per run, from its trace (cosim.results.trace) and its record's events: the bird's-eye
+view (road, route, the ego's path coloured by speed, the other actors' paths and boxes, every event
 where it happened) beside speed over time, the signal on the route ahead and the gap to the
 leader. Written as OUT/pictures/<agent>/<variation>.png; the report links them."""
 
@@ -21,7 +21,7 @@ from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 from cosim.results.trace import NO_LIGHT, TRACE_FILE, RunTrace, load_trace  # noqa: E402
 from cosim.suite.execute import run_folder  # noqa: E402
 from cosim.world.geometry import box_corners  # noqa: E402
-from cosim.world.state import ActorKind  # noqa: E402
+from cosim.world.state import TICK_S, ActorKind  # noqa: E402
 
 PICTURES_DIR = "pictures"
 # Events that decide an outcome, drawn large; any other event kind is drawn small.
@@ -174,7 +174,7 @@ def _draw_ego(ax: Any, trace: RunTrace, tick: int) -> Any:
     """Faint outlines every EGO_BOX_EVERY_S, the path coloured by speed, the box at `tick`;
     returns the path (for its colour bar)."""
     n = len(trace.time_s)
-    tick_s = float(trace.time_s[1] - trace.time_s[0]) if n > 1 else 0.2
+    tick_s = float(trace.time_s[1] - trace.time_s[0]) if n > 1 else TICK_S
     every = np.arange(0, n, max(int(round(EGO_BOX_EVERY_S / tick_s)), 1))
     length, width = np.full(n, trace.ego_length_m), np.full(n, trace.ego_width_m)
     corners = box_corners(trace.ego_xy_m, trace.ego_heading_rad, length, width)
@@ -239,7 +239,7 @@ def _draw_time_plots(axes: list[Any], trace: RunTrace, marks: list[EventMark]) -
         light_ax.imshow(
             colours,
             aspect="auto",
-            extent=(t[0], t[-1] + (t[1] - t[0] if len(t) > 1 else 0.2), 0, 1),
+            extent=(t[0], t[-1] + (t[1] - t[0] if len(t) > 1 else TICK_S), 0, 1),
             interpolation="nearest",
         )
     if np.all(trace.light_letter == NO_LIGHT):

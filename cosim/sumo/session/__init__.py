@@ -5,7 +5,7 @@ with safe options, inserts the ego, moves it where the harness says, reads snaps
 closes; `session.actors` adds scripted actors, `session.signals` drives the traffic lights.
 """
 
-from cosim.sumo.session.core import EGO_ID, EgoSpec, Session, SessionConfig, sumo_version
+from cosim.sumo.session.core import EgoSpec, Session, SessionConfig, sumo_version
 from cosim.sumo.session.errors import SessionError
 
-__all__ = ["EGO_ID", "EgoSpec", "Session", "SessionConfig", "SessionError", "sumo_version"]
+__all__ = ["EgoSpec", "Session", "SessionConfig", "SessionError", "sumo_version"]

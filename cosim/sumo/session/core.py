@@ -27,6 +27,10 @@ from cosim.world.episode import SumoHealth
 from cosim.world.geometry import compass_deg_from_heading_rad, heading_rad_from_compass_deg
 from cosim.world.state import (
     CYCLIST_VCLASSES,
+    EGO_ID,
+    EGO_LENGTH_M,
+    EGO_WIDTH_M,
+    TICK_S,
     ActorKind,
     Actors,
     EgoState,
@@ -35,9 +39,7 @@ from cosim.world.state import (
     SumoEgoView,
 )
 
-EGO_ID = "ego"
 EGO_TYPE_ID = "cosim_ego"
-TICK_S = 0.2
 _LOST = (
     -1e9
 )  # libsumo answers -1073741824 for an unknown vehicle's getters: anything below is "lost"
@@ -47,8 +49,8 @@ _LOST = (
 class EgoSpec:
     """The ego's geometry and SUMO's view of it. SUMO's position is the front bumper."""
 
-    length_m: float = 4.5
-    width_m: float = 1.8
+    length_m: float = EGO_LENGTH_M
+    width_m: float = EGO_WIDTH_M
     # SUMO caps the speed of a moved vehicle at lane limit x speedFactor: keep it high enough
     # that SUMO never "corrects" the harness's speed (SUMO_NOTES: <= 2.5 keeps traffic intact).
     speed_factor: float = 2.0
