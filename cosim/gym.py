@@ -39,13 +39,13 @@ except ImportError as exc:  # an optional extra
     raise ImportError("cosim.gym needs gymnasium: pip install 'cosim[gym]'") from exc
 
 from controllers.vehicle import Command, VehicleParams
-from cosim.loop.ego_start import route_for
 from cosim.loop.simulation import Simulation
 from cosim.metrics import evaluate
 from cosim.policy.api import Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
 from cosim.raster.rasterizer import Rasterizer
+from cosim.scenario.placement import route_for
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.geometry import wrap_angle
 from cosim.world.roadmap import RoadMap

@@ -9,9 +9,16 @@ from conftest import run_one
 
 from cosim.observe.perception import Perception
 from cosim.paths import NETS_DIR
-from cosim.raster.config import UNKNOWN_LIGHT
 from cosim.scenario.config import PerceptionConfig
-from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.world.state import (
+    UNKNOWN_LIGHT,
+    ActorKind,
+    Actors,
+    EgoState,
+    LightStates,
+    Snapshot,
+    SumoEgoView,
+)
 
 GRID = NETS_DIR / "grid_signalized.net.xml"
 

@@ -69,7 +69,7 @@ def scene_variation(
         scenario = replace(scenario, duration_s=duration_s)
     if actors is not None:
         from cosim.bench.traffic import write_background
-        from cosim.loop.ego_start import route_for
+        from cosim.scenario.placement import route_for
         from cosim.world.roadmap import RoadMap
 
         if traffic_dir is None:

@@ -1,12 +1,11 @@
-"""Where the ego starts and how it enters SUMO.
+"""How the ego enters SUMO: `EgoStart` puts it into a running session on a free start.
 
-`route_for` and `initial_ego` are pure functions of the scenario and the map (validation uses
-them without starting SUMO); `EgoStart` puts the ego into a running session on a free start.
+Its route and start pose are pure functions of the scenario and the map
+(cosim.scenario.placement, which validation reads without starting SUMO).
 """
 
 from __future__ import annotations
 
-import math
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -15,10 +14,11 @@ from shapely.geometry.base import BaseGeometry
 
 from controllers.vehicle import VehicleParams
 from cosim.loop.start_zone import start_zone
+from cosim.scenario.placement import initial_ego
 from cosim.scenario.variations import Variation
 from cosim.world.geometry import box_corners
 from cosim.world.roadmap import RoadMap
-from cosim.world.route import EgoRoute, resolve_route
+from cosim.world.route import EgoRoute
 from cosim.world.state import TICK_S, EgoState
 
 if TYPE_CHECKING:  # the session imports libsumo; validation must not
@@ -27,25 +27,6 @@ if TYPE_CHECKING:  # the session imports libsumo; validation must not
 EXPERT_INSERT_WAIT_S = 20.0
 START_AHEAD_M = 3.0  # free road ahead of the ego's start pose before it is inserted ...
 START_BEHIND_M = 25.0  # ... and behind it
-
-
-def route_for(variation: Variation, roadmap: RoadMap) -> EgoRoute:
-    ego = variation.scenario.ego
-    if ego.edges is not None:
-        return resolve_route(roadmap, edges=list(ego.edges))
-    return resolve_route(roadmap, from_edge=ego.from_edge, to_edge=ego.to_edge)
-
-
-def initial_ego(route: EgoRoute, variation: Variation) -> EgoState:
-    """Box centre at depart_pos_m along the route, shifted and turned by the scenario's offsets."""
-    ego = variation.scenario.ego
-    s = min(ego.depart_pos_m, route.length_m - 1.0)
-    heading = route.heading_at(s)
-    left = np.array([-math.sin(heading), math.cos(heading)])
-    xy = route.point_at(s) + ego.lateral_offset_m * left
-    return EgoState(
-        xy_m=xy, heading_rad=heading + ego.heading_offset_rad, speed_mps=ego.depart_speed_mps
-    )
 
 
 class EgoStart:

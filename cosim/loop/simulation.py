@@ -23,12 +23,13 @@ import numpy as np
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import Command, VehicleParams
 from cosim.loop.ego_motion import actuate, controller_path, follow
-from cosim.loop.ego_start import EgoStart, route_for
+from cosim.loop.ego_start import EgoStart
 from cosim.observe.ablation import ablate_snapshot
 from cosim.observe.history import History
 from cosim.observe.perception import Perception
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
+from cosim.scenario.placement import route_for
 from cosim.scenario.variations import Variation
 from cosim.sumo.actors import place_actors
 from cosim.sumo.demand import random_trips
@@ -41,7 +42,9 @@ from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
 from cosim.world.state import TICK_S, EgoState, Snapshot
 
-ROUTE_END_MARGIN_M = 1.0  # the ego's front this close to the route's end: route complete
+# The loop ends the episode when the ego's front is this close to the route's end; the judge's
+# COMPLETION_MARGIN_M (cosim.metrics.progress) is wider, so such an episode is always complete.
+END_EPISODE_MARGIN_M = 1.0
 EXPERT_ARRIVAL_M = 15.0  # SUMO's driver leaving within this of the route's end has arrived
 
 
@@ -238,7 +241,7 @@ class Simulation:
             self._lights.on_tick(
                 tick * TICK_S, tick, next_light(self.route, front_s, ego.speed_mps)
             )
-        if front_s >= self.route.length_m - ROUTE_END_MARGIN_M:
+        if front_s >= self.route.length_m - END_EPISODE_MARGIN_M:
             self._end("route_complete")
         elif tick == self.n_ticks:
             self._end("duration")

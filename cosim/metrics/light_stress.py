@@ -2,7 +2,8 @@
 and whether it stops when it need not.
 
 - stop_line_overshoot_m: the largest distance the ego's front stood past a stop line while
-  stopped (speed < 0.1 m/s) at a red or amber letter of that link (0 when it stopped before).
+  stopped (speed < FULL_STOP_MPS, 0.1 m/s) at a red or amber letter of that link (0 when it
+  stopped before).
 - startup_delay_s: the longest time from a light turning green (G/g) while the ego waited
   within WAIT_RANGE_M before that line, to the ego moving off (speed > 0.5 m/s).
 - needless_stops_at_green: stops (speed falling below 0.1 m/s) within WAIT_RANGE_M before a
@@ -16,8 +17,8 @@ import numpy as np
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.signals import letters, route_links
 from cosim.metrics.view import EpisodeView
+from cosim.world.stop_rule import FULL_STOP_MPS
 
-STOPPED_MPS = 0.1
 MOVING_MPS = 0.5
 WAIT_RANGE_M = 30.0
 LEADER_RANGE_M = 20.0
@@ -34,7 +35,7 @@ def _leader_ticks(view: EpisodeView) -> np.ndarray:
 def light_stress(view: EpisodeView) -> MetricOutput:
     front = view.ego_front_s_m
     speed = view.ego_speed_mps
-    stopped = speed < STOPPED_MPS
+    stopped = speed < FULL_STOP_MPS
     leader = _leader_ticks(view)
     overshoot, delay, needless = 0.0, 0.0, 0
     events: list[Event] = []

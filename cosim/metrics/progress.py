@@ -3,7 +3,7 @@
 progress_m: how far the ego centre got along the route beyond where it started
 (max over ticks of its route s, minus its s at tick 0). route_completion: progress_m over the
 route length left at tick 0, in [0, 1]. The route is complete once the ego front comes within
-ROUTE_END_MARGIN_M of the route's end, or would within the next tick at its current speed
+COMPLETION_MARGIN_M of the route's end, or would within the next tick at its current speed
 (SUMO removes an expert-driven ego as soon as it reaches the end, so the last logged tick of a
 finished route can be up to one tick's travel short of it).
 """
@@ -15,13 +15,15 @@ import numpy as np
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.view import EpisodeView
 
-ROUTE_END_MARGIN_M = 2.0
+# Wider than the loop's END_EPISODE_MARGIN_M (cosim.loop.simulation): every episode the loop ends
+# at the route's end is judged complete, and so is an expert ego SUMO removed a little early.
+COMPLETION_MARGIN_M = 2.0
 
 
 def completion_tick(view: EpisodeView) -> int | None:
     """First tick at which the route counts as complete, or None."""
     reach = view.ego_front_s_m + view.ego_speed_mps * view.tick_s
-    done = reach >= view.log.route.length_m - ROUTE_END_MARGIN_M
+    done = reach >= view.log.route.length_m - COMPLETION_MARGIN_M
     return int(np.argmax(done)) if done.any() else None
 
 

@@ -1,6 +1,6 @@
 """Stuck: the ego stands still with nothing to explain it.
 
-A tick is an unexplained stop when the ego's speed is below STOPPED_MPS and none of these holds:
+A tick is an unexplained stop when the ego's speed is below STUCK_BELOW_MPS and none of these holds:
 a red / amber / stop-then-go light on its route within LIGHT_RANGE_M ahead of its front, a
 stop-sign line within SIGN_RANGE_M ahead, a leader (an actor box in its corridor, see
 EpisodeView.actors_in_path) within LEADER_RANGE_M of its front, or a completed route.
@@ -17,7 +17,9 @@ from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.signals import must_stop_ahead
 from cosim.metrics.view import EpisodeView
 
-STOPPED_MPS = 0.5
+# Slower than this counts as standing for `stuck` (a crawl makes no progress either): looser
+# than a full stop (cosim.world.stop_rule.FULL_STOP_MPS, 0.1 m/s).
+STUCK_BELOW_MPS = 0.5
 LIGHT_RANGE_M = 30.0
 SIGN_RANGE_M = 6.0
 LEADER_RANGE_M = 15.0
@@ -32,7 +34,7 @@ def leader_ticks(view: EpisodeView, range_m: float = LEADER_RANGE_M) -> np.ndarr
 
 
 def unexplained_stop(view: EpisodeView) -> np.ndarray:
-    stopped = view.ego_speed_mps < STOPPED_MPS
+    stopped = view.ego_speed_mps < STUCK_BELOW_MPS
     explained = must_stop_ahead(view, LIGHT_RANGE_M, SIGN_RANGE_M) | leader_ticks(view)
     k = completion_tick(view)
     if k is not None:

@@ -8,13 +8,33 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
-from cosim.raster.config import RasterConfig
 from cosim.world.state import Actors, EgoState, LightStates, Snapshot
 
 _EPS_S = 1e-6
+
+
+class HistoryWindow(Protocol):
+    """What the ring needs to know of the frames read from it: how far back scenes and poses
+    reach and how they are sampled. cosim.raster.config.RasterConfig is one (the history does
+    not import the raster, which reads it)."""
+
+    @property
+    def t_scene_s(self) -> float: ...
+
+    @property
+    def t_pose_s(self) -> float: ...
+
+    @property
+    def dt_s(self) -> float: ...
+
+    @property
+    def n_pose_points(self) -> int: ...
+
+    def scene_offsets_s(self) -> tuple[float, ...]: ...
 
 
 @dataclass(frozen=True)
@@ -64,7 +84,7 @@ class _PoseArrays:
 class History:
     """Ring of the last T_scene of perceived snapshots and the last T_pose of ego states."""
 
-    def __init__(self, config: RasterConfig) -> None:
+    def __init__(self, config: HistoryWindow) -> None:
         self.config = config
         self._scenes: deque[SceneFrame] = deque()
         self._egos: deque[tuple[float, EgoState]] = deque()

@@ -18,11 +18,18 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from cosim.raster.config import UNKNOWN_LIGHT
 from cosim.scenario.config import PerceptionConfig
 from cosim.world.geometry import heading_at_s, point_at_s
 from cosim.world.roadmap import RoadMap
-from cosim.world.state import TICK_S, ActorKind, Actors, EgoState, LightStates, Snapshot
+from cosim.world.state import (
+    TICK_S,
+    UNKNOWN_LIGHT,
+    ActorKind,
+    Actors,
+    EgoState,
+    LightStates,
+    Snapshot,
+)
 
 MAX_COAST_TICKS = 5
 MIN_HITS = 2

@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from cosim.world.state import TICK_S, ActorKind
+from cosim.world.state import TICK_S, UNKNOWN_LIGHT, ActorKind
 
 # ---- roadmap codes (indexed representation: one channel holds several features)
 # ch0: surface
@@ -35,7 +35,6 @@ MARK_SIGNAL_STOP = 160  # stop line of a signalized link
 MARK_CROSSWALK = 96  # pedestrian crossing area
 
 # ---- traffic-light levels by SUMO letter: red brightest, amber middle, green/unknown dark.
-UNKNOWN_LIGHT = "?"  # a light the perception model could not read
 LIGHT_LEVELS: dict[str, int] = {
     "r": 255,  # red
     "u": 224,  # red + amber: still stop

@@ -15,7 +15,6 @@ import xml.etree.ElementTree as ET
 from collections.abc import Iterable
 from pathlib import Path
 
-from cosim.loop.ego_start import route_for
 from cosim.policy.agents import (
     AgentSpec,
     UnknownAgentError,
@@ -25,9 +24,9 @@ from cosim.policy.agents import (
 )
 from cosim.policy.agents import options_type as agent_options_type
 from cosim.scenario.config import ActorConfig
+from cosim.scenario.placement import actor_id_of, route_for
 from cosim.scenario.tomlschema import ConfigError, Where, from_table
 from cosim.scenario.variations import Variation
-from cosim.sumo.actors import actor_id_of
 from cosim.sumo.replay import ReplayError, lights_path_for, load_replay
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import RouteError, resolve_route

@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 
-from cosim.scenario.config import ActorConfig
+from cosim.scenario.placement import actor_id_of
 from cosim.scenario.variations import Variation
 from cosim.sumo.session import Session
 from cosim.world.geometry import heading_at_s, point_at_s
@@ -46,11 +46,6 @@ def _along_edges(roadmap: RoadMap, edges: tuple[str, ...], pos_m: float) -> tupl
             return edge, max(pos_m, 1.0)
         pos_m -= length
     return edges[-1], roadmap.lanes[roadmap.edge_lanes[edges[-1]][0]].length_m - 1.0
-
-
-def actor_id_of(actor: ActorConfig, index: int) -> str:
-    """A scripted actor's id in SUMO: its own, or its kind and place in the scenario."""
-    return actor.id or f"{actor.kind}_{index}"
 
 
 def place_actors(session: Session, variation: Variation, roadmap: RoadMap, route: EgoRoute) -> None:

@@ -17,6 +17,7 @@ import numpy as np
 
 TICK_S = 0.2  # the harness's tick: SUMO's step length, the paper's delta t
 EGO_ID = "ego"  # the ego's vehicle id in SUMO
+UNKNOWN_LIGHT = "?"  # a signal letter the perception model could not read
 # The ego's size unless a scenario says otherwise (a passenger car).
 EGO_LENGTH_M = 4.5
 EGO_WIDTH_M = 1.8
