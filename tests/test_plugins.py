@@ -151,8 +151,8 @@ def test_the_public_api_is_at_the_top_and_a_run_needs_no_learned_agent() -> None
     api, run = json.loads(done.stdout)
     assert api == [] and run == ["libsumo"]
     for path in [
-        *(REPO_ROOT / "cosim" / "agents").glob("*.py"),
-        REPO_ROOT / "cosim" / "plugins.py",
+        *(REPO_ROOT / "cosim" / "policy" / "agents").glob("*.py"),
+        REPO_ROOT / "cosim" / "policy" / "plugins.py",
     ]:
         for node in ast.walk(ast.parse(path.read_text())):
             names = [node.module or ""] if isinstance(node, ast.ImportFrom) else []
