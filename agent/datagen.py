@@ -3,7 +3,7 @@
 Each episode picks a network, a random route (shortest path between two random edges, at least
 MIN_ROUTE_M long), a random start position and speed, a seeded background demand and warm-up,
 randomized situations on the route (agent.situations: parked cars, slow and stopping leaders,
-crossing pedestrians), runs the expert, and writes one .npz chunk (cosim.episode_io) plus a
+crossing pedestrians), runs the expert, and writes one .npz chunk (cosim.world.episode_io) plus a
 line in `index.jsonl`. The expert is the `idm` reference planner driven by the harness as in
 closed loop (`--expert idm`, the default: it nudges past parked cars), or SUMO's own driver
 (`--expert sumo`, the `expert` agent: it never leaves its lane). Episodes are split into
@@ -23,9 +23,9 @@ from pathlib import Path
 
 from agent.reaction import ReactionDelay
 from agent.situations import draw_situations
-from cosim import cli_types
+from cosim.cli import arg_types as cli_types
 from cosim.paths import NETS_DIR
-from cosim.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError
 
 DEFAULT_NETS = (
     "grid_signalized",
@@ -81,19 +81,14 @@ def _random_route(roadmap, rng: random.Random) -> list[str]:
 
 def run_episode_spec(spec: EpisodeSpec) -> dict:
     """Run one expert episode and save it; returns its index line."""
-    from cosim.agents import AgentSpec, make_policy
-    from cosim.episode_io import save_episode
+    from cosim.loop.closed_loop import ClosedLoop
     from cosim.metrics import evaluate
-    from cosim.roadmap import RoadMap
-    from cosim.route import resolve_route
-    from cosim.runner import ClosedLoop
-    from cosim.scenario import (
-        EgoConfig,
-        RandomTrafficConfig,
-        ScenarioConfig,
-        TrafficConfig,
-        Variation,
-    )
+    from cosim.policy.agents import AgentSpec, make_policy
+    from cosim.scenario.config import EgoConfig, RandomTrafficConfig, ScenarioConfig, TrafficConfig
+    from cosim.scenario.variations import Variation
+    from cosim.world.episode_io import save_episode
+    from cosim.world.roadmap import RoadMap
+    from cosim.world.route import resolve_route
 
     rng = random.Random(spec.seed)
     net_path = NETS_DIR / f"{spec.net}.net.xml"

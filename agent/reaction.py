@@ -17,7 +17,7 @@ import random
 
 import numpy as np
 
-from cosim.policy import Observation, Policy, ScenarioContext, Trajectory
+from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
 
 STANDING_MPS = 0.05
 # A plan that ends faster than this drives off; a creep up to the line ends standing.

@@ -9,14 +9,15 @@ import cv2
 import numpy as np
 import pytest
 
-from cosim.agents import AgentSpec, make_policy
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.loop.simulation import Episode
 from cosim.paths import NETS_DIR
-from cosim.policy import Policy
+from cosim.policy.agents import AgentSpec, make_policy
+from cosim.policy.api import Policy
 from cosim.raster.config import MARK_STOP_SIGN
 from cosim.raster.transform import apply
-from cosim.roadmap import Link
-from cosim.runner import ClosedLoop, Episode
-from cosim.scenario import Variation, load_scenarios
+from cosim.scenario.variations import Variation, load_scenarios
+from cosim.world.roadmap import Link
 
 
 def net(name: str) -> str:
@@ -88,8 +89,8 @@ REAL_SUITE_AGENTS = ("idm", "constant-velocity")
 
 def run_real_suite(out_dir: Path) -> Path:
     """Run REAL_SUITE with both agents in this process and write out_dir/results.json."""
-    from cosim.execute import Job, run_job
-    from cosim.results import write_results
+    from cosim.results.results_file import write_results
+    from cosim.suite.execute import Job, run_job
 
     out_dir.mkdir(parents=True, exist_ok=True)
     toml = out_dir / "suite.toml"

@@ -5,11 +5,12 @@ from pathlib import Path
 
 import pytest
 
-from cosim import bench_traffic, cli
-from cosim.bench import bench_loop
+from cosim.bench import traffic as bench_traffic
+from cosim.bench.loop import bench_loop
+from cosim.cli import command_line as cli
 from cosim.paths import NETS_DIR
-from cosim.roadmap import RoadMap
-from cosim.session import Session, SessionConfig
+from cosim.sumo.session import Session, SessionConfig
+from cosim.world.roadmap import RoadMap
 
 GRID = NETS_DIR / "grid_signalized.net.xml"
 

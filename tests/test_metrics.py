@@ -14,13 +14,13 @@ import numpy as np
 import pytest
 import sumo
 
-from cosim.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord
 from cosim.metrics import check_expectations, evaluate, outcome_of, registered
 from cosim.metrics.signals import COMFORT_DECEL_MPS2
-from cosim.netbuild import build_net
-from cosim.roadmap import RoadMap
-from cosim.route import EgoRoute, resolve_route
-from cosim.world import ActorKind, Actors, EgoState, LightStates, SumoEgoView
+from cosim.sumo.netbuild import build_net
+from cosim.world.episode import EgoDimensions, EpisodeLog, SumoHealth, TickRecord
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import EgoRoute, resolve_route
+from cosim.world.state import ActorKind, Actors, EgoState, LightStates, SumoEgoView
 
 DT = 0.2
 HALF_L = 2.25
@@ -559,7 +559,8 @@ def test_check_expectations(cross):
     assert any("below min 150.0" in f for f in fails)
     with pytest.raises(ValueError):
         check_expectations(res, {"metrics": {"progress_m": {"minimum": 1}}})
-    # A family outcome (cosim.families) is met only by that outcome, never by a harness one.
+    # A family outcome (cosim.scenario.families) is met only by that outcome, never by a harness
+    # one.
     assert check_expectations(res, {"outcome": "slows_down"}) == [
         "outcome is 'timeout', expected 'slows_down'"
     ]

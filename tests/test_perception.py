@@ -7,11 +7,18 @@ import numpy as np
 import pytest
 from conftest import run_one
 
+from cosim.observe.perception import Perception
 from cosim.paths import NETS_DIR
-from cosim.perception import Perception
-from cosim.raster.config import UNKNOWN_LIGHT
-from cosim.scenario import PerceptionConfig
-from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.scenario.config import PerceptionConfig
+from cosim.world.state import (
+    UNKNOWN_LIGHT,
+    ActorKind,
+    Actors,
+    EgoState,
+    LightStates,
+    Snapshot,
+    SumoEgoView,
+)
 
 GRID = NETS_DIR / "grid_signalized.net.xml"
 

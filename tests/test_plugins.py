@@ -16,9 +16,9 @@ from conftest import net
 from test_bad_inputs import cli, refused, run_args
 
 import cosim
-from cosim.agents import AgentSpec, factory_for, registered_names
 from cosim.paths import REPO_ROOT
-from cosim.plugins import entry_points
+from cosim.policy.agents import AgentSpec, factory_for, registered_names
+from cosim.policy.plugins import entry_points
 
 ROAD = f"""
 [[scenario]]
@@ -126,8 +126,8 @@ watch = {"agent", "torch", "libsumo"}
 import cosim
 cosim.Policy, cosim.Trajectory, cosim.RoadMap, cosim.EgoRoute
 api = sorted(watch & set(sys.modules))
-import cosim.suite, cosim.execute, cosim.render
-from cosim.agents import AgentSpec, make_policy, registered_names
+import cosim.suite.run, cosim.suite.execute, cosim.results.render
+from cosim.policy.agents import AgentSpec, make_policy, registered_names
 assert "chauffeurnet" in registered_names()
 make_policy(AgentSpec.parse("idm"))
 print(json.dumps([api, sorted(watch & set(sys.modules))]))
@@ -151,8 +151,8 @@ def test_the_public_api_is_at_the_top_and_a_run_needs_no_learned_agent() -> None
     api, run = json.loads(done.stdout)
     assert api == [] and run == ["libsumo"]
     for path in [
-        *(REPO_ROOT / "cosim" / "agents").glob("*.py"),
-        REPO_ROOT / "cosim" / "plugins.py",
+        *(REPO_ROOT / "cosim" / "policy" / "agents").glob("*.py"),
+        REPO_ROOT / "cosim" / "policy" / "plugins.py",
     ]:
         for node in ast.walk(ast.parse(path.read_text())):
             names = [node.module or ""] if isinstance(node, ast.ImportFrom) else []
@@ -296,9 +296,9 @@ def test_failing_policies_end_their_own_run_as_an_error_naming_them(
 
 
 def test_a_changed_policy_file_is_a_changed_job_for_resume(write_toml, policies) -> None:
-    from cosim.execute import Job
-    from cosim.scenario import load_scenarios
-    from cosim.suite import job_key
+    from cosim.scenario.variations import load_scenarios
+    from cosim.suite.execute import Job
+    from cosim.suite.run import job_key
 
     variation = load_scenarios(write_toml(ROAD))[0]
     job = Job(variation, AgentSpec.parse(f"{policies}:Steady"), policies.parent / "out")

@@ -6,7 +6,7 @@ import numpy as np
 
 from agent.dataset import expert_moves_with_sumo
 from agent.reaction import ReactionDelay
-from cosim.agents import AgentSpec, make_policy
+from cosim.policy.agents import AgentSpec, make_policy
 from tests.conftest import net, run_one
 
 RED_THEN_GREEN = f"""

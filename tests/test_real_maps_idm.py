@@ -9,17 +9,17 @@ import math
 import numpy as np
 import pytest
 
-from cosim.agents.idm import IdmAgent, IdmParams, speed_profile
-from cosim.agents.junction_paths import Relation, relation
-from cosim.agents.nudge import footprints
+from cosim.loop.closed_loop import ClosedLoop
 from cosim.metrics.outcome import evaluate
-from cosim.policy import Observation, ScenarioContext
-from cosim.roadmap import RoadMap
-from cosim.route import resolve_route
-from cosim.runner import ClosedLoop
-from cosim.scenario import load_scenarios
-from cosim.sumo_home import sumo_home
-from cosim.world import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from cosim.policy.agents.idm import IdmAgent, IdmParams, speed_profile
+from cosim.policy.agents.junction_paths import Relation, relation
+from cosim.policy.agents.nudge import footprints
+from cosim.policy.api import Observation, ScenarioContext
+from cosim.scenario.variations import load_scenarios
+from cosim.sumo.home import sumo_home
+from cosim.world.roadmap import RoadMap
+from cosim.world.route import resolve_route
+from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 RILSA1 = "tools/sumolib/scenario/scenarios/RiLSA1/rilsa1.net.xml"
 A10KW = "tools/game/A10KW/osm.net.xml"
@@ -201,7 +201,7 @@ def test_idm_holds_its_path_and_curve_speed_in_a_5_m_radius_turn(tmp_path):
 
 
 def test_generate_leaves_out_a_turnaround_that_sumo_calls_a_left_turn():
-    from cosim.generate import _acceptable
+    from cosim.scenario.generate import _acceptable
 
     rm = RoadMap.load(sumo_home() / A10KW)
     # Junction 59909485: 225981818#3 back onto the other carriageway, 180 degrees between

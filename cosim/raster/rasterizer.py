@@ -7,8 +7,7 @@ from collections.abc import Iterable
 import cv2
 import numpy as np
 
-from cosim.episode import EpisodeLog
-from cosim.history import History, SceneFrame
+from cosim.observe.history import History, SceneFrame
 from cosim.raster import config as cfg
 from cosim.raster import route_projection
 from cosim.raster.actor_boxes import actor_table, draw_table_frames
@@ -25,9 +24,10 @@ from cosim.raster.frame_planes import FramePlanes
 from cosim.raster.static_layers import static_layers
 from cosim.raster.stop_signs import RouteStopSigns
 from cosim.raster.transform import raster_from_world
-from cosim.roadmap import Link, RoadMap
-from cosim.route import EgoRoute
-from cosim.world import Actors, EgoState
+from cosim.world.episode import EpisodeLog
+from cosim.world.roadmap import Link, RoadMap
+from cosim.world.route import EgoRoute
+from cosim.world.state import EGO_LENGTH_M, EGO_WIDTH_M, Actors, EgoState
 
 ABLATIONS = ("stop_signs", "vehicles")
 _ROUTE_BEHIND_M = 0.0  # the route channel starts at the ego (the route ahead only)
@@ -46,8 +46,8 @@ class Rasterizer:
         roadmap: RoadMap,
         route: EgoRoute,
         config: RasterConfig | None = None,
-        ego_length_m: float = 4.5,
-        ego_width_m: float = 1.8,
+        ego_length_m: float = EGO_LENGTH_M,
+        ego_width_m: float = EGO_WIDTH_M,
         stop_sign_state: bool = False,
     ) -> None:
         self.roadmap = roadmap
@@ -318,7 +318,7 @@ class Rasterizer:
         planes.drawn(p, key)
 
     def served_stop_signs(self, history: History) -> list[Link]:
-        """The route's stop-sign links whose stop the history shows made (cosim.stop_rule)."""
+        """The route's stop-sign links whose stop the history shows made (cosim.world.stop_rule)."""
         since = self.stop_signs.served_since_s(history, self.ego_length_m)
         return [lk for (_, lk), t in zip(self.stop_signs.links, since, strict=True) if t < np.inf]
 

@@ -1,0 +1,181 @@
+"""`cosim render SCENARIOS.toml --only NAME [--tick K | --every N] --out DIR`.
+
+Runs one variation in closed loop with its agent and writes, for each chosen tick, the input
+frame the policy would see (after the scenario's perception model and ablations) as
+DIR/NAME_tick####.npy ((C, H, W) uint8) and a labelled montage DIR/NAME_tick####.png.
+"""
+
+from __future__ import annotations
+
+import argparse
+import fnmatch
+import tempfile
+from dataclasses import replace
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from cosim.cli import arg_types
+from cosim.loop.callbacks import Tick
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.loop.simulation import Simulation
+from cosim.policy.agents import AgentSpec, make_policy, scenario_agent
+from cosim.raster.config import RasterConfig
+from cosim.raster.montage import montage
+from cosim.raster.rasterizer import Rasterizer
+from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.validate import check_outputs, validate_variation
+from cosim.scenario.variations import Variation, load_scenarios
+from cosim.world.state import TICK_S
+
+
+def add_render_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
+    p = subparsers.add_parser("render", help="write input frames (npy) and montages (png)")
+    p.add_argument("scenarios", type=Path, help="scenario file (TOML)")
+    p.add_argument("--only", required=True, metavar="NAME", help="variation name (or glob)")
+    which = p.add_mutually_exclusive_group()
+    tick = arg_types.int_in(0, 10**6)
+    which.add_argument("--tick", type=tick, default=None, help="render this tick only")
+    every = arg_types.int_in(1, 10**6)
+    which.add_argument("--every", type=every, default=None, help="render every N-th tick")
+    p.add_argument("--out", type=Path, default=Path("out/render"), help="output folder")
+    p.add_argument("--agent", default=None, metavar="NAME[:WEIGHTS]", help="override the agent")
+    p.add_argument("--seed", type=arg_types.seed, default=None, help="override the seed")
+    px = arg_types.int_in(MIN_PX, MAX_PX)
+    p.add_argument("--px", type=px, default=400, help="raster size in pixels (square)")
+    m_per_px = arg_types.float_in(0.0, 10.0)
+    p.add_argument("--m-per-px", type=m_per_px, default=0.2, help="ground sampling (m/px)")
+    return p
+
+
+MIN_PX, MAX_PX = 32, 4096
+
+
+def _pick(variations: list[Variation], name: str) -> Variation:
+    exact = [v for v in variations if v.name == name]
+    hits = exact or [v for v in variations if fnmatch.fnmatchcase(v.name, name)]
+    if not hits:
+        names = ", ".join(v.name for v in variations[:10])
+        raise ConfigError(f"--only {name}: no variation matches (have: {names})")
+    return hits[0]
+
+
+def _config(px: int, m_per_px: float) -> RasterConfig:
+    scale = px / 400.0
+    return RasterConfig(
+        width_px=px, height_px=px, m_per_px=m_per_px, ego_px=(200.0 * scale, 320.0 * scale)
+    )
+
+
+class FrameWriter:
+    """Loop callback: the chosen ticks' input frames, drawn from the policy's own observation
+    (the Simulation's history, after perception and ablation)."""
+
+    def __init__(
+        self,
+        variation: Variation,
+        out_dir: Path,
+        ticks: set[int] | None,
+        every: int | None,
+        config: RasterConfig,
+    ) -> None:
+        self.variation = variation
+        self.out_dir = out_dir
+        self.ticks = ticks
+        self.every = every
+        self.config = config
+        self.rasterizer: Rasterizer | None = None
+        self.written: list[Path] = []
+
+    def on_start(self, sim: Simulation) -> None:
+        length_m, width_m = sim.dims.length_m, sim.dims.width_m
+        self.rasterizer = Rasterizer(sim.roadmap, sim.route, self.config, length_m, width_m)
+
+    def on_tick(self, tick: Tick) -> None:
+        k = tick.index
+        wanted = k in self.ticks if self.ticks else (self.every is not None and k % self.every == 0)
+        if not wanted or self.rasterizer is None:
+            return
+        scenario = self.variation.scenario
+        frame = self.rasterizer.render(tick.observation.history, ablation=scenario.ablation)
+        # Variation names hold dots ("speed-8.0"): never derive paths with with_suffix.
+        stem = f"{self.variation.name}_tick{k:04d}"
+        np.save(self.out_dir / f"{stem}.npy", frame)
+        ego = tick.observation.ego
+        title = (
+            f"{self.variation.name}  tick {k}  t={tick.snapshot.time_s:.1f} s  "
+            f"ego {ego.speed_mps:.1f} m/s"
+        )
+        cv2.imwrite(str(self.out_dir / f"{stem}.png"), montage(frame, self.config, title))
+        self.written.append(self.out_dir / f"{stem}.npy")
+
+
+def render_variation(
+    variation: Variation,
+    out_dir: Path,
+    ticks: set[int] | None,
+    every: int | None,
+    agent: AgentSpec | None = None,
+    seed: int | None = None,
+    config: RasterConfig | None = None,
+) -> list[Path]:
+    """Run the variation and write the chosen ticks; returns the .npy paths written."""
+    config = config or RasterConfig()
+    scenario = variation.scenario
+    if ticks:
+        # Stop the run just after the last tick asked for.
+        scenario = replace(scenario, duration_s=min(scenario.duration_s, (max(ticks) + 1) * TICK_S))
+        variation = replace(variation, scenario=scenario)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    frames = FrameWriter(variation, out_dir, ticks, every, config)
+    spec = agent or scenario_agent(variation)
+    with tempfile.TemporaryDirectory() as tmp:
+        loop = ClosedLoop(
+            variation,
+            make_policy(spec),
+            Path(tmp),
+            seed=seed,
+            callbacks=[frames],
+            label=spec.label,
+            history_config=config,
+        )
+        loop.run()
+    return frames.written
+
+
+def render_command(args: argparse.Namespace) -> int:
+    from cosim.suite.run import parse_agents
+
+    source = args.scenarios.resolve()
+    variation = _pick(load_scenarios(source), args.only)
+    ticks = {args.tick} if args.tick is not None else None
+    every = args.every if args.every is not None else (None if ticks else 10)
+    agents = parse_agents(args.agent)
+    if agents is not None and len(agents) != 1:
+        raise ConfigError(f"--agent {args.agent}: render drives one agent, got {len(agents)}")
+    scenario = variation.scenario
+    agent = agents[0] if agents else scenario_agent(variation)
+    validate_variation(variation, [agent], source)  # what `cosim run` checks, before running
+    last_tick = int(round(scenario.duration_s / TICK_S))
+    if args.tick is not None and args.tick > last_tick:
+        raise ConfigError(
+            f"--tick {args.tick}: {variation.name} has ticks 0..{last_tick} "
+            f"(duration_s {scenario.duration_s} at {TICK_S} s a tick)"
+        )
+    check_outputs(args.out, "--out", [args.out.resolve() / f"{variation.name}_tick0000.png"])
+    written = render_variation(
+        variation,
+        args.out,
+        ticks,
+        every,
+        agent,
+        args.seed,
+        _config(args.px, args.m_per_px),
+    )
+    for path in written:
+        print(f"{path}  {path.with_suffix('.png')}")
+    if not written:
+        print("cosim render: no tick was rendered (the episode ended earlier?)")
+        return 1
+    return 0

@@ -1,0 +1,337 @@
+"""The tables of a scenario file: one frozen dataclass per TOML table, with its limits.
+
+Unknown keys are rejected with file:line context (cosim.scenario.tomlschema); loading a file and
+expanding its `[scenario.vary]` lists into variations is cosim.scenario.variations.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Any, ClassVar
+
+from cosim.scenario.outcomes import ALL_OUTCOMES
+from cosim.scenario.tomlschema import Limit
+
+# A path starting so names a file inside the installed SUMO package (SUMO_HOME).
+SUMO_PREFIX = "sumo://"
+ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian", "crossing_pedestrian")
+# Variation names become file and folder names (records, run folders, videos, frames) with up
+# to ~30 characters added: 200 keeps every one under the 255 bytes a file name may have.
+MAX_NAME_CHARS = 200
+NAME_PATTERN = r"[A-Za-z0-9_][A-Za-z0-9_.-]*"  # no leading '.' or '-': never '..' nor an option
+SEED = Limit(0, 2**31 - 1)  # SUMO's --seed and randomTrips' take a signed 32-bit integer
+LATERAL = Limit(-20.0, 20.0, unit="m")
+SPEED = Limit(0.0, 70.0, unit="m/s")
+
+
+@dataclass(frozen=True)
+class EgoConfig:
+    from_edge: str | None = None
+    to_edge: str | None = None
+    edges: tuple[str, ...] | None = None
+    depart_pos_m: float = 0.0
+    depart_speed_mps: float = 0.0
+    depart_lane: int | None = None  # the route picks the lane; if given, it must be that one
+    lateral_offset_m: float = 0.0  # left of the lane centre; starts the ego off the centreline
+    heading_offset_rad: float = 0.0
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "depart_pos_m": Limit(0.0, 100_000.0, unit="m"),
+        "depart_speed_mps": SPEED,
+        "depart_lane": Limit(0, 63),
+        "lateral_offset_m": LATERAL,
+        "heading_offset_rad": Limit(-math.pi, math.pi, unit="rad"),
+    }
+
+    def check(self) -> tuple[str, str] | None:
+        if self.edges is None and not (self.from_edge and self.to_edge):
+            return "from_edge", "give ego.from_edge and ego.to_edge, or ego.edges"
+        if self.edges is not None and (self.from_edge or self.to_edge):
+            return "edges", "give either ego.edges or ego.from_edge/ego.to_edge, not both"
+        if self.edges is not None and len(self.edges) == 0:
+            return "edges", "expected at least one edge id"
+        if self.depart_speed_mps < 0:
+            return "depart_speed_mps", "expected a speed >= 0"
+        if self.depart_pos_m < 0:
+            return "depart_pos_m", "expected a position >= 0 (m from the start of the first edge)"
+        return None
+
+
+@dataclass(frozen=True)
+class RandomTrafficConfig:
+    period_s: float = 2.0
+    seed: int = 1
+    begin_s: float = 0.0
+    end_s: float = 3600.0
+    fringe_factor: float = 1.0
+    min_distance_m: float = 100.0
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "period_s": Limit(0.1, 3600.0, unit="s"),
+        "seed": SEED,
+        "begin_s": Limit(0.0, 86_400.0, unit="s"),
+        "end_s": Limit(0.0, 86_400.0, unit="s"),
+        "fringe_factor": Limit(0.0, 1e6),
+        "min_distance_m": Limit(0.0, 100_000.0, unit="m"),
+    }
+
+    def check(self) -> tuple[str, str] | None:
+        if self.period_s <= 0:
+            return "period_s", "expected a period > 0 s"
+        if self.end_s <= self.begin_s:
+            return "end_s", "expected end_s > begin_s"
+        return None
+
+
+@dataclass(frozen=True)
+class TrafficConfig:
+    route_files: tuple[str, ...] = ()
+    random: RandomTrafficConfig | None = None
+    replay: str | None = None  # an FCD log replayed on its poses, non-reactive (cosim.sumo.replay)
+
+    def check(self) -> tuple[str, str] | None:
+        if self.replay is not None and (self.route_files or self.random is not None):
+            return "replay", "a replayed log is the whole traffic: drop route_files and random"
+        return None
+
+
+@dataclass(frozen=True)
+class ActorConfig:
+    """A scripted actor.
+
+    parked: edge, lane, pos_m, lateral_m. slow_vehicle: edge (or edges), lane, pos_m,
+    speed_mps, and optionally stop_after_m (brakes to a stop that far along its route from
+    pos_m) with stop_s (stands that long, then goes on). pedestrian (routed by SUMO over
+    sidewalks and crossings): from_edge, to_edge,
+    pos_m, depart_s, speed_mps. crossing_pedestrian (walks straight across the lane at pos_m of
+    edge/lane, from lateral_m to to_lateral_m, left-positive): edge, lane, pos_m, lateral_m,
+    to_lateral_m, depart_s, speed_mps.
+    """
+
+    kind: str
+    id: str | None = None
+    edge: str | None = None
+    edges: tuple[str, ...] | None = None
+    lane: int = 0
+    pos_m: float = 0.0
+    lateral_m: float = 0.0
+    speed_mps: float = 0.0
+    from_edge: str | None = None
+    to_edge: str | None = None
+    depart_s: float = 0.0
+    to_lateral_m: float = 5.0
+    length_m: float = 4.5
+    width_m: float = 1.8
+    stop_after_m: float | None = None
+    stop_s: float = 1e5
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "lane": Limit(0, 63),
+        "pos_m": Limit(0.0, 100_000.0, unit="m"),
+        "lateral_m": LATERAL,
+        "speed_mps": SPEED,
+        "depart_s": Limit(0.0, 3600.0, unit="s"),
+        "to_lateral_m": LATERAL,
+        "length_m": Limit(0.0, 30.0, lo_open=True, unit="m"),
+        "width_m": Limit(0.0, 5.0, lo_open=True, unit="m"),
+        "stop_after_m": Limit(0.0, 100_000.0, lo_open=True, unit="m"),
+        "stop_s": Limit(0.0, 1e6, lo_open=True, unit="s"),
+    }
+
+    def check(self) -> tuple[str, str] | None:
+        if self.kind not in ACTOR_KINDS:
+            return "kind", f"expected one of {', '.join(ACTOR_KINDS)}"
+        if self.kind in ("parked", "slow_vehicle", "crossing_pedestrian") and not (
+            self.edge or self.edges
+        ):
+            return "edge", f"a {self.kind} actor needs 'edge' (or 'edges')"
+        if self.kind == "pedestrian" and not (self.from_edge and self.to_edge):
+            return "from_edge", "a pedestrian needs 'from_edge' and 'to_edge'"
+        if self.kind == "slow_vehicle" and self.speed_mps <= 0:
+            return "speed_mps", "a slow_vehicle needs speed_mps > 0"
+        if self.stop_after_m is not None and (
+            self.kind != "slow_vehicle" or not self.stop_after_m > 0
+        ):
+            return "stop_after_m", "expected a distance > 0, on a slow_vehicle only"
+        if not self.stop_s > 0:
+            return "stop_s", "expected a duration > 0"
+        if self.id is not None and not re.fullmatch(NAME_PATTERN, self.id):
+            return "id", "expected letters, digits, '_', '-' or '.' (not first)"
+        if self.id is not None and (self.id == "ego" or len(self.id) > MAX_NAME_CHARS):
+            return "id", f"expected an id other than 'ego', at most {MAX_NAME_CHARS} characters"
+        return None
+
+
+@dataclass(frozen=True)
+class DilemmaConfig:
+    """Turn the ego's next light to `state` when its time to the stop line reaches this."""
+
+    time_to_line_s: float
+    state: str = "y"
+
+    LIMITS: ClassVar[dict[str, Limit]] = {"time_to_line_s": Limit(0.0, 60.0, True, "s")}
+
+    def check(self) -> tuple[str, str] | None:
+        if self.state not in ("y", "r"):
+            return "state", "expected 'y' or 'r'"
+        if self.time_to_line_s <= 0:
+            return "time_to_line_s", "expected a time > 0 s"
+        return None
+
+
+@dataclass(frozen=True)
+class LightsConfig:
+    """Traffic-light stress settings applied to every light of the net (or `only` ids)."""
+
+    only: tuple[str, ...] = ()
+    duration_scale: float = 1.0
+    offset_s: float = 0.0
+    amber_s: float | None = None  # None keeps the program's; 0 removes amber
+    all_red_s: float | None = None  # an all-red phase after each amber
+    mode: str = "program"  # program | blinking | off | all_red
+    random_switch_period_s: float | None = None
+    dilemma: DilemmaConfig | None = None
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "duration_scale": Limit(0.0, 100.0, lo_open=True),
+        "offset_s": Limit(-3600.0, 3600.0, unit="s"),
+        "amber_s": Limit(0.0, 600.0, unit="s"),
+        "all_red_s": Limit(0.0, 600.0, unit="s"),
+        "random_switch_period_s": Limit(0.0, 3600.0, lo_open=True, unit="s"),
+    }
+
+    def check(self) -> tuple[str, str] | None:
+        if self.mode not in ("program", "blinking", "off", "all_red"):
+            return "mode", "expected one of program, blinking, off, all_red"
+        if self.duration_scale <= 0:
+            return "duration_scale", "expected a factor > 0"
+        if self.amber_s is not None and self.amber_s < 0:
+            return "amber_s", "expected a duration >= 0 s"
+        return None
+
+
+@dataclass(frozen=True)
+class PerceptionConfig:
+    """Imperfect perception between SUMO and the policy (perfect by default)."""
+
+    position_noise_m: float = 0.0
+    heading_noise_rad: float = 0.0
+    miss_prob: float = 0.0
+    false_positives_per_tick: float = 0.0
+    latency_ticks: int = 0
+    light_lag_ticks: int = 0
+    light_dropout_prob: float = 0.0
+    track: bool = False  # constant-velocity Kalman tracks before rendering
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "position_noise_m": Limit(0.0, 50.0, unit="m"),
+        "heading_noise_rad": Limit(0.0, math.pi, unit="rad"),
+        "miss_prob": Limit(0.0, 1.0),
+        "false_positives_per_tick": Limit(0.0, 100.0),
+        "latency_ticks": Limit(0, 100),
+        "light_lag_ticks": Limit(0, 100),
+        "light_dropout_prob": Limit(0.0, 1.0),
+    }
+
+    def check(self) -> tuple[str, str] | None:
+        for key in ("miss_prob", "light_dropout_prob"):
+            if not 0.0 <= getattr(self, key) <= 1.0:
+                return key, "expected a probability in [0, 1]"
+        for key in ("latency_ticks", "light_lag_ticks"):
+            if getattr(self, key) < 0:
+                return key, "expected a number of ticks >= 0"
+        return None
+
+
+@dataclass(frozen=True)
+class ExpectConfig:
+    outcome: tuple[str, ...] | str | None = None
+    metrics: dict[str, Any] = field(default_factory=dict)
+
+    def outcomes(self) -> tuple[str, ...]:
+        if self.outcome is None:
+            return ()
+        return (self.outcome,) if isinstance(self.outcome, str) else tuple(self.outcome)
+
+    def check(self) -> tuple[str, str] | None:
+        for o in self.outcomes():
+            if o not in ALL_OUTCOMES:
+                return (
+                    "outcome",
+                    f"unknown outcome {o!r} (expected one of {', '.join(ALL_OUTCOMES)})",
+                )
+        from cosim.metrics.names import METRIC_NAMES  # the metrics package is heavy to import
+
+        for name, bounds in self.metrics.items():
+            key = f"metrics.{name}"
+            if name not in METRIC_NAMES:
+                return key, f"unknown metric (expected one of: {', '.join(METRIC_NAMES)})"
+            if not isinstance(bounds, dict) or set(bounds) - {"min", "max"} or not bounds:
+                return key, "expected a table like { min = 0, max = 1 }"
+            if any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in bounds.values()):
+                return key, "bounds must be numbers"
+            if not all(math.isfinite(_as_float(v)) for v in bounds.values()):
+                return key, "bounds must be finite numbers"
+        return None
+
+
+@dataclass(frozen=True)
+class ScenarioConfig:
+    name: str
+    net: str
+    ego: EgoConfig
+    duration_s: float = 30.0
+    warmup_s: float = 0.0  # SUMO runs this long before the ego is inserted (traffic fills in)
+    seed: int = 1
+    agent: str = "idm"
+    weights: str | None = None
+    agent_options: dict[str, Any] = field(default_factory=dict)  # passed to the policy as is
+    family: str | None = None
+    traffic: TrafficConfig = field(default_factory=TrafficConfig)
+    actor: tuple[ActorConfig, ...] = ()
+    lights: LightsConfig | None = None
+    perception: PerceptionConfig = field(default_factory=PerceptionConfig)
+    ablation: tuple[str, ...] = ()  # render-time removals: "stop_signs", "vehicles"
+    stuck_after_s: float = 10.0
+    expect: ExpectConfig = field(default_factory=ExpectConfig)
+    vary: dict[str, Any] = field(default_factory=dict)
+
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "duration_s": Limit(0.0, 3600.0, lo_open=True, unit="s"),
+        "warmup_s": Limit(0.0, 3600.0, unit="s"),
+        "seed": SEED,
+        "stuck_after_s": Limit(0.0, 3600.0, lo_open=True, unit="s"),
+    }
+
+    def check(self) -> tuple[str, str] | None:
+        problem = name_problem(self.name)
+        if problem:
+            return "name", problem
+        ids = [a.id for a in self.actor if a.id is not None]
+        if len(set(ids)) < len(ids):
+            return "actor", "actor ids must differ from one another"
+        for a in self.ablation:
+            if a not in ("stop_signs", "vehicles"):
+                return "ablation", "expected a list of 'stop_signs' and/or 'vehicles'"
+        for key, values in self.vary.items():
+            if not isinstance(values, list) or not values:
+                return key, "each vary entry must be a non-empty list of values"
+        return None
+
+
+def _as_float(value: int | float) -> float:
+    try:
+        return float(value)
+    except OverflowError:  # an integer of hundreds of digits
+        return math.inf
+
+
+def name_problem(name: str) -> str | None:
+    """Why `name` cannot name a variation (and so its files), or None."""
+    if not re.fullmatch(NAME_PATTERN, name):
+        return "expected letters, digits, '_', '-' or '.' only, not starting with '.' or '-'"
+    if len(name) > MAX_NAME_CHARS:
+        return f"{len(name)} characters, at most {MAX_NAME_CHARS} (it names files)"
+    return None

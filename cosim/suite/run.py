@@ -1,0 +1,279 @@
+"""`cosim run`: load, validate everything, run every (variation, agent), write results.
+
+Each finished job is kept as OUT/records/<agent>/<variation>.json (atomic write) and results.json
+is re-assembled from them after every job, so a run killed at any moment loses no completed job
+and `--resume` re-runs only what is missing, changed (job key) or ended in `error`.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import hashlib
+import json
+import os
+import sys
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+import cosim
+from cosim.policy.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
+from cosim.results.finish import check_baseline, finish_run
+from cosim.results.results_file import RESULTS_FILE, atomic_write_text, write_results
+from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.validate import check_outputs, validate_variation
+from cosim.scenario.variations import Variation, load_scenarios
+from cosim.suite.execute import Job, run_job
+from cosim.sumo.replay import lights_path_for, vtypes_path_for
+from cosim.sumo.session import sumo_version
+
+Runner = Callable[[list[Job], Callable[[dict[str, Any]], None]], None]
+RECORDS_DIR = "records"
+RECORD_SCHEMA = "cosim.record/1"
+
+
+def parse_agents(text: str | None) -> list[AgentSpec] | None:
+    """--agent AGENT[,AGENT...]: each NAME[:WEIGHTS], FILE.py:ATTR or package.module:ATTR
+    known, each once."""
+    if text is None:
+        return None
+    specs = []
+    for part in text.split(","):
+        # files named on the command line (weights, a policy's .py) are relative to the cwd
+        spec = AgentSpec.parse(part).resolved(Path.cwd())
+        try:
+            check_known(spec)  # a reference is imported now: its errors come before any run
+        except UnknownAgentError as exc:
+            raise ConfigError(f"--agent {text}: {exc}") from exc
+        if spec in specs:
+            raise ConfigError(f"--agent {text}: {spec.label} is named twice")
+        specs.append(spec)
+    return specs
+
+
+def plan_jobs(
+    variations: list[Variation],
+    agents: list[AgentSpec] | None,
+    out_root: Path,
+    seed: int | None,
+    video: bool = False,
+    record_traffic: bool = False,
+) -> list[Job]:
+    jobs = []
+    for v in variations:
+        specs = agents or [scenario_agent(v)]
+        jobs.extend(Job(v, spec, out_root, seed, video, record_traffic) for spec in specs)
+    return jobs
+
+
+def run_sequential(jobs: list[Job], on_record: Callable[[dict[str, Any]], None]) -> None:
+    for job in jobs:
+        on_record(run_job(job))
+
+
+def make_runner(args: argparse.Namespace) -> Runner:
+    """--ray [ADDRESS] -> Ray tasks; --workers 0 -> this process (no isolation); else a pool."""
+    from cosim.suite.local_pool import LocalPool, timeout_rule
+
+    workers = getattr(args, "workers", None)
+    workers = (os.cpu_count() or 1) if workers is None else workers
+    timeout_for = timeout_rule(getattr(args, "variation_timeout", None))
+    address = getattr(args, "ray", None)
+    if address is not None:
+        from cosim.suite.ray_pool import RayRunner, import_ray
+
+        import_ray()  # a missing extra fails before anything runs
+        return RayRunner(address or None, workers or os.cpu_count() or 1, timeout_for)
+    if workers <= 0:
+        return run_sequential
+    return LocalPool(workers, timeout_for)
+
+
+def _file_digest(path: Path, cache: dict[Path, str]) -> str:
+    if path not in cache:
+        try:
+            cache[path] = hashlib.sha256(path.read_bytes()).hexdigest()
+        except OSError:
+            cache[path] = "missing"
+    return cache[path]
+
+
+def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
+    """What a record depends on: the variation's full config, its input files, agent and seed."""
+    digests = {} if digests is None else digests
+    v = job.variation
+    files = [v.net_path, *(v.resolve(f) for f in v.scenario.traffic.route_files)]
+    if v.scenario.traffic.replay is not None:
+        log = v.resolve(v.scenario.traffic.replay)
+        files += [log, vtypes_path_for(log), lights_path_for(log)]
+    if job.agent.weights:
+        files.append(Path(job.agent.weights))
+    if job.agent.source_file is not None:  # a user's policy file: changed, run again
+        files.append(job.agent.source_file)
+    identity = {
+        "job": job.key,
+        "seed": job.seed,
+        "scenario": dataclasses.asdict(v.scenario),
+        "parameters": v.parameters,
+        "files": {str(f): _file_digest(f, digests) for f in files},
+        "cosim": cosim.__version__,
+        "sumo": sumo_version(),
+    }
+    if job.record_traffic:  # a record made without its recording is no reuse for one with
+        identity["record_traffic"] = True
+    text = json.dumps(identity, sort_keys=True, default=str)
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def record_path(job: Job) -> Path:
+    return job.out_root / RECORDS_DIR / job.run_dir.parent.name / f"{job.variation.name}.json"
+
+
+def write_record(job: Job, key: str, record: dict[str, Any]) -> None:
+    doc = {"schema": RECORD_SCHEMA, "job_key": key, "record": record}
+    atomic_write_text(record_path(job), json.dumps(doc, indent=2) + "\n")
+
+
+def reusable_record(job: Job, key: str) -> dict[str, Any] | None:
+    """The stored record of this exact job if it completed (error records are run again)."""
+    try:
+        doc = json.loads(record_path(job).read_text())
+    except (OSError, ValueError):
+        return None
+    if not isinstance(doc, dict) or doc.get("schema") != RECORD_SCHEMA:
+        return None
+    if doc.get("job_key") != key or not isinstance(doc.get("record"), dict):
+        return None
+    return None if doc["record"].get("outcome") == "error" else doc["record"]
+
+
+def _baseline_kept_aside(baseline: Path | None, out: Path) -> Path | None:
+    """A baseline that is this run's own results.json is copied first: the run rewrites it."""
+    if baseline is None or baseline.resolve() != (out / RESULTS_FILE).resolve():
+        return baseline
+    kept = out / f"baseline.{RESULTS_FILE}"
+    atomic_write_text(kept, baseline.read_text())
+    return kept
+
+
+def _prior_records(
+    jobs: list[Job], keys: dict[tuple[str, str], str], resume: bool
+) -> dict[tuple[str, str], dict[str, Any]]:
+    """--resume: the reusable records by (name, agent). The others' files are removed, so that
+    the records folder only ever holds this run's."""
+    done = {}
+    for job in jobs:
+        name_agent = (job.variation.name, job.agent.label)
+        reused = reusable_record(job, keys[name_agent]) if resume else None
+        if reused is not None:
+            done[name_agent] = reused
+        else:
+            record_path(job).unlink(missing_ok=True)
+    return done
+
+
+def print_summary(records: list[dict[str, Any]], console: Console) -> None:
+    table = Table(title="cosim results")
+    for col in ("variation", "agent", "outcome", "expected", "progress m", "notes"):
+        table.add_column(col)
+    for r in sorted(records, key=lambda r: (r["name"], r["agent"])):
+        ok = "[green]yes[/]" if r["expectations_met"] else "[red]no[/]"
+        progress = r["metrics"].get("progress_m")
+        notes = "; ".join(r.get("expectation_failures", []))[:80]
+        table.add_row(
+            r["name"],
+            r["agent"],
+            r["outcome"],
+            ok,
+            "" if progress is None else f"{progress:.1f}",
+            notes,
+        )
+    console.print(table)
+
+
+def planned_outputs(job: Job) -> list[Path]:
+    """The longest paths a job writes (its record's temporary file, run folder, video)."""
+    record = record_path(job)
+    paths = [record.with_name(f".{record.name}.xxxxxxxx.tmp"), job.run_dir / "random.trips.xml"]
+    return paths + ([job.video_path] if job.video_path is not None else [])
+
+
+def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
+    """Everything checked before anything is simulated or written: the scenario file and
+    every variation, agents and their weights, the baseline, every output path."""
+    source = args.scenarios.resolve()
+    agents = parse_agents(args.agent)
+    variations = load_scenarios(source, only=args.only)
+    if not variations:
+        raise ConfigError(f"{source}: no variation matches --only {' '.join(args.only)}")
+    record = getattr(args, "record_traffic", False)
+    jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video, record)
+    for job in jobs:  # everything is checked before anything is simulated
+        validate_variation(job.variation, [job.agent], source)
+    check_baseline(getattr(args, "baseline", None))
+    outputs = [p for job in jobs for p in planned_outputs(job)]
+    check_outputs(args.out, "--out", outputs, getattr(args, "junit", None))
+    return source, jobs
+
+
+def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) -> int:
+    source, jobs = check_suite(args)
+    if getattr(args, "check", False):
+        n = len({j.variation.name for j in jobs})
+        print(f"{source}: {n} variation(s), {len(jobs)} job(s): valid (nothing was run)")
+        return 0
+    baseline = _baseline_kept_aside(getattr(args, "baseline", None), args.out)
+    chosen = runner or make_runner(args)
+    header = {
+        "scenario_file": str(source),
+        "sumo_version": sumo_version(),
+        "seed_override": args.seed,
+    }
+    digests: dict[Path, str] = {}
+    keys = {(j.variation.name, j.agent.label): job_key(j, digests) for j in jobs}
+    done = _prior_records(jobs, keys, resume=getattr(args, "resume", False))
+    todo = [j for j in jobs if (j.variation.name, j.agent.label) not in done]
+    by_name_agent = {(j.variation.name, j.agent.label): j for j in todo}
+    write_results(args.out, list(done.values()), header)
+    console = Console(stderr=True)
+    with Progress(
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        console=console,
+        transient=True,
+        refresh_per_second=2,  # its redraws take CPU from the workers on a small machine
+    ) as progress:
+        task = progress.add_task("running", total=len(jobs), completed=len(done))
+
+        def on_record(record: dict[str, Any]) -> None:
+            name_agent = (record["name"], record["agent"])
+            write_record(by_name_agent[name_agent], keys[name_agent], record)
+            done[name_agent] = record
+            # re-assembled from the records after each one: a kill at any moment loses nothing
+            write_results(args.out, list(done.values()), header)
+            progress.update(task, advance=1, description=f"{record['name']}: {record['outcome']}")
+
+        if todo:
+            chosen(todo, on_record)
+    records = list(done.values())
+    if len(done) < len(jobs):
+        missing = sorted(set(keys) - set(done))
+        print(f"cosim: {len(missing)} job(s) returned no record: {missing[:5]}", file=sys.stderr)
+    print_summary(records, Console(file=sys.stdout, width=160))
+    print(f"results: {args.out / 'results.json'}")
+    regressed = finish_run(
+        args.out,
+        records,
+        baseline,
+        getattr(args, "junit", None),
+        report=not getattr(args, "no_report", True),
+    )
+    complete = len(done) == len(jobs) and all(r["expectations_met"] for r in records)
+    return 0 if complete and not regressed else 1
