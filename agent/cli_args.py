@@ -1,4 +1,5 @@
-"""Argument parsers of the learning commands, free of torch so the CLI starts fast."""
+"""The arguments of the learned agent's commands (`cosim train`, `eval-open-loop`, `datagen`),
+free of torch so the command line starts fast; `cosim.cli.command_line.COMMANDS` names them."""
 
 from __future__ import annotations
 
@@ -6,17 +7,17 @@ import argparse
 from pathlib import Path
 
 from cosim.cli import arg_types as cli_types
+from cosim.cli.options import add_out, add_seed, add_workers
 
 _count = cli_types.int_in(1, 10**9)
 _threads = cli_types.int_in(1, 256)
 _emphasis = cli_types.float_in(0.0, 1000.0)
 
 
-def add_train_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("train", help="train ChauffeurNet on datagen episodes")
+def train(p: argparse.ArgumentParser) -> None:
     p.add_argument("--preset", default="m4", help="paper model M0..M4 (default m4)")
     p.add_argument("--data", type=Path, required=True, help="a `cosim datagen` folder")
-    p.add_argument("--out", type=Path, required=True)
+    add_out(p, required=True, help="folder for the checkpoints and the training log")
     p.add_argument("--model", choices=["default", "paper"], default="default")
     p.add_argument("--steps", type=_count, default=2000)
     p.add_argument(
@@ -27,7 +28,7 @@ def add_train_parser(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--batch", type=cli_types.int_in(1, 4096), default=16)
     p.add_argument("--lr", type=cli_types.float_in(0.0, 10.0), default=1e-3)
-    p.add_argument("--seed", type=cli_types.seed, default=0)
+    add_seed(p, default=0, help="seed of the model's initialisation and the sampling (default: 0)")
     p.add_argument("--threads", type=_threads, default=2, help="torch threads for the model")
     p.add_argument(
         "--loader-workers",
@@ -71,8 +72,7 @@ def add_train_parser(sub: argparse._SubParsersAction) -> None:
     )
 
 
-def add_eval_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("eval-open-loop", help="open-loop L2 waypoint errors on held-out data")
+def eval_open_loop(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--weights",
         type=Path,
@@ -81,8 +81,33 @@ def add_eval_parser(sub: argparse._SubParsersAction) -> None:
         help="weights to evaluate (repeatable: one bar group each)",
     )
     p.add_argument("--data", type=Path, required=True, help="a `cosim datagen` folder")
-    p.add_argument("--out", type=Path, required=True, help="folder for the JSON and the plot")
+    add_out(p, required=True, help="folder for the JSON and the plot")
     p.add_argument("--split", default="val")
     p.add_argument("--examples", type=_count, default=400, help="examples per set")
-    p.add_argument("--seed", type=cli_types.seed, default=0)
+    add_seed(p, default=0, help="seed of the examples drawn (default: 0)")
     p.add_argument("--threads", type=_threads, default=2)
+
+
+def datagen(p: argparse.ArgumentParser) -> None:
+    from agent.datagen import DEFAULT_NETS, EXPERTS  # no torch there either
+
+    add_out(p, required=True, help="the data folder (re-running resumes it)")
+    p.add_argument("--episodes", type=cli_types.int_in(1, 1_000_000), default=60)
+    p.add_argument("--duration-s", type=cli_types.float_in(0.0, 3600.0), default=60.0)
+    add_seed(p, default=1, help="seed of the first episode (default: 1)")
+    p.add_argument("--nets", default=None, help=f"comma list (default: {','.join(DEFAULT_NETS)})")
+    p.add_argument("--holdout-nets", default="", help="networks used only for validation")
+    add_workers(p, default=2, least=1, help="processes, one SUMO each (default: 2)")
+    p.add_argument(
+        "--expert",
+        choices=sorted(EXPERTS),
+        default="idm",
+        help="idm: the reference planner, driven as in closed loop (nudges); sumo: SUMO's driver",
+    )
+    p.add_argument(
+        "--max-reaction-s",
+        type=cli_types.float_in(0.0, 5.0),
+        default=0.0,
+        help="the planner waits a delay drawn in [0, this] before it drives off from a stand "
+        "(agent.reaction; 0: none)",
+    )

@@ -7,6 +7,7 @@ import pytest
 
 from cosim.bench import traffic as bench_traffic
 from cosim.bench.loop import bench_loop
+from cosim.cli import arguments
 from cosim.cli import command_line as cli
 from cosim.paths import NETS_DIR
 from cosim.sumo.session import Session, SessionConfig
@@ -51,7 +52,7 @@ def test_bad_agents_and_misplaced_options_are_refused(capsys) -> None:
 
 
 def test_the_command_line_bound_is_the_generator_s() -> None:
-    assert cli.MAX_BENCH_ACTORS == bench_traffic.MAX_ACTORS
+    assert arguments.MAX_BENCH_ACTORS == bench_traffic.MAX_ACTORS
     with pytest.raises(ValueError, match="expected 1 to 2000"):
         bench_traffic.write_background(RoadMap.load(GRID), 2001, Path("/nonexistent"), 100.0, 1)
 

@@ -1,16 +1,16 @@
 """`cosim render` and the video writer on a real closed-loop run."""
 
-import argparse
 from pathlib import Path
 
 import cv2
 import numpy as np
 
+from cosim.cli.command_line import build_parser
 from cosim.observe.history import History
 from cosim.paths import NETS_DIR
 from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.montage import composite, montage
-from cosim.results.render import add_render_parser, render_command
+from cosim.results.render import render_command
 from cosim.results.video import VideoWriter
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
@@ -39,10 +39,8 @@ perception = {{ position_noise_m = 0.2 }}
 
 
 def test_render_command_writes_npy_and_png(tmp_path: Path) -> None:
-    parser = argparse.ArgumentParser()
-    add_render_parser(parser.add_subparsers(dest="command"))
     out = tmp_path / "frames"
-    args = parser.parse_args(
+    args = build_parser().parse_args(
         ["render", str(_toml(tmp_path)), "--only", "sig_render", "--tick", "6", "--out", str(out)]
     )
     assert render_command(args) == 0
@@ -59,13 +57,11 @@ def test_render_command_writes_npy_and_png(tmp_path: Path) -> None:
 
 
 def test_render_every_n_ticks(tmp_path: Path) -> None:
-    parser = argparse.ArgumentParser()
-    add_render_parser(parser.add_subparsers(dest="command"))
     toml = _toml(tmp_path)
     text = toml.read_text().replace("duration_s = 20.0", "duration_s = 2.0")
     toml.write_text(text)
     out = tmp_path / "every"
-    args = parser.parse_args(
+    args = build_parser().parse_args(
         [
             "render",
             str(toml),
@@ -85,6 +81,32 @@ def test_render_every_n_ticks(tmp_path: Path) -> None:
     names = sorted(p.name for p in out.glob("*.npy"))
     assert names == [f"sig_render_tick{k:04d}.npy" for k in (0, 4, 8)]
     assert np.load(out / names[0]).shape == (17, 200, 200)
+
+
+def test_render_only_takes_the_glob_patterns_run_takes(tmp_path: Path) -> None:
+    """`--only` selects by glob and repeats, as in `cosim run`: every match is rendered."""
+    toml = _toml(tmp_path)
+    text = toml.read_text().replace("duration_s = 20.0", "duration_s = 1.0")
+    text = text.replace("warmup_s = 20.0", "warmup_s = 1.0")
+    other = text.split("[[scenario]]")[1].replace('"sig_render"', '"other"')
+    toml.write_text(
+        text.replace("seed = 2", "seed = 2\nvary = { seed = [2, 3] }") + "[[scenario]]" + other
+    )
+    out = tmp_path / "glob"
+    base = ["render", str(toml), "--tick", "0", "--px", "64", "--m-per-px", "1.0"]
+    argv = [*base, "--only", "sig_*", "--out", str(out)]
+    assert render_command(build_parser().parse_args(argv)) == 0
+    assert sorted(p.name for p in out.glob("*.npy")) == [
+        "sig_render__seed-2_tick0000.npy",
+        "sig_render__seed-3_tick0000.npy",
+    ]
+    out = tmp_path / "repeated"
+    argv = [*base, "--only", "*-3", "--only", "oth?r", "--out", str(out)]
+    assert render_command(build_parser().parse_args(argv)) == 0
+    assert sorted(p.name for p in out.glob("*.npy")) == [
+        "other_tick0000.npy",
+        "sig_render__seed-3_tick0000.npy",
+    ]
 
 
 def test_video_writer_writes_an_mp4(tmp_path: Path) -> None:

@@ -1,45 +1,12 @@
-"""Sub-commands beyond run and bench, registered in one place so cli.py stays small.
-
-cosim report DIR          write DIR/report.html from DIR/results.json
-cosim diff A.json B.json  what got worse / better in B against A (exit 1 if B regressed)
-cosim ablation DIR        write DIR/ablation.png and .html: the paper's model ablation beside ours
-cosim net from-osm F.osm  build a SUMO network for driving tests from OpenStreetMap data
-"""
+"""The handlers of the commands that have no module of their own: `cosim report`, `diff`,
+`ablation`, and the input checks of `cosim train` and `eval-open-loop` before the learned
+agent's code (torch) runs. `cosim.cli.command_line.COMMANDS` names them."""
 
 from __future__ import annotations
 
 import argparse
 import sys
 from pathlib import Path
-
-COMMANDS: dict[str, str] = {
-    "report": "write DIR/report.html (outcome pies, driving score, events) from DIR/results.json",
-    "diff": "compare two results.json files; exit 1 if the second regressed against the first",
-    "ablation": "write DIR/ablation.png and DIR/ablation.html: the paper's model-ablation pies "
-    "beside ours, from DIR/results.json",
-}
-
-
-def add_commands(sub: argparse._SubParsersAction) -> None:
-    from agent.cli_args import add_eval_parser, add_train_parser  # no torch here
-    from agent.datagen import add_datagen_parser
-    from cosim.results.render import add_render_parser
-    from cosim.scenario.generate import add_generate_parser
-    from cosim.sumo.netimport import add_net_parser
-
-    add_datagen_parser(sub)
-    add_render_parser(sub)
-    add_generate_parser(sub)
-    add_train_parser(sub)
-    add_eval_parser(sub)
-    add_net_parser(sub)
-    p = sub.add_parser("report", help=COMMANDS["report"])
-    p.add_argument("dir", type=Path, help="a run folder holding results.json")
-    p = sub.add_parser("diff", help=COMMANDS["diff"])
-    p.add_argument("baseline", type=Path, help="the older results.json (A)")
-    p.add_argument("current", type=Path, help="the newer results.json (B)")
-    p = sub.add_parser("ablation", help=COMMANDS["ablation"])
-    p.add_argument("dir", type=Path, help="a run folder holding results.json")
 
 
 def _checked_results(folder: Path, role: str) -> tuple[Path, dict]:
@@ -58,7 +25,7 @@ def _checked_results(folder: Path, role: str) -> tuple[Path, dict]:
     return source, doc
 
 
-def _report(args: argparse.Namespace) -> int:
+def report(args: argparse.Namespace) -> int:
     from cosim.results.report import write_report
 
     source, doc = _checked_results(args.dir, "report folder")
@@ -66,7 +33,7 @@ def _report(args: argparse.Namespace) -> int:
     return 0
 
 
-def _ablation(args: argparse.Namespace) -> int:
+def ablation(args: argparse.Namespace) -> int:
     from cosim.results.report.model_ablation import write_ablation
 
     source, doc = _checked_results(args.dir, "ablation folder")
@@ -75,7 +42,7 @@ def _ablation(args: argparse.Namespace) -> int:
     return 0
 
 
-def _diff(args: argparse.Namespace) -> int:
+def diff(args: argparse.Namespace) -> int:
     from rich.console import Console
 
     from cosim.results.regression import compare_files, print_comparison
@@ -104,7 +71,7 @@ def _check_learning_inputs(args: argparse.Namespace, weights: list[Path], full: 
             raise ConfigError(str(exc)) from exc
 
 
-def _train(args: argparse.Namespace) -> int:
+def train(args: argparse.Namespace) -> int:
     from agent.config import TRAIN_PRESETS
     from agent.train import train_command  # imports torch
     from cosim.scenario.tomlschema import ConfigError
@@ -116,49 +83,8 @@ def _train(args: argparse.Namespace) -> int:
     return train_command(args)
 
 
-def _eval_open_loop(args: argparse.Namespace) -> int:
+def eval_open_loop(args: argparse.Namespace) -> int:
     from agent.eval_open_loop import eval_command  # imports torch
 
     _check_learning_inputs(args, list(args.weights), full=True)
     return eval_command(args)
-
-
-def _datagen(args: argparse.Namespace) -> int:
-    from agent.datagen import datagen_command
-
-    return datagen_command(args)
-
-
-def _render(args: argparse.Namespace) -> int:
-    from cosim.results.render import render_command
-
-    return render_command(args)
-
-
-def _generate(args: argparse.Namespace) -> int:
-    from cosim.scenario.generate import generate_command
-
-    return generate_command(args)
-
-
-def _net(args: argparse.Namespace) -> int:
-    from cosim.sumo.netimport import net_command
-
-    return net_command(args)
-
-
-def dispatch(args: argparse.Namespace) -> int:
-    handlers = {
-        "report": _report,
-        "diff": _diff,
-        "ablation": _ablation,
-        "datagen": _datagen,
-        "render": _render,
-        "generate": _generate,
-        "train": _train,
-        "eval-open-loop": _eval_open_loop,
-        "net": _net,
-    }
-    if args.command not in handlers:
-        raise SystemExit(f"cosim: unknown command {args.command}")
-    return handlers[args.command](args)

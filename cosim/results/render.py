@@ -1,14 +1,14 @@
-"""`cosim render SCENARIOS.toml --only NAME [--tick K | --every N] --out DIR`.
+"""`cosim render SCENARIOS.toml --only GLOB [--only GLOB...] [--tick K | --every N] --out DIR`.
 
-Runs one variation in closed loop with its agent and writes, for each chosen tick, the input
-frame the policy would see (after the scenario's perception model and ablations) as
-DIR/NAME_tick####.npy ((C, H, W) uint8) and a labelled montage DIR/NAME_tick####.png.
+Runs each variation whose name matches a pattern (`--only` as in `cosim run`) in closed loop with
+its agent and writes, for each chosen tick, the input frame the policy would see (after the
+scenario's perception model and ablations) as DIR/NAME_tick####.npy ((C, H, W) uint8) and a
+labelled montage DIR/NAME_tick####.png.
 """
 
 from __future__ import annotations
 
 import argparse
-import fnmatch
 import tempfile
 from dataclasses import replace
 from pathlib import Path
@@ -16,7 +16,6 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from cosim.cli import arg_types
 from cosim.loop.callbacks import Tick
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.loop.simulation import Simulation
@@ -28,37 +27,6 @@ from cosim.scenario.tomlschema import ConfigError
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.state import TICK_S
-
-
-def add_render_parser(subparsers: argparse._SubParsersAction) -> argparse.ArgumentParser:
-    p = subparsers.add_parser("render", help="write input frames (npy) and montages (png)")
-    p.add_argument("scenarios", type=Path, help="scenario file (TOML)")
-    p.add_argument("--only", required=True, metavar="NAME", help="variation name (or glob)")
-    which = p.add_mutually_exclusive_group()
-    tick = arg_types.int_in(0, 10**6)
-    which.add_argument("--tick", type=tick, default=None, help="render this tick only")
-    every = arg_types.int_in(1, 10**6)
-    which.add_argument("--every", type=every, default=None, help="render every N-th tick")
-    p.add_argument("--out", type=Path, default=Path("out/render"), help="output folder")
-    p.add_argument("--agent", default=None, metavar="NAME[:WEIGHTS]", help="override the agent")
-    p.add_argument("--seed", type=arg_types.seed, default=None, help="override the seed")
-    px = arg_types.int_in(MIN_PX, MAX_PX)
-    p.add_argument("--px", type=px, default=400, help="raster size in pixels (square)")
-    m_per_px = arg_types.float_in(0.0, 10.0)
-    p.add_argument("--m-per-px", type=m_per_px, default=0.2, help="ground sampling (m/px)")
-    return p
-
-
-MIN_PX, MAX_PX = 32, 4096
-
-
-def _pick(variations: list[Variation], name: str) -> Variation:
-    exact = [v for v in variations if v.name == name]
-    hits = exact or [v for v in variations if fnmatch.fnmatchcase(v.name, name)]
-    if not hits:
-        names = ", ".join(v.name for v in variations[:10])
-        raise ConfigError(f"--only {name}: no variation matches (have: {names})")
-    return hits[0]
 
 
 def _config(px: int, m_per_px: float) -> RasterConfig:
@@ -148,34 +116,35 @@ def render_command(args: argparse.Namespace) -> int:
     from cosim.suite.run import parse_agents
 
     source = args.scenarios.resolve()
-    variation = _pick(load_scenarios(source), args.only)
+    variations = load_scenarios(source, only=args.only)
+    if not variations:
+        names = ", ".join(v.name for v in load_scenarios(source)[:10])
+        raise ConfigError(f"--only {' '.join(args.only)}: no variation matches (have: {names})")
     ticks = {args.tick} if args.tick is not None else None
     every = args.every if args.every is not None else (None if ticks else 10)
     agents = parse_agents(args.agent)
     if agents is not None and len(agents) != 1:
         raise ConfigError(f"--agent {args.agent}: render drives one agent, got {len(agents)}")
-    scenario = variation.scenario
-    agent = agents[0] if agents else scenario_agent(variation)
-    validate_variation(variation, [agent], source)  # what `cosim run` checks, before running
-    last_tick = int(round(scenario.duration_s / TICK_S))
-    if args.tick is not None and args.tick > last_tick:
-        raise ConfigError(
-            f"--tick {args.tick}: {variation.name} has ticks 0..{last_tick} "
-            f"(duration_s {scenario.duration_s} at {TICK_S} s a tick)"
-        )
-    check_outputs(args.out, "--out", [args.out.resolve() / f"{variation.name}_tick0000.png"])
-    written = render_variation(
-        variation,
-        args.out,
-        ticks,
-        every,
-        agent,
-        args.seed,
-        _config(args.px, args.m_per_px),
-    )
+    chosen = []
+    for variation in variations:  # every variation checked before any runs
+        agent = agents[0] if agents else scenario_agent(variation)
+        validate_variation(variation, [agent], source)  # what `cosim run` checks
+        last_tick = int(round(variation.scenario.duration_s / TICK_S))
+        if args.tick is not None and args.tick > last_tick:
+            raise ConfigError(
+                f"--tick {args.tick}: {variation.name} has ticks 0..{last_tick} "
+                f"(duration_s {variation.scenario.duration_s} at {TICK_S} s a tick)"
+            )
+        chosen.append((variation, agent))
+    first_frames = [args.out.resolve() / f"{v.name}_tick0000.png" for v in variations]
+    check_outputs(args.out, "--out", first_frames)
+    config = _config(args.px, args.m_per_px)
+    written: list[Path] = []
+    for variation, agent in chosen:
+        written += render_variation(variation, args.out, ticks, every, agent, args.seed, config)
     for path in written:
         print(f"{path}  {path.with_suffix('.png')}")
     if not written:
-        print("cosim render: no tick was rendered (the episode ended earlier?)")
+        print("cosim render: no tick was rendered (the episodes ended earlier?)")
         return 1
     return 0

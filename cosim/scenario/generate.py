@@ -323,26 +323,6 @@ def generate(opts: GenerateOptions) -> tuple[Path, int, int]:
     return opts.out, n, max(tried - n, 0)
 
 
-def add_generate_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser(
-        "generate", help="write a scenario file of random routes on a network (a regression suite)"
-    )
-    p.add_argument("net", help="SUMO network (.net.xml or .net.xml.gz; sumo://REL inside SUMO)")
-    p.add_argument("--count", type=int, required=True, help="number of routes")
-    p.add_argument("--seed", type=int, default=1, help="random seed (routes and traffic)")
-    p.add_argument("--out", type=Path, required=True, help="scenario file to write (.toml)")
-    p.add_argument("--through", choices=THROUGH_KINDS, default="signals",
-                   help="kind of junction every route passes (default: signals)")  # fmt: skip
-    p.add_argument("--min-length-m", type=float, default=150.0, help="shortest route (m)")
-    p.add_argument("--max-length-m", type=float, default=800.0, help="longest route (m)")
-    p.add_argument("--traffic-period-s", type=float, default=3.0,
-                   help="one random background trip every this many seconds")  # fmt: skip
-    p.add_argument("--no-expert-check", dest="expert_check", action="store_false",
-                   help="keep routes without running SUMO's own driver on them first")  # fmt: skip
-    p.add_argument("--prefix", default=None,
-                   help="scenario names start with this (default: the net stem)")  # fmt: skip
-
-
 def generate_command(args: argparse.Namespace) -> int:
     net = str(args.net)
     if net.startswith(SUMO_PREFIX):

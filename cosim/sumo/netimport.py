@@ -161,16 +161,6 @@ def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
         tmp.unlink(missing_ok=True)
 
 
-def add_net_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("net", help="road networks: import from OpenStreetMap")
-    net_sub = p.add_subparsers(dest="net_command", required=True)
-    q = net_sub.add_parser(
-        "from-osm", help="build a SUMO network for driving tests from an OpenStreetMap file"
-    )
-    q.add_argument("osm", type=Path, help="OpenStreetMap XML file (.osm, .osm.xml, .osm.gz)")
-    q.add_argument("--out", type=Path, required=True, help="network to write (NAME.net.xml)")
-
-
 def net_command(args: argparse.Namespace) -> int:
     summary = import_osm(args.osm, args.out)
     print(f"{args.out}: {summary.line()}")
