@@ -30,8 +30,10 @@ duration_s = 4.0
 
 # Policies as a user writes them: duck-typed (no cosim base class), reading only the route.
 POLICIES = """
+from pathlib import Path
+
 import numpy as np
-from cosim import Trajectory
+from cosim import AgentFactory, Trajectory
 
 CONSTANT = 3
 
@@ -99,6 +101,20 @@ class Exploding:
 
 def make_nothing():
     return 3
+
+
+class FromWeights(Steady):
+    # a learned policy in miniature: its speed is in its weights file
+
+    def __init__(self, weights):
+        self.weights_speed_mps = float(Path(weights).read_text())
+
+    def reset(self, context):
+        super().reset(context)
+        self.speed_mps = self.weights_speed_mps
+
+
+WEIGHTED = AgentFactory(make=FromWeights)
 """
 
 
@@ -214,6 +230,33 @@ def test_a_scenario_names_a_policy_file_relative_to_itself(write_toml, policies,
     assert record["outcome"] == "timeout" and record["metrics"]["collisions"] == 0
     # its options reached it: it slowed from 8 to 3 m/s (at 8 m/s it would cover 32 m)
     assert 12.0 < record["metrics"]["progress_m"] < 25.0
+
+
+def test_weights_reach_a_reference_to_an_agent_factory(write_toml, policies, tmp_path, monkeypatch):
+    slow = policies.parent / "slow.txt"
+    slow.write_text("3.0")
+    own = 'agent = "policies.py:WEIGHTED"\nweights = "slow.txt"\nduration_s'
+    path = write_toml(ROAD.replace("duration_s", own))  # both files beside it
+    assert main_status(run_args(path, tmp_path, "--workers", "0")) == 0
+    (record,) = _records(tmp_path / "out").values()
+    assert record["agent"] == f"{policies}:WEIGHTED:{slow}"
+    assert 12.0 < record["metrics"]["progress_m"] < 25.0  # 3 m/s, not Steady's 8 m/s
+    # the command line's REF:WEIGHTS, relative to the cwd
+    monkeypatch.chdir(policies.parent)
+    argv = ["run", str(path), "--agent", "policies.py:WEIGHTED:slow.txt", "--no-report"]
+    assert main_status([*argv, "--out", str(tmp_path / "cli"), "--workers", "0"]) == 0
+    assert _records(tmp_path / "cli")[f"{policies}:WEIGHTED:{slow}"]["metrics"] == record["metrics"]
+
+
+def test_weights_for_a_policy_that_takes_none_are_refused(write_toml, policies, tmp_path, capsys):
+    (policies.parent / "w.pt").write_bytes(b"not for Steady")
+    own = 'agent = "policies.py:Steady"\nweights = "w.pt"\nduration_s'
+    path = write_toml(ROAD.replace("duration_s", own))
+    expected = f"{path}: scenario 'road': weights: agent '{policies}:Steady': takes no weights"
+    for extra in ([], ["--check"]):
+        err = refused(run_args(path, tmp_path, *extra), capsys, expected, tmp_path / "out")
+        assert "('Steady' is a class called with no arguments" in err
+        assert "cosim.AgentFactory" in err
 
 
 def test_a_package_module_reference_runs(write_toml, tmp_path, monkeypatch):

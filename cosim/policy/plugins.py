@@ -1,8 +1,9 @@
 """Users' own policies: by reference (`path/to/file.py:ATTR`, `package.module:ATTR`) and by name
 through the `cosim.agents` entry-point group.
 
-A reference's ATTR is a class or a factory called with no arguments that returns a Policy. An
-entry point names either an `AgentFactory` (a policy made from optional weights, with the
+A reference's ATTR is a class or a factory called with no arguments that returns a Policy, or an
+`AgentFactory` (which gets the weights, `REF:WEIGHTS` or the scenario's `weights`). An entry
+point names either an `AgentFactory` (a policy made from optional weights, with the
 dataclass its `agent_options` must fit) or, like a reference, a class or factory.
 
 A source checkout whose installed metadata predates an entry point of its own pyproject.toml
@@ -86,8 +87,9 @@ def _module_from_file(path: Path) -> ModuleType:
     return module
 
 
-def load_reference(text: str) -> Callable[[], Any]:
-    """The class or factory a reference names (imported now: errors come before any run)."""
+def load_reference(text: str) -> Callable[[], Any] | AgentFactory:
+    """The class, factory or AgentFactory a reference names (imported now: errors come before
+    any run)."""
     target, _, attr = text.rpartition(":")
     if target.endswith(".py"):
         path = Path(target)
@@ -105,20 +107,32 @@ def load_reference(text: str) -> Callable[[], Any]:
     if not hasattr(module, attr):
         raise PluginError(f"{where} defines no {attr!r}")
     obj = getattr(module, attr)
-    if not callable(obj):
-        raise PluginError(f"{attr!r} in {where} is a {type(obj).__name__}, not a class or factory")
+    if not callable(obj) and not isinstance(obj, AgentFactory):
+        raise PluginError(
+            f"{attr!r} in {where} is a {type(obj).__name__}, not a class, factory or AgentFactory"
+        )
     return obj
 
 
 def as_factory(obj: Any) -> AgentFactory:
-    """An AgentFactory as is; a class or factory wrapped (it takes no weights)."""
+    """An AgentFactory as is; a class or factory wrapped: called with no arguments, it takes no
+    weights, and weights given to it are refused rather than dropped."""
     if isinstance(obj, AgentFactory):
         return obj
     options = getattr(obj, "options_type", None)
-    return AgentFactory(
-        make=lambda _weights: obj(),
-        options=(lambda: options) if inspect.isclass(options) else None,
-    )
+
+    def make(weights: str | None) -> Any:
+        if weights is not None:
+            what = "class" if inspect.isclass(obj) else "factory"
+            raise PluginError(
+                f"takes no weights ({getattr(obj, '__name__', obj)!r} is a {what} called with "
+                f"no arguments; got weights {weights}): drop them, pass the policy its files "
+                "through agent_options, or make ATTR a cosim.AgentFactory, whose make(weights) "
+                "gets them"
+            )
+        return obj()
+
+    return AgentFactory(make=make, options=(lambda: options) if inspect.isclass(options) else None)
 
 
 def checked_policy(policy: Any, label: str) -> Policy:

@@ -5,7 +5,8 @@ An agent is one of:
 - a name registered by an installed package through the `cosim.agents` entry-point group, with
   optional weights: `chauffeurnet:path/to/weights.pt` (the learned agent registers itself so);
 - a reference to a user's policy: `path/to/file.py:ATTR` or `package.module:ATTR`
-  (cosim.policy.plugins).
+  (cosim.policy.plugins), with weights (`REF:WEIGHTS`, or the scenario's `weights`) only when
+  ATTR is a `cosim.AgentFactory`: a class or plain factory refuses them.
 
 Agents are made lazily, so the harness runs without importing torch.
 """
@@ -78,7 +79,8 @@ def _expected() -> str:
 @dataclass(frozen=True)
 class AgentSpec:
     """An agent by name, with optional weights ('chauffeurnet:path/to/weights.pt'), or by
-    reference ('path/to/file.py:ATTR', 'package.module:ATTR'; then name is the reference)."""
+    reference ('path/to/file.py:ATTR', 'package.module:ATTR'; then name is the reference, and
+    'REF:WEIGHTS' gives it weights)."""
 
     name: str
     weights: str | None = None
@@ -91,6 +93,9 @@ class AgentSpec:
         registered = name in AGENTS or name in entry_points()
         if not registered and is_reference(text):
             return AgentSpec(text)
+        reference, _, ref_weights = text.rpartition(":")
+        if not registered and is_reference(reference) and ref_weights.strip():
+            return AgentSpec(reference, ref_weights.strip())
         return AgentSpec(name, weights.strip() or None)
 
     @property
@@ -121,9 +126,9 @@ def scenario_agent(variation: Variation) -> AgentSpec:
     file as its other paths are."""
     scenario = variation.scenario
     spec = AgentSpec.parse(scenario.agent)
-    if spec.is_reference:
-        return spec.resolved(variation.base_dir)
     weights = str(variation.resolve(scenario.weights)) if scenario.weights else None
+    if spec.is_reference:  # its weights go to its factory, which refuses them if it takes none
+        return AgentSpec(spec.resolved(variation.base_dir).name, weights or spec.weights)
     return AgentSpec(scenario.agent, weights)
 
 
