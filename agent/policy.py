@@ -333,7 +333,6 @@ class ChauffeurNetPolicy:
         self._rasterizer: Rasterizer | None = None
         self._history: History | None = None  # only when observations carry none
         self._generator: torch.Generator | None = None
-        self._ablation: tuple[str, ...] = ()
         # The ONNX Runtime path (options.inference = "onnx"), made at the first reset that
         # asks for it; the graph is built from self.model as it is then.
         self._onnx: OnnxChauffeurNet | None = None
@@ -370,7 +369,6 @@ class ChauffeurNetPolicy:
             self._onnx = OnnxChauffeurNet(self.model, threads, self._graph_key)
             self._graph_key = self._onnx.key
         self._context = context
-        self._ablation = tuple(opts.get("ablation", ()) or ())
         self._rasterizer = Rasterizer(
             context.roadmap,
             context.route,
@@ -392,8 +390,10 @@ class ChauffeurNetPolicy:
         if history is None:
             history = self._history
             history.push(observation.snapshot, observation.ego)
+        # The harness applied the scenario's ablation: the context's map and route carry no
+        # ablated stop signs, the observations no ablated vehicles.
         frame = self._rasterizer.render(
-            history, ablation=self._ablation, past_dropout=not self.options.past_motion
+            history, past_dropout=not self.options.past_motion
         )  # (C, H, W) uint8
         t1 = time.perf_counter()
         if self._onnx is not None:

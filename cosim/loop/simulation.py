@@ -24,7 +24,7 @@ from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import Command, VehicleParams
 from cosim.loop.ego_motion import actuate, controller_path, follow
 from cosim.loop.ego_start import EgoStart
-from cosim.observe.ablation import ablate_snapshot
+from cosim.observe.ablation import ablate_map, ablate_snapshot
 from cosim.observe.history import History
 from cosim.observe.perception import Perception
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
@@ -114,10 +114,13 @@ class Simulation:
             TICK_S,
             stuck_after_s=v.scenario.stuck_after_s,
         )
+        # The policy's map and route: without the factors the scenario ablates (the log, the
+        # metrics and SUMO keep the real ones).
+        seen_map, seen_route = ablate_map(self.roadmap, self.route, v.scenario.ablation)
         self.context = ScenarioContext(
             v.name,
-            self.roadmap,
-            self.route,
+            seen_map,
+            seen_route,
             self.seed,
             options={
                 "ego_length_m": self.vehicle.length_m,

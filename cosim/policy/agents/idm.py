@@ -223,9 +223,7 @@ class IdmAgent:
             # Amber, or a signal it cannot read ("?"): stop if that is comfortable.
             if letter in ("y", "?") and v * v / (2 * p.comfort_decel_mps2) <= dist:
                 return gap
-            ablated = "stop_signs" in self._context.options.get("ablation", ())
-            sign = link.is_stop_sign and not ablated
-            if (sign or letter in YIELD_STOP_LETTERS) and idx not in self._stop_served:
+            if (link.is_stop_sign or letter in YIELD_STOP_LETTERS) and idx not in self._stop_served:
                 if dist < p.stop_line_margin_m + 2.0 and v < 0.1:
                     since = (
                         self._stopped_since_s if self._stopped_since_s is not None else self._time_s
