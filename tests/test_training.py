@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import math
@@ -35,6 +34,7 @@ from agent.dataset import (
 )
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
 from cosim.cli import main
+from cosim.cli.command_line import build_parser
 from cosim.raster.config import LIGHT_LEVELS, MARK_STOP_SIGN, ChannelIndex
 from cosim.raster.rasterizer import history_from_log, rasterizer_for_log
 from cosim.world.episode_io import load_episode
@@ -44,16 +44,11 @@ pytestmark = pytest.mark.slow  # expert episodes for the data, then torch traini
 
 
 def _datagen_args(out):
-    return argparse.Namespace(
-        out=out,
-        episodes=2,
-        duration_s=12.0,
-        seed=3,
-        nets="two_way_stop_straight,curves",
-        holdout_nets="",
-        workers=1,
-        expert="sumo",  # SUMO's own driver: these tests read its stops at signs and lights
-    )
+    """`cosim datagen` arguments through the real parser (every option has its default)."""
+    argv = ["datagen", "--out", str(out), "--episodes", "2", "--duration-s", "12", "--seed", "3"]
+    argv += ["--nets", "two_way_stop_straight,curves", "--workers", "1"]
+    # SUMO's own driver: these tests read its stops at signs and lights
+    return build_parser().parse_args([*argv, "--expert", "sumo"])
 
 
 def _train_argv(preset: str, data_dir, out) -> list[str]:
