@@ -23,7 +23,6 @@ from pathlib import Path
 
 from agent.reaction import ReactionDelay
 from agent.situations import draw_situations
-from cosim.cli import arg_types as cli_types
 from cosim.paths import NETS_DIR
 from cosim.scenario.tomlschema import ConfigError
 
@@ -229,27 +228,3 @@ def datagen_command(args: argparse.Namespace) -> int:
         f"({sum(r['ticks'] for r in total)} ticks); {failed} failed this run"
     )
     return 0 if failed == 0 else 1
-
-
-def add_datagen_parser(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("datagen", help="log expert episodes for training")
-    p.add_argument("--out", type=Path, required=True)
-    p.add_argument("--episodes", type=cli_types.int_in(1, 1_000_000), default=60)
-    p.add_argument("--duration-s", type=cli_types.float_in(0.0, 3600.0), default=60.0)
-    p.add_argument("--seed", type=cli_types.seed, default=1)
-    p.add_argument("--nets", default=None, help=f"comma list (default: {','.join(DEFAULT_NETS)})")
-    p.add_argument("--holdout-nets", default="", help="networks used only for validation")
-    p.add_argument("--workers", type=cli_types.int_in(1, cli_types.MAX_WORKERS), default=2)
-    p.add_argument(
-        "--expert",
-        choices=sorted(EXPERTS),
-        default="idm",
-        help="idm: the reference planner, driven as in closed loop (nudges); sumo: SUMO's driver",
-    )
-    p.add_argument(
-        "--max-reaction-s",
-        type=cli_types.float_in(0.0, 5.0),
-        default=0.0,
-        help="the planner waits a delay drawn in [0, this] before it drives off from a stand "
-        "(agent.reaction; 0: none)",
-    )
