@@ -47,13 +47,7 @@ def _map_without_stop_signs(roadmap: RoadMap) -> tuple[RoadMap, dict[int, Link]]
         id(lk): dataclasses.replace(lk, is_stop_sign=False) if lk.is_stop_sign else lk
         for lk in roadmap.links
     }
-    links = [same[id(lk)] for lk in roadmap.links]
-    ablated = dataclasses.replace(
-        roadmap, links=links, stop_sign_junctions=set(), _links_from={}, _link_pair={}
-    )
-    for lk in links:
-        ablated._links_from.setdefault(lk.from_lane, []).append(lk)
-        ablated._link_pair[(lk.from_lane, lk.to_lane)] = lk
+    ablated = roadmap.with_links([same[id(lk)] for lk in roadmap.links])
     _WITHOUT_STOP_SIGNS[roadmap] = (ablated, same)
     return ablated, same
 
@@ -67,6 +61,7 @@ def ablate_map(
         return roadmap, route
     ablated, same = _map_without_stop_signs(roadmap)
     links = tuple(
-        (s, same.get(id(lk), dataclasses.replace(lk, is_stop_sign=False))) for s, lk in route.links
+        (s, same[id(lk)] if id(lk) in same else dataclasses.replace(lk, is_stop_sign=False))
+        for s, lk in route.links
     )
     return ablated, dataclasses.replace(route, links=links)

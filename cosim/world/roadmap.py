@@ -7,7 +7,7 @@ Arc lengths (s) along lanes are geometric, measured on the centreline shape.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -143,6 +143,24 @@ class RoadMap:
         return f"RoadMap({str(self.path)!r}, {len(self.lanes)} lanes, {len(self.links)} links)"
 
     # ------------------------------------------------------------ links
+
+    def with_links(self, links: list[Link]) -> RoadMap:
+        """This map with other links over the same lanes (its stop-sign junctions and link
+        lookups follow them)."""
+        rm = replace(
+            self,
+            links=links,
+            stop_sign_junctions={lk.junction_id for lk in links if lk.is_stop_sign},
+            _links_from={},
+            _link_pair={},
+        )
+        rm._index_links()
+        return rm
+
+    def _index_links(self) -> None:
+        for lk in self.links:
+            self._links_from.setdefault(lk.from_lane, []).append(lk)
+            self._link_pair[(lk.from_lane, lk.to_lane)] = lk
 
     def link_between(self, from_lane: str, to_lane: str) -> Link | None:
         return self._link_pair.get((from_lane, to_lane))
@@ -455,7 +473,5 @@ def _build(path: Path) -> RoadMap:
         _lane_tree=shapely.STRtree([lanes[i].polygon for i in lane_ids]),
         _lane_tree_ids=lane_ids,
     )
-    for lk in links:
-        rm._links_from.setdefault(lk.from_lane, []).append(lk)
-        rm._link_pair[(lk.from_lane, lk.to_lane)] = lk
+    rm._index_links()
     return rm
