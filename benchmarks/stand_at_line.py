@@ -1,0 +1,154 @@
+"""Why a learned driver stands at a stop line: the probes behind docs/training.md ("Two longer
+M4 stages", "What was measured on the way").
+
+    .venv/bin/python benchmarks/stand_at_line.py WEIGHTS --data DATA [--scenario NAME] \
+        [--waits DATA2]
+
+1. Under a fresh green, in the `train` ticks of DATA where the expert still stands (first to
+   eighth tick after the switch): how often the expert and the model move more than 0.5 m
+   within 2 s.
+2. On `idm`'s own closed-loop log of a scenarios.toml variation (default `red_light_east` at
+   10 m/s), in its first green tick: the model's 2 s move as drawn, and with each input channel
+   zeroed in turn.
+3. With --waits: of the ticks an expert stands at a stop sign after its 1 s wait, the share with
+   a moving vehicle within the raster's view.
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from agent.checkpoint import load_model
+from agent.dataset import EpisodeStore, route_front_s
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.policy.agents import AgentSpec, make_policy
+from cosim.raster.config import channel_names
+from cosim.raster.rasterizer import rasterizer_for_log
+from cosim.scenario.variations import load_scenarios
+from cosim.world.state import TICK_S
+
+MOVES_M = 0.5
+STANDING_MPS = 0.05
+STOP_SIGN_WAIT_TICKS = 6  # idm's 1 s wait and a tick: a stand longer than that waits for traffic
+
+
+def _move_m(model, raster, frame: np.ndarray) -> float:
+    out = model.infer(torch.from_numpy(frame[None]))
+    return float(np.linalg.norm(out.waypoints_px[0, -1].numpy() - np.array(raster.ego_px)))
+
+
+def fresh_green(model, raster, data: Path) -> None:
+    store = EpisodeStore(data, "train", raster)
+    n = raster.n_waypoints
+    rows: list[tuple[int, float, float]] = []  # (ticks after the switch, expert m, model m)
+    for e in range(0, len(store), 3):
+        log, rasterizer, ticks = store.episode(e)
+        signals = [lk for _, lk in log.route.links if lk.tls_id]
+        if not signals:
+            continue
+        letters = [t.lights.letter(signals[0].tls_id, signals[0].link_index) for t in log.ticks]
+        speed = np.array([t.ego.speed_mps for t in log.ticks])
+        usable = set(ticks.tolist())
+        for i in range(5, len(letters) - n - 2):
+            if not (letters[i - 1] in "rRy" and letters[i] in "gG" and speed[i] < STANDING_MPS):
+                continue
+            for k in range(8):
+                t = i + k
+                if t not in usable or speed[t] >= STANDING_MPS:
+                    break
+                expert = np.linalg.norm(
+                    np.asarray(log.ticks[t + n].ego.xy_m) - np.asarray(log.ticks[t].ego.xy_m)
+                )
+                frame = rasterizer.render_from_log(log, t, 0.0, False)
+                rows.append((k, expert, _move_m(model, raster, frame) * raster.m_per_px))
+            break
+    r = np.array(rows)
+    print(f"1. standing under a fresh green, {len(r)} ticks of {data}:")
+    for k in range(8):
+        m = r[:, 0] == k
+        if m.any():
+            print(
+                f"   tick {k} after the switch (n={m.sum()}): moves > {MOVES_M} m in 2 s: "
+                f"expert {(r[m, 1] > MOVES_M).mean():.2f}, model {(r[m, 2] > MOVES_M).mean():.2f}"
+            )
+
+
+def channels_at_green(model, raster, scenario: str) -> None:
+    (variation,) = [v for v in load_scenarios(Path("scenarios.toml")) if v.name == scenario]
+    with tempfile.TemporaryDirectory() as tmp:
+        log = ClosedLoop(variation, make_policy(AgentSpec("idm")), Path(tmp)).run().log
+    rasterizer = rasterizer_for_log(log, raster)
+    (signal,) = [lk for _, lk in log.route.links if lk.tls_id]
+    letters = [t.lights.letter(signal.tls_id, signal.link_index) for t in log.ticks]
+    green = letters.index("G")
+    frame = rasterizer.render_from_log(log, green, 0.0, False)
+    to_m = raster.m_per_px
+    print(f"2. {scenario}, idm's log, first green tick ({green * TICK_S:.1f} s):")
+    print(f"   as drawn: the model moves {_move_m(model, raster, frame) * to_m:.2f} m in 2 s")
+    for c, name in enumerate(channel_names(raster)):
+        zeroed = frame.copy()
+        zeroed[c] = 0
+        print(f"   {name} zeroed: {_move_m(model, raster, zeroed) * to_m:.2f} m")
+
+
+def waits_in_view(raster, data: Path) -> None:
+    store = EpisodeStore(data, "train", raster)
+    ahead_m = raster.ego_px[1] * raster.m_per_px
+    behind_m = (raster.height_px - raster.ego_px[1]) * raster.m_per_px
+    half_width_m = raster.ego_px[0] * raster.m_per_px
+    seen: list[int] = []
+    for e in range(0, len(store), 2):
+        log, _, _ = store.episode(e)
+        lines = np.array([s for s, lk in log.route.links if lk.is_stop_sign])
+        if not len(lines):
+            continue
+        speed = np.array([t.ego.speed_mps for t in log.ticks])
+        front = route_front_s(log, np.arange(len(speed)))
+        stood = 0
+        for t in range(len(speed)):
+            at_line = np.any((lines - front[t] < 3.0) & (lines - front[t] > -1.0))
+            if not (speed[t] < STANDING_MPS and at_line):
+                stood = 0
+                continue
+            stood += 1
+            if stood <= STOP_SIGN_WAIT_TICKS:
+                continue
+            rec = log.ticks[t]
+            actors = rec.actors
+            if not len(actors):
+                seen.append(0)
+                continue
+            rel = actors.xy_m - np.asarray(rec.ego.xy_m)
+            c, s = np.cos(rec.ego.heading_rad), np.sin(rec.ego.heading_rad)
+            fwd, side = rel @ np.array([c, s]), rel @ np.array([-s, c])
+            in_view = (fwd < ahead_m) & (fwd > -behind_m) & (np.abs(side) < half_width_m)
+            seen.append(int(np.sum(in_view & (actors.speed_mps > 0.3))))
+    seen_arr = np.array(seen)
+    print(
+        f"3. {len(seen_arr)} ticks standing at a stop sign after the wait ({data}, every second "
+        f"train episode): a moving vehicle in view in {(seen_arr > 0).mean():.2f}"
+    )
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("weights", type=Path)
+    parser.add_argument("--data", type=Path, required=True, help="a datagen folder")
+    parser.add_argument("--scenario", default="red_light_east__depart_speed_mps-10.0")
+    parser.add_argument("--waits", type=Path, help="a datagen folder for probe 3")
+    args = parser.parse_args()
+    torch.set_num_threads(1)
+    model, raster, _ = load_model(args.weights)
+    fresh_green(model, raster, args.data)
+    channels_at_green(model, raster, args.scenario)
+    if args.waits:
+        waits_in_view(raster, args.waits)
+
+
+if __name__ == "__main__":
+    main()
