@@ -70,6 +70,12 @@ def train(p: argparse.ArgumentParser) -> None:
         help="draw ticks with a vehicle close ahead, or a future off the route centre "
         "(following, braking for or passing a car) this many times as often",
     )
+    p.add_argument(
+        "--fast-emphasis",
+        type=_emphasis,
+        default=1.0,
+        help="draw ticks whose 2 s future averages 9 m/s or more this many times as often",
+    )
 
 
 def eval_open_loop(p: argparse.ArgumentParser) -> None:

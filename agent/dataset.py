@@ -50,6 +50,7 @@ INTERACTION_HALF_WIDTH_M = 2.2
 INTERACTION_LATERAL_M = 0.3
 # An ego that stood and drives off within the horizon (see starting_on_go).
 DRIVE_OFF_MPS = 2.0
+FAST_MPS = 9.0  # above the 30 km/h limit most town streets have
 STOP_LETTERS = frozenset("rRyYu")  # SUMO signal letters that hold traffic at the line
 
 
@@ -190,6 +191,7 @@ def tick_weights(
     junction_emphasis: float = 1.0,
     start_emphasis: float = 1.0,
     interaction_emphasis: float = 1.0,
+    fast_emphasis: float = 1.0,
 ) -> np.ndarray:
     """Sampling weight per usable tick: `emphasis` for ticks whose future changes speed by more
     than EMPHASIS_DV_MPS (braking for a light or a stop sign, starting again) or heading by more
@@ -198,7 +200,9 @@ def tick_weights(
     the ego drives off after a stand, on green or after a stop sign (starting_on_go). Most driving
     is cruising straight at the limit; without this the few seconds that decide a stop, and
     the fewer that decide going on after it, are rare draws. Times `interaction_emphasis` for
-    ticks with a vehicle close ahead or a future off the route centre (interacting)."""
+    ticks with a vehicle close ahead or a future off the route centre (interacting). Times
+    `fast_emphasis` for ticks whose future averages FAST_MPS or more (roads of 40-50 km/h,
+    fewer than the town streets of 30: without it the driver settles near the common speed)."""
     speed = np.array([t.ego.speed_mps for t in log.ticks])
     heading = np.unwrap(np.array([t.ego.heading_rad for t in log.ticks]))
     end = np.minimum(ticks + n_future, len(speed) - 1)
@@ -212,6 +216,11 @@ def tick_weights(
         weights *= np.where(starting_on_go(log, ticks, n_future), start_emphasis, 1.0)
     if interaction_emphasis != 1.0:
         weights *= np.where(interacting(log, ticks, n_future), interaction_emphasis, 1.0)
+    if fast_emphasis != 1.0:
+        future_mps = np.array(
+            [speed[a + 1 : b + 1].mean() for a, b in zip(ticks, end, strict=True)]
+        )
+        weights *= np.where(future_mps >= FAST_MPS, fast_emphasis, 1.0)
     return weights
 
 
@@ -329,6 +338,7 @@ class ChauffeurDataset(Dataset):
         junction_emphasis: float = 1.0,
         start_emphasis: float = 1.0,
         interaction_emphasis: float = 1.0,
+        fast_emphasis: float = 1.0,
     ) -> None:
         self.store = store
         # tick_weights' factors; all 1: ticks drawn uniformly
@@ -336,6 +346,7 @@ class ChauffeurDataset(Dataset):
         self.junction_emphasis = junction_emphasis
         self.start_emphasis = start_emphasis
         self.interaction_emphasis = interaction_emphasis
+        self.fast_emphasis = fast_emphasis
         self._tick_probs: dict[int, np.ndarray] = {}
         self.loss = loss
         self.seed = seed
@@ -367,8 +378,9 @@ class ChauffeurDataset(Dataset):
             self.junction_emphasis,
             self.start_emphasis,
             self.interaction_emphasis,
+            self.fast_emphasis,
         )
-        if factors == (1.0, 1.0, 1.0, 1.0):
+        if all(f == 1.0 for f in factors):
             return int(ticks[rng.integers(len(ticks))])
         if episode not in self._tick_probs:
             w = tick_weights(log, ticks, self.store.raster.n_waypoints, *factors)

@@ -110,6 +110,7 @@ def train(args: argparse.Namespace) -> Path:
         junction_emphasis=args.junction_emphasis,
         start_emphasis=args.start_emphasis,
         interaction_emphasis=args.interaction_emphasis,
+        fast_emphasis=args.fast_emphasis,
     )
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
@@ -126,6 +127,7 @@ def train(args: argparse.Namespace) -> Path:
         "junction_emphasis": args.junction_emphasis,
         "start_emphasis": args.start_emphasis,
         "interaction_emphasis": args.interaction_emphasis,
+        "fast_emphasis": args.fast_emphasis,
         "skipped_faulty_episodes": len(store.skipped_faulty),
         "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
@@ -193,6 +195,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--start-emphasis {args.start_emphasis}")
     if args.interaction_emphasis != 1.0:
         parts.append(f"--interaction-emphasis {args.interaction_emphasis}")
+    if args.fast_emphasis != 1.0:
+        parts.append(f"--fast-emphasis {args.fast_emphasis}")
     if args.init is not None:
         parts.append(f"--init {args.init}")
     if args.minutes is not None:
