@@ -92,11 +92,7 @@ def scene_ticks(ticks: int) -> tuple[EpisodeLog, list[SceneTick]]:
 def _context(log: EpisodeLog, threads: int, inference: str) -> ScenarioContext:
     options = {"threads": threads, "inference": inference}
     return ScenarioContext(
-        log.scenario_name,
-        log.roadmap,
-        log.route,
-        0,
-        {"ego_length_m": log.ego_dims.length_m, "agent_options": options},
+        log.scenario_name, log.roadmap, log.route, 0, agent_options=options, ego_dims=log.ego_dims
     )
 
 

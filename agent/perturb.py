@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.world.state import TICK_S
+
 DEFAULT_MAX_OFFSET_M = 0.5
 DEFAULT_MAX_DHEADING_RAD = math.pi / 3
 DEFAULT_MAX_CURVATURE_1PM = 0.2
@@ -94,7 +96,7 @@ def perturb_trajectory(
     dheading_rad: float,
     *,
     current_index: int | None = None,
-    dt_s: float = 0.2,
+    dt_s: float = TICK_S,
     max_curvature_1pm: float = DEFAULT_MAX_CURVATURE_1PM,
 ) -> Perturbation:
     """Move pose current_index (default T // 2) by offset_m (2,) world metres and dheading_rad;
@@ -136,7 +138,7 @@ def perturb(
     current_index: int | None = None,
     max_offset_m: float = DEFAULT_MAX_OFFSET_M,
     max_dheading_rad: float = DEFAULT_MAX_DHEADING_RAD,
-    dt_s: float = 0.2,
+    dt_s: float = TICK_S,
     max_curvature_1pm: float = DEFAULT_MAX_CURVATURE_1PM,
 ) -> Perturbation:
     """Draw the paper's jitter (uniform +-0.5 m in x and y, +-pi/3 heading) and apply it."""

@@ -358,10 +358,7 @@ class ChauffeurNetPolicy:
         return ChauffeurNetPolicy(model, raster, str(weights), recorded)
 
     def reset(self, context: ScenarioContext) -> None:
-        opts = context.options
-        self.options = PolicyOptions.from_dict(
-            dict(opts.get("agent_options", {}) or {}), self.weights_options
-        )
+        self.options = PolicyOptions.from_dict(dict(context.agent_options), self.weights_options)
         threads = self.options.threads or int(os.environ.get("OMP_NUM_THREADS", 2))
         torch.set_num_threads(threads)
         self._onnx = None
@@ -373,8 +370,8 @@ class ChauffeurNetPolicy:
             context.roadmap,
             context.route,
             self.raster,
-            float(opts.get("ego_length_m", 4.5)),
-            float(opts.get("ego_width_m", 1.8)),
+            context.ego_dims.length_m,
+            context.ego_dims.width_m,
             stop_sign_state=self.options.stop_sign_state,
         )
         self._history = History(self.raster)

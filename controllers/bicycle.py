@@ -67,7 +67,7 @@ def step(
     state: VehicleState,
     command: Command,
     params: VehicleParams,
-    dt_s: float = 0.2,
+    dt_s: float,
     max_substep_s: float = 0.05,
 ) -> VehicleState:
     """Advance the state by dt_s under the command, in sub-steps of at most max_substep_s.
@@ -108,7 +108,7 @@ def step(
 
 
 def command_for(
-    state: VehicleState, next_state: VehicleState, params: VehicleParams, dt_s: float = 0.2
+    state: VehicleState, next_state: VehicleState, params: VehicleParams, dt_s: float
 ) -> Command:
     """The command that takes state to next_state in dt_s, recovered from the kinematics.
 

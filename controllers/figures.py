@@ -15,7 +15,7 @@ from controllers.bicycle import curvature_1pm, step
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import VehicleParams, VehicleState
 
-TICK_S = 0.2
+TICK_S = 0.2  # cosim's tick (cosim.world.state.TICK_S); controllers import nothing from cosim
 K = 10
 Reference = Callable[[VehicleState, float], tuple[np.ndarray, np.ndarray, np.ndarray]]
 

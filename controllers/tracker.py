@@ -52,8 +52,8 @@ class TrajectoryTracker:
 
     def __init__(
         self,
-        params: VehicleParams | None = None,
-        tick_s: float = 0.2,
+        params: VehicleParams | None,
+        tick_s: float,
         weights: LateralWeights | None = None,
         speed_gains: SpeedGains | None = None,
     ) -> None:

@@ -14,9 +14,9 @@ from controllers.bicycle import command_for, curvature_1pm, step, yaw_rate_radps
 from controllers.lqr import LateralWeights, cached_schedule, discrete_error_model
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import Command, VehicleParams, VehicleState
+from cosim.world.state import TICK_S
 
 P = VehicleParams()
-TICK_S = 0.2
 K = 10  # waypoints per trajectory, as the policies emit
 
 Reference = Callable[[VehicleState, float], tuple[np.ndarray, np.ndarray, np.ndarray]]
@@ -87,7 +87,7 @@ def test_constant_steer_centre_traces_circle_of_derived_radius(steer_rad: float)
     lap_s = 2 * math.pi * centre_radius_m / state.speed_mps
     n = math.ceil(lap_s / TICK_S)
     for _ in range(n):
-        state = step(state, Command(0.0, steer_rad), P)
+        state = step(state, Command(0.0, steer_rad), P, TICK_S)
         assert math.hypot(state.x_m - cx, state.y_m - cy) == pytest.approx(
             centre_radius_m, abs=1e-9
         )
@@ -112,23 +112,23 @@ def test_yaw_rate_forms_agree():
 
 
 def test_accel_and_brake_limits():
-    fast = step(VehicleState(0, 0, 0, 10.0), Command(50.0, 0.0), P)
+    fast = step(VehicleState(0, 0, 0, 10.0), Command(50.0, 0.0), P, TICK_S)
     assert fast.speed_mps == pytest.approx(10.0 + P.max_accel_mps2 * TICK_S)
     assert fast.accel_mps2 == pytest.approx(P.max_accel_mps2)
-    hard = step(VehicleState(0, 0, 0, 10.0), Command(-50.0, 0.0), P)
+    hard = step(VehicleState(0, 0, 0, 10.0), Command(-50.0, 0.0), P, TICK_S)
     assert hard.speed_mps == pytest.approx(10.0 - P.max_brake_mps2 * TICK_S)
-    capped = step(VehicleState(0, 0, 0, 29.9), Command(3.0, 0.0), P)
+    capped = step(VehicleState(0, 0, 0, 29.9), Command(3.0, 0.0), P, TICK_S)
     assert capped.speed_mps == P.max_speed_mps
     # 1/30 s to reach the cap, then cruising: distance is exact.
     assert capped.x_m == pytest.approx(29.9 / 30 + 1.5 / 900 + 30.0 * (0.2 - 1 / 30), abs=1e-12)
 
 
 def test_steer_rate_and_steer_limits():
-    s = step(VehicleState(0, 0, 0, 5.0), Command(0.0, 1.5), P)
+    s = step(VehicleState(0, 0, 0, 5.0), Command(0.0, 1.5), P, TICK_S)
     assert s.steer_rad == pytest.approx(P.max_steer_rate_radps * TICK_S)
     s = run_commands(s, Command(0.0, 1.5), 10)
     assert s.steer_rad == pytest.approx(P.max_steer_rad)
-    s = step(s, Command(0.0, -1.5), P)
+    s = step(s, Command(0.0, -1.5), P, TICK_S)
     assert s.steer_rad == pytest.approx(P.max_steer_rad - P.max_steer_rate_radps * TICK_S)
 
 
@@ -146,7 +146,7 @@ def test_substep_count_invariance():
     commands = [Command(1.0, 0.4)] * 5 + [Command(-2.0, -0.3)] * 5  # steer ramps at the rate limit
     coarse, fine = start, start
     for c in commands:
-        coarse = step(coarse, c, P, 0.2, max_substep_s=0.05)
+        coarse = step(coarse, c, P, TICK_S, max_substep_s=0.05)
         for _ in range(20):
             fine = step(fine, c, P, 0.01, max_substep_s=0.001)
     assert math.hypot(coarse.x_m - fine.x_m, coarse.y_m - fine.y_m) < 1e-2
@@ -155,7 +155,7 @@ def test_substep_count_invariance():
     assert coarse.steer_rad == pytest.approx(fine.steer_rad, abs=1e-12)
     # A constant steer integrates exactly whatever the sub-step.
     steady = VehicleState(0.0, 0.0, 0.0, 8.0, 0.2)
-    a = step(steady, Command(1.0, 0.2), P, 0.2, max_substep_s=0.2)
+    a = step(steady, Command(1.0, 0.2), P, TICK_S, max_substep_s=TICK_S)
     b = run_commands(steady, Command(1.0, 0.2), 200, dt_s=0.001)
     assert (a.x_m, a.y_m, a.heading_rad) == pytest.approx((b.x_m, b.y_m, b.heading_rad), abs=1e-9)
 
@@ -168,15 +168,15 @@ def test_inverse_round_trip():
             *rng.uniform(-100, 100, 2), float(rng.uniform(-3, 3)), float(rng.uniform(2, 25)), steer
         )
         c = Command(float(rng.uniform(-8, 3)), steer)
-        nxt = step(s, c, P)
-        back = command_for(s, nxt, P)
+        nxt = step(s, c, P, TICK_S)
+        back = command_for(s, nxt, P, TICK_S)
         assert back.accel_mps2 == pytest.approx(c.accel_mps2, abs=1e-9)
         assert back.steer_rad == pytest.approx(c.steer_rad, abs=1e-9)
 
 
 def test_invalid_inputs_raise():
     with pytest.raises(ValueError):
-        step(VehicleState(0, 0, 0, 1.0), Command(math.nan, 0.0), P)
+        step(VehicleState(0, 0, 0, 1.0), Command(math.nan, 0.0), P, TICK_S)
     with pytest.raises(ValueError):
         VehicleParams(rear_axle_to_center_m=3.0).validate()
     with pytest.raises(ValueError):
@@ -355,7 +355,7 @@ def test_tracker_commands_stay_finite_and_within_limits(data, repeat, speed, ste
         assert math.isfinite(c.accel_mps2) and math.isfinite(c.steer_rad)
         assert abs(c.steer_rad) <= P.max_steer_rad
         assert -P.max_brake_mps2 <= c.accel_mps2 <= P.max_accel_mps2
-        ego = step(ego, c, P)
+        ego = step(ego, c, P, TICK_S)
 
 
 @pytest.mark.slow

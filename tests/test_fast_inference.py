@@ -50,7 +50,8 @@ def recorded(shipped):
         log.roadmap,
         log.route,
         0,
-        {"ego_length_m": log.ego_dims.length_m, "agent_options": {"threads": 1}},
+        agent_options={"threads": 1},
+        ego_dims=log.ego_dims,
     )
     rasterizer = Rasterizer(log.roadmap, log.route, shipped.raster, log.ego_dims.length_m)
     observations = [frame.observation for frame in frames]
@@ -148,8 +149,8 @@ def test_the_policy_drives_onnx_by_default_and_torch_on_request(recorded):
     trajectories = {}
     for path in ("onnx", "torch"):
         policy = ChauffeurNetPolicy.from_weights(None)
-        options = {**context.options["agent_options"], "inference": path}
-        policy.reset(replace(context, options={**context.options, "agent_options": options}))
+        options = {**context.agent_options, "inference": path}
+        policy.reset(replace(context, agent_options=options))
         assert (policy._onnx is not None) == (path == "onnx")
         trajectories[path] = [policy.act(obs) for obs in observations]
     for a, b in zip(trajectories["onnx"], trajectories["torch"], strict=True):

@@ -43,7 +43,7 @@ class Steady:
 
     def reset(self, context):
         self.route = context.route
-        self.speed_mps = float(context.options["agent_options"].get("speed_mps", 8.0))
+        self.speed_mps = float(context.agent_options.get("speed_mps", 8.0))
 
     def waypoints(self, obs):
         s, _, _ = self.route.project(obs.ego.xy_m)
@@ -155,7 +155,7 @@ def test_the_public_api_is_at_the_top_and_a_run_needs_no_learned_agent() -> None
 
     assert list(Trajectory.__dataclass_fields__) == ["xy_m", "heading_rad", "speed_mps", "dt_s"]
     assert list(Observation.__dataclass_fields__) == ["snapshot", "ego", "history"]
-    assert {"name", "roadmap", "route", "seed", "options"} <= set(
+    assert {"name", "roadmap", "route", "seed", "agent_options", "ego_dims", "ablation"} <= set(
         ScenarioContext.__dataclass_fields__
     )
     assert callable(Policy.act) and callable(Policy.reset)

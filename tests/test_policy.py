@@ -27,7 +27,7 @@ from cosim.policy.api import Observation, ScenarioContext
 from cosim.raster.transform import apply, raster_from_world
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
-from cosim.world.state import Actors, EgoState, LightStates
+from cosim.world.state import TICK_S, Actors, EgoState, LightStates
 
 STRAIGHT = f"""
 [[scenario]]
@@ -55,9 +55,7 @@ def road():
 
 def _context(road, seed: int = 0, **agent_options) -> ScenarioContext:
     roadmap, route = road
-    return ScenarioContext(
-        "t", roadmap, route, seed, {"ego_length_m": 4.5, "agent_options": agent_options}
-    )
+    return ScenarioContext("t", roadmap, route, seed, agent_options=agent_options)
 
 
 def _observations(road, n: int = 4) -> list[Observation]:
@@ -290,9 +288,9 @@ def test_smoothing_makes_the_tracker_steer_back_towards_waypoints_that_lead_back
     xy = np.stack([2.78 * np.arange(1, 11), lateral], axis=1)
     ego = VehicleState(0.0, 0.39, 0.0, 13.9)
     speeds, headings = np.full(10, 13.9), np.zeros(10)
-    raw = TrajectoryTracker().command(ego, xy, headings, speeds, 0.2)
+    raw = TrajectoryTracker(None, TICK_S).command(ego, xy, headings, speeds, TICK_S)
     smooth_xy = smooth_lateral(xy, np.array([0.0, 0.39]), 0.0)
-    smooth = TrajectoryTracker().command(ego, smooth_xy, headings, speeds, 0.2)
+    smooth = TrajectoryTracker(None, TICK_S).command(ego, smooth_xy, headings, speeds, TICK_S)
     assert raw.steer_rad > 0.0  # left, away from the waypoints
     assert smooth.steer_rad < -0.005  # right, towards them
 
@@ -315,9 +313,9 @@ def test_waypoints_bunched_at_a_stop_give_a_straight_path_not_a_sideways_one():
     assert (np.abs(smoothed[:, 1]) <= 0.5 * MAX_CURVATURE_1PM * forward**2 + 1e-12).all()
     headings, speeds = np.zeros(10), np.linspace(3.0, 0.0, 10)
     for speed_mps in (3.8, 2.0, 1.0):
-        tracker = TrajectoryTracker()
+        tracker = TrajectoryTracker(None, TICK_S)
         command = tracker.command(
-            VehicleState(0.0, 0.0, 0.0, speed_mps), smoothed, headings, speeds, 0.2
+            VehicleState(0.0, 0.0, 0.0, speed_mps), smoothed, headings, speeds, TICK_S
         )
         assert abs(tracker.last_debug.heading_error_rad) < 0.05  # was 0.27 rad from 0.1 m chords
         assert abs(command.steer_rad) < 0.1

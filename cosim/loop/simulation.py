@@ -17,6 +17,7 @@ import math
 import time
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 
@@ -122,12 +123,9 @@ class Simulation:
             seen_map,
             seen_route,
             self.seed,
-            options={
-                "ego_length_m": self.vehicle.length_m,
-                "ego_width_m": self.vehicle.width_m,
-                "ablation": v.scenario.ablation,
-                "agent_options": dict(v.scenario.agent_options),
-            },
+            agent_options=MappingProxyType(dict(v.scenario.agent_options)),
+            ego_dims=self.dims,
+            ablation=tuple(v.scenario.ablation),
         )
         self.tracker = TrajectoryTracker(self.vehicle, TICK_S)
         self.perception = Perception(v.scenario.perception, self.seed, self.roadmap)

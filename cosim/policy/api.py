@@ -5,14 +5,18 @@ The runner is the only place that holds both a session and a policy.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
+from types import MappingProxyType
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 
+from cosim.world.episode import EgoDimensions
 from cosim.world.state import TICK_S, EgoState, Snapshot
 
 if TYPE_CHECKING:
+    from cosim.observe.history import History
     from cosim.world.roadmap import RoadMap
     from cosim.world.route import EgoRoute
 
@@ -47,13 +51,19 @@ class Trajectory:
 
 @dataclass(frozen=True)
 class ScenarioContext:
-    """What a policy may know about the episode before it starts."""
+    """What a policy may know about the episode before it starts.
+
+    roadmap and route are the map as the policy may see it: without what the scenario ablates
+    (`ablation` names it; the harness has removed it already). agent_options: the scenario's
+    `agent_options` table, for the policy to read. ego_dims: the ego's box."""
 
     name: str
     roadmap: RoadMap
     route: EgoRoute
     seed: int
-    options: dict[str, Any] = field(default_factory=dict)
+    agent_options: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
+    ego_dims: EgoDimensions = field(default_factory=EgoDimensions)
+    ablation: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -61,12 +71,13 @@ class Observation:
     """What a policy sees at one tick.
 
     snapshot is the perceived world (after the perception model); ego is the ego's true state;
-    history gives past snapshots and ego poses for agents that render them (may be None).
+    history holds the past perceived scenes and ego poses, for agents that render them (None
+    where a caller builds observations without one).
     """
 
     snapshot: Snapshot
     ego: EgoState
-    history: Any = None
+    history: History | None = None
 
 
 @runtime_checkable

@@ -15,12 +15,14 @@ from functools import cached_property
 
 import numpy as np
 
+from controllers.vehicle import VehicleParams
+
 TICK_S = 0.2  # the harness's tick: SUMO's step length, the paper's delta t
 EGO_ID = "ego"  # the ego's vehicle id in SUMO
 UNKNOWN_LIGHT = "?"  # a signal letter the perception model could not read
-# The ego's size unless a scenario says otherwise (a passenger car).
-EGO_LENGTH_M = 4.5
-EGO_WIDTH_M = 1.8
+# The ego's size unless a scenario says otherwise: the vehicle model's passenger car.
+EGO_LENGTH_M = VehicleParams().length_m
+EGO_WIDTH_M = VehicleParams().width_m
 
 CYCLIST_VCLASSES = frozenset({"bicycle", "moped", "motorcycle"})  # SUMO vClasses drawn as cyclists
 

@@ -21,7 +21,7 @@ from cosim.policy.agents.nudge import STANDING_MPS, Footprint, LateralPlan, Nudg
 from cosim.policy.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
 from cosim.world.route import EgoRoute
-from cosim.world.state import EGO_LENGTH_M, EGO_WIDTH_M, TICK_S, ActorKind, Actors
+from cosim.world.state import TICK_S, ActorKind, Actors
 
 PROFILE_STEP_M = 1.0
 CURVATURE_WINDOW_M = 4.0
@@ -117,8 +117,8 @@ class IdmAgent:
 
     def reset(self, context: ScenarioContext) -> None:
         self._context = context
-        self._ego_length_m = float(context.options.get("ego_length_m", EGO_LENGTH_M))
-        self._ego_width_m = float(context.options.get("ego_width_m", EGO_WIDTH_M))
+        self._ego_length_m = float(context.ego_dims.length_m)
+        self._ego_width_m = float(context.ego_dims.width_m)
         self._nudge = NudgePlanner(
             context.roadmap, context.route, self._ego_length_m, self._ego_width_m
         )
