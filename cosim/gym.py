@@ -11,8 +11,9 @@ in the ego's frame (forward, left; m), one every 0.2 s tick, K = the raster's n_
 headings and speeds implied by the waypoints; with action="controls" a Box (2,) of acceleration
 (m/s^2) and front-wheel steer (rad) within the vehicle's limits, applied without the tracker.
 Reward and termination come from the harness's own metrics (cosim.metrics.evaluate) on the
-episode so far: RewardWeights per metre of route progress, per collision, second off the road,
-red-light violation and for completing the route; a collision, leaving the road, running a red
+episode so far (each tick's route position projected once, kept in a RouteTrack):
+RewardWeights per metre of route progress, per collision, second off the road, red-light
+violation and for completing the route; a collision, leaving the road, running a red
 light or completing the route terminates, the scenario's duration (or losing the ego) truncates.
 `info` holds the tick, its time, the events new at this tick (as results.json writes them), the
 metrics and the outcome so far. Seeded: reset(seed=s) runs SUMO and perception with seed s (the
@@ -41,6 +42,7 @@ except ImportError as exc:  # an optional extra
 from controllers.vehicle import Command, VehicleParams
 from cosim.loop.simulation import Simulation
 from cosim.metrics import evaluate
+from cosim.metrics.view import RouteTrack
 from cosim.policy.api import Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
@@ -153,6 +155,7 @@ class CosimEnv(gymnasium.Env):
         self.sim: Simulation | None = None
         self._raster: np.ndarray | None = None
         self._metrics: dict[str, float] = {}
+        self._route_track: RouteTrack | None = None
         self._events_seen: set[tuple[str, float]] = set()
 
     def _ego_bounds(self) -> tuple[np.ndarray, np.ndarray]:
@@ -206,6 +209,7 @@ class CosimEnv(gymnasium.Env):
         sim.start()
         sim.observe()
         self._metrics, self._events_seen = {}, set()
+        self._route_track = RouteTrack(sim.log.route)  # the judge projects each tick once
         _, info = self._judge()
         return self._observation(), info
 
@@ -247,7 +251,7 @@ class CosimEnv(gymnasium.Env):
     def _judge(self) -> tuple[float, dict[str, Any]]:
         """The harness's metrics on the episode so far: this tick's reward and info."""
         sim = self.sim
-        result = evaluate(sim.log)
+        result = evaluate(sim.log, self._route_track)
         now = {k: float(v or 0.0) for k, v in result.metrics.items()}
         before = self._metrics
 

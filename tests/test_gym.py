@@ -12,6 +12,7 @@ gymnasium = pytest.importorskip("gymnasium")  # the optional `gym` extra
 from gymnasium.utils.env_checker import check_env  # noqa: E402
 
 from cosim.gym import EGO_FIELDS, ENV_ID, CosimEnv, trajectory_in_world  # noqa: E402
+from cosim.metrics import evaluate  # noqa: E402
 from cosim.raster.config import RasterConfig  # noqa: E402
 from cosim.world.state import EgoState  # noqa: E402
 
@@ -119,6 +120,24 @@ def test_running_into_the_slow_car_terminates_with_the_collision(env_for) -> Non
     assert info["outcome"] == "collides" and reward < -5.0
     # before it, the reward was the progress along the route (0.1 per metre, 12 m/s)
     assert all(0.0 < s[1] < 0.3 and not s[4]["events"] for s in steps[:-1])
+
+
+def test_the_judgement_each_step_equals_a_fresh_evaluation_of_the_log(env_for) -> None:
+    # The env projects each tick onto the route once and keeps it; the metrics, events and
+    # outcome it reports at every step must be those of the whole log judged afresh.
+    env = env_for(SLOW_CAR)
+    env.reset(seed=2)
+    steps = drive(env, ahead(12.0))
+    assert steps[-1][2]  # the episode ran into the slow car: every metric had work to do
+    fresh = evaluate(env.sim.log)
+    assert steps[-1][4]["metrics"] == fresh.metrics and steps[-1][4]["outcome"] == fresh.outcome
+    env.reset(seed=2)
+    for _ in range(25):
+        _, _, terminated, _, info = env.step(ahead(6.0))
+        fresh = evaluate(env.sim.log)
+        assert info["metrics"] == fresh.metrics and info["outcome"] == fresh.outcome
+        if terminated:
+            break
 
 
 def test_completing_the_route_terminates_with_its_bonus(env_for) -> None:

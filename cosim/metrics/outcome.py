@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from cosim.metrics.registry import Event, clean, registered
-from cosim.metrics.view import EpisodeView
+from cosim.metrics.view import EpisodeView, RouteTrack
 from cosim.scenario.outcomes import HARNESS_OUTCOMES
 from cosim.world.episode import EpisodeLog
 
@@ -55,9 +55,10 @@ def outcome_of(metrics: dict[str, float | None], stuck_after_s: float) -> str:
     return "passes"
 
 
-def evaluate(log: EpisodeLog) -> EpisodeResult:
-    """Run every registered metric on the log and derive the outcome."""
-    view = EpisodeView(log)
+def evaluate(log: EpisodeLog, route_track: RouteTrack | None = None) -> EpisodeResult:
+    """Run every registered metric on the log and derive the outcome. A caller that judges a
+    growing log again and again passes one RouteTrack for it (cosim.metrics.view)."""
+    view = EpisodeView(log, route_track)
     metrics: dict[str, float | None] = {}
     events: list[Event] = []
     for name, fn in registered().items():

@@ -15,6 +15,7 @@ import numpy as np
 from cosim.metrics.paths import corner_vertices, project_windowed
 from cosim.world.episode import EpisodeLog
 from cosim.world.geometry import box_corners, project_to_polyline, wrap_angle
+from cosim.world.route import EgoRoute
 
 # Actors farther than this from the ego centre are never "in its path" for leader/TTC purposes.
 PATH_RADIUS_M = 60.0
@@ -38,9 +39,54 @@ class ActorsInPath:
     along_speed_mps: np.ndarray  # (K,)
 
 
+def route_vertices(route: EgoRoute) -> tuple[np.ndarray, np.ndarray]:
+    """The route centreline reduced to its vertices: points (Q, 2), route s (Q,)."""
+    keep = corner_vertices(route.centerline_m)
+    return route.centerline_m[keep], route.s_m[keep]
+
+
+class RouteTrack:
+    """The ego's route positions tick by tick: box centre s, lateral offset, front s.
+
+    Each tick is searched near the previous one only, so a tick's position depends on the ticks
+    before it and on nothing after: a track kept while an episode grows (the Gymnasium env
+    judges the episode so far every step) projects only the new ticks and gives the arrays a
+    fresh view of the whole log would."""
+
+    def __init__(self, route: EgoRoute) -> None:
+        self.points_m, self.route_s_m = route_vertices(route)
+        self.s_m, self.lateral_m, self.front_s_m = np.zeros(0), np.zeros(0), np.zeros(0)
+        self._window: tuple[int, int | None] = (0, None)
+
+    def extend(self, ego_xy_m: np.ndarray, front_xy_m: np.ndarray) -> None:
+        """Project the ticks of ego_xy_m (T, 2) past those already tracked (its first ticks
+        must be the ones tracked before)."""
+        done, n = len(self.s_m), len(ego_xy_m)
+        if n <= done:
+            return
+        pts, s_m = self.points_m, self.route_s_m
+        s, lat, front = np.zeros(n - done), np.zeros(n - done), np.zeros(n - done)
+        lo, hi = self._window
+        for k, i in enumerate(range(done, n)):
+            s[k], lat[k], _ = project_to_polyline(pts, s_m, ego_xy_m[i], lo, hi)
+            # Search the next tick near this one only: a route that passes close to itself
+            # must not make the ego jump to the other pass.
+            lo = int(np.searchsorted(s_m, s[k] - EGO_WINDOW_M, side="right")) - 1
+            hi = int(np.searchsorted(s_m, s[k] + EGO_WINDOW_M, side="left")) + 1
+            front[k] = project_to_polyline(pts, s_m, front_xy_m[i], lo, hi)[0]
+        self._window = (lo, hi)
+        self.s_m = np.concatenate([self.s_m, s])
+        self.lateral_m = np.concatenate([self.lateral_m, lat])
+        self.front_s_m = np.concatenate([self.front_s_m, front])
+
+
 @dataclass(frozen=True, eq=False)
 class EpisodeView:
+    """route_track: the ego's route positions of an earlier view of the same, growing log,
+    extended by this one (None: projected afresh)."""
+
     log: EpisodeLog
+    route_track: RouteTrack | None = None
 
     # ---------------------------------------------------------------- ego
 
@@ -91,24 +137,16 @@ class EpisodeView:
     @cached_property
     def route_path(self) -> tuple[np.ndarray, np.ndarray]:
         """The route centreline reduced to its vertices: points (Q, 2), route s (Q,)."""
-        keep = corner_vertices(self.log.route.centerline_m)
-        return self.log.route.centerline_m[keep], self.log.route.s_m[keep]
+        if self.route_track is not None:
+            return self.route_track.points_m, self.route_track.route_s_m
+        return route_vertices(self.log.route)
 
     @cached_property
     def _ego_route(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        pts, s_m = self.route_path
-        s = np.zeros(self.n_ticks)
-        lat = np.zeros(self.n_ticks)
-        front = np.zeros(self.n_ticks)
-        lo, hi = 0, None
-        for i in range(self.n_ticks):
-            s[i], lat[i], _ = project_to_polyline(pts, s_m, self.ego_xy_m[i], lo, hi)
-            # Search the next tick near this one only: a route that passes close to itself
-            # must not make the ego jump to the other pass.
-            lo = int(np.searchsorted(s_m, s[i] - EGO_WINDOW_M, side="right")) - 1
-            hi = int(np.searchsorted(s_m, s[i] + EGO_WINDOW_M, side="left")) + 1
-            front[i] = project_to_polyline(pts, s_m, self.ego_front_xy_m[i], lo, hi)[0]
-        return s, lat, front
+        track = self.route_track or RouteTrack(self.log.route)
+        track.extend(self.ego_xy_m, self.ego_front_xy_m)
+        n = self.n_ticks
+        return track.s_m[:n], track.lateral_m[:n], track.front_s_m[:n]
 
     @property
     def ego_s_m(self) -> np.ndarray:
