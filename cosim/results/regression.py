@@ -17,6 +17,7 @@ from typing import Any, Literal
 from rich.console import Console
 from rich.table import Table
 
+from cosim.results.record import RunRecord
 from cosim.results.results_file import SCHEMA
 from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
 from cosim.scenario.tomlschema import ConfigError
@@ -159,7 +160,7 @@ _RECORD_FIELDS: dict[str, tuple[str, Any]] = {
 }
 
 
-def _record_problem(record: dict[str, Any]) -> str | None:
+def _record_problem(record: RunRecord) -> str | None:
     for key, (expected, ok) in _RECORD_FIELDS.items():
         if key in record and not ok(record[key]):
             shown = repr(record[key])
@@ -174,7 +175,7 @@ def _number(value: Any) -> float | None:
     return float(value)
 
 
-def _outcome_changes(key: Key, old: dict[str, Any], new: dict[str, Any]) -> list[Change]:
+def _outcome_changes(key: Key, old: RunRecord, new: RunRecord) -> list[Change]:
     changes = []
     old_met, new_met = bool(old.get("expectations_met")), bool(new.get("expectations_met"))
     if old_met != new_met:
@@ -215,7 +216,7 @@ def _metric_changes(
     return changes
 
 
-def _setup_notes(key: Key, old: dict[str, Any], new: dict[str, Any]) -> list[Change]:
+def _setup_notes(key: Key, old: RunRecord, new: RunRecord) -> list[Change]:
     notes = []
     for field in ("parameters", "seed", "net"):
         if field in old and field in new and old[field] != new[field]:

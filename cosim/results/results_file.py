@@ -13,6 +13,7 @@ from pathlib import Path
 from typing import Any
 
 import cosim
+from cosim.results.record import RunRecord
 
 RESULTS_FILE = "results.json"
 SCHEMA = "cosim.results/1"
@@ -34,7 +35,7 @@ def atomic_write_text(path: Path, text: str) -> None:
         raise
 
 
-def summary_of(records: list[dict[str, Any]]) -> dict[str, Any]:
+def summary_of(records: list[RunRecord]) -> dict[str, Any]:
     outcomes: dict[str, int] = {}
     for r in records:
         outcomes[r["outcome"]] = outcomes.get(r["outcome"], 0) + 1
@@ -46,7 +47,7 @@ def summary_of(records: list[dict[str, Any]]) -> dict[str, Any]:
     }
 
 
-def results_document(records: list[dict[str, Any]], header: dict[str, Any]) -> dict[str, Any]:
+def results_document(records: list[RunRecord], header: dict[str, Any]) -> dict[str, Any]:
     ordered = sorted(records, key=lambda r: (r["name"], r["agent"]))
     return {
         "schema": SCHEMA,

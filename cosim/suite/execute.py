@@ -20,6 +20,7 @@ from cosim.metrics import check_expectations, evaluate
 from cosim.metrics.registry import clean
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.policy.guard import PolicyError
+from cosim.results.record import RunRecord
 from cosim.results.trace import TRACE_FILE, build_trace, save_trace
 from cosim.scenario.families import family_of, family_outcome
 from cosim.scenario.variations import Variation
@@ -87,7 +88,7 @@ def _sumo_log_tail(run_dir: Path, n_lines: int = 10) -> list[str]:
     return [ln for ln in lines if ln.strip()][-n_lines:]
 
 
-def record_from_episode(job: Job, episode: Episode, wall_time_s: float) -> dict[str, Any]:
+def record_from_episode(job: Job, episode: Episode, wall_time_s: float) -> RunRecord:
     harness = evaluate(episode.log)
     family = _base_record(job)["family"]
     result = dataclasses.replace(harness, outcome=family_outcome(family, episode.log, harness))
@@ -146,7 +147,7 @@ def _portable(command: list[str], job: Job) -> list[str]:
     return [c.replace(root, "$OUT") for c in command]
 
 
-def error_record(job: Job, cause: str, wall_time_s: float) -> dict[str, Any]:
+def error_record(job: Job, cause: str, wall_time_s: float) -> RunRecord:
     failures = [f"error: {cause}"]
     return {
         **_base_record(job),
@@ -163,7 +164,7 @@ def error_record(job: Job, cause: str, wall_time_s: float) -> dict[str, Any]:
     }
 
 
-def run_job(job: Job) -> dict[str, Any]:
+def run_job(job: Job) -> RunRecord:
     t0 = time.perf_counter()
     try:
         policy = make_policy(job.agent)

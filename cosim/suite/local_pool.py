@@ -28,6 +28,7 @@ from multiprocessing.connection import Connection, wait
 from multiprocessing.process import BaseProcess
 from typing import Any
 
+from cosim.results.record import RunRecord
 from cosim.scenario.tomlschema import ConfigError
 from cosim.suite.execute import Job, error_record
 
@@ -39,7 +40,7 @@ _STOP_GRACE_S = 3.0
 _STARTUP_LIMIT_S = 300.0
 _THREAD_VARS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")
 
-OnRecord = Callable[[dict[str, Any]], None]
+OnRecord = Callable[[RunRecord], None]
 TimeoutFor = Callable[[Job], float]
 
 
@@ -81,7 +82,7 @@ def _inject(fault: str) -> None:
         raise RuntimeError("injected fault")
 
 
-def work(job: Job, fault: str | None = None) -> dict[str, Any]:
+def work(job: Job, fault: str | None = None) -> RunRecord:
     """Run one job inside a worker; an exception becomes that job's error record."""
     from cosim.suite.execute import run_job
 
@@ -241,7 +242,7 @@ class LocalPool:
                 w.started_s = time.monotonic()
                 w.deadline_s = w.started_s + self.timeout_for(job)
 
-    def _wait_and_collect(self) -> list[dict[str, Any]]:
+    def _wait_and_collect(self) -> list[RunRecord]:
         """Records of the jobs that finished, or failed, by the time anything happens."""
         finished: list[dict[str, Any]] = []
         nearest = min((w.deadline_s for w in self._live), default=math.inf)

@@ -14,6 +14,7 @@ import time
 from collections import deque
 from typing import Any
 
+from cosim.results.record import RunRecord
 from cosim.scenario.tomlschema import ConfigError
 from cosim.suite.execute import Job, error_record
 from cosim.suite.local_pool import (
@@ -99,7 +100,7 @@ class RayRunner:
                 ray.shutdown()
 
     @staticmethod
-    def _result(ray: Any, ref: Any, job: Job, t0: float) -> dict[str, Any]:
+    def _result(ray: Any, ref: Any, job: Job, t0: float) -> RunRecord:
         try:
             return ray.get(ref)
         except ray.exceptions.RayError as exc:

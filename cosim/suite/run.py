@@ -24,6 +24,7 @@ from rich.table import Table
 import cosim
 from cosim.policy.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
 from cosim.results.finish import check_baseline, finish_run
+from cosim.results.record import RunRecord
 from cosim.results.results_file import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario.tomlschema import ConfigError
 from cosim.scenario.validate import check_outputs, validate_variation
@@ -71,7 +72,7 @@ def plan_jobs(
     return jobs
 
 
-def run_sequential(jobs: list[Job], on_record: Callable[[dict[str, Any]], None]) -> None:
+def run_sequential(jobs: list[Job], on_record: Callable[[RunRecord], None]) -> None:
     for job in jobs:
         on_record(run_job(job))
 
@@ -134,12 +135,12 @@ def record_path(job: Job) -> Path:
     return job.out_root / RECORDS_DIR / job.run_dir.parent.name / f"{job.variation.name}.json"
 
 
-def write_record(job: Job, key: str, record: dict[str, Any]) -> None:
+def write_record(job: Job, key: str, record: RunRecord) -> None:
     doc = {"schema": RECORD_SCHEMA, "job_key": key, "record": record}
     atomic_write_text(record_path(job), json.dumps(doc, indent=2) + "\n")
 
 
-def reusable_record(job: Job, key: str) -> dict[str, Any] | None:
+def reusable_record(job: Job, key: str) -> RunRecord | None:
     """The stored record of this exact job if it completed (error records are run again)."""
     try:
         doc = json.loads(record_path(job).read_text())
@@ -177,7 +178,7 @@ def _prior_records(
     return done
 
 
-def print_summary(records: list[dict[str, Any]], console: Console) -> None:
+def print_summary(records: list[RunRecord], console: Console) -> None:
     table = Table(title="cosim results")
     for col in ("variation", "agent", "outcome", "expected", "progress m", "notes"):
         table.add_column(col)
@@ -252,7 +253,7 @@ def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) ->
     ) as progress:
         task = progress.add_task("running", total=len(jobs), completed=len(done))
 
-        def on_record(record: dict[str, Any]) -> None:
+        def on_record(record: RunRecord) -> None:
             name_agent = (record["name"], record["agent"])
             write_record(by_name_agent[name_agent], keys[name_agent], record)
             done[name_agent] = record

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from cosim.policy.agents import AgentSpec
+from cosim.results.record import RunRecord
 from cosim.results.results_file import atomic_write_text
 from cosim.scenario.families import family_of
 
@@ -138,17 +139,17 @@ def _column_order(label: str) -> tuple[int, str]:
     return (0 if re.fullmatch(r"M\d+", label) else 1, label)
 
 
-def record_family(r: dict[str, Any]) -> str:
+def record_family(r: RunRecord) -> str:
     return family_of(str(r["name"]), r.get("family"))
 
 
-def _variant(r: dict[str, Any], family: str) -> str:
+def _variant(r: RunRecord, family: str) -> str:
     """'present' / 'removed' of ablation_stop_sign_present: the scenario name after its family."""
     scenario = str(r.get("scenario") or r["name"]).split("__")[0]
     return scenario[len(family) :].strip("_") or scenario
 
 
-def build_table(records: list[dict[str, Any]]) -> AblationTable:
+def build_table(records: list[RunRecord]) -> AblationTable:
     labels = column_labels(sorted({str(r["agent"]) for r in records}))
     by_cell: dict[tuple[str, str], Counter[str]] = {}
     others: dict[tuple[str, str], Counter[str]] = {}

@@ -12,6 +12,7 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
+from cosim.results.record import RunRecord
 from cosim.results.report.charts import OUTCOME_COLOURS, pie_png
 from cosim.results.report.pictures import picture_path
 from cosim.results.report.score import PENALTIES, driving_score, summarize
@@ -62,14 +63,14 @@ def _badge(outcome: str) -> str:
     return f'<span class="badge{dark}" style="background:{colour}">{escape(outcome)}</span>'
 
 
-def _groups(records: list[dict[str, Any]]) -> dict[Group, list[dict[str, Any]]]:
+def _groups(records: list[RunRecord]) -> dict[Group, list[RunRecord]]:
     out: dict[Group, list[dict[str, Any]]] = {}
     for r in sorted(records, key=lambda r: (_family(r), r["agent"], r["name"])):
         out.setdefault((_family(r), r["agent"]), []).append(r)
     return out
 
 
-def _family(r: dict[str, Any]) -> str:
+def _family(r: RunRecord) -> str:
     return str(r.get("family") or r.get("scenario") or r["name"])
 
 
@@ -89,7 +90,7 @@ def _legend(outcomes: list[str]) -> str:
     return f'<p class="legend">{items}</p>'
 
 
-def pies_section(groups: dict[Group, list[dict[str, Any]]], outcomes: list[str]) -> str:
+def pies_section(groups: dict[Group, list[RunRecord]], outcomes: list[str]) -> str:
     families = sorted({f for f, _ in groups})
     agents = sorted({a for _, a in groups})
     head = "".join(f"<th>{escape(a)}</th>" for a in agents)
@@ -117,7 +118,7 @@ def pies_section(groups: dict[Group, list[dict[str, Any]]], outcomes: list[str])
     )
 
 
-def summary_section(groups: dict[Group, list[dict[str, Any]]], outcomes: list[str]) -> str:
+def summary_section(groups: dict[Group, list[RunRecord]], outcomes: list[str]) -> str:
     head = "".join(f'<th class="num">{escape(o.replace("_", " "))}</th>' for o in outcomes)
     rows = []
     for (fam, agent), runs in groups.items():
@@ -197,7 +198,7 @@ def _events_table(events: list[dict[str, Any]]) -> str:
     )
 
 
-def _variation(r: dict[str, Any], out_dir: Path, picture_problem: str | None = None) -> str:
+def _variation(r: RunRecord, out_dir: Path, picture_problem: str | None = None) -> str:
     ds = driving_score(r)
     met = r.get("expectations_met")
     mark = '<span class="ok">&#10003;</span>' if met else '<span class="fail">&#10007;</span>'

@@ -18,6 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 
+from cosim.results.record import RunRecord
 from cosim.results.trace import NO_LIGHT, TRACE_FILE, RunTrace, load_trace  # noqa: E402
 from cosim.suite.execute import run_folder  # noqa: E402
 from cosim.world.geometry import box_corners  # noqa: E402
@@ -65,7 +66,7 @@ class EventMark:
     major: bool
 
 
-def event_marks(record: dict[str, Any]) -> list[EventMark]:
+def event_marks(record: RunRecord) -> list[EventMark]:
     """Every event of the record that has a place, styled by kind."""
     marks = []
     for e in record.get("events") or []:
@@ -300,7 +301,7 @@ def _draw_time_plots(axes: list[Any], trace: RunTrace, marks: list[EventMark]) -
         ax.grid(alpha=0.3)
 
 
-def run_png(trace: RunTrace, record: dict[str, Any], dpi: int = 100) -> bytes:
+def run_png(trace: RunTrace, record: RunRecord, dpi: int = 100) -> bytes:
     """The picture of one run, as PNG bytes."""
     marks = event_marks(record)
     fig = plt.figure(figsize=(15.0, 5.4), dpi=dpi)
@@ -351,7 +352,7 @@ def picture_path(out_dir: Path, agent: str, name: str) -> Path:
     return Path(out_dir) / PICTURES_DIR / folder / f"{name}.png"
 
 
-def write_pictures(out_dir: Path, records: list[dict[str, Any]]) -> dict[tuple[str, str], str]:
+def write_pictures(out_dir: Path, records: list[RunRecord]) -> dict[tuple[str, str], str]:
     """Draw the picture of every record whose run left a trace (kept when newer than the
     trace); returns the problems of traces that could not be read, by (name, agent)."""
     problems = {}

@@ -16,6 +16,8 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from typing import Any
 
+from cosim.results.record import RunRecord
+
 PENALTIES: dict[str, float] = {
     "collision_pedestrian": 0.50,
     "collision_vehicle": 0.60,
@@ -60,7 +62,7 @@ def _count(metrics: dict[str, Any], name: str) -> int:
     return int(round(value)) if isinstance(value, (int, float)) and value > 0 else 0
 
 
-def infractions_of(record: dict[str, Any]) -> dict[str, int]:
+def infractions_of(record: RunRecord) -> dict[str, int]:
     """Counts per PENALTIES entry: collisions classed by their events, violations by metric."""
     metrics = record.get("metrics") or {}
     counts = dict.fromkeys(PENALTIES, 0)
@@ -74,7 +76,7 @@ def infractions_of(record: dict[str, Any]) -> dict[str, int]:
     return {k: v for k, v in counts.items() if v}
 
 
-def driving_score(record: dict[str, Any]) -> DrivingScore:
+def driving_score(record: RunRecord) -> DrivingScore:
     if record.get("outcome") == "error":
         return DrivingScore(0.0, 0.0, {}, 0.0)
     metrics = record.get("metrics") or {}
@@ -96,7 +98,7 @@ class ScoreSummary:
     penalty: float
 
 
-def summarize(records: Iterable[dict[str, Any]]) -> ScoreSummary:
+def summarize(records: Iterable[RunRecord]) -> ScoreSummary:
     scores = [driving_score(r) for r in records]
     if not scores:
         return ScoreSummary(0, 0.0, 0.0, 0.0)

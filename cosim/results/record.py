@@ -1,0 +1,47 @@
+"""One run's record: what a job returns, results.json holds per variation, and the report,
+JUnit and regression read.
+
+A TypedDict, not a class: records are JSON from the job to the file and back (a results file
+written earlier is read as it is), so their shape is declared here once and checked by type
+checkers and by tests/test_run_record.py against the records a real run writes.
+"""
+
+# No `from __future__ import annotations` here: TypedDict reads NotRequired from evaluated
+# annotations only.
+from typing import Any, NotRequired, TypedDict
+
+
+class SumoRecord(TypedDict):
+    """SUMO's side of a run: its version, command line (run folder as $OUT), the ego's vType
+    and its log's warning counts (cosim.suite.execute.sumo_log_counts)."""
+
+    version: str
+    command: list[str]
+    ego_vtype: dict[str, float]  # the vType SUMO gave the ego: size, speedFactor, sigma
+    log: dict[str, int]
+
+
+class RunRecord(TypedDict):
+    """A finished run, or one that failed (outcome "error", with `error` and `sumo_log_tail`
+    and no SUMO or traffic part). The comments are the fields' documentation."""
+
+    name: str  # the variation
+    scenario: str  # the scenario the variation comes from
+    family: str  # the paper's family (cosim.scenario.families), or the scenario's own
+    agent: str  # the agent's label (name, reference or name:weights)
+    parameters: dict[str, Any]  # the varied keys and their values
+    seed: int
+    net: str
+    outcome: str  # the family's outcome (cosim.scenario.outcomes)
+    expectations_met: bool
+    expectation_failures: list[str]
+    metrics: dict[str, float | None]
+    events: list[dict[str, Any]]  # cosim.metrics.Event.to_dict()
+    wall_time_s: float
+    harness_outcome: NotRequired[str]  # the harness's outcome before the family's
+    ended_by: NotRequired[str]  # what ended the episode: duration, route_complete, ...
+    duration_s: NotRequired[float]
+    sumo: NotRequired[SumoRecord]
+    traffic: NotRequired[dict[str, Any]]  # the background traffic: source, counts, recording
+    error: NotRequired[str]  # why the run failed: the exception and where it was raised
+    sumo_log_tail: NotRequired[list[str]]
