@@ -31,6 +31,13 @@ def test_the_policy_s_context_has_no_stop_signs_and_the_log_keeps_them(tmp_path)
     assert sim.log.route is sim.route and sim.roadmap.stop_sign_junctions
     assert not any(lk.is_stop_sign for _, lk in seen_route.links)
     assert not any(lk.is_stop_sign for lk in seen_map.links) and not seen_map.stop_sign_junctions
+    # nor do SUMO's letters or junction types tell of them: a two-way stop reads as a yield
+    real_letters = {lk.state for lk in sim.roadmap.links if lk.is_stop_sign}
+    assert real_letters and real_letters <= {"s", "w"}
+    assert not {lk.state for lk in seen_map.links} & {"s", "w"}
+    assert {lk.state for _, lk in seen_route.links} <= {"m", "M", "="}
+    stop_types = {sim.roadmap.junction_type[j] for j in sim.roadmap.stop_sign_junctions}
+    assert stop_types and not set(seen_map.junction_type.values()) & stop_types
     # the route's links are the ablated map's own (links compare by identity)
     ids = {id(lk) for lk in seen_map.links}
     assert all(id(lk) in ids for _, lk in seen_route.links)

@@ -144,12 +144,13 @@ class RoadMap:
 
     # ------------------------------------------------------------ links
 
-    def with_links(self, links: list[Link]) -> RoadMap:
+    def with_links(self, links: list[Link], junction_type: dict[str, str] | None = None) -> RoadMap:
         """This map with other links over the same lanes (its stop-sign junctions and link
-        lookups follow them)."""
+        lookups follow them), and other junction types where given."""
         rm = replace(
             self,
             links=links,
+            junction_type=self.junction_type if junction_type is None else junction_type,
             stop_sign_junctions={lk.junction_id for lk in links if lk.is_stop_sign},
             _links_from={},
             _link_pair={},
