@@ -117,3 +117,9 @@ def datagen(p: argparse.ArgumentParser) -> None:
         help="the planner waits a delay drawn in [0, this] before it drives off from a stand "
         "(agent.reaction; 0: none)",
     )
+    p.add_argument(
+        "--quiet-share",
+        type=cli_types.float_in(0.0, 1.0),
+        default=0.0,
+        help="the share of episodes with no background traffic (their situations stay)",
+    )

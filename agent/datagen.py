@@ -20,11 +20,15 @@ import random
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from agent.reaction import ReactionDelay
 from agent.situations import draw_situations
 from cosim.paths import NETS_DIR
 from cosim.scenario.tomlschema import ConfigError
+
+if TYPE_CHECKING:
+    from cosim.scenario.config import TrafficConfig
 
 DEFAULT_NETS = (
     "grid_signalized",
@@ -56,6 +60,7 @@ class EpisodeSpec:
     split: str
     expert: str = "idm"  # an agent name: "idm", or "expert" (SUMO's own driver)
     max_reaction_s: float = 0.0  # drive-off delay drawn in [0, this] (agent.reaction)
+    quiet_share: float = 0.0  # the chance that the episode has no background traffic
 
     @property
     def episode_id(self) -> str:
@@ -78,12 +83,31 @@ def _random_route(roadmap, rng: random.Random) -> list[str]:
     raise RuntimeError(f"no route of {MIN_ROUTE_M} m found on {roadmap.path}")
 
 
+def _background(
+    demand: list[str], few_edges: bool, quiet: bool, spec: EpisodeSpec, rng: random.Random
+) -> TrafficConfig:
+    """The episode's background traffic: the net's demand files (70 % of episodes; all of a
+    net of one road each way's traffic) and seeded random trips; none in a quiet episode (a
+    signal or a stop sign at an empty junction, as on a quiet street at night)."""
+    from cosim.scenario.config import RandomTrafficConfig, TrafficConfig
+
+    route_files = tuple(demand) if few_edges or rng.random() < 0.7 else ()
+    random_trips = None
+    if not few_edges:
+        random_trips = RandomTrafficConfig(
+            period_s=rng.uniform(1.5, 6.0), seed=spec.seed, end_s=spec.duration_s + 120.0
+        )
+    if quiet:
+        return TrafficConfig(route_files=(), random=None)
+    return TrafficConfig(route_files=route_files, random=random_trips)
+
+
 def run_episode_spec(spec: EpisodeSpec) -> dict:
     """Run one expert episode and save it; returns its index line."""
     from cosim.loop.closed_loop import ClosedLoop
     from cosim.metrics import evaluate
     from cosim.policy.agents import AgentSpec, make_policy
-    from cosim.scenario.config import EgoConfig, RandomTrafficConfig, ScenarioConfig, TrafficConfig
+    from cosim.scenario.config import EgoConfig, ScenarioConfig
     from cosim.scenario.variations import Variation
     from cosim.world.episode_io import save_episode
     from cosim.world.roadmap import RoadMap
@@ -98,6 +122,8 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     depart_pos_m = rng.uniform(0.0, max(first.length_m * 0.5, 1.0))
     # A net of one road each way has no random trips: its demand file is all its traffic.
     few_edges = len(roadmap.edge_lanes) <= 2
+    # Its own stream, so that datasets made without quiet episodes keep their draws.
+    quiet = random.Random(f"{spec.seed}:quiet").random() < spec.quiet_share
     actors = draw_situations(roadmap, resolve_route(roadmap, edges=route), depart_pos_m, rng)
     scenario = ScenarioConfig(
         name=spec.episode_id,
@@ -112,14 +138,7 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         seed=spec.seed,
         agent=spec.expert,
         actor=actors,
-        traffic=TrafficConfig(
-            route_files=tuple(demand) if few_edges or rng.random() < 0.7 else (),
-            random=None
-            if few_edges
-            else RandomTrafficConfig(
-                period_s=rng.uniform(1.5, 6.0), seed=spec.seed, end_s=spec.duration_s + 120.0
-            ),
-        ),
+        traffic=_background(demand, few_edges, quiet, spec, rng),
     )
     variation = Variation(spec.episode_id, scenario, {}, NETS_DIR)
     work = spec.out_dir / "work" / spec.episode_id
@@ -143,6 +162,7 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         "route_edges": route,
         "expert": spec.expert,
         "max_reaction_s": spec.max_reaction_s,
+        "quiet": quiet,
         "actors": [a.kind for a in actors],
         "outcome": judged.outcome,
         "faults": {k: judged.metrics.get(k) for k in EXPERT_FAULTS},
@@ -158,13 +178,18 @@ def plan(
     holdout_nets: set[str],
     expert: str = "idm",
     max_reaction_s: float = 0.0,
+    quiet_share: float = 0.0,
 ) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
         net = nets[i % len(nets)]
         seed = base_seed + i
         split = "val" if net in holdout_nets or seed % VAL_EVERY == 0 else "train"
-        specs.append(EpisodeSpec(i, net, seed, duration_s, out_dir, split, expert, max_reaction_s))
+        specs.append(
+            EpisodeSpec(
+                i, net, seed, duration_s, out_dir, split, expert, max_reaction_s, quiet_share
+            )
+        )
     return specs
 
 
@@ -202,6 +227,7 @@ def datagen_command(args: argparse.Namespace) -> int:
             holdout,
             EXPERTS[args.expert],
             args.max_reaction_s,
+            args.quiet_share,
         )
         if s.episode_id not in done
     ]
