@@ -12,6 +12,8 @@ M4 stages", "What was measured on the way").
    zeroed in turn.
 3. With --waits: of the ticks an expert stands at a stop sign after its 1 s wait, the share with
    a moving vehicle within the raster's view.
+4. In the first green tick of each `train` episode of DATA where the expert stands at a
+   signal's line: how many vehicles are within the raster's view (a car waiting alone).
 """
 
 from __future__ import annotations
@@ -96,11 +98,44 @@ def channels_at_green(model, raster, scenario: str) -> None:
         print(f"   {name} zeroed: {_move_m(model, raster, zeroed) * to_m:.2f} m")
 
 
-def waits_in_view(raster, data: Path) -> None:
-    store = EpisodeStore(data, "train", raster)
+def _vehicles_in_view(raster, rec) -> np.ndarray:
+    """Which of the tick's actors are within the raster's view of the ego."""
+    actors = rec.actors
+    if not len(actors):
+        return np.zeros(0, dtype=bool)
     ahead_m = raster.ego_px[1] * raster.m_per_px
     behind_m = (raster.height_px - raster.ego_px[1]) * raster.m_per_px
     half_width_m = raster.ego_px[0] * raster.m_per_px
+    rel = actors.xy_m - np.asarray(rec.ego.xy_m)
+    c, s = np.cos(rec.ego.heading_rad), np.sin(rec.ego.heading_rad)
+    fwd, side = rel @ np.array([c, s]), rel @ np.array([-s, c])
+    return (fwd < ahead_m) & (fwd > -behind_m) & (np.abs(side) < half_width_m)
+
+
+def company_at_green(raster, data: Path) -> None:
+    store = EpisodeStore(data, "train", raster)
+    counts: list[int] = []
+    for e in range(0, len(store), 3):
+        log, _, _ = store.episode(e)
+        signals = [lk for _, lk in log.route.links if lk.tls_id]
+        if not signals:
+            continue
+        letters = [t.lights.letter(signals[0].tls_id, signals[0].link_index) for t in log.ticks]
+        speed = [t.ego.speed_mps for t in log.ticks]
+        for i in range(5, len(letters)):
+            if letters[i - 1] in "rRy" and letters[i] in "gG" and speed[i] < STANDING_MPS:
+                counts.append(int(_vehicles_in_view(raster, log.ticks[i]).sum()))
+                break
+    c = np.array(counts)
+    print(
+        f"4. {len(c)} first green ticks with the expert standing at the line ({data}, every "
+        f"third train episode): vehicles in view median {np.median(c):.0f}, none in "
+        f"{int((c == 0).sum())}"
+    )
+
+
+def waits_in_view(raster, data: Path) -> None:
+    store = EpisodeStore(data, "train", raster)
     seen: list[int] = []
     for e in range(0, len(store), 2):
         log, _, _ = store.episode(e)
@@ -119,15 +154,8 @@ def waits_in_view(raster, data: Path) -> None:
             if stood <= STOP_SIGN_WAIT_TICKS:
                 continue
             rec = log.ticks[t]
-            actors = rec.actors
-            if not len(actors):
-                seen.append(0)
-                continue
-            rel = actors.xy_m - np.asarray(rec.ego.xy_m)
-            c, s = np.cos(rec.ego.heading_rad), np.sin(rec.ego.heading_rad)
-            fwd, side = rel @ np.array([c, s]), rel @ np.array([-s, c])
-            in_view = (fwd < ahead_m) & (fwd > -behind_m) & (np.abs(side) < half_width_m)
-            seen.append(int(np.sum(in_view & (actors.speed_mps > 0.3))))
+            in_view = _vehicles_in_view(raster, rec)
+            seen.append(int(np.sum(in_view & (rec.actors.speed_mps > 0.3))) if len(in_view) else 0)
     seen_arr = np.array(seen)
     print(
         f"3. {len(seen_arr)} ticks standing at a stop sign after the wait ({data}, every second "
@@ -148,6 +176,7 @@ def main() -> None:
     channels_at_green(model, raster, args.scenario)
     if args.waits:
         waits_in_view(raster, args.waits)
+    company_at_green(raster, args.data)
 
 
 if __name__ == "__main__":

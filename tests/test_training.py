@@ -361,6 +361,36 @@ def test_idm_expert_episodes_pass_the_parked_cars_they_meet(tmp_path):
     assert passed > 0
 
 
+def test_quiet_episodes_have_no_background_traffic_but_keep_their_situations(tmp_path):
+    args = _datagen_args(tmp_path)
+    args.nets, args.episodes, args.duration_s, args.quiet_share = "grid_signalized", 2, 8.0, 1.0
+    assert datagen_command(args) == 0
+    rows = read_index(tmp_path)
+    assert len(rows) == 2 and all(r["quiet"] for r in rows)
+    for row in rows:
+        log = load_episode(tmp_path / row["file"])
+        seen = {i for t in log.ticks for i in t.actors.ids}
+        assert len(seen) <= len(row["actors"]), sorted(seen)[:5]  # no car of SUMO's demand
+    # the same seeds without the quiet share: SUMO's demand drives through the grid
+    loud = tmp_path / "loud"
+    args.out, args.quiet_share = loud, 0.0
+    assert datagen_command(args) == 0
+    cars = [{i for t in load_episode(loud / r["file"]).ticks for i in t.actors.ids}
+            for r in read_index(loud)]  # fmt: skip
+    assert all(not r["quiet"] for r in read_index(loud)) and sum(len(c) for c in cars) > 10
+
+
+def test_fast_emphasis_weights_ticks_whose_future_is_fast(data_dir):
+    store = EpisodeStore(data_dir, "train", RASTER)
+    log, _, ticks = store.episode(0)
+    n = RASTER.n_waypoints
+    weights = tick_weights(log, ticks, n, emphasis=1.0, fast_emphasis=4.0)
+    speeds = np.array([t.ego.speed_mps for t in log.ticks])
+    fast = np.array([speeds[t + 1 : t + 1 + n].mean() >= 9.0 for t in ticks])
+    assert fast.any() and not fast.all()
+    assert (weights[fast] == 4.0).all() and (weights[~fast] == 1.0).all()
+
+
 def test_one_loader_for_the_run_draws_what_each_epoch_drew(data_dir):
     """TrainingDraws serves a whole run (resumed at any step) with the examples the
     per-epoch datasets drew: step s holds epoch s // STEPS_PER_EPOCH's."""
