@@ -44,31 +44,39 @@ def _move_m(model, raster, frame: np.ndarray) -> float:
     return float(np.linalg.norm(out.waypoints_px[0, -1].numpy() - np.array(raster.ego_px)))
 
 
+def _first_green_standing(log) -> int | None:
+    """The first tick where the route's first signal turns green with the expert standing."""
+    signals = [lk for _, lk in log.route.links if lk.tls_id]
+    if not signals:
+        return None
+    letters = [t.lights.letter(signals[0].tls_id, signals[0].link_index) for t in log.ticks]
+    for i in range(5, len(letters)):
+        standing = log.ticks[i].ego.speed_mps < STANDING_MPS
+        if letters[i - 1] in "rRy" and letters[i] in "gG" and standing:
+            return i
+    return None
+
+
 def fresh_green(model, raster, data: Path) -> None:
     store = EpisodeStore(data, "train", raster)
     n = raster.n_waypoints
     rows: list[tuple[int, float, float]] = []  # (ticks after the switch, expert m, model m)
     for e in range(0, len(store), 3):
         log, rasterizer, ticks = store.episode(e)
-        signals = [lk for _, lk in log.route.links if lk.tls_id]
-        if not signals:
+        i = _first_green_standing(log)
+        if i is None or i >= len(log.ticks) - n - 2:
             continue
-        letters = [t.lights.letter(signals[0].tls_id, signals[0].link_index) for t in log.ticks]
         speed = np.array([t.ego.speed_mps for t in log.ticks])
         usable = set(ticks.tolist())
-        for i in range(5, len(letters) - n - 2):
-            if not (letters[i - 1] in "rRy" and letters[i] in "gG" and speed[i] < STANDING_MPS):
-                continue
-            for k in range(8):
-                t = i + k
-                if t not in usable or speed[t] >= STANDING_MPS:
-                    break
-                expert = np.linalg.norm(
-                    np.asarray(log.ticks[t + n].ego.xy_m) - np.asarray(log.ticks[t].ego.xy_m)
-                )
-                frame = rasterizer.render_from_log(log, t, 0.0, False)
-                rows.append((k, expert, _move_m(model, raster, frame) * raster.m_per_px))
-            break
+        for k in range(8):
+            t = i + k
+            if t not in usable or speed[t] >= STANDING_MPS:
+                break
+            expert = np.linalg.norm(
+                np.asarray(log.ticks[t + n].ego.xy_m) - np.asarray(log.ticks[t].ego.xy_m)
+            )
+            frame = rasterizer.render_from_log(log, t, 0.0, False)
+            rows.append((k, expert, _move_m(model, raster, frame) * raster.m_per_px))
     r = np.array(rows)
     print(f"1. standing under a fresh green, {len(r)} ticks of {data}:")
     for k in range(8):
@@ -117,15 +125,9 @@ def company_at_green(raster, data: Path) -> None:
     counts: list[int] = []
     for e in range(0, len(store), 3):
         log, _, _ = store.episode(e)
-        signals = [lk for _, lk in log.route.links if lk.tls_id]
-        if not signals:
-            continue
-        letters = [t.lights.letter(signals[0].tls_id, signals[0].link_index) for t in log.ticks]
-        speed = [t.ego.speed_mps for t in log.ticks]
-        for i in range(5, len(letters)):
-            if letters[i - 1] in "rRy" and letters[i] in "gG" and speed[i] < STANDING_MPS:
-                counts.append(int(_vehicles_in_view(raster, log.ticks[i]).sum()))
-                break
+        i = _first_green_standing(log)
+        if i is not None:
+            counts.append(int(_vehicles_in_view(raster, log.ticks[i]).sum()))
     c = np.array(counts)
     print(
         f"4. {len(c)} first green ticks with the expert standing at the line ({data}, every "

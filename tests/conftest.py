@@ -86,6 +86,15 @@ ego = {{ edges = ["main0", "main1", "main2"], depart_pos_m = 160.0, depart_speed
 """
 REAL_SUITE_AGENTS = ("idm", "constant-velocity")
 
+# The ego arrives at a red and the light turns green while it waits (about 44 s in).
+RED_THEN_GREEN = f"""
+[[scenario]]
+name = "red_then_green"
+net = "{net("signalized_intersection")}"
+ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 60.0, depart_speed_mps = 10.0 }}
+duration_s = 48.0
+"""
+
 
 def run_real_suite(out_dir: Path) -> Path:
     """Run REAL_SUITE with both agents in this process and write out_dir/results.json."""

@@ -7,16 +7,9 @@ import numpy as np
 from agent.dataset import expert_moves_with_sumo
 from agent.reaction import ReactionDelay
 from cosim.policy.agents import AgentSpec, make_policy
-from tests.conftest import net, run_one
+from tests.conftest import RED_THEN_GREEN, run_one
 
-RED_THEN_GREEN = f"""
-[[scenario]]
-name = "red_then_green"
-net = "{net("signalized_intersection")}"
-ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 60.0, depart_speed_mps = 10.0 }}
-duration_s = 48.0
-seed = 5
-"""
+RED_THEN_GREEN_SEEDED = RED_THEN_GREEN + "seed = 5\n"  # the delays are drawn from the seed
 
 
 def _drives_off_s(log, after_s: float) -> float:
@@ -25,11 +18,11 @@ def _drives_off_s(log, after_s: float) -> float:
 
 
 def test_the_delay_holds_the_stand_for_the_drawn_time_then_drives_off(tmp_path):
-    plain = run_one(RED_THEN_GREEN, "idm", tmp_path / "plain").log
+    plain = run_one(RED_THEN_GREEN_SEEDED, "idm", tmp_path / "plain").log
     delayed_policy = ReactionDelay(make_policy(AgentSpec("idm")), max_reaction_s=1.2)
-    delayed = run_one(RED_THEN_GREEN, delayed_policy, tmp_path / "delayed").log
+    delayed = run_one(RED_THEN_GREEN_SEEDED, delayed_policy, tmp_path / "delayed").log
     again = run_one(
-        RED_THEN_GREEN, ReactionDelay(make_policy(AgentSpec("idm")), 1.2), tmp_path / "again"
+        RED_THEN_GREEN_SEEDED, ReactionDelay(make_policy(AgentSpec("idm")), 1.2), tmp_path / "again"
     ).log
     # One stand on this route (the red): one delay, drawn when the planner drives off.
     ((decided_s, delay_s),) = delayed_policy.delays_s.items()

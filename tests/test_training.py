@@ -9,7 +9,7 @@ import math
 import numpy as np
 import pytest
 import torch
-from conftest import net, run_one, stop_sign_px_near
+from conftest import RED_THEN_GREEN, net, run_one, stop_sign_px_near
 
 from agent.checkpoint import load_model, raster_config_for
 from agent.config import ModelConfig, train_preset
@@ -145,15 +145,6 @@ def test_junction_emphasis_weights_ticks_before_a_stop_sign_line(stop_sign_log):
     assert (near[dist < APPROACH_AFTER_M - 1.0]).all()
     weights = tick_weights(log, ticks, RASTER.n_waypoints, emphasis=1.0, junction_emphasis=4.0)
     assert (weights == np.where(near, 4.0, 1.0)).all()
-
-
-RED_THEN_GREEN = f"""
-[[scenario]]
-name = "red_then_green"
-net = "{net("signalized_intersection")}"
-ego = {{ from_edge = "w_in", to_edge = "e_out", depart_pos_m = 60.0, depart_speed_mps = 10.0 }}
-duration_s = 48.0
-"""
 
 
 def test_start_emphasis_weights_driving_off_on_green_but_not_creeping_at_red(tmp_path):
