@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import math
 import random
+from dataclasses import dataclass
 from itertools import pairwise
 from pathlib import Path
 
@@ -213,12 +214,30 @@ def straight_road() -> dict[str, str]:
 TOWN_JUNCTIONS = ("traffic_light", "traffic_light", "priority_stop", "allway_stop", "priority")
 
 
-def procedural_town(name: str, seed: int, cols: int, rows: int) -> dict[str, str]:
+@dataclass(frozen=True)
+class StreetStyle:
+    """What varies between streets besides lanes, speed and priority (town_a..c: nothing).
+
+    one_way_share: the chance that a street is one-way (its lanes end at the road's edge on
+    the left as well, as on real one-way streets and ramps, where a car drifting left leaves
+    the road); lane_widths_m: drawn per street (None: SUMO's 3.2 m).
+    """
+
+    one_way_share: float = 0.0
+    lane_widths_m: tuple[float, ...] | None = None
+
+
+def procedural_town(
+    name: str, seed: int, cols: int, rows: int, style: StreetStyle = StreetStyle()
+) -> dict[str, str]:
     """A seeded town for training data: a grid of cols x rows junctions whose positions are
     jittered (so streets meet at odd angles and blocks differ in length), each junction a
     random kind (signal, stop sign for the minor road, all-way stop, priority), streets of 1
-    or 2 lanes each way at 30-50 km/h, and border nodes on every side."""
+    or 2 lanes at 30-50 km/h, each way or (with the style) one-way, and border nodes on every
+    side."""
     rng = random.Random(seed)
+    # The style's draws come from their own stream, so a town without one keeps its sources.
+    style_rng = random.Random(seed + 1_000_003)
     block = [rng.uniform(120.0, 200.0) for _ in range(max(cols, rows) + 1)]
     xs = [250.0 + sum(block[:i]) for i in range(cols)]  # border nodes stay at x, y > 0
     ys = [250.0 + sum(block[::-1][:j]) for j in range(rows)]
@@ -241,16 +260,23 @@ def procedural_town(name: str, seed: int, cols: int, rows: int) -> dict[str, str
             node_xml(f"N{c}", (pos[f"J{c}{rows - 1}"][0], pos[f"J{c}{rows - 1}"][1] + 120.0))
         )
     edges = []
-    for line in lines:
+    one_way = {}
+    for i, line in enumerate(lines):
         lanes = rng.choice([1, 1, 2])
         speed = rng.choice([8.33, 11.11, 13.89])
         priority = rng.choice([1, 2, 3])
+        one_way[i] = style_rng.random() < style.one_way_share
+        width_m = style_rng.choice(style.lane_widths_m) if style.lane_widths_m else None
         for a, b in pairwise(line):
-            for u, v in ((a, b), (b, a)):
-                edges.append(edge_xml(f"{u}_{v}", u, v, lanes, speed, priority=priority))
+            for u, v in ((a, b),) if one_way[i] else ((a, b), (b, a)):
+                edges.append(
+                    edge_xml(
+                        f"{u}_{v}", u, v, lanes, speed, priority=priority, lane_width_m=width_m
+                    )
+                )
     flows = []
-    for line in lines:  # traffic along every street, both ways, border to border
-        for path in (line, line[::-1]):
+    for i, line in enumerate(lines):  # traffic along every street, each way it runs
+        for path in (line,) if one_way[i] else (line, line[::-1]):
             first, last = f"{path[0]}_{path[1]}", f"{path[-2]}_{path[-1]}"
             flows.append(flow_xml(f"{path[0]}_to_{path[-1]}", first, last, 120))
     args = ["--tls.green.time 25", "--tls.allred.time 2", "--junctions.corner-detail 5"]
@@ -270,8 +296,26 @@ def town_c() -> dict[str, str]:
     return procedural_town("town_c", 13, 4, 4)
 
 
+# One-way streets and lanes of 2.8-3.5 m, as real city maps have them.
+MIXED_STREETS = StreetStyle(one_way_share=0.4, lane_widths_m=(2.8, 3.0, 3.2, 3.5))
+
+
+def town_d() -> dict[str, str]:
+    return procedural_town("town_d", 14, 4, 3, MIXED_STREETS)
+
+
+def town_e() -> dict[str, str]:
+    return procedural_town("town_e", 15, 3, 4, MIXED_STREETS)
+
+
+def town_f() -> dict[str, str]:
+    """Kept for validation, as town_c."""
+    return procedural_town("town_f", 16, 4, 4, MIXED_STREETS)
+
+
 NETWORKS = (grid_signalized, two_way_stop_straight, two_way_stop_curved, curves,
-            signalized_intersection, straight_road, town_a, town_b, town_c)  # fmt: skip
+            signalized_intersection, straight_road, town_a, town_b, town_c,
+            town_d, town_e, town_f)  # fmt: skip
 
 
 def generate_all(out_dir: Path) -> list[Path]:

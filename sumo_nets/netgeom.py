@@ -72,11 +72,14 @@ def edge_xml(
     speed_mps: float,
     shape: list[Point] | None = None,
     priority: int | None = None,
+    lane_width_m: float | None = None,
 ) -> str:
     attrs = f'id="{edge_id}" from="{from_node}" to="{to_node}" numLanes="{lanes}"'
     attrs += f' speed="{speed_mps:.2f}"'
     if priority is not None:
         attrs += f' priority="{priority}"'
+    if lane_width_m is not None:
+        attrs += f' width="{lane_width_m:.2f}"'
     if shape is not None and len(shape) > 2:
         attrs += f' shape="{" ".join(fmt_point(p) for p in shape)}"'
     return f"    <edge {attrs}/>"

@@ -36,6 +36,9 @@ NETWORKS = [
     "town_a",
     "town_b",
     "town_c",
+    "town_d",
+    "town_e",
+    "town_f",
     "two_way_stop_curved",
     "two_way_stop_straight",
 ]
@@ -208,6 +211,22 @@ def test_grid_has_two_lanes_each_way_and_signals() -> None:
     for a, b in pairwise(path):
         assert net.getEdge(b) in net.getEdge(a).getOutgoing()
     assert 150.0 <= net.getEdge("J11_J21").getLength() + 20.0 <= 200.0  # block, junction incl.
+
+
+@pytest.mark.parametrize("name", ["town_d", "town_e", "town_f"])
+def test_mixed_towns_have_one_way_streets_and_varied_lane_widths(name: str) -> None:
+    net = read_net(name)
+    edges = [e for e in net.getEdges() if not e.isSpecial()]
+    ids = {e.getID() for e in edges}
+    one_way = [e for e in edges if f"{e.getToNode().getID()}_{e.getFromNode().getID()}" not in ids]
+    assert 0.1 * len(edges) <= len(one_way) <= 0.6 * len(edges)
+    widths = {round(lane.getWidth(), 2) for e in edges for lane in e.getLanes()}
+    assert widths <= {2.8, 3.0, 3.2, 3.5} and len(widths) >= 3
+    # A one-way street's border node only feeds it or only drains it: every junction of the
+    # grid keeps a way in and a way out, so random routes exist.
+    for node in net.getNodes():
+        if node.getID().startswith("J"):
+            assert node.getIncoming() and node.getOutgoing()
 
 
 def test_intersection_lanes_turn_lanes_and_crossings() -> None:
