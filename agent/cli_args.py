@@ -76,6 +76,13 @@ def train(p: argparse.ArgumentParser) -> None:
         default=1.0,
         help="draw ticks whose 2 s future averages 9 m/s or more this many times as often",
     )
+    p.add_argument(
+        "--passing-emphasis",
+        type=_emphasis,
+        default=1.0,
+        help="draw ticks whose 2 s future leaves the route centre by more than 0.6 m (moving "
+        "over around a parked car) this many times as often",
+    )
 
 
 def eval_open_loop(p: argparse.ArgumentParser) -> None:

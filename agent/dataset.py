@@ -23,6 +23,7 @@ from torch.utils.data import Dataset
 
 from agent.config import LossConfig
 from agent.datagen import read_index
+from agent.emphasis import STOPPED_MPS, DrawEmphasis, tick_weights
 from agent.losses import Targets
 from agent.perturb import perturb
 from cosim.raster.config import RasterConfig
@@ -30,28 +31,12 @@ from cosim.raster.rasterizer import Rasterizer, rasterizer_for_log
 from cosim.raster.targets import targets_from_log
 from cosim.world.episode import EpisodeLog, TickRecord
 from cosim.world.episode_io import load_episode
-from cosim.world.state import ActorKind
 
 MAX_ROTATION_RAD = math.radians(25.0)
 PERTURB_FRACTION = 0.5  # of examples, for presets that use perturbations
 PERTURB_HALF_SPAN = 10  # ticks before and after the perturbed (current) pose: 2 s each way
+UNIFORM = DrawEmphasis()
 KEEP_STOPPED_S = 3.0  # of a long stop, the first seconds are kept (waiting at a red matters)
-STOPPED_MPS = 0.1
-EMPHASIS_DV_MPS = 2.0  # over the N-step future
-EMPHASIS_DHEADING_RAD = 0.25
-# A tick "approaches a stop line" from this far before a signal's or stop sign's line on the
-# route to this far past it: where the light or the sign decides what the future holds.
-APPROACH_BEFORE_M = 40.0
-APPROACH_AFTER_M = 5.0
-# A vehicle this close ahead in the ego's path, or a future this far off the route centre,
-# makes a tick an interaction (see interacting): following, braking for, or passing a car.
-INTERACTION_AHEAD_M = 35.0
-INTERACTION_HALF_WIDTH_M = 2.2
-INTERACTION_LATERAL_M = 0.3
-# An ego that stood and drives off within the horizon (see starting_on_go).
-DRIVE_OFF_MPS = 2.0
-FAST_MPS = 9.0  # above the 30 km/h limit most town streets have
-STOP_LETTERS = frozenset("rRyYu")  # SUMO signal letters that hold traffic at the line
 
 
 def lights_the_expert_saw(log: EpisodeLog) -> EpisodeLog:
@@ -93,135 +78,6 @@ def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
         if stopped_for > keep_n and not np.any(speed[i + 1 : i + 1 + n_future] >= STOPPED_MPS):
             keep[i] = False  # a long wait, and the start is more than n_future ticks away
     return np.flatnonzero(keep)
-
-
-def route_front_s(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
-    """(len(ticks),) arc length along the route of the ego's front at each tick."""
-    half_length = 0.5 * log.ego_dims.length_m
-    out = np.empty(len(ticks))
-    s_hint = None
-    for i, tick in enumerate(ticks):
-        s, _, _ = log.route.project(np.asarray(log.ticks[tick].ego.xy_m), s_hint=s_hint)
-        s_hint = s
-        out[i] = s + half_length
-    return out
-
-
-def _near_line(lines_s: np.ndarray, front_s: float) -> np.ndarray:
-    ahead = lines_s - front_s
-    return (ahead < APPROACH_BEFORE_M) & (ahead > -APPROACH_AFTER_M)
-
-
-def approaching_stop_line(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
-    """(len(ticks),) bool: the ego is within APPROACH_BEFORE_M before, or APPROACH_AFTER_M past,
-    the stop line of a signalized or stop-sign link on its route (measured from its front)."""
-    lines_s = np.array(
-        [s for s, link in log.route.links if link.tls_id or link.is_stop_sign], dtype=float
-    )
-    if not len(lines_s):
-        return np.zeros(len(ticks), dtype=bool)
-    return np.array([bool(np.any(_near_line(lines_s, f))) for f in route_front_s(log, ticks)])
-
-
-def starting_on_go(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
-    """(len(ticks),) bool: the ego drives off. It stood (below STOPPED_MPS) at some tick of the
-    last n_future, is still slower than DRIVE_OFF_MPS, is at least that fast at the end of its
-    future, and no signal near on its route shows red or amber now.
-
-    These are the seconds after a green or a stop sign's wait where the expert drives off and
-    keeps going; a creep up to a junction's inner waiting point, which stops again, is not
-    counted (the driver would learn to stop again after it started). The "now" matters: a
-    standing ego whose start comes while its light still shows red (the green comes within
-    the horizon) teaches to creep at a red, so it is not counted either."""
-    speed = np.array([t.ego.speed_mps for t in log.ticks])
-    end = np.minimum(ticks + n_future, len(speed) - 1)
-    stood = np.array([speed[max(t - n_future, 0) : t + 1].min() < STOPPED_MPS for t in ticks])
-    out = stood & (speed[ticks] < DRIVE_OFF_MPS) & (speed[end] >= DRIVE_OFF_MPS)
-    signals = [(s, link) for s, link in log.route.links if link.tls_id]
-    if not signals or not out.any():
-        return out
-    lines_s = np.array([s for s, _ in signals], dtype=float)
-    candidates = np.flatnonzero(out)
-    for i, front_s in zip(candidates, route_front_s(log, ticks[candidates]), strict=True):
-        lights = log.ticks[ticks[i]].lights
-        near = _near_line(lines_s, front_s)
-        if any(
-            lights.letter(link.tls_id, link.link_index) in STOP_LETTERS
-            for (_, link), n in zip(signals, near, strict=True)
-            if n
-        ):
-            out[i] = False
-    return out
-
-
-def interacting(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
-    """(len(ticks),) bool: a vehicle is within INTERACTION_AHEAD_M ahead of the ego and within
-    INTERACTION_HALF_WIDTH_M of its axis (a leader, a slow or parked car), or the ego's future
-    leaves the route centre by more than INTERACTION_LATERAL_M (passing one)."""
-    out = np.zeros(len(ticks), dtype=bool)
-    s_hint = None
-    lateral = np.zeros(len(log.ticks))
-    for i, rec in enumerate(log.ticks):
-        s, lat, _ = log.route.project(np.asarray(rec.ego.xy_m), s_hint=s_hint)
-        s_hint, lateral[i] = s, lat
-    for j, tick in enumerate(ticks):
-        rec = log.ticks[tick]
-        end = min(tick + n_future, len(log.ticks) - 1)
-        if np.max(np.abs(lateral[tick : end + 1])) > INTERACTION_LATERAL_M:
-            out[j] = True
-            continue
-        actors = rec.actors
-        if not len(actors):
-            continue
-        vehicles = actors.kind != ActorKind.PEDESTRIAN
-        rel = actors.xy_m[vehicles] - np.asarray(rec.ego.xy_m)
-        c, s = np.cos(rec.ego.heading_rad), np.sin(rec.ego.heading_rad)
-        ahead, side = rel @ np.array([c, s]), rel @ np.array([-s, c])
-        in_path = np.abs(side) < INTERACTION_HALF_WIDTH_M
-        near = (ahead > 0) & (ahead < INTERACTION_AHEAD_M) & in_path
-        out[j] = bool(np.any(near))
-    return out
-
-
-def tick_weights(
-    log: EpisodeLog,
-    ticks: np.ndarray,
-    n_future: int,
-    emphasis: float,
-    junction_emphasis: float = 1.0,
-    start_emphasis: float = 1.0,
-    interaction_emphasis: float = 1.0,
-    fast_emphasis: float = 1.0,
-) -> np.ndarray:
-    """Sampling weight per usable tick: `emphasis` for ticks whose future changes speed by more
-    than EMPHASIS_DV_MPS (braking for a light or a stop sign, starting again) or heading by more
-    than EMPHASIS_DHEADING_RAD (curves, turns), 1 for the rest; times `junction_emphasis` for
-    ticks approaching a signal's or a stop sign's line; times `start_emphasis` for ticks where
-    the ego drives off after a stand, on green or after a stop sign (starting_on_go). Most driving
-    is cruising straight at the limit; without this the few seconds that decide a stop, and
-    the fewer that decide going on after it, are rare draws. Times `interaction_emphasis` for
-    ticks with a vehicle close ahead or a future off the route centre (interacting). Times
-    `fast_emphasis` for ticks whose future averages FAST_MPS or more (roads of 40-50 km/h,
-    fewer than the town streets of 30: without it the driver settles near the common speed)."""
-    speed = np.array([t.ego.speed_mps for t in log.ticks])
-    heading = np.unwrap(np.array([t.ego.heading_rad for t in log.ticks]))
-    end = np.minimum(ticks + n_future, len(speed) - 1)
-    window_dv = np.array([np.ptp(speed[a : b + 1]) for a, b in zip(ticks, end, strict=True)])
-    turning = np.abs(heading[end] - heading[ticks]) > EMPHASIS_DHEADING_RAD
-    emphasized = (window_dv > EMPHASIS_DV_MPS) | turning
-    weights = np.where(emphasized, emphasis, 1.0)
-    if junction_emphasis != 1.0:
-        weights *= np.where(approaching_stop_line(log, ticks), junction_emphasis, 1.0)
-    if start_emphasis != 1.0:
-        weights *= np.where(starting_on_go(log, ticks, n_future), start_emphasis, 1.0)
-    if interaction_emphasis != 1.0:
-        weights *= np.where(interacting(log, ticks, n_future), interaction_emphasis, 1.0)
-    if fast_emphasis != 1.0:
-        future_mps = np.array(
-            [speed[a + 1 : b + 1].mean() for a, b in zip(ticks, end, strict=True)]
-        )
-        weights *= np.where(future_mps >= FAST_MPS, fast_emphasis, 1.0)
-    return weights
 
 
 def expert_faulted(entry: dict[str, Any]) -> bool:
@@ -334,19 +190,10 @@ class ChauffeurDataset(Dataset):
         length: int,
         augment: bool = True,
         perturb_fraction: float | None = None,
-        emphasis: float = 1.0,
-        junction_emphasis: float = 1.0,
-        start_emphasis: float = 1.0,
-        interaction_emphasis: float = 1.0,
-        fast_emphasis: float = 1.0,
+        emphasis: DrawEmphasis = UNIFORM,
     ) -> None:
         self.store = store
-        # tick_weights' factors; all 1: ticks drawn uniformly
-        self.emphasis = emphasis
-        self.junction_emphasis = junction_emphasis
-        self.start_emphasis = start_emphasis
-        self.interaction_emphasis = interaction_emphasis
-        self.fast_emphasis = fast_emphasis
+        self.emphasis = emphasis  # tick_weights' factors; all 1: ticks drawn uniformly
         self._tick_probs: dict[int, np.ndarray] = {}
         self.loss = loss
         self.seed = seed
@@ -373,17 +220,10 @@ class ChauffeurDataset(Dataset):
         log, _, ticks = self.store.episode(episode)
         if not len(ticks):
             return 0
-        factors = (
-            self.emphasis,
-            self.junction_emphasis,
-            self.start_emphasis,
-            self.interaction_emphasis,
-            self.fast_emphasis,
-        )
-        if all(f == 1.0 for f in factors):
+        if self.emphasis.is_uniform():
             return int(ticks[rng.integers(len(ticks))])
         if episode not in self._tick_probs:
-            w = tick_weights(log, ticks, self.store.raster.n_waypoints, *factors)
+            w = tick_weights(log, ticks, self.store.raster.n_waypoints, self.emphasis)
             self._tick_probs[episode] = w / w.sum()
         return int(rng.choice(ticks, p=self._tick_probs[episode]))
 

@@ -21,6 +21,7 @@ from torch.utils.data import DataLoader, Dataset
 from agent.checkpoint import load_state, raster_config_for, save_checkpoint
 from agent.config import LossConfig, ModelConfig, train_preset
 from agent.dataset import ChauffeurDataset, EpisodeStore, collate
+from agent.emphasis import DrawEmphasis
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS, total_loss
 from agent.model import ChauffeurNet
 from agent.policy import PolicyOptions
@@ -69,6 +70,18 @@ class TrainingDraws(Dataset):
         return self.dataset[within]
 
 
+def draw_emphasis(args: argparse.Namespace) -> DrawEmphasis:
+    """The `cosim train --*-emphasis` factors."""
+    return DrawEmphasis(
+        change=args.emphasis,
+        junction=args.junction_emphasis,
+        start=args.start_emphasis,
+        interaction=args.interaction_emphasis,
+        fast=args.fast_emphasis,
+        passing=args.passing_emphasis,
+    )
+
+
 def _loader(dataset: Dataset, batch: int, workers: int, seed: int) -> DataLoader:
     return DataLoader(
         dataset,
@@ -106,11 +119,7 @@ def train(args: argparse.Namespace) -> Path:
         loss_cfg,
         args.seed,
         length=args.batch * STEPS_PER_EPOCH,
-        emphasis=args.emphasis,
-        junction_emphasis=args.junction_emphasis,
-        start_emphasis=args.start_emphasis,
-        interaction_emphasis=args.interaction_emphasis,
-        fast_emphasis=args.fast_emphasis,
+        emphasis=draw_emphasis(args),
     )
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
@@ -128,6 +137,7 @@ def train(args: argparse.Namespace) -> Path:
         "start_emphasis": args.start_emphasis,
         "interaction_emphasis": args.interaction_emphasis,
         "fast_emphasis": args.fast_emphasis,
+        "passing_emphasis": args.passing_emphasis,
         "skipped_faulty_episodes": len(store.skipped_faulty),
         "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
@@ -197,6 +207,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--interaction-emphasis {args.interaction_emphasis}")
     if args.fast_emphasis != 1.0:
         parts.append(f"--fast-emphasis {args.fast_emphasis}")
+    if args.passing_emphasis != 1.0:
+        parts.append(f"--passing-emphasis {args.passing_emphasis}")
     if args.init is not None:
         parts.append(f"--init {args.init}")
     if args.minutes is not None:

@@ -26,7 +26,8 @@ import numpy as np
 import torch
 
 from agent.checkpoint import load_model
-from agent.dataset import EpisodeStore, route_front_s
+from agent.dataset import EpisodeStore
+from agent.emphasis import route_front_s
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.raster.config import channel_names

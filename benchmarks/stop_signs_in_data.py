@@ -20,7 +20,8 @@ import torch
 
 from agent.checkpoint import load_model
 from agent.datagen import read_index
-from agent.dataset import expert_moves_with_sumo, lights_the_expert_saw, route_front_s
+from agent.dataset import expert_moves_with_sumo, lights_the_expert_saw
+from agent.emphasis import route_front_s
 from cosim.raster.rasterizer import rasterizer_for_log
 from cosim.world.episode_io import load_episode
 from cosim.world.stop_rule import FULL_STOP_MPS, in_stop_window

@@ -15,22 +15,26 @@ from agent.checkpoint import load_model, raster_config_for
 from agent.config import ModelConfig, train_preset
 from agent.datagen import datagen_command, read_index
 from agent.dataset import (
-    APPROACH_AFTER_M,
-    APPROACH_BEFORE_M,
     MAX_ROTATION_RAD,
     PERTURB_HALF_SPAN,
-    STOP_LETTERS,
     ChauffeurDataset,
     EpisodeStore,
-    approaching_stop_line,
     collate,
     lights_the_expert_saw,
     make_example,
     perturbed_log,
+    usable_ticks,
+)
+from agent.emphasis import (
+    APPROACH_AFTER_M,
+    APPROACH_BEFORE_M,
+    PASS_LATERAL_M,
+    STOP_LETTERS,
+    DrawEmphasis,
+    approaching_stop_line,
     route_front_s,
     starting_on_go,
     tick_weights,
-    usable_ticks,
 )
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
 from cosim.cli import main
@@ -105,13 +109,15 @@ def test_long_stops_are_dropped_but_their_start_is_kept(data_dir):
 def test_emphasis_draws_braking_starting_and_turning_ticks_more_often(data_dir):
     store = EpisodeStore(data_dir, "train", RASTER)
     log, _, ticks = store.episode(0)
-    weights = tick_weights(log, ticks, RASTER.n_waypoints, emphasis=3.0)
+    weights = tick_weights(log, ticks, RASTER.n_waypoints, DrawEmphasis(change=3.0))
     speeds = np.array([t.ego.speed_mps for t in log.ticks])
     changing = np.array([np.ptp(speeds[t : t + RASTER.n_waypoints + 1]) > 2.0 for t in ticks])
     assert changing.any() and (weights[changing] == 3.0).all()
     assert set(np.unique(weights)) <= {1.0, 3.0}
-    assert (tick_weights(log, ticks, RASTER.n_waypoints, emphasis=1.0) == 1.0).all()
-    dataset = ChauffeurDataset(store, train_preset("M2"), seed=0, length=1, emphasis=3.0)
+    assert (tick_weights(log, ticks, RASTER.n_waypoints, DrawEmphasis()) == 1.0).all()
+    dataset = ChauffeurDataset(
+        store, train_preset("M2"), seed=0, length=1, emphasis=DrawEmphasis(change=3.0)
+    )
     draws = [dataset._draw_tick(0, np.random.default_rng(i)) for i in range(2000)]
     emphasized = set(ticks[weights > 1].tolist())
     share = np.mean([d in emphasized for d in draws])
@@ -143,7 +149,7 @@ def test_junction_emphasis_weights_ticks_before_a_stop_sign_line(stop_sign_log):
     assert near.any() and (~near).any()
     assert (dist[near] < APPROACH_BEFORE_M + 1.0).all()
     assert (near[dist < APPROACH_AFTER_M - 1.0]).all()
-    weights = tick_weights(log, ticks, RASTER.n_waypoints, emphasis=1.0, junction_emphasis=4.0)
+    weights = tick_weights(log, ticks, RASTER.n_waypoints, DrawEmphasis(junction=4.0))
     assert (weights == np.where(near, 4.0, 1.0)).all()
 
 
@@ -172,7 +178,7 @@ def test_start_emphasis_weights_driving_off_on_green_but_not_creeping_at_red(tmp
     assert go.any() and (drives_off & at_red).any()  # both kinds are in this log
     assert (go == (drives_off & ~at_red)).all()
     assert speed[ticks[go]].min() < 0.1  # the standing tick under the first green is one
-    weights = tick_weights(log, ticks, n, emphasis=1.0, start_emphasis=4.0)
+    weights = tick_weights(log, ticks, n, DrawEmphasis(start=4.0))
     assert (weights == np.where(go, 4.0, 1.0)).all()
 
 
@@ -375,11 +381,39 @@ def test_fast_emphasis_weights_ticks_whose_future_is_fast(data_dir):
     store = EpisodeStore(data_dir, "train", RASTER)
     log, _, ticks = store.episode(0)
     n = RASTER.n_waypoints
-    weights = tick_weights(log, ticks, n, emphasis=1.0, fast_emphasis=4.0)
+    weights = tick_weights(log, ticks, n, DrawEmphasis(fast=4.0))
     speeds = np.array([t.ego.speed_mps for t in log.ticks])
     fast = np.array([speeds[t + 1 : t + 1 + n].mean() >= 9.0 for t in ticks])
     assert fast.any() and not fast.all()
     assert (weights[fast] == 4.0).all() and (weights[~fast] == 1.0).all()
+
+
+PASS_PARKED_CAR = f"""
+[[scenario]]
+name = "pass_parked_car"
+net = "{net("two_way_stop_straight")}"
+ego = {{ edges = ["main0", "main1"], depart_pos_m = 20.0, depart_speed_mps = 8.0 }}
+duration_s = 20.0
+actor = [{{ kind = "parked", id = "parked_car", edge = "main0", pos_m = 100.0, lateral_m = -1.2 }}]
+"""
+
+
+def test_passing_emphasis_weights_the_ticks_that_move_over_around_a_parked_car(tmp_path):
+    log = run_one(PASS_PARKED_CAR, "idm", tmp_path).log
+    n = RASTER.n_waypoints
+    ticks = usable_ticks(log, n)
+    weights = tick_weights(log, ticks, n, DrawEmphasis(passing=4.0))
+    assert set(np.unique(weights)) == {1.0, 4.0}
+    # Independent of the route: the ego's sideways distance from the straight street's lane
+    # centre (the eastbound lane of main0 / main1 runs along y = 148.4).
+    off_m = np.array([abs(t.ego.xy_m[1] - 148.4) for t in log.ticks])
+    assert off_m.max() > 0.9  # the expert moved over by most of the car's intrusion
+    future_off = np.array([off_m[t : t + n + 1].max() for t in ticks])
+    assert (weights[future_off > PASS_LATERAL_M + 0.05] == 4.0).all()
+    assert (weights[future_off < PASS_LATERAL_M - 0.05] == 1.0).all()
+    parked_x = next(t.actors.xy_m[0][0] for t in log.ticks if len(t.actors))
+    ego_x = np.array([log.ticks[t].ego.xy_m[0] for t in ticks])
+    assert (weights[ego_x < parked_x - 60.0] == 1.0).all()  # cruising far before it: no pass
 
 
 def test_one_loader_for_the_run_draws_what_each_epoch_drew(data_dir):

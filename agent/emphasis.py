@@ -1,0 +1,190 @@
+"""Which logged ticks training draws more often: the kinds of tick that decide a drive.
+
+`cosim train --emphasis ... --passing-emphasis` build a DrawEmphasis; ChauffeurDataset draws
+each episode's usable ticks with the weights of tick_weights. Every factor reweighs ticks within
+an episode (episodes are drawn uniformly), so raising one lowers the share of the others.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from cosim.world.episode import EpisodeLog
+from cosim.world.state import ActorKind
+
+STOPPED_MPS = 0.1
+EMPHASIS_DV_MPS = 2.0  # over the N-step future
+EMPHASIS_DHEADING_RAD = 0.25
+# A tick "approaches a stop line" from this far before a signal's or stop sign's line on the
+# route to this far past it: where the light or the sign decides what the future holds.
+APPROACH_BEFORE_M = 40.0
+APPROACH_AFTER_M = 5.0
+# A vehicle this close ahead in the ego's path, or a future this far off the route centre,
+# makes a tick an interaction (see interacting): following, braking for, or passing a car.
+INTERACTION_AHEAD_M = 35.0
+INTERACTION_HALF_WIDTH_M = 2.2
+INTERACTION_LATERAL_M = 0.3
+# A future this far off the route centre is a pass (see passing): the nudges of a parked
+# car that narrows the lane by a metre or more.
+PASS_LATERAL_M = 0.6
+# An ego that stood and drives off within the horizon (see starting_on_go).
+DRIVE_OFF_MPS = 2.0
+FAST_MPS = 9.0  # above the 30 km/h limit most town streets have
+STOP_LETTERS = frozenset("rRyYu")  # SUMO signal letters that hold traffic at the line
+
+
+def route_front_s(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
+    """(len(ticks),) arc length along the route of the ego's front at each tick."""
+    half_length = 0.5 * log.ego_dims.length_m
+    out = np.empty(len(ticks))
+    s_hint = None
+    for i, tick in enumerate(ticks):
+        s, _, _ = log.route.project(np.asarray(log.ticks[tick].ego.xy_m), s_hint=s_hint)
+        s_hint = s
+        out[i] = s + half_length
+    return out
+
+
+def _near_line(lines_s: np.ndarray, front_s: float) -> np.ndarray:
+    ahead = lines_s - front_s
+    return (ahead < APPROACH_BEFORE_M) & (ahead > -APPROACH_AFTER_M)
+
+
+def approaching_stop_line(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
+    """(len(ticks),) bool: the ego is within APPROACH_BEFORE_M before, or APPROACH_AFTER_M past,
+    the stop line of a signalized or stop-sign link on its route (measured from its front)."""
+    lines_s = np.array(
+        [s for s, link in log.route.links if link.tls_id or link.is_stop_sign], dtype=float
+    )
+    if not len(lines_s):
+        return np.zeros(len(ticks), dtype=bool)
+    return np.array([bool(np.any(_near_line(lines_s, f))) for f in route_front_s(log, ticks)])
+
+
+def starting_on_go(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
+    """(len(ticks),) bool: the ego drives off. It stood (below STOPPED_MPS) at some tick of the
+    last n_future, is still slower than DRIVE_OFF_MPS, is at least that fast at the end of its
+    future, and no signal near on its route shows red or amber now.
+
+    These are the seconds after a green or a stop sign's wait where the expert drives off and
+    keeps going; a creep up to a junction's inner waiting point, which stops again, is not
+    counted (the driver would learn to stop again after it started). The "now" matters: a
+    standing ego whose start comes while its light still shows red (the green comes within
+    the horizon) teaches to creep at a red, so it is not counted either."""
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    end = np.minimum(ticks + n_future, len(speed) - 1)
+    stood = np.array([speed[max(t - n_future, 0) : t + 1].min() < STOPPED_MPS for t in ticks])
+    out = stood & (speed[ticks] < DRIVE_OFF_MPS) & (speed[end] >= DRIVE_OFF_MPS)
+    signals = [(s, link) for s, link in log.route.links if link.tls_id]
+    if not signals or not out.any():
+        return out
+    lines_s = np.array([s for s, _ in signals], dtype=float)
+    candidates = np.flatnonzero(out)
+    for i, front_s in zip(candidates, route_front_s(log, ticks[candidates]), strict=True):
+        lights = log.ticks[ticks[i]].lights
+        near = _near_line(lines_s, front_s)
+        if any(
+            lights.letter(link.tls_id, link.link_index) in STOP_LETTERS
+            for (_, link), n in zip(signals, near, strict=True)
+            if n
+        ):
+            out[i] = False
+    return out
+
+
+def route_lateral_m(log: EpisodeLog) -> np.ndarray:
+    """(T,) the ego's signed offset from the route centreline at every logged tick (left +)."""
+    lateral = np.zeros(len(log.ticks))
+    s_hint = None
+    for i, rec in enumerate(log.ticks):
+        s, lateral[i], _ = log.route.project(np.asarray(rec.ego.xy_m), s_hint=s_hint)
+        s_hint = s
+    return lateral
+
+
+def _future_off_centre_m(lateral: np.ndarray, ticks: np.ndarray, n_future: int) -> np.ndarray:
+    """(len(ticks),) the largest |offset| from the route centre from each tick to its horizon."""
+    end = np.minimum(ticks + n_future, len(lateral) - 1)
+    return np.array([np.abs(lateral[a : b + 1]).max() for a, b in zip(ticks, end, strict=True)])
+
+
+def passing(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
+    """(len(ticks),) bool: the ego's future leaves the route centre by more than PASS_LATERAL_M:
+    the expert moves over around a parked or stopped car (or comes back from doing so)."""
+    return _future_off_centre_m(route_lateral_m(log), ticks, n_future) > PASS_LATERAL_M
+
+
+def interacting(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
+    """(len(ticks),) bool: a vehicle is within INTERACTION_AHEAD_M ahead of the ego and within
+    INTERACTION_HALF_WIDTH_M of its axis (a leader, a slow or parked car), or the ego's future
+    leaves the route centre by more than INTERACTION_LATERAL_M (passing one)."""
+    out = _future_off_centre_m(route_lateral_m(log), ticks, n_future) > INTERACTION_LATERAL_M
+    for j in np.flatnonzero(~out):
+        rec = log.ticks[ticks[j]]
+        actors = rec.actors
+        if not len(actors):
+            continue
+        vehicles = actors.kind != ActorKind.PEDESTRIAN
+        rel = actors.xy_m[vehicles] - np.asarray(rec.ego.xy_m)
+        c, s = np.cos(rec.ego.heading_rad), np.sin(rec.ego.heading_rad)
+        ahead, side = rel @ np.array([c, s]), rel @ np.array([-s, c])
+        in_path = np.abs(side) < INTERACTION_HALF_WIDTH_M
+        near = (ahead > 0) & (ahead < INTERACTION_AHEAD_M) & in_path
+        out[j] = bool(np.any(near))
+    return out
+
+
+@dataclass(frozen=True)
+class DrawEmphasis:
+    """How much more often tick_weights draws each kind of tick (all 1: uniformly).
+
+    change: the future changes speed by more than EMPHASIS_DV_MPS (braking for a light or a
+    stop sign, starting again) or heading by more than EMPHASIS_DHEADING_RAD (curves, turns);
+    junction: the ego approaches a signal's or stop sign's line (approaching_stop_line);
+    start: the ego drives off after a stand (starting_on_go); interaction: a vehicle close
+    ahead or a future off the route centre (interacting); fast: the future averages FAST_MPS
+    or more (roads of 40-50 km/h, fewer than the town streets of 30: without it the driver
+    settles near the common speed); passing: the future leaves the route centre by more than
+    PASS_LATERAL_M (passing).
+    """
+
+    change: float = 1.0
+    junction: float = 1.0
+    start: float = 1.0
+    interaction: float = 1.0
+    fast: float = 1.0
+    passing: float = 1.0
+
+    def is_uniform(self) -> bool:
+        return all(getattr(self, f.name) == 1.0 for f in fields(self))
+
+
+def tick_weights(
+    log: EpisodeLog, ticks: np.ndarray, n_future: int, emphasis: DrawEmphasis
+) -> np.ndarray:
+    """Sampling weight per usable tick: the product of the emphasis factors of every kind the
+    tick is (DrawEmphasis), 1 for a tick of none. Most driving is cruising straight at the
+    limit; without this the few seconds that decide a stop, the fewer that decide going on
+    after it, and the fewer still of moving over around a parked car are rare draws."""
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    heading = np.unwrap(np.array([t.ego.heading_rad for t in log.ticks]))
+    end = np.minimum(ticks + n_future, len(speed) - 1)
+    window_dv = np.array([np.ptp(speed[a : b + 1]) for a, b in zip(ticks, end, strict=True)])
+    turning = np.abs(heading[end] - heading[ticks]) > EMPHASIS_DHEADING_RAD
+    weights = np.where((window_dv > EMPHASIS_DV_MPS) | turning, emphasis.change, 1.0)
+    if emphasis.junction != 1.0:
+        weights *= np.where(approaching_stop_line(log, ticks), emphasis.junction, 1.0)
+    if emphasis.start != 1.0:
+        weights *= np.where(starting_on_go(log, ticks, n_future), emphasis.start, 1.0)
+    if emphasis.interaction != 1.0:
+        weights *= np.where(interacting(log, ticks, n_future), emphasis.interaction, 1.0)
+    if emphasis.fast != 1.0:
+        future_mps = np.array(
+            [speed[a + 1 : b + 1].mean() for a, b in zip(ticks, end, strict=True)]
+        )
+        weights *= np.where(future_mps >= FAST_MPS, emphasis.fast, 1.0)
+    if emphasis.passing != 1.0:
+        weights *= np.where(passing(log, ticks, n_future), emphasis.passing, 1.0)
+    return weights
