@@ -34,6 +34,10 @@ class SpeedGains:
     stop_radius_m: float = 0.25  # waypoints all within this of the ego: a stop
     stop_decel_mps2: float = 4.0  # firm braking to standstill, held once stopped
     hold_steer_below_mps: float = 0.5  # stopping this slowly: keep the wheel where it is
+    # Slower than this, a profile that wants more speed than the car has gets no braking
+    # feed-forward: a car at rest cannot follow a deceleration, and one ahead of it in the
+    # profile (a short move that slows to rest) would cancel the pull onto the profile.
+    start_below_mps: float = 0.3
 
 
 @dataclass(frozen=True)
@@ -143,6 +147,8 @@ class TrajectoryTracker:
         a_ff = (speed[j + 1] - speed[j]) / ref_dt_s if k > 1 else 0.0
 
         error = v_target - v
+        if v < g.start_below_mps and error > 0.0:
+            a_ff = max(a_ff, 0.0)  # starting from (near) rest: only the pull onto the profile
         unclipped = (1.0 - g.kp_1ps * t) * a_ff + g.kp_1ps * error
         integral_term = g.ki_1ps2 * self._integral_mps
         accel = unclipped + integral_term

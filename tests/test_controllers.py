@@ -288,6 +288,26 @@ def test_decelerating_plan_stops_at_its_end_and_holds():
     assert all(s.speed_mps == 0.0 and s.x_m == states[-1].x_m for s in states[-15:])
 
 
+def test_short_move_from_rest_is_driven_although_its_profile_slows_to_rest():
+    # The learned driver's trajectory at a green, as it decoded (arc lengths of its waypoints,
+    # speeds from their spacing), re-planned every tick from the car's pose: 1.17 m ahead,
+    # fastest at the start, at rest by 1.8 s (a move up to the line). Its profile decelerates
+    # from the first waypoint on; a car at rest cannot follow that deceleration, and fed
+    # forward it cancelled the pull onto the profile, so the car never moved.
+    arc_m = np.array([0.39, 0.55, 0.71, 0.91, 0.98, 1.06, 1.11, 1.15, 1.17, 1.17])
+    speeds = np.diff(np.concatenate([[0.0], arc_m])) / TICK_S  # 1.95, 0.8, ... 0 m/s
+
+    def move_up(s: VehicleState, t: float):
+        remaining = max(1.17 - s.x_m, 0.0) / 1.17
+        x = s.x_m + remaining * arc_m
+        return np.stack([x, np.zeros(K)], axis=1), np.zeros(K), remaining * speeds
+
+    states = closed_loop(VehicleState(0, 0, 0, 0.0), move_up, 6.0)
+    assert states[0].speed_mps > 0.0  # it starts in the first tick
+    assert 0.6 < states[-1].x_m < 1.5  # and moves up to about where the trajectory rests
+    assert states[-1].speed_mps < 0.3
+
+
 @pytest.mark.parametrize("spacing_m", [0.05, 0.1, 0.3])
 def test_path_ends_read_direction_from_points_a_metre_apart(spacing_m: float):
     # A straight line sampled densely with +-1 cm of sideways jitter: the path's tangent and
