@@ -35,7 +35,7 @@ from cosim.world.episode_io import load_episode
 MAX_ROTATION_RAD = math.radians(25.0)
 PERTURB_FRACTION = 0.5  # of examples, for presets that use perturbations
 PERTURB_HALF_SPAN = 10  # ticks before and after the perturbed (current) pose: 2 s each way
-UNIFORM = DrawEmphasis()
+UNIFORM = DrawEmphasis()  # the default draw: every usable tick of an episode alike
 KEEP_STOPPED_S = 3.0  # of a long stop, the first seconds are kept (waiting at a red matters)
 
 
