@@ -104,23 +104,25 @@ def route_lateral_m(log: EpisodeLog) -> np.ndarray:
     return lateral
 
 
-def _future_off_centre_m(lateral: np.ndarray, ticks: np.ndarray, n_future: int) -> np.ndarray:
+def future_off_centre_m(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
     """(len(ticks),) the largest |offset| from the route centre from each tick to its horizon."""
+    lateral = np.abs(route_lateral_m(log))
     end = np.minimum(ticks + n_future, len(lateral) - 1)
-    return np.array([np.abs(lateral[a : b + 1]).max() for a, b in zip(ticks, end, strict=True)])
+    return np.array([lateral[a : b + 1].max() for a, b in zip(ticks, end, strict=True)])
 
 
-def passing(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
-    """(len(ticks),) bool: the ego's future leaves the route centre by more than PASS_LATERAL_M:
-    the expert moves over around a parked or stopped car (or comes back from doing so)."""
-    return _future_off_centre_m(route_lateral_m(log), ticks, n_future) > PASS_LATERAL_M
+def passing(off_centre_m: np.ndarray) -> np.ndarray:
+    """Bool per tick of future_off_centre_m: the future leaves the route centre by more than
+    PASS_LATERAL_M, the expert moves over around a parked or stopped car (or comes back)."""
+    return off_centre_m > PASS_LATERAL_M
 
 
-def interacting(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndarray:
+def interacting(log: EpisodeLog, ticks: np.ndarray, off_centre_m: np.ndarray) -> np.ndarray:
     """(len(ticks),) bool: a vehicle is within INTERACTION_AHEAD_M ahead of the ego and within
     INTERACTION_HALF_WIDTH_M of its axis (a leader, a slow or parked car), or the ego's future
-    leaves the route centre by more than INTERACTION_LATERAL_M (passing one)."""
-    out = _future_off_centre_m(route_lateral_m(log), ticks, n_future) > INTERACTION_LATERAL_M
+    leaves the route centre by more than INTERACTION_LATERAL_M (off_centre_m of
+    future_off_centre_m; passing one)."""
+    out = off_centre_m > INTERACTION_LATERAL_M
     for j in np.flatnonzero(~out):
         rec = log.ticks[ticks[j]]
         actors = rec.actors
@@ -158,7 +160,46 @@ class DrawEmphasis:
     passing: float = 1.0
 
     def is_uniform(self) -> bool:
-        return all(getattr(self, f.name) == 1.0 for f in fields(self))
+        return all(getattr(self, kind) == 1.0 for kind in KINDS)
+
+
+KINDS = tuple(f.name for f in fields(DrawEmphasis))  # the kinds of tick, as tick_kinds names them
+
+
+def tick_kinds(
+    log: EpisodeLog,
+    ticks: np.ndarray,
+    n_future: int,
+    kinds: tuple[str, ...] = KINDS,
+    off_centre_m: np.ndarray | None = None,
+) -> dict[str, np.ndarray]:
+    """Each asked kind's (len(ticks),) bool mask (DrawEmphasis tells what each kind is).
+    off_centre_m: future_off_centre_m of these ticks, when the caller has it already."""
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    end = np.minimum(ticks + n_future, len(speed) - 1)
+    if off_centre_m is None and {"interaction", "passing"} & set(kinds):
+        off_centre_m = future_off_centre_m(log, ticks, n_future)
+    out: dict[str, np.ndarray] = {}
+    for kind in kinds:
+        if kind == "change":
+            heading = np.unwrap(np.array([t.ego.heading_rad for t in log.ticks]))
+            dv = np.array([np.ptp(speed[a : b + 1]) for a, b in zip(ticks, end, strict=True)])
+            turning = np.abs(heading[end] - heading[ticks]) > EMPHASIS_DHEADING_RAD
+            out[kind] = (dv > EMPHASIS_DV_MPS) | turning
+        elif kind == "junction":
+            out[kind] = approaching_stop_line(log, ticks)
+        elif kind == "start":
+            out[kind] = starting_on_go(log, ticks, n_future)
+        elif kind == "interaction":
+            out[kind] = interacting(log, ticks, off_centre_m)
+        elif kind == "fast":
+            mean_mps = [speed[a + 1 : b + 1].mean() for a, b in zip(ticks, end, strict=True)]
+            out[kind] = np.array(mean_mps) >= FAST_MPS
+        elif kind == "passing":
+            out[kind] = passing(off_centre_m)
+        else:
+            raise ValueError(f"unknown kind of tick {kind!r} (known: {', '.join(KINDS)})")
+    return out
 
 
 def tick_weights(
@@ -168,23 +209,8 @@ def tick_weights(
     tick is (DrawEmphasis), 1 for a tick of none. Most driving is cruising straight at the
     limit; without this the few seconds that decide a stop, the fewer that decide going on
     after it, and the fewer still of moving over around a parked car are rare draws."""
-    speed = np.array([t.ego.speed_mps for t in log.ticks])
-    heading = np.unwrap(np.array([t.ego.heading_rad for t in log.ticks]))
-    end = np.minimum(ticks + n_future, len(speed) - 1)
-    window_dv = np.array([np.ptp(speed[a : b + 1]) for a, b in zip(ticks, end, strict=True)])
-    turning = np.abs(heading[end] - heading[ticks]) > EMPHASIS_DHEADING_RAD
-    weights = np.where((window_dv > EMPHASIS_DV_MPS) | turning, emphasis.change, 1.0)
-    if emphasis.junction != 1.0:
-        weights *= np.where(approaching_stop_line(log, ticks), emphasis.junction, 1.0)
-    if emphasis.start != 1.0:
-        weights *= np.where(starting_on_go(log, ticks, n_future), emphasis.start, 1.0)
-    if emphasis.interaction != 1.0:
-        weights *= np.where(interacting(log, ticks, n_future), emphasis.interaction, 1.0)
-    if emphasis.fast != 1.0:
-        future_mps = np.array(
-            [speed[a + 1 : b + 1].mean() for a, b in zip(ticks, end, strict=True)]
-        )
-        weights *= np.where(future_mps >= FAST_MPS, emphasis.fast, 1.0)
-    if emphasis.passing != 1.0:
-        weights *= np.where(passing(log, ticks, n_future), emphasis.passing, 1.0)
+    active = tuple(kind for kind in KINDS if getattr(emphasis, kind) != 1.0)
+    weights = np.ones(len(ticks))
+    for kind, mask in tick_kinds(log, ticks, n_future, active).items():
+        weights *= np.where(mask, getattr(emphasis, kind), 1.0)
     return weights
