@@ -11,6 +11,20 @@ from cosim.cli.options import add_out, add_seed, add_workers
 
 _count = cli_types.int_in(1, 10**9)
 _threads = cli_types.int_in(1, 256)
+_accel_mps2 = cli_types.float_in(0.0, 5.0)
+
+
+def _accel_range(text: str) -> tuple[float, float]:
+    """LOW,HIGH: two accelerations in (0, 5] m/s^2, LOW <= HIGH."""
+    parts = text.split(",")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"expected LOW,HIGH (two numbers), got {text!r}")
+    low, high = (_accel_mps2(part.strip()) for part in parts)
+    if low > high:
+        raise argparse.ArgumentTypeError(f"expected LOW <= HIGH, got {low} > {high}")
+    return (low, high)
+
+
 _emphasis = cli_types.float_in(0.0, 1000.0)
 
 
@@ -83,6 +97,14 @@ def train(p: argparse.ArgumentParser) -> None:
         help="draw ticks whose 2 s future leaves the route centre by more than 0.6 m (moving "
         "over around a parked car) this many times as often",
     )
+    p.add_argument(
+        "--steady-lights",
+        type=cli_types.float_in(0.0, 1.0, lo_open=False),
+        default=0.0,
+        metavar="P",
+        help="a share P of the examples shows every lights frame as the current one (the light "
+        "held its state for all of T_scene; agent.dataset.hold_lights)",
+    )
 
 
 def eval_open_loop(p: argparse.ArgumentParser) -> None:
@@ -123,6 +145,14 @@ def datagen(p: argparse.ArgumentParser) -> None:
         default=0.0,
         help="the planner waits a delay drawn in [0, this] before it drives off from a stand "
         "(agent.reaction; 0: none)",
+    )
+    p.add_argument(
+        "--start-accel-mps2",
+        type=_accel_range,
+        default=None,
+        metavar="LOW,HIGH",
+        help="each drive-off from a stand accelerates at a rate drawn in [LOW, HIGH] m/s^2 "
+        "(agent.gentle_start; default: the planner's own)",
     )
     p.add_argument(
         "--quiet-share",

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from agent.gentle_start import GentleStart
 from agent.reaction import ReactionDelay
 from agent.situations import draw_situations
 from cosim.paths import NETS_DIR
@@ -61,6 +62,8 @@ class EpisodeSpec:
     expert: str = "idm"  # an agent name: "idm", or "expert" (SUMO's own driver)
     max_reaction_s: float = 0.0  # drive-off delay drawn in [0, this] (agent.reaction)
     quiet_share: float = 0.0  # the chance that the episode has no background traffic
+    # each drive-off's acceleration drawn in this range (agent.gentle_start); None: the planner's
+    start_accel_mps2: tuple[float, float] | None = None
 
     @property
     def episode_id(self) -> str:
@@ -145,6 +148,8 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     policy = make_policy(AgentSpec(spec.expert))
     if spec.max_reaction_s > 0.0 and not policy.drives_itself:
         policy = ReactionDelay(policy, spec.max_reaction_s)
+    if spec.start_accel_mps2 is not None and not policy.drives_itself:
+        policy = GentleStart(policy, spec.start_accel_mps2)  # outside: it paces the start
     episode = ClosedLoop(variation, policy, work).run()
     rel = Path("episodes") / f"{spec.episode_id}.npz"
     meta = {"seed": spec.seed, "split": spec.split, "agent": spec.expert}
@@ -162,6 +167,7 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         "route_edges": route,
         "expert": spec.expert,
         "max_reaction_s": spec.max_reaction_s,
+        "start_accel_mps2": spec.start_accel_mps2,
         "quiet": quiet,
         "actors": [a.kind for a in actors],
         "outcome": judged.outcome,
@@ -179,6 +185,7 @@ def plan(
     expert: str = "idm",
     max_reaction_s: float = 0.0,
     quiet_share: float = 0.0,
+    start_accel_mps2: tuple[float, float] | None = None,
 ) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
@@ -187,7 +194,16 @@ def plan(
         split = "val" if net in holdout_nets or seed % VAL_EVERY == 0 else "train"
         specs.append(
             EpisodeSpec(
-                i, net, seed, duration_s, out_dir, split, expert, max_reaction_s, quiet_share
+                i,
+                net,
+                seed,
+                duration_s,
+                out_dir,
+                split,
+                expert,
+                max_reaction_s,
+                quiet_share,
+                start_accel_mps2,
             )
         )
     return specs
@@ -228,6 +244,7 @@ def datagen_command(args: argparse.Namespace) -> int:
             EXPERTS[args.expert],
             args.max_reaction_s,
             args.quiet_share,
+            args.start_accel_mps2,
         )
         if s.episode_id not in done
     ]

@@ -4,8 +4,9 @@ Each example is a (episode, tick) drawn from the usable ticks (a full future of 
 stationary stretches dropped as in the paper), with a random view rotation within +-25 deg,
 past-motion dropout (50 %: only the current pose in the past-poses channel) and, for models
 trained with perturbations, a synthesized perturbation of the ego's trajectory around the tick
-("Synthesizing Perturbations": weight 1/10, collisions and off-road kept). Drawing is seeded per
-(seed, epoch, index), so a run is reproducible whatever the loader's worker count.
+("Synthesizing Perturbations": weight 1/10, collisions and off-road kept). Optionally a share
+of the examples shows the light history steady (every lights frame the current one). Drawing is
+seeded per (seed, epoch, index), so a run is reproducible whatever the loader's worker count.
 """
 
 from __future__ import annotations
@@ -26,7 +27,7 @@ from agent.datagen import read_index
 from agent.emphasis import STOPPED_MPS, DrawEmphasis, tick_weights
 from agent.losses import Targets
 from agent.perturb import perturb
-from cosim.raster.config import RasterConfig
+from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.rasterizer import Rasterizer, rasterizer_for_log
 from cosim.raster.targets import targets_from_log
 from cosim.world.episode import EpisodeLog, TickRecord
@@ -150,6 +151,7 @@ class ExampleRecipe:
     rotation_rad: float
     past_dropout: bool
     perturbed: bool
+    steady_lights: bool = False
 
 
 def make_example(
@@ -163,6 +165,8 @@ def make_example(
         if changed is not None:
             log, weight, perturbed = changed, loss.perturbed_weight, True
     frame = rasterizer.render_from_log(log, recipe.tick, recipe.rotation_rad, recipe.past_dropout)
+    if recipe.steady_lights:
+        hold_lights(frame, ChannelIndex.of(rasterizer.config).lights)
     t = targets_from_log(rasterizer, log, recipe.tick, recipe.rotation_rad)
     return {
         "inputs": frame,
@@ -179,6 +183,19 @@ def make_example(
     }
 
 
+def hold_lights(frame: np.ndarray, lights: slice) -> None:
+    """In place: every lights frame of the history shows the current one, as if the lights
+    had held their state for all of T_scene.
+
+    Why: in the expert's data a car standing at a line drives off within a tick or two of the
+    switch to green, so a model can learn to drive off on the switch (a history of red and one
+    green) rather than on the green, and then stands for good under a green that has held for
+    T_scene (measured: benchmarks/green_channels.py). The expert's answer does not depend on how
+    long a green or red has shown (it drives off under a green, with its reaction time, and
+    stands at a red), so the steady history keeps the example's future right."""
+    frame[lights] = frame[lights.stop - 1]
+
+
 class ChauffeurDataset(Dataset):
     """`length` examples per epoch, drawn reproducibly from (seed, epoch, index)."""
 
@@ -191,7 +208,11 @@ class ChauffeurDataset(Dataset):
         augment: bool = True,
         perturb_fraction: float | None = None,
         emphasis: DrawEmphasis = UNIFORM,
+        steady_lights_p: float = 0.0,
     ) -> None:
+        if not 0.0 <= steady_lights_p <= 1.0:
+            raise ValueError(f"steady_lights_p must lie in [0, 1], got {steady_lights_p}")
+        self.steady_lights_p = steady_lights_p
         self.store = store
         self.emphasis = emphasis  # tick_weights' factors; all 1: ticks drawn uniformly
         self._tick_probs: dict[int, np.ndarray] = {}
@@ -212,9 +233,10 @@ class ChauffeurDataset(Dataset):
         tick = self._draw_tick(episode, rng)
         rotation = float(rng.uniform(-MAX_ROTATION_RAD, MAX_ROTATION_RAD)) if self.augment else 0.0
         dropout = bool(rng.random() < self.loss.past_dropout_p) if self.augment else False
-        return ExampleRecipe(
-            episode, tick, rotation, dropout, bool(rng.random() < self.perturb_fraction)
-        )
+        perturbed = bool(rng.random() < self.perturb_fraction)
+        # drawn only when asked for, so that runs without it keep their draws
+        steady = self.augment and self.steady_lights_p > 0 and rng.random() < self.steady_lights_p
+        return ExampleRecipe(episode, tick, rotation, dropout, perturbed, bool(steady))
 
     def _draw_tick(self, episode: int, rng: np.random.Generator) -> int:
         log, _, ticks = self.store.episode(episode)

@@ -120,6 +120,7 @@ def train(args: argparse.Namespace) -> Path:
         args.seed,
         length=args.batch * STEPS_PER_EPOCH,
         emphasis=draw_emphasis(args),
+        steady_lights_p=args.steady_lights,
     )
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
@@ -138,6 +139,7 @@ def train(args: argparse.Namespace) -> Path:
         "interaction_emphasis": args.interaction_emphasis,
         "fast_emphasis": args.fast_emphasis,
         "passing_emphasis": args.passing_emphasis,
+        "steady_lights": args.steady_lights,
         "skipped_faulty_episodes": len(store.skipped_faulty),
         "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
@@ -209,6 +211,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--fast-emphasis {args.fast_emphasis}")
     if args.passing_emphasis != 1.0:
         parts.append(f"--passing-emphasis {args.passing_emphasis}")
+    if args.steady_lights:
+        parts.append(f"--steady-lights {args.steady_lights}")
     if args.init is not None:
         parts.append(f"--init {args.init}")
     if args.minutes is not None:

@@ -1,6 +1,7 @@
 """What holds a learned driver at the green: closed loop on one `scenarios.toml` variation with
 a signal on the route, the move the model predicts within 2 s at the first green tick and three
-ticks later, as drawn and with each input channel zeroed in turn (docs/training.md).
+ticks later, as drawn, with the light history steady at the current state, with the past
+poses dropped, and with each input channel zeroed in turn (docs/training.md).
 
     .venv/bin/python benchmarks/green_channels.py VARIATION WEIGHTS
     e.g. red_light_west__depart_speed_mps-10.0 agent/weights/default.pt
@@ -26,6 +27,7 @@ def main() -> None:
     (variation,) = [v for v in load_scenarios(Path("scenarios.toml")) if v.name == name]
     policy = make_policy(AgentSpec("chauffeurnet", weights))
     frames: list[np.ndarray] = []
+    dropped: list[np.ndarray] = []  # the same ticks with the past-poses trail dropped
     act = policy.act
 
     def act_and_keep_frame(observation):
@@ -33,6 +35,7 @@ def main() -> None:
         history = observation.history if observation.history is not None else policy._history
         past_dropout = not policy.options.past_motion
         frames.append(policy._rasterizer.render(history, past_dropout=past_dropout).copy())
+        dropped.append(policy._rasterizer.render(history, past_dropout=True).copy())
         return trajectory
 
     policy.act = act_and_keep_frame
@@ -53,12 +56,18 @@ def main() -> None:
         last_px = out.waypoints_px[0, -1].numpy()
         return float(np.linalg.norm(last_px - np.array(config.ego_px))) * config.m_per_px
 
+    lights = [i for i, n in enumerate(channel_names(config)) if n.startswith("lights")]
     for tick in (green, green + 3):
         frame = frames[tick]
         speed = log.ticks[tick].ego.speed_mps
         print(
             f"tick {tick} ({letters[tick]}), speed {speed:.2f} m/s: as drawn {move_m(frame):.2f} m"
         )
+        # the light history as if the current state had held for all of T_scene
+        steady = frame.copy()
+        steady[lights] = frame[lights[-1]]
+        print(f"   every lights frame as the current one: {move_m(steady):.2f} m")
+        print(f"   past poses dropped (current pose only): {move_m(dropped[tick]):.2f} m")
         for channel, channel_name in enumerate(channel_names(config)):
             zeroed = frame.copy()
             zeroed[channel] = 0

@@ -20,6 +20,7 @@ from agent.dataset import (
     ChauffeurDataset,
     EpisodeStore,
     collate,
+    hold_lights,
     lights_the_expert_saw,
     make_example,
     perturbed_log,
@@ -192,6 +193,39 @@ def test_augmentation_rates_follow_the_config(data_dir):
     assert max(abs(r.rotation_rad) for r in recipes) <= MAX_ROTATION_RAD
     m0 = ChauffeurDataset(store, train_preset("M0"), seed=1, length=50)
     assert not any(m0.recipe(i, np.random.default_rng(i)).perturbed for i in range(50))
+
+
+def test_steady_lights_show_the_current_state_over_the_whole_history(tmp_path):
+    log = run_one(RED_THEN_GREEN, "idm", tmp_path).log
+    (signal,) = [link for _, link in log.route.links if link.tls_id]
+    letters = [t.lights.letter(signal.tls_id, signal.link_index) for t in log.ticks]
+    first_green = next(i for i in range(1, len(letters)) if letters[i] == "G" != letters[i - 1])
+    lights = ChannelIndex.of(RASTER).lights
+    frame = rasterizer_for_log(log, RASTER).render_from_log(log, first_green)
+    current = frame[lights.stop - 1].copy()
+    switched = (frame[lights.start] == LIGHT_LEVELS["r"]) & (current == LIGHT_LEVELS["G"])
+    assert switched.any()  # the ego's lane: red at the history's start, green now
+    not_lights = [c for c in range(frame.shape[0]) if not lights.start <= c < lights.stop]
+    others = frame[not_lights]  # a copy (fancy indexing)
+    hold_lights(frame, lights)
+    assert all((frame[c] == current).all() for c in range(lights.start, lights.stop))
+    assert (frame[not_lights] == others).all()
+
+
+def test_steady_lights_are_drawn_at_their_share_and_leave_other_draws_alone(data_dir):
+    store = EpisodeStore(data_dir, "train", RASTER)
+    plain = ChauffeurDataset(store, train_preset("M4"), seed=1, length=400)
+    half = ChauffeurDataset(store, train_preset("M4"), seed=1, length=400, steady_lights_p=0.5)
+    without = [plain.recipe(i, np.random.default_rng([1, 0, i])) for i in range(400)]
+    steady = [half.recipe(i, np.random.default_rng([1, 0, i])) for i in range(400)]
+    assert not any(r.steady_lights for r in without)
+    assert 0.42 < np.mean([r.steady_lights for r in steady]) < 0.58
+    keys = [(r.episode, r.tick, r.rotation_rad, r.past_dropout, r.perturbed) for r in steady]
+    assert keys == [
+        (r.episode, r.tick, r.rotation_rad, r.past_dropout, r.perturbed) for r in without
+    ]
+    with pytest.raises(ValueError, match="steady_lights_p"):
+        ChauffeurDataset(store, train_preset("M4"), seed=1, length=1, steady_lights_p=1.5)
 
 
 def test_a_perturbed_example_keeps_the_span_ends_and_weighs_a_tenth(data_dir):
