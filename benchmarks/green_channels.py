@@ -1,7 +1,8 @@
 """What holds a learned driver at the green: closed loop on one `scenarios.toml` variation with
 a signal on the route, the move the model predicts within 2 s at the first green tick and three
 ticks later, as drawn, with the light history steady at the current state, with the past
-poses dropped, and with each input channel zeroed in turn (docs/training.md).
+poses dropped, without the crosswalks or the signal stop lines, and with each input channel
+zeroed in turn (docs/training.md).
 
     .venv/bin/python benchmarks/green_channels.py VARIATION WEIGHTS
     e.g. red_light_west__depart_speed_mps-10.0 agent/weights/default.pt
@@ -18,8 +19,10 @@ import torch
 
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.raster.config import channel_names
+from cosim.raster.config import MARK_CROSSWALK, MARK_SIGNAL_STOP, channel_names
 from cosim.scenario.variations import load_scenarios
+
+MARKINGS = 2  # the roadmap's markings channel: stop lines, crosswalks
 
 
 def main() -> None:
@@ -68,6 +71,10 @@ def main() -> None:
         steady[lights] = frame[lights[-1]]
         print(f"   every lights frame as the current one: {move_m(steady):.2f} m")
         print(f"   past poses dropped (current pose only): {move_m(dropped[tick]):.2f} m")
+        for code, what in ((MARK_CROSSWALK, "crosswalks"), (MARK_SIGNAL_STOP, "signal stop lines")):
+            unmarked = frame.copy()
+            unmarked[MARKINGS][unmarked[MARKINGS] == code] = 0
+            print(f"   without the {what} (markings level {code}): {move_m(unmarked):.2f} m")
         for channel, channel_name in enumerate(channel_names(config)):
             zeroed = frame.copy()
             zeroed[channel] = 0

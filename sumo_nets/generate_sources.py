@@ -220,11 +220,15 @@ class StreetStyle:
 
     one_way_share: the chance that a street is one-way (its lanes end at the road's edge on
     the left as well, as on real one-way streets and ramps, where a car drifting left leaves
-    the road); lane_widths_m: drawn per street (None: SUMO's 3.2 m).
+    the road); lane_widths_m: drawn per street (None: SUMO's 3.2 m); crosswalks: sidewalks on
+    every street and a crosswalk over every arm of every junction (netconvert's guess), with
+    a person walking each street each way every walk_period_s.
     """
 
     one_way_share: float = 0.0
     lane_widths_m: tuple[float, ...] | None = None
+    crosswalks: bool = False
+    walk_period_s: float = 90.0
 
 
 def procedural_town(
@@ -280,7 +284,28 @@ def procedural_town(
             first, last = f"{path[0]}_{path[1]}", f"{path[-2]}_{path[-1]}"
             flows.append(flow_xml(f"{path[0]}_to_{path[-1]}", first, last, 120))
     args = ["--tls.green.time 25", "--tls.allred.time 2", "--junctions.corner-detail 5"]
-    return write_net_sources(name, nodes, edges, args, {"": [CAR_VTYPE, *flows]})
+    demand = {"": [CAR_VTYPE, *flows]}
+    if style.crosswalks:
+        args += ["--sidewalks.guess", "--crossings.guess"]
+        demand[".ped"] = [walk_xml(line, one_way[i], style.walk_period_s) for i, line in
+                          enumerate(lines)]  # fmt: skip
+    return write_net_sources(name, nodes, edges, args, demand)
+
+
+def walk_xml(line: list[str], one_way: bool, period_s: float) -> str:
+    """People walking a street's sidewalks end to end, each way; on their way they cross the
+    side streets at the crosswalks. A one-way street's edges run one way only, and a walk
+    follows the edges, so its people walk that way (sidewalks serve both directions)."""
+    first, last = f"{line[0]}_{line[1]}", f"{line[-2]}_{line[-1]}"
+    ways = [(first, last)]
+    if not one_way:
+        ways.append((f"{line[-1]}_{line[-2]}", f"{line[1]}_{line[0]}"))
+    return "\n".join(
+        f'    <personFlow id="walk_{a}_{b}" begin="0" end="3600" period="{period_s:g}">\n'
+        f'        <walk from="{a}" to="{b}"/>\n'
+        "    </personFlow>"
+        for a, b in ways
+    )
 
 
 def town_a() -> dict[str, str]:
@@ -313,9 +338,28 @@ def town_f() -> dict[str, str]:
     return procedural_town("town_f", 16, 4, 4, MIXED_STREETS)
 
 
+# Sidewalks and a crosswalk on every arm of every junction, as on real city maps, and few
+# people on them: most crosswalks a car meets are empty. Seeds whose draw gives 5 or more
+# signals: crosswalks in front of a signal's stop line are what these towns are for.
+CROSSWALK_STREETS = StreetStyle(crosswalks=True, walk_period_s=90.0)
+
+
+def town_g() -> dict[str, str]:
+    return procedural_town("town_g", 20, 4, 3, CROSSWALK_STREETS)
+
+
+def town_h() -> dict[str, str]:
+    return procedural_town("town_h", 21, 3, 4, CROSSWALK_STREETS)
+
+
+def town_i() -> dict[str, str]:
+    """Kept for validation, as town_c."""
+    return procedural_town("town_i", 19, 4, 4, CROSSWALK_STREETS)
+
+
 NETWORKS = (grid_signalized, two_way_stop_straight, two_way_stop_curved, curves,
             signalized_intersection, straight_road, town_a, town_b, town_c,
-            town_d, town_e, town_f)  # fmt: skip
+            town_d, town_e, town_f, town_g, town_h, town_i)  # fmt: skip
 
 
 def generate_all(out_dir: Path) -> list[Path]:

@@ -39,6 +39,9 @@ NETWORKS = [
     "town_d",
     "town_e",
     "town_f",
+    "town_g",
+    "town_h",
+    "town_i",
     "two_way_stop_curved",
     "two_way_stop_straight",
 ]
@@ -227,6 +230,21 @@ def test_mixed_towns_have_one_way_streets_and_varied_lane_widths(name: str) -> N
     for node in net.getNodes():
         if node.getID().startswith("J"):
             assert node.getIncoming() and node.getOutgoing()
+
+
+@pytest.mark.parametrize("name", ["town_g", "town_h", "town_i"])
+def test_crosswalk_towns_have_sidewalks_crosswalks_and_few_walkers(name: str) -> None:
+    net = read_net(name, pedestrians=True)
+    streets = [e for e in net.getEdges() if not e.isSpecial() and e.getFunction() != "crossing"]
+    assert all(not e.getLane(0).allows("passenger") for e in streets)  # index 0: the sidewalk
+    assert all(e.getLane(0).allows("pedestrian") for e in streets)
+    crossings = [e for e in net.getEdges() if e.getFunction() == "crossing"]
+    junctions = [n for n in net.getNodes() if n.getID().startswith("J")]
+    # every arm of every grid junction has one (4 arms each, fewer at none)
+    assert len(crossings) == 4 * len(junctions)
+    assert sum(n.getType() == "traffic_light" for n in junctions) >= 5
+    walks = (source_dir(name) / f"{name}.ped.rou.xml").read_text()
+    assert walks.count("<personFlow") >= 2 * 3 and 'period="90"' in walks
 
 
 def test_intersection_lanes_turn_lanes_and_crossings() -> None:

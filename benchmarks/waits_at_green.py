@@ -1,0 +1,62 @@
+"""Why the expert stands under a green: over the `train` episodes of one network in a data
+folder, the ticks where it stands with a signal of its route green, and the share of them with
+a pedestrian or a vehicle just ahead (docs/training.md, "what holds the drivers at the green").
+
+    .venv/bin/python benchmarks/waits_at_green.py DATA NET
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from cosim.world.episode_io import load_episode
+from cosim.world.state import ActorKind
+
+STANDING_MPS = 0.05
+AHEAD_M = 14.0  # the stop line, the crosswalk beyond it and its kerbs
+PEDESTRIAN_SIDE_M = 8.0  # a crosswalk's width either side of the ego's axis
+VEHICLE_SIDE_M = 2.0  # a car in the ego's lane
+
+
+def main() -> None:
+    folder, net = Path(sys.argv[1]), sys.argv[2]
+    lines = (folder / "index.jsonl").read_text().splitlines()
+    rows = [json.loads(line) for line in lines if line.strip()]
+    standing = with_pedestrian = with_vehicle = 0
+    for row in rows:
+        if row["split"] != "train" or row["net"] != net:
+            continue
+        log = load_episode(folder / row["file"])
+        signals = [link for _, link in log.route.links if link.tls_id]
+        for tick in log.ticks:
+            green = any(tick.lights.letter(s.tls_id, s.link_index) in "gG" for s in signals)
+            if tick.ego.speed_mps >= STANDING_MPS or not green:
+                continue
+            standing += 1
+            if not len(tick.actors):
+                continue
+            rel = np.asarray(tick.actors.xy_m) - np.asarray(tick.ego.xy_m)
+            c, s = np.cos(tick.ego.heading_rad), np.sin(tick.ego.heading_rad)
+            ahead, side = rel @ np.array([c, s]), np.abs(rel @ np.array([-s, c]))
+            kind = np.asarray(tick.actors.kind)
+            near = (ahead > 0) & (ahead < AHEAD_M)
+            with_pedestrian += bool(
+                (near & (side < PEDESTRIAN_SIDE_M) & (kind == int(ActorKind.PEDESTRIAN))).any()
+            )
+            with_vehicle += bool(
+                (near & (side < VEHICLE_SIDE_M) & (kind == int(ActorKind.VEHICLE))).any()
+            )
+    share = max(standing, 1)
+    print(
+        f"{net} in {folder}: {standing} ticks standing under a green; a pedestrian within "
+        f"{AHEAD_M:g} m ahead in {with_pedestrian} ({with_pedestrian / share:.0%}), a vehicle "
+        f"ahead in the lane in {with_vehicle} ({with_vehicle / share:.0%})"
+    )
+
+
+if __name__ == "__main__":
+    main()
