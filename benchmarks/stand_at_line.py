@@ -8,8 +8,9 @@ M4 stages", "What was measured on the way").
    eighth tick after the switch): how often the expert and the model move more than 0.5 m
    within 2 s.
 2. On `idm`'s own closed-loop log of a scenarios.toml variation (default `red_light_east` at
-   10 m/s), in its first green tick: the model's 2 s move as drawn, and with each input channel
-   zeroed in turn.
+   10 m/s), in its first green tick: the model's 2 s move as drawn, with the light history held
+   at the current state, without the crosswalks or the signal stop lines, and with each input
+   channel zeroed in turn.
 3. With --waits: of the ticks an expert stands at a stop sign after its 1 s wait, the share with
    a moving vehicle within the raster's view.
 4. In the first green tick of each `train` episode of DATA where the expert stands at a
@@ -26,17 +27,18 @@ import numpy as np
 import torch
 
 from agent.checkpoint import load_model
-from agent.dataset import EpisodeStore
+from agent.dataset import EpisodeStore, hold_lights
 from agent.emphasis import route_front_s
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.raster.config import channel_names
+from cosim.raster.config import MARK_CROSSWALK, MARK_SIGNAL_STOP, ChannelIndex, channel_names
 from cosim.raster.rasterizer import rasterizer_for_log
 from cosim.scenario.variations import load_scenarios
 from cosim.world.state import TICK_S
 
 MOVES_M = 0.5
 STANDING_MPS = 0.05
+MARKINGS = 2  # the roadmap's markings channel: stop lines, crosswalks
 STOP_SIGN_WAIT_TICKS = 6  # idm's 1 s wait and a tick: a stand longer than that waits for traffic
 
 
@@ -61,7 +63,9 @@ def _first_green_standing(log) -> int | None:
 def fresh_green(model, raster, data: Path) -> None:
     store = EpisodeStore(data, "train", raster)
     n = raster.n_waypoints
-    rows: list[tuple[int, float, float]] = []  # (ticks after the switch, expert m, model m)
+    lights = ChannelIndex.of(raster).lights
+    # (ticks after the switch, expert m, model m, model m with the history held, vehicles in view)
+    rows: list[tuple[int, float, float, float, int]] = []
     for e in range(0, len(store), 3):
         log, rasterizer, ticks = store.episode(e)
         i = _first_green_standing(log)
@@ -77,7 +81,11 @@ def fresh_green(model, raster, data: Path) -> None:
                 np.asarray(log.ticks[t + n].ego.xy_m) - np.asarray(log.ticks[t].ego.xy_m)
             )
             frame = rasterizer.render_from_log(log, t, 0.0, False)
-            rows.append((k, expert, _move_m(model, raster, frame) * raster.m_per_px))
+            drawn = _move_m(model, raster, frame) * raster.m_per_px
+            hold_lights(frame, lights)
+            steady = _move_m(model, raster, frame) * raster.m_per_px
+            company = int(_vehicles_in_view(raster, log.ticks[t]).sum())
+            rows.append((k, expert, drawn, steady, company))
     r = np.array(rows)
     print(f"1. standing under a fresh green, {len(r)} ticks of {data}:")
     for k in range(8):
@@ -87,6 +95,11 @@ def fresh_green(model, raster, data: Path) -> None:
                 f"   tick {k} after the switch (n={m.sum()}): moves > {MOVES_M} m in 2 s: "
                 f"expert {(r[m, 1] > MOVES_M).mean():.2f}, model {(r[m, 2] > MOVES_M).mean():.2f}"
             )
+    print(
+        f"   mean 2 s move: expert {r[:, 1].mean():.2f} m, model {r[:, 2].mean():.2f} m, "
+        f"model with the light history held {r[:, 3].mean():.2f} m; "
+        f"{int((r[:, 4] == 0).sum())} ticks with no vehicle in view"
+    )
 
 
 def channels_at_green(model, raster, scenario: str) -> None:
@@ -101,6 +114,15 @@ def channels_at_green(model, raster, scenario: str) -> None:
     to_m = raster.m_per_px
     print(f"2. {scenario}, idm's log, first green tick ({green * TICK_S:.1f} s):")
     print(f"   as drawn: the model moves {_move_m(model, raster, frame) * to_m:.2f} m in 2 s")
+    steady = frame.copy()
+    hold_lights(steady, ChannelIndex.of(raster).lights)
+    print(
+        f"   light history held at the current state: {_move_m(model, raster, steady) * to_m:.2f} m"
+    )
+    for code, what in ((MARK_CROSSWALK, "crosswalks"), (MARK_SIGNAL_STOP, "signal stop lines")):
+        unmarked = frame.copy()
+        unmarked[MARKINGS][unmarked[MARKINGS] == code] = 0
+        print(f"   without the {what}: {_move_m(model, raster, unmarked) * to_m:.2f} m")
     for c, name in enumerate(channel_names(raster)):
         zeroed = frame.copy()
         zeroed[c] = 0
