@@ -2,7 +2,7 @@
 accelerates at a rate drawn per start, so slow rolls away from a line that go on are examples.
 
 The `idm` planner always drives off at its full 1.5 m/s^2. A learned driver that starts more
-gently (measured in closed loop at about 1 m/s^2 after a green) is soon rolling at a walking
+gently (measured in closed loop: 1.5 m/s 2 s after a green) is soon rolling at a walking
 pace under a light history that is all green, a state no example showed: the only cars that
 slow there in the data are those in a queue or at a yield, and it stops again. Drawn per start,
 a gentler pace puts those states into the data with the right answer, keep going. The path is

@@ -1,8 +1,9 @@
 """What holds a learned driver at the green: closed loop on one `scenarios.toml` variation with
 a signal on the route, the move the model predicts within 2 s at the first green tick and three
 ticks later, as drawn, with the light history steady at the current state, with the past
-poses dropped, without the crosswalks or the signal stop lines, and with each input channel
-zeroed in turn (docs/training.md).
+poses dropped, and with each edit of agent.input_probes (the light history held, crosswalks or
+stop lines taken out, each channel zeroed); then the ego's speed every 2 s from the green on
+(docs/training.md).
 
     .venv/bin/python benchmarks/green_channels.py VARIATION WEIGHTS
     e.g. red_light_west__depart_speed_mps-10.0 agent/weights/default.pt
@@ -17,12 +18,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from agent.input_probes import probe_edits
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.raster.config import MARK_CROSSWALK, MARK_SIGNAL_STOP, channel_names
 from cosim.scenario.variations import load_scenarios
-
-MARKINGS = 2  # the roadmap's markings channel: stop lines, crosswalks
+from cosim.world.state import TICK_S
 
 
 def main() -> None:
@@ -59,26 +59,17 @@ def main() -> None:
         last_px = out.waypoints_px[0, -1].numpy()
         return float(np.linalg.norm(last_px - np.array(config.ego_px))) * config.m_per_px
 
-    lights = [i for i, n in enumerate(channel_names(config)) if n.startswith("lights")]
     for tick in (green, green + 3):
         frame = frames[tick]
         speed = log.ticks[tick].ego.speed_mps
         print(
             f"tick {tick} ({letters[tick]}), speed {speed:.2f} m/s: as drawn {move_m(frame):.2f} m"
         )
-        # the light history as if the current state had held for all of T_scene
-        steady = frame.copy()
-        steady[lights] = frame[lights[-1]]
-        print(f"   every lights frame as the current one: {move_m(steady):.2f} m")
         print(f"   past poses dropped (current pose only): {move_m(dropped[tick]):.2f} m")
-        for code, what in ((MARK_CROSSWALK, "crosswalks"), (MARK_SIGNAL_STOP, "signal stop lines")):
-            unmarked = frame.copy()
-            unmarked[MARKINGS][unmarked[MARKINGS] == code] = 0
-            print(f"   without the {what} (markings level {code}): {move_m(unmarked):.2f} m")
-        for channel, channel_name in enumerate(channel_names(config)):
-            zeroed = frame.copy()
-            zeroed[channel] = 0
-            print(f"   without {channel} {channel_name}: {move_m(zeroed):.2f} m")
+        for what, edited in probe_edits(frame, config):
+            print(f"   {what}: {move_m(edited):.2f} m")
+    every_2_s = [f"{t.ego.speed_mps:.1f}" for t in log.ticks[green :: round(2.0 / TICK_S)]]
+    print(f"speed every 2 s from the green on (m/s): {' '.join(every_2_s)}")
 
 
 if __name__ == "__main__":

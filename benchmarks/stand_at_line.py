@@ -29,16 +29,16 @@ import torch
 from agent.checkpoint import load_model
 from agent.dataset import EpisodeStore, hold_lights
 from agent.emphasis import route_front_s
+from agent.input_probes import probe_edits
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.raster.config import MARK_CROSSWALK, MARK_SIGNAL_STOP, ChannelIndex, channel_names
+from cosim.raster.config import ChannelIndex
 from cosim.raster.rasterizer import rasterizer_for_log
 from cosim.scenario.variations import load_scenarios
 from cosim.world.state import TICK_S
 
 MOVES_M = 0.5
 STANDING_MPS = 0.05
-MARKINGS = 2  # the roadmap's markings channel: stop lines, crosswalks
 STOP_SIGN_WAIT_TICKS = 6  # idm's 1 s wait and a tick: a stand longer than that waits for traffic
 
 
@@ -114,19 +114,8 @@ def channels_at_green(model, raster, scenario: str) -> None:
     to_m = raster.m_per_px
     print(f"2. {scenario}, idm's log, first green tick ({green * TICK_S:.1f} s):")
     print(f"   as drawn: the model moves {_move_m(model, raster, frame) * to_m:.2f} m in 2 s")
-    steady = frame.copy()
-    hold_lights(steady, ChannelIndex.of(raster).lights)
-    print(
-        f"   light history held at the current state: {_move_m(model, raster, steady) * to_m:.2f} m"
-    )
-    for code, what in ((MARK_CROSSWALK, "crosswalks"), (MARK_SIGNAL_STOP, "signal stop lines")):
-        unmarked = frame.copy()
-        unmarked[MARKINGS][unmarked[MARKINGS] == code] = 0
-        print(f"   without the {what}: {_move_m(model, raster, unmarked) * to_m:.2f} m")
-    for c, name in enumerate(channel_names(raster)):
-        zeroed = frame.copy()
-        zeroed[c] = 0
-        print(f"   {name} zeroed: {_move_m(model, raster, zeroed) * to_m:.2f} m")
+    for what, edited in probe_edits(frame, raster):
+        print(f"   {what}: {_move_m(model, raster, edited) * to_m:.2f} m")
 
 
 def _vehicles_in_view(raster, rec) -> np.ndarray:

@@ -1,0 +1,45 @@
+"""Edited copies of one input frame, for asking what in it a learned driver answers to
+(benchmarks/green_channels.py, benchmarks/stand_at_line.py; docs/training.md).
+
+Each edit removes or changes one thing and leaves the rest of the frame as drawn: the light
+history held at the current state, the crosswalks or the signals' stop lines taken out of the
+markings, and each channel zeroed in turn.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import numpy as np
+
+from agent.dataset import hold_lights
+from cosim.raster.config import (
+    MARK_CROSSWALK,
+    MARK_SIGNAL_STOP,
+    ChannelIndex,
+    RasterConfig,
+    channel_names,
+)
+
+MARKINGS_IN_ROADMAP = 2  # the roadmap's third channel holds stop lines and crosswalks
+
+
+def without_marking(frame: np.ndarray, config: RasterConfig, code: int) -> np.ndarray:
+    """A copy of frame whose markings channel no longer shows the given marking code."""
+    out = frame.copy()
+    markings = out[ChannelIndex.of(config).roadmap.start + MARKINGS_IN_ROADMAP]
+    markings[markings == code] = 0
+    return out
+
+
+def probe_edits(frame: np.ndarray, config: RasterConfig) -> Iterator[tuple[str, np.ndarray]]:
+    """(what was changed, the edited copy) for every edit, the frame itself untouched."""
+    steady = frame.copy()
+    hold_lights(steady, ChannelIndex.of(config).lights)
+    yield "light history held at the current state", steady
+    yield "without the crosswalks", without_marking(frame, config, MARK_CROSSWALK)
+    yield "without the signal stop lines", without_marking(frame, config, MARK_SIGNAL_STOP)
+    for channel, name in enumerate(channel_names(config)):
+        zeroed = frame.copy()
+        zeroed[channel] = 0
+        yield f"without channel {channel} {name}", zeroed
