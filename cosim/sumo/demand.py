@@ -16,13 +16,15 @@ class DemandError(RuntimeError):
 
 def random_trips(net_path: Path, config: RandomTrafficConfig, out_dir: Path) -> Path:
     """Write seeded random trips (validated: only connected ones) and return the file."""
+    # randomTrips runs in out_dir, so every path it is given must be absolute.
+    out_dir = out_dir.resolve()
     out_dir.mkdir(parents=True, exist_ok=True)
     trips = out_dir / "random.trips.xml"
     cmd = [
         sys.executable,
         str(sumo_tool("randomTrips.py")),
         "--net-file",
-        str(net_path),
+        str(net_path.resolve()),
         "--output-trip-file",
         str(trips),
         "--seed",
