@@ -222,13 +222,17 @@ class StreetStyle:
     the left as well, as on real one-way streets and ramps, where a car drifting left leaves
     the road); lane_widths_m: drawn per street (None: SUMO's 3.2 m); crosswalks: sidewalks on
     every street and a crosswalk over every arm of every junction (netconvert's guess), with
-    a person walking each street each way every walk_period_s.
+    a person walking each street each way every walk_period_s; block_scale: every block's
+    length times this (town_a..c: 120-200 m); speeds_mps: each street's limit drawn from these
+    instead (None: 30, 40 or 50 km/h).
     """
 
     one_way_share: float = 0.0
     lane_widths_m: tuple[float, ...] | None = None
     crosswalks: bool = False
     walk_period_s: float = 90.0
+    block_scale: float = 1.0
+    speeds_mps: tuple[float, ...] | None = None
 
 
 def procedural_town(
@@ -242,7 +246,7 @@ def procedural_town(
     rng = random.Random(seed)
     # The style's draws come from their own stream, so a town without one keeps its sources.
     style_rng = random.Random(seed + 1_000_003)
-    block = [rng.uniform(120.0, 200.0) for _ in range(max(cols, rows) + 1)]
+    block = [style.block_scale * rng.uniform(120.0, 200.0) for _ in range(max(cols, rows) + 1)]
     xs = [250.0 + sum(block[:i]) for i in range(cols)]  # border nodes stay at x, y > 0
     ys = [250.0 + sum(block[::-1][:j]) for j in range(rows)]
     pos = {
@@ -271,6 +275,8 @@ def procedural_town(
         priority = rng.choice([1, 2, 3])
         one_way[i] = style_rng.random() < style.one_way_share
         width_m = style_rng.choice(style.lane_widths_m) if style.lane_widths_m else None
+        if style.speeds_mps:
+            speed = style_rng.choice(style.speeds_mps)
         for a, b in pairwise(line):
             for u, v in ((a, b),) if one_way[i] else ((a, b), (b, a)):
                 edges.append(
@@ -357,9 +363,32 @@ def town_i() -> dict[str, str]:
     return procedural_town("town_i", 19, 4, 4, CROSSWALK_STREETS)
 
 
+# The crosswalk towns' streets with blocks twice as long, all at 50 km/h, as on a
+# city's main roads: in town_g..i the expert seldom nears 50 km/h between two junctions (free
+# road at a 50 km/h limit: median 0.80 of it), so the data held few cars keeping a main road's
+# speed after a junction. Seeds chosen for 7 or more signals (town_g..i: 5 or more).
+AVENUE_STREETS = StreetStyle(
+    crosswalks=True, walk_period_s=90.0, block_scale=2.0, speeds_mps=(13.89,)
+)
+
+
+def town_j() -> dict[str, str]:
+    return procedural_town("town_j", 31, 4, 3, AVENUE_STREETS)
+
+
+def town_k() -> dict[str, str]:
+    return procedural_town("town_k", 44, 3, 4, AVENUE_STREETS)
+
+
+def town_l() -> dict[str, str]:
+    """Kept for validation, as town_c."""
+    return procedural_town("town_l", 23, 4, 4, AVENUE_STREETS)
+
+
 NETWORKS = (grid_signalized, two_way_stop_straight, two_way_stop_curved, curves,
             signalized_intersection, straight_road, town_a, town_b, town_c,
-            town_d, town_e, town_f, town_g, town_h, town_i)  # fmt: skip
+            town_d, town_e, town_f, town_g, town_h, town_i,
+            town_j, town_k, town_l)  # fmt: skip
 
 
 def generate_all(out_dir: Path) -> list[Path]:

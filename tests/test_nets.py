@@ -42,6 +42,9 @@ NETWORKS = [
     "town_g",
     "town_h",
     "town_i",
+    "town_j",
+    "town_k",
+    "town_l",
     "two_way_stop_curved",
     "two_way_stop_straight",
 ]
@@ -232,7 +235,7 @@ def test_mixed_towns_have_one_way_streets_and_varied_lane_widths(name: str) -> N
             assert node.getIncoming() and node.getOutgoing()
 
 
-@pytest.mark.parametrize("name", ["town_g", "town_h", "town_i"])
+@pytest.mark.parametrize("name", ["town_g", "town_h", "town_i", "town_j", "town_k", "town_l"])
 def test_crosswalk_towns_have_sidewalks_crosswalks_and_few_walkers(name: str) -> None:
     net = read_net(name, pedestrians=True)
     streets = [e for e in net.getEdges() if not e.isSpecial() and e.getFunction() != "crossing"]
@@ -245,6 +248,22 @@ def test_crosswalk_towns_have_sidewalks_crosswalks_and_few_walkers(name: str) ->
     assert sum(n.getType() == "traffic_light" for n in junctions) >= 5
     walks = (source_dir(name) / f"{name}.ped.rou.xml").read_text()
     assert walks.count("<personFlow") >= 2 * 3 and 'period="90"' in walks
+
+
+@pytest.mark.parametrize("name", ["town_j", "town_k", "town_l"])
+def test_avenue_towns_have_long_blocks_at_50_kmh(name: str) -> None:
+    net = read_net(name)
+    streets = [e for e in net.getEdges() if not e.isSpecial()]
+    assert {e.getSpeed() for e in streets} == {13.89}
+    between_junctions = [
+        e.getLength()
+        for e in streets
+        if e.getFromNode().getID().startswith("J") and e.getToNode().getID().startswith("J")
+    ]
+    # blocks of 240-400 m, less the junctions at either end and the 25 m jitter of each node
+    assert min(between_junctions) >= 240.0 - 2 * 25.0 - 40.0
+    assert np.median(between_junctions) >= 240.0
+    assert sum(n.getType() == "traffic_light" for n in net.getNodes()) >= 7
 
 
 def test_intersection_lanes_turn_lanes_and_crossings() -> None:
