@@ -105,6 +105,18 @@ def _background(
     return TrafficConfig(route_files=route_files, random=random_trips)
 
 
+class EpisodeError(RuntimeError):
+    """An episode's error as plain text, so that any error crosses back from its worker
+    (libsumo's hold SWIG objects that cannot be pickled, and the message was lost)."""
+
+
+def _run_in_worker(spec: EpisodeSpec) -> dict:
+    try:
+        return run_episode_spec(spec)
+    except Exception as exc:  # noqa: BLE001 - the caller reports it as this episode's failure
+        raise EpisodeError(f"{type(exc).__name__}: {exc}") from None
+
+
 def run_episode_spec(spec: EpisodeSpec) -> dict:
     """Run one expert episode and save it; returns its index line."""
     from cosim.loop.closed_loop import ClosedLoop
@@ -253,7 +265,7 @@ def datagen_command(args: argparse.Namespace) -> int:
         task = progress.add_task(f"{args.expert} expert episodes", total=len(todo))
         ctx = mp.get_context("spawn")
         with ProcessPoolExecutor(max_workers=args.workers, mp_context=ctx) as pool:
-            futures = {pool.submit(run_episode_spec, s): s for s in todo}
+            futures = {pool.submit(_run_in_worker, s): s for s in todo}
             for future in as_completed(futures):
                 spec = futures[future]
                 try:

@@ -93,7 +93,10 @@ def draw_situations(
         if place is None:
             continue
         edge, pos, lane = place
-        speed = rng.uniform(*SLOW_LEADER_MPS)
+        # below the lane's limit, with room for SUMO's per-car speed factor (SUMO refuses
+        # to insert a car faster than limit x factor); one draw either way, as before
+        limit = roadmap.lanes[roadmap.edge_lanes[edge][lane]].speed_limit_mps
+        speed = rng.uniform(SLOW_LEADER_MPS[0], min(SLOW_LEADER_MPS[1], 0.8 * limit))
         actors.append(
             ActorConfig(
                 "slow_vehicle",

@@ -342,6 +342,12 @@ FILE_CASES = [
         "actor[0].pos_m: 5000.0 m is beyond edge 'main0' (192.8 m long)",
     ),
     (
+        "slow_vehicle_above_its_lane_limit",
+        STOP,
+        ("speed_mps = 3.0", "speed_mps = 12.0"),
+        "actor[0].speed_mps: 12.0 m/s is above the limit of lane 0 of edge 'main0' (11.11 m/s)",
+    ),
+    (
         "expect_unknown_metric",
         STOP,
         ("collisions = {", "colisions = {"),

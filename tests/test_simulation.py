@@ -131,3 +131,22 @@ def test_a_recorded_scene_keeps_every_tick_as_the_policy_met_it(write_toml) -> N
     assert not np.array_equal(seen, ticks[5].snapshot.actors.xy_m)
     assert np.linalg.norm(seen - ticks[4].snapshot.actors.xy_m) < 2.0
     assert len(ticks[2].observation.history) == 3 and len(ticks[10].observation.history) == 11
+
+
+def test_a_fatal_sumo_error_in_a_step_is_a_session_error_that_pickles(tmp_path) -> None:
+    """SUMO refuses a car faster than its lane allows with a fatal error; it reaches the caller
+    as a SessionError of plain text, which crosses back from a worker process (libsumo's own
+    error holds SWIG objects that do not pickle, and datagen lost the message)."""
+    import pickle
+    from pathlib import Path
+
+    from cosim.sumo.session.core import Session, SessionConfig
+    from cosim.sumo.session.errors import SessionError
+
+    config = SessionConfig(net_path=Path(net("curves")), out_dir=tmp_path)
+    with Session(config) as session:
+        # -r30 allows 7.32 m/s
+        session.actors.add_constant_speed_vehicle("too_fast", ("-r30",), 0, 10.0, 12.0)
+        with pytest.raises(SessionError, match="too high for the departure edge") as raised:
+            session.step()
+    assert "too high for the departure edge" in str(pickle.loads(pickle.dumps(raised.value)))

@@ -368,6 +368,29 @@ def test_situations_are_drawn_on_the_route_ahead_and_away_from_junctions():
     assert kinds == {"parked", "slow_vehicle", "crossing_pedestrian"}
 
 
+def test_slow_leaders_are_slower_than_their_lane_allows():
+    """On the 30 m curve (7.74 m/s) a leader drawn at up to 8 m/s would be refused by SUMO
+    mid-episode: the draw stays below 0.8 of its lane's limit (room for SUMO's speed factor)."""
+    import random
+
+    from agent.situations import draw_situations
+    from cosim.world.roadmap import RoadMap
+    from cosim.world.route import resolve_route
+
+    roadmap = RoadMap.load(net("curves"))
+    route = resolve_route(roadmap, edges=["r30", "s1"])
+    leaders = [
+        a
+        for seed in range(60)
+        for a in draw_situations(roadmap, route, 0.0, random.Random(seed))
+        if a.kind == "slow_vehicle"
+    ]
+    assert any(a.edge == "r30" for a in leaders)
+    for a in leaders:
+        limit = roadmap.lanes[roadmap.edge_lanes[a.edge][a.lane]].speed_limit_mps
+        assert 2.0 <= a.speed_mps <= 0.8 * limit
+
+
 def test_idm_expert_episodes_pass_the_parked_cars_they_meet(tmp_path):
     """datagen with the idm expert: the harness drives the ego with the planner; where the
     logged ego got past a parked car, it left the lane centre to do so."""

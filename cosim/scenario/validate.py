@@ -98,6 +98,12 @@ def _actor_problem(actor: ActorConfig, roadmap: RoadMap) -> tuple[str, str] | No
     lane = roadmap.lanes[lanes[lane_index]]
     if actor.kind in ("parked", "slow_vehicle") and not lane.allows_vehicles:
         return "lane", f"lane {lane_index} of edge {edge!r} is not for cars (a sidewalk?)"
+    if actor.kind == "slow_vehicle" and actor.speed_mps > lane.speed_limit_mps:
+        # SUMO refuses to insert a car faster than its lane allows, mid-run
+        return "speed_mps", (
+            f"{actor.speed_mps} m/s is above the limit of lane {lane_index} of edge {edge!r} "
+            f"({lane.speed_limit_mps:.2f} m/s); a slow_vehicle starts at its speed"
+        )
     if actor.kind == "slow_vehicle" and actor.edges:
         try:
             resolve_route(roadmap, edges=list(actor.edges))

@@ -293,7 +293,9 @@ class Session:
             )
         try:
             libsumo.simulationStep()
-        except libsumo.TraCIException as exc:
+        except (libsumo.TraCIException, libsumo.FatalTraCIError) as exc:
+            # a SessionError of plain text: libsumo's errors hold SWIG objects that cannot
+            # be pickled back from a worker process
             raise SessionError(f"SUMO step failed: {exc}; {self.log_tail()}") from exc
         self._subscribe_new()
         teleported = tuple(libsumo.simulation.getStartingTeleportIDList())
