@@ -105,6 +105,14 @@ def train(p: argparse.ArgumentParser) -> None:
         help="a share P of the examples shows every lights frame as the current one (the light "
         "held its state for all of T_scene; agent.dataset.hold_lights)",
     )
+    p.add_argument(
+        "--min-box-m",
+        type=cli_types.float_in(0.0, 5.0),
+        default=None,
+        metavar="M",
+        help="draw pedestrians and cyclists at least M metres long and wide (default 0.4, one "
+        "pixel of the default model; the weights' sidecar records it, the policy draws with it)",
+    )
 
 
 def eval_open_loop(p: argparse.ArgumentParser) -> None:

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import dataclasses
 import json
 import math
 import time
@@ -101,6 +102,8 @@ def train(args: argparse.Namespace) -> Path:
     loss_cfg: LossConfig = train_preset(args.preset.upper())
     model_cfg = ModelConfig.default() if args.model == "default" else ModelConfig.paper()
     raster = raster_config_for(model_cfg)
+    if args.min_box_m is not None:  # what the reason for a wait at a crosswalk looks like
+        raster = dataclasses.replace(raster, min_box_m=args.min_box_m)
     model = ChauffeurNet(model_cfg)
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
     out: Path = args.out
@@ -140,6 +143,7 @@ def train(args: argparse.Namespace) -> Path:
         "fast_emphasis": args.fast_emphasis,
         "passing_emphasis": args.passing_emphasis,
         "steady_lights": args.steady_lights,
+        "min_box_m": raster.min_box_m,
         "skipped_faulty_episodes": len(store.skipped_faulty),
         "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
@@ -213,6 +217,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--passing-emphasis {args.passing_emphasis}")
     if args.steady_lights:
         parts.append(f"--steady-lights {args.steady_lights}")
+    if args.min_box_m is not None:
+        parts.append(f"--min-box-m {args.min_box_m}")
     if args.init is not None:
         parts.append(f"--init {args.init}")
     if args.minutes is not None:

@@ -267,6 +267,35 @@ def test_train_logs_every_term_checkpoints_resumes_and_loads_safely(data_dir, tm
     assert "optimizer" in state and state["step"] == 3
 
 
+def test_train_min_box_m_is_recorded_and_the_policy_draws_with_it(data_dir, tmp_path):
+    import dataclasses
+
+    from agent.policy import ChauffeurNetPolicy
+    from cosim.raster.actor_boxes import WIDTH, actor_table
+    from cosim.world.state import ActorKind, Actors
+
+    out = tmp_path / "run"
+    assert main([*_train_argv("m4", data_dir, out), "--steps", "1", "--min-box-m", "1.2"]) == 0
+    _, raster, meta = load_model(out / "model.pt")
+    assert raster == dataclasses.replace(RASTER, min_box_m=1.2)
+    assert meta["info"]["min_box_m"] == 1.2 and "--min-box-m 1.2" in meta["info"]["command"]
+    policy = ChauffeurNetPolicy.from_weights(out / "model.pt")
+    walker = Actors(
+        ids=np.array(["walker"]),
+        kind=np.array([ActorKind.PEDESTRIAN], dtype=np.int8),
+        xy_m=np.zeros((1, 2)),
+        heading_rad=np.zeros(1),
+        speed_mps=np.zeros(1),
+        length_m=np.array([0.3]),
+        width_m=np.array([0.5]),
+        parked=np.zeros(1, dtype=bool),
+    )
+    assert actor_table(walker, policy.raster)[0, WIDTH] == pytest.approx(1.2)  # 3 px, not 1
+    with pytest.raises(SystemExit) as refused:  # argparse's exit, before anything runs
+        main([*_train_argv("m4", data_dir, tmp_path / "bad"), "--min-box-m", "-1"])
+    assert refused.value.code == 2 and not (tmp_path / "bad").exists()
+
+
 def test_eval_open_loop_writes_json_and_a_plot(data_dir, tmp_path):
     out = tmp_path / "train"
     assert main([*_train_argv("m1", data_dir, out), "--steps", "1"]) == 0
