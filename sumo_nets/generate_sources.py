@@ -12,7 +12,7 @@ from __future__ import annotations
 import argparse
 import math
 import random
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import pairwise
 from pathlib import Path
 
@@ -367,9 +367,7 @@ def town_i() -> dict[str, str]:
 # city's main roads: in town_g..i the expert seldom nears 50 km/h between two junctions (free
 # road at a 50 km/h limit: median 0.80 of it), so the data held few cars keeping a main road's
 # speed after a junction. Seeds chosen for 7 or more signals (town_g..i: 5 or more).
-AVENUE_STREETS = StreetStyle(
-    crosswalks=True, walk_period_s=90.0, block_scale=2.0, speeds_mps=(13.89,)
-)
+AVENUE_STREETS = replace(CROSSWALK_STREETS, block_scale=2.0, speeds_mps=(13.89,))
 
 
 def town_j() -> dict[str, str]:
