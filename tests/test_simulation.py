@@ -150,3 +150,28 @@ def test_a_fatal_sumo_error_in_a_step_is_a_session_error_that_pickles(tmp_path) 
         with pytest.raises(SessionError, match="too high for the departure edge") as raised:
             session.step()
     assert "too high for the departure edge" in str(pickle.loads(pickle.dumps(raised.value)))
+
+
+def test_a_constant_speed_car_departs_at_its_lane_limit_whatever_the_seed(tmp_path) -> None:
+    """A scripted lead car holds its speed: its speed factor is 1 in every seed.
+
+    SUMO draws a car's speed factor (DEFAULT_VEHTYPE: deviation 0.1) when it inserts it and
+    refuses a depart speed above limit x factor, so a leader at its lane's limit departs only
+    because its vType's deviation is 0 before the first step."""
+    from pathlib import Path
+
+    import libsumo
+
+    from cosim.sumo.session.core import Session, SessionConfig
+
+    limit_mps = 7.32  # -r30 of `curves`
+    for seed in range(6):
+        config = SessionConfig(
+            net_path=Path(net("curves")), out_dir=tmp_path / str(seed), seed=seed
+        )
+        config.out_dir.mkdir()
+        with Session(config) as session:
+            session.actors.add_constant_speed_vehicle("lead", ("-r30",), 0, 10.0, limit_mps)
+            session.step()
+            assert libsumo.vehicle.getSpeedFactor("lead") == 1.0
+            assert libsumo.vehicle.getSpeed("lead") == pytest.approx(limit_mps, abs=0.01)
