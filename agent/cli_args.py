@@ -113,6 +113,16 @@ def train(p: argparse.ArgumentParser) -> None:
         help="draw pedestrians and cyclists at least M metres long and wide (default 0.4, one "
         "pixel of the default model; the weights' sidecar records it, the policy draws with it)",
     )
+    p.add_argument(
+        "--trail-dwell-step",
+        type=cli_types.int_in(0, 191),
+        default=None,
+        metavar="N",
+        help="draw the past-poses trail so that it shows how long the ego stood: the dots of a "
+        "stand of k ticks read 255 - N x (k - 1), down to 64 (default 0: every dot at 255; a "
+        "moving ego's trail is the same; the weights' sidecar records it, the policy draws "
+        "with it)",
+    )
 
 
 def eval_open_loop(p: argparse.ArgumentParser) -> None:

@@ -104,6 +104,8 @@ def train(args: argparse.Namespace) -> Path:
     raster = raster_config_for(model_cfg)
     if args.min_box_m is not None:  # what the reason for a wait at a crosswalk looks like
         raster = dataclasses.replace(raster, min_box_m=args.min_box_m)
+    if args.trail_dwell_step is not None:  # how long the ego stood, e.g. at a stop sign
+        raster = dataclasses.replace(raster, trail_dwell_step=args.trail_dwell_step)
     model = ChauffeurNet(model_cfg)
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
     out: Path = args.out
@@ -144,6 +146,7 @@ def train(args: argparse.Namespace) -> Path:
         "passing_emphasis": args.passing_emphasis,
         "steady_lights": args.steady_lights,
         "min_box_m": raster.min_box_m,
+        "trail_dwell_step": raster.trail_dwell_step,
         "skipped_faulty_episodes": len(store.skipped_faulty),
         "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
@@ -219,6 +222,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--steady-lights {args.steady_lights}")
     if args.min_box_m is not None:
         parts.append(f"--min-box-m {args.min_box_m}")
+    if args.trail_dwell_step is not None:
+        parts.append(f"--trail-dwell-step {args.trail_dwell_step}")
     if args.init is not None:
         parts.append(f"--init {args.init}")
     if args.minutes is not None:

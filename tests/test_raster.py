@@ -303,6 +303,52 @@ def test_past_pose_trail_and_dropout(signal_map) -> None:
     assert n - 1 == 1 and np.allclose(centroids[1], [200, 320], atol=0.3)
 
 
+def test_trail_dwell_shows_how_long_the_ego_stood(signal_map) -> None:
+    rm, r0 = signal_map
+    c = RasterConfig(t_pose_s=2.0, trail_dwell_step=10)
+    r = Rasterizer(rm, r0.route, c)
+    h = History(c)
+    for t in range(5):  # 1 m per tick eastwards, then a stand at x = 154
+        h.push(snapshot(t, Actors.empty(), {}), ego_at(150.0 + t))
+    for t in range(5, 12):  # the stand: 8 poses on one spot, one of them 1 cm off
+        h.push(snapshot(t, Actors.empty(), {}), ego_at(154.0 + 0.01 * (t == 8)))
+    trail = r.render(h)[IX.past_poses]
+    plain = Rasterizer(rm, r0.route, RasterConfig(t_pose_s=2.0)).render(h)[IX.past_poses]
+    assert np.array_equal(trail > 0, plain > 0)  # the same dots, other levels
+    # The 11 poses of T_pose: x = 151, 152, 153 moving, then 8 at 154 (the stand).
+    assert trail[319:322, 199:202].max() == cfg.POSE_LEVEL - 10 * (8 - 1)
+    assert trail[324:327, 199:202].max() == cfg.POSE_LEVEL  # 1 m back: a moving pose
+    assert set(np.unique(trail)) == {0, 185, cfg.POSE_LEVEL}
+    moving = (plain == cfg.POSE_LEVEL) & (np.arange(400)[:, None] > 322)
+    assert np.array_equal(trail[moving], plain[moving])  # a moving trail is drawn as before
+    for t in range(12, 40):  # standing on: all 11 poses of T_pose on the spot
+        h.push(snapshot(t, Actors.empty(), {}), ego_at(154.0))
+    assert set(np.unique(r.render(h)[IX.past_poses])) == {0, 155}
+
+
+def test_trail_dwell_dots_cover_the_plain_trails_pixels() -> None:
+    from cosim.raster.dynamic_layers import draw_dwell_points, draw_points
+
+    rng = np.random.default_rng(5)
+    m = raster_from_world(np.array([10.0, 20.0]), 0.3, RasterConfig())
+    for _ in range(50):
+        steps = rng.choice([0.0, 0.01, 0.4, 1.2], size=(41, 1)) * rng.normal(size=(41, 2))
+        xy = np.array([10.0, 20.0]) + np.cumsum(steps, axis=0)
+        plain, dwell = np.zeros((2, 400, 400), np.uint8)
+        draw_points(plain, m, xy, 0.75, 255)
+        draw_dwell_points(dwell, m, xy, 0.75, 255, 3)
+        assert np.array_equal(plain > 0, dwell > 0)
+        assert (dwell[dwell > 0] >= cfg.TRAIL_DWELL_FLOOR_LEVEL).all()
+    standing = np.zeros((400, 400), np.uint8)
+    draw_dwell_points(standing, m, np.full((41, 2), [10.0, 20.0]), 0.75, 255, 5)
+    assert set(np.unique(standing)) == {0, cfg.TRAIL_DWELL_FLOOR_LEVEL}  # 255 - 5 x 40 < 64
+
+
+def test_trail_dwell_step_is_checked() -> None:
+    with pytest.raises(ValueError, match="trail_dwell_step"):
+        RasterConfig(trail_dwell_step=192)
+
+
 # ---------------------------------------------------------------- targets on a real log
 
 

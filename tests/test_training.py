@@ -296,6 +296,24 @@ def test_train_min_box_m_is_recorded_and_the_policy_draws_with_it(data_dir, tmp_
     assert refused.value.code == 2 and not (tmp_path / "bad").exists()
 
 
+def test_train_trail_dwell_step_is_recorded_and_the_policy_draws_with_it(data_dir, tmp_path):
+    import dataclasses
+
+    from agent.policy import ChauffeurNetPolicy
+
+    out = tmp_path / "run"
+    argv = [*_train_argv("m4", data_dir, out), "--steps", "1", "--trail-dwell-step", "3"]
+    assert main(argv) == 0
+    _, raster, meta = load_model(out / "model.pt")
+    assert raster == dataclasses.replace(RASTER, trail_dwell_step=3)
+    assert meta["info"]["trail_dwell_step"] == 3
+    assert "--trail-dwell-step 3" in meta["info"]["command"]
+    assert ChauffeurNetPolicy.from_weights(out / "model.pt").raster.trail_dwell_step == 3
+    with pytest.raises(SystemExit) as refused:  # argparse's exit, before anything runs
+        main([*_train_argv("m4", data_dir, tmp_path / "bad"), "--trail-dwell-step", "192"])
+    assert refused.value.code == 2 and not (tmp_path / "bad").exists()
+
+
 def test_eval_open_loop_writes_json_and_a_plot(data_dir, tmp_path):
     out = tmp_path / "train"
     assert main([*_train_argv("m1", data_dir, out), "--steps", "1"]) == 0

@@ -62,6 +62,10 @@ KIND_LEVELS: dict[int, int] = {
 EGO_LEVEL = 255
 ROUTE_LEVEL = 255
 POSE_LEVEL = 255
+TRAIL_DWELL_FLOOR_LEVEL = 64  # the dimmest a stand's dots get, when the trail shows dwell
+# Consecutive past poses closer than this are one stand (at most 0.1 m/s at 0.2 s ticks; a
+# twentieth of a default pixel, so their dots cover the same pixels).
+STAND_STEP_M = 0.02
 
 
 @dataclass(frozen=True)
@@ -88,6 +92,11 @@ class RasterConfig:
     route_width_m: float = 1.0
     pose_radius_m: float = 0.3
     min_box_m: float = 0.4  # pedestrians are drawn at least this big (0.22 m is ~1 px)
+    # 0: every trail dot at POSE_LEVEL. N > 0: the dots of a stand of k ticks read
+    # POSE_LEVEL - N x (k - 1), down to TRAIL_DWELL_FLOOR_LEVEL, so the trail shows how long
+    # the ego stood (equal-level dots every tick cannot: where it stands they overlap). A
+    # moving ego's trail is the same either way, so weights trained without it fine-tune.
+    trail_dwell_step: int = 0
     static_interp: str = "nearest"  # warp of the pre-rendered map: nearest | linear
     tile_px: int = 2048  # stride of the pre-rendered map tiles
 
@@ -96,6 +105,10 @@ class RasterConfig:
             raise ValueError("static_interp must be 'nearest' or 'linear'")
         if self.m_per_px <= 0 or self.width_px <= 0 or self.height_px <= 0:
             raise ValueError("raster size and resolution must be positive")
+        if not 0 <= self.trail_dwell_step <= POSE_LEVEL - TRAIL_DWELL_FLOOR_LEVEL:
+            raise ValueError(
+                f"trail_dwell_step must be within 0..{POSE_LEVEL - TRAIL_DWELL_FLOOR_LEVEL}"
+            )
 
     @property
     def n_scene_frames(self) -> int:

@@ -316,6 +316,33 @@ def draw_points(
     )
 
 
+def draw_dwell_points(
+    plane: np.ndarray,
+    raster_from_world: np.ndarray,
+    xy_m: np.ndarray,
+    radius_px: float,
+    level: int,
+    dwell_step: int,
+) -> None:
+    """The pose trail's dots (the same pixels as draw_points), the dots of a stand of k ticks
+    reading level - dwell_step x (k - 1), down to cfg.TRAIL_DWELL_FLOOR_LEVEL: a stand dims the
+    ego's spot tick by tick, a moving ego's dots read level. xy_m is in time order; consecutive
+    poses at most cfg.STAND_STEP_M apart belong to one stand. One cv2 call per level, the
+    brighter dots drawn last."""
+    if len(xy_m) == 0:
+        return
+    xy_m = np.asarray(xy_m, dtype=float)
+    moved = np.hypot(*np.diff(xy_m, axis=0).T) > cfg.STAND_STEP_M
+    stand_of_pose = np.cumsum(np.r_[True, moved]) - 1  # 0, 0, 1, 2, 2, 2, ...
+    ticks_of_pose = np.bincount(stand_of_pose)[stand_of_pose]
+    levels = np.maximum(level - dwell_step * (ticks_of_pose - 1), cfg.TRAIL_DWELL_FLOOR_LEVEL)
+    polygons = to_fixed(apply(raster_from_world, xy_m)[:, None, :] + _ring(radius_px))
+    for dot_level in np.unique(levels):  # ascending
+        cv2.fillPoly(
+            plane, list(polygons[levels == dot_level]), int(dot_level), cv2.LINE_8, SHIFT_BITS
+        )
+
+
 @functools.cache
 def _ring(radius_px: float) -> np.ndarray:
     """(1, 8, 2) octagon corners around a dot's centre (made once per radius)."""

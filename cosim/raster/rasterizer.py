@@ -16,6 +16,7 @@ from cosim.raster.dynamic_layers import (
     LightsPainter,
     LightsSelection,
     SignalLanes,
+    draw_dwell_points,
     draw_ego_box,
     draw_points,
     draw_route,
@@ -312,9 +313,18 @@ class Rasterizer:
         key = ("trail", m.tobytes(), trail_xy_m.tobytes())
         if not planes.holds(p, key):
             planes.frame[p] = 0
-            draw_points(
-                planes.frame[p], m, trail_xy_m, c.pose_radius_m / c.m_per_px, cfg.POSE_LEVEL
-            )
+            radius_px = c.pose_radius_m / c.m_per_px
+            if c.trail_dwell_step:
+                draw_dwell_points(
+                    planes.frame[p],
+                    m,
+                    trail_xy_m,
+                    radius_px,
+                    cfg.POSE_LEVEL,
+                    c.trail_dwell_step,
+                )
+            else:
+                draw_points(planes.frame[p], m, trail_xy_m, radius_px, cfg.POSE_LEVEL)
         planes.drawn(p, key)
 
     def served_stop_signs(self, history: History) -> list[Link]:
