@@ -11,7 +11,8 @@ Channel layout of the default 17-channel uint8 frame (CHANNELS, built by channel
   9      route ahead of the ego (255)
   10     current ego box (255)
   11-15  dynamic objects at t-0.8 ... 0 s (oldest first), level by kind (KIND_LEVELS)
-  16     past ego poses over T_pose as a trail of points (255), current pose included
+  16     past ego poses over T_pose as a trail of points (255; dimmer where the ego stood, with
+         trail_dwell_step), current pose included
 """
 
 from __future__ import annotations
@@ -63,8 +64,8 @@ EGO_LEVEL = 255
 ROUTE_LEVEL = 255
 POSE_LEVEL = 255
 TRAIL_DWELL_FLOOR_LEVEL = 64  # the dimmest a stand's dots get, when the trail shows dwell
-# Consecutive past poses closer than this are one stand (at most 0.1 m/s at 0.2 s ticks; a
-# twentieth of a default pixel, so their dots cover the same pixels).
+# Consecutive past poses at most this far apart are one stand (0.1 m/s at 0.2 s ticks; a
+# twentieth of the default model's 0.4 m pixel, so their dots cover the same pixels).
 STAND_STEP_M = 0.02
 
 
