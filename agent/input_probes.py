@@ -1,5 +1,6 @@
 """Edited copies of one input frame, for asking what in it a learned driver answers to
-(benchmarks/green_channels.py, benchmarks/stand_at_line.py; docs/training.md).
+(benchmarks/green_channels.py, benchmarks/stand_at_line.py, benchmarks/stop_sign_dwell.py;
+docs/training.md), and the move the model predicts for a frame.
 
 Each edit removes or changes one thing and leaves the rest of the frame as drawn: the light
 history held at the current state, the crosswalks or the signals' stop lines taken out of the
@@ -11,8 +12,10 @@ from __future__ import annotations
 from collections.abc import Iterator
 
 import numpy as np
+import torch
 
 from agent.dataset import hold_lights
+from agent.model import ChauffeurNet
 from cosim.raster.config import (
     MARK_CROSSWALK,
     MARK_SIGNAL_STOP,
@@ -22,6 +25,13 @@ from cosim.raster.config import (
 )
 
 MARKINGS_IN_ROADMAP = 2  # the roadmap's third channel holds stop lines and crosswalks
+
+
+def predicted_move_m(model: ChauffeurNet, config: RasterConfig, frame: np.ndarray) -> float:
+    """How far from the ego the model's last waypoint (2 s ahead) lies, in metres."""
+    out = model.infer(torch.from_numpy(frame[None]))
+    last_px = out.waypoints_px[0, -1].numpy()
+    return float(np.linalg.norm(last_px - np.array(config.ego_px))) * config.m_per_px
 
 
 def without_marking(frame: np.ndarray, config: RasterConfig, code: int) -> np.ndarray:

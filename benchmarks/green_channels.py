@@ -16,9 +16,8 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-import torch
 
-from agent.input_probes import probe_edits
+from agent.input_probes import predicted_move_m, probe_edits
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.scenario.variations import load_scenarios
@@ -52,12 +51,7 @@ def main() -> None:
     config = policy.raster
 
     def move_m(frame: np.ndarray) -> float:
-        with torch.inference_mode():
-            out = policy.model(
-                torch.from_numpy(frame[None]), with_perception=False, with_road=False
-            )
-        last_px = out.waypoints_px[0, -1].numpy()
-        return float(np.linalg.norm(last_px - np.array(config.ego_px))) * config.m_per_px
+        return predicted_move_m(policy.model, config, frame)
 
     for tick in (green, green + 3):
         frame = frames[tick]

@@ -29,7 +29,7 @@ import torch
 from agent.checkpoint import load_model
 from agent.dataset import EpisodeStore, hold_lights
 from agent.emphasis import route_front_s
-from agent.input_probes import probe_edits
+from agent.input_probes import predicted_move_m, probe_edits
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.raster.config import ChannelIndex
@@ -40,11 +40,6 @@ from cosim.world.state import TICK_S
 MOVES_M = 0.5
 STANDING_MPS = 0.05
 STOP_SIGN_WAIT_TICKS = 6  # idm's 1 s wait and a tick: a stand longer than that waits for traffic
-
-
-def _move_m(model, raster, frame: np.ndarray) -> float:
-    out = model.infer(torch.from_numpy(frame[None]))
-    return float(np.linalg.norm(out.waypoints_px[0, -1].numpy() - np.array(raster.ego_px)))
 
 
 def _first_green_standing(log) -> int | None:
@@ -81,9 +76,9 @@ def fresh_green(model, raster, data: Path) -> None:
                 np.asarray(log.ticks[t + n].ego.xy_m) - np.asarray(log.ticks[t].ego.xy_m)
             )
             frame = rasterizer.render_from_log(log, t, 0.0, False)
-            drawn = _move_m(model, raster, frame) * raster.m_per_px
+            drawn = predicted_move_m(model, raster, frame)
             hold_lights(frame, lights)
-            steady = _move_m(model, raster, frame) * raster.m_per_px
+            steady = predicted_move_m(model, raster, frame)
             company = int(_vehicles_in_view(raster, log.ticks[t]).sum())
             rows.append((k, expert, drawn, steady, company))
     r = np.array(rows)
@@ -111,11 +106,10 @@ def channels_at_green(model, raster, scenario: str) -> None:
     letters = [t.lights.letter(signal.tls_id, signal.link_index) for t in log.ticks]
     green = letters.index("G")
     frame = rasterizer.render_from_log(log, green, 0.0, False)
-    to_m = raster.m_per_px
     print(f"2. {scenario}, idm's log, first green tick ({green * TICK_S:.1f} s):")
-    print(f"   as drawn: the model moves {_move_m(model, raster, frame) * to_m:.2f} m in 2 s")
+    print(f"   as drawn: the model moves {predicted_move_m(model, raster, frame):.2f} m in 2 s")
     for what, edited in probe_edits(frame, raster):
-        print(f"   {what}: {_move_m(model, raster, edited) * to_m:.2f} m")
+        print(f"   {what}: {predicted_move_m(model, raster, edited):.2f} m")
 
 
 def _vehicles_in_view(raster, rec) -> np.ndarray:

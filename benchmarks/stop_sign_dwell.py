@@ -15,8 +15,8 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
-import torch
 
+from agent.input_probes import predicted_move_m
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.raster import config as cfg
@@ -54,12 +54,7 @@ def main() -> None:
     trail = ChannelIndex.of(config).past_poses
 
     def move_m(frame: np.ndarray) -> float:
-        with torch.inference_mode():
-            out = policy.model(
-                torch.from_numpy(frame[None]), with_perception=False, with_road=False
-            )
-        last_px = out.waypoints_px[0, -1].numpy()
-        return float(np.linalg.norm(last_px - np.array(config.ego_px))) * config.m_per_px
+        return predicted_move_m(policy.model, config, frame)
 
     # The stand's dots are those below POSE_LEVEL a few ticks in; redraw them at each level.
     probe_tick = min(first + 5, len(frames) - 1)
