@@ -1,6 +1,8 @@
 """Why the expert stands under a green: over the `train` episodes of one network in a data
 folder, the ticks where it stands with a signal of its route green, and the share of them with
-a pedestrian or a vehicle just ahead (docs/training.md, "what holds the drivers at the green").
+a pedestrian or a vehicle just ahead, and of those with a pedestrian, the share where every
+pedestrian there stands (waiting at the kerb, not walking) (docs/training.md, "what holds the
+drivers at the green").
 
     .venv/bin/python benchmarks/waits_at_green.py DATA NET
 """
@@ -20,13 +22,14 @@ STANDING_MPS = 0.05
 AHEAD_M = 14.0  # the stop line, the crosswalk beyond it and its kerbs
 PEDESTRIAN_SIDE_M = 8.0  # a crosswalk's width either side of the ego's axis
 VEHICLE_SIDE_M = 2.0  # a car in the ego's lane
+WALKING_MPS = 0.5  # slower than this, a pedestrian stands
 
 
 def main() -> None:
     folder, net = Path(sys.argv[1]), sys.argv[2]
     lines = (folder / "index.jsonl").read_text().splitlines()
     rows = [json.loads(line) for line in lines if line.strip()]
-    standing = with_pedestrian = with_vehicle = 0
+    standing = with_pedestrian = with_vehicle = only_standing_pedestrians = 0
     for row in rows:
         if row["split"] != "train" or row["net"] != net:
             continue
@@ -44,9 +47,10 @@ def main() -> None:
             ahead, side = rel @ np.array([c, s]), np.abs(rel @ np.array([-s, c]))
             kind = np.asarray(tick.actors.kind)
             near = (ahead > 0) & (ahead < AHEAD_M)
-            with_pedestrian += bool(
-                (near & (side < PEDESTRIAN_SIDE_M) & (kind == int(ActorKind.PEDESTRIAN))).any()
-            )
+            pedestrian = near & (side < PEDESTRIAN_SIDE_M) & (kind == int(ActorKind.PEDESTRIAN))
+            with_pedestrian += bool(pedestrian.any())
+            speeds = np.asarray(tick.actors.speed_mps)[pedestrian]
+            only_standing_pedestrians += bool(pedestrian.any() and (speeds < WALKING_MPS).all())
             with_vehicle += bool(
                 (near & (side < VEHICLE_SIDE_M) & (kind == int(ActorKind.VEHICLE))).any()
             )
@@ -54,7 +58,9 @@ def main() -> None:
     print(
         f"{net} in {folder}: {standing} ticks standing under a green; a pedestrian within "
         f"{AHEAD_M:g} m ahead in {with_pedestrian} ({with_pedestrian / share:.0%}), a vehicle "
-        f"ahead in the lane in {with_vehicle} ({with_vehicle / share:.0%})"
+        f"ahead in the lane in {with_vehicle} ({with_vehicle / share:.0%}); of the ticks with a "
+        f"pedestrian, every one of them standing in {only_standing_pedestrians} "
+        f"({only_standing_pedestrians / max(with_pedestrian, 1):.0%})"
     )
 
 
