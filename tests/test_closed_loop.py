@@ -201,7 +201,11 @@ def test_an_episode_survives_a_round_trip_to_disk(tmp_path):
     assert evaluate(back).outcome == evaluate(episode.log).outcome
 
 
-CROSSWALK = f"""
+def crosswalk_scenario(walker_depart_s: float) -> str:
+    """The west-east green of signalized_intersection, a walker at the kerb of the crosswalk
+    just past the ego's stop line (whose own signal is red then) who starts to cross at
+    walker_depart_s."""
+    return f"""
 [[scenario]]
 name = "crosswalk"
 net = "{net("signalized_intersection")}"
@@ -216,19 +220,40 @@ lane = 1
 pos_m = 186.3       # on the crosswalk just past the stop line
 lateral_m = -3.0   # on the kerb, at the crosswalk
 to_lateral_m = 14.0
-depart_s = 7.5   # waits at the kerb, then is in the ego's lane as constant-velocity arrives
+depart_s = {walker_depart_s}
 speed_mps = 1.2
 """
 
 
-def test_idm_yields_to_a_pedestrian_on_the_crosswalk_and_constant_velocity_does_not(tmp_path):
+# The walker is in the ego's lane as a car keeping 8 m/s arrives.
+CROSSWALK = crosswalk_scenario(walker_depart_s=7.5)
+
+
+def test_constant_velocity_hits_the_walker_who_crosses_before_it(tmp_path):
     cv = evaluate(run_one(CROSSWALK, "constant-velocity", tmp_path).log)
     assert cv.outcome == "collides"
     assert next(e for e in cv.events if e.kind == "collision").details["other_id"] == "walker"
-    episode = run_one(CROSSWALK, "idm", tmp_path)
+
+
+def test_idm_yields_to_a_pedestrian_on_the_crosswalk(tmp_path):
+    # The walker sets off while the ego is still some 55 m away.
+    episode = run_one(crosswalk_scenario(walker_depart_s=3.0), "idm", tmp_path)
     idm = evaluate(episode.log)
     assert idm.metrics["collisions"] == 0
     assert idm.metrics["red_light_violations"] == 0
     speeds = [t.ego.speed_mps for t in episode.log.ticks]
     assert min(speeds) < 0.1  # it waited for the walker ...
     assert idm.metrics["progress_m"] > 80  # ... and went on once the crosswalk was clear
+
+
+def test_idm_does_not_wait_for_a_walker_held_by_their_own_red(tmp_path):
+    # Standing at the kerb of a crossing whose signal is red, the walker waits for that
+    # signal, not for the ego: idm drives on (it used to stand up to KERB_WAIT_S for them).
+    episode = run_one(CROSSWALK, "idm", tmp_path)
+    idm = evaluate(episode.log)
+    assert idm.metrics["collisions"] == 0
+    assert min(t.ego.speed_mps for t in episode.log.ticks) > 5.0
+    crosswalk_x_m = 236.3
+    passing = next(t for t in episode.log.ticks if t.ego.xy_m[0] > crosswalk_x_m)
+    walker = list(passing.actors.ids).index("walker")
+    assert passing.actors.speed_mps[walker] < 0.1  # still standing as the ego went by

@@ -11,6 +11,7 @@ clear). It decides from the perceived actors and the map only.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 import shapely
@@ -76,11 +77,20 @@ def speed_profile(route: EgoRoute, params: IdmParams) -> tuple[np.ndarray, np.nd
     return s, np.maximum(v, 1.0)
 
 
-def crosswalks_on_route(
-    context: ScenarioContext,
-) -> list[tuple[float, float, Polygon, Polygon]]:
-    """(s where the route enters, s where it leaves, the crosswalk area, that area grown by a
-    margin)."""
+class RouteCrosswalk(NamedTuple):
+    """A crosswalk the route crosses: where it enters and leaves it (s), the area, the area
+    grown by CROSSWALK_MARGIN_M, and the crossing's own signal ('' / -1 if unsignalled)."""
+
+    s_enter_m: float
+    s_leave_m: float
+    area: Polygon
+    near_area: Polygon
+    tls_id: str
+    link_index: int
+
+
+def crosswalks_on_route(context: ScenarioContext) -> list[RouteCrosswalk]:
+    """The crosswalks the route crosses, in route order."""
     route = context.route
     path = LineString(route.centerline_m)
     out = []
@@ -90,9 +100,16 @@ def crosswalks_on_route(
             continue
         s = [path.project(Point(c)) for c in _coords(crossing)]
         out.append(
-            (min(s), max(s), crosswalk.polygon, crosswalk.polygon.buffer(CROSSWALK_MARGIN_M))
+            RouteCrosswalk(
+                min(s),
+                max(s),
+                crosswalk.polygon,
+                crosswalk.polygon.buffer(CROSSWALK_MARGIN_M),
+                crosswalk.tls_id,
+                crosswalk.link_index,
+            )
         )
-    return sorted(out, key=lambda c: c[0])
+    return sorted(out, key=lambda c: c.s_enter_m)
 
 
 def _coords(geometry) -> list[tuple[float, float]]:
@@ -107,7 +124,7 @@ class IdmAgent:
     def __init__(self, params: IdmParams | None = None) -> None:
         self.params = params or IdmParams()
         self._context: ScenarioContext | None = None
-        self._crosswalks: list[tuple[float, float, Polygon, Polygon]] = []
+        self._crosswalks: list[RouteCrosswalk] = []
         self._kerb_waited: set[int] = set()
         self._s_hint: float | None = None
         self._stop_served: set[int] = set()  # indices into route.links already stopped for
@@ -238,9 +255,11 @@ class IdmAgent:
 
     def _crosswalk_gap(self, obs: Observation, s_front_m: float) -> float:
         """Gap to the first crosswalk ahead with a pedestrian on it, or beside it (inf if
-        none). Pedestrians who stand beside it while the ego stood KERB_WAIT_S for them wait
-        for something else (their own signal): from then on, at that crosswalk, the ego
-        yields only to those on it or walking."""
+        none). Pedestrians who stand beside a crossing whose own signal is red wait for that
+        signal, not for the ego: it yields only to those on it or walking. At a crossing
+        without a signal, those who stand beside it while the ego stood KERB_WAIT_S for them
+        wait for something else: from then on, at that crosswalk, the ego yields only to
+        those on it or walking."""
         actors = obs.snapshot.actors
         is_walker = actors.kind == ActorKind.PEDESTRIAN if len(actors) else np.zeros(0, bool)
         walkers = actors.xy_m[is_walker] if len(actors) else np.zeros((0, 2))
@@ -250,17 +269,24 @@ class IdmAgent:
         waited = self._stopped_since_s is not None and (
             self._time_s - self._stopped_since_s >= KERB_WAIT_S
         )
-        for idx, (s_enter, s_leave, area, near_area) in enumerate(self._crosswalks):
-            if s_leave < s_front_m or s_enter - s_front_m > self.params.look_ahead_m:
+        lights = obs.snapshot.lights
+        for idx, cw in enumerate(self._crosswalks):
+            if cw.s_leave_m < s_front_m or cw.s_enter_m - s_front_m > self.params.look_ahead_m:
                 continue
-            on = shapely.contains_xy(area, walkers[:, 0], walkers[:, 1])
-            near = shapely.contains_xy(near_area, walkers[:, 0], walkers[:, 1])
+            on = shapely.contains_xy(cw.area, walkers[:, 0], walkers[:, 1])
+            near = shapely.contains_xy(cw.near_area, walkers[:, 0], walkers[:, 1])
             if not np.any(on | near):
                 continue
-            if waited and not np.any(on | (near & walking)):
+            crossing = bool(np.any(on | (near & walking)))
+            held_by_their_signal = (
+                bool(cw.tls_id) and lights.letter(cw.tls_id, cw.link_index) in STOP_LETTERS
+            )
+            if not crossing and held_by_their_signal:
+                continue
+            if waited and not crossing:
                 self._kerb_waited.add(idx)
-            if np.any(on | (near & walking)) or idx not in self._kerb_waited:
-                stop_at = s_enter - CROSSWALK_MARGIN_M - self.params.stop_line_margin_m
+            if crossing or idx not in self._kerb_waited:
+                stop_at = cw.s_enter_m - CROSSWALK_MARGIN_M - self.params.stop_line_margin_m
                 return max(stop_at - s_front_m, 0.0)
         return np.inf
 
