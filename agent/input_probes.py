@@ -1,6 +1,7 @@
 """Edited copies of one input frame, for asking what in it a learned driver answers to
 (benchmarks/green_channels.py, benchmarks/stand_at_line.py, benchmarks/stop_sign_dwell.py;
-docs/training.md), and the move the model predicts for a frame.
+benchmarks/nudge_plans.py; docs/training.md), the move the model predicts for a frame, and
+one closed-loop drive of a `scenarios.toml` variation to take the frames from.
 
 Each edit removes or changes one thing and leaves the rest of the frame as drawn: the light
 history held at the current state, the crosswalks or the signals' stop lines taken out of the
@@ -9,13 +10,17 @@ markings, and each channel zeroed in turn.
 
 from __future__ import annotations
 
+import tempfile
 from collections.abc import Iterator
+from pathlib import Path
 
 import numpy as np
 import torch
 
 from agent.dataset import hold_lights
 from agent.model import ChauffeurNet
+from cosim.loop.closed_loop import ClosedLoop
+from cosim.policy.api import Policy
 from cosim.raster.config import (
     MARK_CROSSWALK,
     MARK_SIGNAL_STOP,
@@ -23,8 +28,19 @@ from cosim.raster.config import (
     RasterConfig,
     channel_names,
 )
+from cosim.scenario.variations import load_scenarios
+from cosim.world.episode import EpisodeLog
 
 MARKINGS_IN_ROADMAP = 2  # the roadmap's third channel holds stop lines and crosswalks
+
+
+def drive_variation(
+    name: str, policy: Policy, scenarios: Path = Path("scenarios.toml")
+) -> EpisodeLog:
+    """The episode log of one closed-loop run of the named variation of a scenario file."""
+    (variation,) = [v for v in load_scenarios(scenarios) if v.name == name]
+    with tempfile.TemporaryDirectory() as tmp:
+        return ClosedLoop(variation, policy, Path(tmp)).run().log
 
 
 def predicted_move_m(model: ChauffeurNet, config: RasterConfig, frame: np.ndarray) -> float:

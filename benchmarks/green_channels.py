@@ -12,21 +12,16 @@ stop lines taken out, each channel zeroed); then the ego's speed every 2 s from 
 from __future__ import annotations
 
 import sys
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
-from agent.input_probes import predicted_move_m, probe_edits
-from cosim.loop.closed_loop import ClosedLoop
+from agent.input_probes import drive_variation, predicted_move_m, probe_edits
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.scenario.variations import load_scenarios
 from cosim.world.state import TICK_S
 
 
 def main() -> None:
     name, weights = sys.argv[1], sys.argv[2]
-    (variation,) = [v for v in load_scenarios(Path("scenarios.toml")) if v.name == name]
     policy = make_policy(AgentSpec("chauffeurnet", weights))
     frames: list[np.ndarray] = []
     dropped: list[np.ndarray] = []  # the same ticks with the past-poses trail dropped
@@ -41,8 +36,7 @@ def main() -> None:
         return trajectory
 
     policy.act = act_and_keep_frame
-    with tempfile.TemporaryDirectory() as tmp:
-        log = ClosedLoop(variation, policy, Path(tmp)).run().log
+    log = drive_variation(name, policy)
     (signal,) = [link for _, link in log.route.links if link.tls_id]
     letters = [t.lights.letter(signal.tls_id, signal.link_index) for t in log.ticks]
     green = next(

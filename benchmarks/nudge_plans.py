@@ -12,15 +12,12 @@ from one tick to the next while the parked car is still far (docs/training.md).
 from __future__ import annotations
 
 import argparse
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
 import agent.policy as policy_module
-from cosim.loop.closed_loop import ClosedLoop
+from agent.input_probes import drive_variation
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.scenario.variations import load_scenarios
 from cosim.world.state import TICK_S
 
 FAR_AHEAD_M = 40.0  # a parked car farther ahead than this should not move the plan yet
@@ -32,7 +29,6 @@ def main() -> None:
     parser.add_argument("weights")
     parser.add_argument("--every", type=int, default=2, help="print every N-th tick")
     args = parser.parse_args()
-    (variation,) = [v for v in load_scenarios(Path("scenarios.toml")) if v.name == args.variation]
     policy = make_policy(AgentSpec("chauffeurnet", args.weights))
 
     sent: list[np.ndarray] = []  # waypoints as sent (N, 2), world
@@ -52,8 +48,7 @@ def main() -> None:
     policy.act = act_and_keep
     policy_module.world_from_prediction = decode_and_keep
     try:
-        with tempfile.TemporaryDirectory() as tmp:
-            log = ClosedLoop(variation, policy, Path(tmp)).run().log
+        log = drive_variation(args.variation, policy)
     finally:
         policy_module.world_from_prediction = decode_raw
     route = log.route

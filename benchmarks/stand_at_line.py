@@ -20,7 +20,6 @@ M4 stages", "What was measured on the way").
 from __future__ import annotations
 
 import argparse
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -29,12 +28,10 @@ import torch
 from agent.checkpoint import load_model
 from agent.dataset import EpisodeStore, hold_lights
 from agent.emphasis import route_front_s
-from agent.input_probes import predicted_move_m, probe_edits
-from cosim.loop.closed_loop import ClosedLoop
+from agent.input_probes import drive_variation, predicted_move_m, probe_edits
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.raster.config import ChannelIndex
 from cosim.raster.rasterizer import rasterizer_for_log
-from cosim.scenario.variations import load_scenarios
 from cosim.world.state import TICK_S
 
 MOVES_M = 0.5
@@ -98,9 +95,7 @@ def fresh_green(model, raster, data: Path) -> None:
 
 
 def channels_at_green(model, raster, scenario: str) -> None:
-    (variation,) = [v for v in load_scenarios(Path("scenarios.toml")) if v.name == scenario]
-    with tempfile.TemporaryDirectory() as tmp:
-        log = ClosedLoop(variation, make_policy(AgentSpec("idm")), Path(tmp)).run().log
+    log = drive_variation(scenario, make_policy(AgentSpec("idm")))
     rasterizer = rasterizer_for_log(log, raster)
     (signal,) = [lk for _, lk in log.route.links if lk.tls_id]
     letters = [t.lights.letter(signal.tls_id, signal.link_index) for t in log.ticks]

@@ -11,17 +11,13 @@ the ticks of the stand as they came (docs/training.md).
 from __future__ import annotations
 
 import sys
-import tempfile
-from pathlib import Path
 
 import numpy as np
 
-from agent.input_probes import predicted_move_m
-from cosim.loop.closed_loop import ClosedLoop
+from agent.input_probes import drive_variation, predicted_move_m
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.raster import config as cfg
 from cosim.raster.config import ChannelIndex
-from cosim.scenario.variations import load_scenarios
 from cosim.world.state import TICK_S
 
 STAND_MPS = 0.1
@@ -29,7 +25,6 @@ STAND_MPS = 0.1
 
 def main() -> None:
     name, weights = sys.argv[1], sys.argv[2]
-    (variation,) = [v for v in load_scenarios(Path("scenarios.toml")) if v.name == name]
     policy = make_policy(AgentSpec("chauffeurnet", weights))
     config = policy.raster
     if not config.trail_dwell_step:
@@ -44,8 +39,7 @@ def main() -> None:
         return trajectory
 
     policy.act = act_and_keep_frame
-    with tempfile.TemporaryDirectory() as tmp:
-        log = ClosedLoop(variation, policy, Path(tmp)).run().log
+    log = drive_variation(name, policy)
     speeds = np.array([t.ego.speed_mps for t in log.ticks[: len(frames)]])
     stands = np.flatnonzero(speeds < STAND_MPS)
     if not len(stands):

@@ -15,6 +15,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.policy.agents.idm import WALKING_MPS  # slower, the expert takes a person as standing
 from cosim.world.episode_io import load_episode
 from cosim.world.state import ActorKind
 
@@ -22,7 +23,6 @@ STANDING_MPS = 0.05
 AHEAD_M = 14.0  # the stop line, the crosswalk beyond it and its kerbs
 PEDESTRIAN_SIDE_M = 8.0  # a crosswalk's width either side of the ego's axis
 VEHICLE_SIDE_M = 2.0  # a car in the ego's lane
-WALKING_MPS = 0.5  # slower than this, a pedestrian stands
 
 
 def main() -> None:
