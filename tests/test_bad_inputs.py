@@ -118,7 +118,7 @@ FILE_CASES = [
         "duration_huge",
         STOP,
         ("duration_s = 5.0", "duration_s = 1e9"),
-        "duration_s: expected a number in (0, 3600] s, got 1000000000.0",
+        "duration_s: expected a number in [0.2, 3600] s, got 1000000000.0",
     ),
     (
         "speed_nan",

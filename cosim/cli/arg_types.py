@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import math
 from collections.abc import Callable
+from pathlib import Path
 
 SEED_MAX = 2**31 - 1  # SUMO's --seed is a signed 32-bit integer
 MAX_WORKERS = 1024
@@ -45,6 +46,15 @@ def float_in(lo: float, hi: float, lo_open: bool = True) -> Callable[[str], floa
     parse.__name__ = "number"
     return parse
 
+
+def path(text: str) -> Path:
+    """A file or folder name: never empty (Path('') would be the working folder)."""
+    if not text.strip():
+        raise argparse.ArgumentTypeError(f"expected a file or folder name, got {text!r}")
+    return Path(text)
+
+
+path.__name__ = "path"
 
 seed = int_in(0, SEED_MAX)
 workers = int_in(0, MAX_WORKERS)

@@ -13,6 +13,7 @@ from cosim.cli.options import add_agent, add_only, add_out, add_scenarios, add_s
 MAX_BENCH_ACTORS = 2000  # cosim.bench.traffic.MAX_ACTORS: the grid holds about 3,500 cars
 MIN_PX, MAX_PX = 32, 4096  # `cosim render --px`
 THROUGH_KINDS = ("signals", "stop_signs", "turns", "any")  # cosim.scenario.generate's
+MAX_ROUTE_M = 100_000.0  # an ego's depart_pos_m is at most this too
 
 
 def run(p: argparse.ArgumentParser) -> None:
@@ -44,8 +45,10 @@ def run(p: argparse.ArgumentParser) -> None:
         action="store_true",
         help="write each run's traffic as runs/AGENT/VARIATION/traffic.fcd.xml (for replay)",
     )
-    p.add_argument("--baseline", type=Path, default=None, help="compare with an older results.json")
-    p.add_argument("--junit", type=Path, default=None, help="write JUnit XML here")
+    p.add_argument(
+        "--baseline", type=arg_types.path, default=None, help="compare with an older results.json"
+    )
+    p.add_argument("--junit", type=arg_types.path, default=None, help="write JUnit XML here")
     p.add_argument("--no-report", action="store_true", help="skip the HTML report")
     p.add_argument(
         "--check",
@@ -92,14 +95,16 @@ def bench(p: argparse.ArgumentParser) -> None:
 
 def generate(p: argparse.ArgumentParser) -> None:
     p.add_argument("net", help="SUMO network (.net.xml or .net.xml.gz; sumo://REL inside SUMO)")
-    p.add_argument("--count", type=int, required=True, help="number of routes")
+    p.add_argument("--count", type=int, required=True, help="number of routes (1 to 10000)")
     add_seed(p, default=1, help="random seed (routes and traffic; default: 1)")
     add_out(p, required=True, help="scenario file to write (.toml)")
     p.add_argument("--through", choices=THROUGH_KINDS, default="signals",
                    help="kind of junction every route passes (default: signals)")  # fmt: skip
-    p.add_argument("--min-length-m", type=float, default=150.0, help="shortest route (m)")
-    p.add_argument("--max-length-m", type=float, default=800.0, help="longest route (m)")
-    p.add_argument("--traffic-period-s", type=float, default=3.0,
+    length_m = arg_types.float_in(0.0, MAX_ROUTE_M)
+    p.add_argument("--min-length-m", type=length_m, default=150.0, help="shortest route (m)")
+    p.add_argument("--max-length-m", type=length_m, default=800.0, help="longest route (m)")
+    period_s = arg_types.float_in(0.1, 3600.0, lo_open=False)  # traffic.random.period_s's
+    p.add_argument("--traffic-period-s", type=period_s, default=3.0,
                    help="one random background trip every this many seconds")  # fmt: skip
     p.add_argument("--no-expert-check", dest="expert_check", action="store_false",
                    help="keep routes without running SUMO's own driver on them first")  # fmt: skip
@@ -112,15 +117,16 @@ def net(p: argparse.ArgumentParser) -> None:
     q = net_sub.add_parser(
         "from-osm", help="build a SUMO network for driving tests from an OpenStreetMap file"
     )
-    q.add_argument("osm", type=Path, help="OpenStreetMap XML file (.osm, .osm.xml, .osm.gz)")
+    osm_help = "OpenStreetMap XML file (.osm, .osm.xml, .osm.gz)"
+    q.add_argument("osm", type=arg_types.path, help=osm_help)
     add_out(q, required=True, help="network to write (NAME.net.xml)")
 
 
 def run_folder(p: argparse.ArgumentParser) -> None:
     """`cosim report DIR`, `cosim ablation DIR`."""
-    p.add_argument("dir", type=Path, help="a run folder holding results.json")
+    p.add_argument("dir", type=arg_types.path, help="a run folder holding results.json")
 
 
 def diff(p: argparse.ArgumentParser) -> None:
-    p.add_argument("baseline", type=Path, help="the older results.json (A)")
-    p.add_argument("current", type=Path, help="the newer results.json (B)")
+    p.add_argument("baseline", type=arg_types.path, help="the older results.json (A)")
+    p.add_argument("current", type=arg_types.path, help="the newer results.json (B)")

@@ -79,7 +79,7 @@ COMMANDS: tuple[Command, ...] = (
         "datagen",
         "log expert episodes for training",
         "agent.cli_args:datagen",
-        "agent.datagen:datagen_command",
+        "cosim.cli.commands:datagen",
     ),
     Command(
         "train",

@@ -1,12 +1,25 @@
 """The handlers of the commands that have no module of their own: `cosim report`, `diff`,
-`ablation`, and the input checks of `cosim train` and `eval-open-loop` before the learned
-agent's code (torch) runs. `cosim.cli.command_line.COMMANDS` names them."""
+`ablation`, and the input checks of `cosim train`, `eval-open-loop` and `datagen` before the
+learned agent's code runs. `cosim.cli.command_line.COMMANDS` names them."""
 
 from __future__ import annotations
 
 import argparse
+import json
+import math
 import sys
 from pathlib import Path
+from typing import Any
+
+INDEX_FILE = "index.jsonl"  # agent.datagen's: one JSON line per episode
+# What agent.datagen writes on each index line and the training reads back, with its type.
+INDEX_FIELDS: dict[str, tuple[type, str]] = {
+    "episode": (str, "a string"),
+    "file": (str, "a string"),
+    "split": (str, "a string"),
+    "ticks": (int, "an integer"),
+}
+MAX_EMPHASIS = 1000.0  # agent.cli_args' bound on the other --*-emphasis options
 
 
 def _checked_results(folder: Path, role: str) -> tuple[Path, dict]:
@@ -52,23 +65,85 @@ def diff(args: argparse.Namespace) -> int:
     return 1 if comparison.regressed else 0
 
 
-def _check_learning_inputs(args: argparse.Namespace, weights: list[Path], full: bool) -> None:
-    """--data a folder, --out writable, weights loadable as tensors only (and, `full`, fitting
-    their sidecar's model): refused before any training or evaluation starts."""
+def _index_problem(folder: Path, episode_files: bool) -> str | None:
+    """Why FOLDER/index.jsonl is not a `cosim datagen` index (every line a JSON object with the
+    fields the training reads, and with `episode_files` its episode file there), or None."""
+    from cosim.scenario.tomlschema import file_problem
+
+    path = folder / INDEX_FILE
+    try:
+        lines = path.read_text().splitlines()
+    except (OSError, UnicodeDecodeError) as exc:
+        return f"{path}: cannot be read ({exc})"
+    for number, line in enumerate(lines, start=1):
+        if not line.strip():
+            continue
+        try:
+            entry: Any = json.loads(line)
+        except (ValueError, RecursionError) as exc:
+            return f"{path}:{number}: not a JSON line ({exc})"
+        if not isinstance(entry, dict):
+            return f"{path}:{number}: expected a JSON object, got {type(entry).__name__}"
+        for key, (kind, expected) in INDEX_FIELDS.items():
+            value = entry.get(key)
+            if not isinstance(value, kind) or isinstance(value, bool):
+                return f"{path}:{number}: {key}: expected {expected}, got {value!r:.40}"
+        if not isinstance(entry.get("faults") or {}, dict):
+            return f"{path}:{number}: faults: expected a table of numbers"
+        problem = file_problem(folder / entry["file"]) if episode_files else None
+        if problem:
+            return f"{path}:{number}: episode {entry['episode']!r}: {problem}"
+    return None
+
+
+def _check_data(data: Path, split: str) -> None:
+    """--data (a folder): a `cosim datagen` one, its index read and holding usable episodes of
+    `split`."""
+    from agent.dataset import EpisodeStore  # imports torch
+    from cosim.raster.config import RasterConfig
+    from cosim.scenario.tomlschema import ConfigError, file_problem
+
+    problem = file_problem(data / INDEX_FILE)
+    if problem:
+        raise ConfigError(f"--data {data}: not a `cosim datagen` folder ({problem})")
+    problem = _index_problem(data, episode_files=True)
+    if problem:
+        raise ConfigError(f"--data {data}: {problem}")
+    try:  # the store the training and evaluation draw from: lazy, it loads no episode
+        EpisodeStore(data, split, RasterConfig())
+    except ValueError as exc:
+        lines = (data / INDEX_FILE).read_text().splitlines()
+        splits = sorted({json.loads(ln)["split"] for ln in lines if ln.strip()})
+        raise ConfigError(
+            f"--data {data}: {exc} (splits there: {', '.join(splits) or 'none'})"
+        ) from exc
+
+
+def _check_learning_inputs(
+    args: argparse.Namespace, weights: list[Path], full: bool, split: str
+) -> None:
+    """--data a datagen folder with episodes of `split`, --out writable, weights loadable as
+    tensors only (and, `full`, fitting their sidecar's model): refused before any training or
+    evaluation starts."""
     from agent.checkpoint import WeightsError, load_model, load_state  # imports torch
-    from cosim.scenario.tomlschema import ConfigError
+    from cosim.scenario.tomlschema import ConfigError, file_problem
     from cosim.scenario.validate import check_outputs
 
     if not args.data.is_dir():
         raise ConfigError(f"--data {args.data}: no such folder (expected a `cosim datagen` one)")
     check_outputs(args.out, "--out")
     for path in weights:
-        if not path.is_file():
-            raise ConfigError(f"{path}: weights file not found")
+        problem = file_problem(path)
+        if problem:
+            missing = problem.startswith("file not found")
+            raise ConfigError(
+                f"{path}: weights file not found" if missing else f"--weights: {problem}"
+            )
         try:
             load_model(path) if full else load_state(path)
         except WeightsError as exc:
             raise ConfigError(str(exc)) from exc
+    _check_data(args.data, split)  # last: the index is read in full
 
 
 def train(args: argparse.Namespace) -> int:
@@ -79,12 +154,34 @@ def train(args: argparse.Namespace) -> int:
     if args.preset.upper() not in TRAIN_PRESETS:
         known = ", ".join(p.lower() for p in TRAIN_PRESETS)
         raise ConfigError(f"--preset {args.preset}: expected one of {known}")
-    _check_learning_inputs(args, [args.init] if args.init is not None else [], full=False)
+    emphasis = args.interaction_emphasis  # the one emphasis agent.cli_args types as any float
+    if not (math.isfinite(emphasis) and 0.0 < emphasis <= MAX_EMPHASIS):
+        raise ConfigError(
+            f"--interaction-emphasis {emphasis}: expected a finite number in "
+            f"(0, {MAX_EMPHASIS:g}], as the other emphases"
+        )
+    init = [args.init] if args.init is not None else []
+    _check_learning_inputs(args, init, full=False, split="train")
     return train_command(args)
 
 
 def eval_open_loop(args: argparse.Namespace) -> int:
     from agent.eval_open_loop import eval_command  # imports torch
 
-    _check_learning_inputs(args, list(args.weights), full=True)
+    _check_learning_inputs(args, list(args.weights), full=True, split=args.split)
     return eval_command(args)
+
+
+def datagen(args: argparse.Namespace) -> int:
+    """`cosim datagen`: --out a folder that can be written and, when it holds an index already
+    (a resumed run), an index that reads, before any episode runs."""
+    from agent.datagen import datagen_command
+    from cosim.scenario.tomlschema import ConfigError
+    from cosim.scenario.validate import check_outputs
+
+    check_outputs(args.out, "--out")
+    if (args.out / INDEX_FILE).exists():
+        problem = _index_problem(args.out, episode_files=False)
+        if problem:
+            raise ConfigError(f"--out {args.out}: {problem} (a `cosim datagen` folder resumed)")
+    return datagen_command(args)

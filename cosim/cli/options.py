@@ -11,7 +11,7 @@ from cosim.cli import arg_types
 
 
 def add_scenarios(p: argparse.ArgumentParser) -> None:
-    p.add_argument("scenarios", type=Path, help="scenario file (TOML)")
+    p.add_argument("scenarios", type=arg_types.path, help="scenario file (TOML)")
 
 
 def add_only(p: argparse.ArgumentParser, required: bool = False) -> None:
@@ -60,7 +60,7 @@ def add_out(
 ) -> None:
     p.add_argument(
         "--out",
-        type=Path,
+        type=arg_types.path,
         default=default,
         required=required,
         help=help or "output folder",

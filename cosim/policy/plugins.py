@@ -41,6 +41,21 @@ class PluginError(ValueError):
     """A reference or entry point that does not give a policy (the message says why)."""
 
 
+# What a user's code may raise while it is imported or makes its policy: SystemExit too (a
+# module that parses its own command line at import, a `sys.exit()` left in), never the user's
+# own Ctrl-C (KeyboardInterrupt).
+USER_CODE_ERRORS = (Exception, SystemExit)
+
+
+def absolute_path(path: Path) -> Path:
+    """path.resolve() where it can be resolved; absolute and unresolved where not (a symlink
+    loop, a name too long): the check that reads it then names the problem."""
+    try:
+        return path.resolve()
+    except (OSError, RuntimeError, ValueError):
+        return Path.cwd() / path if not path.is_absolute() else path
+
+
 @dataclass(frozen=True)
 class AgentFactory:
     """How a registered name makes its policy.
@@ -66,7 +81,7 @@ def resolve_reference(text: str, base_dir: Path) -> str:
     target, _, attr = text.rpartition(":")
     if not target.endswith(".py"):
         return text
-    return f"{(base_dir / Path(target).expanduser()).resolve()}:{attr}"
+    return f"{absolute_path(base_dir / Path(target).expanduser())}:{attr}"
 
 
 def _module_from_file(path: Path) -> ModuleType:
@@ -81,7 +96,7 @@ def _module_from_file(path: Path) -> ModuleType:
     sys.modules[name] = module  # dataclasses and pickling look their module up here
     try:
         spec.loader.exec_module(module)
-    except Exception as exc:
+    except USER_CODE_ERRORS as exc:
         del sys.modules[name]
         raise PluginError(f"importing {path} failed: {type(exc).__name__}: {exc}") from exc
     return module
@@ -93,13 +108,17 @@ def load_reference(text: str) -> Callable[[], Any] | AgentFactory:
     target, _, attr = text.rpartition(":")
     if target.endswith(".py"):
         path = Path(target)
-        if not path.is_file():
+        try:
+            found = path.is_file()
+        except (OSError, ValueError):  # a name too long, a NUL
+            found = False
+        if not found:
             raise PluginError(f"file not found: {path}")
         module, where = _module_from_file(path), str(path)
     else:
         try:
             module = importlib.import_module(target)
-        except Exception as exc:
+        except USER_CODE_ERRORS as exc:
             raise PluginError(
                 f"cannot import module {target!r} ({type(exc).__name__}: {exc})"
             ) from exc
@@ -179,7 +198,7 @@ def load_entry_point(name: str) -> AgentFactory:
         obj = importlib.import_module(module)
         for part in attr.split(".") if attr else ():
             obj = getattr(obj, part)
-    except Exception as exc:
+    except USER_CODE_ERRORS as exc:
         raise PluginError(
             f"entry point {name} = {value!r} ({ENTRY_POINT_GROUP}) does not load "
             f"({type(exc).__name__}: {exc})"

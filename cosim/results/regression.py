@@ -9,6 +9,7 @@ coverage); new variations are listed only. See docs/regression.md.
 from __future__ import annotations
 
 import json
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
@@ -19,8 +20,9 @@ from rich.table import Table
 
 from cosim.results.record import RunRecord
 from cosim.results.results_file import SCHEMA
+from cosim.scenario.config import name_problem
 from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
-from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError, path_name_problem, shown_path
 from cosim.world.state import TICK_S
 
 Key = tuple[str, str]  # (variation name, agent label)
@@ -90,11 +92,16 @@ class Comparison:
 def load_checked(path: Path) -> dict[str, Any]:
     """A results document, or one ConfigError naming the file and what is wrong with it."""
     path = Path(path)
+    problem = path_name_problem(path)
+    if problem:
+        raise ConfigError(f"results file: {problem}")
     try:
-        doc = json.loads(path.read_text())
+        doc = json.loads(path.read_text(), parse_constant=_refuse_constant)
     except OSError as exc:
         raise ConfigError(f"{path}: cannot read results file ({exc.strerror or exc})") from exc
-    except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+    except RecursionError as exc:
+        raise ConfigError(f"{path}: not a cosim results file (nested too deeply)") from exc
+    except ValueError as exc:  # JSONDecodeError, UnicodeDecodeError, an integer of 5000 digits
         raise ConfigError(f"{path}: not valid JSON ({exc})") from exc
     if not isinstance(doc, dict) or doc.get("schema") != SCHEMA:
         found = doc.get("schema") if isinstance(doc, dict) else type(doc).__name__
@@ -110,14 +117,30 @@ def load_checked(path: Path) -> dict[str, Any]:
         problem = _record_problem(r)
         if problem:
             raise ConfigError(f"{path}: results[{i}].{problem}")
+        problem = name_problem(r["name"])  # it names the run's folder and picture files
+        if problem:
+            raise ConfigError(f"{path}: results[{i}].name: {shown_path(r['name'], 60)}: {problem}")
         if (r["name"], r["agent"]) in seen:
             raise ConfigError(f"{path}: results[{i}]: {r['name']} / {r['agent']} appears twice")
         seen.add((r["name"], r["agent"]))
     return doc
 
 
+def _refuse_constant(name: str) -> float:
+    """json's NaN, Infinity and -Infinity: cosim writes null for a number that is not finite."""
+    raise ValueError(f"{name} is not a number a results file holds (cosim writes null)")
+
+
 def _is_number(v: Any) -> bool:
-    return v is None or (isinstance(v, (int, float)) and not isinstance(v, bool))
+    """A finite number (or null): what the comparison and the report compute with."""
+    if v is None:
+        return True
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    try:
+        return math.isfinite(v)
+    except OverflowError:  # an integer of hundreds of digits
+        return False
 
 
 def _is_event(e: Any) -> bool:

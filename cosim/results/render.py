@@ -23,7 +23,7 @@ from cosim.policy.agents import AgentSpec, make_policy, scenario_agent
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import montage
 from cosim.raster.rasterizer import Rasterizer
-from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError, resolved
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.state import TICK_S
@@ -115,7 +115,7 @@ def render_variation(
 def render_command(args: argparse.Namespace) -> int:
     from cosim.suite.run import parse_agents
 
-    source = args.scenarios.resolve()
+    source = resolved(args.scenarios, "scenario file")
     variations = load_scenarios(source, only=args.only)
     if not variations:
         names = ", ".join(v.name for v in load_scenarios(source)[:10])

@@ -13,6 +13,7 @@ from typing import Any, ClassVar
 
 from cosim.scenario.outcomes import ALL_OUTCOMES
 from cosim.scenario.tomlschema import Limit
+from cosim.world.state import TICK_S
 
 # A path starting so names a file inside the installed SUMO package (SUMO_HOME).
 SUMO_PREFIX = "sumo://"
@@ -147,6 +148,8 @@ class ActorConfig:
             self.edge or self.edges
         ):
             return "edge", f"a {self.kind} actor needs 'edge' (or 'edges')"
+        if self.edge is not None and self.edges is not None:
+            return "edges", "give either 'edge' or 'edges', not both"
         if self.kind == "pedestrian" and not (self.from_edge and self.to_edge):
             return "from_edge", "a pedestrian needs 'from_edge' and 'to_edge'"
         if self.kind == "slow_vehicle" and self.speed_mps <= 0:
@@ -256,6 +259,8 @@ class ExpectConfig:
         return (self.outcome,) if isinstance(self.outcome, str) else tuple(self.outcome)
 
     def check(self) -> tuple[str, str] | None:
+        if self.outcome is not None and not self.outcomes():  # [] would expect nothing at all
+            return "outcome", "expected at least one outcome (or leave outcome out)"
         for o in self.outcomes():
             if o not in ALL_OUTCOMES:
                 return (
@@ -274,6 +279,8 @@ class ExpectConfig:
                 return key, "bounds must be numbers"
             if not all(math.isfinite(_as_float(v)) for v in bounds.values()):
                 return key, "bounds must be finite numbers"
+            if "min" in bounds and "max" in bounds and bounds["min"] > bounds["max"]:
+                return key, f"min {bounds['min']} is above max {bounds['max']}: no run can meet it"
         return None
 
 
@@ -299,7 +306,7 @@ class ScenarioConfig:
     vary: dict[str, Any] = field(default_factory=dict)
 
     LIMITS: ClassVar[dict[str, Limit]] = {
-        "duration_s": Limit(0.0, 3600.0, lo_open=True, unit="s"),
+        "duration_s": Limit(TICK_S, 3600.0, unit="s"),  # at least one tick
         "warmup_s": Limit(0.0, 3600.0, unit="s"),
         "seed": SEED,
         "stuck_after_s": Limit(0.0, 3600.0, lo_open=True, unit="s"),
@@ -315,6 +322,8 @@ class ScenarioConfig:
         for a in self.ablation:
             if a not in ("stop_signs", "vehicles"):
                 return "ablation", "expected a list of 'stop_signs' and/or 'vehicles'"
+        if len(set(self.ablation)) < len(self.ablation):
+            return "ablation", "each of 'stop_signs' and 'vehicles' at most once"
         for key, values in self.vary.items():
             if not isinstance(values, list) or not values:
                 return key, "each vary entry must be a non-empty list of values"

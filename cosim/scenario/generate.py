@@ -23,9 +23,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from controllers.vehicle import VehicleParams
-from cosim.scenario.config import SUMO_PREFIX
-from cosim.scenario.tomlschema import ConfigError
-from cosim.scenario.variations import load_scenarios
+from cosim.scenario.config import SUMO_PREFIX, name_problem
+from cosim.scenario.tomlschema import ConfigError, file_problem, shown_path
+from cosim.scenario.validate import output_file_problem
+from cosim.scenario.variations import MAX_VARIATIONS, load_scenarios
 from cosim.sumo.home import sumo_home
 from cosim.world.roadmap import Link, RoadMap
 from cosim.world.route import EgoRoute, RouteError, resolve_route
@@ -58,8 +59,10 @@ class GenerateOptions:
     expert_check: bool = True  # keep only routes SUMO's own driver completes cleanly
 
     def check(self) -> None:
-        if self.count < 1:
-            raise ConfigError(f"--count: expected a number of routes >= 1, got {self.count}")
+        if not 1 <= self.count <= MAX_VARIATIONS:  # a file holds no more, and it bounds the work
+            raise ConfigError(
+                f"--count: expected a number of routes in [1, {MAX_VARIATIONS}], got {self.count}"
+            )
         if self.through not in THROUGH_KINDS:
             raise ConfigError(f"--through: expected one of {', '.join(THROUGH_KINDS)}")
         if self.min_length_m <= 0 or self.max_length_m <= self.min_length_m:
@@ -69,12 +72,33 @@ class GenerateOptions:
             )
         if self.traffic_period_s <= 0:
             raise ConfigError(f"--traffic-period-s: expected > 0, got {self.traffic_period_s}")
-        if not self.net.is_file():
-            raise ConfigError(f"{self.net}: network file not found")
+        problem = file_problem(self.net)
+        if problem:
+            raise ConfigError(
+                f"{self.net}: network file not found"
+                if problem.startswith("file not found")
+                else f"{shown_path(self.net)}: not a network file: {problem}"
+            )
         if self.prefix is not None and not re.fullmatch(r"[A-Za-z0-9_.-]+", self.prefix):
             raise ConfigError("--prefix: expected letters, digits, '_', '-' or '.' only")
+        last = f"{self.stem}_{self.through}_{self.seed}_{self.count - 1:03d}"
+        problem = name_problem(last)
+        if problem:  # found now, not when the file is checked after every route was tried
+            raise ConfigError(
+                f"--prefix {shown_path(self.stem, 60)}: the scenarios' names "
+                f"({shown_path(last, 60)}): {problem}"
+            )
         if self.out.suffix != ".toml":
             raise ConfigError(f"--out: expected a .toml file name, got {self.out}")
+        for path in (self.out, self.out.with_name(self.out.name + ".tmp")):  # written, replaced
+            problem = output_file_problem(path)
+            if problem:
+                raise ConfigError(f"--out {shown_path(self.out, 100)}: {problem}")
+
+    @property
+    def stem(self) -> str:
+        """What scenario names (and the family) start with."""
+        return self.prefix or re.sub(r"[^A-Za-z0-9_.-]", "_", self.net.name.split(".")[0])
 
 
 def link_matches(link: Link, through: str) -> bool:
@@ -273,7 +297,7 @@ def generate(opts: GenerateOptions) -> tuple[Path, int, int]:
         raise ConfigError(
             f"{opts.net}: not a readable SUMO network ({type(exc).__name__}: {exc})"
         ) from exc
-    stem = opts.prefix or re.sub(r"[^A-Za-z0-9_.-]", "_", opts.net.name.split(".")[0])
+    stem = opts.stem
     header = _header(opts, stem)
     blocks: list[str] = []
     n, tried = 0, 0

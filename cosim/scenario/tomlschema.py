@@ -8,8 +8,11 @@ dataclass may bound its number fields with a `LIMITS` class attribute (name -> `
 from __future__ import annotations
 
 import dataclasses
+import errno
 import math
+import os
 import re
+import stat
 import types
 import typing
 from pathlib import Path
@@ -44,6 +47,74 @@ class Limit:
 
 def limits_of(cls: type) -> dict[str, Limit]:
     return dict(getattr(cls, "LIMITS", {}))
+
+
+# ---- files the user names -------------------------------------------------------------------
+# pathlib raises for some names instead of answering (a NUL, a name longer than the file system
+# allows, a symlink loop): these helpers answer with a message and never raise.
+MAX_FILE_NAME_BYTES = 255  # one path component, on every common file system
+MAX_PATH_BYTES = 4000  # PATH_MAX is 4096 on Linux
+
+
+def shown_path(path: Path | str, limit: int = 400) -> str:
+    """A path as a message shows it: one line (control characters escaped), cut in the middle
+    when long."""
+    text = str(path)
+    if not text.isprintable():
+        text = ascii(text)[1:-1]
+    return text if len(text) <= limit else f"{text[: limit // 2]}...{text[-limit // 2 :]}"
+
+
+def path_name_problem(path: Path | str) -> str | None:
+    """Why no file can have this name (empty, a NUL, a part or the whole too long), or None."""
+    text = str(path)
+    if not text:
+        return "an empty path"
+    if "\x00" in text:
+        return f"{shown_path(text)}: a path cannot hold a NUL character"
+    try:
+        encoded = os.fsencode(text)
+    except UnicodeError:
+        return f"{shown_path(text)}: not a valid file name"
+    longest = max((len(part) for part in encoded.split(b"/")), default=0)
+    if longest > MAX_FILE_NAME_BYTES or len(encoded) > MAX_PATH_BYTES:
+        return (
+            f"{shown_path(text, 100)}: a file name or path longer than the file system allows "
+            f"(at most {MAX_FILE_NAME_BYTES} bytes a name, {MAX_PATH_BYTES} a path)"
+        )
+    return None
+
+
+def file_problem(path: Path) -> str | None:
+    """Why `path` is not an existing regular file, or None (it says what the path is instead)."""
+    problem = path_name_problem(path)
+    if problem:
+        return problem
+    try:
+        mode = path.stat().st_mode
+    except OSError as exc:
+        if exc.errno in (errno.ENOENT, errno.ENOTDIR):
+            return f"file not found: {shown_path(path)}"
+        if exc.errno == errno.ELOOP:
+            return f"{shown_path(path)}: a loop of symbolic links"
+        return f"{shown_path(path)}: cannot be read ({exc.strerror or exc})"
+    if stat.S_ISDIR(mode):
+        return f"{shown_path(path)} is a folder, expected a file"
+    if not stat.S_ISREG(mode):
+        return f"{shown_path(path)} is not a regular file (a device or pipe?)"
+    return None
+
+
+def resolved(path: Path, what: str) -> Path:
+    """path.resolve(), or one ConfigError (`what` names the option or file) where the name
+    cannot be resolved (a symlink loop, a name too long)."""
+    problem = path_name_problem(path)
+    if problem:
+        raise ConfigError(f"{what}: {problem}")
+    try:
+        return path.resolve()
+    except (OSError, RuntimeError) as exc:  # RuntimeError: a symlink loop (Python < 3.13)
+        raise ConfigError(f"{what}: {shown_path(path)} cannot be resolved ({exc})") from exc
 
 
 @dataclasses.dataclass(frozen=True)

@@ -20,7 +20,14 @@ from typing import Any
 import tomllib
 
 from cosim.scenario.config import SUMO_PREFIX, ScenarioConfig, name_problem
-from cosim.scenario.tomlschema import ConfigError, Where, check_partial, from_table
+from cosim.scenario.tomlschema import (
+    ConfigError,
+    Where,
+    check_partial,
+    file_problem,
+    from_table,
+    shown_path,
+)
 
 MAX_VARIATIONS = 10_000  # per file, counted before anything is expanded
 MAX_FILE_BYTES = 8 * 1024 * 1024
@@ -44,7 +51,12 @@ class Variation:
 
             return sumo_home() / relative[len(SUMO_PREFIX) :]
         p = Path(relative)
-        return p if p.is_absolute() else (self.base_dir / p).resolve()
+        if p.is_absolute():
+            return p
+        try:
+            return (self.base_dir / p).resolve()
+        except (OSError, RuntimeError, ValueError):  # a symlink loop, a NUL: checks name it
+            return self.base_dir / p
 
     @property
     def net_path(self) -> Path:
@@ -118,8 +130,11 @@ def _nesting_depth(doc: Any) -> int:
 def read_toml(path: Path) -> tuple[dict[str, Any], str]:
     """The parsed document and its text: UTF-8 (a leading BOM is dropped), within size and
     nesting limits, valid TOML; anything else is one ConfigError."""
-    if not path.is_file():
-        raise ConfigError(f"{path}: scenario file not found")
+    problem = file_problem(path)
+    if problem and problem.startswith("file not found"):
+        raise ConfigError(f"{shown_path(path)}: scenario file not found")
+    if problem:
+        raise ConfigError(f"{shown_path(path)}: not a scenario file: {problem}")
     try:
         if path.stat().st_size > MAX_FILE_BYTES:
             raise ConfigError(f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB: not a scenario")

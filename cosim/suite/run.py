@@ -12,6 +12,7 @@ import dataclasses
 import hashlib
 import json
 import os
+import re
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -26,7 +27,7 @@ from cosim.policy.agents import AgentSpec, UnknownAgentError, check_known, scena
 from cosim.results.finish import check_baseline, finish_run
 from cosim.results.record import RunRecord
 from cosim.results.results_file import RESULTS_FILE, atomic_write_text, write_results
-from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError, resolved, shown_path
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.suite.execute import Job, run_job
@@ -50,9 +51,9 @@ def parse_agents(text: str | None) -> list[AgentSpec] | None:
         try:
             check_known(spec)  # a reference is imported now: its errors come before any run
         except UnknownAgentError as exc:
-            raise ConfigError(f"--agent {text}: {exc}") from exc
+            raise ConfigError(f"--agent {shown_path(text)}: {exc}") from exc
         if spec in specs:
-            raise ConfigError(f"--agent {text}: {spec.label} is named twice")
+            raise ConfigError(f"--agent {shown_path(text)}: {spec.label} is named twice")
         specs.append(spec)
     return specs
 
@@ -204,10 +205,21 @@ def planned_outputs(job: Job) -> list[Path]:
     return paths + ([job.video_path] if job.video_path is not None else [])
 
 
+# What ray.init takes as an address: a running cluster's HOST:PORT (a bracketed IPv6 host
+# too), a Ray Client ray://HOST:PORT, or auto / local.
+RAY_ADDRESS = re.compile(r"auto|local|rays?://\S+|(\[[0-9A-Fa-f:.]+\]|[^\s:/\[\]]+):\d{1,5}")
+
+
 def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
     """Everything checked before anything is simulated or written: the scenario file and
     every variation, agents and their weights, the baseline, every output path."""
-    source = args.scenarios.resolve()
+    address = getattr(args, "ray", None)
+    if address and not RAY_ADDRESS.fullmatch(address):  # Ray itself says so after the start
+        raise ConfigError(
+            f"--ray {shown_path(address)}: expected HOST:PORT, ray://HOST:PORT, auto or local "
+            "(or no address: a local Ray instance)"
+        )
+    source = resolved(args.scenarios, "scenario file")
     agents = parse_agents(args.agent)
     variations = load_scenarios(source, only=args.only)
     if not variations:

@@ -14,8 +14,12 @@ class DemandError(RuntimeError):
     pass
 
 
-def random_trips(net_path: Path, config: RandomTrafficConfig, out_dir: Path) -> Path:
-    """Write seeded random trips (validated: only connected ones) and return the file."""
+def random_trips(
+    net_path: Path, config: RandomTrafficConfig, out_dir: Path, validate: bool = True
+) -> Path:
+    """Write seeded random trips (validated: only connected ones) and return the file.
+    `validate` False skips SUMO's routing of each trip (a quick check that trips can be drawn
+    on the net at all)."""
     # randomTrips runs in out_dir, so every path it is given must be absolute.
     out_dir = out_dir.resolve()
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -41,7 +45,7 @@ def random_trips(net_path: Path, config: RandomTrafficConfig, out_dir: Path) -> 
         f"{config.min_distance_m}",
         "--prefix",
         "bg",
-        "--validate",
+        *(["--validate"] if validate else []),
     ]
     env = {"SUMO_HOME": str(sumo_home()), "PATH": "/usr/bin:/bin"}
     proc = subprocess.run(cmd, capture_output=True, text=True, env=env, cwd=out_dir, check=False)

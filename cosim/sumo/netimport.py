@@ -31,7 +31,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-from cosim.scenario.tomlschema import ConfigError
+from cosim.scenario.tomlschema import ConfigError, file_problem, shown_path
 from cosim.sumo.home import sumo_binary, sumo_home
 
 TYPE_MAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml",
@@ -81,8 +81,11 @@ def _open_text(path: Path):
 
 def check_osm_file(path: Path) -> None:
     """Exists, is XML, and its root element is <osm>; a ConfigError naming the file otherwise."""
-    if not path.is_file():
-        raise ConfigError(f"{path}: OSM file not found")
+    problem = file_problem(path)
+    if problem and problem.startswith("file not found"):
+        raise ConfigError(f"{shown_path(path)}: OSM file not found")
+    if problem:
+        raise ConfigError(f"{shown_path(path)}: not an OSM file: {problem}")
     try:
         with _open_text(path) as f:
             _, root = next(ET.iterparse(f, events=("start",)))
@@ -139,10 +142,18 @@ def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
 
     Written atomically: a failed import never leaves a half-written net at `out_path`.
     """
+    from cosim.scenario.validate import output_file_problem
+
     check_osm_file(osm_path)
-    out_path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp_name = tempfile.mkstemp(dir=out_path.parent, prefix=f".{out_path.name}.",
-                                    suffix=".tmp.net.xml")  # fmt: skip
+    problem = output_file_problem(out_path)
+    if problem:  # before netconvert runs: a bad name wastes no import
+        raise ConfigError(f"--out {shown_path(out_path, 100)}: {problem}")
+    # The temporary file lives in the nearest folder that exists: the missing ones are made
+    # only for a network that was built, so a failed import leaves no folder behind.
+    existing = Path(os.path.abspath(out_path)).parent
+    while not existing.exists():
+        existing = existing.parent
+    fd, tmp_name = tempfile.mkstemp(dir=existing, prefix=".cosim_osm.", suffix=".tmp.net.xml")
     os.close(fd)
     tmp = Path(tmp_name)
     try:
@@ -155,6 +166,7 @@ def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
         summary = summarize(tmp)
         if summary.passenger_edges == 0:
             raise ConfigError(f"{osm_path}: the network netconvert built has no road for cars")
+        out_path.parent.mkdir(parents=True, exist_ok=True)
         tmp.replace(out_path)
         return summary
     finally:

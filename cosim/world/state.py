@@ -19,6 +19,8 @@ from controllers.vehicle import VehicleParams
 
 TICK_S = 0.2  # the harness's tick: SUMO's step length, the paper's delta t
 EGO_ID = "ego"  # the ego's vehicle id in SUMO
+EGO_TYPE_ID = "cosim_ego"  # its vType and route in SUMO (route files must not take them)
+EGO_ROUTE_ID = "cosim_ego_route"
 UNKNOWN_LIGHT = "?"  # a signal letter the perception model could not read
 # The ego's size unless a scenario says otherwise: the vehicle model's passenger car.
 EGO_LENGTH_M = VehicleParams().length_m

@@ -13,6 +13,7 @@ Agents are made lazily, so the harness runs without importing torch.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -21,6 +22,7 @@ from cosim.policy.api import Policy
 from cosim.policy.plugins import (
     AgentFactory,
     PluginError,
+    absolute_path,
     as_factory,
     checked_policy,
     entry_points,
@@ -38,29 +40,44 @@ class UnknownAgentError(ValueError):
     pass
 
 
-def _idm(_weights: str | None) -> Policy:
+def _idm() -> Policy:
     from cosim.policy.agents.idm import IdmAgent
 
     return IdmAgent()
 
 
-def _constant_velocity(_weights: str | None) -> Policy:
+def _constant_velocity() -> Policy:
     from cosim.policy.agents.constant_velocity import ConstantVelocityAgent
 
     return ConstantVelocityAgent()
 
 
-def _expert(_weights: str | None) -> Policy:
+def _expert() -> Policy:
     from cosim.policy.agents.expert import ExpertAgent
 
     return ExpertAgent()
 
 
+def _without_weights(make: Callable[[], Policy]) -> AgentFactory:
+    """A reference agent's factory: it has no weights, and weights given to it (`idm:W.pt`, a
+    scenario's `weights`) are refused rather than dropped, as a user's class refuses them."""
+
+    def make_checked(weights: str | None) -> Policy:
+        if weights is not None:
+            raise PluginError(
+                f"takes no weights (a reference agent; got weights {weights}): drop them, or "
+                "name a learned agent (chauffeurnet:WEIGHTS)"
+            )
+        return make()
+
+    return AgentFactory(make_checked)
+
+
 # The reference agents shipped with the harness; packages add theirs through entry points.
 AGENTS: dict[str, AgentFactory] = {
-    "idm": AgentFactory(_idm),
-    "constant-velocity": AgentFactory(_constant_velocity),
-    "expert": AgentFactory(_expert),
+    "idm": _without_weights(_idm),
+    "constant-velocity": _without_weights(_constant_velocity),
+    "expert": _without_weights(_expert),
 }
 
 
@@ -111,7 +128,7 @@ class AgentSpec:
         name = resolve_reference(self.name, base_dir) if self.is_reference else self.name
         weights = self.weights
         if weights is not None:
-            weights = str((base_dir / Path(weights).expanduser()).resolve())
+            weights = str(absolute_path(base_dir / Path(weights).expanduser()))
         return AgentSpec(name, weights)
 
     @property

@@ -29,6 +29,8 @@ from cosim.world.state import (
     CYCLIST_VCLASSES,
     EGO_ID,
     EGO_LENGTH_M,
+    EGO_ROUTE_ID,
+    EGO_TYPE_ID,
     EGO_WIDTH_M,
     TICK_S,
     ActorKind,
@@ -39,7 +41,6 @@ from cosim.world.state import (
     SumoEgoView,
 )
 
-EGO_TYPE_ID = "cosim_ego"
 _LOST = (
     -1e9
 )  # libsumo answers -1073741824 for an unknown vehicle's getters: anything below is "lost"
@@ -200,11 +201,11 @@ class Session:
             assert pose is not None and not sumo_drives
             self.move_ego(pose, route_edges[0], lateral_m=0.0)
             return
-        if "cosim_ego_route" not in libsumo.route.getIDList():
-            libsumo.route.add("cosim_ego_route", list(route_edges))
+        if EGO_ROUTE_ID not in libsumo.route.getIDList():
+            libsumo.route.add(EGO_ROUTE_ID, list(route_edges))
         libsumo.vehicle.add(
             EGO_ID,
-            "cosim_ego_route",
+            EGO_ROUTE_ID,
             typeID=EGO_TYPE_ID,
             depart="now",
             departLane=str(depart_lane),
