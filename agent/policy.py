@@ -6,13 +6,13 @@ heads (agent.inference's graph on ONNX Runtime, or the reference forward) -> way
 raster transform the frame was drawn with (rotation 0 at inference).
 
 Agent options (the scenario's `agent_options` table), all optional:
-  threads       CPU threads of torch and ONNX Runtime (default: OMP_NUM_THREADS, which
-                `cosim run` sets to cores / workers in each worker, else 2)
+  threads       CPU threads of torch and ONNX Runtime, 1..256 (default: OMP_NUM_THREADS,
+                which `cosim run` sets to cores / workers in each worker, else 2)
   sample_speed  sample the first waypoint's cell from P_1 (the paper's "Sampling Speed
                 Profiles"), seeded by the episode seed; later waypoints follow from the sample
   limit_speed   hard limit: no waypoint-to-waypoint speed above the route's limit + 0.5 m/s
-  corridor_m    hard limit: waypoints farther than this from the route centreline are moved
-                back onto the corridor's edge
+  corridor_m    hard limit, in (0, 50] m: waypoints farther than this from the route
+                centreline are moved back onto the corridor's edge
   smooth_lateral  (default true) the waypoints' sideways offsets replaced by a least-squares
                 cubic that leaves the ego along its heading (see smooth_lateral)
   past_motion   (default true: the paper's input) false draws only the current pose in the
@@ -40,7 +40,7 @@ import os
 import time
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any
+from typing import Any, ClassVar
 
 import numpy as np
 import torch
@@ -55,6 +55,7 @@ from cosim.policy.api import Observation, ScenarioContext, Trajectory
 from cosim.raster.config import RasterConfig
 from cosim.raster.rasterizer import Rasterizer
 from cosim.raster.transform import apply, world_from_raster
+from cosim.scenario.tomlschema import Limit
 from cosim.world.geometry import wrap_angle
 from cosim.world.route import EgoRoute
 from cosim.world.state import TICK_S
@@ -69,6 +70,11 @@ CREEP_BELOW_MPS = 0.5  # slower than this, waypoints that rest ahead are a creep
 MAX_CURVATURE_1PM = VehicleParams().max_curvature_1pm
 # "onnx": agent.inference's graph on ONNX Runtime (the default); "torch": the reference forward.
 INFERENCE_PATHS = ("onnx", "torch")
+# Above the cores of the machines the harness runs on (cosim run gives each worker cores /
+# workers), far below what crashes: 10^8 threads segfaulted a run; 256 runs both engines.
+MAX_THREADS = 256
+# Wider than any road's reach from its centreline: a wider corridor clamps nothing.
+MAX_CORRIDOR_M = 50.0
 
 
 @dataclass(frozen=True)
@@ -92,6 +98,13 @@ class PolicyOptions:
     # Which engine runs the model: not a driving option, the outputs are the same.
     inference: str = "onnx"
 
+    # The number options' bounds: a scenario's are checked with their line when the file is
+    # validated (cosim.scenario.tomlschema reads LIMITS), any other source's (a sidecar) here.
+    LIMITS: ClassVar[dict[str, Limit]] = {
+        "threads": Limit(1, MAX_THREADS),
+        "corridor_m": Limit(0.0, MAX_CORRIDOR_M, lo_open=True, unit="m"),
+    }
+
     def __post_init__(self) -> None:
         if self.speed_from not in ("waypoints", "head"):
             raise ValueError("agent_options.speed_from must be 'waypoints' or 'head'")
@@ -99,10 +112,12 @@ class PolicyOptions:
             raise ValueError(
                 f"agent_options.inference must be one of {', '.join(map(repr, INFERENCE_PATHS))}"
             )
-        if self.threads is not None and self.threads < 1:
-            raise ValueError("agent_options.threads must be at least 1")
-        if self.corridor_m is not None and self.corridor_m <= 0:
-            raise ValueError("agent_options.corridor_m must be positive")
+        for name, limit in self.LIMITS.items():
+            value = getattr(self, name)
+            if value is not None and not limit.holds(value):  # holds() is False for nan, inf
+                raise ValueError(
+                    f"agent_options.{name}: expected a number in {limit.describe()}, got {value!r}"
+                )
 
     @staticmethod
     def from_dict(data: dict[str, Any], base: PolicyOptions | None = None) -> PolicyOptions:

@@ -378,6 +378,24 @@ FILE_CASES = [
         "agent_options.threads: expected an integer, got 'two'",
     ),
     (
+        "chauffeurnet_threads_too_many",  # 10^8 threads crashed the run with SIGSEGV
+        STOP,
+        ('agent = "idm"', 'agent = "chauffeurnet"\nagent_options = { threads = 100000000 }'),
+        ":6: agent_options.threads: expected a number in [1, 256], got 100000000",
+    ),
+    (
+        "chauffeurnet_corridor_too_wide",
+        STOP,
+        ('agent = "idm"', 'agent = "chauffeurnet"\nagent_options = { corridor_m = 1e300 }'),
+        ":6: agent_options.corridor_m: expected a number in (0, 50] m, got 1e+300",
+    ),
+    (
+        "chauffeurnet_corridor_zero",
+        STOP,
+        ('agent = "idm"', 'agent = "chauffeurnet"\nagent_options = { corridor_m = 0.0 }'),
+        ":6: agent_options.corridor_m: expected a number in (0, 50] m, got 0.0",
+    ),
+    (
         "chauffeurnet_inference_path",
         STOP,
         ('agent = "idm"', 'agent = "chauffeurnet"\nagent_options = { inference = "gpu" }'),

@@ -73,6 +73,7 @@ class EgoStart:
             depart_speed_mps=min(ego.speed_mps, first_lane.speed_limit_mps * self.speed_factor),
             pose=None if self.sumo_drives else ego,
             sumo_drives=self.sumo_drives,
+            lateral_m=v.scenario.ego.lateral_offset_m,  # initial_ego's offset from the route
         )
         return ego
 

@@ -314,6 +314,8 @@ def from_table(cls: type, table: dict[str, Any], where: Where) -> Any:
     try:
         obj = cls(**kwargs)
     except (TypeError, ValueError) as exc:  # a __post_init__ of its own
+        for name in kwargs:  # a bound it enforces too: named here with its key and line
+            _check_limit(cls, name, kwargs[name], where)
         raise where.error(None, str(exc)) from exc
     check = getattr(obj, "check", None)
     if check is not None:

@@ -193,13 +193,15 @@ class Session:
         depart_speed_mps: float,
         pose: EgoState | None,
         sumo_drives: bool,
+        lateral_m: float = 0.0,
     ) -> None:
-        """Add the ego before the first step; place it at `pose` when the harness drives it.
-        An ego already in SUMO (a settled start) is only placed."""
+        """Add the ego before the first step; place it at `pose` when the harness drives it,
+        `lateral_m` left of its route (moved as every tick moves it, move_ego). An ego already
+        in SUMO (a settled start) is only placed."""
         self._ego_route = tuple(route_edges)
         if self._ego_exists():
             assert pose is not None and not sumo_drives
-            self.move_ego(pose, route_edges[0], lateral_m=0.0)
+            self.move_ego(pose, route_edges[0], lateral_m)
             return
         if EGO_ROUTE_ID not in libsumo.route.getIDList():
             libsumo.route.add(EGO_ROUTE_ID, list(route_edges))
@@ -218,7 +220,7 @@ class Session:
         libsumo.vehicle.setSpeedMode(EGO_ID, 0)
         libsumo.vehicle.setLaneChangeMode(EGO_ID, 0)
         assert pose is not None
-        self.move_ego(pose, route_edges[0], lateral_m=0.0)
+        self.move_ego(pose, route_edges[0], lateral_m)
 
     def remove_ego(self) -> None:
         """Take the ego out again (its start was taken); it can be inserted after a step."""
@@ -250,10 +252,11 @@ class Session:
 
     def restore_ego_route(self) -> None:
         """After a move SUMO may cut the ego's route to one edge: give back the remaining route."""
-        if not self._ego_exists():
+        lane = self._ego_lane()
+        if not lane:  # gone, or off the network: no route edge to restore from
             return
-        edge = libsumo.vehicle.getRoadID(EGO_ID)
-        if not edge or edge.startswith(":") or edge not in self._ego_route:
+        edge = libsumo.lane.getEdgeID(lane)
+        if edge.startswith(":") or edge not in self._ego_route:
             return
         remaining = list(self._ego_route[self._ego_route.index(edge) :])
         if (
@@ -266,6 +269,15 @@ class Session:
 
     def _ego_exists(self) -> bool:
         return EGO_ID in libsumo.vehicle.getIDList()
+
+    def _ego_lane(self) -> str | None:
+        """SUMO's lane of the ego: None when SUMO holds no ego, '' when a move put it off the
+        network. The one safe way to ask where the ego is: libsumo's getRoadID dereferences
+        the lane of any moved vehicle, and an ego moved off every lane has none (SIGSEGV, SUMO
+        1.28); getLaneID checks first. Never call getRoadID on the ego."""
+        if not self._ego_exists():
+            return None
+        return libsumo.vehicle.getLaneID(EGO_ID)
 
     def read_ego_from_sumo(self) -> EgoState:
         """The ego as SUMO drives it (expert agent only)."""

@@ -1,0 +1,224 @@
+"""The checks of a scenario's traffic against SUMO before anything runs: route files (their
+XML, the ids they take, routes that connect), what SUMO itself says when it loads the net with
+them, and whether randomTrips can draw trips on the net. Each SUMO load and randomTrips probe is
+run once per set of files and their states (cosim.scenario.validate calls them per variation).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import gzip
+import os
+import re
+import subprocess
+import tempfile
+import xml.etree.ElementTree as ET
+from collections.abc import Iterator
+from pathlib import Path
+
+from cosim.scenario.config import RandomTrafficConfig
+from cosim.scenario.placement import actor_id_of
+from cosim.scenario.tomlschema import ConfigError, file_problem, shown_path
+from cosim.scenario.variations import Variation
+from cosim.world.roadmap import RoadMap
+from cosim.world.state import EGO_ID, EGO_ROUTE_ID, EGO_TYPE_ID
+
+ROUTE_ROOTS = ("routes", "additional")  # what SUMO reads from --route-files
+# Elements of a route file that put a vehicle or person into SUMO under their `id`; a flow's
+# members are `ID.N`.
+TRAFFIC_ELEMENTS = ("vehicle", "trip", "person", "container")
+FLOW_ELEMENTS = ("flow", "personFlow", "containerFlow")
+BACKGROUND_ID = re.compile(r"bg\d+")  # randomTrips' ids (cosim.sumo.demand: --prefix bg)
+SUMO_CHECK_TIMEOUT_S = 300.0
+
+
+def _file_state(path: Path) -> tuple[int, int] | None:
+    """(mtime, size) of a file, the key of the checks' caches; None when it cannot be read."""
+    try:
+        st = path.stat()
+    except (OSError, ValueError):  # ValueError: a NUL in the name
+        return None
+    return st.st_mtime_ns, st.st_size
+
+
+def _xml_root(path: Path) -> str:
+    """The root element's tag of an XML file (gzipped when named .gz); ValueError (its message
+    for the user) when the file is not XML."""
+    try:
+        with gzip.open(path) if path.name.endswith(".gz") else path.open("rb") as f:
+            _, root = next(ET.iterparse(f, events=("start",)))
+    except (ET.ParseError, StopIteration, OSError, EOFError, UnicodeDecodeError) as exc:
+        raise ValueError(f"{shown_path(path)} is not XML ({exc or 'no element found'})") from exc
+    return root.tag
+
+
+def route_file_problem(path: Path) -> str | None:
+    """Why SUMO could not read `path` as a route file, or None."""
+    problem = file_problem(path)
+    if problem:
+        return problem
+    if "," in str(path):
+        return (
+            f"{shown_path(path)}: SUMO takes its route files as a comma-separated list: rename it"
+        )
+    try:
+        root = _xml_root(path)
+    except ValueError as exc:
+        return str(exc)
+    if root not in ROUTE_ROOTS:
+        return (
+            f"{shown_path(path)}: expected a SUMO route file (<routes> root element), "
+            f"found <{root}>"
+        )
+    return None
+
+
+def _route_elements(path: Path) -> Iterator[tuple[ET.Element, int]]:
+    """Every element of a route file with its line; ValueError when the file is not XML."""
+    try:
+        with gzip.open(path) if path.name.endswith(".gz") else path.open("rb") as f:
+            parser = ET.XMLPullParser(events=("start",))
+            line = 1
+            for chunk in iter(lambda: f.readline(), b""):
+                parser.feed(chunk)
+                for _, el in parser.read_events():
+                    yield el, line
+                line += 1
+            parser.close()
+    except (ET.ParseError, OSError, EOFError) as exc:
+        raise ValueError(f"{shown_path(path)} is not XML ({exc})") from exc
+
+
+def _route_file_content_problem(
+    path: Path, roadmap: RoadMap, taken: dict[tuple[str, str], str], background: bool
+) -> str | None:
+    """What SUMO would stop on mid-run: an id the harness adds itself (`taken`: (kind, id) ->
+    who holds it, kind 'vehicle', 'vType' or 'route'; with `background`, randomTrips' bgN),
+    or a route whose consecutive edges do not connect for any vehicle class (SUMO checks the
+    routes departing at 0 when it starts, the others when they depart)."""
+    owner = ""  # the vehicle or flow an anonymous route belongs to
+    for el, line in _route_elements(path):
+        where = f"{shown_path(path)}:{line}"
+        ident = el.get("id")
+        kind = "vehicle" if el.tag in TRAFFIC_ELEMENTS or el.tag in FLOW_ELEMENTS else el.tag
+        if kind == "vehicle":
+            owner = f" of <{el.tag}> {ident!r}"
+        if ident is not None and kind in ("vehicle", "vType", "route"):
+            for (other_kind, other), holder in taken.items():
+                member = el.tag in FLOW_ELEMENTS and re.fullmatch(
+                    rf"{re.escape(ident)}\.\d+", other
+                )
+                if other_kind == kind and (other == ident or member):
+                    return f"{where}: <{el.tag}> id {ident!r} is also {holder}: rename one"
+            if background and el.tag in TRAFFIC_ELEMENTS and BACKGROUND_ID.fullmatch(ident):
+                return (
+                    f"{where}: <{el.tag}> id {ident!r} is one of the random background traffic's "
+                    "(bg0, bg1, ...): rename it"
+                )
+        edges = (el.get("edges") or "").split() if el.tag == "route" else []
+        for a, b in zip(edges, edges[1:], strict=False):
+            if not (roadmap.net.hasEdge(a) and roadmap.net.hasEdge(b)):
+                continue  # unknown edges: SUMO names them when it loads the file
+            if roadmap.net.getEdge(b) not in roadmap.net.getEdge(a).getOutgoing():
+                name = f"route {ident!r}" if ident else f"the route{owner}"
+                return (
+                    f"{where}: {name} goes from edge {a!r} to edge {b!r}, which do not "
+                    "connect: SUMO would stop the run when a vehicle takes it"
+                )
+    return None
+
+
+def _taken_ids(variation: Variation, where: str) -> dict[tuple[str, str], str]:
+    """The ids the harness gives the ego and the scripted actors in SUMO, checked to differ:
+    (kind, id) -> who holds it."""
+    taken = {
+        ("vehicle", EGO_ID): "the ego's",
+        ("vType", EGO_TYPE_ID): "the ego's vType",
+        ("route", EGO_ROUTE_ID): "the ego's route",
+    }
+    background = variation.scenario.traffic.random is not None
+    for i, actor in enumerate(variation.scenario.actor):
+        actor_id = actor_id_of(actor, i)
+        holder = taken.get(("vehicle", actor_id))
+        if holder is not None:
+            raise ConfigError(
+                f"{where}: actor[{i}].id: {actor_id!r} is also {holder} id: give it another id"
+            )
+        if background and BACKGROUND_ID.fullmatch(actor_id):
+            raise ConfigError(
+                f"{where}: actor[{i}].id: {actor_id!r} is one of the random background "
+                "traffic's ids (bg0, bg1, ...): give it another id"
+            )
+        taken[("vehicle", actor_id)] = f"actor[{i}]'s"
+        if actor.kind in ("parked", "slow_vehicle"):  # cosim.sumo.session.scripted
+            taken[("vType", f"{actor_id}_type")] = f"actor[{i}]'s vType"
+            taken[("route", f"{actor_id}_route")] = f"actor[{i}]'s route"
+    return taken
+
+
+# (net, route files and their states) -> SUMO's complaint or None: each pair is loaded once
+_sumo_loads: dict[tuple, str | None] = {}
+
+
+def sumo_load_problem(net: Path, route_files: list[Path]) -> str | None:
+    """What SUMO itself says when it loads the net and every route of the route files (all at
+    once: --route-steps 0; no step is run), or None. The harness starts SUMO on the same files,
+    so a file it refuses is refused here, before anything runs or is written."""
+    files = (net, *route_files)
+    key = tuple((str(f), _file_state(f)) for f in files)
+    if key in _sumo_loads:
+        return _sumo_loads[key]
+    from cosim.sumo.home import sumo_binary, sumo_home
+
+    cmd = [str(sumo_binary("sumo")), "--net-file", str(net)]
+    if route_files:
+        cmd += ["--route-files", ",".join(str(f) for f in route_files), "--route-steps", "0"]
+    cmd += ["--begin", "0", "--end", "0", "--no-step-log", "true", "--no-warnings", "true"]
+    cmd += ["--duration-log.disable", "true"]
+    env = {**os.environ, "SUMO_HOME": str(sumo_home())}
+    try:
+        done = subprocess.run(
+            cmd, capture_output=True, text=True, env=env, timeout=SUMO_CHECK_TIMEOUT_S
+        )
+    except (OSError, subprocess.TimeoutExpired):
+        return None  # no verdict: the run itself will say
+    problem = None
+    if done.returncode != 0:
+        lines = (done.stderr + done.stdout).splitlines()
+        first = next((i for i, ln in enumerate(lines) if ln.startswith("Error:")), None)
+        if first is None:
+            said = f"exit status {done.returncode}"
+        else:  # an error goes on over indented lines until the next message
+            rest = []
+            for ln in lines[first + 1 :]:
+                if not ln.startswith(" "):
+                    break
+                rest.append(ln.strip())
+            said = " ".join([lines[first].removeprefix("Error:").strip(), *rest])
+        problem = f"SUMO refuses the files: {said[:500]}"
+    _sumo_loads[key] = problem
+    return problem
+
+
+# (net and its state, the settings that decide whether trips can be drawn) -> problem or None
+_random_checked: dict[tuple, str | None] = {}
+RANDOM_PROBE_TRIPS = 5  # drawn, not routed: whether randomTrips finds sources and sinks at all
+
+
+def random_traffic_problem(net: Path, config: RandomTrafficConfig) -> str | None:
+    """Why randomTrips cannot draw trips on this net with these settings (a net of fringe
+    edges only, ...), or None. A few trips are drawn, not routed; once per net and settings."""
+    key = (str(net), _file_state(net), config.fringe_factor, config.min_distance_m)
+    if key not in _random_checked:
+        from cosim.sumo.demand import DemandError, random_trips
+
+        window = dataclasses.replace(
+            config, begin_s=0.0, end_s=RANDOM_PROBE_TRIPS * config.period_s
+        )
+        with tempfile.TemporaryDirectory(prefix="cosim_check_") as tmp:
+            try:
+                random_trips(net, window, Path(tmp), validate=False)
+                _random_checked[key] = None
+            except (DemandError, OSError) as exc:
+                _random_checked[key] = str(exc)
+    return _random_checked[key]
