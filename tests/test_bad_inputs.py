@@ -449,7 +449,7 @@ def test_a_route_file_that_is_not_route_xml(write, tmp_path, capsys):
     comma = tmp_path / "a,b.rou.xml"
     shutil.copy(ROUTES, comma)
     path = write(STOP.replace(str(ROUTES), str(comma)))
-    refused(run_args(path, tmp_path), capsys, "comma-separated list: rename it")
+    refused(run_args(path, tmp_path), capsys, "comma-separated lists: rename it")
 
 
 def _weights(tmp_path: Path, state_bytes: bytes | None = None, meta: dict | None = None) -> Path:

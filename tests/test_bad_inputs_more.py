@@ -127,7 +127,10 @@ def test_net_files_sumo_cannot_take(write, tmp_path, capsys):
     comma = tmp_path / "a,b.net.xml"
     comma.write_bytes(Path(NET).read_bytes())
     cases = [
-        (str(comma), "net: " + str(comma) + ": SUMO splits its file options at commas"),
+        (
+            str(comma),
+            "net: " + str(comma) + ": SUMO reads its file options as comma-separated lists",
+        ),
         (str(ROUTES), "expected a SUMO network (<net> root element), found <routes>"),
         (str(tmp_path), f"net: {tmp_path} is a folder, expected a file"),
         ("a\\u0000b.net.xml", "a\\x00b.net.xml: a path cannot hold a NUL character"),

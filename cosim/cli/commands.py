@@ -126,19 +126,16 @@ def _check_learning_inputs(
     tensors only (and, `full`, fitting their sidecar's model): refused before any training or
     evaluation starts."""
     from agent.checkpoint import WeightsError, load_model, load_state  # imports torch
-    from cosim.scenario.tomlschema import ConfigError, file_problem
+    from cosim.scenario.tomlschema import ConfigError, named_file_problem
     from cosim.scenario.validate import check_outputs
 
     if not args.data.is_dir():
         raise ConfigError(f"--data {args.data}: no such folder (expected a `cosim datagen` one)")
     check_outputs(args.out, "--out")
     for path in weights:
-        problem = file_problem(path)
+        problem = named_file_problem(path, "weights file")
         if problem:
-            missing = problem.startswith("file not found")
-            raise ConfigError(
-                f"{path}: weights file not found" if missing else f"--weights: {problem}"
-            )
+            raise ConfigError(problem)
         try:
             load_model(path) if full else load_state(path)
         except WeightsError as exc:

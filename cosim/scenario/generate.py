@@ -24,7 +24,7 @@ from pathlib import Path
 
 from controllers.vehicle import VehicleParams
 from cosim.scenario.config import SUMO_PREFIX, name_problem
-from cosim.scenario.tomlschema import ConfigError, file_problem, shown_path
+from cosim.scenario.tomlschema import ConfigError, named_file_problem, shown_path
 from cosim.scenario.validate import output_file_problem
 from cosim.scenario.variations import MAX_VARIATIONS, load_scenarios
 from cosim.sumo.home import sumo_home
@@ -72,15 +72,9 @@ class GenerateOptions:
             )
         if self.traffic_period_s <= 0:
             raise ConfigError(f"--traffic-period-s: expected > 0, got {self.traffic_period_s}")
-        problem = file_problem(self.net)
+        problem = named_file_problem(self.net, "network file")
         if problem:
-            raise ConfigError(
-                f"{self.net}: network file not found"
-                if problem.startswith("file not found")
-                else f"{shown_path(self.net)}: not a network file: {problem}"
-            )
-        if self.prefix is not None and not re.fullmatch(r"[A-Za-z0-9_.-]+", self.prefix):
-            raise ConfigError("--prefix: expected letters, digits, '_', '-' or '.' only")
+            raise ConfigError(problem)
         last = f"{self.stem}_{self.through}_{self.seed}_{self.count - 1:03d}"
         problem = name_problem(last)
         if problem:  # found now, not when the file is checked after every route was tried

@@ -54,6 +54,7 @@ def limits_of(cls: type) -> dict[str, Limit]:
 # allows, a symlink loop): these helpers answer with a message and never raise.
 MAX_FILE_NAME_BYTES = 255  # one path component, on every common file system
 MAX_PATH_BYTES = 4000  # PATH_MAX is 4096 on Linux
+FILE_NOT_FOUND = "file not found"  # how file_problem's answer starts where nothing is there
 
 
 def shown_path(path: Path | str, limit: int = 400) -> str:
@@ -94,7 +95,7 @@ def file_problem(path: Path) -> str | None:
         mode = path.stat().st_mode
     except OSError as exc:
         if exc.errno in (errno.ENOENT, errno.ENOTDIR):
-            return f"file not found: {shown_path(path)}"
+            return f"{FILE_NOT_FOUND}: {shown_path(path)}"
         if exc.errno == errno.ELOOP:
             return f"{shown_path(path)}: a loop of symbolic links"
         return f"{shown_path(path)}: cannot be read ({exc.strerror or exc})"
@@ -103,6 +104,18 @@ def file_problem(path: Path) -> str | None:
     if not stat.S_ISREG(mode):
         return f"{shown_path(path)} is not a regular file (a device or pipe?)"
     return None
+
+
+def named_file_problem(path: Path, what: str) -> str | None:
+    """file_problem worded for a file the user gave as `what` ("scenario file", "OSM file"):
+    "PATH: WHAT not found" where nothing is there, "PATH: not a WHAT: why" otherwise."""
+    problem = file_problem(path)
+    if problem is None:
+        return None
+    if problem.startswith(FILE_NOT_FOUND):
+        return f"{shown_path(path)}: {what} not found"
+    article = "an" if what[0].lower() in "aeio" else "a"
+    return f"{shown_path(path)}: not {article} {what}: {problem}"
 
 
 def resolved(path: Path, what: str) -> Path:

@@ -15,13 +15,20 @@ import tempfile
 import xml.etree.ElementTree as ET
 from collections.abc import Iterator
 from pathlib import Path
+from typing import IO
 
 from cosim.scenario.config import RandomTrafficConfig
 from cosim.scenario.placement import actor_id_of
 from cosim.scenario.tomlschema import ConfigError, file_problem, shown_path
 from cosim.scenario.variations import Variation
 from cosim.world.roadmap import RoadMap
-from cosim.world.state import EGO_ID, EGO_ROUTE_ID, EGO_TYPE_ID
+from cosim.world.state import (
+    EGO_ID,
+    EGO_ROUTE_ID,
+    EGO_TYPE_ID,
+    actor_route_id,
+    actor_type_id,
+)
 
 ROUTE_ROOTS = ("routes", "additional")  # what SUMO reads from --route-files
 # Elements of a route file that put a vehicle or person into SUMO under their `id`; a flow's
@@ -32,7 +39,7 @@ BACKGROUND_ID = re.compile(r"bg\d+")  # randomTrips' ids (cosim.sumo.demand: --p
 SUMO_CHECK_TIMEOUT_S = 300.0
 
 
-def _file_state(path: Path) -> tuple[int, int] | None:
+def file_state(path: Path) -> tuple[int, int] | None:
     """(mtime, size) of a file, the key of the checks' caches; None when it cannot be read."""
     try:
         st = path.stat()
@@ -41,42 +48,43 @@ def _file_state(path: Path) -> tuple[int, int] | None:
     return st.st_mtime_ns, st.st_size
 
 
-def _xml_root(path: Path) -> str:
-    """The root element's tag of an XML file (gzipped when named .gz); ValueError (its message
-    for the user) when the file is not XML."""
-    try:
-        with gzip.open(path) if path.name.endswith(".gz") else path.open("rb") as f:
-            _, root = next(ET.iterparse(f, events=("start",)))
-    except (ET.ParseError, StopIteration, OSError, EOFError, UnicodeDecodeError) as exc:
-        raise ValueError(f"{shown_path(path)} is not XML ({exc or 'no element found'})") from exc
-    return root.tag
+def _open_xml(path: Path) -> IO[bytes]:
+    """An XML file for reading, gunzipped when its name ends in .gz (as SUMO reads it)."""
+    return gzip.open(path) if path.name.endswith(".gz") else path.open("rb")
 
 
-def route_file_problem(path: Path) -> str | None:
-    """Why SUMO could not read `path` as a route file, or None."""
+def sumo_xml_problem(path: Path, roots: tuple[str, ...], expected: str) -> str | None:
+    """Why SUMO could not take `path` as one of its input files (`expected`, e.g. "a SUMO
+    network"; its root element one of `roots`), or None: checked before SUMO parses it."""
     problem = file_problem(path)
     if problem:
         return problem
     if "," in str(path):
         return (
-            f"{shown_path(path)}: SUMO takes its route files as a comma-separated list: rename it"
+            f"{shown_path(path)}: SUMO reads its file options as comma-separated lists: rename it"
         )
     try:
-        root = _xml_root(path)
-    except ValueError as exc:
-        return str(exc)
-    if root not in ROUTE_ROOTS:
+        with _open_xml(path) as f:
+            _, root = next(ET.iterparse(f, events=("start",)))
+    except (ET.ParseError, StopIteration, OSError, EOFError, UnicodeDecodeError) as exc:
+        return f"{shown_path(path)} is not XML ({exc or 'no element found'})"
+    if root.tag not in roots:
         return (
-            f"{shown_path(path)}: expected a SUMO route file (<routes> root element), "
-            f"found <{root}>"
+            f"{shown_path(path)}: expected {expected} (<{roots[0]}> root element), "
+            f"found <{root.tag}>"
         )
     return None
+
+
+def route_file_problem(path: Path) -> str | None:
+    """Why SUMO could not read `path` as a route file, or None."""
+    return sumo_xml_problem(path, ROUTE_ROOTS, "a SUMO route file")
 
 
 def _route_elements(path: Path) -> Iterator[tuple[ET.Element, int]]:
     """Every element of a route file with its line; ValueError when the file is not XML."""
     try:
-        with gzip.open(path) if path.name.endswith(".gz") else path.open("rb") as f:
+        with _open_xml(path) as f:
             parser = ET.XMLPullParser(events=("start",))
             line = 1
             for chunk in iter(lambda: f.readline(), b""):
@@ -89,7 +97,7 @@ def _route_elements(path: Path) -> Iterator[tuple[ET.Element, int]]:
         raise ValueError(f"{shown_path(path)} is not XML ({exc})") from exc
 
 
-def _route_file_content_problem(
+def route_file_content_problem(
     path: Path, roadmap: RoadMap, taken: dict[tuple[str, str], str], background: bool
 ) -> str | None:
     """What SUMO would stop on mid-run: an id the harness adds itself (`taken`: (kind, id) ->
@@ -128,7 +136,7 @@ def _route_file_content_problem(
     return None
 
 
-def _taken_ids(variation: Variation, where: str) -> dict[tuple[str, str], str]:
+def taken_ids(variation: Variation, where: str) -> dict[tuple[str, str], str]:
     """The ids the harness gives the ego and the scripted actors in SUMO, checked to differ:
     (kind, id) -> who holds it."""
     taken = {
@@ -151,8 +159,8 @@ def _taken_ids(variation: Variation, where: str) -> dict[tuple[str, str], str]:
             )
         taken[("vehicle", actor_id)] = f"actor[{i}]'s"
         if actor.kind in ("parked", "slow_vehicle"):  # cosim.sumo.session.scripted
-            taken[("vType", f"{actor_id}_type")] = f"actor[{i}]'s vType"
-            taken[("route", f"{actor_id}_route")] = f"actor[{i}]'s route"
+            taken[("vType", actor_type_id(actor_id))] = f"actor[{i}]'s vType"
+            taken[("route", actor_route_id(actor_id))] = f"actor[{i}]'s route"
     return taken
 
 
@@ -165,7 +173,7 @@ def sumo_load_problem(net: Path, route_files: list[Path]) -> str | None:
     once: --route-steps 0; no step is run), or None. The harness starts SUMO on the same files,
     so a file it refuses is refused here, before anything runs or is written."""
     files = (net, *route_files)
-    key = tuple((str(f), _file_state(f)) for f in files)
+    key = tuple((str(f), file_state(f)) for f in files)
     if key in _sumo_loads:
         return _sumo_loads[key]
     from cosim.sumo.home import sumo_binary, sumo_home
@@ -208,7 +216,7 @@ RANDOM_PROBE_TRIPS = 5  # drawn, not routed: whether randomTrips finds sources a
 def random_traffic_problem(net: Path, config: RandomTrafficConfig) -> str | None:
     """Why randomTrips cannot draw trips on this net with these settings (a net of fringe
     edges only, ...), or None. A few trips are drawn, not routed; once per net and settings."""
-    key = (str(net), _file_state(net), config.fringe_factor, config.min_distance_m)
+    key = (str(net), file_state(net), config.fringe_factor, config.min_distance_m)
     if key not in _random_checked:
         from cosim.sumo.demand import DemandError, random_trips
 

@@ -25,6 +25,7 @@ from cosim.policy.plugins import USER_CODE_ERRORS
 from cosim.scenario.config import ActorConfig
 from cosim.scenario.placement import actor_id_of, route_for
 from cosim.scenario.tomlschema import (
+    FILE_NOT_FOUND,
     ConfigError,
     Where,
     file_problem,
@@ -33,13 +34,13 @@ from cosim.scenario.tomlschema import (
     shown_path,
 )
 from cosim.scenario.traffic_checks import (
-    _file_state,
-    _route_file_content_problem,
-    _taken_ids,
-    _xml_root,
+    file_state,
     random_traffic_problem,
+    route_file_content_problem,
     route_file_problem,
     sumo_load_problem,
+    sumo_xml_problem,
+    taken_ids,
 )
 from cosim.scenario.variations import Variation
 from cosim.sumo.replay import ReplayError, lights_path_for, load_replay
@@ -53,18 +54,7 @@ _agents_checked: dict[tuple, str | None] = {}
 
 def net_file_problem(path: Path) -> str | None:
     """Why SUMO could not take `path` as its network (before it is parsed), or None."""
-    problem = file_problem(path)
-    if problem:
-        return problem
-    if "," in str(path):
-        return f"{shown_path(path)}: SUMO splits its file options at commas: rename it"
-    try:
-        root = _xml_root(path)
-    except ValueError as exc:
-        return str(exc)
-    if root != "net":
-        return f"{shown_path(path)}: expected a SUMO network (<net> root element), found <{root}>"
-    return None
+    return sumo_xml_problem(path, ("net",), "a SUMO network")
 
 
 def _net(variation: Variation, source: Path) -> RoadMap:
@@ -144,7 +134,7 @@ def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str
         )
     files = (Path(weights), Path(weights).with_suffix(".json")) if weights else ()
     files += (spec.source_file,) if spec.source_file is not None else ()
-    key = (spec.name, weights, *(_file_state(f) for f in files))
+    key = (spec.name, weights, *(file_state(f) for f in files))
     if key not in _agents_checked:  # load the weights (tensors only, shapes) once
         try:
             make_policy(AgentSpec(spec.name, weights))
@@ -166,7 +156,7 @@ def _check_replay(variation: Variation, roadmap: RoadMap, where: str) -> None:
     logged id."""
     path = variation.resolve(variation.scenario.traffic.replay)
     problem = file_problem(path)
-    if problem and not problem.startswith("file not found"):  # that one: load_replay says it
+    if problem and not problem.startswith(FILE_NOT_FOUND):  # that one: load_replay says it
         raise ConfigError(f"{where}: traffic.replay: {problem}")
     try:
         replay = load_replay(path)
@@ -225,10 +215,10 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
         problem = random_traffic_problem(variation.net_path, scenario.traffic.random)
         if problem:
             raise ConfigError(f"{where}: traffic.random: {problem}")
-    taken = _taken_ids(variation, where)
+    taken = taken_ids(variation, where)
     for f in route_files:
         try:
-            problem = _route_file_content_problem(
+            problem = route_file_content_problem(
                 f, roadmap, taken, background=scenario.traffic.random is not None
             )
         except ValueError as exc:

@@ -24,9 +24,8 @@ from cosim.scenario.tomlschema import (
     ConfigError,
     Where,
     check_partial,
-    file_problem,
     from_table,
-    shown_path,
+    named_file_problem,
 )
 
 MAX_VARIATIONS = 10_000  # per file, counted before anything is expanded
@@ -130,11 +129,9 @@ def _nesting_depth(doc: Any) -> int:
 def read_toml(path: Path) -> tuple[dict[str, Any], str]:
     """The parsed document and its text: UTF-8 (a leading BOM is dropped), within size and
     nesting limits, valid TOML; anything else is one ConfigError."""
-    problem = file_problem(path)
-    if problem and problem.startswith("file not found"):
-        raise ConfigError(f"{shown_path(path)}: scenario file not found")
+    problem = named_file_problem(path, "scenario file")
     if problem:
-        raise ConfigError(f"{shown_path(path)}: not a scenario file: {problem}")
+        raise ConfigError(problem)
     try:
         if path.stat().st_size > MAX_FILE_BYTES:
             raise ConfigError(f"{path}: larger than {MAX_FILE_BYTES // 2**20} MiB: not a scenario")

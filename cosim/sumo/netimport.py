@@ -31,7 +31,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from pathlib import Path
 
-from cosim.scenario.tomlschema import ConfigError, file_problem, shown_path
+from cosim.scenario.tomlschema import ConfigError, named_file_problem, shown_path
 from cosim.sumo.home import sumo_binary, sumo_home
 
 TYPE_MAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml",
@@ -81,11 +81,9 @@ def _open_text(path: Path):
 
 def check_osm_file(path: Path) -> None:
     """Exists, is XML, and its root element is <osm>; a ConfigError naming the file otherwise."""
-    problem = file_problem(path)
-    if problem and problem.startswith("file not found"):
-        raise ConfigError(f"{shown_path(path)}: OSM file not found")
+    problem = named_file_problem(path, "OSM file")
     if problem:
-        raise ConfigError(f"{shown_path(path)}: not an OSM file: {problem}")
+        raise ConfigError(problem)
     try:
         with _open_text(path) as f:
             _, root = next(ET.iterparse(f, events=("start",)))

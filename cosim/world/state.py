@@ -21,12 +21,23 @@ TICK_S = 0.2  # the harness's tick: SUMO's step length, the paper's delta t
 EGO_ID = "ego"  # the ego's vehicle id in SUMO
 EGO_TYPE_ID = "cosim_ego"  # its vType and route in SUMO (route files must not take them)
 EGO_ROUTE_ID = "cosim_ego_route"
+
 UNKNOWN_LIGHT = "?"  # a signal letter the perception model could not read
 # The ego's size unless a scenario says otherwise: the vehicle model's passenger car.
 EGO_LENGTH_M = VehicleParams().length_m
 EGO_WIDTH_M = VehicleParams().width_m
 
 CYCLIST_VCLASSES = frozenset({"bicycle", "moped", "motorcycle"})  # SUMO vClasses drawn as cyclists
+
+
+def actor_type_id(actor_id: str) -> str:
+    """The vType a scripted vehicle gets in SUMO (route files must not take it)."""
+    return f"{actor_id}_type"
+
+
+def actor_route_id(actor_id: str) -> str:
+    """The route a scripted vehicle gets in SUMO (route files must not take it)."""
+    return f"{actor_id}_route"
 
 
 class ActorKind(IntEnum):

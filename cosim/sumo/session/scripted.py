@@ -10,6 +10,7 @@ import numpy as np
 
 from cosim.sumo.session.errors import SessionError
 from cosim.world.geometry import compass_deg_from_heading_rad
+from cosim.world.state import actor_route_id, actor_type_id
 
 
 @dataclass(frozen=True)
@@ -31,9 +32,9 @@ def _add_vehicle(
 
     departPos is SUMO's front bumper position along the first edge.
     """
-    type_id = f"{actor_id}_type"
+    type_id = actor_type_id(actor_id)
     libsumo.vehicletype.copy("DEFAULT_VEHTYPE", type_id)
-    route_id = f"{actor_id}_route"
+    route_id = actor_route_id(actor_id)
     libsumo.route.add(route_id, edges)
     libsumo.vehicle.add(
         actor_id, route_id, typeID=type_id, depart="now", departLane=str(lane_index),
