@@ -141,6 +141,24 @@ def eval_open_loop(p: argparse.ArgumentParser) -> None:
     p.add_argument("--threads", type=_threads, default=2)
 
 
+def average_weights(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "weights", type=Path, nargs="+", help="two or more weights files of the same model"
+    )
+    p.add_argument(
+        "--mix",
+        default=None,
+        metavar="SHARES",
+        help="comma-separated share of each file, in [0, 1], summing to 1 (default: equal)",
+    )
+    p.add_argument(
+        "--out",
+        type=cli_types.path,
+        required=True,
+        help="the averaged weights, a .pt file (its .json sidecar is written beside it)",
+    )
+
+
 def datagen(p: argparse.ArgumentParser) -> None:
     from agent.datagen import DEFAULT_NETS, EXPERTS  # no torch there either
 

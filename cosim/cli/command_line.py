@@ -88,6 +88,12 @@ COMMANDS: tuple[Command, ...] = (
         "cosim.cli.commands:train",
     ),
     Command(
+        "average-weights",
+        "average the parameters of fine-tunes of the same weights into one driver",
+        "agent.cli_args:average_weights",
+        "cosim.cli.commands:average_weights",
+    ),
+    Command(
         "eval-open-loop",
         "open-loop L2 waypoint errors on held-out data",
         "agent.cli_args:eval_open_loop",

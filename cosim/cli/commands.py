@@ -169,6 +169,23 @@ def eval_open_loop(args: argparse.Namespace) -> int:
     return eval_command(args)
 
 
+def average_weights(args: argparse.Namespace) -> int:
+    """`cosim average-weights`: every weights file there, --out a .pt file in a folder that can
+    be written, before any tensor is read."""
+    from agent.weight_average import average_command  # imports torch
+    from cosim.scenario.tomlschema import ConfigError, named_file_problem
+    from cosim.scenario.validate import check_outputs
+
+    for path in args.weights:
+        problem = named_file_problem(path, "weights file")
+        if problem:
+            raise ConfigError(problem)
+    if args.out.suffix != ".pt":
+        raise ConfigError(f"--out {args.out}: expected a .pt file (its .json goes beside it)")
+    check_outputs(args.out.parent, "--out's folder")
+    return average_command(args)
+
+
 def datagen(args: argparse.Namespace) -> int:
     """`cosim datagen`: --out a folder that can be written and, when it holds an index already
     (a resumed run), an index that reads, before any episode runs."""
