@@ -123,6 +123,13 @@ def train(p: argparse.ArgumentParser) -> None:
         "moving ego's trail is the same; the weights' sidecar records it, the policy draws "
         "with it)",
     )
+    p.add_argument(
+        "--no-signal-stop-lines",
+        action="store_true",
+        help="leave the signals' stop lines out of the roadmap, as the paper's roadmap does (the "
+        "lights channel alone shows where a signal holds; the weights' sidecar records it, the "
+        "policy draws with it)",
+    )
 
 
 def eval_open_loop(p: argparse.ArgumentParser) -> None:

@@ -106,6 +106,8 @@ def train(args: argparse.Namespace) -> Path:
         raster = dataclasses.replace(raster, min_box_m=args.min_box_m)
     if args.trail_dwell_step is not None:  # how long the ego stood, e.g. at a stop sign
         raster = dataclasses.replace(raster, trail_dwell_step=args.trail_dwell_step)
+    if args.no_signal_stop_lines:  # the lights channel alone says where a signal holds
+        raster = dataclasses.replace(raster, signal_stop_lines=False)
     model = ChauffeurNet(model_cfg)
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
     out: Path = args.out
@@ -147,6 +149,7 @@ def train(args: argparse.Namespace) -> Path:
         "steady_lights": args.steady_lights,
         "min_box_m": raster.min_box_m,
         "trail_dwell_step": raster.trail_dwell_step,
+        "signal_stop_lines": raster.signal_stop_lines,
         "skipped_faulty_episodes": len(store.skipped_faulty),
         "init": str(args.init) if args.init is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
@@ -224,6 +227,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--min-box-m {args.min_box_m}")
     if args.trail_dwell_step is not None:
         parts.append(f"--trail-dwell-step {args.trail_dwell_step}")
+    if args.no_signal_stop_lines:
+        parts.append("--no-signal-stop-lines")
     if args.init is not None:
         parts.append(f"--init {args.init}")
     if args.minutes is not None:

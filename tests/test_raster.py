@@ -534,3 +534,24 @@ def test_compiled_box_fill_covers_exactly_the_pixel_centres_inside() -> None:
                 inside[nv, nu] = True  # a box always covers the pixel holding its centre
             want[k][inside] = level
         assert np.array_equal(got, want)
+
+
+def test_signal_stop_lines_left_out_as_in_the_paper_roadmap_stop_signs_kept(signal_map) -> None:
+    """signal_stop_lines=False leaves only the signals' lines out of the markings: the lights
+    channel still shows each held lane, and a stop sign's line is still drawn."""
+    rm, drawn = signal_map
+    plain = Rasterizer(rm, drawn.route, RasterConfig(signal_stop_lines=False))
+    h = History(drawn.config)
+    h.push(snapshot(0, Actors.empty(), lights_c(tuple(range(16)))), ego_at(200.0))
+    with_lines, without = drawn.render(h), plain.render(h)
+    assert (with_lines[IX.roadmap.start + 2] == cfg.MARK_SIGNAL_STOP).sum() > 100
+    assert not (without[IX.roadmap.start + 2] == cfg.MARK_SIGNAL_STOP).any()
+    changed = with_lines != without
+    assert changed[IX.roadmap.start + 2].sum() == changed.sum()  # nothing else differs
+    np.testing.assert_array_equal(with_lines[IX.lights], without[IX.lights])
+    stop_map = RoadMap.load(STOP_NET)
+    stop_route = resolve_route(stop_map, edges=["-main2", "-main1", "-main0"])
+    sign = History(RasterConfig())
+    sign.push(snapshot(0, Actors.empty(), {}), ego_at(227.2, 151.6, np.pi))
+    frame = Rasterizer(stop_map, stop_route, RasterConfig(signal_stop_lines=False)).render(sign)
+    assert (frame[2, 216:225, 190:211] == cfg.MARK_STOP_SIGN).sum() > 20

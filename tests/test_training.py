@@ -533,3 +533,18 @@ def test_one_loader_for_the_run_draws_what_each_epoch_drew(data_dir):
         dataset.epoch = epoch
         expected = dataset[within]["waypoints_px"]
         assert np.array_equal(draws[i]["waypoints_px"], expected)
+
+
+def test_train_without_signal_stop_lines_is_recorded_and_the_policy_draws_so(data_dir, tmp_path):
+    import dataclasses
+
+    from agent.policy import ChauffeurNetPolicy
+
+    out = tmp_path / "run"
+    argv = [*_train_argv("m4", data_dir, out), "--steps", "1", "--no-signal-stop-lines"]
+    assert main(argv) == 0
+    _, raster, meta = load_model(out / "model.pt")
+    assert raster == dataclasses.replace(RASTER, signal_stop_lines=False)
+    assert meta["info"]["signal_stop_lines"] is False
+    assert "--no-signal-stop-lines" in meta["info"]["command"]
+    assert ChauffeurNetPolicy.from_weights(out / "model.pt").raster.signal_stop_lines is False

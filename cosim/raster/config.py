@@ -98,6 +98,10 @@ class RasterConfig:
     # the ego stood (equal-level dots every tick cannot: where it stands they overlap). A
     # moving ego's trail is the same either way, so weights trained without it fine-tune.
     trail_dwell_step: int = 0
+    # False: signals' stop lines are not drawn in the markings, as in the paper's roadmap
+    # (lanes, stop signs, crosswalks, curbs); where a signal holds is then read from the lights
+    # channel's lane centres alone, and a line cannot stand for a red that is not there.
+    signal_stop_lines: bool = True
     static_interp: str = "nearest"  # warp of the pre-rendered map: nearest | linear
     tile_px: int = 2048  # stride of the pre-rendered map tiles
 

@@ -73,7 +73,11 @@ def _lane_lines(rm: RoadMap) -> list[tuple[np.ndarray, int]]:
     return items
 
 
-def _stop_lines(rm: RoadMap, with_stop_signs: bool) -> list[tuple[np.ndarray, int]]:
+def _stop_lines(
+    rm: RoadMap, with_stop_signs: bool, with_signal_lines: bool = True
+) -> list[tuple[np.ndarray, int]]:
+    """Stop lines by their from-lane: a stop sign's (with_stop_signs), a signal's
+    (with_signal_lines: without them the lights channel alone says where a signal holds)."""
     level_by_lane: dict[str, int] = {}
     line_by_lane: dict[str, np.ndarray] = {}
     for lk in rm.links:
@@ -82,7 +86,7 @@ def _stop_lines(rm: RoadMap, with_stop_signs: bool) -> list[tuple[np.ndarray, in
         if lk.is_stop_sign:
             level = cfg.MARK_STOP_SIGN if with_stop_signs else 0
         elif lk.tls_id:
-            level = cfg.MARK_SIGNAL_STOP
+            level = cfg.MARK_SIGNAL_STOP if with_signal_lines else 0
         else:
             continue
         level_by_lane[lk.from_lane] = max(level_by_lane.get(lk.from_lane, 0), level)
@@ -117,7 +121,10 @@ class StaticLayers:
         ]
         self._curbs = _Lines.of([(ring, cfg.LINE_CURB) for ring in _rings(roadmap.drivable)])
         self._lanes = _Lines.of(_lane_lines(roadmap))
-        self._stops = {flag: _Lines.of(_stop_lines(roadmap, flag)) for flag in (True, False)}
+        self._stops = {
+            flag: _Lines.of(_stop_lines(roadmap, flag, config.signal_stop_lines))
+            for flag in (True, False)
+        }
         self._speed = _Lines.of(
             [
                 (
