@@ -1,7 +1,8 @@
 """Edited copies of one input frame, for asking what in it a learned driver answers to
 (benchmarks/green_channels.py, benchmarks/stand_at_line.py, benchmarks/stop_sign_dwell.py;
-benchmarks/nudge_plans.py; docs/training.md), the move the model predicts for a frame, and
-one closed-loop drive of a `scenarios.toml` variation to take the frames from.
+benchmarks/nudge_plans.py, benchmarks/offroad_plans.py; docs/training.md), the move the model
+predicts for a frame, and one closed-loop drive of a `scenarios.toml` variation to take the
+frames (or the plans) from.
 
 Each edit removes or changes one thing and leaves the rest of the frame as drawn: the light
 history held at the current state, the crosswalks or the signals' stop lines taken out of the
@@ -17,9 +18,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
+import agent.policy as policy_module
 from agent.dataset import hold_lights
 from agent.model import ChauffeurNet
 from cosim.loop.closed_loop import ClosedLoop
+from cosim.policy.agents import AgentSpec, make_policy
 from cosim.policy.api import Policy
 from cosim.raster.config import (
     MARK_CROSSWALK,
@@ -41,6 +44,36 @@ def drive_variation(
     (variation,) = [v for v in load_scenarios(scenarios) if v.name == name]
     with tempfile.TemporaryDirectory() as tmp:
         return ClosedLoop(variation, policy, Path(tmp)).run().log
+
+
+def drive_keeping_plans(
+    name: str, weights: str, scenarios: Path = Path("scenarios.toml")
+) -> tuple[EpisodeLog, list[np.ndarray], list[np.ndarray]]:
+    """drive_variation with the learned driver of `weights`, and per planned tick the waypoints
+    (N, 2, world) as sent and as the model's arg-max cells decoded, before the smoothing. The
+    log has one tick more than the plans: the first is SUMO's insertion."""
+    policy = make_policy(AgentSpec("chauffeurnet", weights))
+    sent: list[np.ndarray] = []
+    raw: list[np.ndarray] = []
+    act, decode_raw = policy.act, policy_module.world_from_prediction
+
+    def act_and_keep(observation):
+        trajectory = act(observation)
+        sent.append(trajectory.xy_m.copy())
+        return trajectory
+
+    def decode_and_keep(*a, **k):
+        xy_m, heading = decode_raw(*a, **k)
+        raw.append(xy_m.copy())
+        return xy_m, heading
+
+    policy.act = act_and_keep
+    policy_module.world_from_prediction = decode_and_keep
+    try:
+        log = drive_variation(name, policy, scenarios)
+    finally:
+        policy_module.world_from_prediction = decode_raw
+    return log, sent, raw
 
 
 def predicted_move_m(model: ChauffeurNet, config: RasterConfig, frame: np.ndarray) -> float:

@@ -15,9 +15,7 @@ import argparse
 
 import numpy as np
 
-import agent.policy as policy_module
-from agent.input_probes import drive_variation
-from cosim.policy.agents import AgentSpec, make_policy
+from agent.input_probes import drive_keeping_plans
 from cosim.world.state import TICK_S
 
 FAR_AHEAD_M = 40.0  # a parked car farther ahead than this should not move the plan yet
@@ -29,28 +27,7 @@ def main() -> None:
     parser.add_argument("weights")
     parser.add_argument("--every", type=int, default=2, help="print every N-th tick")
     args = parser.parse_args()
-    policy = make_policy(AgentSpec("chauffeurnet", args.weights))
-
-    sent: list[np.ndarray] = []  # waypoints as sent (N, 2), world
-    raw: list[np.ndarray] = []  # the arg-max waypoints before smoothing (N, 2), world
-    act, decode_raw = policy.act, policy_module.world_from_prediction
-
-    def act_and_keep(observation):
-        trajectory = act(observation)
-        sent.append(trajectory.xy_m.copy())
-        return trajectory
-
-    def decode_and_keep(*a, **k):
-        xy_m, heading = decode_raw(*a, **k)
-        raw.append(xy_m.copy())
-        return xy_m, heading
-
-    policy.act = act_and_keep
-    policy_module.world_from_prediction = decode_and_keep
-    try:
-        log = drive_variation(args.variation, policy)
-    finally:
-        policy_module.world_from_prediction = decode_raw
+    log, sent, raw = drive_keeping_plans(args.variation, args.weights)
     route = log.route
     offset = len(log.ticks) - len(sent)  # the first tick is SUMO's insertion, no plan
 

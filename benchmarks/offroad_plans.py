@@ -17,11 +17,9 @@ from pathlib import Path
 
 import numpy as np
 
-import agent.policy as policy_module
-from agent.input_probes import drive_variation
+from agent.input_probes import drive_keeping_plans
 from cosim.metrics.offroad import OFF_ROAD_TOLERANCE_M, distance_outside_m
 from cosim.metrics.view import EpisodeView
-from cosim.policy.agents import AgentSpec, make_policy
 from cosim.world.geometry import box_corners
 from cosim.world.state import TICK_S
 
@@ -34,27 +32,7 @@ def main() -> None:
     parser.add_argument("weights")
     parser.add_argument("--scenarios", type=Path, default=Path("scenarios.toml"))
     args = parser.parse_args()
-    policy = make_policy(AgentSpec("chauffeurnet", args.weights))
-    sent: list[np.ndarray] = []  # waypoints as sent (N, 2), world
-    raw: list[np.ndarray] = []  # the model's arg-max waypoints before the smoothing
-    act, decode_raw = policy.act, policy_module.world_from_prediction
-
-    def act_and_keep(observation):
-        trajectory = act(observation)
-        sent.append(trajectory.xy_m.copy())
-        return trajectory
-
-    def decode_and_keep(*a, **k):
-        xy_m, heading = decode_raw(*a, **k)
-        raw.append(xy_m.copy())
-        return xy_m, heading
-
-    policy.act = act_and_keep
-    policy_module.world_from_prediction = decode_and_keep
-    try:
-        log = drive_variation(args.variation, policy, args.scenarios)
-    finally:
-        policy_module.world_from_prediction = decode_raw
+    log, sent, raw = drive_keeping_plans(args.variation, args.weights, args.scenarios)
     view = EpisodeView(log)
     outside = distance_outside_m(view)
     offset = len(log.ticks) - len(sent)  # the first tick is SUMO's insertion, no plan
