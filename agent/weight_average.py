@@ -21,7 +21,6 @@ from agent.checkpoint import (
     WeightsError,
     load_meta,
     load_model,
-    load_state,
     raster_config_from_dict,
     save_checkpoint,
 )
@@ -94,12 +93,11 @@ def average_command(args: argparse.Namespace) -> int:
     try:
         metas = [load_meta(path) for path in paths]
         _same_model(paths, metas)
-        models = [load_model(path)[0] for path in paths]  # checks each fits its sidecar
-        states = [load_state(path)["model"] for path in paths]
+        models = [load_model(path)[0] for path in paths]  # each checked against its sidecar
     except WeightsError as exc:
         raise ConfigError(str(exc)) from exc
     model = models[0]
-    model.load_state_dict(average_states(states, shares))
+    model.load_state_dict(average_states([m.state_dict() for m in models], shares))
     first = metas[0]
     raster = raster_config_from_dict(first["raster"])
     loss = LossConfig.from_dict(first["loss"]) if "loss" in first else LossConfig()

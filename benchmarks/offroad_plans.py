@@ -1,10 +1,10 @@
 """Whose is an off-road tick, the plan's or the tracker's? Closed loop on one variation of a
 scenario file with a learned driver; for every tick on which the ego box leaves the drivable
-area by more than the judge's tolerance, and the ticks around it, the ego's offset from the
-route centre and its distance outside, the planned (sent) waypoints' offsets 0.4 s and 1 s
-ahead, the ego box placed on those waypoints and its distance outside, and the offsets the ego
-really had 0.4 s and 1 s later. A plan inside the area that the car leaves is the tracker's
-fault; a plan outside it is the model's (docs/real_maps.md).
+area by more than the judge's tolerance, and the ticks around it: the ego's offset from the
+route centre and its distance outside, and where the plans sent 0.4 s and 1 s before put the
+ego for that tick (their offset as sent, the distance outside of the ego box placed there, and
+the model's own offset before the smoothing). A plan inside the area that the car leaves is
+the tracker's fault; a plan outside it is the model's (docs/real_maps.md).
 
     .venv/bin/python benchmarks/offroad_plans.py VARIATION WEIGHTS [--scenarios FILE]
     e.g. a10kw_signals_1_003 agent/weights/default.pt --scenarios scenarios_real.toml
@@ -54,7 +54,7 @@ def main() -> None:
         )[0]
         return float(roadmap.distance_outside_drivable_m(corners))
 
-    def planned_for(t: int, lag: int) -> tuple[float, float] | None:
+    def planned_for(t: int, lag: int) -> tuple[float, float, float] | None:
         """The plan made lag ticks before tick t, at its waypoint for t: (lateral offset as
         sent, distance outside of the box there, the model's own lateral offset before the
         smoothing), None before the first plan."""

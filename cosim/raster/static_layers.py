@@ -74,7 +74,7 @@ def _lane_lines(rm: RoadMap) -> list[tuple[np.ndarray, int]]:
 
 
 def _stop_lines(
-    rm: RoadMap, with_stop_signs: bool, with_signal_lines: bool = True
+    rm: RoadMap, with_stop_signs: bool, with_signal_lines: bool
 ) -> list[tuple[np.ndarray, int]]:
     """Stop lines by their from-lane: a stop sign's (with_stop_signs), a signal's
     (with_signal_lines: without them the lights channel alone says where a signal holds)."""
