@@ -59,6 +59,22 @@ def train(p: argparse.ArgumentParser) -> None:
         help="start from these weights (fine-tuning: step 0, a fresh lr schedule)",
     )
     p.add_argument(
+        "--keep-plans-of",
+        type=Path,
+        default=None,
+        metavar="WEIGHTS",
+        help="hold the model near these weights' plans: add the KL divergence from their "
+        "waypoint distributions to the model's to the imitation terms (agent.keep_plans; "
+        "a training loss only, the driver is the trained model alone)",
+    )
+    p.add_argument(
+        "--keep-plans-weight",
+        type=cli_types.float_in(0.0, 100.0),
+        default=1.0,
+        metavar="L",
+        help="the weight of --keep-plans-of's term (default 1)",
+    )
+    p.add_argument(
         "--emphasis",
         type=_emphasis,
         default=1.0,

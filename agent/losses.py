@@ -185,13 +185,16 @@ def total_loss(
     targets: Targets,
     loss_cfg: LossConfig,
     generator: torch.Generator | None = None,
+    keep_plans: Tensor | None = None,
 ) -> tuple[Tensor, dict[str, float]]:
     """L = weight * w_imit * sum(L_imit) + w_env * sum(L_env) per example, averaged over the
     batch: the example weight (1/10 for perturbed examples) scales the imitation terms only,
     since a perturbed example's environment losses are the very signal it exists for.
 
-    w_imit is drawn per example as w_imit * {0, 1} with imitation dropout. Returns the scalar
-    loss and the batch mean of every unweighted term plus the group sums.
+    w_imit is drawn per example as w_imit * {0, 1} with imitation dropout. keep_plans (B,), the
+    weighted pull towards a reference driver's plans (agent.keep_plans), joins the imitation
+    group: it is imitation of another driver, and dropped with it. Returns the scalar loss and
+    the batch mean of every unweighted term plus the group sums.
     """
     terms = loss_terms(output, targets, loss_cfg.env_per_box_area)
     if loss_cfg.w_env > 0 and len(terms) < len(IMITATION_TERMS) + len(ENVIRONMENT_TERMS):
@@ -199,6 +202,9 @@ def total_loss(
     batch = targets.weight.shape[0]
     device = targets.weight.device
     imitation = torch.stack([terms[k] for k in IMITATION_TERMS]).sum(0)  # (B,)
+    if keep_plans is not None:
+        terms["loss_keep_plans"] = keep_plans
+        imitation = imitation + keep_plans
     environment = torch.stack([terms[k] for k in ENVIRONMENT_TERMS if k in terms]).sum(0)
     keep = draw_imitation_keep(batch, loss_cfg.imitation_dropout_p, generator).to(device)
     per_example = targets.weight * loss_cfg.w_imit * keep * imitation + loss_cfg.w_env * environment

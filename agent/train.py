@@ -23,6 +23,7 @@ from agent.checkpoint import load_state, raster_config_for, save_checkpoint
 from agent.config import LossConfig, ModelConfig, train_preset
 from agent.dataset import ChauffeurDataset, EpisodeStore, collate
 from agent.emphasis import DrawEmphasis
+from agent.keep_plans import load_reference, loss_keep_plans, reference_logits
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS, total_loss
 from agent.model import ChauffeurNet
 from agent.policy import PolicyOptions
@@ -37,6 +38,7 @@ LOG_COLUMNS = (
     "imitation_keep_fraction",
     *IMITATION_TERMS,
     *ENVIRONMENT_TERMS,
+    "loss_keep_plans",
 )
 
 
@@ -109,6 +111,9 @@ def train(args: argparse.Namespace) -> Path:
     if args.no_signal_stop_lines:  # the lights channel alone says where a signal holds
         raster = dataclasses.replace(raster, signal_stop_lines=False)
     model = ChauffeurNet(model_cfg)
+    reference = None
+    if args.keep_plans_of is not None:  # a driver whose plans the fine-tune holds on to
+        reference = load_reference(args.keep_plans_of, model_cfg)
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
@@ -152,6 +157,8 @@ def train(args: argparse.Namespace) -> Path:
         "signal_stop_lines": raster.signal_stop_lines,
         "skipped_faulty_episodes": len(store.skipped_faulty),
         "init": str(args.init) if args.init is not None else None,
+        "keep_plans_of": str(args.keep_plans_of) if args.keep_plans_of is not None else None,
+        "keep_plans_weight": args.keep_plans_weight if args.keep_plans_of is not None else None,
         "command": "cosim train " + " ".join(_argv(args)),
     }
     t_start = time.perf_counter()
@@ -167,7 +174,11 @@ def train(args: argparse.Namespace) -> Path:
             output = model(
                 inputs, objects_now=objects_now, teacher_waypoints_px=targets.waypoints_px
             )
-            loss, terms = total_loss(output, targets, loss_cfg, generator)
+            keep_plans = None
+            if reference is not None:
+                ref = reference_logits(reference, inputs, targets.waypoints_px)
+                keep_plans = args.keep_plans_weight * loss_keep_plans(output.waypoint_logits, ref)
+            loss, terms = total_loss(output, targets, loss_cfg, generator, keep_plans)
             optimizer.zero_grad(set_to_none=True)
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
@@ -231,6 +242,9 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append("--no-signal-stop-lines")
     if args.init is not None:
         parts.append(f"--init {args.init}")
+    if args.keep_plans_of is not None:
+        parts.append(f"--keep-plans-of {args.keep_plans_of}")
+        parts.append(f"--keep-plans-weight {args.keep_plans_weight}")
     if args.minutes is not None:
         parts.append(f"--minutes {args.minutes}")
     return parts

@@ -548,3 +548,38 @@ def test_train_without_signal_stop_lines_is_recorded_and_the_policy_draws_so(dat
     assert meta["info"]["signal_stop_lines"] is False
     assert "--no-signal-stop-lines" in meta["info"]["command"]
     assert ChauffeurNetPolicy.from_weights(out / "model.pt").raster.signal_stop_lines is False
+
+
+def test_train_keep_plans_of_logs_the_pull_records_it_and_refuses_another_model(
+    data_dir, tmp_path, capsys
+):
+    import dataclasses
+
+    from agent.checkpoint import save_checkpoint
+    from agent.config import LossConfig
+    from agent.model import ChauffeurNet
+
+    first = tmp_path / "first"
+    assert main([*_train_argv("m4", data_dir, first), "--steps", "1"]) == 0
+    ref = first / "model.pt"
+    out = tmp_path / "kept"
+    argv = [*_train_argv("m4", data_dir, out), "--steps", "2", "--init", str(ref)]
+    assert main([*argv, "--keep-plans-of", str(ref), "--keep-plans-weight", "3"]) == 0
+    rows = list(csv.DictReader((out / "train_log.csv").open()))
+    assert len(rows) == 2 and all(float(r["loss_keep_plans"]) >= 0.0 for r in rows)
+    _, _, meta = load_model(out / "model.pt")
+    assert meta["info"]["keep_plans_of"] == str(ref)
+    assert meta["info"]["keep_plans_weight"] == 3.0
+    assert f"--keep-plans-of {ref} --keep-plans-weight 3.0" in meta["info"]["command"]
+
+    other_cfg = dataclasses.replace(ModelConfig.default(), agent_width=16)
+    other = tmp_path / "other.pt"
+    model = ChauffeurNet(other_cfg)
+    save_checkpoint(other, model, raster_config_for(other_cfg), LossConfig(), {}, step=0)
+    refused = tmp_path / "refused"
+    capsys.readouterr()
+    argv = [*_train_argv("m4", data_dir, refused), "--steps", "1", "--keep-plans-of", str(other)]
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert "--keep-plans-of" in err and "agent_width" in err and "Traceback" not in err
+    assert not (refused / "train_log.csv").exists()

@@ -159,7 +159,22 @@ def train(args: argparse.Namespace) -> int:
         )
     init = [args.init] if args.init is not None else []
     _check_learning_inputs(args, init, full=False, split="train")
+    if args.keep_plans_of is not None:
+        _check_reference(args)
     return train_command(args)
+
+
+def _check_reference(args: argparse.Namespace) -> None:
+    """--keep-plans-of: a weights file of the architecture being trained, before any step."""
+    from agent.config import ModelConfig
+    from agent.keep_plans import load_reference
+    from cosim.scenario.tomlschema import ConfigError, named_file_problem
+
+    problem = named_file_problem(args.keep_plans_of, "weights file")
+    if problem:
+        raise ConfigError(f"--keep-plans-of {problem}")
+    model_cfg = ModelConfig.default() if args.model == "default" else ModelConfig.paper()
+    load_reference(args.keep_plans_of, model_cfg)
 
 
 def eval_open_loop(args: argparse.Namespace) -> int:
