@@ -8,6 +8,7 @@ import argparse
 import json
 import math
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -20,11 +21,17 @@ INDEX_FIELDS: dict[str, tuple[type, str]] = {
     "ticks": (int, "an integer"),
 }
 MAX_EMPHASIS = 1000.0  # agent.cli_args' bound on the other --*-emphasis options
+# The files each learning command writes in its --out folder (agent.train, agent.eval_open_loop):
+# checked free before the work, so that no folder in their place fails it half-way.
+TRAIN_OUTPUTS = ("last.pt", "model.pt", "model.json", "train_log.csv")
+EVAL_OUTPUTS = ("open_loop.json", "open_loop.md", "open_loop.png")
 
 
-def _checked_results(folder: Path, role: str) -> tuple[Path, dict]:
+def _checked_results(
+    folder: Path, role: str, outputs: Callable[[Path, dict], list[Path]]
+) -> tuple[Path, dict]:
     """FOLDER/results.json (or FOLDER itself when it is a file), checked, and its folder
-    writable: one ConfigError otherwise."""
+    writable with room for `outputs(folder, doc)`: one ConfigError otherwise."""
     from cosim.results.regression import load_checked
     from cosim.results.results_file import RESULTS_FILE
     from cosim.scenario.tomlschema import ConfigError
@@ -34,22 +41,29 @@ def _checked_results(folder: Path, role: str) -> tuple[Path, dict]:
         raise ConfigError(f"{folder}: no such run folder")
     source = folder / RESULTS_FILE if folder.is_dir() else folder
     doc = load_checked(source)
-    check_outputs(source.parent, role)
+    check_outputs(source.parent, role, outputs(source.parent, doc))
     return source, doc
 
 
 def report(args: argparse.Namespace) -> int:
-    from cosim.results.report import write_report
+    from cosim.results.report import REPORT_FILE, picture_file, write_report
 
-    source, doc = _checked_results(args.dir, "report folder")
+    def outputs(out: Path, doc: dict) -> list[Path]:  # the page and a picture per record
+        pictures = [picture_file(out, r["agent"], r["name"]) for r in doc["results"]]
+        return [out / REPORT_FILE, *pictures]
+
+    source, doc = _checked_results(args.dir, "report folder", outputs)
     print(f"report: {write_report(source.parent, doc)}")
     return 0
 
 
 def ablation(args: argparse.Namespace) -> int:
-    from cosim.results.report.model_ablation import write_ablation
+    from cosim.results.report.model_ablation import FIGURE_FILE, PAGE_FILE, write_ablation
 
-    source, doc = _checked_results(args.dir, "ablation folder")
+    def outputs(out: Path, doc: dict) -> list[Path]:
+        return [out / FIGURE_FILE, out / PAGE_FILE]
+
+    source, doc = _checked_results(args.dir, "ablation folder", outputs)
     for path in write_ablation(source.parent, doc, source):
         print(f"ablation: {path}")
     return 0
@@ -98,10 +112,11 @@ def _index_problem(folder: Path, episode_files: bool) -> str | None:
 
 def _check_data(data: Path, split: str) -> None:
     """--data (a folder): a `cosim datagen` one, its index read and holding usable episodes of
-    `split`."""
+    `split`, each file of them one load_episode reads (not cut short, of this format)."""
     from agent.dataset import EpisodeStore  # imports torch
     from cosim.raster.config import RasterConfig
     from cosim.scenario.tomlschema import ConfigError, file_problem
+    from cosim.world.episode_io import episode_file_problem
 
     problem = file_problem(data / INDEX_FILE)
     if problem:
@@ -110,17 +125,21 @@ def _check_data(data: Path, split: str) -> None:
     if problem:
         raise ConfigError(f"--data {data}: {problem}")
     try:  # the store the training and evaluation draw from: lazy, it loads no episode
-        EpisodeStore(data, split, RasterConfig())
+        store = EpisodeStore(data, split, RasterConfig())
     except ValueError as exc:
         lines = (data / INDEX_FILE).read_text().splitlines()
         splits = sorted({json.loads(ln)["split"] for ln in lines if ln.strip()})
         raise ConfigError(
             f"--data {data}: {exc} (splits there: {', '.join(splits) or 'none'})"
         ) from exc
+    for entry in store.entries:  # loaded only when drawn: a bad one would stop the work late
+        problem = episode_file_problem(data / entry["file"])
+        if problem:
+            raise ConfigError(f"--data {data}: episode {entry['episode']!r}: {problem}")
 
 
 def _check_learning_inputs(
-    args: argparse.Namespace, weights: list[Path], full: bool, split: str
+    args: argparse.Namespace, weights: list[Path], full: bool, split: str, outputs: tuple[str, ...]
 ) -> None:
     """--data a datagen folder with episodes of `split`, --out writable, weights loadable as
     tensors only (and, `full`, fitting their sidecar's model): refused before any training or
@@ -131,7 +150,7 @@ def _check_learning_inputs(
 
     if not args.data.is_dir():
         raise ConfigError(f"--data {args.data}: no such folder (expected a `cosim datagen` one)")
-    check_outputs(args.out, "--out")
+    check_outputs(args.out, "--out", [args.out / name for name in outputs])
     for path in weights:
         problem = named_file_problem(path, "weights file")
         if problem:
@@ -158,7 +177,7 @@ def train(args: argparse.Namespace) -> int:
             f"(0, {MAX_EMPHASIS:g}], as the other emphases"
         )
     init = [args.init] if args.init is not None else []
-    _check_learning_inputs(args, init, full=False, split="train")
+    _check_learning_inputs(args, init, full=False, split="train", outputs=TRAIN_OUTPUTS)
     if args.keep_plans_of is not None:
         _check_reference(args)
     return train_command(args)
@@ -180,7 +199,9 @@ def _check_reference(args: argparse.Namespace) -> None:
 def eval_open_loop(args: argparse.Namespace) -> int:
     from agent.eval_open_loop import eval_command  # imports torch
 
-    _check_learning_inputs(args, list(args.weights), full=True, split=args.split)
+    _check_learning_inputs(
+        args, list(args.weights), full=True, split=args.split, outputs=EVAL_OUTPUTS
+    )
     return eval_command(args)
 
 
@@ -197,7 +218,8 @@ def average_weights(args: argparse.Namespace) -> int:
             raise ConfigError(problem)
     if args.out.suffix != ".pt":
         raise ConfigError(f"--out {args.out}: expected a .pt file (its .json goes beside it)")
-    check_outputs(args.out.parent, "--out's folder")
+    sidecar = args.out.with_suffix(".json")  # agent.checkpoint writes it beside the weights
+    check_outputs(args.out.parent, "--out's folder", [args.out, sidecar])
     return average_command(args)
 
 

@@ -69,6 +69,37 @@ TRAIL_DWELL_FLOOR_LEVEL = 64  # the dimmest a stand's dots get, when the trail s
 STAND_STEP_M = 0.02
 
 
+MAX_RASTER_PX = 4096  # `cosim render --px`'s bound too
+MAX_FRAMES = 100  # scene frames (channels) of a frame
+MAX_POSES = 10_000
+
+
+def _is_number(value: object) -> bool:
+    return isinstance(value, (int, float)) and not isinstance(value, bool)
+
+
+_FROM_ZERO = ("t_pose_s", "min_box_m")  # may be 0: no pose trail, no least box size
+_KIND_NAMES = {int: "an integer", float: "a number", (int, float): "a number"}
+# RasterConfig's number fields: (kind, lower bound, upper bound); the lower bound excluded
+# where the value divides or scales (a size, a resolution, a tick), included otherwise (0.0).
+_FIELD_BOUNDS: dict[str, tuple[type | tuple[type, ...], float, float]] = {
+    "width_px": (int, 0, MAX_RASTER_PX),
+    "height_px": (int, 0, MAX_RASTER_PX),
+    "m_per_px": ((int, float), 0.0, 10.0),
+    "t_scene_s": ((int, float), 0.0, 60.0),
+    "t_pose_s": ((int, float), 0.0, 600.0),
+    "dt_s": ((int, float), 0.0, 10.0),
+    "n_waypoints": (int, 0, 100),
+    "line_width_m": ((int, float), 0.0, 100.0),
+    "stop_line_width_m": ((int, float), 0.0, 100.0),
+    "lane_centre_width_m": ((int, float), 0.0, 100.0),
+    "route_width_m": ((int, float), 0.0, 100.0),
+    "pose_radius_m": ((int, float), 0.0, 100.0),
+    "min_box_m": ((int, float), 0.0, 100.0),
+    "tile_px": (int, 0, 1 << 16),
+}
+
+
 @dataclass(frozen=True)
 class RasterConfig:
     """Size, resolution, ego placement and sampling of the rasterized view.
@@ -106,10 +137,41 @@ class RasterConfig:
     tile_px: int = 2048  # stride of the pre-rendered map tiles
 
     def __post_init__(self) -> None:
+        # A weights file's sidecar is read into this: each value of its kind and within
+        # bounds, or a frame of a billion pixels, a zero tick or a text resolution would only
+        # show mid-run (an error record, or memory run out)
+        for name, (kind, lo, hi) in _FIELD_BOUNDS.items():
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, kind):
+                raise ValueError(f"{name}: expected {_KIND_NAMES[kind]}, got {value!r:.40}")
+            open_lo = name not in _FROM_ZERO
+            above = lo < value if open_lo else lo <= value
+            if not (math.isfinite(value) and above and value <= hi):
+                bracket = "(" if open_lo else "["
+                raise ValueError(
+                    f"{name}: expected a number in {bracket}{lo:g}, {hi:g}], got {value!r}"
+                )
+        if not (
+            isinstance(self.ego_px, tuple)
+            and len(self.ego_px) == 2
+            and all(_is_number(v) and math.isfinite(v) for v in self.ego_px)
+        ):
+            raise ValueError(f"ego_px: expected two numbers (u0, v0), got {self.ego_px!r:.40}")
+        if not isinstance(self.signal_stop_lines, bool):
+            raise ValueError(
+                f"signal_stop_lines: expected true or false, got {self.signal_stop_lines!r:.40}"
+            )
+        if not isinstance(self.trail_dwell_step, int) or isinstance(self.trail_dwell_step, bool):
+            raise ValueError(
+                f"trail_dwell_step: expected an integer, got {self.trail_dwell_step!r:.40}"
+            )
         if self.static_interp not in ("nearest", "linear"):
             raise ValueError("static_interp must be 'nearest' or 'linear'")
-        if self.m_per_px <= 0 or self.width_px <= 0 or self.height_px <= 0:
-            raise ValueError("raster size and resolution must be positive")
+        if not 1 <= self.n_scene_frames <= MAX_FRAMES or not self.n_pose_points <= MAX_POSES:
+            raise ValueError(
+                f"t_scene_s / dt_s: expected 1..{MAX_FRAMES} scene frames and at most "
+                f"{MAX_POSES} past poses, got {self.t_scene_s} / {self.dt_s} and {self.t_pose_s}"
+            )
         if not 0 <= self.trail_dwell_step <= POSE_LEVEL - TRAIL_DWELL_FLOOR_LEVEL:
             raise ValueError(
                 f"trail_dwell_step must be within 0..{POSE_LEVEL - TRAIL_DWELL_FLOOR_LEVEL}"

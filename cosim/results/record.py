@@ -8,7 +8,14 @@ checkers and by tests/test_run_record.py against the records a real run writes.
 
 # No `from __future__ import annotations` here: TypedDict reads NotRequired from evaluated
 # annotations only.
+import re
 from typing import Any, NotRequired, TypedDict
+
+
+def agent_folder_name(agent_label: str) -> str:
+    """The folder name of an agent's runs, records and pictures: its label with what a folder
+    name cannot hold replaced (a weights path's slashes)."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", agent_label)
 
 
 class SumoRecord(TypedDict):

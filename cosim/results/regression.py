@@ -18,11 +18,16 @@ from typing import Any, Literal
 from rich.console import Console
 from rich.table import Table
 
-from cosim.results.record import RunRecord
+from cosim.results.record import RunRecord, agent_folder_name
 from cosim.results.results_file import SCHEMA
 from cosim.scenario.config import name_problem
 from cosim.scenario.outcomes import ALL_OUTCOMES as OUTCOMES
-from cosim.scenario.tomlschema import ConfigError, path_name_problem, shown_path
+from cosim.scenario.tomlschema import (
+    MAX_FILE_NAME_BYTES,
+    ConfigError,
+    path_name_problem,
+    shown_path,
+)
 from cosim.world.state import TICK_S
 
 Key = tuple[str, str]  # (variation name, agent label)
@@ -111,15 +116,9 @@ def load_checked(path: Path) -> dict[str, Any]:
         raise ConfigError(f"{path}: 'results' must be a list of records")
     seen: set[Key] = set()
     for i, r in enumerate(records):
-        missing = [k for k in ("name", "agent", "outcome") if not isinstance(r, dict) or k not in r]
-        if missing:
-            raise ConfigError(f"{path}: results[{i}] lacks {', '.join(missing)}")
-        problem = _record_problem(r)
+        problem = record_problem(r)
         if problem:
-            raise ConfigError(f"{path}: results[{i}].{problem}")
-        problem = name_problem(r["name"])  # it names the run's folder and picture files
-        if problem:
-            raise ConfigError(f"{path}: results[{i}].name: {shown_path(r['name'], 60)}: {problem}")
+            raise ConfigError(f"{path}: results[{i}]{problem}")
         if (r["name"], r["agent"]) in seen:
             raise ConfigError(f"{path}: results[{i}]: {r['name']} / {r['agent']} appears twice")
         seen.add((r["name"], r["agent"]))
@@ -183,12 +182,28 @@ _RECORD_FIELDS: dict[str, tuple[str, Any]] = {
 }
 
 
-def _record_problem(record: RunRecord) -> str | None:
+def record_problem(record: Any) -> str | None:
+    """Why `record` is not one a results file holds (the fields the comparison, the JUnit file
+    and the report read, of their types; a name and agent that name its files), or None; the
+    answer starts with '.KEY: ' or ' lacks KEYS', to follow 'results[i]'."""
+    keys = record if isinstance(record, dict) else {}
+    missing = [k for k in ("name", "agent", "outcome") if k not in keys]
+    if missing:
+        return f" lacks {', '.join(missing)}"
     for key, (expected, ok) in _RECORD_FIELDS.items():
         if key in record and not ok(record[key]):
             shown = repr(record[key])
             shown = shown if len(shown) <= 40 else shown[:37] + "..."
-            return f"{key}: expected {expected}, got {shown}"
+            return f".{key}: expected {expected}, got {shown}"
+    problem = name_problem(record["name"])  # it names the run's folder and picture files
+    if problem:
+        return f".name: {shown_path(record['name'], 60)}: {problem}"
+    folder = agent_folder_name(record["agent"])  # it names the runs', records' and pictures' folder
+    if folder in ("", ".", "..") or len(folder.encode()) > MAX_FILE_NAME_BYTES:
+        return (
+            f".agent: {shown_path(record['agent'], 60)}: expected an agent label that names a "
+            f"folder (not empty, '.' or '..', at most {MAX_FILE_NAME_BYTES} bytes)"
+        )
     return None
 
 

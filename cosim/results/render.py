@@ -136,8 +136,13 @@ def render_command(args: argparse.Namespace) -> int:
                 f"(duration_s {variation.scenario.duration_s} at {TICK_S} s a tick)"
             )
         chosen.append((variation, agent))
-    first_frames = [args.out.resolve() / f"{v.name}_tick0000.png" for v in variations]
-    check_outputs(args.out, "--out", first_frames)
+    frames = []  # every frame file the episodes can write: none taken by a folder
+    for variation, _ in chosen:
+        last_tick = int(round(variation.scenario.duration_s / TICK_S))
+        for k in sorted(ticks) if ticks else range(0, last_tick + 1, every or 1):
+            stem = f"{variation.name}_tick{k:04d}"
+            frames += [args.out.resolve() / f"{stem}.npy", args.out.resolve() / f"{stem}.png"]
+    check_outputs(args.out, "--out", frames)
     config = _config(args.px, args.m_per_px)
     written: list[Path] = []
     for variation, agent in chosen:

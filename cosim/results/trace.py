@@ -10,6 +10,8 @@ Arrays only, no pickles; a few hundred KB for a 30 s run.
 from __future__ import annotations
 
 import json
+import math
+import zipfile
 from dataclasses import dataclass, fields
 from pathlib import Path
 
@@ -166,17 +168,101 @@ def save_trace(trace: RunTrace, path: Path) -> None:
     tmp.replace(path)  # never a half-written trace
 
 
+# The arrays of a trace file: name -> (leading length's group, trailing shape, dtype kinds,
+# finite). "T": one per tick, "M": one per actor sample, None: its own length; NaN is allowed
+# where `finite` is False (no leader, no signal ahead). What the picture indexes and draws.
+_NUMBER, _INTEGER, _BOOL, _TEXT = "fiu", "iu", "b", "U"
+_ARRAYS: dict[str, tuple[str | None, tuple[int, ...], str, bool]] = {
+    "time_s": ("T", (), _NUMBER, True),
+    "ego_xy_m": ("T", (2,), _NUMBER, True),
+    "ego_heading_rad": ("T", (), _NUMBER, True),
+    "ego_speed_mps": ("T", (), _NUMBER, True),
+    "speed_limit_mps": ("T", (), _NUMBER, True),
+    "light_letter": ("T", (), _TEXT, False),
+    "light_distance_m": ("T", (), _NUMBER, False),
+    "gap_m": ("T", (), _NUMBER, False),
+    "leader_speed_mps": ("T", (), _NUMBER, False),
+    "actor_tick": ("M", (), _INTEGER, True),
+    "actor_id": ("M", (), _INTEGER, True),
+    "actor_names": (None, (), _TEXT, False),
+    "actor_kind": ("M", (), _INTEGER, True),
+    "actor_xy_m": ("M", (2,), _NUMBER, True),
+    "actor_heading_rad": ("M", (), _NUMBER, True),
+    "actor_length_m": ("M", (), _NUMBER, True),
+    "actor_width_m": ("M", (), _NUMBER, True),
+    "actor_parked": ("M", (), _BOOL, False),
+    "route_xy_m": (None, (2,), _NUMBER, True),
+    "road_xy_m": (None, (2,), _NUMBER, True),
+    "road_offsets": (None, (), _INTEGER, True),
+    "road_vehicle": (None, (), _BOOL, False),
+    "stop_lines_m": (None, (2, 2), _NUMBER, True),
+    "stop_line_kind": (None, (), _TEXT, False),
+}
+
+
+def _trace_problem(arrays: dict[str, np.ndarray], meta: dict) -> str | None:
+    """Why these arrays are no trace the report can draw (a file cut short, edited, of another
+    version), or None: every array there, of its kind and shape, lengths and indices agreeing."""
+    for key in ("ego_length_m", "ego_width_m"):
+        value = meta.get(key)
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            return f"meta {key}: expected a number, got {value!r:.40}"
+        if not (math.isfinite(value) and value > 0):
+            return f"meta {key}: expected a length > 0, got {value!r}"
+    lengths = {"T": len(arrays["time_s"]) if "time_s" in arrays else 0}
+    lengths["M"] = len(arrays["actor_tick"]) if "actor_tick" in arrays else 0
+    for name, (group, trailing, kinds, finite) in _ARRAYS.items():
+        a = arrays.get(name)
+        if a is None:
+            return f"no {name!r} array"
+        if a.dtype.kind not in kinds or a.ndim != 1 + len(trailing) or a.shape[1:] != trailing:
+            return f"{name}: an array of {a.dtype} {a.shape}, not what a {FORMAT} trace holds"
+        if group is not None and len(a) != lengths[group]:
+            return f"{name}: {len(a)} rows, expected {lengths[group]} (as {_ARRAYS_OF[group]})"
+        if a.dtype.kind in "fiu" and not np.all(np.isfinite(a) | (~finite & np.isnan(a))):
+            return f"{name}: holds values that are not finite numbers"
+    t, offsets = arrays["time_s"], arrays["road_offsets"]
+    if len(t) > 1 and not np.all(np.diff(t) > 0):
+        return "time_s: expected increasing times"
+    if len(arrays["route_xy_m"]) == 0:
+        return "route_xy_m: expected at least one point"
+    if np.any((arrays["actor_tick"] < 0) | (arrays["actor_tick"] >= max(len(t), 1))):
+        return "actor_tick: a tick outside the trace"
+    if np.any((arrays["actor_id"] < 0) | (arrays["actor_id"] >= len(arrays["actor_names"]))):
+        return "actor_id: an index outside actor_names"
+    if (
+        len(offsets) != len(arrays["road_vehicle"]) + 1
+        or offsets[0] != 0
+        or offsets[-1] != len(arrays["road_xy_m"])
+        or np.any(np.diff(offsets) < 0)
+    ):
+        return "road_offsets: do not cut road_xy_m into road_vehicle's polygons"
+    if len(arrays["stop_line_kind"]) != len(arrays["stop_lines_m"]):
+        return "stop_line_kind: not one per stop line"
+    return None
+
+
+_ARRAYS_OF = {"T": "time_s", "M": "actor_tick"}
+
+
 def load_trace(path: Path) -> RunTrace:
-    """A saved trace; ValueError when the file is not one."""
+    """A saved trace; ValueError when the file is not one (unreadable, cut short, arrays
+    missing or of the wrong kind or shape)."""
     try:
         with np.load(path, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
             arrays = {f.name: z[f.name] for f in fields(RunTrace) if f.name in z.files}
     except OSError as exc:
         raise ValueError(f"{path}: not a readable cosim trace ({exc.strerror or exc})") from exc
-    except (KeyError, ValueError) as exc:  # numpy's own words would suggest unpickling it
+    except (KeyError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+        # numpy's own words would suggest unpickling it; an empty or cut file is no zip
         raise ValueError(f"{path}: not a readable cosim trace (no {FORMAT} arrays)") from exc
     found = meta.get("format") if isinstance(meta, dict) else type(meta).__name__
     if found != FORMAT:
         raise ValueError(f"{path}: not a cosim trace (format {found!r}, want {FORMAT!r})")
-    return RunTrace(**arrays, ego_length_m=meta["ego_length_m"], ego_width_m=meta["ego_width_m"])
+    problem = _trace_problem(arrays, meta)
+    if problem:
+        raise ValueError(f"{path}: not a readable cosim trace ({problem})")
+    return RunTrace(
+        **arrays, ego_length_m=float(meta["ego_length_m"]), ego_width_m=float(meta["ego_width_m"])
+    )

@@ -316,6 +316,8 @@ class ScenarioConfig:
         problem = name_problem(self.name)
         if problem:
             return "name", problem
+        if self.weights is not None and not self.weights.strip():  # else the default's used
+            return "weights", "expected the path of a weights file (or leave weights out)"
         ids = [a.id for a in self.actor if a.id is not None]
         if len(set(ids)) < len(ids):
             return "actor", "actor ids must differ from one another"

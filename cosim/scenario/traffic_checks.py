@@ -81,20 +81,82 @@ def route_file_problem(path: Path) -> str | None:
     return sumo_xml_problem(path, ROUTE_ROOTS, "a SUMO route file")
 
 
-def _route_elements(path: Path) -> Iterator[tuple[ET.Element, int]]:
-    """Every element of a route file with its line; ValueError when the file is not XML."""
+def _route_elements(path: Path) -> Iterator[tuple[str, ET.Element, int]]:
+    """Every element of a route file as ("start" or "end", element, line): at its end an
+    element holds its children (a vehicle its own <route>); ValueError when the file is not
+    XML."""
     try:
         with _open_xml(path) as f:
-            parser = ET.XMLPullParser(events=("start",))
+            parser = ET.XMLPullParser(events=("start", "end"))
             line = 1
             for chunk in iter(lambda: f.readline(), b""):
                 parser.feed(chunk)
-                for _, el in parser.read_events():
-                    yield el, line
+                for event, el in parser.read_events():
+                    yield event, el, line
                 line += 1
             parser.close()
     except (ET.ParseError, OSError, EOFError) as exc:
         raise ValueError(f"{shown_path(path)} is not XML ({exc})") from exc
+
+
+# SUMO's own vType, what a vehicle without `type` gets: a passenger car of 200 km/h at most.
+DEFAULT_VTYPE = "DEFAULT_VEHTYPE"
+PASSENGER_MAX_SPEED_MPS = 200.0 / 3.6
+
+
+def _number(text: str | None) -> float | None:
+    """An attribute that is a plain number (departSpeed="12.5"), None for a keyword ("max")."""
+    try:
+        return float(text) if text is not None else None
+    except ValueError:
+        return None
+
+
+def _departure_problem(
+    el: ET.Element,
+    roadmap: RoadMap,
+    vtypes: dict[str, tuple[float | None, bool]],
+    route_edges: dict[str, list[str]],
+) -> str | None:
+    """What SUMO checks of a vehicle, trip or flow only when it departs, and stops the run on
+    (at 0 s SUMO says it when it loads; later, mid-run): a numeric departSpeed above its vType's
+    maxSpeed, a numeric departLane that is no car lane of the edge it departs from.
+    `vtypes`: the file's vTypes, (maxSpeed or None where its vClass's default is not known
+    here, whether it is a passenger car); a vType of another file is not checked."""
+    ident = el.get("id")
+    type_id = el.get("type") or DEFAULT_VTYPE
+    top, passenger = vtypes.get(type_id, (None, False))
+    speed = _number(el.get("departSpeed"))
+    if speed is not None and top is not None and speed > top + 1e-6:
+        return (
+            f"<{el.tag}> {ident!r}: departSpeed {speed:g} m/s is above the maxSpeed of its "
+            f"vType {type_id!r} ({top:.2f} m/s): SUMO would stop the run when it departs"
+        )
+    lane_text = el.get("departLane")
+    if lane_text is None or not lane_text.strip().isdigit() or el.get("departEdge") is not None:
+        return None  # a keyword (best, free, ...): SUMO picks a lane that fits
+    inline = el.find("route")
+    if inline is not None:
+        edges = (inline.get("edges") or "").split()
+    elif el.get("route") is not None:
+        edges = route_edges.get(el.get("route") or "", [])
+    else:
+        edges = [el.get("from") or ""]
+    edge = edges[0] if edges else ""
+    if edge not in roadmap.edge_lanes:
+        return None  # no such edge, or a route of another file: SUMO names those itself
+    lanes, index = roadmap.edge_lanes[edge], int(lane_text)
+    if index >= len(lanes):
+        return (
+            f"<{el.tag}> {ident!r}: departLane {index}: edge {edge!r} has lanes "
+            f"0..{len(lanes) - 1}: SUMO would stop the run when it departs"
+        )
+    if passenger and not roadmap.lanes[lanes[index]].allows_vehicles:
+        return (
+            f"<{el.tag}> {ident!r}: departLane {index} of edge {edge!r} is not for cars "
+            "(a sidewalk?): SUMO would stop the run when it departs"
+        )
+    return None
 
 
 def route_file_content_problem(
@@ -105,9 +167,28 @@ def route_file_content_problem(
     or a route whose consecutive edges do not connect for any vehicle class (SUMO checks the
     routes departing at 0 when it starts, the others when they depart)."""
     owner = ""  # the vehicle or flow an anonymous route belongs to
-    for el, line in _route_elements(path):
+    # this file's vTypes and named routes' edges, for the departures; a vType without a
+    # vClass is a passenger car
+    vtypes = {DEFAULT_VTYPE: (PASSENGER_MAX_SPEED_MPS, True)}
+    route_edges: dict[str, list[str]] = {}
+    starts: dict[int, int] = {}  # an element's first line, by id(element)
+    for event, el, line in _route_elements(path):
+        if event == "end":
+            if el.tag in TRAFFIC_ELEMENTS or el.tag in FLOW_ELEMENTS:
+                problem = _departure_problem(el, roadmap, vtypes, route_edges)
+                if problem:
+                    return f"{shown_path(path)}:{starts.get(id(el), line)}: {problem}"
+            continue
+        starts[id(el)] = line
         where = f"{shown_path(path)}:{line}"
         ident = el.get("id")
+        if el.tag == "vType" and ident is not None:
+            passenger = el.get("vClass", "passenger") == "passenger"
+            declared = _number(el.get("maxSpeed"))
+            default = PASSENGER_MAX_SPEED_MPS if passenger else None
+            vtypes[ident] = (declared if declared is not None else default, passenger)
+        if el.tag == "route" and ident is not None:
+            route_edges[ident] = (el.get("edges") or "").split()
         kind = "vehicle" if el.tag in TRAFFIC_ELEMENTS or el.tag in FLOW_ELEMENTS else el.tag
         if kind == "vehicle":
             owner = f" of <{el.tag}> {ident!r}"

@@ -276,11 +276,26 @@ def output_file_problem(path: Path) -> str | None:
     return _writable_problem(path.parent)
 
 
+def _taken_problem(path: Path) -> str | None:
+    """Why the file `path` cannot be written because something of the other kind is there: a
+    folder where the file goes, a file where one of its folders goes; or None. Found before
+    the work, not when the first write fails."""
+    if path.is_dir():
+        return f"{shown_path(path, 100)} is a folder where a file is written"
+    for folder in path.parents:  # the nearest that is there decides: those below it are made
+        if os.path.lexists(folder):
+            if folder.is_dir():
+                return None
+            return f"{shown_path(folder, 100)} is a file where a folder of outputs is made"
+    return None
+
+
 def check_outputs(
     out: Path, option: str, paths: Iterable[Path] = (), junit: Path | None = None
 ) -> None:
     """Refuse, before anything runs, an output folder (`option` names it) that is a file, not
-    writable, or holds a comma (SUMO's file lists), and any of `paths` too long to create."""
+    writable, or holds a comma (SUMO's file lists), and any of `paths` (files to be written in
+    it) too long to create or taken by a folder (or a file where their folder goes)."""
     problem = path_name_problem(out)
     if problem:
         raise ConfigError(f"{option}: {problem}")
@@ -299,6 +314,9 @@ def check_outputs(
                 f"{option}: the run would write {shown_path(path, 100)}, a path or file name "
                 "longer than the file system allows: use shorter names or a shorter folder"
             )
+        problem = _taken_problem(Path(os.path.abspath(path)))
+        if problem:
+            raise ConfigError(f"{option}: {problem}: move it away or choose another folder")
     if junit is not None:
         problem = output_file_problem(junit)
         if problem:

@@ -7,7 +7,6 @@ already computed by other runs is lost.
 from __future__ import annotations
 
 import dataclasses
-import re
 import time
 import traceback
 from dataclasses import dataclass
@@ -20,7 +19,7 @@ from cosim.metrics import check_expectations, evaluate
 from cosim.metrics.registry import clean
 from cosim.policy.agents import AgentSpec, make_policy
 from cosim.policy.guard import PolicyError
-from cosim.results.record import RunRecord
+from cosim.results.record import RunRecord, agent_folder_name
 from cosim.results.trace import TRACE_FILE, build_trace, save_trace
 from cosim.scenario.families import family_of, family_outcome
 from cosim.scenario.variations import Variation
@@ -63,8 +62,7 @@ class Job:
 def run_folder(out_root: Path, agent_label: str, variation_name: str) -> Path:
     """OUT/runs/<agent>/<variation>: the agent label with what a folder name cannot hold
     replaced (the report finds a run's trace here from its record)."""
-    agent_dir = re.sub(r"[^A-Za-z0-9_.-]+", "_", agent_label)
-    return Path(out_root) / "runs" / agent_dir / variation_name
+    return Path(out_root) / "runs" / agent_folder_name(agent_label) / variation_name
 
 
 def _base_record(job: Job) -> dict[str, Any]:

@@ -26,6 +26,8 @@ import cosim
 from cosim.policy.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
 from cosim.results.finish import check_baseline, finish_run
 from cosim.results.record import RunRecord
+from cosim.results.regression import record_problem
+from cosim.results.report import REPORT_FILE, picture_file
 from cosim.results.results_file import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario.tomlschema import ConfigError, resolved, shown_path
 from cosim.scenario.validate import check_outputs, validate_variation
@@ -46,6 +48,11 @@ def parse_agents(text: str | None) -> list[AgentSpec] | None:
         return None
     specs = []
     for part in text.split(","):
+        if part.strip().endswith(":"):  # parsed alone, it would drop the weights it names
+            raise ConfigError(
+                f"--agent {shown_path(text)}: {shown_path(part.strip())!r} names no weights "
+                "file after ':' (give NAME:WEIGHTS, or NAME alone for its default weights)"
+            )
         # files named on the command line (weights, a policy's .py) are relative to the cwd
         spec = AgentSpec.parse(part).resolved(Path.cwd())
         try:
@@ -151,7 +158,12 @@ def reusable_record(job: Job, key: str) -> RunRecord | None:
         return None
     if doc.get("job_key") != key or not isinstance(doc.get("record"), dict):
         return None
-    return None if doc["record"].get("outcome") == "error" else doc["record"]
+    record = doc["record"]
+    if record_problem(record) is not None:  # an edited or damaged file: run it again
+        return None
+    if (record["name"], record["agent"]) != (job.variation.name, job.agent.label):
+        return None
+    return None if record.get("outcome") == "error" else record
 
 
 def _baseline_kept_aside(baseline: Path | None, out: Path) -> Path | None:
@@ -198,11 +210,15 @@ def print_summary(records: list[RunRecord], console: Console) -> None:
     console.print(table)
 
 
-def planned_outputs(job: Job) -> list[Path]:
-    """The longest paths a job writes (its record's temporary file, run folder, video)."""
+def planned_outputs(job: Job, report: bool = False) -> list[Path]:
+    """The paths a job writes, the longest of each kind (its record and the record's temporary
+    file, in its run folder, its video; with `report`, its picture)."""
     record = record_path(job)
-    paths = [record.with_name(f".{record.name}.xxxxxxxx.tmp"), job.run_dir / "random.trips.xml"]
-    return paths + ([job.video_path] if job.video_path is not None else [])
+    paths = [record, record.with_name(f".{record.name}.xxxxxxxx.tmp")]
+    paths.append(job.run_dir / "random.trips.xml")
+    paths += [job.video_path] if job.video_path is not None else []
+    paths += [picture_file(job.out_root, job.agent.label, job.variation.name)] if report else []
+    return paths
 
 
 # What ray.init takes as an address: a running cluster's HOST:PORT (a bracketed IPv6 host
@@ -214,10 +230,13 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
     """Everything checked before anything is simulated or written: the scenario file and
     every variation, agents and their weights, the baseline, every output path."""
     address = getattr(args, "ray", None)
-    if address and not RAY_ADDRESS.fullmatch(address):  # Ray itself says so after the start
+    port = re.search(r":(\d+)$", address or "")
+    if address and (
+        not RAY_ADDRESS.fullmatch(address) or (port is not None and not 0 < int(port[1]) < 65536)
+    ):  # Ray itself says so only after the start
         raise ConfigError(
-            f"--ray {shown_path(address)}: expected HOST:PORT, ray://HOST:PORT, auto or local "
-            "(or no address: a local Ray instance)"
+            f"--ray {shown_path(address)}: expected HOST:PORT (PORT in 1..65535), "
+            "ray://HOST:PORT, auto or local (or no address: a local Ray instance)"
         )
     source = resolved(args.scenarios, "scenario file")
     agents = parse_agents(args.agent)
@@ -229,7 +248,9 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
     for job in jobs:  # everything is checked before anything is simulated
         validate_variation(job.variation, [job.agent], source)
     check_baseline(getattr(args, "baseline", None))
-    outputs = [p for job in jobs for p in planned_outputs(job)]
+    report = not getattr(args, "no_report", True)
+    outputs = [p for job in jobs for p in planned_outputs(job, report)]
+    outputs += [args.out / RESULTS_FILE] + ([args.out / REPORT_FILE] if report else [])
     check_outputs(args.out, "--out", outputs, getattr(args, "junit", None))
     return source, jobs
 

@@ -146,6 +146,11 @@ def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
     problem = output_file_problem(out_path)
     if problem:  # before netconvert runs: a bad name wastes no import
         raise ConfigError(f"--out {shown_path(out_path, 100)}: {problem}")
+    if "," in str(out_path):  # a scenario could name no such net: SUMO splits its file lists
+        raise ConfigError(
+            f"--out {shown_path(out_path, 100)}: SUMO reads its file options as "
+            "comma-separated lists: a net named so cannot be run; rename it"
+        )
     # The temporary file lives in the nearest folder that exists: the missing ones are made
     # only for a network that was built, so a failed import leaves no folder behind.
     existing = Path(os.path.abspath(out_path)).parent

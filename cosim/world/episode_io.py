@@ -9,6 +9,7 @@ of the concatenated state strings of `meta.tls_ids` (lengths in `meta.tls_length
 from __future__ import annotations
 
 import json
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -92,6 +93,63 @@ def save_episode(log: EpisodeLog, path: Path, extra_meta: dict[str, Any] | None 
         lights=lights,
     )
     tmp.replace(path)
+
+
+# What load_episode reads of a file: its arrays, and its meta's fields with their types.
+EPISODE_ARRAYS = (
+    "ego",
+    "actor_offsets",
+    "actor_ids",
+    "actor_names",
+    "actor_kind",
+    "actor_xy",
+    "actor_heading",
+    "actor_speed",
+    "actor_length",
+    "actor_width",
+    "actor_parked",
+    "lights",
+)
+_META_FIELDS: dict[str, tuple[tuple[type, ...], str]] = {
+    "scenario": ((str,), "a string"),
+    "net": ((str,), "a string"),
+    "route_edges": ((list,), "a list of edge ids"),
+    "tick_s": ((int, float), "a number"),
+    "ego_length_m": ((int, float), "a number"),
+    "ego_width_m": ((int, float), "a number"),
+    "tls_ids": ((list,), "a list of ids"),
+    "tls_lengths": ((list,), "a list of integers"),
+}
+
+
+def episode_file_problem(path: Path, net_root: Path | None = None) -> str | None:
+    """Why load_episode could not read `path`, or None: a file that is no npz of arrays (cut
+    short, a pickle, another format), meta lacking what the log is rebuilt from, a net that is
+    not there. The arrays are listed, not read: cheap enough for every file of a data folder."""
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            members = set(z.files)
+            meta = json.loads(str(z["meta"])) if "meta" in members else None
+    except OSError as exc:
+        return f"{path}: cannot be read ({exc.strerror or exc})"
+    except (ValueError, EOFError, zipfile.BadZipFile):  # numpy would suggest unpickling it
+        return f"{path}: not a cosim episode file (no {FORMAT} arrays)"
+    if not isinstance(meta, dict) or meta.get("format") != FORMAT:
+        found = meta.get("format") if isinstance(meta, dict) else meta
+        return f"{path}: not a cosim episode file (format {found!r:.40}, want {FORMAT!r})"
+    missing = [name for name in EPISODE_ARRAYS if name not in members]
+    if missing:
+        return f"{path}: not a cosim episode file (no {', '.join(missing)} array)"
+    for key, (kinds, expected) in _META_FIELDS.items():
+        value = meta.get(key)
+        if isinstance(value, bool) or not isinstance(value, kinds):
+            return f"{path}: meta {key}: expected {expected}, got {value!r:.40}"
+    net = Path(meta["net"])
+    if not net.is_absolute() and net_root is not None:
+        net = net_root / net
+    if not net.is_file():
+        return f"{path}: its network {meta['net']!r:.200} is not a file here"
+    return None
 
 
 def load_meta(path: Path) -> dict[str, Any]:

@@ -19,12 +19,12 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 
 from cosim.results.record import RunRecord
+from cosim.results.report import PICTURES_DIR, picture_file  # noqa: E402, F401
 from cosim.results.trace import NO_LIGHT, TRACE_FILE, RunTrace, load_trace  # noqa: E402
 from cosim.suite.execute import run_folder  # noqa: E402
 from cosim.world.geometry import box_corners  # noqa: E402
 from cosim.world.state import TICK_S, ActorKind  # noqa: E402
 
-PICTURES_DIR = "pictures"
 # Events that decide an outcome, drawn large; any other event kind is drawn small.
 EVENT_STYLES: dict[str, tuple[str, str]] = {  # kind -> (marker, colour)
     "collision": ("X", "#d62828"),
@@ -346,10 +346,7 @@ def run_png(trace: RunTrace, record: RunRecord, dpi: int = 100) -> bytes:
         plt.close(fig)
 
 
-def picture_path(out_dir: Path, agent: str, name: str) -> Path:
-    """OUT/pictures/<agent as a folder name>/<variation>.png."""
-    folder = run_folder(out_dir, agent, name).parent.name
-    return Path(out_dir) / PICTURES_DIR / folder / f"{name}.png"
+picture_path = picture_file  # OUT/pictures/<agent as a folder name>/<variation>.png
 
 
 def write_pictures(out_dir: Path, records: list[RunRecord]) -> dict[tuple[str, str], str]:

@@ -1,0 +1,565 @@
+"""A third corpus of bad inputs, found by probing every command with damaged files and odd
+values: each class is refused before any work with exit 2, one message naming the file and the
+key or line (for the command line, the option) and what is expected, no traceback, nothing
+written.
+
+The classes: an empty weights path taken as "none"; route-file departures SUMO checks only
+when the vehicle departs (mid-run); results records whose agent names no folder; data folders
+whose episode files do not load; outputs whose place holds something of the other kind (a
+folder where a file goes, a file where a folder goes); `cosim generate` and `cosim net from-osm`
+writing what `cosim run` refuses; a Ray port out of range; a weights sidecar's raster settings
+out of kind or range. Two kinds of damage are not refused but survived, as the project does
+for them: a run's damaged trace leaves the report without that picture (noted on the page),
+and `--resume` runs a damaged record again instead of reusing it.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+import shutil
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pytest
+from conftest import net
+from test_bad_inputs import LIGHTS, STOP, WEIGHTS, cli, refused, run_args
+
+from cosim.results.regression import load_checked
+
+NET = Path(net("two_way_stop_straight"))  # main0 -> main1: one lane each, 11.11 m/s
+
+
+@pytest.fixture
+def write(write_toml):
+    return lambda text, name="s.toml": write_toml(text, name)
+
+
+def _listing(folder: Path) -> list[str]:
+    """Every path under `folder`, relative: what a refused command must leave as it was."""
+    return sorted(str(p.relative_to(folder)) for p in folder.rglob("*"))
+
+
+# ---- an empty weights path is no weights path --------------------------------------------
+
+
+@pytest.mark.parametrize("weights", ['""', '"   "'])
+def test_an_empty_weights_path_is_refused(write, tmp_path, capsys, weights):
+    path = write(STOP.replace('agent = "idm"', f'agent = "chauffeurnet"\nweights = {weights}'))
+    err = refused(
+        run_args(path, tmp_path, "--check"),
+        capsys,
+        "weights: expected the path of a weights file (or leave weights out)",
+        out=tmp_path / "out",
+    )
+    assert f"{path}:" in err
+
+
+@pytest.mark.parametrize("agent", ["chauffeurnet:", "chauffeurnet: ", "idm,chauffeurnet:"])
+def test_an_agent_with_nothing_after_its_colon_is_refused(write, tmp_path, capsys, agent):
+    argv = run_args(write(STOP), tmp_path, "--agent", agent)
+    refused(argv, capsys, f"--agent {agent}: 'chauffeurnet:' names no weights file after ':'")
+    assert not (tmp_path / "out").exists()
+
+
+# ---- route-file departures SUMO checks only when the vehicle departs --------------------
+
+ROUTE = '<route edges="main0 main1"/>'
+DEPARTURE_CASES = [
+    (
+        "speed_above_default_type",
+        f'<vehicle id="v" depart="30" departSpeed="999">{ROUTE}</vehicle>',
+        ":2: <vehicle> 'v': departSpeed 999 m/s is above the maxSpeed of its vType "
+        "'DEFAULT_VEHTYPE' (55.56 m/s)",
+    ),
+    (
+        "speed_above_own_type",
+        '<vType id="slow" maxSpeed="5"/>\n'
+        f'<vehicle id="v" depart="3" type="slow" departSpeed="8">{ROUTE}</vehicle>',
+        ":3: <vehicle> 'v': departSpeed 8 m/s is above the maxSpeed of its vType 'slow'",
+    ),
+    (
+        "flow_lane_beyond_edge",
+        '<flow id="f" begin="5" end="20" period="5" departLane="2" from="main0" to="main1"/>',
+        ":2: <flow> 'f': departLane 2: edge 'main0' has lanes 0..0",
+    ),
+    (
+        "named_route_lane_beyond_edge",
+        '<route id="r" edges="main0 main1"/>\n'
+        '<vehicle id="v" depart="3" departLane="1" route="r"/>',
+        ":3: <vehicle> 'v': departLane 1: edge 'main0' has lanes 0..0",
+    ),
+    (
+        "trip_lane_beyond_edge",
+        '<trip id="t" depart="9" from="main0" to="main1" departLane="4"/>',
+        ":2: <trip> 't': departLane 4: edge 'main0' has lanes 0..0",
+    ),
+]
+
+
+def _routes(tmp_path: Path, body: str) -> Path:
+    path = tmp_path / "r.rou.xml"
+    path.write_text(f"<routes>\n{body}\n</routes>\n")
+    return path
+
+
+def _scenario_with_routes(routes: Path, net_path: Path = NET, ego: str = "") -> str:
+    ego = ego or 'ego = { edges = ["main0", "main1"], depart_pos_m = 10.0 }'
+    return (
+        f'[[scenario]]\nname = "r"\nnet = "{net_path}"\nduration_s = 1.0\n{ego}\n'
+        f'traffic = {{ route_files = ["{routes}"] }}\n'
+    )
+
+
+@pytest.mark.parametrize(
+    ("body", "expected"),
+    [c[1:] for c in DEPARTURE_CASES],
+    ids=[c[0] for c in DEPARTURE_CASES],
+)
+def test_departures_sumo_would_stop_on_mid_run(write, tmp_path, capsys, body, expected):
+    routes = _routes(tmp_path, body)
+    path = write(_scenario_with_routes(routes))
+    err = refused(run_args(path, tmp_path), capsys, f"{routes}{expected}", out=tmp_path / "out")
+    assert f"{path}: scenario 'r': traffic.route_files: " in err
+    assert "SUMO would stop the run when it departs" in err
+
+
+def test_a_departure_on_a_sidewalk_lane(write, tmp_path, capsys):
+    signals = Path(net("signalized_intersection"))  # w_in's lane 0 is a sidewalk
+    body = '<vehicle id="v" depart="3" departLane="0"><route edges="w_in e_out"/></vehicle>'
+    ego = 'ego = { from_edge = "w_in", to_edge = "e_out" }'
+    path = write(_scenario_with_routes(_routes(tmp_path, body), signals, ego))
+    expected = "<vehicle> 'v': departLane 0 of edge 'w_in' is not for cars (a sidewalk?)"
+    refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
+
+
+@pytest.mark.parametrize(
+    "body",
+    [
+        f'<vehicle id="v" depart="3" departSpeed="max" departLane="best">{ROUTE}</vehicle>',
+        f'<vehicle id="v" depart="4" departSpeed="10" departLane="0">{ROUTE}</vehicle>',
+        '<vType id="b" vClass="bicycle"/>\n'
+        f'<vehicle id="v" type="b" depart="3" departSpeed="5">{ROUTE}</vehicle>',
+    ],
+    ids=["keywords", "lane_and_speed_in_range", "a_vclass_default_not_known_here"],
+)
+def test_departures_sumo_takes_stay_valid(write, tmp_path, capsys, body):
+    path = write(_scenario_with_routes(_routes(tmp_path, body)))
+    code, err = cli(run_args(path, tmp_path, "--check"), capsys)
+    assert code == 0, err
+
+
+# ---- results records whose agent names no folder ----------------------------------------
+
+
+def _results_file(tmp_path: Path, **record) -> Path:
+    base = {"name": "a", "agent": "idm", "outcome": "passes", "expectations_met": True}
+    folder = tmp_path / "run"
+    folder.mkdir(exist_ok=True)
+    path = folder / "results.json"
+    path.write_text(json.dumps({"schema": "cosim.results/1", "results": [{**base, **record}]}))
+    return path
+
+
+@pytest.mark.parametrize("agent", ["..", ".", "", "a" * 300])
+@pytest.mark.parametrize("command", ["report", "ablation", "diff"])
+def test_a_record_whose_agent_names_no_folder(tmp_path, capsys, agent, command):
+    path = _results_file(tmp_path, agent=agent)
+    argv = [command, str(path.parent)] if command != "diff" else [command, str(path), str(path)]
+    refused(argv, capsys, f"{path}: results[0].agent: ")
+    assert _listing(path.parent) == ["results.json"]
+
+
+# ---- data folders whose episode files do not load ---------------------------------------
+
+
+def _episode_npz(**arrays) -> bytes:
+    buf = io.BytesIO()
+    np.savez(buf, **arrays)
+    return buf.getvalue()
+
+
+def _meta(**changes) -> np.ndarray:
+    meta = {
+        "format": "cosim.episode/1",
+        "scenario": "s",
+        "net": str(NET),
+        "route_edges": ["main0", "main1"],
+        "tick_s": 0.2,
+        "ego_length_m": 4.5,
+        "ego_width_m": 1.8,
+        "tls_ids": [],
+        "tls_lengths": [],
+    }
+    return np.array(json.dumps({**meta, **changes}))
+
+
+_ARRAYS = {
+    name: np.zeros(3)
+    for name in (
+        "ego",
+        "actor_offsets",
+        "actor_ids",
+        "actor_names",
+        "actor_kind",
+        "actor_xy",
+        "actor_heading",
+        "actor_speed",
+        "actor_length",
+        "actor_width",
+        "actor_parked",
+        "lights",
+    )
+}
+EPISODE_CASES = [
+    ("empty", b"", "not a cosim episode file (no cosim.episode/1 arrays)"),
+    ("garbage", b"garbage" * 10, "not a cosim episode file (no cosim.episode/1 arrays)"),
+    ("cut_short", _episode_npz(meta=_meta(), **_ARRAYS)[:300], "not a cosim episode file"),
+    ("other_npz", _episode_npz(x=np.zeros(3)), "not a cosim episode file (format None"),
+    (
+        "other_format",
+        _episode_npz(meta=_meta(format="x/1"), **_ARRAYS),
+        "not a cosim episode file (format 'x/1'",
+    ),
+    (
+        "no_ego",
+        _episode_npz(meta=_meta(), lights=np.zeros(3)),
+        "not a cosim episode file (no ego, actor_offsets",
+    ),
+    (
+        "meta_edges",
+        _episode_npz(meta=_meta(route_edges="main0"), **_ARRAYS),
+        "meta route_edges: expected a list of edge ids",
+    ),
+    (
+        "net_elsewhere",
+        _episode_npz(meta=_meta(net="/nowhere/n.net.xml"), **_ARRAYS),
+        "its network '/nowhere/n.net.xml' is not a file here",
+    ),
+]
+
+
+@pytest.mark.parametrize(
+    ("content", "expected"), [c[1:] for c in EPISODE_CASES], ids=[c[0] for c in EPISODE_CASES]
+)
+@pytest.mark.parametrize("command", ["train", "eval-open-loop"])
+def test_episode_files_that_do_not_load(tmp_path, capsys, content, expected, command):
+    pytest.importorskip("torch")
+    data = tmp_path / "data"
+    (data / "episodes").mkdir(parents=True)
+    split = "train" if command == "train" else "val"
+    entry = {"episode": "e1", "file": "episodes/e1.npz", "split": split, "ticks": 100}
+    (data / "index.jsonl").write_text(json.dumps({**entry, "faults": {}}) + "\n")
+    episode = data / "episodes" / "e1.npz"
+    episode.write_bytes(content)
+    out = tmp_path / "out"
+    argv = [command, "--data", str(data), "--out", str(out)]
+    argv += ["--steps", "1"] if command == "train" else ["--weights", str(WEIGHTS)]
+    refused(argv, capsys, f"--data {data}: episode 'e1': {episode}: {expected}", out=out)
+
+
+# ---- outputs whose place holds something of the other kind ------------------------------
+
+
+def _taken(where: Path, as_folder: bool) -> None:
+    where.parent.mkdir(parents=True, exist_ok=True)
+    where.mkdir() if as_folder else where.write_text("not yours")
+
+
+A_FOLDER = "is a folder where a file is written"
+A_FILE = "is a file where a folder of outputs is made"
+RUN_TAKEN = [
+    ("results.json", True, A_FOLDER),
+    ("records", False, A_FILE),
+    ("records/idm/follow.json", True, A_FOLDER),
+    ("runs", False, A_FILE),
+    ("runs/idm/follow", False, A_FILE),
+    ("report.html", True, A_FOLDER),
+    ("pictures/idm", False, A_FILE),
+]
+
+
+@pytest.mark.parametrize(
+    ("taken", "as_folder", "expected"), RUN_TAKEN, ids=[c[0] for c in RUN_TAKEN]
+)
+def test_run_outputs_taken_by_the_other_kind(write, tmp_path, capsys, taken, as_folder, expected):
+    path = write(STOP)
+    out = tmp_path / "out"
+    _taken(out / taken, as_folder)
+    before = _listing(out)
+    argv = ["run", str(path), "--out", str(out), "--workers", "0"]  # with its report
+    refused(argv, capsys, f"--out {out}: {out}/{taken} {expected}: move it away")
+    assert _listing(out) == before
+
+
+def _run_folder(tmp_path: Path) -> Path:
+    path = _results_file(tmp_path, name="follow", agent="idm", family="nudge_parked_car")
+    return path.parent
+
+
+REPORT_TAKEN = [
+    ("report", "report.html", True, A_FOLDER),
+    ("report", "pictures", False, A_FILE),
+    ("report", "pictures/idm/follow.png", True, A_FOLDER),
+    ("ablation", "ablation.png", True, A_FOLDER),
+    ("ablation", "ablation.html", True, A_FOLDER),
+]
+
+
+@pytest.mark.parametrize(
+    ("command", "taken", "as_folder", "expected"),
+    REPORT_TAKEN,
+    ids=[f"{c[0]}-{c[1]}" for c in REPORT_TAKEN],
+)
+def test_report_outputs_taken_by_the_other_kind(
+    tmp_path, capsys, command, taken, as_folder, expected
+):
+    folder = _run_folder(tmp_path)
+    _taken(folder / taken, as_folder)
+    before = _listing(folder)
+    refused([command, str(folder)], capsys, f"folder {folder}: {folder}/{taken} {expected}")
+    assert _listing(folder) == before
+
+
+def test_render_outputs_taken_by_the_other_kind(write, tmp_path, capsys):
+    path = write(STOP)
+    out = tmp_path / "frames"
+    _taken(out / "follow_tick0002.npy", as_folder=True)
+    argv = ["render", str(path), "--only", "follow", "--tick", "2", "--out", str(out)]
+    refused(argv, capsys, f"{out}/follow_tick0002.npy is a folder where a file is written")
+    assert _listing(out) == ["follow_tick0002.npy"]
+
+
+@pytest.mark.parametrize("taken", ["open_loop.png", "open_loop.json"])
+def test_open_loop_outputs_taken_by_the_other_kind(tmp_path, capsys, taken):
+    pytest.importorskip("torch")
+    data, out = tmp_path / "data", tmp_path / "out"
+    data.mkdir()
+    _taken(out / taken, as_folder=True)
+    argv = ["eval-open-loop", "--data", str(data), "--out", str(out), "--weights", str(WEIGHTS)]
+    refused(argv, capsys, f"--out {out}: {out}/{taken} is a folder where a file is written")
+    assert _listing(out) == [taken]
+
+
+def test_average_weights_sidecar_taken_by_a_folder(tmp_path, capsys):
+    pytest.importorskip("torch")
+    _taken(tmp_path / "avg.json", as_folder=True)
+    out = tmp_path / "avg.pt"
+    argv = ["average-weights", str(WEIGHTS), str(WEIGHTS), "--out", str(out)]
+    refused(argv, capsys, f"{tmp_path}/avg.json is a folder where a file is written")
+    assert not out.exists()
+
+
+# ---- writers of files `cosim run` would refuse --------------------------------------------
+
+
+def test_generate_refuses_a_net_run_would_refuse(tmp_path, capsys):
+    comma = tmp_path / "a,b.net.xml"
+    shutil.copy(net("signalized_intersection"), comma)
+    out = tmp_path / "suite.toml"
+    argv = ["generate", str(comma), "--count", "1", "--out", str(out), "--no-expert-check"]
+    refused(argv, capsys, f"{comma}: SUMO reads its file options as comma-separated lists", out)
+
+
+def test_generate_refuses_a_net_name_a_scenario_file_cannot_hold(tmp_path, capsys):
+    name = os.fsdecode(b"bad\xff.net.xml")
+    try:
+        shutil.copy(net("signalized_intersection"), tmp_path / name)
+    except (OSError, UnicodeError):
+        pytest.skip("the file system takes no such name")
+    out = tmp_path / "suite.toml"
+    argv = ["generate", str(tmp_path / name), "--count", "1", "--out", str(out)]
+    refused(argv, capsys, "a file name that is not UTF-8 text: a scenario file cannot name it", out)
+
+
+def test_generate_writes_a_control_character_in_a_net_name_escaped(tmp_path, capsys):
+    odd = tmp_path / "new\nline.net.xml"
+    shutil.copy(net("signalized_intersection"), odd)
+    out = tmp_path / "suite.toml"
+    argv = ["generate", str(odd), "--count", "1", "--out", str(out), "--no-expert-check"]
+    code, err = cli(argv, capsys)
+    assert code == 0, err
+    code, err = cli(["run", str(out), "--check", "--out", str(tmp_path / "o")], capsys)
+    assert code == 0, err  # the suite names the net as it is, and loads
+
+
+def test_net_import_refuses_an_output_run_would_refuse(tmp_path, capsys):
+    osm = tmp_path / "e.osm"
+    osm.write_text('<?xml version="1.0"?>\n<osm version="0.6">\n</osm>\n')
+    out = tmp_path / "a,b.net.xml"
+    argv = ["net", "from-osm", str(osm), "--out", str(out)]
+    refused(argv, capsys, f"--out {out}: SUMO reads its file options as comma-separated", out)
+
+
+@pytest.mark.parametrize("address", ["localhost:99999", "10.0.0.1:0", "[::1]:70000"])
+def test_a_ray_port_out_of_range(write, tmp_path, capsys, address):
+    argv = run_args(write(STOP), tmp_path, "--ray", address, "--check")
+    refused(argv, capsys, f"--ray {address}: expected HOST:PORT (PORT in 1..65535)")
+
+
+# ---- a weights sidecar's raster settings ---------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("key", "value", "expected"),
+    [
+        ("width_px", 10**9, "width_px: expected a number in (0, 4096], got 1000000000"),
+        ("dt_s", 0, "dt_s: expected a number in (0, 10], got 0"),
+        ("m_per_px", "0.4", "m_per_px: expected a number, got '0.4'"),
+        ("t_scene_s", float("nan"), "t_scene_s: expected a number in (0, 60], got nan"),
+        ("ego_px", [100], "ego_px: expected two numbers (u0, v0)"),
+        ("n_waypoints", True, "n_waypoints: expected an integer, got True"),
+    ],
+)
+def test_a_sidecar_raster_out_of_kind_or_range(write, tmp_path, capsys, key, value, expected):
+    pytest.importorskip("torch")
+    meta = json.loads(WEIGHTS.with_suffix(".json").read_text())
+    meta["raster"][key] = value
+    pt = tmp_path / "w.pt"
+    shutil.copy(WEIGHTS, pt)
+    pt.with_suffix(".json").write_text(json.dumps(meta))
+    path = write(STOP.replace('agent = "idm"', f'agent = "chauffeurnet"\nweights = "{pt}"'))
+    err = refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
+    assert f"{path}: scenario 'follow': weights: {pt.with_suffix('.json')}: bad model" in err
+
+
+# ---- damage survived, not refused: traces and resumed records -----------------------------
+
+SHORT = STOP.replace("duration_s = 5.0", "duration_s = 1.0")
+
+
+@pytest.fixture(scope="module")
+def real_run(tmp_path_factory) -> Path:
+    """One real run of a second with its trace and record: the damage below is done to copies."""
+    from cosim.cli import main
+
+    folder = tmp_path_factory.mktemp("real")
+    scenario = folder / "s.toml"
+    scenario.write_text(SHORT)
+    out = folder / "out"
+    argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--no-report"]
+    assert main(argv) in (0, 1)
+    return out
+
+
+TRACE = "runs/idm/follow/trace.npz"
+
+
+def _trace_arrays(out: Path) -> tuple[dict[str, np.ndarray], dict]:
+    with np.load(out / TRACE, allow_pickle=False) as z:
+        arrays = {k: z[k] for k in z.files}
+    return arrays, json.loads(str(arrays.pop("meta")))
+
+
+def _save(arrays: dict, meta: dict) -> bytes:
+    return _episode_npz(meta=np.array(json.dumps(meta)), **arrays)
+
+
+def _damaged(kind: str) -> Callable[[Path], bytes]:
+    def damage(out: Path) -> bytes:
+        arrays, meta = _trace_arrays(out)
+        raw = (out / TRACE).read_bytes()
+        if kind == "empty":
+            return b""
+        if kind == "cut_short":
+            return raw[: len(raw) // 3]
+        if kind == "not_a_zip":
+            return b"PK\x03\x04" + b"\0" * 100
+        if kind == "no_time":
+            arrays.pop("time_s")
+        if kind == "no_ego_size":
+            meta.pop("ego_length_m")
+        if kind == "flat_xy":
+            arrays["ego_xy_m"] = arrays["ego_xy_m"].reshape(-1)
+        if kind == "nan_time":
+            arrays["time_s"] = np.full_like(arrays["time_s"], np.nan)
+        if kind == "no_route":
+            arrays["route_xy_m"] = arrays["route_xy_m"][:0]
+        if kind == "offsets_past_road":
+            arrays["road_offsets"] = arrays["road_offsets"] + 1000
+        return _save(arrays, meta)
+
+    return damage
+
+
+TRACE_DAMAGE = [
+    "empty",
+    "cut_short",
+    "not_a_zip",
+    "no_time",
+    "no_ego_size",
+    "flat_xy",
+    "nan_time",
+    "no_route",
+    "offsets_past_road",
+]
+
+
+@pytest.mark.parametrize("kind", TRACE_DAMAGE)
+def test_a_damaged_trace_leaves_the_report_without_its_picture(real_run, tmp_path, capsys, kind):
+    out = tmp_path / "out"
+    shutil.copytree(real_run, out)
+    (out / TRACE).write_bytes(_damaged(kind)(real_run))
+    code, err = cli(["report", str(out)], capsys)
+    assert code == 0, err
+    assert "Traceback" not in err
+    page = (out / "report.html").read_text()
+    assert "not a readable cosim trace" in page
+    assert not (out / "pictures" / "idm" / "follow.png").exists()
+
+
+def test_an_intact_trace_still_draws(real_run, tmp_path, capsys):
+    out = tmp_path / "out"
+    shutil.copytree(real_run, out)
+    code, err = cli(["report", str(out)], capsys)
+    assert code == 0, err
+    assert (out / "pictures" / "idm" / "follow.png").is_file()
+
+
+@pytest.mark.parametrize(
+    "damage",
+    [
+        {"metrics": "none"},
+        {"expectations_met": "yes"},
+        {"name": "../elsewhere"},
+        {"name": "another"},
+        {"events": [{"time_s": "soon"}]},
+    ],
+    ids=["metrics", "expectations", "name_path", "name_other", "events"],
+)
+def test_resume_runs_a_damaged_record_again(real_run, tmp_path, capsys, damage):
+    out = tmp_path / "out"
+    shutil.copytree(real_run, out)
+    record_file = out / "records" / "idm" / "follow.json"
+    doc = json.loads(record_file.read_text())
+    doc["record"].update(damage)  # its job key still matches: only the contents are bad
+    record_file.write_text(json.dumps(doc))
+    scenario = real_run.parent / "s.toml"
+    argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--no-report", "--resume"]
+    code, err = cli(argv, capsys)
+    assert code in (0, 1), err
+    assert "Traceback" not in err
+    (record,) = load_checked(out / "results.json")["results"]  # raises for a damaged record
+    assert record["name"] == "follow"
+    assert json.loads(record_file.read_text())["record"] == record  # written afresh
+
+
+def test_resume_reuses_an_intact_record(real_run, tmp_path, capsys):
+    """The control of the test above: an undamaged record is reused, not run again."""
+    out = tmp_path / "out"
+    shutil.copytree(real_run, out)
+    record_file = out / "records" / "idm" / "follow.json"
+    before = record_file.read_text()
+    scenario = real_run.parent / "s.toml"
+    argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--no-report", "--resume"]
+    code, err = cli(argv, capsys)
+    assert code in (0, 1), err
+    assert record_file.read_text() == before
+
+
+def test_the_base_files_stay_valid(write, tmp_path, capsys):
+    for text in (STOP, LIGHTS):
+        code, err = cli(run_args(write(text), tmp_path, "--check"), capsys)
+        assert code == 0, err
