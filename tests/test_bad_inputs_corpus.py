@@ -8,7 +8,9 @@ when the vehicle departs (mid-run); results records whose agent names no folder;
 whose episode files do not load; outputs whose place holds something of the other kind (a
 folder where a file goes, a file where a folder goes); `cosim generate` and `cosim net from-osm`
 writing what `cosim run` refuses; a Ray port out of range; a weights sidecar's raster settings
-out of kind or range. Two kinds of damage are not refused but survived, as the project does
+out of kind or range; net lanes SUMO loads but the harness cannot draw or drive; replayed
+actors of no real size and a lights log of another kind; a user policy's options_type that
+the schema cannot read. Two kinds of damage are not refused but survived, as the project does
 for them: a run's damaged trace leaves the report without that picture (noted on the page),
 and `--resume` runs a damaged record again instead of reusing it.
 """
@@ -18,6 +20,7 @@ from __future__ import annotations
 import io
 import json
 import os
+import re
 import shutil
 from collections.abc import Callable
 from pathlib import Path
@@ -563,3 +566,152 @@ def test_the_base_files_stay_valid(write, tmp_path, capsys):
     for text in (STOP, LIGHTS):
         code, err = cli(run_args(write(text), tmp_path, "--check"), capsys)
         assert code == 0, err
+
+
+# ---- nets SUMO loads whose lanes the harness cannot draw or drive -------------------------
+
+LANE_CASES = [
+    ("speed_negative", r'(id="main0_0" index="0" speed=")[^"]+', r"\g<1>-5", "speed -5 m/s"),
+    ("width_negative", r'(id="main0_0" index="0")', r'\g<1> width="-3"', "width -3 m"),
+    (
+        "shape_too_long",  # its map, sampled every few centimetres, would fill the memory
+        r'(id="main0_0"[^>]*shape=")[^"]+',
+        r"\g<1>0,148.4 1e15,148.4",
+        "its shape is 1e+15 m long, at most 100000 m",
+    ),
+]
+
+
+@pytest.mark.parametrize(
+    ("pattern", "replacement", "expected"),
+    [c[1:] for c in LANE_CASES],
+    ids=[c[0] for c in LANE_CASES],
+)
+def test_a_net_lane_the_harness_cannot_take(
+    write, tmp_path, capsys, pattern, replacement, expected
+):
+    bad = tmp_path / "bad.net.xml"
+    bad.write_text(re.sub(pattern, replacement, NET.read_text(), count=1))
+    path = write(STOP.replace(str(NET), str(bad)))
+    err = refused(
+        run_args(path, tmp_path), capsys, f"lane 'main0_0': {expected}", out=tmp_path / "out"
+    )
+    assert f"{path}: scenario 'follow': net: {bad} is not a readable SUMO network" in err
+
+
+# ---- replay logs: actor sizes and the lights log ------------------------------------------
+
+FCD = """<fcd-export>
+    <timestep time="0.00">
+        <vehicle id="v" x="100.0" y="148.4" angle="90.0" type="DEFAULT_VEHTYPE"{size}/>
+    </timestep>
+    <timestep time="0.20">
+        <vehicle id="v" x="101.0" y="148.4" angle="90.0" type="DEFAULT_VEHTYPE"{size}/>
+    </timestep>
+</fcd-export>
+"""
+
+
+def _replay_scenario(tmp_path: Path, size: str = "", lights: str | None = None) -> str:
+    log = tmp_path / "log.fcd.xml"
+    log.write_text(FCD.format(size=size))
+    if lights is not None:
+        (tmp_path / "log.tls.xml").write_text(lights)
+    return (
+        f'[[scenario]]\nname = "rp"\nnet = "{NET}"\nduration_s = 1.0\n'
+        'ego = { edges = ["main0", "main1"], depart_pos_m = 10.0 }\n'
+        f'traffic = {{ replay = "{log}" }}\n'
+    )
+
+
+@pytest.mark.parametrize(
+    ("size", "expected"),
+    [
+        (' length="-4" width="2"', "vehicle 'v': length -4 m, expected a length in (0, 1000] m"),
+        (' length="1e9" width="2"', "vehicle 'v': length 1e+09 m"),
+        (' length="4" width="0"', "vehicle 'v': width 0 m, expected a width in (0, 100] m"),
+        (' length="nan" width="2"', "length='nan' is not a finite number"),
+    ],
+    ids=["negative", "huge", "no_width", "nan"],
+)
+def test_a_replayed_actor_of_no_real_size(write, tmp_path, capsys, size, expected):
+    path = write(_replay_scenario(tmp_path, size))
+    err = refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
+    assert f"{path}: scenario 'rp': traffic.replay: {tmp_path / 'log.fcd.xml'}:3: " in err
+
+
+def test_a_replayed_vtype_of_no_real_size(write, tmp_path, capsys):
+    (tmp_path / "log.vtypes.xml").write_text(
+        '<additional>\n  <vType id="DEFAULT_VEHTYPE" length="-5" width="1.8"/>\n</additional>\n'
+    )
+    path = write(_replay_scenario(tmp_path))
+    expected = f"{tmp_path / 'log.vtypes.xml'}: not a readable vType file (line 2: vType "
+    refused(run_args(path, tmp_path), capsys, expected + "'DEFAULT_VEHTYPE': length -5 m")
+
+
+def test_a_lights_log_of_another_kind(write, tmp_path, capsys):
+    path = write(_replay_scenario(tmp_path, lights="<routes/>\n"))
+    expected = f"{tmp_path / 'log.tls.xml'}:1: not a SUMO lights log (root <routes>, expected"
+    refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
+
+
+def test_a_replay_of_real_sizes_stays_valid(write, tmp_path, capsys):
+    path = write(_replay_scenario(tmp_path, ' length="12" width="2.5"'))
+    code, err = cli(run_args(path, tmp_path, "--check"), capsys)
+    assert code == 0, err
+
+
+# ---- a user policy's options_type the schema cannot read ----------------------------------
+
+POLICY = """import dataclasses
+from cosim import Policy
+
+{options}
+
+class P(Policy):
+    name = "p"
+    options_type = {options_type}
+
+    def reset(self, context):
+        pass
+
+    def act(self, observation):
+        pass
+"""
+OPTIONS_CASES = [
+    ("not_a_dataclass", "", "dict", "its options_type dict is not a dataclass"),
+    (
+        "limits_not_a_table",
+        '@dataclasses.dataclass(frozen=True)\nclass O:\n    a: float = 1.0\n    LIMITS = "a"',
+        "O",
+        "its options_type O cannot be read (ValueError: ",
+    ),
+    (
+        "hint_unresolved",
+        "@dataclasses.dataclass(frozen=True)\nclass O:\n    a: 'NoSuch' = None",
+        "O",
+        "its options_type O cannot be read (NameError: name 'NoSuch' is not defined)",
+    ),
+    (
+        "field_toml_has_not",
+        "@dataclasses.dataclass(frozen=True)\nclass O:\n    a: set = None",
+        "O",
+        "its options_type O cannot be read (TypeError: unsupported field type",
+    ),
+]
+
+
+@pytest.mark.parametrize(
+    ("options", "options_type", "expected"),
+    [c[1:] for c in OPTIONS_CASES],
+    ids=[c[0] for c in OPTIONS_CASES],
+)
+def test_an_options_type_the_schema_cannot_read(
+    write, tmp_path, capsys, options, options_type, expected
+):
+    policy = tmp_path / "mine.py"
+    policy.write_text(POLICY.format(options=options, options_type=options_type))
+    text = STOP.replace('agent = "idm"', 'agent = "mine.py:P"\nagent_options = { a = 1 }')
+    path = write(text)
+    err = refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
+    assert f"{path}: scenario 'follow': agent_options: agent '{policy}:P': " in err

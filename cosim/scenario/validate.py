@@ -8,6 +8,7 @@ them (cosim.scenario.traffic_checks), agents, their options and weights.
 
 from __future__ import annotations
 
+import dataclasses
 import os
 import tempfile
 from collections.abc import Iterable
@@ -113,6 +114,30 @@ def _actor_problem(actor: ActorConfig, roadmap: RoadMap) -> tuple[str, str] | No
     return None
 
 
+def _check_declared_options(
+    options_type: type, options: dict, spec: AgentSpec, source: Path, where: str
+) -> None:
+    """The scenario's agent_options read into the agent's `options_type`, strictly; a type
+    the schema cannot read (not a dataclass, hints that do not resolve, LIMITS that are no
+    table, a field of a kind TOML has not) is the policy's fault, named as such."""
+    name = getattr(options_type, "__name__", repr(options_type))
+    if not dataclasses.is_dataclass(options_type):
+        raise ConfigError(
+            f"{where}: agent_options: agent {spec.label!r}: its options_type {name} is not a "
+            "dataclass (the scenario's agent_options are read into one)"
+        )
+    text = source.read_text(errors="replace")
+    try:
+        from_table(options_type, options, Where(source, text, "agent_options"))
+    except ConfigError:
+        raise
+    except USER_CODE_ERRORS as exc:  # the user's type itself, not the scenario's values
+        raise ConfigError(
+            f"{where}: agent_options: agent {spec.label!r}: its options_type {name} cannot "
+            f"be read ({type(exc).__name__}: {exc})"
+        ) from exc
+
+
 def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str) -> None:
     try:
         check_known(spec)
@@ -125,8 +150,7 @@ def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str
     options = dict(variation.scenario.agent_options)
     options_type = agent_options_type(spec)
     if options_type is not None:
-        text = source.read_text(errors="replace")
-        from_table(options_type, options, Where(source, text, "agent_options"))
+        _check_declared_options(options_type, options, spec, source, where)
     elif options and spec.name == variation.scenario.agent and not declares_options(spec):
         raise ConfigError(
             f"{where}: agent_options: unknown key {sorted(options)[0]!r} "

@@ -50,6 +50,18 @@ SUMO_DEFAULT_TYPES: dict[str, tuple[float, float, str]] = {
     "DEFAULT_TAXITYPE": (5.0, 1.8, "taxi"),
 }
 _ON_GRID = 1e-6  # s: a sample this close to a tick is that tick's pose
+# The sizes an actor of a log may have (a long train; a wide load): a negative, zero or absurd
+# size would judge collisions and draw boxes of nothing real.
+MAX_LENGTH_M, MAX_WIDTH_M = 1000.0, 100.0
+
+
+def size_problem(length_m: float, width_m: float) -> str | None:
+    """Why (length, width) is no actor's size, or None."""
+    if not (math.isfinite(length_m) and 0.0 < length_m <= MAX_LENGTH_M):
+        return f"length {length_m:g} m, expected a length in (0, {MAX_LENGTH_M:g}] m"
+    if not (math.isfinite(width_m) and 0.0 < width_m <= MAX_WIDTH_M):
+        return f"width {width_m:g} m, expected a width in (0, {MAX_WIDTH_M:g}] m"
+    return None
 
 
 class ReplayError(ValueError):
@@ -95,8 +107,16 @@ def _read_lights(path: Path, first_time_s: float) -> dict[str, LoggedLight]:
     if not path.is_file():
         return {}
     parser = xml.parsers.expat.ParserCreate()
+    roots: list[str] = []
 
     def start(name: str, attrs: dict[str, str]) -> None:
+        if not roots:  # another file under this name would replay no light, silently
+            roots.append(name)
+            if name != "tlsStates":
+                raise ReplayError(
+                    f"{path}:{parser.CurrentLineNumber}: not a SUMO lights log (root "
+                    f"<{name}>, expected <tlsStates>)"
+                )
         if name != "tlsState":
             return
         try:
@@ -147,6 +167,11 @@ def _read_vtypes(path: Path) -> dict[str, tuple[float, float, str]]:
                 float(attrs.get("width", 1.8)),
                 attrs.get("vClass", "passenger"),
             )
+            problem = size_problem(*types[attrs["id"]][:2])
+            if problem:
+                raise ValueError(
+                    f"line {parser.CurrentLineNumber}: vType {attrs['id']!r}: {problem}"
+                )
 
     parser = xml.parsers.expat.ParserCreate()
     parser.StartElementHandler = start
@@ -245,6 +270,9 @@ class _FcdReader:
                 f"vehicle {actor_id!r} of type {type_id!r}: its size is unknown (give "
                 f"length/width attributes, or the type in {vtypes_path_for(self.path).name})"
             )
+        problem = size_problem(*size)
+        if problem:
+            raise self.error(f"{element} {actor_id!r}: {problem}")
         if element == "person":
             kind = ActorKind.PEDESTRIAN
         elif known is not None and known[2] in CYCLIST_VCLASSES:

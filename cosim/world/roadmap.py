@@ -29,6 +29,9 @@ from cosim.world.geometry import (
 )
 
 VEHICLE_CLASS = "passenger"
+# The longest lane shape read: the map samples lanes every few centimetres, and no road of a
+# driving test is longer (an edge of 100 km and more is a broken or hostile net).
+MAX_LANE_M = 100_000.0
 # Lane pieces of the drivable area overlap by this much so that adjacent lanes union without
 # floating-point slivers between them (a box straddling two lanes must count as inside).
 _DRIVABLE_PAD_M = 0.02
@@ -260,6 +263,21 @@ def _stop_line(lane: Lane) -> tuple[np.ndarray, np.ndarray, float]:
     return np.stack([end - left, end + left]), end.copy(), heading
 
 
+def _lane_problem(lane_id: str, pts: np.ndarray, width_m: float, speed_mps: float) -> str | None:
+    """Why a lane cannot be drawn or driven (SUMO loads such a net; the run would fail, or the
+    map of a lane thousands of km long fill the memory), or None."""
+    if not np.all(np.isfinite(pts)):
+        return f"lane {lane_id!r}: its shape holds coordinates that are not finite numbers"
+    length = float(arc_length_m(pts)[-1]) if len(pts) else 0.0
+    if length > MAX_LANE_M:
+        return f"lane {lane_id!r}: its shape is {length:.3g} m long, at most {MAX_LANE_M:g} m"
+    if not (np.isfinite(width_m) and width_m > 0):
+        return f"lane {lane_id!r}: width {width_m:g} m, expected a width > 0"
+    if not (np.isfinite(speed_mps) and speed_mps >= 0):
+        return f"lane {lane_id!r}: speed {speed_mps:g} m/s, expected a speed limit >= 0"
+    return None
+
+
 def _read_lanes(net: sumolib.net.Net) -> tuple[dict[str, Lane], dict[str, tuple[str, ...]]]:
     lanes: dict[str, Lane] = {}
     edge_lanes: dict[str, tuple[str, ...]] = {}
@@ -268,6 +286,9 @@ def _read_lanes(net: sumolib.net.Net) -> tuple[dict[str, Lane], dict[str, tuple[
             continue
         for ln in edge.getLanes():
             pts = dedupe_polyline(np.asarray(ln.getShape(), dtype=float))
+            problem = _lane_problem(ln.getID(), pts, float(ln.getWidth()), float(ln.getSpeed()))
+            if problem:
+                raise ValueError(problem)
             lanes[ln.getID()] = Lane(
                 id=ln.getID(),
                 edge_id=edge.getID(),
