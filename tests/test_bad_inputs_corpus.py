@@ -715,3 +715,28 @@ def test_an_options_type_the_schema_cannot_read(
     path = write(text)
     err = refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
     assert f"{path}: scenario 'follow': agent_options: agent '{policy}:P': " in err
+
+
+# ---- `cosim bench loop --agent`: checked as `cosim run --agent` ---------------------------
+
+
+def _bench_agents(tmp_path: Path) -> list[tuple[str, str]]:
+    (tmp_path / "raises.py").write_text("def make():\n    raise RuntimeError('boom')\n")
+    garbage = tmp_path / "w.pt"
+    garbage.write_bytes(b"garbage")
+    shutil.copy(WEIGHTS.with_suffix(".json"), garbage.with_suffix(".json"))
+    return [
+        ("chauffeurnet:", "'chauffeurnet:' names no weights file after ':'"),
+        ("idm,expert", "the bench drives one agent, got 2"),
+        (f"chauffeurnet:{garbage}", f"{garbage}: not a readable torch weights file"),
+        (f"{tmp_path / 'raises.py'}:make", "raises.py:make failed: RuntimeError: boom"),
+    ]
+
+
+@pytest.mark.parametrize("case", range(4), ids=["colon", "two", "garbage_weights", "raises"])
+def test_bench_agents_are_checked_as_run_checks_them(tmp_path, capsys, case):
+    if case == 2:
+        pytest.importorskip("torch")
+    agent, expected = _bench_agents(tmp_path)[case]
+    err = refused(["bench", "loop", "--agent", agent, "--ticks", "1"], capsys, expected)
+    assert f"--agent {agent}: " in err

@@ -10,7 +10,10 @@ import sys
 
 from cosim.bench.loop import bench_loop
 from cosim.paths import DENSE_JUNCTION_SCENE
-from cosim.policy.agents import AgentSpec, UnknownAgentError, make_policy
+from cosim.policy.agents import UnknownAgentError, make_policy
+from cosim.policy.api import Policy
+from cosim.policy.plugins import USER_CODE_ERRORS
+from cosim.scenario.tomlschema import ConfigError, shown_path
 
 
 def _print_human(result: dict) -> None:
@@ -23,16 +26,32 @@ def _print_human(result: dict) -> None:
             print(f"{key}: {value}")
 
 
+def _bench_policy(text: str) -> Policy:
+    """--agent of `cosim bench loop`: one agent, parsed and checked as `cosim run --agent`
+    checks it, made now; whatever stops it from being made is one ConfigError."""
+    from cosim.suite.run import parse_agents
+
+    specs = parse_agents(text) or []
+    if len(specs) != 1:
+        raise ConfigError(
+            f"--agent {shown_path(text)}: the bench drives one agent, got {len(specs)}"
+        )
+    spec = specs[0]
+    try:
+        return make_policy(spec)
+    except UnknownAgentError as exc:
+        raise ConfigError(f"--agent {shown_path(text)}: {exc}") from exc
+    except USER_CODE_ERRORS as exc:  # a weights file that does not load, a factory that raises
+        said = f"{spec.label} failed: {type(exc).__name__}: {exc}" if spec.is_reference else exc
+        raise ConfigError(f"--agent {shown_path(text)}: {said}") from exc
+
+
 def bench_command(args: argparse.Namespace) -> int:
     if args.what != "loop" and (args.actors is not None or args.agent != "idm"):
         print("cosim: error: --actors and --agent apply to `cosim bench loop`", file=sys.stderr)
         return 2
     if args.what == "loop":
-        try:  # an unknown agent or missing weights are refused before SUMO runs
-            policy = make_policy(AgentSpec.parse(args.agent))
-        except (UnknownAgentError, FileNotFoundError) as exc:
-            print(f"cosim: error: --agent {args.agent}: {exc}", file=sys.stderr)
-            return 2
+        policy = _bench_policy(args.agent)  # refused as `cosim run` refuses it, before SUMO runs
         result = bench_loop(args.ticks, args.actors, args.agent, policy)
     elif args.what == "raster":
         from cosim.bench.raster import bench_raster
