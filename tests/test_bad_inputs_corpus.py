@@ -740,3 +740,32 @@ def test_bench_agents_are_checked_as_run_checks_them(tmp_path, capsys, case):
     agent, expected = _bench_agents(tmp_path)[case]
     err = refused(["bench", "loop", "--agent", agent, "--ticks", "1"], capsys, expected)
     assert f"--agent {agent}: " in err
+
+
+# ---- `cosim train --resume` of a last.pt that is no training checkpoint ------------------
+
+
+@pytest.mark.parametrize(
+    ("last", "expected"),
+    [
+        (b"garbage", "last.pt: not a readable torch weights file"),
+        (None, "last.pt: not a training checkpoint (no optimizer; weights alone"),
+    ],
+    ids=["garbage", "weights_only"],
+)
+def test_a_resumed_training_checkpoint_that_does_not_load(tmp_path, capsys, last, expected):
+    pytest.importorskip("torch")
+    data = tmp_path / "data"
+    (data / "episodes").mkdir(parents=True)
+    entry = {"episode": "e1", "file": "episodes/e1.npz", "split": "train", "ticks": 100}
+    (data / "index.jsonl").write_text(json.dumps({**entry, "faults": {}}) + "\n")
+    (data / "episodes" / "e1.npz").write_bytes(_episode_npz(meta=_meta(), **_ARRAYS))
+    out = tmp_path / "out"
+    out.mkdir()
+    if last is None:
+        shutil.copy(WEIGHTS, out / "last.pt")  # a model's weights, not a training state
+    else:
+        (out / "last.pt").write_bytes(last)
+    argv = ["train", "--data", str(data), "--out", str(out), "--steps", "1", "--resume"]
+    refused(argv, capsys, f"--resume: {out / expected}")
+    assert _listing(out) == ["last.pt"]

@@ -23,7 +23,7 @@ INDEX_FIELDS: dict[str, tuple[type, str]] = {
 MAX_EMPHASIS = 1000.0  # agent.cli_args' bound on the other --*-emphasis options
 # The files each learning command writes in its --out folder (agent.train, agent.eval_open_loop):
 # checked free before the work, so that no folder in their place fails it half-way.
-TRAIN_OUTPUTS = ("last.pt", "model.pt", "model.json", "train_log.csv")
+TRAIN_OUTPUTS = ("last.pt", "last.json", "model.pt", "model.json", "train_log.csv")
 EVAL_OUTPUTS = ("open_loop.json", "open_loop.md", "open_loop.png")
 
 
@@ -180,7 +180,40 @@ def train(args: argparse.Namespace) -> int:
     _check_learning_inputs(args, init, full=False, split="train", outputs=TRAIN_OUTPUTS)
     if args.keep_plans_of is not None:
         _check_reference(args)
+    if args.resume and (args.out / "last.pt").is_file():
+        _check_resumed(args.out / "last.pt", args.model)
     return train_command(args)
+
+
+def _check_resumed(last: Path, model: str) -> None:
+    """--resume: OUT/last.pt a training checkpoint (tensors only, the model's state with its
+    optimizer's and step) of the architecture being trained, before any step."""
+    import torch
+
+    from agent.checkpoint import WeightsError, load_state
+    from agent.config import ModelConfig
+    from agent.model import ChauffeurNet
+    from cosim.scenario.tomlschema import ConfigError
+
+    try:
+        state = load_state(last)
+    except WeightsError as exc:
+        raise ConfigError(f"--resume: {exc}") from exc
+    missing = [key for key in ("optimizer", "step") if key not in state]
+    if missing or isinstance(state["step"], bool) or not isinstance(state["step"], int):
+        raise ConfigError(
+            f"--resume: {last}: not a training checkpoint (no {' or '.join(missing) or 'step'}"
+            "; weights alone, e.g. a model.pt, go to --init)"
+        )
+    net = ChauffeurNet(ModelConfig.default() if model == "default" else ModelConfig.paper())
+    try:
+        net.load_state_dict(state["model"])
+        torch.optim.Adam(net.parameters()).load_state_dict(state["optimizer"])
+    except (RuntimeError, ValueError, KeyError, TypeError) as exc:
+        said = " ".join(str(exc).split())[:240]
+        raise ConfigError(
+            f"--resume: {last}: does not fit the --model {model} being trained ({said})"
+        ) from exc
 
 
 def _check_reference(args: argparse.Namespace) -> None:
