@@ -769,3 +769,47 @@ def test_a_resumed_training_checkpoint_that_does_not_load(tmp_path, capsys, last
     argv = ["train", "--data", str(data), "--out", str(out), "--steps", "1", "--resume"]
     refused(argv, capsys, f"--resume: {out / expected}")
     assert _listing(out) == ["last.pt"]
+
+
+# ---- an output named as one of the command's own inputs or outputs ------------------------
+
+
+@pytest.mark.parametrize("junit", ["scenario", "results", "record", "net"])
+def test_a_junit_file_that_would_replace_what_the_run_reads_or_writes(
+    write, tmp_path, capsys, junit
+):
+    path = write(STOP)
+    out = tmp_path / "out"
+    target = {
+        "scenario": path,
+        "results": out / "results.json",
+        "record": out / "records" / "idm" / "follow.json",
+        "net": NET,
+    }[junit]
+    before = path.read_text()
+    argv = run_args(path, tmp_path, "--junit", str(target))
+    refused(argv, capsys, "is a file the run reads or writes: name another file", out=out)
+    assert path.read_text() == before
+
+
+def test_a_net_import_onto_its_own_map(tmp_path, capsys):
+    osm = tmp_path / "m.osm"
+    osm.write_text('<?xml version="1.0"?>\n<osm version="0.6">\n</osm>\n')
+    refused(["net", "from-osm", str(osm), "--out", str(osm)], capsys, "is the OSM file itself")
+    assert osm.read_text().startswith('<?xml version="1.0"?>\n<osm')
+
+
+@pytest.mark.parametrize("onto", ["weights", "sidecar"])
+def test_an_average_onto_one_of_its_files(tmp_path, capsys, onto):
+    pytest.importorskip("torch")
+    mine = tmp_path / "mine.bin"  # its sidecar is mine.json, as mine.pt's would be
+    shutil.copy(WEIGHTS, mine)
+    shutil.copy(WEIGHTS.with_suffix(".json"), mine.with_suffix(".json"))
+    out = tmp_path / ("mine.pt" if onto == "sidecar" else "other.pt")
+    if onto == "weights":
+        mine = mine.rename(tmp_path / "other.pt")
+        shutil.copy(WEIGHTS.with_suffix(".json"), mine.with_suffix(".json"))
+    argv = ["average-weights", str(mine), str(WEIGHTS), "--out", str(out)]
+    refused(argv, capsys, "is one of the files averaged: name another file")
+    assert mine.read_bytes() == WEIGHTS.read_bytes()
+    assert mine.with_suffix(".json").read_text() == WEIGHTS.with_suffix(".json").read_text()

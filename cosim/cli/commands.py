@@ -243,7 +243,7 @@ def average_weights(args: argparse.Namespace) -> int:
     be written, before any tensor is read."""
     from agent.weight_average import average_command  # imports torch
     from cosim.scenario.tomlschema import ConfigError, named_file_problem
-    from cosim.scenario.validate import check_outputs
+    from cosim.scenario.validate import check_outputs, same_file
 
     for path in args.weights:
         problem = named_file_problem(path, "weights file")
@@ -253,6 +253,12 @@ def average_weights(args: argparse.Namespace) -> int:
         raise ConfigError(f"--out {args.out}: expected a .pt file (its .json goes beside it)")
     sidecar = args.out.with_suffix(".json")  # agent.checkpoint writes it beside the weights
     check_outputs(args.out.parent, "--out's folder", [args.out, sidecar])
+    for path in args.weights:  # the average would replace a file it reads
+        for mine in (args.out, sidecar):
+            if same_file(mine, path) or same_file(mine, path.with_suffix(".json")):
+                raise ConfigError(
+                    f"--out {args.out}: {mine} is one of the files averaged: name another file"
+                )
     return average_command(args)
 
 

@@ -288,6 +288,17 @@ def _writable_problem(folder: Path) -> str | None:
     return None
 
 
+def same_file(a: Path, b: Path) -> bool:
+    """Whether two names are one file (the same path, or one that exists under both names):
+    an output named as one of the command's inputs would replace it."""
+    try:
+        if Path(os.path.abspath(a)) == Path(os.path.abspath(b)):
+            return True
+        return os.path.exists(a) and os.path.exists(b) and os.path.samefile(a, b)
+    except (OSError, ValueError):  # a name the system cannot take: not the same as any
+        return False
+
+
 def output_file_problem(path: Path) -> str | None:
     """Why `path` cannot be written as one file (its folders made as needed), or None; checked
     before the work that makes it, so that a bad name wastes no run and leaves nothing."""

@@ -30,7 +30,7 @@ from cosim.results.regression import record_problem
 from cosim.results.report import REPORT_FILE, picture_file
 from cosim.results.results_file import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario.tomlschema import ConfigError, resolved, shown_path
-from cosim.scenario.validate import check_outputs, validate_variation
+from cosim.scenario.validate import check_outputs, same_file, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.suite.execute import Job, run_job
 from cosim.sumo.replay import lights_path_for, vtypes_path_for
@@ -112,9 +112,9 @@ def _file_digest(path: Path, cache: dict[Path, str]) -> str:
     return cache[path]
 
 
-def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
-    """What a record depends on: the variation's full config, its input files, agent and seed."""
-    digests = {} if digests is None else digests
+def input_files(job: Job) -> list[Path]:
+    """The files a job reads: its net, route files, replayed log (with its vTypes and lights),
+    weights and a user's policy file."""
     v = job.variation
     files = [v.net_path, *(v.resolve(f) for f in v.scenario.traffic.route_files)]
     if v.scenario.traffic.replay is not None:
@@ -124,6 +124,14 @@ def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
         files.append(Path(job.agent.weights))
     if job.agent.source_file is not None:  # a user's policy file: changed, run again
         files.append(job.agent.source_file)
+    return files
+
+
+def job_key(job: Job, digests: dict[Path, str] | None = None) -> str:
+    """What a record depends on: the variation's full config, its input files, agent and seed."""
+    digests = {} if digests is None else digests
+    v = job.variation
+    files = input_files(job)
     identity = {
         "job": job.key,
         "seed": job.seed,
@@ -251,7 +259,19 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
     report = not getattr(args, "no_report", True)
     outputs = [p for job in jobs for p in planned_outputs(job, report)]
     outputs += [args.out / RESULTS_FILE] + ([args.out / REPORT_FILE] if report else [])
-    check_outputs(args.out, "--out", outputs, getattr(args, "junit", None))
+    junit = getattr(args, "junit", None)
+    check_outputs(args.out, "--out", outputs, junit)
+    if junit is not None:  # written last: it would replace a file the run reads or writes
+        baseline = getattr(args, "baseline", None)
+        taken = [source, *([baseline] if baseline else [])]
+        taken += [f for job in jobs for f in input_files(job)] + outputs
+        taken += [Path(j.agent.weights).with_suffix(".json") for j in jobs if j.agent.weights]
+        clash = next((f for f in taken if same_file(junit, f)), None)
+        if clash is not None:
+            raise ConfigError(
+                f"--junit {shown_path(junit, 100)}: {shown_path(clash, 100)} is a file the run "
+                "reads or writes: name another file"
+            )
     return source, jobs
 
 

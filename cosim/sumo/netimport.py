@@ -140,9 +140,11 @@ def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
 
     Written atomically: a failed import never leaves a half-written net at `out_path`.
     """
-    from cosim.scenario.validate import output_file_problem
+    from cosim.scenario.validate import output_file_problem, same_file
 
     check_osm_file(osm_path)
+    if same_file(osm_path, out_path):  # the import would replace the map it reads
+        raise ConfigError(f"--out {shown_path(out_path, 100)}: is the OSM file itself: name a net")
     problem = output_file_problem(out_path)
     if problem:  # before netconvert runs: a bad name wastes no import
         raise ConfigError(f"--out {shown_path(out_path, 100)}: {problem}")
