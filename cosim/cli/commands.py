@@ -46,7 +46,8 @@ def _checked_results(
 
 
 def report(args: argparse.Namespace) -> int:
-    from cosim.results.report import REPORT_FILE, picture_file, write_report
+    from cosim.results.record import picture_file
+    from cosim.results.report import REPORT_FILE, write_report
 
     def outputs(out: Path, doc: dict) -> list[Path]:  # the page and a picture per record
         pictures = [picture_file(out, r["agent"], r["name"]) for r in doc["results"]]

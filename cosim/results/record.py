@@ -9,6 +9,7 @@ checkers and by tests/test_run_record.py against the records a real run writes.
 # No `from __future__ import annotations` here: TypedDict reads NotRequired from evaluated
 # annotations only.
 import re
+from pathlib import Path
 from typing import Any, NotRequired, TypedDict
 
 
@@ -16,6 +17,14 @@ def agent_folder_name(agent_label: str) -> str:
     """The folder name of an agent's runs, records and pictures: its label with what a folder
     name cannot hold replaced (a weights path's slashes)."""
     return re.sub(r"[^A-Za-z0-9_.-]+", "_", agent_label)
+
+
+PICTURES_DIR = "pictures"  # the report's run pictures, under the run folder
+
+
+def picture_file(out_dir: Path, agent: str, name: str) -> Path:
+    """OUT/pictures/<agent as a folder name>/<variation>.png: a run's picture in the report."""
+    return Path(out_dir) / PICTURES_DIR / agent_folder_name(agent) / f"{name}.png"
 
 
 class SumoRecord(TypedDict):

@@ -25,9 +25,9 @@ from rich.table import Table
 import cosim
 from cosim.policy.agents import AgentSpec, UnknownAgentError, check_known, scenario_agent
 from cosim.results.finish import check_baseline, finish_run
-from cosim.results.record import RunRecord
+from cosim.results.record import RunRecord, picture_file
 from cosim.results.regression import record_problem
-from cosim.results.report import REPORT_FILE, picture_file
+from cosim.results.report import REPORT_FILE
 from cosim.results.results_file import RESULTS_FILE, atomic_write_text, write_results
 from cosim.scenario.tomlschema import ConfigError, resolved, shown_path
 from cosim.scenario.validate import check_outputs, same_file, validate_variation

@@ -7,7 +7,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from cosim.results.record import agent_folder_name
 from cosim.results.report.score import (
     PENALTIES,
     DrivingScore,
@@ -17,22 +16,14 @@ from cosim.results.report.score import (
 )
 
 REPORT_FILE = "report.html"
-PICTURES_DIR = "pictures"
-
-
-def picture_file(out_dir: Path, agent: str, name: str) -> Path:
-    """OUT/pictures/<agent as a folder name>/<variation>.png: a run's picture."""
-    return Path(out_dir) / PICTURES_DIR / agent_folder_name(agent) / f"{name}.png"
 
 
 __all__ = [
     "PENALTIES",
-    "PICTURES_DIR",
     "REPORT_FILE",
     "DrivingScore",
     "ScoreSummary",
     "driving_score",
-    "picture_file",
     "render_report",
     "summarize",
     "write_report",

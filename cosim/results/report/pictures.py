@@ -18,8 +18,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import LineCollection, PolyCollection  # noqa: E402
 
-from cosim.results.record import RunRecord
-from cosim.results.report import PICTURES_DIR, picture_file  # noqa: E402, F401
+from cosim.results.record import RunRecord, picture_file
 from cosim.results.trace import NO_LIGHT, TRACE_FILE, RunTrace, load_trace  # noqa: E402
 from cosim.suite.execute import run_folder  # noqa: E402
 from cosim.world.geometry import box_corners  # noqa: E402
