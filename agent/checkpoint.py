@@ -46,6 +46,24 @@ def raster_config_for(model: ModelConfig) -> RasterConfig:
     )
 
 
+def _raster_fits_model(path: Path, model: ModelConfig, raster: RasterConfig) -> None:
+    """The frame the sidecar's raster draws is the one the model reads: same size, ground
+    sampling, ego place and horizon, or the policy would feed it another view."""
+    expected = raster_config_for(model)
+    pairs = {
+        "width_px": (raster.width_px, expected.width_px),
+        "height_px": (raster.height_px, expected.height_px),
+        "m_per_px": (raster.m_per_px, expected.m_per_px),
+        "ego_px": (tuple(raster.ego_px), expected.ego_px),
+        "n_waypoints": (raster.n_waypoints, model.n_waypoints),
+    }
+    for key, (theirs, wanted) in pairs.items():
+        if theirs != wanted:
+            raise WeightsError(
+                f"{sidecar(path)}: raster.{key} is {theirs!r} but the model reads {wanted!r}"
+            )
+
+
 def sidecar(path: Path) -> Path:
     return path.with_name(path.name.removesuffix(".pt") + ".json")
 
@@ -146,6 +164,12 @@ def load_model(path: Path) -> tuple[ChauffeurNet, RasterConfig, dict[str, Any]]:
         raster = raster_config_from_dict(meta["raster"])
     except (TypeError, ValueError, KeyError) as exc:
         raise WeightsError(f"{sidecar(path)}: bad model or raster settings ({exc})") from exc
+    _raster_fits_model(path, model.cfg, raster)
+    if "loss" in meta:  # what the weights were trained with: read by the evaluation's tables
+        try:
+            LossConfig.from_dict(meta["loss"])
+        except (TypeError, ValueError) as exc:
+            raise WeightsError(f"{sidecar(path)}: bad loss settings ({exc})") from exc
     try:
         model.load_state_dict(load_state(path)["model"])
     except RuntimeError as exc:  # missing or unexpected tensors, or shapes that differ

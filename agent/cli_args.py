@@ -215,7 +215,7 @@ def datagen(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--quiet-share",
-        type=cli_types.float_in(0.0, 1.0),
+        type=cli_types.float_in(0.0, 1.0, lo_open=False),
         default=0.0,
         help="the share of episodes with no background traffic (their situations stay)",
     )

@@ -31,6 +31,65 @@ def _from_dict(cls: type, data: dict[str, Any]) -> Any:
     return cls(**values)
 
 
+MAX_WIDTH = 1024  # channels of any one layer
+MAX_INPUT_PX = 4096  # `cosim render --px`'s bound too
+# ModelConfig's integer fields and their bounds, inclusive: a sidecar is read into it, and a
+# width of a billion or a text stride would only show when the model is built or run.
+_INT_BOUNDS: dict[str, tuple[int, int]] = {
+    "in_channels": (1, 256),
+    "input_px": (8, MAX_INPUT_PX),
+    "output_stride": (1, 64),
+    "feature_channels": (1, MAX_WIDTH),
+    "agent_width": (1, MAX_WIDTH),
+    "meta_width": (1, MAX_WIDTH),
+    "meta_crop_px": (1, 63),
+    "perception_width": (1, MAX_WIDTH),
+    "road_width": (1, MAX_WIDTH),
+    "n_waypoints": (1, 100),
+    "ego_box_channel": (0, 255),
+    "objects_now_channel": (0, 255),
+}
+# Tuple fields: (least value, greatest value, least length, greatest length).
+_TUPLE_BOUNDS: dict[str, tuple[int, int, int, int]] = {
+    "feature_widths": (1, MAX_WIDTH, 1, 8),
+    "blocks_per_stage": (0, 16, 1, 8),
+    "agent_dilations": (1, 64, 1, 8),
+    "perception_dilations": (1, 64, 1, 8),
+    "ego_px": (0, MAX_INPUT_PX, 2, 2),
+}
+
+
+def _is_int(value: object) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
+
+
+def _check_model_fields(cfg: ModelConfig) -> None:
+    """Every field of its kind and within bounds; ValueError naming the field otherwise."""
+    if not isinstance(cfg.name, str):
+        raise ValueError(f"name: expected a string, got {cfg.name!r:.40}")
+    for name, (lo, hi) in _INT_BOUNDS.items():
+        value = getattr(cfg, name)
+        if not _is_int(value) or not lo <= value <= hi:
+            raise ValueError(f"{name}: expected an integer in [{lo}, {hi}], got {value!r:.40}")
+    for name, (lo, hi, n_lo, n_hi) in _TUPLE_BOUNDS.items():
+        value = getattr(cfg, name)
+        if not (
+            isinstance(value, tuple)
+            and n_lo <= len(value) <= n_hi
+            and all(_is_int(v) and lo <= v <= hi for v in value)
+        ):
+            raise ValueError(
+                f"{name}: expected {n_lo}..{n_hi} integers in [{lo}, {hi}], got {value!r:.60}"
+            )
+    m = cfg.m_per_px
+    if (
+        isinstance(m, bool)
+        or not isinstance(m, (int, float))
+        or not (0 < m <= 10 and math.isfinite(m))
+    ):
+        raise ValueError(f"m_per_px: expected a number in (0, 10], got {m!r:.40}")
+
+
 def _to_dict(obj: Any) -> dict[str, Any]:
     return {k: list(v) if isinstance(v, tuple) else v for k, v in dataclasses.asdict(obj).items()}
 
@@ -65,6 +124,7 @@ class ModelConfig:
     objects_now_channel: int = OBJECTS_NOW_CHANNEL  # Obj_0 when objects_now is not given
 
     def __post_init__(self) -> None:
+        _check_model_fields(self)
         n_down = len(self.feature_widths)
         stride_log2 = math.log2(self.output_stride)
         if not stride_log2.is_integer() or not 1 <= stride_log2 <= n_down:
@@ -136,6 +196,23 @@ class LossConfig:
     env_per_box_area: bool = True
 
     def __post_init__(self) -> None:
+        if not isinstance(self.name, str):
+            raise ValueError(f"name: expected a string, got {self.name!r:.40}")
+        for name in ("use_perturbation", "env_per_box_area"):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f"{name}: expected true or false, got {getattr(self, name)!r:.40}")
+        for name in (
+            "w_imit",
+            "w_env",
+            "perturbed_weight",
+            "imitation_dropout_p",
+            "past_dropout_p",
+        ):
+            value = getattr(self, name)
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"{name}: expected a number, got {value!r:.40}")
+            if not (math.isfinite(value) and value >= 0.0):
+                raise ValueError(f"{name}: expected a finite number >= 0, got {value!r}")
         for p in (self.imitation_dropout_p, self.past_dropout_p):
             if not 0.0 <= p <= 1.0:
                 raise ValueError("dropout probabilities must lie in [0, 1]")

@@ -46,7 +46,7 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from agent.checkpoint import load_model
+from agent.checkpoint import WeightsError, load_model, sidecar
 from agent.model import ChauffeurNet, _gather_window, _k_plane, area_pool
 from agent.onnx_runtime import OnnxChauffeurNet
 from controllers.vehicle import VehicleParams
@@ -75,6 +75,17 @@ INFERENCE_PATHS = ("onnx", "torch")
 MAX_THREADS = 256
 # Wider than any road's reach from its centreline: a wider corridor clamps nothing.
 MAX_CORRIDOR_M = 50.0
+
+
+# PolicyOptions' true/false fields.
+_SWITCHES = (
+    "sample_speed",
+    "limit_speed",
+    "smooth_lateral",
+    "past_motion",
+    "stop_sign_state",
+    "creep",
+)
 
 
 @dataclass(frozen=True)
@@ -106,6 +117,23 @@ class PolicyOptions:
     }
 
     def __post_init__(self) -> None:
+        # A sidecar's `policy` table is read into this too: a switch that is no true/false
+        # (1, "no") would be taken for its truth value without a word.
+        for name in _SWITCHES:
+            value = getattr(self, name)
+            if not isinstance(value, bool):
+                raise ValueError(f"agent_options.{name}: expected true or false, got {value!r:.40}")
+        if self.threads is not None and (
+            isinstance(self.threads, bool) or not isinstance(self.threads, int)
+        ):
+            raise ValueError(
+                f"agent_options.threads: expected an integer, got {self.threads!r:.40}"
+            )
+        corridor = self.corridor_m
+        if corridor is not None and (
+            isinstance(corridor, bool) or not isinstance(corridor, (int, float))
+        ):
+            raise ValueError(f"agent_options.corridor_m: expected a number, got {corridor!r:.40}")
         if self.speed_from not in ("waypoints", "head"):
             raise ValueError("agent_options.speed_from must be 'waypoints' or 'head'")
         if self.inference not in INFERENCE_PATHS:
@@ -369,7 +397,10 @@ class ChauffeurNetPolicy:
                 )
             raise FileNotFoundError(f"ChauffeurNet weights not found: {weights}")
         model, raster, meta = load_model(weights)
-        recorded = PolicyOptions.from_dict(dict(meta.get("policy") or {}))
+        try:
+            recorded = PolicyOptions.from_dict(dict(meta.get("policy") or {}))
+        except (TypeError, ValueError) as exc:  # the options the weights are driven with
+            raise WeightsError(f"{sidecar(weights)}: bad policy table ({exc})") from exc
         return ChauffeurNetPolicy(model, raster, str(weights), recorded)
 
     def reset(self, context: ScenarioContext) -> None:

@@ -428,6 +428,36 @@ def test_a_sidecar_raster_out_of_kind_or_range(write, tmp_path, capsys, key, val
     assert f"{path}: scenario 'follow': weights: {pt.with_suffix('.json')}: bad model" in err
 
 
+# ---- a weights sidecar's model, loss and policy tables ---------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("table", "key", "value", "expected"),
+    [
+        ("model", "m_per_px", "zzz", "bad model or raster settings (m_per_px: expected a number"),
+        ("model", "input_px", 10**9, "input_px: expected an integer in [8, 4096], got 1000000000"),
+        ("model", "agent_width", True, "agent_width: expected an integer in [1, 1024], got True"),
+        ("model", "feature_widths", [16, "a", 32, 48], "feature_widths: expected 1..8 integers"),
+        ("raster", "m_per_px", 0.2, "raster.m_per_px is 0.2 but the model reads 0.4"),
+        ("raster", "ego_px", [100.0, 150.0], "raster.ego_px is (100.0, 150.0) but the model"),
+        ("loss", "w_env", "x", "bad loss settings (w_env: expected a number, got 'x')"),
+        ("loss", "use_perturbation", 2, "bad loss settings (use_perturbation: expected true or"),
+        ("policy", "creep", -1, "bad policy table (agent_options.creep: expected true or false"),
+        ("policy", "threads", "2", "bad policy table (agent_options.threads: expected an integer"),
+    ],
+)
+def test_a_sidecar_table_out_of_kind_or_range(write, tmp_path, capsys, table, key, value, expected):
+    pytest.importorskip("torch")
+    meta = json.loads(WEIGHTS.with_suffix(".json").read_text())
+    meta[table][key] = value
+    pt = tmp_path / "w.pt"
+    shutil.copy(WEIGHTS, pt)
+    pt.with_suffix(".json").write_text(json.dumps(meta))
+    path = write(STOP.replace('agent = "idm"', f'agent = "chauffeurnet"\nweights = "{pt}"'))
+    err = refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
+    assert f"{path}: scenario 'follow': weights: {pt.with_suffix('.json')}: " in err
+
+
 # ---- damage survived, not refused: traces and resumed records -----------------------------
 
 SHORT = STOP.replace("duration_s = 5.0", "duration_s = 1.0")
