@@ -53,6 +53,28 @@ def stop_net(tmp_path_factory: pytest.TempPathFactory) -> tuple[RoadMap, EgoRout
     return rm, resolve_route(rm, edges=["SJ", "JN"])
 
 
+@pytest.fixture(scope="module")
+def bridge_net(tmp_path_factory: pytest.TempPathFactory) -> tuple[RoadMap, EgoRoute]:
+    """A road W->E with a crossroads X at x=100 and, at x=-100, a road S->N crossing it on a
+    bridge (no junction there: its shape crosses the main road's, as a flyover in OSM)."""
+    src = tmp_path_factory.mktemp("nets") / "bridge"
+    src.mkdir()
+    (src / "bridge.nod.xml").write_text(
+        '<nodes><node id="W" x="-300" y="0"/><node id="X" x="100" y="0"/>'
+        '<node id="E" x="300" y="0"/><node id="S" x="-100" y="-200"/>'
+        '<node id="N" x="-100" y="200"/><node id="S2" x="100" y="-200"/>'
+        '<node id="N2" x="100" y="200"/></nodes>'
+    )
+    (src / "bridge.edg.xml").write_text(
+        '<edges><edge id="WX" from="W" to="X" priority="2"/><edge id="XE" from="X" to="E" '
+        'priority="2"/><edge id="SN" from="S" to="N" priority="2"/>'
+        '<edge id="S2X" from="S2" to="X" priority="1"/><edge id="XN2" from="X" to="N2" '
+        'priority="1"/></edges>'
+    )
+    rm = RoadMap.load(build_net(src, src / "bridge.net.xml"))
+    return rm, resolve_route(rm, edges=["WX", "XE"])
+
+
 # ------------------------------------------------------------------ log building
 
 
@@ -254,6 +276,44 @@ def test_adjacent_lane_car_is_no_collision(cross):
     res = evaluate(make_log(rm, route, ego, 10.0, actors_at=at))
     assert res.metrics["collisions"] == 0.0
     assert res.metrics["min_ttc_s"] == 10.0  # not in the ego's path
+
+
+def _crossing_of(rm: RoadMap, a: str, b: str) -> np.ndarray:
+    """Where the centrelines of lanes a and b cross."""
+    from shapely.geometry import LineString
+
+    p = LineString(rm.lanes[a].centerline_m).intersection(LineString(rm.lanes[b].centerline_m))
+    return np.array([p.x, p.y])
+
+
+@pytest.mark.parametrize(
+    ("crossing_lane", "hits"),
+    [
+        ("SN_0", 0),  # over the bridge: another level, no contact
+        (":X_1_0", 1),  # straight through the crossroads X, at grade: a collision
+    ],
+)
+def test_car_crossing_on_a_bridge_is_no_collision(bridge_net, crossing_lane, hits):
+    rm, route = bridge_net
+    at = _crossing_of(rm, crossing_lane, "WX_0" if crossing_lane == "SN_0" else ":X_2_0")
+    s_at, _, _ = route.project(at)
+    ego = drive(s_at - 40.0, 10.0, 41)  # passes the crossing point at tick 20
+
+    def at_tick(i):  # a crossing car northbound at 10 m/s, at the crossing point at tick 20
+        xy = at + np.array([0.0, 10.0 * DT * (i - 20)])
+        return actors({"id": "crossing", "xy": xy, "heading": np.pi / 2, "speed": 10.0})
+
+    res = evaluate(make_log(rm, route, ego, 10.0, actors_at=at_tick))
+    assert res.metrics["collisions"] == float(hits)
+
+
+def test_rear_end_under_a_bridge_is_a_collision(bridge_net):
+    rm, route = bridge_net
+    s_at, _, _ = route.project(_crossing_of(rm, "SN_0", "WX_0"))
+    ego = np.minimum(s_at - 30.0 + 10.0 * DT * np.arange(30), s_at - 4.3)
+    lead = car_on_route(route, "lead", s_at, 0.0)  # stopped right under the bridge
+    res = evaluate(make_log(rm, route, ego, 10.0, actors_at=lambda i: actors(lead)))
+    assert res.metrics["collisions"] == 1.0
 
 
 # ------------------------------------------------------------------ off road

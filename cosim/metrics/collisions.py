@@ -8,6 +8,9 @@ touches again is a second one. Fault, from the first tick of contact, in the ego
 - 'other': the contact point lies in the ego's rear half, the other's centre is behind the ego's
   centre, and the other closes on the ego from behind by > 0.1 m/s (the ego is slower or stopped);
 - 'unknown' otherwise (side swipes, crossing traffic, a stopped ego hit in front, ...).
+
+Boxes that overlap where the ego's road and the other's cross on two levels (a bridge or a
+tunnel: lanes that cross with no junction between them, cosim.world.levels) are no contact.
 """
 
 from __future__ import annotations
@@ -18,6 +21,7 @@ import shapely
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.view import EpisodeView
 from cosim.world.geometry import bounding_radius_m, box_corners
+from cosim.world.levels import on_other_levels
 from cosim.world.state import ActorKind
 
 MOVING_MPS = 0.1  # below this the ego counts as stopped for fault
@@ -43,7 +47,27 @@ def contacts(view: EpisodeView) -> np.ndarray:
         view.actor("length")[near],
         view.actor("width")[near],
     )
-    return near[pairs_overlap(view.ego_corners_m[tick[near]], corners)]
+    rows = near[pairs_overlap(view.ego_corners_m[tick[near]], corners)]
+    return np.array([r for r in rows if not _levels_apart(view, int(r))], dtype=int)
+
+
+def _levels_apart(view: EpisodeView, row: int) -> bool:
+    """The actor row overlaps the ego box on a road above or below the ego's."""
+    t = int(view.actor("tick")[row])
+    other = box_corners(
+        view.actor("xy")[row],
+        view.actor("heading")[row],
+        view.actor("length")[row],
+        view.actor("width")[row],
+    )[0]
+    return on_other_levels(
+        view.log.roadmap,
+        view.ego_xy_m[t],
+        float(view.ego_heading_rad[t]),
+        view.actor("xy")[row],
+        float(view.actor("heading")[row]),
+        _contact_point(view.ego_corners_m[t], other),
+    )
 
 
 def pairs_overlap(corners_a: np.ndarray, corners_b: np.ndarray) -> np.ndarray:
