@@ -305,6 +305,8 @@ def test_car_crossing_on_a_bridge_is_no_collision(bridge_net, crossing_lane, hit
 
     res = evaluate(make_log(rm, route, ego, 10.0, actors_at=at_tick))
     assert res.metrics["collisions"] == float(hits)
+    # Nor is the car on the bridge in the ego's way (time to collision, a leader).
+    assert (res.metrics["min_ttc_s"] == 10.0) == (hits == 0)
 
 
 def test_rear_end_under_a_bridge_is_a_collision(bridge_net):

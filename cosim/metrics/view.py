@@ -15,6 +15,7 @@ import numpy as np
 from cosim.metrics.paths import corner_vertices, project_windowed
 from cosim.world.episode import EpisodeLog
 from cosim.world.geometry import box_corners, project_to_polyline, wrap_angle
+from cosim.world.levels import HEADING_MATCH_RAD, apart_from_lanes
 from cosim.world.route import EgoRoute
 
 # Actors farther than this from the ego centre are never "in its path" for leader/TTC purposes.
@@ -197,6 +198,20 @@ class EpisodeView:
         """Flat (M,) actor column: tick, ids, kind, xy, heading, speed, length, width, parked."""
         return self._actors[name]
 
+    def _crossing_on_other_level(
+        self, rows: np.ndarray, s: np.ndarray, dh: np.ndarray
+    ) -> np.ndarray:
+        """(K,) bool: the row is a car crossing the route over or under it (a bridge, a tunnel:
+        cosim.world.levels), not in its way. Only cars across the route are asked (few)."""
+        out = np.zeros(len(rows), dtype=bool)
+        across = np.abs(np.abs(dh) - 0.5 * np.pi) < 0.5 * np.pi - HEADING_MATCH_RAD
+        xy, heading = self.actor("xy"), self.actor("heading")
+        for k in np.nonzero(across)[0]:
+            r = int(rows[k])
+            lane = self.log.route.lane_at(float(s[k]))
+            out[k] = apart_from_lanes(self.log.roadmap, [lane], xy[r], float(heading[r]), xy[r])
+        return out
+
     @cached_property
     def actor_velocity_mps(self) -> np.ndarray:
         h = self.actor("heading")
@@ -232,6 +247,7 @@ class EpisodeView:
         # Off the ends of the route the projection is clamped: nothing there is "in the path".
         in_path &= (s > s_m[0] + 1e-6) & (s < s_m[-1] - 1e-6)
         keep = np.nonzero(in_path)[0]
+        keep = keep[~self._crossing_on_other_level(rows[keep], s[keep], dh[keep])]
         return ActorsInPath(
             rows=rows[keep],
             tick=t[keep],

@@ -16,6 +16,8 @@ ego's level.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 import shapely
 from shapely.geometry import LineString, Point
@@ -64,27 +66,49 @@ def _junctions_of(roadmap: RoadMap, lane_id: str) -> set[str]:
     return out
 
 
-def lanes_apart(roadmap: RoadMap, a: str, b: str, near_xy_m: np.ndarray) -> bool:
-    """True when lanes a and b cross near near_xy_m on two levels (the module docstring)."""
+@lru_cache(maxsize=65536)
+def _crossings(roadmap: RoadMap, a: str, b: str) -> tuple[tuple[Point, bool], ...]:
+    """Where lanes a and b cross, each point with whether it is at grade: by a junction both
+    belong to. () where they do not cross, or are drawn on each other (no point to tell)."""
     la, lb = roadmap.lanes[a], roadmap.lanes[b]
     if la.edge_id == lb.edge_id:
+        return ()
+    parts = shapely.get_parts(LineString(la.centerline_m).intersection(LineString(lb.centerline_m)))
+    if not all(isinstance(p, Point) for p in parts):
+        return ()
+    shared = [
+        roadmap.junction_polygons[j]
+        for j in _junctions_of(roadmap, a) & _junctions_of(roadmap, b)
+        if j in roadmap.junction_polygons
+    ]
+    return tuple((p, any(j.distance(p) <= NEAR_JUNCTION_M for j in shared)) for p in parts)
+
+
+def lanes_apart(roadmap: RoadMap, a: str, b: str, near_xy_m: np.ndarray) -> bool:
+    """True when lanes a and b cross near near_xy_m on two levels (the module docstring)."""
+    if a == b:
         return False
-    crossing = shapely.get_parts(
-        LineString(la.centerline_m).intersection(LineString(lb.centerline_m))
-    )
-    points = [p for p in crossing if isinstance(p, Point)]
-    if len(points) != len(crossing) or not points:  # no crossing, or lanes drawn on each other
+    points = _crossings(roadmap, *sorted((a, b)))
+    if not points:
         return False
     near = Point(near_xy_m)
-    here = min(points, key=near.distance)
-    if here.distance(near) > CROSSING_REACH_M:
+    here, at_grade = min(points, key=lambda pg: near.distance(pg[0]))
+    return here.distance(near) <= CROSSING_REACH_M and not at_grade
+
+
+def apart_from_lanes(
+    roadmap: RoadMap,
+    lanes: list[str],
+    xy_m: np.ndarray,
+    heading_rad: float,
+    near_xy_m: np.ndarray,
+) -> bool:
+    """True when a car at xy_m heading heading_rad is on lanes (lanes_under) that all cross
+    every one of `lanes` near near_xy_m on another level."""
+    under = lanes_under(roadmap, xy_m, heading_rad)
+    if not lanes or not under:
         return False
-    shared = _junctions_of(roadmap, a) & _junctions_of(roadmap, b)
-    return all(
-        roadmap.junction_polygons[j].distance(here) > NEAR_JUNCTION_M
-        for j in shared
-        if j in roadmap.junction_polygons
-    )
+    return all(lanes_apart(roadmap, a, b, near_xy_m) for a in lanes for b in under)
 
 
 def on_other_levels(
@@ -99,7 +123,4 @@ def on_other_levels(
     is on lanes (lanes_under) and every lane of one crosses every lane of the other there
     apart (lanes_apart)."""
     under_a = lanes_under(roadmap, xy_a_m, heading_a_rad)
-    under_b = lanes_under(roadmap, xy_b_m, heading_b_rad)
-    if not under_a or not under_b:
-        return False
-    return all(lanes_apart(roadmap, a, b, contact_xy_m) for a in under_a for b in under_b)
+    return apart_from_lanes(roadmap, under_a, xy_b_m, heading_b_rad, contact_xy_m)
