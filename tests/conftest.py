@@ -8,6 +8,7 @@ from typing import Any
 import cv2
 import numpy as np
 import pytest
+from shapely.geometry import LineString
 
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.loop.simulation import Episode
@@ -17,11 +18,40 @@ from cosim.policy.api import Policy
 from cosim.raster.config import MARK_STOP_SIGN
 from cosim.raster.transform import apply
 from cosim.scenario.variations import Variation, load_scenarios
-from cosim.world.roadmap import Link
+from cosim.sumo.netbuild import build_net
+from cosim.world.roadmap import Link, RoadMap
 
 
 def net(name: str) -> str:
     return str(NETS_DIR / f"{name}.net.xml")
+
+
+def build_bridge_net(folder: Path) -> Path:
+    """A road W->E with a crossroads X at x=100 and, at x=-100, a road S->N crossing it on a
+    bridge: no junction there, its shape crosses the main road's (a flyover, as OSM has it).
+    Lanes: WX_0, XE_0, SN_0, S2X_0, XN2_0; straight through X: :X_2_0 east, :X_1_0 north."""
+    src = folder / "bridge"
+    src.mkdir(parents=True, exist_ok=True)
+    (src / "bridge.nod.xml").write_text(
+        '<nodes><node id="W" x="-300" y="0"/><node id="X" x="100" y="0"/>'
+        '<node id="E" x="300" y="0"/><node id="S" x="-100" y="-200"/>'
+        '<node id="N" x="-100" y="200"/><node id="S2" x="100" y="-200"/>'
+        '<node id="N2" x="100" y="200"/></nodes>'
+    )
+    (src / "bridge.edg.xml").write_text(
+        '<edges><edge id="WX" from="W" to="X" priority="2"/><edge id="XE" from="X" to="E" '
+        'priority="2"/><edge id="SN" from="S" to="N" priority="2"/>'
+        '<edge id="S2X" from="S2" to="X" priority="1"/><edge id="XN2" from="X" to="N2" '
+        'priority="1"/></edges>'
+    )
+    return build_net(src, src / "bridge.net.xml")
+
+
+def crossing_of(roadmap: RoadMap, a: str, b: str) -> np.ndarray:
+    """Where the centrelines of lanes a and b cross."""
+    la, lb = roadmap.lanes[a], roadmap.lanes[b]
+    p = LineString(la.centerline_m).intersection(LineString(lb.centerline_m))
+    return np.array([p.x, p.y])
 
 
 @pytest.fixture

@@ -7,7 +7,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import net, run_one
+from conftest import build_bridge_net, crossing_of, net, run_one
 
 from cosim.metrics import evaluate
 from cosim.policy.agents.idm import IdmAgent, IdmParams
@@ -18,10 +18,11 @@ from cosim.policy.agents.nudge import (
     footprints,
     ramp_length_m,
 )
+from cosim.policy.api import Observation, ScenarioContext
 from cosim.scenario.families import family_outcome
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
-from cosim.world.state import ActorKind, Actors
+from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
 
 EGO_L, EGO_W = 4.5, 1.8
 
@@ -162,6 +163,39 @@ ego = {{ edges = ["main0", "main1"], depart_pos_m = 20.0, depart_speed_mps = {v}
 duration_s = 30.0
 actor = [{{ kind = "parked", id = "parked_car", edge = "main0", pos_m = 120.0, lateral_m = {lat} }}]
 """
+
+
+@pytest.fixture(scope="module")
+def bridge(tmp_path_factory: pytest.TempPathFactory):
+    roadmap = RoadMap.load(build_bridge_net(tmp_path_factory.mktemp("nets")))
+    return roadmap, resolve_route(roadmap, edges=["WX", "XE"])
+
+
+@pytest.mark.parametrize(
+    ("crossing_lane", "ego_lane", "brakes"),
+    [("SN_0", "WX_0", False), (":X_1_0", ":X_2_0", True)],  # a bridge; a crossroads at grade
+)
+def test_a_car_crossing_on_a_bridge_is_no_leader(bridge, crossing_lane, ego_lane, brakes) -> None:
+    """A car crossing 12 m ahead over a bridge is no reason to brake; at a crossroads it is."""
+    roadmap, route = bridge
+    at = crossing_of(roadmap, crossing_lane, ego_lane)
+    s_ego = route.project(at)[0] - 12.0
+    ego = EgoState(route.point_at(s_ego), route.heading_at(s_ego), 10.0)
+    car = Actors(
+        ids=np.array(["crossing"], dtype=object),
+        kind=np.array([int(ActorKind.VEHICLE)], dtype=np.int8),
+        xy_m=at.reshape(1, 2),
+        heading_rad=np.array([math.pi / 2]),  # northbound, across the ego's road
+        speed_mps=np.array([10.0]),
+        length_m=np.array([4.5]),
+        width_m=np.array([1.8]),
+        parked=np.zeros(1, dtype=bool),
+    )
+    agent = IdmAgent()
+    agent.reset(ScenarioContext("bridge", roadmap, route, seed=1))
+    seen = SumoEgoView(True, ego.xy_m.copy(), ego_lane, 10.0)
+    plan = agent.act(Observation(Snapshot(0.0, 0, car, LightStates({}), seen), ego))
+    assert (plan.speed_mps[0] < 9.0) == brakes
 
 
 @pytest.mark.parametrize(("v", "lat"), [(11.0, -1.2), (4.0, -0.6)])

@@ -13,6 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import sumo
+from conftest import build_bridge_net, crossing_of
 
 from cosim.metrics import check_expectations, evaluate, outcome_of, registered
 from cosim.metrics.signals import COMFORT_DECEL_MPS2
@@ -55,23 +56,7 @@ def stop_net(tmp_path_factory: pytest.TempPathFactory) -> tuple[RoadMap, EgoRout
 
 @pytest.fixture(scope="module")
 def bridge_net(tmp_path_factory: pytest.TempPathFactory) -> tuple[RoadMap, EgoRoute]:
-    """A road W->E with a crossroads X at x=100 and, at x=-100, a road S->N crossing it on a
-    bridge (no junction there: its shape crosses the main road's, as a flyover in OSM)."""
-    src = tmp_path_factory.mktemp("nets") / "bridge"
-    src.mkdir()
-    (src / "bridge.nod.xml").write_text(
-        '<nodes><node id="W" x="-300" y="0"/><node id="X" x="100" y="0"/>'
-        '<node id="E" x="300" y="0"/><node id="S" x="-100" y="-200"/>'
-        '<node id="N" x="-100" y="200"/><node id="S2" x="100" y="-200"/>'
-        '<node id="N2" x="100" y="200"/></nodes>'
-    )
-    (src / "bridge.edg.xml").write_text(
-        '<edges><edge id="WX" from="W" to="X" priority="2"/><edge id="XE" from="X" to="E" '
-        'priority="2"/><edge id="SN" from="S" to="N" priority="2"/>'
-        '<edge id="S2X" from="S2" to="X" priority="1"/><edge id="XN2" from="X" to="N2" '
-        'priority="1"/></edges>'
-    )
-    rm = RoadMap.load(build_net(src, src / "bridge.net.xml"))
+    rm = RoadMap.load(build_bridge_net(tmp_path_factory.mktemp("nets")))
     return rm, resolve_route(rm, edges=["WX", "XE"])
 
 
@@ -278,14 +263,6 @@ def test_adjacent_lane_car_is_no_collision(cross):
     assert res.metrics["min_ttc_s"] == 10.0  # not in the ego's path
 
 
-def _crossing_of(rm: RoadMap, a: str, b: str) -> np.ndarray:
-    """Where the centrelines of lanes a and b cross."""
-    from shapely.geometry import LineString
-
-    p = LineString(rm.lanes[a].centerline_m).intersection(LineString(rm.lanes[b].centerline_m))
-    return np.array([p.x, p.y])
-
-
 @pytest.mark.parametrize(
     ("crossing_lane", "hits"),
     [
@@ -295,7 +272,7 @@ def _crossing_of(rm: RoadMap, a: str, b: str) -> np.ndarray:
 )
 def test_car_crossing_on_a_bridge_is_no_collision(bridge_net, crossing_lane, hits):
     rm, route = bridge_net
-    at = _crossing_of(rm, crossing_lane, "WX_0" if crossing_lane == "SN_0" else ":X_2_0")
+    at = crossing_of(rm, crossing_lane, "WX_0" if crossing_lane == "SN_0" else ":X_2_0")
     s_at, _, _ = route.project(at)
     ego = drive(s_at - 40.0, 10.0, 41)  # passes the crossing point at tick 20
 
@@ -311,7 +288,7 @@ def test_car_crossing_on_a_bridge_is_no_collision(bridge_net, crossing_lane, hit
 
 def test_rear_end_under_a_bridge_is_a_collision(bridge_net):
     rm, route = bridge_net
-    s_at, _, _ = route.project(_crossing_of(rm, "SN_0", "WX_0"))
+    s_at, _, _ = route.project(crossing_of(rm, "SN_0", "WX_0"))
     ego = np.minimum(s_at - 30.0 + 10.0 * DT * np.arange(30), s_at - 4.3)
     lead = car_on_route(route, "lead", s_at, 0.0)  # stopped right under the bridge
     res = evaluate(make_log(rm, route, ego, 10.0, actors_at=lambda i: actors(lead)))

@@ -21,6 +21,8 @@ from cosim.policy.agents.junction_paths import Relation, route_junctions
 from cosim.policy.agents.nudge import STANDING_MPS, Footprint, LateralPlan, NudgePlanner, footprints
 from cosim.policy.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
+from cosim.world.geometry import wrap_angle
+from cosim.world.levels import HEADING_MATCH_RAD, apart_from_lanes
 from cosim.world.route import EgoRoute
 from cosim.world.state import TICK_S, ActorKind, Actors
 
@@ -181,12 +183,26 @@ class IdmAgent:
                     half = 0.5 * self._ego_width_m + self.params.waiting_clearance_m
                 if fp.lat_max_m < offsets.min() - half or fp.lat_min_m > offsets.max() + half:
                     continue
+                if self._over_or_under(actors, i, fp):
+                    continue
             gap = fp.s_min_m - s_front_m
             if -actors.length_m[i] < gap < best[0]:
                 path_heading = route.heading_at(float(np.clip(fp.s_min_m, 0.0, route.length_m)))
                 along = actors.speed_mps[i] * np.cos(actors.heading_rad[i] - path_heading)
                 best = (max(gap, 0.0), max(along, 0.0))
         return best
+
+    def _over_or_under(self, actors: Actors, i: int, fp: Footprint) -> bool:
+        """Whether vehicle i crosses the route on a bridge above it or in a tunnel below
+        (cosim.world.levels): in the band seen from above, in no one's way."""
+        route = self._context.route
+        s_m = float(np.clip(0.5 * (fp.s_min_m + fp.s_max_m), 0.0, route.length_m))
+        heading = float(actors.heading_rad[i])
+        across = abs(abs(wrap_angle(heading - route.heading_at(s_m))) - 0.5 * np.pi)
+        if across >= 0.5 * np.pi - HEADING_MATCH_RAD:  # along the route: never on a bridge
+            return False
+        xy = actors.xy_m[i]
+        return apart_from_lanes(self._context.roadmap, [route.lane_at(s_m)], xy, heading, xy)
 
     def _waits_beside_path(self, actors: Actors, i: int, fp: Footprint) -> bool:
         """Whether vehicle i stands inside a junction of the route on a connection that gives
