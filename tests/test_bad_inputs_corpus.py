@@ -31,6 +31,7 @@ from conftest import net
 from test_bad_inputs import LIGHTS, STOP, WEIGHTS, cli, refused, run_args
 
 from cosim.results.regression import load_checked
+from cosim.world.episode_io import EPISODE_ARRAYS
 
 NET = Path(net("two_way_stop_straight"))  # main0 -> main1: one lane each, 11.11 m/s
 
@@ -199,23 +200,7 @@ def _meta(**changes) -> np.ndarray:
     return np.array(json.dumps({**meta, **changes}))
 
 
-_ARRAYS = {
-    name: np.zeros(3)
-    for name in (
-        "ego",
-        "actor_offsets",
-        "actor_ids",
-        "actor_names",
-        "actor_kind",
-        "actor_xy",
-        "actor_heading",
-        "actor_speed",
-        "actor_length",
-        "actor_width",
-        "actor_parked",
-        "lights",
-    )
-}
+_ARRAYS = {name: np.zeros(3) for name in EPISODE_ARRAYS}
 EPISODE_CASES = [
     ("empty", b"", "not a cosim episode file (no cosim.episode/1 arrays)"),
     ("garbage", b"garbage" * 10, "not a cosim episode file (no cosim.episode/1 arrays)"),
