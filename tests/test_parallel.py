@@ -45,9 +45,6 @@ net = "{net("curves")}"
 ego = {{ edges = ["lead_in", "r30", "s1"], depart_speed_mps = 6.0 }}
 """
 N_JOBS = len(SPEEDS) + 2
-# The interrupted runs' suite: jobs long enough (a fraction of a second of wall time each)
-# that the signal lands while the run goes, on a loaded machine too.
-SUITE_TO_INTERRUPT = SUITE.replace("duration_s = 5.0", "duration_s = 30.0")
 
 
 def straight(speed: float) -> str:
@@ -119,7 +116,14 @@ def start_cosim(suite: Path, out: Path, *extra: str) -> subprocess.Popen:
         "--no-report",
     ]
     args += extra
-    return subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    # As from a terminal: a test session started in the background (`cmd &` in a script,
+    # nohup) has SIGINT ignored, and the run would inherit that and finish under the Ctrl-C.
+    return subprocess.Popen(
+        args,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
 
 
 def watch(
@@ -228,7 +232,7 @@ def _run_until(suite: Path, out: Path, stop_at: int, sig: int, *extra: str) -> t
 def interrupted(tmp_path_factory: pytest.TempPathFactory) -> Interrupted:
     root = tmp_path_factory.mktemp("interrupted")
     suite, out = root / "suite.toml", root / "out"
-    suite.write_text(SUITE_TO_INTERRUPT)
+    suite.write_text(SUITE)
     records, counts, left = {}, {}, {}
     sigint_rc, v1, workers = _run_until(suite, out, 1, signal.SIGINT, "--workers", "1")
     assert workers, "the run had worker processes"
