@@ -47,19 +47,15 @@ def contacts(view: EpisodeView) -> np.ndarray:
         view.actor("length")[near],
         view.actor("width")[near],
     )
-    rows = near[pairs_overlap(view.ego_corners_m[tick[near]], corners)]
-    return np.array([r for r in rows if not _levels_apart(view, int(r))], dtype=int)
+    hits = np.nonzero(pairs_overlap(view.ego_corners_m[tick[near]], corners))[0]
+    kept = [i for i in hits if not _levels_apart(view, int(near[i]), corners[i])]
+    return near[np.array(kept, dtype=int)]
 
 
-def _levels_apart(view: EpisodeView, row: int) -> bool:
-    """The actor row overlaps the ego box on a road above or below the ego's."""
+def _levels_apart(view: EpisodeView, row: int, other: np.ndarray) -> bool:
+    """The actor row, its box corners `other` (4, 2), overlaps the ego box on a road above or
+    below the ego's."""
     t = int(view.actor("tick")[row])
-    other = box_corners(
-        view.actor("xy")[row],
-        view.actor("heading")[row],
-        view.actor("length")[row],
-        view.actor("width")[row],
-    )[0]
     return on_other_levels(
         view.log.roadmap,
         view.ego_xy_m[t],

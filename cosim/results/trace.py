@@ -198,6 +198,7 @@ _ARRAYS: dict[str, tuple[str | None, tuple[int, ...], str, bool]] = {
     "stop_lines_m": (None, (2, 2), _NUMBER, True),
     "stop_line_kind": (None, (), _TEXT, False),
 }
+_ARRAYS_OF = {"T": "time_s", "M": "actor_tick"}  # the array that sets each group's length
 
 
 def _trace_problem(arrays: dict[str, np.ndarray], meta: dict) -> str | None:
@@ -240,9 +241,6 @@ def _trace_problem(arrays: dict[str, np.ndarray], meta: dict) -> str | None:
     if len(arrays["stop_line_kind"]) != len(arrays["stop_lines_m"]):
         return "stop_line_kind: not one per stop line"
     return None
-
-
-_ARRAYS_OF = {"T": "time_s", "M": "actor_tick"}
 
 
 def load_trace(path: Path) -> RunTrace:
