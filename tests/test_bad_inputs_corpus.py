@@ -85,6 +85,13 @@ DEPARTURE_CASES = [
         ":3: <vehicle> 'v': departSpeed 8 m/s is above the maxSpeed of its vType 'slow'",
     ),
     (
+        "speed_above_a_vclass_default",
+        '<vType id="bus" vClass="bus"/>\n'
+        f'<vehicle id="v" depart="3" type="bus" departSpeed="30">{ROUTE}</vehicle>',
+        ":3: <vehicle> 'v': departSpeed 30 m/s is above the maxSpeed of its vType 'bus' "
+        "(27.78 m/s)",
+    ),
+    (
         "flow_lane_beyond_edge",
         '<flow id="f" begin="5" end="20" period="5" departLane="2" from="main0" to="main1"/>',
         ":2: <flow> 'f': departLane 2: edge 'main0' has lanes 0..0",
@@ -145,14 +152,44 @@ def test_a_departure_on_a_sidewalk_lane(write, tmp_path, capsys):
         f'<vehicle id="v" depart="3" departSpeed="max" departLane="best">{ROUTE}</vehicle>',
         f'<vehicle id="v" depart="4" departSpeed="10" departLane="0">{ROUTE}</vehicle>',
         '<vType id="b" vClass="bicycle"/>\n'
-        f'<vehicle id="v" type="b" depart="3" departSpeed="5">{ROUTE}</vehicle>',
+        f'<vehicle id="v" type="b" depart="3" departSpeed="13.8">{ROUTE}</vehicle>',
     ],
-    ids=["keywords", "lane_and_speed_in_range", "a_vclass_default_not_known_here"],
+    ids=["keywords", "lane_and_speed_in_range", "within_a_vclass_default"],
 )
 def test_departures_sumo_takes_stay_valid(write, tmp_path, capsys, body):
     path = write(_scenario_with_routes(_routes(tmp_path, body)))
     code, err = cli(run_args(path, tmp_path, "--check"), capsys)
     assert code == 0, err
+
+
+def test_the_vclass_max_speeds_are_sumos_own(tmp_path):
+    """The departSpeed check's table of each vClass's default maxSpeed, against what the pinned
+    SUMO gives a vType of that class (read back from libsumo, in a process of its own)."""
+    import subprocess
+    import sys
+
+    from cosim.scenario.traffic_checks import VCLASS_MAX_SPEED_MPS
+
+    vtypes = "".join(f'<vType id="{c}" vClass="{c}"/>' for c in VCLASS_MAX_SPEED_MPS)
+    routes = _routes(tmp_path, vtypes)
+    script = (
+        "import json, sys, libsumo\n"
+        "libsumo.start(['sumo', '-n', sys.argv[1], '-r', sys.argv[2], '--no-step-log'])\n"
+        "ids = [t for t in libsumo.vehicletype.getIDList() if not t.startswith('DEFAULT_')]\n"
+        "print(json.dumps({t: libsumo.vehicletype.getMaxSpeed(t) for t in ids}))\n"
+        "libsumo.close()\n"
+    )
+    done = subprocess.run(
+        [sys.executable, "-c", script, str(NET), str(routes)],
+        capture_output=True,
+        text=True,
+        timeout=60,
+        check=True,
+    )
+    sumo = json.loads(done.stdout.strip().splitlines()[-1])
+    assert sumo.keys() == VCLASS_MAX_SPEED_MPS.keys()
+    for vclass, speed in VCLASS_MAX_SPEED_MPS.items():
+        assert sumo[vclass] == pytest.approx(speed, abs=1e-9), vclass
 
 
 # ---- results records whose agent names no folder ----------------------------------------

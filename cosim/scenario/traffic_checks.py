@@ -102,6 +102,45 @@ def _route_elements(path: Path) -> Iterator[tuple[str, ET.Element, int]]:
 # SUMO's own vType, what a vehicle without `type` gets: a passenger car of 200 km/h at most.
 DEFAULT_VTYPE = "DEFAULT_VEHTYPE"
 PASSENGER_MAX_SPEED_MPS = 200.0 / 3.6
+# The maxSpeed a vType of each vClass gets when it declares none (SUMO 1.28, the pinned version:
+# read back from libsumo; tests/test_bad_inputs_corpus.py checks the table against it). A class
+# not listed here is not checked.
+VCLASS_MAX_SPEED_MPS = {
+    **dict.fromkeys(
+        [
+            "passenger",
+            "private",
+            "taxi",
+            "delivery",
+            "motorcycle",
+            "evehicle",
+            "army",
+            "authority",
+            "emergency",
+            "vip",
+            "hov",
+            "custom1",
+            "custom2",
+            "cable_car",
+            "aircraft",
+            "drone",
+            "container",
+        ],
+        PASSENGER_MAX_SPEED_MPS,
+    ),
+    **dict.fromkeys(("bus", "coach", "rail_urban", "subway"), 100.0 / 3.6),
+    **dict.fromkeys(("truck", "trailer"), 130.0 / 3.6),
+    "moped": 60.0 / 3.6,
+    "bicycle": 50.0 / 3.6,
+    "pedestrian": 37.58 / 3.6,
+    "tram": 80.0 / 3.6,
+    "rail_electric": 220.0 / 3.6,
+    "rail_fast": 330.0 / 3.6,
+    "rail": 160.0 / 3.6,
+    "ship": 4.123711340206186,
+    "wheelchair": 30.0 / 3.6,
+    "scooter": 25.0 / 3.6,
+}
 
 
 def _number(text: str | None) -> float | None:
@@ -121,8 +160,9 @@ def _departure_problem(
     """What SUMO checks of a vehicle, trip or flow only when it departs, and stops the run on
     (at 0 s SUMO says it when it loads; later, mid-run): a numeric departSpeed above its vType's
     maxSpeed, a numeric departLane that is no car lane of the edge it departs from.
-    `vtypes`: the file's vTypes, (maxSpeed or None where its vClass's default is not known
-    here, whether it is a passenger car); a vType of another file is not checked."""
+    `vtypes`: the file's vTypes, (maxSpeed, declared or its vClass's default, or None where
+    that is not known here; whether it is a passenger car); a vType of another file is not
+    checked."""
     ident = el.get("id")
     type_id = el.get("type") or DEFAULT_VTYPE
     top, passenger = vtypes.get(type_id, (None, False))
@@ -183,10 +223,10 @@ def route_file_content_problem(
         where = f"{shown_path(path)}:{line}"
         ident = el.get("id")
         if el.tag == "vType" and ident is not None:
-            passenger = el.get("vClass", "passenger") == "passenger"
+            vclass = el.get("vClass", "passenger")
             declared = _number(el.get("maxSpeed"))
-            default = PASSENGER_MAX_SPEED_MPS if passenger else None
-            vtypes[ident] = (declared if declared is not None else default, passenger)
+            default = VCLASS_MAX_SPEED_MPS.get(vclass)
+            vtypes[ident] = (declared if declared is not None else default, vclass == "passenger")
         if el.tag == "route" and ident is not None:
             route_edges[ident] = (el.get("edges") or "").split()
         kind = "vehicle" if el.tag in TRAFFIC_ELEMENTS or el.tag in FLOW_ELEMENTS else el.tag
