@@ -105,7 +105,7 @@ def test_start_zone_reaches_through_the_junction_behind(drt):
     assert incoming
     for lk in incoming:
         end_of_lane_before = shapely.Point(drt.lanes[lk.from_lane].centerline_m[-1])
-        assert zone.distance(end_of_lane_before) < 1e-6
+        assert zone.area.distance(end_of_lane_before) < 1e-6
 
 
 def test_generate_writes_a_valid_suite_through_signals(tmp_path):

@@ -8,15 +8,10 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-import numpy as np
-import shapely
-from shapely.geometry.base import BaseGeometry
-
 from controllers.vehicle import VehicleParams
-from cosim.loop.start_zone import start_zone
+from cosim.loop.start_zone import StartZone, start_zone
 from cosim.scenario.placement import initial_ego
 from cosim.scenario.variations import Variation
-from cosim.world.geometry import box_corners
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
 from cosim.world.state import TICK_S, EgoState
@@ -77,32 +72,30 @@ class EgoStart:
         )
         return ego
 
-    def _start_zone(self) -> BaseGeometry:
+    def _start_zone(self) -> StartZone:
         ego = self.variation.scenario.ego
         s = min(ego.depart_pos_m, self.route.length_m - 1.0)
         half = 0.5 * self.vehicle.length_m
         lane = self.route.lane_at(s)
-        zone = start_zone(self.roadmap, lane, s, START_BEHIND_M + half, START_AHEAD_M + half)
-        shapely.prepare(zone)
-        return zone
+        return start_zone(self.roadmap, lane, s, START_BEHIND_M + half, START_AHEAD_M + half)
 
-    def _zone_taken(self, zone: BaseGeometry) -> bool:
+    def _zone_taken(self, zone: StartZone) -> bool:
         actors = self.session.snapshot(0).actors
-        if len(actors) == 0:
-            return False
-        boxes = box_corners(actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m)
-        return bool(np.any(shapely.intersects(zone, shapely.polygons(boxes))))
+        return zone.taken(
+            self.roadmap, actors.xy_m, actors.heading_rad, actors.length_m, actors.width_m
+        )
 
-    def _await_free_start(self, zone: BaseGeometry) -> None:
+    def _await_free_start(self, zone: StartZone) -> None:
         """Like SUMO's own insertion, wait (bounded) until the start is free: no car on the
         ego's spot, nor on the START_BEHIND_M of lanes behind it (through the junction behind,
-        cosim.loop.start_zone) from where one could run into it at once."""
+        cosim.loop.start_zone) from where one could run into it at once; a car on a bridge over
+        them does not count."""
         for _ in range(int(EXPERT_INSERT_WAIT_S / TICK_S)):
             if not self._zone_taken(zone):
                 return
             self.session.step()
 
-    def _settle_start(self, zone: BaseGeometry) -> None:
+    def _settle_start(self, zone: StartZone) -> None:
         """Put the ego into SUMO one step ahead and keep it only if the start is still free
         after that step. SUMO inserts its own cars without seeing an ego added in the same
         step (one may appear on top of it at its edge's start); once the ego is there, SUMO's
