@@ -178,6 +178,7 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         "moving_ticks": moving,
         "route_edges": route,
         "expert": spec.expert,
+        "lateral_law": episode.lateral_law,  # the tracker's, None where SUMO moved the ego
         "max_reaction_s": spec.max_reaction_s,
         "start_accel_mps2": spec.start_accel_mps2,
         "quiet": quiet,

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections import Counter
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -64,6 +65,21 @@ def expert_moves_with_sumo(entry: dict[str, Any]) -> bool:
     planner driven by the harness (`idm`) chose tick i's trajectory seeing tick i's signals,
     as the learned driver does in closed loop: its ticks are drawn as logged."""
     return entry.get("expert", "expert") == "expert"
+
+
+# Episodes made before the index named the tracker's lateral law were driven with this one.
+LATERAL_LAW_BEFORE_NAMED = "reactive"
+
+
+def lateral_law_of(entries: list[dict[str, Any]]) -> str | None:
+    """The tracker's lateral law that moved the expert in most of these index entries (None
+    when SUMO moved it in all): the law the trained driver learned its own motion under."""
+    laws = Counter(
+        e.get("lateral_law", LATERAL_LAW_BEFORE_NAMED)
+        for e in entries
+        if not expert_moves_with_sumo(e)
+    )
+    return laws.most_common(1)[0][0] if laws else None
 
 
 def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:

@@ -23,6 +23,9 @@ Agent options (the scenario's `agent_options` table), all optional:
                 model whether it has stopped; false draws stop signs as map elements only
   creep         (aid, default false) true turns waypoints that rest ahead of a (nearly)
                 standing ego into a creep up to them (waypoint_speeds); false brakes uniformly
+  lateral_law   "preview" (default) or "reactive": the tracker's lateral law the waypoints are
+                driven with (controllers.tracker); a driver is best judged with the law its
+                training data were driven with, which its sidecar records
   inference     "onnx" (default): the inference-only graph (agent.inference) on ONNX Runtime,
                 about a third of the reference's cost; "torch": the reference, the trained
                 model's own forward in torch. Same outputs within the tolerance of
@@ -49,6 +52,7 @@ from torch import Tensor
 from agent.checkpoint import WeightsError, load_model, sidecar
 from agent.model import ChauffeurNet, _gather_window, _k_plane, area_pool
 from agent.onnx_runtime import OnnxChauffeurNet
+from controllers.tracker import DEFAULT_LATERAL_LAW, LATERAL_LAWS
 from controllers.vehicle import VehicleParams
 from cosim.observe.history import History
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
@@ -106,6 +110,9 @@ class PolicyOptions:
     # Aids, off by default: each hands the model something the paper's inputs do not hold.
     stop_sign_state: bool = False
     creep: bool = False
+    # The tracker's lateral law (controllers.tracker): the controls layer, not an aid. The
+    # law the expert data were driven with is the one the model learned its motion under.
+    lateral_law: str = DEFAULT_LATERAL_LAW
     # Which engine runs the model: not a driving option, the outputs are the same.
     inference: str = "onnx"
 
@@ -136,6 +143,10 @@ class PolicyOptions:
             raise ValueError(f"agent_options.corridor_m: expected a number, got {corridor!r:.40}")
         if self.speed_from not in ("waypoints", "head"):
             raise ValueError("agent_options.speed_from must be 'waypoints' or 'head'")
+        if self.lateral_law not in LATERAL_LAWS:
+            raise ValueError(
+                f"agent_options.lateral_law must be one of {', '.join(map(repr, LATERAL_LAWS))}"
+            )
         if self.inference not in INFERENCE_PATHS:
             raise ValueError(
                 f"agent_options.inference must be one of {', '.join(map(repr, INFERENCE_PATHS))}"
@@ -382,6 +393,11 @@ class ChauffeurNetPolicy:
         self._graph_key: str | None = None
         # Seconds spent in the last act(): render, infer, decode (for `cosim bench model`).
         self.last_times_s: tuple[float, float, float] = (0.0, 0.0, 0.0)
+
+    @property
+    def lateral_law(self) -> str:
+        """The tracker's lateral law for this run (the harness reads it after reset)."""
+        return self.options.lateral_law
 
     @staticmethod
     def from_weights(path: str | Path | None) -> ChauffeurNetPolicy:

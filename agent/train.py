@@ -21,7 +21,7 @@ from torch.utils.data import DataLoader, Dataset
 
 from agent.checkpoint import load_state, raster_config_for, save_checkpoint
 from agent.config import LossConfig, ModelConfig, train_preset
-from agent.dataset import ChauffeurDataset, EpisodeStore, collate
+from agent.dataset import ChauffeurDataset, EpisodeStore, collate, lateral_law_of
 from agent.emphasis import DrawEmphasis
 from agent.keep_plans import load_reference, loss_keep_plans, reference_logits
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS, total_loss
@@ -204,7 +204,11 @@ def train(args: argparse.Namespace) -> Path:
     info["steps"] = step
     info["train_wall_s"] = round(time.perf_counter() - t_start, 1)
     save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
-    save_checkpoint(out / "model.pt", model, raster, loss_cfg, info, step, policy=DRIVEN_WITH)
+    # Driven with the lateral law the expert data were driven with (the default where SUMO
+    # drove every expert episode).
+    law = lateral_law_of(store.entries) or DRIVEN_WITH["lateral_law"]
+    driven_with = {**DRIVEN_WITH, "lateral_law": law}
+    save_checkpoint(out / "model.pt", model, raster, loss_cfg, info, step, policy=driven_with)
     print(json.dumps({"weights": str(out / "model.pt"), **info}))
     return out / "model.pt"
 

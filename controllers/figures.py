@@ -44,9 +44,53 @@ def closed_loop(
     out = []
     for i in range(round(duration_s / TICK_S)):
         xy, heading, speed = ref(state, i * TICK_S)
-        state = step(state, tracker.command(state, xy, heading, speed, TICK_S), tracker.params)
+        state = step(
+            state, tracker.command(state, xy, heading, speed, TICK_S), tracker.params, TICK_S
+        )
         out.append(state)
     return out
+
+
+def corner_path(radius_m: float, left: bool) -> tuple[np.ndarray, np.ndarray]:
+    """A junction corner: 40 m straight along +x, a quarter circle, 40 m straight.
+
+    Densely sampled points (M, 2) and their arc lengths (M,): a curvature step in and out.
+    """
+    sign = 1.0 if left else -1.0
+    straight = np.linspace(-40.0, 0.0, 400)
+    angle = np.linspace(0.0, math.pi / 2, 300)[1:]
+    after = np.linspace(0.0, 40.0, 400)[1:]
+    xy = np.concatenate(
+        [
+            np.stack([straight, np.zeros_like(straight)], axis=1),
+            np.stack([radius_m * np.sin(angle), sign * radius_m * (1 - np.cos(angle))], axis=1),
+            np.stack([np.full_like(after, radius_m), sign * (radius_m + after)], axis=1),
+        ]
+    )
+    return xy, np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+
+
+def corner_offset_m(
+    tracker: TrajectoryTracker, radius_m: float, speed_mps: float, left: bool
+) -> float:
+    """Largest distance from a corner_path, driven with a perfect plan at a constant speed.
+
+    Each tick the waypoints lie on the path ahead of the ego's projection, as a planner that
+    knows the corner would send them; measured from 10 m before the arc to 20 m before the end.
+    """
+    xy, s = corner_path(radius_m, left)
+    tracker.reset()
+    state = VehicleState(-30.0, 0.0, 0.0, speed_mps)
+    worst_m = 0.0
+    for _ in range(round(70.0 / speed_mps / TICK_S)):
+        i = int(np.argmin(np.hypot(xy[:, 0] - state.x_m, xy[:, 1] - state.y_m)))
+        if 30.0 < s[i] < s[-1] - 20.0:
+            worst_m = max(worst_m, math.hypot(xy[i, 0] - state.x_m, xy[i, 1] - state.y_m))
+        ahead = s[i] + speed_mps * TICK_S * np.arange(1, K + 1)
+        ref = np.stack([np.interp(ahead, s, xy[:, 0]), np.interp(ahead, s, xy[:, 1])], axis=1)
+        command = tracker.command(state, ref, np.zeros(K), np.full(K, speed_mps), TICK_S)
+        state = step(state, command, tracker.params, TICK_S)
+    return worst_m
 
 
 def cpu_us_per_call(fn: Callable[[], object], n: int = 2000, repeats: int = 7) -> float:
@@ -84,6 +128,13 @@ def main() -> None:
         err = np.array([math.hypot(s.x_m, s.y_m) - 30.0 for s in states])[40:]
         print(f"  v={v:4.1f}: max |e_y| {np.abs(err).max() * 1000:.2f} mm")
 
+    print("junction corner: straight into a quarter circle and out, perfect plan")
+    for radius, v in ((8.0, 4.0), (12.0, 6.0), (20.0, 8.0), (20.0, 10.0)):
+        left, right = (corner_offset_m(tracker, radius, v, side) for side in (True, False))
+        print(
+            f"  R={radius:4.1f} m v={v:4.1f}: largest offset {left:.3f} m left, {right:.3f} right"
+        )
+
     print("speed steps on a straight line (10 s)")
     for v0, v1 in ((5.0, 10.0), (10.0, 5.0), (0.0, 10.0)):
         v = np.array(
@@ -112,7 +163,8 @@ def main() -> None:
     c = tracker.command(s, xy, heading, speed, TICK_S)
     tracker_us = cpu_us_per_call(lambda: tracker.command(s, xy, heading, speed, TICK_S))
     print(f"TrajectoryTracker.command: {tracker_us:.0f} us/call (CPU, best of 7)")
-    print(f"bicycle.step (4 sub-steps): {cpu_us_per_call(lambda: step(s, c, params)):.0f} us/call")
+    step_us = cpu_us_per_call(lambda: step(s, c, params, TICK_S))
+    print(f"bicycle.step (4 sub-steps): {step_us:.0f} us/call")
 
 
 if __name__ == "__main__":

@@ -1,7 +1,12 @@
-"""Trajectory tracker: speed-scheduled LQR steering with curvature feed-forward, PI speed control.
+"""Trajectory tracker: speed-scheduled LQR steering, PI speed control.
 
 One call per control period turns the policy's waypoints into a Command for the bicycle model.
 All gains are designed in __init__; command() does only geometry and table look-ups.
+
+Two lateral laws (LATERAL_LAWS): "preview" (the default, controllers.preview_lqr) turns the
+wheel ahead of the curvature the path has over the coming 2 s; "reactive"
+(controllers.reactive_lqr) feeds forward the curvature where the car is, the law a learned
+driver trained on data driven with it may name (docs/controllers.md, "Lateral laws").
 """
 
 from __future__ import annotations
@@ -12,9 +17,28 @@ from dataclasses import dataclass
 import numpy as np
 
 from controllers.bicycle import steer_for_curvature_rad
-from controllers.lqr import GainSchedule, LateralWeights, cached_schedule
-from controllers.path import build_path
+from controllers.gain_schedule import GainSchedule, cached_schedule
+from controllers.path import RefPath, build_path
+from controllers.preview_lqr import PreviewWeights
+from controllers.reactive_lqr import ReactiveWeights
 from controllers.vehicle import Command, VehicleParams, VehicleState
+
+LateralWeights = PreviewWeights | ReactiveWeights
+# Each law's name (what a policy or a sidecar names), with its default weights.
+LATERAL_LAWS: dict[str, LateralWeights] = {
+    "preview": PreviewWeights(),
+    "reactive": ReactiveWeights(),
+}
+DEFAULT_LATERAL_LAW = "preview"
+
+
+def lateral_weights(law: str) -> LateralWeights:
+    """The default weights of the law named `law`; ValueError naming the known laws."""
+    try:
+        return LATERAL_LAWS[law]
+    except (KeyError, TypeError):
+        known = ", ".join(map(repr, LATERAL_LAWS))
+        raise ValueError(f"unknown lateral law {law!r:.40} (known: {known})") from None
 
 
 @dataclass(frozen=True)
@@ -42,17 +66,21 @@ class SpeedGains:
 
 @dataclass(frozen=True)
 class TrackerDebug:
-    """What the last command() saw: path errors, feed-forward curvature, speed target."""
+    """What the last command() saw: path errors, the coming tick's curvature, speed target."""
 
     lateral_error_m: float
-    heading_error_rad: float
-    curvature_1pm: float
+    heading_error_rad: float  # preview: body heading minus the tangent; reactive: minus slip too
+    curvature_1pm: float  # the path's over the coming tick (the feed-forward's, reactive)
     target_speed_mps: float
     stopping: bool
 
 
 class TrajectoryTracker:
-    """Turns a waypoint trajectory into accel and steer targets once per tick_s."""
+    """Turns a waypoint trajectory into accel and steer targets once per tick_s.
+
+    weights picks the lateral law by its type (PreviewWeights, ReactiveWeights); the default is
+    the preview law's. TrajectoryTracker.for_law builds one from a law's name.
+    """
 
     def __init__(
         self,
@@ -67,12 +95,22 @@ class TrajectoryTracker:
             raise ValueError(f"tick_s must be > 0, got {tick_s}")
         self.tick_s = tick_s
         self.speed_gains = speed_gains or SpeedGains()
-        self.schedule: GainSchedule = cached_schedule(
-            self.params, tick_s, weights or LateralWeights()
-        )
+        self.weights = weights or LATERAL_LAWS[DEFAULT_LATERAL_LAW]
+        self.schedule: GainSchedule = cached_schedule(self.params, tick_s, self.weights)
+        self._previews = isinstance(self.weights, PreviewWeights)
         self._max_curvature_1pm = self.params.max_curvature_1pm
         self._integral_mps = 0.0
         self.last_debug: TrackerDebug | None = None
+
+    @classmethod
+    def for_law(
+        cls, params: VehicleParams | None, tick_s: float, law: str = DEFAULT_LATERAL_LAW
+    ) -> TrajectoryTracker:
+        return cls(params, tick_s, lateral_weights(law))
+
+    @property
+    def lateral_law(self) -> str:
+        return "preview" if self._previews else "reactive"
 
     def reset(self) -> None:
         self._integral_mps = 0.0
@@ -115,10 +153,47 @@ class TrajectoryTracker:
     def _steer(
         self, state: VehicleState, xy: list[list[float]], heading0_rad: float, ref_dt_s: float
     ) -> tuple[float, float, float, float]:
+        v = state.speed_mps
+        # The ego is about v * ref_dt behind waypoint 0.
+        extension_m = 5.0 + 3.0 * v * ref_dt_s
+        if self._previews:
+            # The preview reaches one tick past the last waypoint, where the path goes on as
+            # an arc with its end curvature.
+            extension_m += v * self.tick_s
+        path = build_path(xy, heading0_rad, extension_m, self._max_curvature_1pm)
+        if self._previews:
+            steer, e_y, e_h, kappa = self._steer_preview(state, path)
+        else:
+            steer, e_y, e_h, kappa = self._steer_reactive(state, path)
+        max_steer = self.params.max_steer_rad
+        return max(-max_steer, min(max_steer, steer)), e_y, e_h, kappa
+
+    def _steer_preview(
+        self, state: VehicleState, path: RefPath
+    ) -> tuple[float, float, float, float]:
+        v = state.speed_mps
+        step_m = v * self.tick_s
+        here = path.project(state.x_m, state.y_m)
+        e_h = math.remainder(state.heading_rad - here.tangent_rad, 2.0 * math.pi)
+        e_y = here.lateral_m
+        # Curvature over each coming tick, averaged over at least 2 m: a learned plan's
+        # centimetre jitter must not read as a bend.
+        half_window_m = max(1.0, 0.5 * step_m)
+        gains = self.schedule.gain_at(v)
+        change = gains[0] * e_y + gains[1] * e_h + gains[2] * state.steer_rad
+        kappa_next = 0.0
+        for j, gain in enumerate(gains[3:]):
+            kappa = path.curvature_at(here.s_m + (j + 0.5) * step_m, half_window_m)
+            change += gain * kappa
+            if j == 0:
+                kappa_next = kappa
+        return state.steer_rad - change, e_y, e_h, kappa_next
+
+    def _steer_reactive(
+        self, state: VehicleState, path: RefPath
+    ) -> tuple[float, float, float, float]:
         p = self.params
         v = state.speed_mps
-        extension_m = 5.0 + 3.0 * v * ref_dt_s  # the ego is about v * ref_dt behind waypoint 0
-        path = build_path(xy, heading0_rad, extension_m, self._max_curvature_1pm)
         here = path.project(state.x_m, state.y_m)
         half_window_m = max(1.0, v * self.tick_s)
         kappa_here = path.curvature_at(here.s_m, half_window_m)
@@ -130,7 +205,6 @@ class TrajectoryTracker:
         e_y = here.lateral_m
         k_ey, k_epsi = self.schedule.gain_at(v)
         steer = steer_for_curvature_rad(kappa_ahead, p) - (k_ey * e_y + k_epsi * e_psi)
-        steer = max(-p.max_steer_rad, min(p.max_steer_rad, steer))
         return steer, e_y, e_psi, kappa_ahead
 
     def _accel(self, v: float, speed: list[float], ref_dt_s: float) -> tuple[float, float]:

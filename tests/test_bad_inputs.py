@@ -402,6 +402,12 @@ FILE_CASES = [
         "agent_options.inference must be one of 'onnx', 'torch'",
     ),
     (
+        "chauffeurnet_lateral_law",
+        STOP,
+        ('agent = "idm"', 'agent = "chauffeurnet"\nagent_options = { lateral_law = "pid" }'),
+        "agent_options.lateral_law must be one of 'preview', 'reactive'",
+    ),
+    (
         "lights_only_unknown",
         LIGHTS,
         ("offset_s = 50.0", 'only = ["Q"]'),

@@ -10,9 +10,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from controllers import preview_lqr, reactive_lqr
 from controllers.bicycle import command_for, curvature_1pm, step, yaw_rate_radps
-from controllers.lqr import LateralWeights, cached_schedule, discrete_error_model
-from controllers.tracker import TrajectoryTracker
+from controllers.figures import corner_offset_m
+from controllers.gain_schedule import cached_schedule
+from controllers.tracker import LATERAL_LAWS, TrajectoryTracker
 from controllers.vehicle import Command, VehicleParams, VehicleState
 from cosim.world.state import TICK_S
 
@@ -39,9 +41,9 @@ def circle_reference(state: VehicleState, speed_mps: float, radius_m: float, ccw
     return xy, phi + sign * math.pi / 2, np.full(K, speed_mps)
 
 
-def closed_loop(state: VehicleState, reference: Reference, duration_s: float):
-    """Run tracker + model for duration_s; returns the states after each tick."""
-    tracker = TrajectoryTracker(P, TICK_S)
+def closed_loop(state: VehicleState, reference: Reference, duration_s: float, law: str = "preview"):
+    """Run tracker (lateral law `law`) + model for duration_s; the states after each tick."""
+    tracker = TrajectoryTracker.for_law(P, TICK_S, law)
     states = []
     for i in range(round(duration_s / TICK_S)):
         xy, heading, speed = reference(state, i * TICK_S)
@@ -205,26 +207,53 @@ def test_limits_always_respected(speed, steer, accel_cmd, steer_cmd, dt):
 # ---------------------------------------------------------------- tracker
 
 
-def test_lqr_schedule_covers_speed_range_and_is_stable():
-    schedule = cached_schedule(P, TICK_S, LateralWeights())
+def test_preview_lqr_schedule_covers_speed_range_and_is_stable():
+    weights = preview_lqr.PreviewWeights()
+    schedule = cached_schedule(P, TICK_S, weights)
     assert schedule.speeds_mps[0] <= 0.5 and schedule.speeds_mps[-1] >= 30.0
-    assert np.all(schedule.gains > 0.0)  # steer right when left of the path or pointing left
-    # Every scheduled speed and every midpoint, where the gains are interpolated.
+    # Steer right when left of the path, pointing left or already steering left; steer left
+    # for a bend to the left ahead.
+    assert np.all(schedule.gains[:, :3] > 0.0)
+    assert np.all(schedule.gains[:, 3:].sum(axis=1) < 0.0)
+    # Every scheduled speed and every midpoint, where the gains are interpolated. The preview
+    # states are not moved by the feedback, so the loop is the error block's.
     mids = 0.5 * (schedule.speeds_mps[1:] + schedule.speeds_mps[:-1])
     for v in np.concatenate([schedule.speeds_mps, mids]):
-        ad, bd = discrete_error_model(float(v), P, TICK_S)
+        ad, bd = preview_lqr.discrete_error_model(float(v), P, TICK_S, weights.preview_ticks)
         k = np.array([schedule.gain_at(float(v))])
-        radius = max(abs(np.linalg.eigvals(ad - bd @ k)))
+        radius = max(abs(np.linalg.eigvals((ad - bd @ k)[:3, :3])))
         assert radius < 0.97, (v, radius)
         if v >= 3.0:  # errors halve in about a second at road speeds
             assert radius < 0.9, (v, radius)
 
 
+def test_reactive_lqr_schedule_covers_speed_range_and_is_stable():
+    schedule = cached_schedule(P, TICK_S, reactive_lqr.ReactiveWeights())
+    assert np.all(schedule.gains > 0.0)  # steer right when left of the path or pointing left
+    mids = 0.5 * (schedule.speeds_mps[1:] + schedule.speeds_mps[:-1])
+    for v in np.concatenate([schedule.speeds_mps, mids]):
+        ad, bd = reactive_lqr.discrete_error_model(float(v), P, TICK_S)
+        k = np.array([schedule.gain_at(float(v))])
+        radius = max(abs(np.linalg.eigvals(ad - bd @ k)))
+        assert radius < 0.97, (v, radius)
+        if v >= 3.0:
+            assert radius < 0.9, (v, radius)
+
+
+def test_a_lateral_law_is_named_or_refused_with_the_known_names():
+    assert TrajectoryTracker.for_law(P, TICK_S, "reactive").lateral_law == "reactive"
+    assert TrajectoryTracker(P, TICK_S).lateral_law == "preview"
+    assert set(LATERAL_LAWS) == {"preview", "reactive"}
+    with pytest.raises(ValueError, match="unknown lateral law 'lqr'.*'preview', 'reactive'"):
+        TrajectoryTracker.for_law(P, TICK_S, "lqr")
+
+
+@pytest.mark.parametrize("law", ["preview", "reactive"])
 @pytest.mark.parametrize("speed_mps", [3.0, 5.0, 10.0, 15.0])
 @pytest.mark.parametrize("heading_rad", [0.1, -0.1])
-def test_tracker_converges_to_straight_line_without_overshoot(speed_mps, heading_rad):
+def test_tracker_converges_to_straight_line_without_overshoot(speed_mps, heading_rad, law):
     start = VehicleState(0.0, 1.0, heading_rad, speed_mps)
-    states = closed_loop(start, lambda s, t: line_reference(s, t, speed_mps), 15.0)
+    states = closed_loop(start, lambda s, t: line_reference(s, t, speed_mps), 15.0, law)
     y = np.array([s.y_m for s in states])
     t = TICK_S * np.arange(1, len(y) + 1)
     assert np.all(np.abs(y[t >= 10.0]) < 0.1)
@@ -233,16 +262,35 @@ def test_tracker_converges_to_straight_line_without_overshoot(speed_mps, heading
     assert abs(states[-1].heading_rad) < 0.01
 
 
+@pytest.mark.parametrize("law", ["preview", "reactive"])
 @pytest.mark.parametrize("ccw", [True, False])
-def test_tracker_follows_30m_circle_at_8mps(ccw: bool):
+def test_tracker_follows_30m_circle_at_8mps(ccw: bool, law: str):
     radius_m, speed_mps = 30.0, 8.0
     heading = math.pi / 2 if ccw else -math.pi / 2
     start = VehicleState(radius_m + 0.5, 0.0, heading, speed_mps)
-    states = closed_loop(start, lambda s, t: circle_reference(s, speed_mps, radius_m, ccw), 20.0)
+    reference = lambda s, t: circle_reference(s, speed_mps, radius_m, ccw)  # noqa: E731
+    states = closed_loop(start, reference, 20.0, law)
     err = np.array([math.hypot(s.x_m, s.y_m) - radius_m for s in states])
     steady = err[round(8.0 / TICK_S) :]
     assert np.all(np.abs(steady) < 0.02)  # requirement 0.2 m; measured ~1 mm
     assert np.all(np.abs(np.array([s.speed_mps for s in states]) - speed_mps) < 0.05)
+
+
+@pytest.mark.parametrize("left", [True, False])
+@pytest.mark.parametrize(("radius_m", "speed_mps"), [(8.0, 4.0), (12.0, 6.0), (20.0, 8.0)])
+def test_tracker_takes_a_junction_corner_without_cutting_or_running_wide(
+    radius_m: float, speed_mps: float, left: bool
+):
+    """A straight into an arc is a curvature step: the wheel has to turn before the arc.
+
+    The plan is perfect (waypoints on the path ahead of the ego's projection), as a planner
+    that knows the corner would send. A tracker that reacts to the curvature under the car
+    cut into the 12 m arc at 6 m/s by 0.41 m; the preview keeps it within 0.1 m.
+    """
+    worst_m = corner_offset_m(TrajectoryTracker(P, TICK_S), radius_m, speed_mps, left)
+    assert worst_m < 0.1, worst_m
+    reactive = TrajectoryTracker.for_law(P, TICK_S, "reactive")
+    assert corner_offset_m(reactive, radius_m, speed_mps, left) > 2.0 * worst_m
 
 
 def test_speed_step_5_to_10():
@@ -380,10 +428,10 @@ def test_tracker_commands_stay_finite_and_within_limits(data, repeat, speed, ste
 
 @pytest.mark.slow
 def test_gain_table_cached_on_disk_equals_the_designed_one(tmp_path, monkeypatch):
-    from controllers.lqr import LateralWeights, _cache_file, cached_schedule, design_schedule
+    from controllers.gain_schedule import _cache_file, design_schedule
 
     monkeypatch.setenv("COSIM_CACHE_DIR", str(tmp_path))
-    params, weights = VehicleParams(), LateralWeights()
+    params, weights = VehicleParams(), preview_lqr.PreviewWeights()
     cached_schedule.cache_clear()
     first = cached_schedule(params, 0.2, weights)
     assert _cache_file(params, 0.2, weights).is_file()
@@ -392,4 +440,8 @@ def test_gain_table_cached_on_disk_equals_the_designed_one(tmp_path, monkeypatch
     designed = design_schedule(params, 0.2, weights)
     assert np.array_equal(again.gains, designed.gains)
     assert np.array_equal(first.speeds_mps, again.speeds_mps)
+    # Each law its own table, though both have the same vehicle and tick.
+    reactive = reactive_lqr.ReactiveWeights()
+    assert _cache_file(params, 0.2, reactive) != _cache_file(params, 0.2, weights)
+    assert cached_schedule(params, 0.2, reactive).gains.shape == (40, 2)
     cached_schedule.cache_clear()

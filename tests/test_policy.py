@@ -276,10 +276,12 @@ def test_smoothed_waypoints_keep_forward_offsets_and_exact_cubics():
     assert rms(smoothed - xy) < 0.6 * rms(noisy - xy)  # 2 parameters fitted to 10 points
 
 
-def test_smoothing_makes_the_tracker_steer_back_towards_waypoints_that_lead_back():
+def test_the_tracker_steers_back_towards_waypoints_that_lead_back_raw_or_smoothed():
     # Logged from a closed-loop run: the ego 0.39 m left of the lane centre, the arg-max
-    # waypoints leading back to it with a kink at the start. Through the tracker's circle
-    # extrapolation the raw kink steers away from the centre; the smoothed path steers to it.
+    # waypoints leading back to it with a kink at the start. Through the circle extrapolation
+    # of the path's start, the raw kink once steered the tracker away from the centre (it read
+    # the curvature under the car only); with the curvature previewed along the path, the raw
+    # and the smoothed waypoints both steer it back.
     from agent.policy import smooth_lateral
     from controllers.tracker import TrajectoryTracker
     from controllers.vehicle import VehicleState
@@ -291,8 +293,8 @@ def test_smoothing_makes_the_tracker_steer_back_towards_waypoints_that_lead_back
     raw = TrajectoryTracker(None, TICK_S).command(ego, xy, headings, speeds, TICK_S)
     smooth_xy = smooth_lateral(xy, np.array([0.0, 0.39]), 0.0)
     smooth = TrajectoryTracker(None, TICK_S).command(ego, smooth_xy, headings, speeds, TICK_S)
-    assert raw.steer_rad > 0.0  # left, away from the waypoints
-    assert smooth.steer_rad < -0.005  # right, towards them
+    assert raw.steer_rad < -0.005  # right, towards them
+    assert smooth.steer_rad < -0.005
 
 
 def test_waypoints_bunched_at_a_stop_give_a_straight_path_not_a_sideways_one():
@@ -345,14 +347,16 @@ def test_weights_sidecar_sets_the_options_they_are_driven_with(weights, road, tm
     copy = tmp_path / "w.pt"
     shutil.copy(weights, copy)
     meta = json.loads(Path(weights).with_suffix(".json").read_text())
-    meta["policy"] = {"past_motion": False, "creep": True}
+    meta["policy"] = {"past_motion": False, "creep": True, "lateral_law": "reactive"}
     copy.with_suffix(".json").write_text(json.dumps(meta))
     policy = ChauffeurNetPolicy.from_weights(copy)
     policy.reset(_context(road, threads=1))
     assert not policy.options.past_motion and policy.options.creep
     assert not policy.options.stop_sign_state
-    policy.reset(_context(road, threads=1, past_motion=True))
+    assert policy.lateral_law == "reactive"  # what the harness's tracker is asked for
+    policy.reset(_context(road, threads=1, past_motion=True, lateral_law="preview"))
     assert policy.options.past_motion and policy.options.creep
+    assert policy.lateral_law == "preview"
     meta["policy"] = {"no_such_option": 1}
     copy.with_suffix(".json").write_text(json.dumps(meta))
     with pytest.raises(ValueError, match="no_such_option"):

@@ -40,7 +40,7 @@ def test_a_real_suites_records_have_the_declared_shape(real_suite: Path) -> None
     for record in records:
         _check(record, RunRecord)
     # a finished run carries every part of a run
-    assert {"sumo", "traffic", "ended_by", "harness_outcome"} <= set(records[0])
+    assert {"sumo", "traffic", "ended_by", "harness_outcome", "lateral_law"} <= set(records[0])
 
 
 def test_an_error_record_has_the_declared_shape(tmp_path: Path) -> None:

@@ -50,6 +50,20 @@ class RaisesAtTick3(ConstantVelocityAgent):
         return super().act(observation)
 
 
+class OnTheReactiveLaw(ConstantVelocityAgent):
+    lateral_law = "reactive"
+
+
+def test_a_policy_names_the_lateral_law_its_trajectories_are_driven_with(tmp_path) -> None:
+    assert run_one(ROAD, "constant-velocity", tmp_path / "a").lateral_law == "preview"
+    assert run_one(ROAD, OnTheReactiveLaw(), tmp_path / "b").lateral_law == "reactive"
+    unknown = OnTheReactiveLaw()
+    unknown.lateral_law = "pid"
+    with pytest.raises(PolicyError, match="agent 'cv-pid' asks for lateral law 'pid'; known: 'p"):
+        run_one(ROAD, unknown, tmp_path / "c", label="cv-pid")
+    assert run_one(ROAD, "expert", tmp_path / "d").lateral_law is None  # SUMO drives
+
+
 def test_the_closed_loop_is_observe_act_propagate(tmp_path) -> None:
     looped = run_one(ROAD, "constant-velocity", tmp_path / "loop")
     sim = Simulation(variations_from(ROAD, tmp_path / "hand")[0], tmp_path / "hand" / "run")

@@ -89,6 +89,18 @@ def test_datagen_logs_expert_episodes_with_an_index_and_resumes(data_dir):
     assert all((data_dir / r["file"]).is_file() and r["ticks"] > 30 for r in rows)
     assert datagen_command(_datagen_args(data_dir)) == 0
     assert len(read_index(data_dir)) == 2  # nothing run twice
+    assert {r["lateral_law"] for r in rows} == {None}  # SUMO moved the expert, no tracker
+
+
+def test_weights_are_driven_with_the_lateral_law_their_data_were_driven_with():
+    from agent.dataset import lateral_law_of
+
+    idm = {"expert": "idm", "lateral_law": "preview"}
+    before = {"expert": "idm"}  # an index line from before the law was recorded
+    sumo = {"expert": "expert", "lateral_law": None}  # SUMO's own driver
+    assert lateral_law_of([idm, idm, before, sumo]) == "preview"
+    assert lateral_law_of([before, before, idm, sumo]) == "reactive"
+    assert lateral_law_of([sumo]) is None
 
 
 def test_long_stops_are_dropped_but_their_start_is_kept(data_dir):
@@ -263,6 +275,7 @@ def test_train_logs_every_term_checkpoints_resumes_and_loads_safely(data_dir, tm
     assert [int(r["step"]) for r in rows] == [1, 2, 3]
     model, raster, meta = load_model(out / "model.pt")
     assert meta["step"] == 3 and meta["loss"]["name"] == "M4" and raster == RASTER
+    assert meta["policy"]["lateral_law"] == "preview"  # the default: SUMO drove the data
     state = torch.load(out / "last.pt", weights_only=True)
     assert "optimizer" in state and state["step"] == 3
 

@@ -89,6 +89,7 @@ class ClosedLoop:
         try:
             with sim:
                 policy_guard.reset_policy(policy, label, sim.context)
+                sim.use_lateral_law(policy_guard.lateral_law(policy, label))
                 sim.start()
                 _notify(callbacks, "on_start", sim)
                 while True:

@@ -70,6 +70,7 @@ class Episode:
     ended_by: str  # duration | route_complete | ego_lost
     ego_vtype: dict[str, float] = field(default_factory=dict)  # the ego as SUMO was told of it
     traffic: dict[str, object] = field(default_factory=dict)  # reactive or replayed, and files
+    lateral_law: str | None = None  # the tracker's lateral law that drove the ego; None: SUMO
 
 
 def next_light(route: EgoRoute, front_s_m: float, speed_mps: float) -> tuple[str, float] | None:
@@ -292,6 +293,11 @@ class Simulation:
     def _end(self, ended_by: str) -> None:
         self.done, self.ended_by = True, ended_by
 
+    def use_lateral_law(self, law: str) -> None:
+        """Track with the lateral law named `law` (controllers.tracker.LATERAL_LAWS)."""
+        if law != self.tracker.lateral_law:
+            self.tracker = TrajectoryTracker.for_law(self.vehicle, TICK_S, law)
+
     def controller_path(self, trajectory: Trajectory) -> np.ndarray:
         """Where the tracker would take the ego over the trajectory (its state kept)."""
         return controller_path(self.tracker, self.vehicle, self.ego, trajectory)
@@ -319,6 +325,7 @@ class Simulation:
             self.ended_by,
             vtype,
             self.traffic(),
+            None if self.drives_itself else self.tracker.lateral_law,
         )
 
     def close(self) -> None:

@@ -82,7 +82,12 @@ class Observation:
 
 @runtime_checkable
 class Policy(Protocol):
-    """A driving policy. `drives_itself` is True only for the expert (SUMO drives the ego)."""
+    """A driving policy. `drives_itself` is True only for the expert (SUMO drives the ego).
+
+    Optional: `lateral_law`, the name of the tracker's lateral law the trajectory is to be
+    driven with ("preview", the default, or "reactive"; controllers.tracker.LATERAL_LAWS),
+    read after each reset.
+    """
 
     name: str
     drives_itself: bool

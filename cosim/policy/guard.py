@@ -12,6 +12,7 @@ from typing import Any
 
 import numpy as np
 
+from controllers.tracker import DEFAULT_LATERAL_LAW, LATERAL_LAWS
 from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
 
 
@@ -57,6 +58,18 @@ def reset_policy(policy: Policy, label: str, context: ScenarioContext) -> None:
         reset(context)
     except Exception as exc:  # noqa: BLE001 - any failure of the policy is the policy's
         raise PolicyError(f"agent {label!r} raised in reset: {type(exc).__name__}: {exc}") from exc
+
+
+def lateral_law(policy: Policy, label: str) -> str:
+    """The tracker's lateral law the policy asks for (its `lateral_law`, read after reset: a
+    scenario's options may change it), else the default."""
+    law = getattr(policy, "lateral_law", None)
+    if law is None:
+        return DEFAULT_LATERAL_LAW
+    if not isinstance(law, str) or law not in LATERAL_LAWS:
+        known = ", ".join(map(repr, LATERAL_LAWS))
+        raise PolicyError(f"agent {label!r} asks for lateral law {law!r:.40}; known: {known}")
+    return law
 
 
 def act(policy: Policy, label: str, observation: Observation, drives_itself: bool) -> Any:

@@ -56,6 +56,9 @@ class RunRecord(TypedDict):
     wall_time_s: float
     harness_outcome: NotRequired[str]  # the harness's outcome before the family's
     ended_by: NotRequired[str]  # what ended the episode: duration, route_complete, ...
+    # The tracker's lateral law that drove the ego (controllers.tracker.LATERAL_LAWS: the
+    # policy's `lateral_law`, else "preview"); absent where SUMO drove it (the expert).
+    lateral_law: NotRequired[str]
     duration_s: NotRequired[float]
     sumo: NotRequired[SumoRecord]
     traffic: NotRequired[dict[str, Any]]  # the background traffic: source, counts, recording

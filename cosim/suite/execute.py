@@ -102,6 +102,7 @@ def record_from_episode(job: Job, episode: Episode, wall_time_s: float) -> RunRe
         "expectations_met": not failures,
         "expectation_failures": failures,
         "ended_by": episode.ended_by,
+        **({"lateral_law": episode.lateral_law} if episode.lateral_law else {}),
         "duration_s": clean(episode.log.ticks[-1].time_s if episode.log.ticks else 0.0),
         "metrics": result.metrics,
         "events": [e.to_dict() for e in result.events],

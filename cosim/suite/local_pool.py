@@ -120,15 +120,16 @@ def _die_with_parent(parent_pid: int) -> None:
 
 
 def warm_up() -> None:
-    """Pay the imports and per-process caches (the LQR gain design: seconds) before any job,
+    """Pay the imports and per-process caches (the LQR gain designs: seconds) before any job,
     so that a job's wall limit measures the job."""
     import cosim.suite.execute  # noqa: F401
-    from controllers.tracker import TrajectoryTracker
+    from controllers.tracker import LATERAL_LAWS, TrajectoryTracker
     from controllers.vehicle import VehicleParams
     from cosim.world.state import TICK_S
 
     with contextlib.suppress(Exception):  # a real problem shows in the job's own record
-        TrajectoryTracker(VehicleParams(), TICK_S)
+        for law in LATERAL_LAWS:
+            TrajectoryTracker.for_law(VehicleParams(), TICK_S, law)
 
 
 def _worker_main(conn: Connection, parent_pid: int, threads: int) -> None:
