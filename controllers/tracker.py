@@ -6,7 +6,8 @@ All gains are designed in __init__; command() does only geometry and table look-
 Two lateral laws (LATERAL_LAWS): "preview" (the default, controllers.preview_lqr) turns the
 wheel ahead of the curvature the path has over the coming 2 s; "reactive"
 (controllers.reactive_lqr) feeds forward the curvature where the car is, the law a learned
-driver trained on data driven with it may name (docs/controllers.md, "Lateral laws").
+driver trained on data driven with it may name (docs/controllers.md, "Which law drives a
+policy").
 """
 
 from __future__ import annotations
