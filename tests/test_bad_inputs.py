@@ -304,8 +304,15 @@ FILE_CASES = [
         "vary_value_nan",
         STOP,
         ('name = "follow"', 'name = "follow"\nvary = { "ego.depart_speed_mps" = [1.0, nan] }'),
-        "ego.depart_speed_mps: expected a finite number, got nan (in variation "
+        # the line of the vary entry (9), not of the ego table (11) whose value it replaced
+        ":9: scenario[0].ego.depart_speed_mps: expected a finite number, got nan (in variation "
         "'follow__depart_speed_mps-nan', from [scenario.vary])",
+    ),
+    (
+        "vary_value_of_the_defaults",
+        STOP,
+        ("[defaults]\n", '[defaults]\nvary = { "ego.depart_speed_mps" = [1.0, "fast"] }\n'),
+        ":3: scenario[0].ego.depart_speed_mps: expected a number, got 'fast'",
     ),
     (
         "vary_into_a_number",
@@ -430,6 +437,23 @@ def test_a_bad_scenario_file_is_refused_before_anything_runs(
     path = write(text)
     err = refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
     assert str(path) in err
+
+
+PARKED = '[[scenario.actor]]\nkind = "parked"\nedge = "main0"\npos_m = {pos}\nlateral_m = {lat}\n'
+
+
+def test_a_parked_car_on_the_ego_start_is_refused_and_one_beside_or_ahead_is_not(
+    write, tmp_path, capsys
+):
+    # STOP's ego starts with its box centre 10 m along main0; boxes 4.5 x 1.8 m
+    path = write(STOP + PARKED.format(pos=12.0, lat=-0.5))
+    err = refused(run_args(path, tmp_path), capsys, "actor[1]: the parked car at pos_m 12.0 m")
+    assert "overlaps the ego's box at its start (ego.depart_pos_m 10.0 m)" in err
+    for pos, lat in ((15.0, 0.0), (10.0, 2.0)):  # 0.5 m ahead of it; 0.2 m beside it
+        code, err = cli(
+            run_args(write(STOP + PARKED.format(pos=pos, lat=lat)), tmp_path, "--check"), capsys
+        )
+        assert code == 0, err
 
 
 def test_bytes_that_are_not_utf8(write, tmp_path, capsys):

@@ -9,9 +9,11 @@ import math
 
 import numpy as np
 
+from controllers.vehicle import VehicleParams
 from cosim.scenario.config import ActorConfig
 from cosim.scenario.variations import Variation
-from cosim.world.roadmap import RoadMap
+from cosim.world.geometry import box_corners, boxes_overlap, heading_at_s, point_at_s
+from cosim.world.roadmap import Lane, RoadMap
 from cosim.world.route import EgoRoute, resolve_route
 from cosim.world.state import EgoState
 
@@ -38,3 +40,32 @@ def initial_ego(route: EgoRoute, variation: Variation) -> EgoState:
 def actor_id_of(actor: ActorConfig, index: int) -> str:
     """A scripted actor's id in SUMO: its own, or its kind and place in the scenario."""
     return actor.id or f"{actor.kind}_{index}"
+
+
+def lane_pose(lane: Lane, pos_m: float) -> tuple[float, np.ndarray, float, np.ndarray]:
+    """(s clipped to the lane, centre point, heading, unit vector to the left) at pos_m."""
+    s = min(max(pos_m, 0.0), float(lane.s_m[-1]))
+    heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
+    left = np.array([-math.sin(heading), math.cos(heading)])
+    return s, point_at_s(lane.centerline_m, lane.s_m, s), heading, left
+
+
+def parked_on_ego_start(
+    variation: Variation, roadmap: RoadMap, route: EgoRoute, vehicle: VehicleParams
+) -> int | None:
+    """Index of the first parked actor whose box overlaps the ego's box at its start (the run
+    would open with a collision nobody drove into), or None."""
+    start = initial_ego(route, variation)
+    ego_box = box_corners(start.xy_m, start.heading_rad, vehicle.length_m, vehicle.width_m)[0]
+    for i, actor in enumerate(variation.scenario.actor):
+        if actor.kind != "parked":
+            continue
+        edge = actor.edge or actor.edges[0]
+        if edge not in route.edges:  # elsewhere: never at the start, maybe on another level
+            continue
+        lane = roadmap.lanes[roadmap.edge_lanes[edge][actor.lane]]
+        _, centre, heading, left = lane_pose(lane, actor.pos_m)
+        box = box_corners(centre + actor.lateral_m * left, heading, actor.length_m, actor.width_m)
+        if boxes_overlap(ego_box, box)[0]:
+            return i
+    return None

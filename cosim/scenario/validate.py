@@ -14,6 +14,7 @@ import tempfile
 from collections.abc import Iterable
 from pathlib import Path
 
+from controllers.vehicle import VehicleParams
 from cosim.policy.agents import (
     AgentSpec,
     UnknownAgentError,
@@ -24,7 +25,7 @@ from cosim.policy.agents import (
 from cosim.policy.agents import options_type as agent_options_type
 from cosim.policy.plugins import USER_CODE_ERRORS
 from cosim.scenario.config import ActorConfig
-from cosim.scenario.placement import actor_id_of, route_for
+from cosim.scenario.placement import actor_id_of, parked_on_ego_start, route_for
 from cosim.scenario.tomlschema import (
     FILE_NOT_FOUND,
     ConfigError,
@@ -255,6 +256,15 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
         problem = _actor_problem(actor, roadmap)
         if problem:
             raise ConfigError(f"{where}: actor[{i}].{problem[0]}: {problem[1]}")
+    on_start = parked_on_ego_start(variation, roadmap, route, VehicleParams())
+    if on_start is not None:
+        actor = scenario.actor[on_start]
+        raise ConfigError(
+            f"{where}: actor[{on_start}]: the parked car at pos_m {actor.pos_m} m of edge "
+            f"{actor.edge or actor.edges[0]!r} overlaps the ego's box at its start "
+            f"(ego.depart_pos_m {ego.depart_pos_m} m): the run would open with a collision; "
+            "move one of them"
+        )
     if scenario.lights is not None:
         signals = {t.getID() for t in roadmap.net.getTrafficLights()}
         if not signals:  # the stress would change nothing: the run would test nothing of it

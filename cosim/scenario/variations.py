@@ -238,5 +238,31 @@ def _variation(
     try:
         scenario = from_table(ScenarioConfig, table, where)
     except ConfigError as exc:  # a vary value: say which variation it made
-        raise ConfigError(f"{exc} (in variation {name!r}, from [scenario.vary])") from exc
+        message = _at_vary_line(str(exc), params, where)
+        raise ConfigError(f"{message} (in variation {name!r}, from [scenario.vary])") from exc
     return Variation(name, scenario, params, base_dir)
+
+
+def _at_vary_line(message: str, params: dict[str, Any], where: Where) -> str:
+    """The message of an error in a varied key, with the line of its vary entry: the line of
+    the scenario's own key holds the value the variation replaced, not the bad one."""
+    for key in params:
+        if f" {where.child(key).key_path}:" not in message:
+            continue
+        line = _vary_entry_line(where, key)
+        located = re.match(rf"{re.escape(str(where.path))}(:\d+)?: ", message)
+        if line and located:
+            return f"{where.path}:{line}: {message[located.end() :]}"
+    return message
+
+
+def _vary_entry_line(where: Where, key: str) -> int:
+    """1-based line of the vary entry `"key" = [...]`: in the scenario's own table (at or after
+    its header), else in [defaults] (before it); 0 if not found."""
+    lines = where.text.splitlines()
+    entry = re.compile(rf"(^|[{{,])\s*\"{re.escape(key)}\"\s*=")
+    start = max(where.header_line - 1, 0)
+    for i in [*range(start, len(lines)), *range(start)]:
+        if entry.search(lines[i]):
+            return i + 1
+    return 0

@@ -2,14 +2,11 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
-from cosim.scenario.placement import actor_id_of
+from cosim.scenario.placement import actor_id_of, lane_pose
 from cosim.scenario.variations import Variation
 from cosim.sumo.session import Session
-from cosim.world.geometry import heading_at_s, point_at_s
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
 
@@ -31,11 +28,7 @@ def _lane_pose(
     roadmap: RoadMap, edge: str, lane_index: int, pos_m: float, actor: str
 ) -> tuple[float, np.ndarray, float, np.ndarray]:
     """(s clipped to the lane, centre point, heading, unit vector to the left) at pos_m."""
-    lane = _lane(roadmap, edge, lane_index, actor)
-    s = min(max(pos_m, 0.0), float(lane.s_m[-1]))
-    heading = float(heading_at_s(lane.centerline_m, lane.s_m, s))
-    left = np.array([-math.sin(heading), math.cos(heading)])
-    return s, point_at_s(lane.centerline_m, lane.s_m, s), heading, left
+    return lane_pose(_lane(roadmap, edge, lane_index, actor), pos_m)
 
 
 def _along_edges(roadmap: RoadMap, edges: tuple[str, ...], pos_m: float) -> tuple[str, float]:
