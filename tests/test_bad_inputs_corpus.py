@@ -651,6 +651,15 @@ def test_a_net_lane_the_harness_cannot_take(
     assert f"{path}: scenario 'follow': net: {bad} is not a readable SUMO network" in err
 
 
+def test_a_net_without_edges_is_named_so(write, tmp_path, capsys):
+    empty = tmp_path / "empty.net.xml"
+    # the <location> kept (sumolib needs it), every edge, junction and connection dropped
+    text = re.sub(r"(<location [^>]*/>).*(</net>)", r"\1\2", NET.read_text(), flags=re.S)
+    empty.write_text(text)
+    path = write(STOP.replace(str(NET), str(empty)))
+    refused(run_args(path, tmp_path), capsys, "unknown edge 'main0' in route: the net has no edges")
+
+
 # ---- replay logs: actor sizes and the lights log ------------------------------------------
 
 FCD = """<fcd-export>

@@ -131,6 +131,8 @@ def _check_edges(rm: RoadMap, edges: list[str]) -> None:
         raise RouteError("route has no edges")
     for e in edges:
         if e not in rm.edge_lanes:
+            if not rm.edge_lanes:
+                raise RouteError(f"unknown edge {e!r} in route: the net has no edges")
             close = difflib.get_close_matches(e, list(rm.edge_lanes), n=5, cutoff=0.3)
             hint = ", ".join(close) if close else ", ".join(sorted(rm.edge_lanes)[:5])
             raise RouteError(f"unknown edge {e!r} in route; valid ids close to it: {hint}")
