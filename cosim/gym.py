@@ -10,6 +10,8 @@ EGO_FIELDS in float64. Action: with action="trajectory" (the default) a Box (K, 
 in the ego's frame (forward, left; m), one every 0.2 s tick, K = the raster's n_waypoints, their
 headings and speeds implied by the waypoints; with action="controls" a Box (2,) of acceleration
 (m/s^2) and front-wheel steer (rad) within the vehicle's limits, applied without the tracker.
+lateral_law names the tracker's lateral law for waypoints ("preview", the default, or
+"reactive"; docs/controllers.md).
 Reward and termination come from the harness's own metrics (cosim.metrics.evaluate) on the
 episode so far (each tick's route position projected once, kept in a RouteTrack):
 RewardWeights per metre of route progress, per collision, second off the road, red-light
@@ -39,6 +41,7 @@ try:
 except ImportError as exc:  # an optional extra
     raise ImportError("cosim.gym needs gymnasium: pip install 'cosim[gym]'") from exc
 
+from controllers.tracker import DEFAULT_LATERAL_LAW, lateral_weights
 from controllers.vehicle import Command, VehicleParams
 from cosim.loop.simulation import Simulation
 from cosim.metrics import evaluate
@@ -121,13 +124,16 @@ class CosimEnv(gymnasium.Env):
         reward: RewardWeights | None = None,
         vehicle: VehicleParams | None = None,
         render_mode: str | None = None,
+        lateral_law: str = DEFAULT_LATERAL_LAW,
     ) -> None:
+        lateral_weights(lateral_law)  # an unknown law: ValueError naming the known ones
         if action not in ACTIONS:
             raise ValueError(f"action {action!r}: expected one of {', '.join(ACTIONS)}")
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ValueError(f"render_mode {render_mode!r}: expected None or 'rgb_array'")
         self.variation = pick_variation(load_scenarios(Path(scenario_file)), variation)
         self.action_kind = action
+        self.lateral_law = lateral_law
         self.raster_config = raster or RasterConfig()
         self.weights = reward or RewardWeights()
         self.vehicle = vehicle or VehicleParams()
@@ -205,6 +211,7 @@ class CosimEnv(gymnasium.Env):
             history_config=self.raster_config,
             roadmap=self.roadmap,
         )
+        sim.use_lateral_law(self.lateral_law)
         self.sim, _holder = sim, self
         sim.start()
         sim.observe()

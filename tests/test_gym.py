@@ -174,6 +174,17 @@ def test_the_controls_action_accelerates_and_steers_the_bicycle_model(env_for) -
     assert obs["ego"][heading] > start[heading] + 0.05  # a left steer turns it left
 
 
+def test_the_waypoints_are_driven_with_the_lateral_law_asked_for(env_for) -> None:
+    env = env_for(SLOW_CAR, lateral_law="reactive")
+    env.reset()
+    assert env.sim.tracker.lateral_law == "reactive"
+    default = env_for(SLOW_CAR)
+    default.reset()  # ends the other's simulation: libsumo runs one per process
+    assert default.sim.tracker.lateral_law == "preview"
+    with pytest.raises(ValueError, match="unknown lateral law 'pid'"):
+        env_for(SLOW_CAR, lateral_law="pid")
+
+
 def test_ego_frame_waypoints_become_the_world_trajectory_the_tracker_drives() -> None:
     ego = EgoState(np.array([10.0, 5.0]), np.pi / 2, 4.0)
     t = trajectory_in_world(np.array([[1.0, 0.0], [2.0, 0.0], [2.0, 0.0], [2.0, -1.0]]), ego, 0.2)
