@@ -211,3 +211,80 @@ def test_generate_leaves_out_a_turnaround_that_sumo_calls_a_left_turn():
     assert not _acceptable(turnaround)
     right_turn = resolve_route(rm, edges=["38234312", "225981818#1"])
     assert _acceptable(right_turn)
+
+
+BS3D = "tools/game/bs3d/bs.net.xml"
+# Braunschweig's 3D-game network: the route arrives in the right lane of edge 166445407 and
+# leaves it from the left one for its left turn, so its path changes lanes along that edge.
+MERGE_EDGES = ["38167738#8", "61734682#2", "61734682#3", "166445407", "29136063#0"]
+MERGE_ROUTE = f"""
+[[scenario]]
+name = "bs3d_lane_change"
+net = "sumo://{BS3D}"
+duration_s = 60.0
+ego = {{ edges = {MERGE_EDGES}, depart_pos_m = 20.0, depart_speed_mps = 11.0 }}
+[[scenario.actor]]
+kind = "slow_vehicle"
+edges = ["61734682#2", "61734682#3", "166445407", "29136063#0"]
+lane = 1
+pos_m = 6.0
+speed_mps = 8.0
+""".replace("'", '"')
+
+
+def _car_on_lane(
+    rm: RoadMap, lane_id: str, pos_m: float, speed_mps: float, turned_rad: float = 0.0
+) -> Actors:
+    lane = rm.lanes[lane_id]
+    xy = (
+        np.interp(pos_m, lane.s_m, lane.centerline_m[:, 0]),
+        np.interp(pos_m, lane.s_m, lane.centerline_m[:, 1]),
+    )
+    d = lane.centerline_m[1] - lane.centerline_m[0]
+    return Actors(
+        ids=np.array(["other"], dtype=object),
+        kind=np.array([ActorKind.VEHICLE], dtype=np.int8),
+        xy_m=np.array([xy]),
+        heading_rad=np.array([math.atan2(d[1], d[0]) + turned_rad]),
+        speed_mps=np.array([speed_mps]),
+        length_m=np.array([EGO_L]),
+        width_m=np.array([EGO_W]),
+        parked=np.zeros(1, dtype=bool),
+    )
+
+
+def test_a_car_in_the_lane_the_route_changes_into_is_a_leader_when_they_would_meet():
+    from cosim.policy.agents.lane_change import lane_changes, merge_leader
+
+    rm = RoadMap.load(sumo_home() / BS3D)
+    route = resolve_route(rm, edges=MERGE_EDGES)
+    change = next(c for c in lane_changes(route, rm) if c.target_lane == "166445407_1")
+    assert change.lanes_apart_m == pytest.approx(3.3, abs=0.1)
+    s_ego = change.start_s_m + 5.0  # just into the change, at 10 m/s
+
+    def gap(lane_id: str, pos_m: float, speed_mps: float, turned_rad: float = 0.0) -> float:
+        car = _car_on_lane(rm, lane_id, pos_m, speed_mps, turned_rad)
+        found, _ = merge_leader([change], route, rm, car, np.array([0]), s_ego, 10.0, EGO_L, EGO_W)
+        return found
+
+    # Level with the ego in the target lane at its speed: they would meet over the line.
+    assert gap("166445407_1", 5.0, 10.0) == 0.0
+    # Ahead and slower: met over the line too, a leader at its distance.
+    assert 10.0 < gap("166445407_1", 20.0, 6.0) < 16.0
+    # Far ahead and as fast, or far behind and slower: never beside it while it moves over.
+    assert gap("166445407_1", 60.0, 10.0) == np.inf
+    assert gap("61734682#3_1", 40.0, 2.0) == np.inf
+    # In the lane the ego drives in (the band's business), or heading the other way.
+    assert gap("166445407_0", 20.0, 10.0) == np.inf
+    assert gap("166445407_1", 5.0, 10.0, turned_rad=math.pi) == np.inf
+
+
+def test_idm_lets_a_car_in_the_lane_it_changes_into_go_first(tmp_path):
+    """The car drives a little ahead in the left lane, slower, and turns left too: idm once
+    moved over into it (a collision at 18 s); now it falls in behind it and follows."""
+    path = tmp_path / "s.toml"
+    path.write_text(MERGE_ROUTE)
+    log = ClosedLoop(load_scenarios(path)[0], IdmAgent(), tmp_path / "run").run().log
+    result = evaluate(log)
+    assert result.outcome == "passes", (result.outcome, result.events[:3])
+    assert result.metrics["collisions"] == 0

@@ -3,9 +3,10 @@
 Follows the route's lane centreline, moving over to pass a standing obstacle where the space
 beside it is free (cosim.policy.agents.nudge); the Intelligent Driver Model sets its speed
 against the nearest constraint ahead: a leader in the band it sweeps (a slow or stopping car, an
-obstacle it cannot pass), a pedestrian on its path, a red light (or an amber it can stop for
-comfortably), or a stop sign it has not yet served (full stop, then go when the junction is
-clear). It decides from the perceived actors and the map only.
+obstacle it cannot pass), a car in the lane its route changes into that it would meet over the
+lane line (cosim.policy.agents.lane_change), a pedestrian on its path, a red light (or an amber
+it can stop for comfortably), or a stop sign it has not yet served (full stop, then go when the
+junction is clear). It decides from the perceived actors and the map only.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ import shapely
 from shapely.geometry import LineString, Point, Polygon
 
 from cosim.policy.agents.junction_paths import Relation, route_junctions
+from cosim.policy.agents.lane_change import lane_changes, merge_leader
 from cosim.policy.agents.nudge import STANDING_MPS, Footprint, LateralPlan, NudgePlanner, footprints
 from cosim.policy.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
@@ -145,6 +147,7 @@ class IdmAgent:
         self._kerb_waited: set[int] = set()  # crosswalks where standing pedestrians were waited for
         self._profile_s_m, self._profile_mps = speed_profile(context.route, self.params)
         self._route_junctions = route_junctions(context.roadmap, context.route)
+        self._lane_changes = lane_changes(context.route, context.roadmap)
         self._junctions = [(j.s_line_m, j.s_exit_m) for j in self._route_junctions]
         self._s_hint = None
         self._lateral_anchor: tuple[float, float] | None = None  # (time, planned offset error)
@@ -366,6 +369,19 @@ class IdmAgent:
 
         plan = self._nudge.update(near_actors, s, float(ego.speed_mps), prints, corridor_actors)
         lead_gap, lead_v = self._leader_gap(observation, near, prints, s_front, plan)
+        merge_gap, merge_v = merge_leader(
+            self._lane_changes,
+            route,
+            self._context.roadmap,
+            actors,
+            near,
+            s,
+            float(ego.speed_mps),
+            self._ego_length_m,
+            self._ego_width_m,
+        )
+        if merge_gap < lead_gap:  # a car in the lane the route moves into: let it pass
+            lead_gap, lead_v = merge_gap, merge_v
         line_gap = min(
             self._stop_line_gap(observation, s_front),
             self._crosswalk_gap(observation, s_front),
