@@ -142,14 +142,20 @@ traffic = {{ random = {{ period_s = 3, seed = 11001, end_s = 320 }} }}
 """
 
 
-def test_idm_passes_a_turning_car_that_waits_for_it_in_sumo(tmp_path):
-    """Generated route rilsa1_signals_11_001: the ego once waited at the line for ever."""
+def _idm_passes_without_collision(scenario_text: str, tmp_path):
+    """idm's closed-loop log of the file's first variation, asserted `passes`, no collision."""
     path = tmp_path / "s.toml"
-    path.write_text(RILSA_ROUTE)
+    path.write_text(scenario_text)
     log = ClosedLoop(load_scenarios(path)[0], IdmAgent(), tmp_path / "run").run().log
     result = evaluate(log)
     assert result.outcome == "passes", (result.outcome, result.events[:3])
     assert result.metrics["collisions"] == 0
+    return log
+
+
+def test_idm_passes_a_turning_car_that_waits_for_it_in_sumo(tmp_path):
+    """Generated route rilsa1_signals_11_001: the ego once waited at the line for ever."""
+    log = _idm_passes_without_collision(RILSA_ROUTE, tmp_path)
     # The situation happened: while the ego drove through the junction, a vehicle stood
     # beside its path, inside the band's margin.
     half_band = EGO_W / 2 + IdmParams().band_margin_m
@@ -282,9 +288,4 @@ def test_a_car_in_the_lane_the_route_changes_into_is_a_leader_when_they_would_me
 def test_idm_lets_a_car_in_the_lane_it_changes_into_go_first(tmp_path):
     """The car drives a little ahead in the left lane, slower, and turns left too: idm once
     moved over into it (a collision at 18 s); now it falls in behind it and follows."""
-    path = tmp_path / "s.toml"
-    path.write_text(MERGE_ROUTE)
-    log = ClosedLoop(load_scenarios(path)[0], IdmAgent(), tmp_path / "run").run().log
-    result = evaluate(log)
-    assert result.outcome == "passes", (result.outcome, result.events[:3])
-    assert result.metrics["collisions"] == 0
+    _idm_passes_without_collision(MERGE_ROUTE, tmp_path)
