@@ -59,7 +59,8 @@ def test_a_policy_names_the_lateral_law_its_trajectories_are_driven_with(tmp_pat
     assert run_one(ROAD, OnTheReactiveLaw(), tmp_path / "b").lateral_law == "reactive"
     unknown = OnTheReactiveLaw()
     unknown.lateral_law = "pid"
-    with pytest.raises(PolicyError, match="agent 'cv-pid' asks for lateral law 'pid'; known: 'p"):
+    asks = "agent 'cv-pid' asks for an unknown lateral law 'pid' \\(known: 'preview', 'reactive'"
+    with pytest.raises(PolicyError, match=asks):
         run_one(ROAD, unknown, tmp_path / "c", label="cv-pid")
     assert run_one(ROAD, "expert", tmp_path / "d").lateral_law is None  # SUMO drives
 

@@ -12,7 +12,7 @@ from typing import Any
 
 import numpy as np
 
-from controllers.tracker import DEFAULT_LATERAL_LAW, LATERAL_LAWS
+from controllers.tracker import DEFAULT_LATERAL_LAW, lateral_weights
 from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
 
 
@@ -66,9 +66,10 @@ def lateral_law(policy: Policy, label: str) -> str:
     law = getattr(policy, "lateral_law", None)
     if law is None:
         return DEFAULT_LATERAL_LAW
-    if not isinstance(law, str) or law not in LATERAL_LAWS:
-        known = ", ".join(map(repr, LATERAL_LAWS))
-        raise PolicyError(f"agent {label!r} asks for lateral law {law!r:.40}; known: {known}")
+    try:
+        lateral_weights(law)
+    except ValueError as exc:
+        raise PolicyError(f"agent {label!r} asks for an {exc}") from None
     return law
 
 

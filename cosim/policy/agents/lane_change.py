@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.world.geometry import wrap_angle
+from cosim.world.levels import lanes_under
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
 from cosim.world.state import ActorKind, Actors
@@ -24,7 +24,6 @@ HORIZON_S = 4.0  # how far ahead in time the ego and the cars beside it are move
 STEP_S = 0.2
 SIDE_MARGIN_M = 0.3  # boxes this close side by side count as touching
 END_MARGIN_M = 1.0  # ... and this close nose to tail
-SAME_WAY_RAD = np.pi / 4  # a car heading within this of the route drives along it
 
 
 @dataclass(frozen=True)
@@ -79,20 +78,19 @@ def merge_leader(
     for i in near:
         if actors.kind[i] == ActorKind.PEDESTRIAN:
             continue
-        xy, heading = actors.xy_m[i], float(actors.heading_rad[i])
-        lane_id, _, _ = roadmap.nearest_vehicle_lane(xy, heading)
-        for change in coming:
-            if lane_id != change.target_lane:
-                continue
-            s_car, _, _ = route.project(xy, s_hint=s_m)
-            if abs(wrap_angle(heading - route.heading_at(s_car))) > SAME_WAY_RAD:
-                continue
-            along = max(float(actors.speed_mps[i]), 0.0)
-            s_other = s_car + along * t
+        # lanes_under matches the car's heading to the lane's: a car on the target lane
+        # drives the route's way there.
+        under = lanes_under(roadmap, actors.xy_m[i], float(actors.heading_rad[i]))
+        meets = [c for c in coming if c.target_lane in under]
+        if not meets:
+            continue
+        s_car, _, _ = route.project(actors.xy_m[i], s_hint=s_m)
+        along = max(float(actors.speed_mps[i]), 0.0)
+        reach_m = 0.5 * (ego_length_m + actors.length_m[i]) + END_MARGIN_M
+        level = np.abs(s_ego - (s_car + along * t)) < reach_m
+        for change in meets:
             over = (1.0 - change.progress_at(s_ego)) * change.lanes_apart_m
             side_by_side = over < 0.5 * (ego_width_m + actors.width_m[i]) + SIDE_MARGIN_M
-            reach_m = 0.5 * (ego_length_m + actors.length_m[i]) + END_MARGIN_M
-            level = np.abs(s_ego - s_other) < reach_m
             if np.any(side_by_side & level):
                 gap = s_car - 0.5 * actors.length_m[i] - (s_m + 0.5 * ego_length_m)
                 if gap < best[0]:
