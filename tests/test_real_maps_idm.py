@@ -13,7 +13,7 @@ from cosim.loop.closed_loop import ClosedLoop
 from cosim.metrics.outcome import evaluate
 from cosim.policy.agents.idm import IdmAgent, IdmParams, speed_profile
 from cosim.policy.agents.junction_paths import Relation, relation
-from cosim.policy.agents.nudge import footprints
+from cosim.policy.agents.nudge import Footprint, footprints
 from cosim.policy.api import Observation, ScenarioContext
 from cosim.scenario.variations import load_scenarios
 from cosim.sumo.home import sumo_home
@@ -68,7 +68,7 @@ def _car_at_lane_end(
     )
 
 
-def _leader_gap(rm: RoadMap, actors: Actors) -> tuple[float, float]:
+def _leader_gap(rm: RoadMap, actors: Actors) -> tuple[tuple[float, float], Footprint]:
     """The gap idm keeps to the nearest actor, the ego 10 m before the stop line at 6 m/s."""
     route = resolve_route(rm, edges=["wm", "me"])
     agent = IdmAgent()
@@ -81,8 +81,10 @@ def _leader_gap(rm: RoadMap, actors: Actors) -> tuple[float, float]:
     )
     prints = footprints(actors, route, s)
     assert prints[0].s_min_m > s_line  # inside the junction
-    gap = agent._leader_gap(Observation(snap, ego), np.arange(len(actors)), prints, s + 2.25, None)
-    return gap, prints[0]
+    leader = agent._leader_gap(
+        Observation(snap, ego), np.arange(len(actors)), prints, s + 2.25, None
+    )
+    return (leader.gap_m, leader.speed_mps), prints[0]
 
 
 def test_a_left_turner_waiting_for_the_ego_beside_its_path_is_no_leader(rilsa):
@@ -289,3 +291,59 @@ def test_idm_lets_a_car_in_the_lane_it_changes_into_go_first(tmp_path):
     """The car drives a little ahead in the left lane, slower, and turns left too: idm once
     moved over into it (a collision at 18 s); now it falls in behind it and follows."""
     _idm_passes_without_collision(MERGE_ROUTE, tmp_path)
+
+
+QUEUE_ROUTE = f"""
+[[scenario]]
+name = "a10kw_signals_41_003"
+net = "sumo://{A10KW}"
+warmup_s = 30
+seed = 41
+duration_s = 250
+ego = {{ edges = ["240042192#0", "151495015", "253109038", "253109040", "4935289", "253109041", "253109045", "253109042", "253109039", "253109043", "4935288", "240042194#0"], depart_pos_m = 40, depart_speed_mps = 5 }}
+traffic = {{ random = {{ period_s = 3, seed = 41003, end_s = 340 }} }}
+"""  # noqa: E501
+
+
+def test_idm_leaves_the_left_turn_queue_its_route_ends_in(tmp_path):
+    """Generated route a10kw_signals_41_003: the route's last edge carries it in the left-turn
+    lane, where SUMO's cars stand for the whole run; idm stood behind them until the time ran
+    out. Now it moves two lanes over on the way up and completes the route."""
+    log = _idm_passes_without_collision(QUEUE_ROUTE, tmp_path)
+    rm = RoadMap.load(sumo_home() / A10KW)
+    last = rm.lanes["240042194#0_0"]
+    s_end, _, _ = log.route.project(last.centerline_m[-1])
+    lanes_at_end = {
+        rm.nearest_vehicle_lane(t.ego.xy_m, t.ego.heading_rad)[0]
+        for t in log.ticks
+        if s_end - 20.0 < log.route.project(t.ego.xy_m)[0] < s_end - 5.0
+    }
+    assert lanes_at_end and "240042194#0_2" not in lanes_at_end
+
+
+INGOLSTADT = "tools/game/fkk_in/ingolstadt.net.xml.gz"
+BLOCKED_ROUTE = f"""
+[[scenario]]
+name = "ingolstadt_signals_53_001"
+net = "sumo://{INGOLSTADT}"
+warmup_s = 30
+seed = 53
+duration_s = 190
+ego = {{ edges = ["29119850", "29119850.76", "gneE12", "54169280#0", "54169280#1", "54169280#2"], depart_pos_m = 11.6, depart_speed_mps = 5 }}
+traffic = {{ random = {{ period_s = 3, seed = 53001, end_s = 280 }} }}
+"""  # noqa: E501
+
+
+def test_waiting_before_a_junction_a_standing_car_blocks_is_no_stuck(tmp_path):
+    """Generated route ingolstadt_signals_53_001: at the green, a car stands in the ego's path
+    inside junction gneJ21, 29 m ahead; idm waits before the line for 23 s (it does not enter
+    a junction it cannot clear) and then completes the route. The judge once called the wait
+    `stuck`: its leader range is 15 m. A standing car inside the junction, or just past it,
+    now explains a stop before the line."""
+    from cosim.metrics.stuck import blocked_junction_ticks
+    from cosim.metrics.view import EpisodeView
+
+    log = _idm_passes_without_collision(BLOCKED_ROUTE, tmp_path)
+    view = EpisodeView(log)
+    waited = blocked_junction_ticks(view) & (view.ego_speed_mps < 0.5)
+    assert waited.sum() * 0.2 > 10.0  # longer than the 10 s a stuck run takes

@@ -1,9 +1,12 @@
 """Traffic lights and stop signs, judged on the ego's own links (the route's, in order).
 
 A link is crossed at the first tick k whose front-bumper route position is at or past the
-link's stop line while tick k-1's was before it. The crossing instant lies between ticks k-1
-and k, so the signal at the crossing is the more permissive of the two letters (G g o O > y >
-s > r u): a light that changes in the same 0.2 s as the crossing is not held against the ego.
+link's stop line while tick k-1's was before it. Where the ego came to that junction in
+another lane of the edge than the route's (a lane change of its own), the link judged is that
+lane's to the same next edge (link_taken): its light is the one that held the ego. The
+crossing instant lies between ticks k-1 and k, so the signal at the crossing is the more
+permissive of the two letters (G g o O > y > s > r u): a light that changes in the same 0.2 s
+as the crossing is not held against the ego.
 - 'r' / 'u': red-light violation.
 - 'y': amber entry (not a violation). stop_feasible: at the first tick of that amber, the ego
   could have stopped before the line at COMFORT_DECEL_MPS2: v^2 / (2 a) <= distance to the line.
@@ -32,6 +35,36 @@ _RANK = {"G": 3, "g": 3, "o": 3, "O": 3, "y": 2, "s": 1, "r": 0, "u": 0}
 def route_links(view: EpisodeView) -> list[tuple[float, Link]]:
     """(stop line s, Link) of the route's links, in driving order."""
     return [(float(s), link) for s, link in view.log.route.links]
+
+
+def link_taken(view: EpisodeView, link: Link, k: int) -> Link:
+    """The link the ego drove through where the route takes `link`, crossing its line at tick
+    k: the route's own, unless the ego came from another lane of the same edge (a lane change
+    of its own, or its policy's) whose stop line lies closer, and that lane connects to the
+    same next edge. That lane's light is the one that held the ego."""
+    roadmap = view.log.roadmap
+    at = 0.5 * (view.ego_front_xy_m[k - 1] + view.ego_front_xy_m[k])
+    from_edge = roadmap.lanes[link.from_lane].edge_id
+    to_edge = roadmap.lanes[link.to_lane].edge_id
+    candidates = [
+        other
+        for lane in roadmap.edge_lanes[from_edge]
+        for other in roadmap.links_from_lane(lane)
+        if roadmap.lanes[other.to_lane].edge_id == to_edge
+    ]
+    nearest = min(candidates, key=lambda c: _distance_to_line_m(at, c.stop_line_m), default=link)
+    if nearest.from_lane == link.from_lane:
+        return link
+    same_lane = [c for c in candidates if c.from_lane == nearest.from_lane]
+    return next((c for c in same_lane if c.to_lane == link.to_lane), nearest)
+
+
+def _distance_to_line_m(xy_m: np.ndarray, line_m: np.ndarray) -> float:
+    """Distance from a point to the segment line_m (2, 2)."""
+    a, b = line_m
+    ab = b - a
+    u = float(np.clip(np.dot(xy_m - a, ab) / max(float(np.dot(ab, ab)), 1e-12), 0.0, 1.0))
+    return float(np.linalg.norm(xy_m - (a + u * ab)))
 
 
 def letters(view: EpisodeView, link: Link) -> list[str]:
@@ -65,10 +98,11 @@ def signals(view: EpisodeView) -> MetricOutput:
     events: list[Event] = []
     if view.n_ticks < 2:
         return MetricOutput(_counts(events), events)
-    for line_s, link in route_links(view):
+    for line_s, route_link in route_links(view):
         k = crossing_tick(front, line_s)
         if k is None:
             continue
+        link = link_taken(view, route_link, k)
         info = {
             "tls_id": link.tls_id,
             "link_index": int(link.link_index),

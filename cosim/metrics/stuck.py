@@ -3,7 +3,9 @@
 A tick is an unexplained stop when the ego's speed is below STUCK_BELOW_MPS and none of these holds:
 a red / amber / stop-then-go light on its route within LIGHT_RANGE_M ahead of its front, a
 stop-sign line within SIGN_RANGE_M ahead, a leader (an actor box in its corridor, see
-EpisodeView.actors_in_path) within LEADER_RANGE_M of its front, or a completed route.
+EpisodeView.actors_in_path) within LEADER_RANGE_M of its front, a junction ahead it cannot clear
+(it waits before the line while an actor in its path stands inside the junction or just past
+it), or a completed route.
 stuck_s is the longest run of unexplained-stop ticks; a run longer than log.stuck_after_s is a
 'stuck' event (at the tick the run passes that threshold).
 """
@@ -16,6 +18,7 @@ from cosim.metrics.progress import completion_tick
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.signals import must_stop_ahead
 from cosim.metrics.view import EpisodeView
+from cosim.world.route import EgoRoute
 
 # Slower than this counts as standing for `stuck` (a crawl makes no progress either): looser
 # than a full stop (cosim.world.stop_rule.FULL_STOP_MPS, 0.1 m/s).
@@ -23,6 +26,8 @@ STUCK_BELOW_MPS = 0.5
 LIGHT_RANGE_M = 30.0
 SIGN_RANGE_M = 6.0
 LEADER_RANGE_M = 15.0
+BEFORE_LINE_M = 6.0  # the ego waits this close before a junction it cannot clear ...
+CLEAR_PAST_M = 2.0  # ... while an actor stands in its path before this far past the junction
 
 
 def leader_ticks(view: EpisodeView, range_m: float = LEADER_RANGE_M) -> np.ndarray:
@@ -33,9 +38,46 @@ def leader_ticks(view: EpisodeView, range_m: float = LEADER_RANGE_M) -> np.ndarr
     return out
 
 
+def junction_exits_m(route: EgoRoute) -> list[tuple[float, float]]:
+    """(stop line s, s where the path leaves the junction) of each junction the route passes."""
+    out = []
+    for line_s, _ in route.links:
+        after = [
+            float(start)
+            for lane, start in zip(route.lane_ids, route.lane_start_s_m, strict=True)
+            if start > line_s - 1e-6 and not lane.startswith(":")
+        ]
+        out.append((float(line_s), after[0] if after else route.length_m))
+    return out
+
+
+def blocked_junction_ticks(view: EpisodeView) -> np.ndarray:
+    """(T,) True where the ego stands at most BEFORE_LINE_M before a junction of its route
+    (or up to 1 m past its line) while an actor in its path stands inside it or within
+    CLEAR_PAST_M of its far side: a driver does not enter a junction it cannot clear."""
+    out = np.zeros(view.n_ticks, dtype=bool)
+    p = view.actors_in_path
+    if len(p.tick) == 0:
+        return out
+    front = view.ego_front_s_m
+    ego_length_m = float(view.log.ego_dims.length_m)
+    standing = p.along_speed_mps < STUCK_BELOW_MPS
+    for line_s, exit_s in junction_exits_m(view.log.route):
+        ahead = line_s - front
+        at_line = (ahead >= -1.0) & (ahead <= BEFORE_LINE_M)
+        reach = exit_s - front[p.tick] + ego_length_m + CLEAR_PAST_M
+        blocking = at_line[p.tick] & standing & (p.gap_m <= reach)
+        out[p.tick[blocking]] = True
+    return out
+
+
 def unexplained_stop(view: EpisodeView) -> np.ndarray:
     stopped = view.ego_speed_mps < STUCK_BELOW_MPS
-    explained = must_stop_ahead(view, LIGHT_RANGE_M, SIGN_RANGE_M) | leader_ticks(view)
+    explained = (
+        must_stop_ahead(view, LIGHT_RANGE_M, SIGN_RANGE_M)
+        | leader_ticks(view)
+        | blocked_junction_ticks(view)
+    )
     k = completion_tick(view)
     if k is not None:
         explained[k:] = True

@@ -66,6 +66,11 @@ class EgoRoute:
     def lane_at(self, s: float) -> str:
         return self.lane_ids[self._lane_slot(s)]
 
+    def lane_end_at(self, s: float) -> float:
+        """Where the path leaves the lane it is on at s (the route's end on its last lane)."""
+        i = self._lane_slot(s)
+        return float(self.lane_start_s_m[i + 1]) if i + 1 < len(self.lane_ids) else self.length_m
+
     def edge_at(self, s: float) -> str:
         """The edge (internal ':' ids included) the path is on at s."""
         return self.lane_edge_ids[self._lane_slot(s)]
@@ -126,6 +131,13 @@ def _links_to(rm: RoadMap, lane_id: str, edge: str) -> list[Link]:
     ]
 
 
+def lanes_onward(rm: RoadMap, edge: str, next_edge: str | None) -> list[str]:
+    """The vehicle lanes of edge with a connection to next_edge (all of them for None: the
+    route ends on edge)."""
+    lanes = _vehicle_lanes(rm, edge)
+    return lanes if next_edge is None else [ln for ln in lanes if _links_to(rm, ln, next_edge)]
+
+
 def _check_edges(rm: RoadMap, edges: list[str]) -> None:
     if not edges:
         raise RouteError("route has no edges")
@@ -152,8 +164,11 @@ def _lane_change_cost(n_lanes: int, length_m: float) -> float:
     return n_lanes * (1.0 + SHORT_CHANGE_PENALTY * squeeze)
 
 
-def _choose_links(rm: RoadMap, edges: list[str]) -> tuple[str, list[Link]]:
-    """First lane and the connection taken at each junction (see module docstring).
+def _choose_links(
+    rm: RoadMap, edges: list[str], first_lanes: list[str] | None = None
+) -> tuple[str, list[Link]]:
+    """First lane (one of first_lanes, if given) and the connection taken at each junction
+    (see module docstring).
 
     A shortest-path search over (edge, arrival lane): on each edge the route may move from its
     arrival lane to any lane with a connection onward, at _lane_change_cost; a small cost per
@@ -163,7 +178,7 @@ def _choose_links(rm: RoadMap, edges: list[str]) -> tuple[str, list[Link]]:
     best: list[dict[str, tuple[float, str | None, Link | None]]] = [
         {
             ln: (RIGHT_LANE_COST * rm.lanes[ln].index, None, None)
-            for ln in _vehicle_lanes(rm, edges[0])
+            for ln in (first_lanes or _vehicle_lanes(rm, edges[0]))
         }
     ]
     for i in range(len(edges) - 1):
@@ -178,6 +193,8 @@ def _choose_links(rm: RoadMap, edges: list[str]) -> tuple[str, list[Link]]:
                     c = base + RIGHT_LANE_COST * rm.lanes[lk.to_lane].index
                     if lk.to_lane not in nxt or c < nxt[lk.to_lane][0] - 1e-9:
                         nxt[lk.to_lane] = (c, arrive, lk)
+        if not nxt:
+            raise RouteError(f"no lane of edge {edges[i]} on this route connects to {edges[i + 1]}")
         best.append(nxt)
     lane = min(best[-1], key=lambda ln: best[-1][ln][0])
     chosen: list[Link] = []
@@ -287,3 +304,53 @@ def resolve_route(
     _check_edges(roadmap, edge_list)
     first, chosen = _choose_links(roadmap, edge_list)
     return _assemble(roadmap, edge_list, first, chosen)
+
+
+def route_via_lane(
+    roadmap: RoadMap, route: EgoRoute, s_m: float, lane_id: str, change_m: float
+) -> EgoRoute:
+    """The route with its path moved, from s_m on, into lane_id, another lane of the edge it is
+    on there: a smoothstep over change_m from the old path to that lane's centre, then that
+    lane's connections onward. Up to s_m the path, and so every s, is the old route's.
+    RouteError where the change does not fit on the edge."""
+    edge = route.edge_at(s_m)
+    if roadmap.lanes[lane_id].edge_id != edge:
+        raise RouteError(f"lane {lane_id} is not on edge {edge}, where the route is at {s_m:.1f} m")
+    edges = list(route.remaining_edges(edge))
+    first, chosen = _choose_links(roadmap, edges, first_lanes=[lane_id])
+    tail = _assemble(roadmap, edges, first, chosen)
+    s_tail0, _, _ = tail.project(route.point_at(s_m), s_hint=0.0, window_m=tail.length_m)
+    if s_m + change_m > route.lane_end_at(s_m) or s_tail0 + change_m > tail.lane_end_at(0.0):
+        raise RouteError(f"no room on edge {edge} for a lane change of {change_m:.0f} m")
+    u = np.linspace(0.0, 1.0, int(np.ceil(change_m / MAX_SPACING_M)) + 1)
+    old = point_at_s(route.centerline_m, route.s_m, s_m + u * change_m)
+    new = point_at_s(tail.centerline_m, tail.s_m, s_tail0 + u * change_m)
+    w = (3.0 * u**2 - 2.0 * u**3)[:, None]  # smoothstep: no kink at either end
+    before = route.s_m < s_m
+    after = tail.s_m > s_tail0 + change_m + 1e-6
+    pts = np.concatenate(
+        [route.centerline_m[before], (1.0 - w) * old + w * new, tail.centerline_m[after]]
+    )
+    s = arc_length_m(pts)
+    s_joined = float(s[int(before.sum()) + len(u) - 1])  # where the path is on the new lane
+    shift_m = s_joined - (s_tail0 + change_m)  # the tail's s to the new route's, from there on
+    kept = route.lane_start_s_m < s_m
+    lane_ids = (*route.lane_ids[: int(kept.sum())], *tail.lane_ids)
+    starts = np.concatenate(
+        [route.lane_start_s_m[kept], [s_m + 0.5 * change_m], tail.lane_start_s_m[1:] + shift_m]
+    )
+    links = (
+        *((s_line, lk) for s_line, lk in route.links if s_line < s_m),
+        *((s_line + shift_m, lk) for s_line, lk in tail.links),
+    )
+    return EgoRoute(
+        edges=route.edges,
+        lane_ids=lane_ids,
+        lane_start_s_m=starts,
+        lane_speed_mps=np.array([roadmap.lanes[i].speed_limit_mps for i in lane_ids]),
+        lane_edge_ids=tuple(roadmap.lanes[i].edge_id for i in lane_ids),
+        centerline_m=pts,
+        s_m=s,
+        length_m=float(s[-1]),
+        links=links,
+    )

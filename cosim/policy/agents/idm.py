@@ -1,12 +1,14 @@
 """The rule-based reference driver.
 
 Follows the route's lane centreline, moving over to pass a standing obstacle where the space
-beside it is free (cosim.policy.agents.nudge); the Intelligent Driver Model sets its speed
-against the nearest constraint ahead: a leader in the band it sweeps (a slow or stopping car, an
-obstacle it cannot pass), a car in the lane its route changes into that it would meet over the
-lane line (cosim.policy.agents.lane_change), a pedestrian on its path, a red light (or an amber
-it can stop for comfortably), or a stop sign it has not yet served (full stop, then go when the
-junction is clear). It decides from the perceived actors and the map only.
+beside it is free (cosim.policy.agents.nudge), and into another lane of the edge that carries
+the route on when its own stands in a queue (cosim.policy.agents.queue_bypass). The Intelligent
+Driver Model sets its speed against the nearest constraint ahead: a leader in the band it
+sweeps (a slow or stopping car, an obstacle it cannot pass), a car in the lane its route
+changes into that it would meet over the lane line (cosim.policy.agents.lane_change), a
+pedestrian on its path, a red light (or an amber it can stop for comfortably), or a stop sign
+it has not yet served (full stop, then go when the junction is clear). It decides from the
+perceived actors and the map only.
 """
 
 from __future__ import annotations
@@ -19,12 +21,14 @@ import shapely
 from shapely.geometry import LineString, Point, Polygon
 
 from cosim.policy.agents.junction_paths import Relation, route_junctions
-from cosim.policy.agents.lane_change import lane_changes, merge_leader
+from cosim.policy.agents.lane_change import LaneChange, lane_changes, merge_leader
 from cosim.policy.agents.nudge import STANDING_MPS, Footprint, LateralPlan, NudgePlanner, footprints
 from cosim.policy.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
+from cosim.policy.agents.queue_bypass import queue_bypass
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
 from cosim.world.geometry import wrap_angle
 from cosim.world.levels import HEADING_MATCH_RAD, apart_from_lanes
+from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
 from cosim.world.state import TICK_S, ActorKind, Actors
 
@@ -93,12 +97,11 @@ class RouteCrosswalk(NamedTuple):
     link_index: int
 
 
-def crosswalks_on_route(context: ScenarioContext) -> list[RouteCrosswalk]:
+def crosswalks_on_route(roadmap: RoadMap, route: EgoRoute) -> list[RouteCrosswalk]:
     """The crosswalks the route crosses, in route order."""
-    route = context.route
     path = LineString(route.centerline_m)
     out = []
-    for crosswalk in context.roadmap.crosswalks:
+    for crosswalk in roadmap.crosswalks:
         crossing = path.intersection(crosswalk.polygon)
         if crossing.is_empty:
             continue
@@ -121,6 +124,15 @@ def _coords(geometry) -> list[tuple[float, float]]:
     return [c for part in parts for c in part.coords]
 
 
+class Leader(NamedTuple):
+    """The nearest actor in the ego's way: gap from the ego's front, speed along the path,
+    its index among the observed actors (-1: none)."""
+
+    gap_m: float
+    speed_mps: float
+    index: int
+
+
 class IdmAgent:
     name = "idm"
     drives_itself = False
@@ -140,20 +152,30 @@ class IdmAgent:
         self._context = context
         self._ego_length_m = float(context.ego_dims.length_m)
         self._ego_width_m = float(context.ego_dims.width_m)
-        self._nudge = NudgePlanner(
-            context.roadmap, context.route, self._ego_length_m, self._ego_width_m
-        )
-        self._crosswalks = crosswalks_on_route(context)
+        self._follow_route(context.route)
         self._kerb_waited: set[int] = set()  # crosswalks where standing pedestrians were waited for
-        self._profile_s_m, self._profile_mps = speed_profile(context.route, self.params)
-        self._route_junctions = route_junctions(context.roadmap, context.route)
-        self._lane_changes = lane_changes(context.route, context.roadmap)
-        self._junctions = [(j.s_line_m, j.s_exit_m) for j in self._route_junctions]
+        self._left_lanes: set[str] = set()  # lanes left for a queue (agents.queue_bypass)
         self._s_hint = None
         self._lateral_anchor: tuple[float, float] | None = None  # (time, planned offset error)
         self._stop_served = set()
         self._stopped_since_s = None
         self._time_s = 0.0
+
+    def _follow_route(self, route: EgoRoute, bypass: LaneChange | None = None) -> None:
+        """Plan along this route from now on: the context's, or one moved into another lane
+        (its path up to the ego is the old one's, so every s behind the ego, the served stop
+        lines and crosswalks among them, keeps its place)."""
+        roadmap = self._context.roadmap
+        self._route = route
+        self._nudge = NudgePlanner(roadmap, route, self._ego_length_m, self._ego_width_m)
+        self._crosswalks = crosswalks_on_route(roadmap, route)
+        self._profile_s_m, self._profile_mps = speed_profile(route, self.params)
+        self._route_junctions = route_junctions(roadmap, route)
+        changes = lane_changes(route, roadmap)
+        if bypass is not None:  # its own span, not the edge-long blend lane_changes assumes
+            changes = [c for c in changes if c.target_lane != bypass.target_lane] + [bypass]
+        self._lane_changes = sorted(changes, key=lambda c: c.start_s_m)
+        self._junctions = [(j.s_line_m, j.s_exit_m) for j in self._route_junctions]
 
     # ---- constraints ahead ----------------------------------------------------------
     def _desired_speed(self, s_m: float) -> float:
@@ -167,12 +189,12 @@ class IdmAgent:
         prints: list[Footprint],
         s_front_m: float,
         plan: LateralPlan | None,
-    ) -> tuple[float, float]:
-        """(gap to the nearest actor in the band the ego sweeps ahead, its speed along the
-        path). near (M,) indexes the actors whose footprints prints holds."""
-        route = self._context.route
+    ) -> Leader:
+        """The nearest actor in the band the ego sweeps ahead. near (M,) indexes the actors
+        whose footprints prints holds."""
+        route = self._route
         actors = obs.snapshot.actors
-        best = (np.inf, 0.0)
+        best = Leader(np.inf, 0.0, -1)
         half_band = 0.5 * self._ego_width_m + self.params.band_margin_m
         for i, fp in zip(near, prints, strict=True):
             if actors.kind[i] == ActorKind.PEDESTRIAN:
@@ -189,16 +211,16 @@ class IdmAgent:
                 if self._over_or_under(actors, i, fp):
                     continue
             gap = fp.s_min_m - s_front_m
-            if -actors.length_m[i] < gap < best[0]:
+            if -actors.length_m[i] < gap < best.gap_m:
                 path_heading = route.heading_at(float(np.clip(fp.s_min_m, 0.0, route.length_m)))
                 along = actors.speed_mps[i] * np.cos(actors.heading_rad[i] - path_heading)
-                best = (max(gap, 0.0), max(along, 0.0))
+                best = Leader(max(gap, 0.0), max(along, 0.0), int(i))
         return best
 
     def _over_or_under(self, actors: Actors, i: int, fp: Footprint) -> bool:
         """Whether vehicle i crosses the route on a bridge above it or in a tunnel below
         (cosim.world.levels): in the band seen from above, in no one's way."""
-        route = self._context.route
+        route = self._route
         s_m = float(np.clip(0.5 * (fp.s_min_m + fp.s_max_m), 0.0, route.length_m))
         heading = float(actors.heading_rad[i])
         across = abs(abs(wrap_angle(heading - route.heading_at(s_m))) - 0.5 * np.pi)
@@ -246,7 +268,7 @@ class IdmAgent:
     def _stop_line_gap(self, obs: Observation, s_front_m: float) -> float:
         """Gap to the first stop line the ego must stop at (inf if none)."""
         p = self.params
-        route = self._context.route
+        route = self._route
         v = obs.ego.speed_mps
         for idx, (s_line, link) in enumerate(route.links):
             dist = s_line - s_front_m
@@ -347,7 +369,7 @@ class IdmAgent:
         assert self._context is not None, "reset() first"
         self._time_s = observation.snapshot.time_s
         ego = observation.ego
-        route = self._context.route
+        route = self._route
         s, lateral, _ = route.project(ego.xy_m, s_hint=self._s_hint)
         self._s_hint = s
         s_front = s + self._ego_length_m / 2
@@ -368,7 +390,26 @@ class IdmAgent:
             return wide, footprints(wide, route, s)
 
         plan = self._nudge.update(near_actors, s, float(ego.speed_mps), prints, corridor_actors)
-        lead_gap, lead_v = self._leader_gap(observation, near, prints, s_front, plan)
+        leader = self._leader_gap(observation, near, prints, s_front, plan)
+        if plan is None and np.isfinite(leader.gap_m):
+            bypass = queue_bypass(
+                self._context.roadmap,
+                route,
+                actors,
+                near,
+                leader.index,
+                s,
+                float(ego.speed_mps),
+                self._ego_length_m,
+                leader.gap_m,
+                self._left_lanes,
+            )
+            if bypass is not None:  # a lane that stands: move into one that drives on
+                self._left_lanes.add(bypass.left_lane)
+                self._follow_route(bypass.route, bypass.change)
+                self._lateral_anchor = None
+                return self.act(observation)
+        lead_gap, lead_v = leader.gap_m, leader.speed_mps
         merge_gap, merge_v = merge_leader(
             self._lane_changes,
             route,
