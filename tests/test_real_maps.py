@@ -209,7 +209,9 @@ def test_the_signal_the_route_reads_is_the_one_sumo_drives_by(tmp_path, agent):
     from cosim.policy.agents import AgentSpec, make_policy
 
     variation = next(
-        v for v in load_scenarios(REPO_ROOT / "scenarios_real.toml") if v.name.startswith("a10kw")
+        v
+        for v in load_scenarios(REPO_ROOT / "scenarios_real.toml")
+        if v.name == "a10kw_signals_1_001"
     )
     seen: list[tuple[str, int, str, str]] = []
 
