@@ -268,13 +268,26 @@ def _assemble(rm: RoadMap, edges: list[str], first: str, chosen: list[Link]) -> 
         if link_k >= 0
     )
     ids = tuple(lane for lane, _, _ in pieces)
+    return _route_of(rm, tuple(edges), ids, starts, pts, links)
+
+
+def _route_of(
+    rm: RoadMap,
+    edges: tuple[str, ...],
+    lane_ids: tuple[str, ...],
+    lane_start_s_m: np.ndarray,
+    centerline_m: np.ndarray,
+    links: tuple[tuple[float, Link], ...],
+) -> EgoRoute:
+    """An EgoRoute of this path and these lanes, the rest read off the road map."""
+    s = arc_length_m(centerline_m)
     return EgoRoute(
-        edges=tuple(edges),
-        lane_ids=ids,
-        lane_start_s_m=starts,
-        lane_speed_mps=np.array([rm.lanes[i].speed_limit_mps for i in ids]),
-        lane_edge_ids=tuple(rm.lanes[i].edge_id for i in ids),
-        centerline_m=pts,
+        edges=edges,
+        lane_ids=lane_ids,
+        lane_start_s_m=lane_start_s_m,
+        lane_speed_mps=np.array([rm.lanes[i].speed_limit_mps for i in lane_ids]),
+        lane_edge_ids=tuple(rm.lanes[i].edge_id for i in lane_ids),
+        centerline_m=centerline_m,
         s_m=s,
         length_m=float(s[-1]),
         links=links,
@@ -343,14 +356,4 @@ def route_via_lane(
         *((s_line, lk) for s_line, lk in route.links if s_line < s_m),
         *((s_line + shift_m, lk) for s_line, lk in tail.links),
     )
-    return EgoRoute(
-        edges=route.edges,
-        lane_ids=lane_ids,
-        lane_start_s_m=starts,
-        lane_speed_mps=np.array([roadmap.lanes[i].speed_limit_mps for i in lane_ids]),
-        lane_edge_ids=tuple(roadmap.lanes[i].edge_id for i in lane_ids),
-        centerline_m=pts,
-        s_m=s,
-        length_m=float(s[-1]),
-        links=links,
-    )
+    return _route_of(roadmap, route.edges, lane_ids, starts, pts, links)
