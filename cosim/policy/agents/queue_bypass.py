@@ -90,9 +90,8 @@ def queue_bypass(
         if gap_m < CLEAR_OF_LANE_AT * change_m:
             continue
         lo, hi = sorted((here, t_lane.index))
-        crossed = {ln for ln in roadmap.edge_lanes[edge] if lo <= roadmap.lanes[ln].index <= hi} - {
-            lane
-        }
+        between = {ln for ln in roadmap.edge_lanes[edge] if lo <= roadmap.lanes[ln].index <= hi}
+        crossed = between - {lane}
         # The lanes crossed on the way need to be free only until the ego is over them.
         s_over = s_m + change_m + 0.5 * ego_length_m
         horizons = {ln: (s_past if ln == target else s_over) for ln in crossed}
