@@ -18,7 +18,7 @@ from cosim.policy.agents.queue_bypass import change_length_m, queue_bypass
 from cosim.scenario.variations import load_scenarios
 from cosim.world.geometry import project_to_polyline
 from cosim.world.roadmap import RoadMap
-from cosim.world.route import RouteError, resolve_route, route_via_lane
+from cosim.world.route import MAX_SPACING_M, RouteError, resolve_route, route_via_lane
 from cosim.world.state import ActorKind, Actors
 
 NET = str(Path(__file__).resolve().parents[1] / "sumo_nets" / "grid_signalized.net.xml")
@@ -60,7 +60,7 @@ def test_route_via_lane_moves_the_path_over_and_keeps_what_lies_behind(roadmap, 
     s_line, link = moved.links[0]
     assert np.linalg.norm(moved.point_at(s_line) - link.stop_xy_m) < 0.5
     # A path a car can follow: no jump, and the change no sharper than a smoothstep's.
-    assert np.diff(moved.centerline_m, axis=0).__abs__().max() <= 1.0 + 1e-6
+    assert np.linalg.norm(np.diff(moved.centerline_m, axis=0), axis=1).max() <= MAX_SPACING_M
     heading = np.unwrap([moved.heading_at(float(s)) for s in np.arange(40.0, 100.0, 0.5)])
     assert np.abs(np.diff(heading)).max() < 0.05
 

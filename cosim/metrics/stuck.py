@@ -18,7 +18,6 @@ from cosim.metrics.progress import completion_tick
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.signals import must_stop_ahead
 from cosim.metrics.view import EpisodeView
-from cosim.world.route import EgoRoute
 
 # Slower than this counts as standing for `stuck` (a crawl makes no progress either): looser
 # than a full stop (cosim.world.stop_rule.FULL_STOP_MPS, 0.1 m/s).
@@ -38,19 +37,6 @@ def leader_ticks(view: EpisodeView, range_m: float = LEADER_RANGE_M) -> np.ndarr
     return out
 
 
-def junction_exits_m(route: EgoRoute) -> list[tuple[float, float]]:
-    """(stop line s, s where the path leaves the junction) of each junction the route passes."""
-    out = []
-    for line_s, _ in route.links:
-        after = [
-            float(start)
-            for lane, start in zip(route.lane_ids, route.lane_start_s_m, strict=True)
-            if start > line_s - 1e-6 and not lane.startswith(":")
-        ]
-        out.append((float(line_s), after[0] if after else route.length_m))
-    return out
-
-
 def blocked_junction_ticks(view: EpisodeView) -> np.ndarray:
     """(T,) True where the ego stands at most BEFORE_LINE_M before a junction of its route
     (or up to 1 m past its line) while an actor in its path stands inside it or within
@@ -62,7 +48,7 @@ def blocked_junction_ticks(view: EpisodeView) -> np.ndarray:
     front = view.ego_front_s_m
     ego_length_m = float(view.log.ego_dims.length_m)
     standing = p.along_speed_mps < STUCK_BELOW_MPS
-    for line_s, exit_s in junction_exits_m(view.log.route):
+    for line_s, exit_s in view.log.route.junction_spans_m():
         ahead = line_s - front
         at_line = (ahead >= -1.0) & (ahead <= BEFORE_LINE_M)
         reach = exit_s - front[p.tick] + ego_length_m + CLEAR_PAST_M

@@ -143,6 +143,13 @@ def dedupe_polyline(pts: np.ndarray, tol_m: float = 1e-6) -> np.ndarray:
     return p[keep]
 
 
+def smoothstep(u: np.ndarray) -> np.ndarray:
+    """3u^2 - 2u^3 of u clipped to [0, 1]: from 0 to 1 with zero slope at both ends (a lane
+    change's lateral profile, no kink where it begins or ends)."""
+    u = np.clip(u, 0.0, 1.0)
+    return 3.0 * u**2 - 2.0 * u**3
+
+
 def arc_length_m(pts: np.ndarray) -> np.ndarray:
     """Cumulative arc length (P,) starting at 0."""
     p = np.asarray(pts, dtype=float)

@@ -22,6 +22,7 @@ from cosim.world.geometry import (
     heading_at_s,
     point_at_s,
     project_to_polyline,
+    smoothstep,
 )
 from cosim.world.roadmap import Link, RoadMap, smooth_lane_path
 
@@ -65,6 +66,19 @@ class EgoRoute:
 
     def lane_at(self, s: float) -> str:
         return self.lane_ids[self._lane_slot(s)]
+
+    def junction_spans_m(self) -> list[tuple[float, float]]:
+        """(s of the stop line, s where the path is on a normal lane again) of each junction
+        link the route passes, in driving order."""
+        out = []
+        for s_line, _ in self.links:
+            after = [
+                float(start)
+                for start, edge in zip(self.lane_start_s_m, self.lane_edge_ids, strict=True)
+                if start > s_line - 1e-6 and not edge.startswith(":")
+            ]
+            out.append((float(s_line), after[0] if after else self.length_m))
+        return out
 
     def lane_end_at(self, s: float) -> float:
         """Where the path leaves the lane it is on at s (the route's end on its last lane)."""
@@ -228,7 +242,7 @@ def _blend(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     n = max(len(a), len(b), int(np.ceil(max(la[-1], lb[-1]) / 1.0)) + 1)
     u = np.linspace(0.0, 1.0, n)
     pa, pb = point_at_s(a, la, u * la[-1]), point_at_s(b, lb, u * lb[-1])
-    w = (3.0 * u**2 - 2.0 * u**3)[:, None]  # smoothstep: no kink at either end
+    w = smoothstep(u)[:, None]
     return (1.0 - w) * pa + w * pb
 
 
@@ -335,10 +349,12 @@ def route_via_lane(
     s_tail0, _, _ = tail.project(route.point_at(s_m), s_hint=0.0, window_m=tail.length_m)
     if s_m + change_m > route.lane_end_at(s_m) or s_tail0 + change_m > tail.lane_end_at(0.0):
         raise RouteError(f"no room on edge {edge} for a lane change of {change_m:.0f} m")
-    u = np.linspace(0.0, 1.0, int(np.ceil(change_m / MAX_SPACING_M)) + 1)
+    # Points closer than MAX_SPACING_M along the blend too: it is longer than change_m by the
+    # lateral move (1.1 x holds up to a slope of 0.45, a lane in 7 m).
+    u = np.linspace(0.0, 1.0, int(np.ceil(1.1 * change_m / MAX_SPACING_M)) + 1)
     old = point_at_s(route.centerline_m, route.s_m, s_m + u * change_m)
     new = point_at_s(tail.centerline_m, tail.s_m, s_tail0 + u * change_m)
-    w = (3.0 * u**2 - 2.0 * u**3)[:, None]  # smoothstep: no kink at either end
+    w = smoothstep(u)[:, None]
     before = route.s_m < s_m
     after = tail.s_m > s_tail0 + change_m + 1e-6
     pts = np.concatenate(

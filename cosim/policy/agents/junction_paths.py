@@ -95,12 +95,7 @@ def relation(rm: RoadMap, ego: Link, other: Link) -> Relation:
 def route_junctions(rm: RoadMap, route: EgoRoute) -> list[RouteJunction]:
     """Every junction passage of the route with the vehicle connections of that junction."""
     out = []
-    for s_line, link in route.links:
-        later = [
-            float(s0)
-            for s0, edge in zip(route.lane_start_s_m, route.lane_edge_ids, strict=True)
-            if s0 > s_line + 0.1 and not edge.startswith(":")
-        ]
+    for (s_line, link), (_, s_exit) in zip(route.links, route.junction_spans_m(), strict=True):
         candidates = []
         for other in rm.links:
             if other.junction_id != link.junction_id or not other.allows_vehicles:
@@ -112,5 +107,5 @@ def route_junctions(rm: RoadMap, route: EgoRoute) -> list[RouteJunction]:
             )
             if lanes:
                 candidates.append(_Candidate(relation(rm, link, other), lanes))
-        out.append(RouteJunction(s_line, later[0] if later else route.length_m, tuple(candidates)))
+        out.append(RouteJunction(s_line, s_exit, tuple(candidates)))
     return out

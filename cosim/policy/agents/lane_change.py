@@ -15,6 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.world.geometry import smoothstep
 from cosim.world.levels import lanes_under
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
@@ -37,8 +38,7 @@ class LaneChange:
 
     def progress_at(self, s_m: np.ndarray) -> np.ndarray:
         """How far over (0: on the arrival lane, 1: on the target lane): the path's smoothstep."""
-        u = np.clip((s_m - self.start_s_m) / (self.end_s_m - self.start_s_m), 0.0, 1.0)
-        return 3.0 * u**2 - 2.0 * u**3
+        return smoothstep((s_m - self.start_s_m) / (self.end_s_m - self.start_s_m))
 
 
 def lane_changes(route: EgoRoute, roadmap: RoadMap) -> list[LaneChange]:

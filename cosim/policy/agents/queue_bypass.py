@@ -69,7 +69,7 @@ def queue_bypass(
         return None
     edge = route.edge_at(s_m)
     lane = route.lane_at(s_m)
-    if edge.startswith(":") or roadmap.lanes[lane].edge_id != edge:
+    if edge.startswith(":"):
         return None
     if s_m + 0.5 * ego_length_m + gap_m > route.lane_end_at(s_m):
         return None  # the queue stands beyond this edge: another lane here may not pass it
