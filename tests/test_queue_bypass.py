@@ -14,7 +14,8 @@ from cosim.metrics.outcome import evaluate
 from cosim.metrics.signals import crossing_tick, link_taken
 from cosim.metrics.view import EpisodeView
 from cosim.policy.agents.idm import IdmAgent
-from cosim.policy.agents.queue_bypass import change_length_m, queue_bypass
+from cosim.policy.agents.lane_change import change_length_m
+from cosim.policy.agents.queue_bypass import queue_bypass
 from cosim.scenario.variations import load_scenarios
 from cosim.world.geometry import project_to_polyline
 from cosim.world.roadmap import RoadMap

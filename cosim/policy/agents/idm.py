@@ -2,13 +2,15 @@
 
 Follows the route's lane centreline, moving over to pass a standing obstacle where the space
 beside it is free (cosim.policy.agents.nudge), and into another lane of the edge that carries
-the route on when its own stands in a queue (cosim.policy.agents.queue_bypass). The Intelligent
-Driver Model sets its speed against the nearest constraint ahead: a leader in the band it
-sweeps (a slow or stopping car, an obstacle it cannot pass), a car in the lane its route
-changes into that it would meet over the lane line (cosim.policy.agents.lane_change), a
-pedestrian on its path, a red light (or an amber it can stop for comfortably), or a stop sign
-it has not yet served (full stop, then go when the junction is clear). It decides from the
-perceived actors and the map only.
+the route on when its own stands in a queue (cosim.policy.agents.queue_bypass). Where the
+route changes lanes it keeps its lane until the target lane has a gap
+(cosim.policy.agents.gap_acceptance). The Intelligent Driver Model sets its speed against the
+nearest constraint ahead: a leader in the band it sweeps (a slow or stopping car, an obstacle
+it cannot pass), a car in the lane its route changes into that it would meet over the lane
+line (cosim.policy.agents.lane_change), the point where it waits for such a gap, a pedestrian
+on its path, a red light (or an amber it can stop for comfortably), or a stop sign it has not
+yet served (full stop, then go when the junction is clear). It decides from the perceived
+actors and the map only.
 """
 
 from __future__ import annotations
@@ -20,10 +22,16 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
+from cosim.policy.agents.gap_acceptance import MIN_CHANGE_M, WAIT_MARGIN_M, HeldChange, gap_accepted
 from cosim.policy.agents.junction_paths import Relation, route_junctions
 from cosim.policy.agents.lane_change import LaneChange, lane_changes, merge_leader
-from cosim.policy.agents.nudge import STANDING_MPS, Footprint, LateralPlan, NudgePlanner, footprints
-from cosim.policy.agents.path import LATERAL_RECOVERY_S, N_WAYPOINTS, trajectory_along_route
+from cosim.policy.agents.nudge import STANDING_MPS, Footprint, NudgePlanner, footprints
+from cosim.policy.agents.path import (
+    LATERAL_RECOVERY_S,
+    N_WAYPOINTS,
+    OffsetPlan,
+    trajectory_along_route,
+)
 from cosim.policy.agents.queue_bypass import queue_bypass
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
 from cosim.world.geometry import wrap_angle
@@ -175,6 +183,10 @@ class IdmAgent:
         if bypass is not None:  # its own span, not the edge-long blend lane_changes assumes
             changes = [c for c in changes if c.target_lane != bypass.target_lane] + [bypass]
         self._lane_changes = sorted(changes, key=lambda c: c.start_s_m)
+        # The route's own lane changes wait for a gap (agents.gap_acceptance); a bypass
+        # checked its lanes itself.
+        self._changes_to_hold = [c for c in self._lane_changes if c is not bypass]
+        self._held: HeldChange | None = None
         self._junctions = [(j.s_line_m, j.s_exit_m) for j in self._route_junctions]
 
     # ---- constraints ahead ----------------------------------------------------------
@@ -188,7 +200,7 @@ class IdmAgent:
         near: np.ndarray,
         prints: list[Footprint],
         s_front_m: float,
-        plan: LateralPlan | None,
+        plan: OffsetPlan | None,
     ) -> Leader:
         """The nearest actor in the band the ego sweeps ahead. near (M,) indexes the actors
         whose footprints prints holds."""
@@ -353,6 +365,69 @@ class IdmAgent:
             break  # only the next junction matters
         return np.inf
 
+    # ---- lane changes into a gap ----------------------------------------------------
+    def _hold_lane_change(
+        self, obs: Observation, near: np.ndarray, s_m: float
+    ) -> HeldChange | None:
+        """The route lane change held back or being made now (agents.gap_acceptance), if
+        any: it is released where the target lane has a gap."""
+        held = self._held
+        if held is not None and s_m > held.change.end_s_m:
+            self._held = held = None
+        if held is None:
+            held = self._next_change_to_hold(s_m, float(obs.ego.speed_mps))
+        if held is None or held.released or s_m < held.change.start_s_m - 1.0:
+            return held
+        ego = obs.ego
+        if gap_accepted(
+            self._context.roadmap,
+            list(held.frames),
+            obs.snapshot.actors,
+            near,
+            ego.xy_m,
+            float(ego.speed_mps),
+            self._desired_speed(s_m),
+            self._ego_length_m,
+            lambda v, v0, gap, v_lead: self._idm_accel(v, v0, gap, v_lead, self.params.min_gap_m),
+        ):
+            released = held.release_at(max(s_m, held.change.start_s_m), float(ego.speed_mps))
+            if released is not None:
+                self._held = held = released
+        return held
+
+    def _next_change_to_hold(self, s_m: float, v_mps: float) -> HeldChange | None:
+        """Begin to hold the next route lane change within reach, where its edge has room
+        to wait and then move over; others keep the route's own path."""
+        while self._changes_to_hold and self._changes_to_hold[0].end_s_m <= s_m:
+            self._changes_to_hold.pop(0)
+        if not self._changes_to_hold:
+            return None
+        change = self._changes_to_hold[0]
+        if change.start_s_m - s_m > max(10.0, 2.0 * v_mps):
+            return None
+        self._changes_to_hold.pop(0)
+        room_m = change.end_s_m - max(s_m, change.start_s_m)
+        if float(change.progress_at(s_m)) > 0.02 or room_m < 2 * MIN_CHANGE_M + WAIT_MARGIN_M:
+            return None
+        self._held = HeldChange.of(self._context.roadmap, self._route, change)
+        return self._held
+
+    def _changes_now(self) -> list[LaneChange]:
+        """The lane changes the ego may meet a car over: a held change where it is made."""
+        held = self._held
+        if held is None:
+            return self._lane_changes
+        others = [c for c in self._lane_changes if c is not held.change]
+        return [*others, held.as_lane_change()] if held.released else others
+
+    def _wait_for_gap_gap(self, s_m: float) -> float:
+        """Gap from the ego's front to where it waits for a gap in the target lane (inf
+        unless a change is held)."""
+        held = self._held
+        if held is None or held.released:
+            return np.inf
+        return max(held.wait_s_m - s_m, 0.0)
+
     # ---- the model ------------------------------------------------------------------
     def _idm_accel(self, v: float, v0: float, gap: float, v_lead: float, min_gap: float) -> float:
         p = self.params
@@ -389,7 +464,12 @@ class IdmAgent:
             wide = actors.select(distance < self._nudge.params.corridor_range_m)
             return wide, footprints(wide, route, s)
 
-        plan = self._nudge.update(near_actors, s, float(ego.speed_mps), prints, corridor_actors)
+        plan: OffsetPlan | None = self._nudge.update(
+            near_actors, s, float(ego.speed_mps), prints, corridor_actors
+        )
+        held = self._hold_lane_change(observation, near, s)
+        if plan is None:
+            plan = held
         leader = self._leader_gap(observation, near, prints, s_front, plan)
         if plan is None and np.isfinite(leader.gap_m):
             bypass = queue_bypass(
@@ -411,7 +491,7 @@ class IdmAgent:
                 return self.act(observation)
         lead_gap, lead_v = leader.gap_m, leader.speed_mps
         merge_gap, merge_v = merge_leader(
-            self._lane_changes,
+            self._changes_now(),
             route,
             self._context.roadmap,
             actors,
@@ -427,6 +507,7 @@ class IdmAgent:
             self._stop_line_gap(observation, s_front),
             self._crosswalk_gap(observation, s_front),
             self._blocked_junction_gap(s_front, float(ego.speed_mps), lead_gap, lead_v),
+            self._wait_for_gap_gap(s),
         )
         if lead_gap <= line_gap:
             gap, v_lead, min_gap = lead_gap, lead_v, self.params.min_gap_m
@@ -453,7 +534,7 @@ class IdmAgent:
         lateral = self._stitched_lateral(s, lateral, plan)
         return trajectory_along_route(route, s, lateral, speeds, lateral_plan=plan)
 
-    def _stitched_lateral(self, s_m: float, lateral_m: float, plan: LateralPlan | None) -> float:
+    def _stitched_lateral(self, s_m: float, lateral_m: float, plan: OffsetPlan | None) -> float:
         """The lateral offset the new plan starts from: where the last plan put the ego now
         while the ego is within stitch_tolerance_m of it, else where the ego is. Starting each
         plan from the measured offset would leave the tracker nothing to correct, and its small

@@ -11,6 +11,7 @@ leader, and the ego lets it pass.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -25,6 +26,14 @@ HORIZON_S = 4.0  # how far ahead in time the ego and the cars beside it are move
 STEP_S = 0.2
 SIDE_MARGIN_M = 0.3  # boxes this close side by side count as touching
 END_MARGIN_M = 1.0  # ... and this close nose to tail
+LATERAL_ACCEL_MPS2 = 1.5  # peak of a change's smoothstep at the ego's speed
+MIN_CHANGE_M = 15.0  # the span of a change from a standstill
+
+
+def change_length_m(lanes_apart_m: float, speed_mps: float) -> float:
+    """Span of a smoothstep of amplitude lanes_apart_m whose peak lateral acceleration at
+    speed_mps is LATERAL_ACCEL_MPS2: a = v^2 * 6 d / L^2."""
+    return max(MIN_CHANGE_M, speed_mps * math.sqrt(6.0 * lanes_apart_m / LATERAL_ACCEL_MPS2))
 
 
 @dataclass(frozen=True)

@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+from typing import Protocol
+
 import numpy as np
 
-from cosim.policy.agents.nudge import LateralPlan
 from cosim.policy.api import Trajectory
 from cosim.world.route import EgoRoute
 from cosim.world.state import TICK_S
@@ -13,13 +14,22 @@ N_WAYPOINTS = 10
 LATERAL_RECOVERY_S = 1.5  # time constant with which waypoints return to the lane centre
 
 
+class OffsetPlan(Protocol):
+    """The ego's planned offset from the route's path (m, left-positive) along s: a nudge
+    (cosim.policy.agents.nudge) or a held lane change (cosim.policy.agents.gap_acceptance)."""
+
+    def offset_at(self, s_m: np.ndarray | float) -> np.ndarray: ...
+
+    def slope_at(self, s_m: np.ndarray | float) -> np.ndarray: ...
+
+
 def trajectory_along_route(
     route: EgoRoute,
     s_now_m: float,
     lateral_now_m: float,
     speeds_mps: np.ndarray,
     dt_s: float = TICK_S,
-    lateral_plan: LateralPlan | None = None,
+    lateral_plan: OffsetPlan | None = None,
 ) -> Trajectory:
     """Waypoints at the given future speeds (K,), along the route, converging to its centre
     (or to the plan's offset from it, headings following the plan's slope)."""

@@ -12,20 +12,17 @@ lane (cosim.world.route.route_via_lane), as a driver changes lanes to pass a que
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
-from cosim.policy.agents.lane_change import LaneChange
+from cosim.policy.agents.lane_change import LaneChange, change_length_m
 from cosim.policy.agents.nudge import STANDING_MPS
 from cosim.world.geometry import project_to_polyline
 from cosim.world.roadmap import Lane, RoadMap
 from cosim.world.route import EgoRoute, RouteError, lanes_onward, route_via_lane
 from cosim.world.state import ActorKind, Actors
 
-LATERAL_ACCEL_MPS2 = 1.5  # peak of the change's smoothstep at the ego's speed
-MIN_CHANGE_M = 15.0
 # Share of the change's span after which the ego's box is clear of a car in the lane it leaves
 # (the smoothstep's offset there is 0.65 of the lanes' spacing).
 CLEAR_OF_LANE_AT = 0.6
@@ -40,12 +37,6 @@ class Bypass:
     route: EgoRoute  # the route moved into the other lane
     change: LaneChange  # where its path moves over
     left_lane: str  # the lane it leaves
-
-
-def change_length_m(lanes_apart_m: float, speed_mps: float) -> float:
-    """Span of a smoothstep of amplitude lanes_apart_m whose peak lateral acceleration at
-    speed_mps is LATERAL_ACCEL_MPS2: a = v^2 * 6 d / L^2."""
-    return max(MIN_CHANGE_M, speed_mps * math.sqrt(6.0 * lanes_apart_m / LATERAL_ACCEL_MPS2))
 
 
 def queue_bypass(
