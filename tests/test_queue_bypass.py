@@ -146,6 +146,24 @@ def test_no_lane_change_where_it_would_not_help_or_is_not_safe(roadmap, route):
     assert _bypass(roadmap, route, queue, left={"E0_J30_1"}) is None
 
 
+def test_a_car_coming_up_on_the_lane_before_the_target_lane_blocks_the_change(roadmap):
+    """The ego just past junction J30 on J30_J20: a car fast on the approach to the target
+    lane (E0_J30_1, behind the junction) would meet it there, though not yet on that lane."""
+    route = resolve_route(roadmap, edges=["E0_J30", "J30_J20", "J20_J10"])
+    start = roadmap.lanes["J30_J20_0"]
+    s_m, _, _ = route.project(start.centerline_m[0] + 10.0 * _unit(start.centerline_m))
+    queue = [("J30_J20_0", 60.0, 0.0)]
+    approach = roadmap.lanes["E0_J30_1"].s_m[-1] - 5.0
+    assert _bypass(roadmap, route, queue, s_m=s_m) is not None
+    assert _bypass(roadmap, route, [*queue, ("E0_J30_1", approach, 14.0)], s_m=s_m) is None
+    assert _bypass(roadmap, route, [*queue, ("E0_J30_1", approach - 80.0, 5.0)], s_m=s_m)
+
+
+def _unit(polyline: np.ndarray) -> np.ndarray:
+    d = polyline[-1] - polyline[0]
+    return d / np.linalg.norm(d)
+
+
 QUEUE_SCENARIO = f"""
 [[scenario]]
 name = "queue_in_the_right_lane"

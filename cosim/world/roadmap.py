@@ -129,6 +129,7 @@ class RoadMap:
     _lane_tree: shapely.STRtree
     _lane_tree_ids: np.ndarray
     _links_from: dict[str, list[Link]] = field(default_factory=dict)
+    _links_to: dict[str, list[Link]] = field(default_factory=dict)
     _link_pair: dict[tuple[str, str], Link] = field(default_factory=dict)
 
     @staticmethod
@@ -156,6 +157,7 @@ class RoadMap:
             junction_type=self.junction_type if junction_type is None else junction_type,
             stop_sign_junctions={lk.junction_id for lk in links if lk.is_stop_sign},
             _links_from={},
+            _links_to={},
             _link_pair={},
         )
         rm._index_links()
@@ -164,6 +166,7 @@ class RoadMap:
     def _index_links(self) -> None:
         for lk in self.links:
             self._links_from.setdefault(lk.from_lane, []).append(lk)
+            self._links_to.setdefault(lk.to_lane, []).append(lk)
             self._link_pair[(lk.from_lane, lk.to_lane)] = lk
 
     def link_between(self, from_lane: str, to_lane: str) -> Link | None:
@@ -171,6 +174,9 @@ class RoadMap:
 
     def links_from_lane(self, lane_id: str) -> list[Link]:
         return list(self._links_from.get(lane_id, ()))
+
+    def links_to_lane(self, lane_id: str) -> list[Link]:
+        return list(self._links_to.get(lane_id, ()))
 
     # ------------------------------------------------------------ drivable area
 

@@ -45,9 +45,7 @@ class LaneFrame:
     @staticmethod
     def of(roadmap: RoadMap, lane_id: str) -> LaneFrame:
         start = {lane_id: 0.0}
-        for link in roadmap.links:
-            if link.to_lane != lane_id:
-                continue
+        for link in roadmap.links_to_lane(lane_id):
             x = 0.0
             for lane in reversed([link.from_lane, *link.via_lane_ids]):
                 if lane in roadmap.lanes:

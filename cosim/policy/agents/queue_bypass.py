@@ -6,8 +6,9 @@ turn the route does not take, or held by a blocked junction. When the ego closes
 car in its lane that it cannot pass within the lane (the nudge planner has no plan), another
 lane of the same edge carries the route on (it connects to the route's next edge, or the route
 ends on this edge), that lane and any between are free from behind the ego to past the
-standing car, and there is room to move over before reaching it, the route moves into that
-lane (cosim.world.route.route_via_lane), as a driver changes lanes to pass a queue.
+standing car (along the lanes and those that lead into them), and there is room to move over
+before reaching it, the route moves into that lane (cosim.world.route.route_via_lane), as a
+driver changes lanes to pass a queue.
 """
 
 from __future__ import annotations
@@ -16,10 +17,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.policy.agents.gap_acceptance import LaneFrame
 from cosim.policy.agents.lane_change import LaneChange, change_length_m
 from cosim.policy.agents.nudge import STANDING_MPS
 from cosim.world.geometry import project_to_polyline
-from cosim.world.roadmap import Lane, RoadMap
+from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute, RouteError, lanes_onward, route_via_lane
 from cosim.world.state import ActorKind, Actors
 
@@ -29,7 +31,6 @@ CLEAR_OF_LANE_AT = 0.6
 REAR_MIN_M = 8.0  # a car in the target lane this close behind the ego blocks the change
 REAR_GAP_S = 3.0  # ... and one that closes this gap within this time
 FREE_PAST_M = 15.0  # the target lane is free this far past the standing car
-INTO_LANE_M = 0.2  # a box that reaches less far over a lane line leaves the lane free
 
 
 @dataclass(frozen=True)
@@ -86,7 +87,7 @@ def queue_bypass(
         # The lanes crossed on the way need to be free only until the ego is over them.
         s_over = s_m + change_m + 0.5 * ego_length_m
         horizons = {ln: (s_past if ln == target else s_over) for ln in crossed}
-        if not _free(roadmap, route, actors, near, horizons, s_m, ego_length_m):
+        if not _free(roadmap, actors, near, horizons, at, s_m, ego_length_m):
             continue
         try:
             moved = route_via_lane(roadmap, route, s_m, target, change_m)
@@ -99,34 +100,30 @@ def queue_bypass(
 
 def _free(
     roadmap: RoadMap,
-    route: EgoRoute,
     actors: Actors,
     near: np.ndarray,
     horizons_m: dict[str, float],
+    ego_xy_m: np.ndarray,
     s_m: float,
     ego_length_m: float,
 ) -> bool:
-    """No vehicle reaches into these lanes from close behind the ego (or coming up fast) to
-    the lane's horizon (route s)."""
-    for i in near:
-        if actors.kind[i] == ActorKind.PEDESTRIAN:
-            continue
-        into = [h for ln, h in horizons_m.items() if _reaches_into(roadmap.lanes[ln], actors, i)]
-        if not into:
-            continue
-        reach_m = float(np.linalg.norm(actors.xy_m[i] - route.point_at(s_m))) + 10.0
-        s_car, _, _ = route.project(actors.xy_m[i], s_hint=s_m, window_m=reach_m)
-        behind_m = s_m - s_car - 0.5 * (ego_length_m + actors.length_m[i])
-        if behind_m > max(REAR_MIN_M, actors.speed_mps[i] * REAR_GAP_S):
-            continue
-        if s_car - 0.5 * actors.length_m[i] > max(into):
-            continue
-        return False
+    """No vehicle reaches into these lanes, or into the lanes that lead into them
+    (gap_acceptance.LaneFrame), from close behind the ego (or coming up fast) to the lane's
+    horizon (route s)."""
+    for lane_id, horizon_m in horizons_m.items():
+        lane = roadmap.lanes[lane_id]
+        frame = LaneFrame.of(roadmap, lane_id)
+        x_ego, _, _ = project_to_polyline(lane.centerline_m, lane.s_m, ego_xy_m)
+        for i in near:
+            if actors.kind[i] == ActorKind.PEDESTRIAN:
+                continue
+            x = frame.position_m(roadmap, actors, i)
+            if x is None:
+                continue
+            behind_m = x_ego - x - 0.5 * (ego_length_m + actors.length_m[i])
+            if behind_m > max(REAR_MIN_M, actors.speed_mps[i] * REAR_GAP_S):
+                continue
+            if x - 0.5 * actors.length_m[i] > x_ego + (horizon_m - s_m):
+                continue
+            return False
     return True
-
-
-def _reaches_into(lane: Lane, actors: Actors, i: int) -> bool:
-    """Whether actor i's box reaches over INTO_LANE_M into the lane (its centre's distance
-    from the lane's centre, against their half widths)."""
-    _, lateral, _ = project_to_polyline(lane.centerline_m, lane.s_m, actors.xy_m[i])
-    return abs(lateral) < 0.5 * (lane.width_m + actors.width_m[i]) - INTO_LANE_M
