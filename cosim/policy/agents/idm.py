@@ -7,8 +7,9 @@ route changes lanes it keeps its lane until the target lane has a gap
 (cosim.policy.agents.gap_acceptance). The Intelligent Driver Model sets its speed against the
 nearest constraint ahead: a leader in the band it sweeps (a slow or stopping car, an obstacle
 it cannot pass), a car in the lane its route changes into that it would meet over the lane
-line (cosim.policy.agents.lane_change), the point where it waits for such a gap, a pedestrian
-on its path, a red light (or an amber it can stop for comfortably), or a stop sign it has not
+line (cosim.policy.agents.lane_change), the point where it waits for such a gap, the point
+where it waits for traffic with priority (cosim.policy.agents.give_way), a pedestrian on its
+path, a red light (or an amber it can stop for comfortably), or a stop sign it has not
 yet served (full stop, then go when the junction is clear). It decides from the perceived
 actors and the map only.
 """
@@ -23,6 +24,13 @@ import shapely
 from shapely.geometry import LineString, Point, Polygon
 
 from cosim.policy.agents.gap_acceptance import MIN_CHANGE_M, WAIT_MARGIN_M, HeldChange, gap_accepted
+from cosim.policy.agents.give_way import (
+    MARGIN_S,
+    clear_time_s,
+    give_ways,
+    gives_way_now,
+    priority_traffic_comes,
+)
 from cosim.policy.agents.junction_paths import Relation, route_junctions
 from cosim.policy.agents.lane_change import LaneChange, lane_changes, merge_leader
 from cosim.policy.agents.nudge import STANDING_MPS, Footprint, NudgePlanner, footprints
@@ -188,6 +196,7 @@ class IdmAgent:
         self._changes_to_hold = [c for c in self._lane_changes if c is not bypass]
         self._held: HeldChange | None = None
         self._junctions = [(j.s_line_m, j.s_exit_m) for j in self._route_junctions]
+        self._give_ways = give_ways(roadmap, route)
 
     # ---- constraints ahead ----------------------------------------------------------
     def _desired_speed(self, s_m: float) -> float:
@@ -365,6 +374,32 @@ class IdmAgent:
             break  # only the next junction matters
         return np.inf
 
+    def _give_way_gap(self, obs: Observation, near: np.ndarray, s_front_m: float) -> float:
+        """Gap to where the ego waits for traffic with priority at the next junction whose
+        link gives way (agents.give_way); inf if none comes before the ego has cleared the
+        junction, or the ego is past its waiting point or can no longer stop there."""
+        p = self.params
+        v = float(obs.ego.speed_mps)
+        for gw in self._give_ways:
+            if s_front_m > gw.wait_s_m + p.stop_line_margin_m:
+                continue  # committed
+            s_line, link = self._route.links[gw.link_index]
+            dist = gw.wait_s_m - s_front_m
+            if s_line - s_front_m > p.look_ahead_m:
+                return np.inf
+            letter = obs.snapshot.lights.letter(link.tls_id, link.link_index) if link.tls_id else ""
+            if not gives_way_now(link, letter):
+                return np.inf
+            if v * v / (2 * p.comfort_decel_mps2) > dist:
+                return np.inf  # too late to stop there: go on
+            to_clear_m = gw.exit_s_m - s_front_m + self._ego_length_m
+            within_s = clear_time_s(to_clear_m, v, p.max_accel_mps2) + MARGIN_S
+            actors = obs.snapshot.actors
+            if priority_traffic_comes(self._context.roadmap, gw, actors, near, within_s):
+                return max(dist - p.stop_line_margin_m, 0.0)
+            return np.inf
+        return np.inf
+
     # ---- lane changes into a gap ----------------------------------------------------
     def _hold_lane_change(
         self, obs: Observation, near: np.ndarray, s_m: float
@@ -508,6 +543,7 @@ class IdmAgent:
             self._crosswalk_gap(observation, s_front),
             self._blocked_junction_gap(s_front, float(ego.speed_mps), lead_gap, lead_v),
             self._wait_for_gap_gap(s),
+            self._give_way_gap(observation, near, s_front),
         )
         if lead_gap <= line_gap:
             gap, v_lead, min_gap = lead_gap, lead_v, self.params.min_gap_m
