@@ -12,14 +12,18 @@ from shapely.geometry import LineString
 
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.loop.simulation import Episode
+from cosim.metrics.outcome import evaluate
 from cosim.paths import NETS_DIR
 from cosim.policy.agents import AgentSpec, make_policy
+from cosim.policy.agents.idm import IdmAgent
 from cosim.policy.api import Policy
 from cosim.raster.config import MARK_STOP_SIGN
 from cosim.raster.transform import apply
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.sumo.netbuild import build_net
+from cosim.world.episode import EpisodeLog
 from cosim.world.roadmap import Link, RoadMap
+from cosim.world.state import ActorKind, Actors
 
 
 def net(name: str) -> str:
@@ -90,6 +94,43 @@ def run_one(text: str, agent: str | Policy, tmp_path: Path, **loop: Any) -> Epis
     policy = make_policy(AgentSpec.parse(agent)) if isinstance(agent, str) else agent
     label = agent if isinstance(agent, str) else policy.name
     return ClosedLoop(variation, policy, tmp_path / "run" / label, **loop).run()
+
+
+def idm_passes_without_collision(scenario_text: str, tmp_path: Path) -> EpisodeLog:
+    """idm's closed-loop log of the text's first variation, asserted `passes`, no collision."""
+    log = run_one(scenario_text, IdmAgent(), tmp_path).log
+    result = evaluate(log)
+    assert result.outcome == "passes", (result.outcome, result.events[:3])
+    assert result.metrics["collisions"] == 0
+    return log
+
+
+def vehicles_on_lanes(
+    roadmap: RoadMap,
+    placed: list[tuple[str, float, float]],
+    kind: ActorKind = ActorKind.VEHICLE,
+    length_m: float = 4.5,
+    width_m: float = 1.8,
+) -> Actors:
+    """Actors at (lane, position along it, speed), each heading along its lane there."""
+    xy, heading = [], []
+    for lane_id, pos_m, _ in placed:
+        lane = roadmap.lanes[lane_id]
+        xy.append([np.interp(pos_m, lane.s_m, lane.centerline_m[:, k]) for k in (0, 1)])
+        k = min(max(int(np.searchsorted(lane.s_m, pos_m)), 1), len(lane.s_m) - 1)
+        d = lane.centerline_m[k] - lane.centerline_m[k - 1]
+        heading.append(np.arctan2(d[1], d[0]))
+    n = len(placed)
+    return Actors(
+        ids=np.array([f"car{i}" for i in range(n)], dtype=object),
+        kind=np.full(n, kind, dtype=np.int8),
+        xy_m=np.array(xy).reshape(n, 2),
+        heading_rad=np.array(heading),
+        speed_mps=np.array([v for _, _, v in placed], dtype=float),
+        length_m=np.full(n, length_m),
+        width_m=np.full(n, width_m),
+        parked=np.zeros(n, dtype=bool),
+    )
 
 
 # A small real suite run once per test session (results files, report, regression, pictures):

@@ -8,17 +8,18 @@ import math
 import numpy as np
 import pytest
 
-from cosim.loop.closed_loop import ClosedLoop
 from cosim.metrics.outcome import evaluate
+from cosim.metrics.stuck import lane_change_wait_ticks
+from cosim.metrics.view import EpisodeView
 from cosim.policy.agents.gap_acceptance import HeldChange, gap_accepted
 from cosim.policy.agents.idm import IdmAgent
 from cosim.policy.agents.lane_change import MIN_CHANGE_M, change_length_m, lane_changes
-from cosim.scenario.variations import load_scenarios
 from cosim.sumo.home import sumo_home
 from cosim.world.geometry import project_to_polyline
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
-from cosim.world.state import ActorKind, Actors
+from cosim.world.state import ActorKind
+from tests.conftest import idm_passes_without_collision, vehicles_on_lanes
 
 EGO_L, EGO_W = 4.5, 1.8
 # Braunschweig: the route arrives in the right lane of edge 166445407 (78 m) and leaves it
@@ -70,28 +71,6 @@ def test_a_held_change_keeps_the_ego_on_its_lane_then_moves_it_over(bs3d):
     assert held.release_at(held.wait_s_m + 2.0, 0.0) is None
 
 
-def _cars(rm: RoadMap, cars: list[tuple[str, float, float]], kind=ActorKind.VEHICLE) -> Actors:
-    """Vehicles at (lane, position on it, speed), heading along the lane."""
-    xy, heading = [], []
-    for lane_id, pos, _ in cars:
-        lane = rm.lanes[lane_id]
-        xy.append([np.interp(pos, lane.s_m, lane.centerline_m[:, k]) for k in (0, 1)])
-        k = min(int(np.searchsorted(lane.s_m, pos)), len(lane.s_m) - 1)
-        d = lane.centerline_m[k] - lane.centerline_m[max(k - 1, 0)]
-        heading.append(math.atan2(d[1], d[0]))
-    n = len(cars)
-    return Actors(
-        ids=np.array([f"car{i}" for i in range(n)], dtype=object),
-        kind=np.full(n, kind, dtype=np.int8),
-        xy_m=np.array(xy),
-        heading_rad=np.array(heading),
-        speed_mps=np.array([v for _, _, v in cars], dtype=float),
-        length_m=np.full(n, EGO_L),
-        width_m=np.full(n, EGO_W),
-        parked=np.zeros(n, dtype=bool),
-    )
-
-
 def test_the_gap_is_judged_by_the_braking_it_asks_for(bs3d):
     rm, _, held = bs3d
     agent = IdmAgent()
@@ -101,7 +80,7 @@ def test_the_gap_is_judged_by_the_braking_it_asks_for(bs3d):
     ego_xy = np.array([np.interp(at, lane.s_m, lane.centerline_m[:, k]) for k in (0, 1)])
 
     def accepted(cars, kind=ActorKind.VEHICLE) -> bool:
-        actors = _cars(rm, cars, kind)
+        actors = vehicles_on_lanes(rm, cars, kind)
         return gap_accepted(
             rm,
             list(held.frames),
@@ -147,13 +126,8 @@ def test_idm_changes_lanes_behind_the_platoon_beside_it(tmp_path):
     253109038 while a platoon at 12 m/s drives beside the ego in the target lane. idm moved
     over as the path was drawn, braked at 7.9 m/s^2 for the car ahead, and the one behind hit
     it. Now it keeps its lane, slows, and moves over behind the platoon."""
-    path = tmp_path / "s.toml"
-    path.write_text(A10KW_ROUTE)
-    log = ClosedLoop(load_scenarios(path)[0], IdmAgent(), tmp_path / "run").run().log
-    result = evaluate(log)
-    assert result.outcome == "passes", (result.outcome, result.events[:3])
-    assert result.metrics["collisions"] == 0
-    assert result.metrics["max_abs_accel_mps2"] < 4.0
+    log = idm_passes_without_collision(A10KW_ROUTE, tmp_path)
+    assert evaluate(log).metrics["max_abs_accel_mps2"] < 4.0
     # It was on edge 253109038 beside a car in the target lane, in its own lane.
     rm = log.roadmap
     beside = 0
@@ -167,3 +141,26 @@ def test_idm_changes_lanes_behind_the_platoon_beside_it(tmp_path):
             if lane_i == "253109038_1" and np.linalg.norm(actors.xy_m[i] - tick.ego.xy_m) < 5.0:
                 beside += 1
     assert beside > 0
+
+
+WAIT_ROUTE = """
+[[scenario]]
+name = "ingolstadt_signals_103_005"
+net = "sumo://tools/game/fkk_in/ingolstadt.net.xml.gz"
+warmup_s = 30
+seed = 103
+duration_s = 170
+ego = { edges = ["737320747#4", "737320747#4.146", "28639688#1", "28639688#2", "28639688#3", "24890429#2", "32253508"], depart_pos_m = 40, depart_speed_mps = 5 }
+traffic = { random = { period_s = 3, seed = 103005, end_s = 260 } }
+"""  # noqa: E501
+
+
+def test_a_wait_for_a_gap_beside_moving_traffic_is_no_stuck(tmp_path):
+    """Generated route ingolstadt_signals_103_005: on 28639688#2 the route moves one lane
+    over, where cars pass at 11-15 m/s; idm waits at its waiting point for 10 s, then moves
+    over and completes the route. The judge once called the wait `stuck`."""
+    log = idm_passes_without_collision(WAIT_ROUTE, tmp_path)
+    speeds = np.array([t.ego.speed_mps for t in log.ticks])
+    standing = np.flatnonzero(speeds < 0.5)
+    waits = lane_change_wait_ticks(EpisodeView(log))[standing]
+    assert waits.sum() * log.tick_s > 8.0  # it stood beside moving traffic that long

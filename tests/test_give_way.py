@@ -8,15 +8,11 @@ import math
 import numpy as np
 import pytest
 
-from cosim.loop.closed_loop import ClosedLoop
-from cosim.metrics.outcome import evaluate
 from cosim.policy.agents.give_way import clear_time_s, give_ways, priority_traffic_comes
-from cosim.policy.agents.idm import IdmAgent
-from cosim.scenario.variations import load_scenarios
 from cosim.sumo.home import sumo_home
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
-from cosim.world.state import ActorKind, Actors
+from tests.conftest import idm_passes_without_collision, vehicles_on_lanes
 
 INGOLSTADT = "tools/game/fkk_in/ingolstadt.net.xml.gz"
 # Generated route ingolstadt_signals_97_002: a left turn at signal gneJ21, across the two
@@ -49,29 +45,11 @@ def test_a_left_turn_waits_at_its_internal_waiting_point(left_turn):
     assert {ONCOMING, "737320747#4.146_3"} <= gw.approach_lanes
 
 
-def _car(rm: RoadMap, lane_id: str, from_end_m: float, speed_mps: float) -> Actors:
-    lane = rm.lanes[lane_id]
-    pos = float(lane.s_m[-1]) - from_end_m
-    xy = [np.interp(pos, lane.s_m, lane.centerline_m[:, k]) for k in (0, 1)]
-    k = min(max(int(np.searchsorted(lane.s_m, pos)), 1), len(lane.s_m) - 1)
-    d = lane.centerline_m[k] - lane.centerline_m[k - 1]
-    return Actors(
-        ids=np.array(["car"], dtype=object),
-        kind=np.array([ActorKind.VEHICLE], dtype=np.int8),
-        xy_m=np.array([xy]),
-        heading_rad=np.array([math.atan2(d[1], d[0])]),
-        speed_mps=np.array([speed_mps]),
-        length_m=np.array([4.5]),
-        width_m=np.array([1.8]),
-        parked=np.zeros(1, dtype=bool),
-    )
-
-
 def test_priority_traffic_is_judged_by_when_it_reaches_the_junction(left_turn):
     rm, _, gw = left_turn
 
     def comes(lane_id: str, from_end_m: float, speed_mps: float, within_s: float = 5.0) -> bool:
-        car = _car(rm, lane_id, from_end_m, speed_mps)
+        car = vehicles_on_lanes(rm, [(lane_id, rm.lanes[lane_id].s_m[-1] - from_end_m, speed_mps)])
         return priority_traffic_comes(rm, gw, car, np.array([0]), within_s)
 
     assert comes(ONCOMING, 15.0, 10.0)  # its front 12.75 m out at 10 m/s: 1.3 s
@@ -101,9 +79,4 @@ traffic = {{ random = {{ period_s = 3, seed = 97002, end_s = 340 }} }}
 def test_idm_turns_left_behind_the_oncoming_traffic(tmp_path):
     """idm turned left at the green into oncoming cars at 10-11 m/s (a collision of the ego's
     fault, 12.9 m/s relative); now it waits inside the junction and turns behind them."""
-    path = tmp_path / "s.toml"
-    path.write_text(ROUTE)
-    log = ClosedLoop(load_scenarios(path)[0], IdmAgent(), tmp_path / "run").run().log
-    result = evaluate(log)
-    assert result.outcome == "passes", (result.outcome, result.events[:3])
-    assert result.metrics["collisions"] == 0
+    idm_passes_without_collision(ROUTE, tmp_path)

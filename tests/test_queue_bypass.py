@@ -20,7 +20,7 @@ from cosim.scenario.variations import load_scenarios
 from cosim.world.geometry import project_to_polyline
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import MAX_SPACING_M, RouteError, resolve_route, route_via_lane
-from cosim.world.state import ActorKind, Actors
+from tests.conftest import vehicles_on_lanes
 
 NET = str(Path(__file__).resolve().parents[1] / "sumo_nets" / "grid_signalized.net.xml")
 # E0_J30 (170 m, two lanes) both of whose lanes go straight on into J30_J20.
@@ -73,34 +73,8 @@ def test_route_via_lane_refuses_a_change_the_edge_has_no_room_for(roadmap, route
         route_via_lane(roadmap, route, 60.0, "J30_J20_1", 20.0)
 
 
-def _cars(roadmap: RoadMap, placed: list[tuple[str, float, float]]) -> Actors:
-    """Vehicles (lane, position along it, speed) heading along their lanes."""
-    xy, heading = [], []
-    for lane_id, pos_m, _ in placed:
-        lane = roadmap.lanes[lane_id]
-        xy.append(
-            (
-                np.interp(pos_m, lane.s_m, lane.centerline_m[:, 0]),
-                np.interp(pos_m, lane.s_m, lane.centerline_m[:, 1]),
-            )
-        )
-        d = lane.centerline_m[-1] - lane.centerline_m[0]
-        heading.append(np.arctan2(d[1], d[0]))
-    n = len(placed)
-    return Actors(
-        ids=np.array([f"car{i}" for i in range(n)], dtype=object),
-        kind=np.full(n, ActorKind.VEHICLE, dtype=np.int8),
-        xy_m=np.array(xy),
-        heading_rad=np.array(heading),
-        speed_mps=np.array([v for _, _, v in placed], dtype=float),
-        length_m=np.full(n, EGO_L),
-        width_m=np.full(n, EGO_W),
-        parked=np.zeros(n, dtype=bool),
-    )
-
-
 def _bypass(roadmap, route, placed, s_m=60.0, speed_mps=5.0, left=frozenset()):
-    cars = _cars(roadmap, placed)
+    cars = vehicles_on_lanes(roadmap, placed)
     s_lead, _, _ = route.project(cars.xy_m[0])
     gap_m = s_lead - 0.5 * EGO_L - (s_m + 0.5 * EGO_L)
     return queue_bypass(

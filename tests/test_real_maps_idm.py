@@ -20,6 +20,7 @@ from cosim.sumo.home import sumo_home
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
 from cosim.world.state import ActorKind, Actors, EgoState, LightStates, Snapshot, SumoEgoView
+from tests.conftest import idm_passes_without_collision
 
 RILSA1 = "tools/sumolib/scenario/scenarios/RiLSA1/rilsa1.net.xml"
 A10KW = "tools/game/A10KW/osm.net.xml"
@@ -144,20 +145,9 @@ traffic = {{ random = {{ period_s = 3, seed = 11001, end_s = 320 }} }}
 """
 
 
-def _idm_passes_without_collision(scenario_text: str, tmp_path):
-    """idm's closed-loop log of the file's first variation, asserted `passes`, no collision."""
-    path = tmp_path / "s.toml"
-    path.write_text(scenario_text)
-    log = ClosedLoop(load_scenarios(path)[0], IdmAgent(), tmp_path / "run").run().log
-    result = evaluate(log)
-    assert result.outcome == "passes", (result.outcome, result.events[:3])
-    assert result.metrics["collisions"] == 0
-    return log
-
-
 def test_idm_passes_a_turning_car_that_waits_for_it_in_sumo(tmp_path):
     """Generated route rilsa1_signals_11_001: the ego once waited at the line for ever."""
-    log = _idm_passes_without_collision(RILSA_ROUTE, tmp_path)
+    log = idm_passes_without_collision(RILSA_ROUTE, tmp_path)
     # The situation happened: while the ego drove through the junction, a vehicle stood
     # beside its path, inside the band's margin.
     half_band = EGO_W / 2 + IdmParams().band_margin_m
@@ -290,7 +280,7 @@ def test_a_car_in_the_lane_the_route_changes_into_is_a_leader_when_they_would_me
 def test_idm_lets_a_car_in_the_lane_it_changes_into_go_first(tmp_path):
     """The car drives a little ahead in the left lane, slower, and turns left too: idm once
     moved over into it (a collision at 18 s); now it falls in behind it and follows."""
-    _idm_passes_without_collision(MERGE_ROUTE, tmp_path)
+    idm_passes_without_collision(MERGE_ROUTE, tmp_path)
 
 
 QUEUE_ROUTE = f"""
@@ -309,7 +299,7 @@ def test_idm_leaves_the_left_turn_queue_its_route_ends_in(tmp_path):
     """Generated route a10kw_signals_41_003: the route's last edge carries it in the left-turn
     lane, where SUMO's cars stand for the whole run; idm stood behind them until the time ran
     out. Now it moves two lanes over on the way up and completes the route."""
-    log = _idm_passes_without_collision(QUEUE_ROUTE, tmp_path)
+    log = idm_passes_without_collision(QUEUE_ROUTE, tmp_path)
     rm = RoadMap.load(sumo_home() / A10KW)
     last = rm.lanes["240042194#0_0"]
     s_end, _, _ = log.route.project(last.centerline_m[-1])
@@ -343,7 +333,7 @@ def test_waiting_before_a_junction_a_standing_car_blocks_is_no_stuck(tmp_path):
     from cosim.metrics.stuck import blocked_junction_ticks
     from cosim.metrics.view import EpisodeView
 
-    log = _idm_passes_without_collision(BLOCKED_ROUTE, tmp_path)
+    log = idm_passes_without_collision(BLOCKED_ROUTE, tmp_path)
     view = EpisodeView(log)
     waited = blocked_junction_ticks(view) & (view.ego_speed_mps < 0.5)
     assert waited.sum() * 0.2 > 10.0  # longer than the 10 s a stuck run takes

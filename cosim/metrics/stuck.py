@@ -5,7 +5,8 @@ a red / amber / stop-then-go light on its route within LIGHT_RANGE_M ahead of it
 stop-sign line within SIGN_RANGE_M ahead, a leader (an actor box in its corridor, see
 EpisodeView.actors_in_path) within LEADER_RANGE_M of its front, a junction ahead it cannot clear
 (it waits before the line while an actor in its path stands inside the junction or just past
-it), or a completed route.
+it), traffic moving beside it in the lane its route changes into (it waits for a gap), or a
+completed route.
 stuck_s is the longest run of unexplained-stop ticks; a run longer than log.stuck_after_s is a
 'stuck' event (at the tick the run passes that threshold).
 """
@@ -18,6 +19,9 @@ from cosim.metrics.progress import completion_tick
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.signals import must_stop_ahead
 from cosim.metrics.view import EpisodeView
+from cosim.world.geometry import project_to_polyline, wrap_angle
+from cosim.world.levels import HEADING_MATCH_RAD
+from cosim.world.state import ActorKind
 
 # Slower than this counts as standing for `stuck` (a crawl makes no progress either): looser
 # than a full stop (cosim.world.stop_rule.FULL_STOP_MPS, 0.1 m/s).
@@ -27,6 +31,8 @@ SIGN_RANGE_M = 6.0
 LEADER_RANGE_M = 15.0
 BEFORE_LINE_M = 6.0  # the ego waits this close before a junction it cannot clear ...
 CLEAR_PAST_M = 2.0  # ... while an actor stands in its path before this far past the junction
+CHANGE_BEHIND_M = 60.0  # traffic from this far behind the ego ...
+CHANGE_AHEAD_M = 20.0  # ... to this far ahead, in the lane its route moves into, explains a wait
 
 
 def leader_ticks(view: EpisodeView, range_m: float = LEADER_RANGE_M) -> np.ndarray:
@@ -57,12 +63,48 @@ def blocked_junction_ticks(view: EpisodeView) -> np.ndarray:
     return out
 
 
+def lane_change_wait_ticks(view: EpisodeView) -> np.ndarray:
+    """(T,) True where the ego stands on an edge that its route leaves from another lane than
+    the one the ego stands in, while a vehicle moves on that lane beside it (from
+    CHANGE_BEHIND_M behind the ego to CHANGE_AHEAD_M ahead): a driver waits for a gap."""
+    out = np.zeros(view.n_ticks, dtype=bool)
+    route, roadmap = view.log.route, view.log.roadmap
+    leave_lane = {
+        edge: lane
+        for lane, edge in zip(route.lane_ids, route.lane_edge_ids, strict=True)
+        if not edge.startswith(":")
+    }  # the last lane of each edge wins: the one the route leaves it from
+    tick, kind = view.actor("tick"), view.actor("kind")
+    xy, heading, speed = view.actor("xy"), view.actor("heading"), view.actor("speed")
+    moving = (kind != ActorKind.PEDESTRIAN) & (speed >= STUCK_BELOW_MPS)
+    for k in np.flatnonzero(view.ego_speed_mps < STUCK_BELOW_MPS):
+        ego_lane, _, _ = roadmap.nearest_vehicle_lane(view.ego_xy_m[k], view.ego_heading_rad[k])
+        target = leave_lane.get(roadmap.lanes[ego_lane].edge_id, ego_lane)
+        if target == ego_lane:
+            continue
+        lane = roadmap.lanes[target]
+        x_ego, _, _ = project_to_polyline(lane.centerline_m, lane.s_m, view.ego_xy_m[k])
+        for j in np.flatnonzero(moving & (tick == k)):
+            x, lateral, seg = project_to_polyline(lane.centerline_m, lane.s_m, xy[j])
+            d = lane.centerline_m[seg + 1] - lane.centerline_m[seg]
+            along = abs(wrap_angle(float(np.arctan2(d[1], d[0])) - heading[j])) < HEADING_MATCH_RAD
+            if (
+                along
+                and abs(lateral) < 0.5 * lane.width_m
+                and -CHANGE_BEHIND_M <= x - x_ego <= CHANGE_AHEAD_M
+            ):
+                out[k] = True
+                break
+    return out
+
+
 def unexplained_stop(view: EpisodeView) -> np.ndarray:
     stopped = view.ego_speed_mps < STUCK_BELOW_MPS
     explained = (
         must_stop_ahead(view, LIGHT_RANGE_M, SIGN_RANGE_M)
         | leader_ticks(view)
         | blocked_junction_ticks(view)
+        | lane_change_wait_ticks(view)
     )
     k = completion_tick(view)
     if k is not None:

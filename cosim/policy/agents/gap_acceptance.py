@@ -14,7 +14,7 @@ enough before the edge's end to move over from a standstill, where it waits for 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -78,6 +78,17 @@ class LaneFrame:
             return self.start_m[lane_id] + s
         return None
 
+    def vehicles(
+        self, roadmap: RoadMap, actors: Actors, near: np.ndarray
+    ) -> Iterator[tuple[int, float]]:
+        """(index, position on this axis) of each vehicle among near in the frame's lanes."""
+        for i in near:
+            if actors.kind[i] == ActorKind.PEDESTRIAN:
+                continue
+            x = self.position_m(roadmap, actors, i)
+            if x is not None:
+                yield int(i), x
+
 
 def gap_accepted(
     roadmap: RoadMap,
@@ -99,12 +110,7 @@ def gap_accepted(
         lane = roadmap.lanes[frame.lane_id]
         x_ego, _, _ = project_to_polyline(lane.centerline_m, lane.s_m, ego_xy_m)
         ego_front, ego_rear = x_ego + 0.5 * ego_length_m, x_ego - 0.5 * ego_length_m
-        for i in near:
-            if actors.kind[i] == ActorKind.PEDESTRIAN:
-                continue
-            x = frame.position_m(roadmap, actors, i)
-            if x is None:
-                continue
+        for i, x in frame.vehicles(roadmap, actors, near):
             v = max(float(actors.speed_mps[i]), 0.0)
             front, rear = x + 0.5 * float(actors.length_m[i]), x - 0.5 * float(actors.length_m[i])
             if rear >= ego_front:  # a leader to follow

@@ -114,12 +114,7 @@ def _free(
         lane = roadmap.lanes[lane_id]
         frame = LaneFrame.of(roadmap, lane_id)
         x_ego, _, _ = project_to_polyline(lane.centerline_m, lane.s_m, ego_xy_m)
-        for i in near:
-            if actors.kind[i] == ActorKind.PEDESTRIAN:
-                continue
-            x = frame.position_m(roadmap, actors, i)
-            if x is None:
-                continue
+        for i, x in frame.vehicles(roadmap, actors, near):
             behind_m = x_ego - x - 0.5 * (ego_length_m + actors.length_m[i])
             if behind_m > max(REAR_MIN_M, actors.speed_mps[i] * REAR_GAP_S):
                 continue
