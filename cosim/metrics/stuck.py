@@ -19,8 +19,8 @@ from cosim.metrics.progress import completion_tick
 from cosim.metrics.registry import Event, MetricOutput, register
 from cosim.metrics.signals import must_stop_ahead
 from cosim.metrics.view import EpisodeView
-from cosim.world.geometry import project_to_polyline, wrap_angle
-from cosim.world.levels import HEADING_MATCH_RAD
+from cosim.world.geometry import project_to_polyline
+from cosim.world.levels import along_lane
 from cosim.world.state import ActorKind
 
 # Slower than this counts as standing for `stuck` (a crawl makes no progress either): looser
@@ -85,13 +85,11 @@ def lane_change_wait_ticks(view: EpisodeView) -> np.ndarray:
         lane = roadmap.lanes[target]
         x_ego, _, _ = project_to_polyline(lane.centerline_m, lane.s_m, view.ego_xy_m[k])
         for j in np.flatnonzero(moving & (tick == k)):
-            x, lateral, seg = project_to_polyline(lane.centerline_m, lane.s_m, xy[j])
-            d = lane.centerline_m[seg + 1] - lane.centerline_m[seg]
-            along = abs(wrap_angle(float(np.arctan2(d[1], d[0])) - heading[j])) < HEADING_MATCH_RAD
+            on = along_lane(lane, xy[j], float(heading[j]))
             if (
-                along
-                and abs(lateral) < 0.5 * lane.width_m
-                and -CHANGE_BEHIND_M <= x - x_ego <= CHANGE_AHEAD_M
+                on is not None
+                and abs(on[1]) < 0.5 * lane.width_m
+                and -CHANGE_BEHIND_M <= on[0] - x_ego <= CHANGE_AHEAD_M
             ):
                 out[k] = True
                 break

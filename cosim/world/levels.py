@@ -23,7 +23,7 @@ import shapely
 from shapely.geometry import LineString, Point
 
 from cosim.world.geometry import project_to_polyline, wrap_angle
-from cosim.world.roadmap import RoadMap
+from cosim.world.roadmap import Lane, RoadMap
 
 # Junctions joined by an edge shorter than this are one place (the drivable area smooths
 # passages over lanes this short too: cosim.world.roadmap._passage_chains).
@@ -39,18 +39,25 @@ HEADING_MATCH_RAD = np.pi / 4
 CROSSING_REACH_M = 15.0
 
 
+def along_lane(lane: Lane, xy_m: np.ndarray, heading_rad: float) -> tuple[float, float] | None:
+    """(s, lateral) of xy_m on the lane where a car there heading heading_rad drives along it
+    (the lane's direction there within HEADING_MATCH_RAD), else None."""
+    if len(lane.centerline_m) < 2:
+        return None
+    s, lateral, seg = project_to_polyline(lane.centerline_m, lane.s_m, xy_m)
+    d = lane.centerline_m[seg + 1] - lane.centerline_m[seg]
+    if abs(wrap_angle(float(np.arctan2(d[1], d[0])) - heading_rad)) >= HEADING_MATCH_RAD:
+        return None
+    return s, lateral
+
+
 def lanes_under(roadmap: RoadMap, xy_m: np.ndarray, heading_rad: float) -> list[str]:
     """Vehicle lanes a car at xy_m heading heading_rad may be driving on."""
-    out = []
-    for lane_id in roadmap.lanes_near(xy_m, LANE_REACH_M):
-        lane = roadmap.lanes[lane_id]
-        if len(lane.centerline_m) < 2:
-            continue
-        _, _, seg = project_to_polyline(lane.centerline_m, lane.s_m, xy_m)
-        d = lane.centerline_m[seg + 1] - lane.centerline_m[seg]
-        if abs(wrap_angle(float(np.arctan2(d[1], d[0])) - heading_rad)) < HEADING_MATCH_RAD:
-            out.append(lane_id)
-    return out
+    return [
+        lane_id
+        for lane_id in roadmap.lanes_near(xy_m, LANE_REACH_M)
+        if along_lane(roadmap.lanes[lane_id], xy_m, heading_rad) is not None
+    ]
 
 
 def _junctions_of(roadmap: RoadMap, lane_id: str) -> set[str]:

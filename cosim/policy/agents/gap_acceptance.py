@@ -20,8 +20,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from cosim.policy.agents.lane_change import MIN_CHANGE_M, LaneChange, change_length_m
-from cosim.world.geometry import project_to_polyline, smoothstep, wrap_angle
-from cosim.world.levels import HEADING_MATCH_RAD
+from cosim.policy.agents.path import offset_slope
+from cosim.world.geometry import project_to_polyline, smoothstep
+from cosim.world.levels import along_lane
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
 from cosim.world.state import ActorKind, Actors
@@ -68,14 +69,12 @@ class LaneFrame:
             if lane_id not in self.start_m:
                 continue
             lane = roadmap.lanes[lane_id]
-            s, lateral, seg = project_to_polyline(lane.centerline_m, lane.s_m, xy)
-            if abs(lateral) >= 0.5 * (lane.width_m + actors.width_m[i]) - INTO_LANE_M:
-                continue
-            d = lane.centerline_m[seg + 1] - lane.centerline_m[seg]
-            lane_heading = float(np.arctan2(d[1], d[0]))
-            if abs(wrap_angle(lane_heading - float(actors.heading_rad[i]))) >= HEADING_MATCH_RAD:
-                continue
-            return self.start_m[lane_id] + s
+            on = along_lane(lane, xy, float(actors.heading_rad[i]))
+            if (
+                on is not None
+                and abs(on[1]) < 0.5 * (lane.width_m + actors.width_m[i]) - INTO_LANE_M
+            ):
+                return self.start_m[lane_id] + on[0]
         return None
 
     def vehicles(
@@ -194,8 +193,7 @@ class HeldChange:
         return (1.0 - w) * arrival + w * np.interp(s, self.s_m, self.to_target_m)
 
     def slope_at(self, s_m: np.ndarray | float) -> np.ndarray:
-        s = np.asarray(s_m, dtype=float)
-        return (self.offset_at(s + 0.25) - self.offset_at(s - 0.25)) / 0.5
+        return offset_slope(self.offset_at, s_m)
 
     def as_lane_change(self) -> LaneChange:
         """The change as the ego now makes it (for cosim.policy.agents.lane_change)."""

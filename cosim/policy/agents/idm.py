@@ -379,25 +379,25 @@ class IdmAgent:
         link gives way (agents.give_way); inf if none comes before the ego has cleared the
         junction, or the ego is past its waiting point or can no longer stop there."""
         p = self.params
-        v = float(obs.ego.speed_mps)
-        for gw in self._give_ways:
-            if s_front_m > gw.wait_s_m + p.stop_line_margin_m:
-                continue  # committed
-            s_line, link = self._route.links[gw.link_index]
-            dist = gw.wait_s_m - s_front_m
-            if s_line - s_front_m > p.look_ahead_m:
-                return np.inf
-            letter = obs.snapshot.lights.letter(link.tls_id, link.link_index) if link.tls_id else ""
-            if not gives_way_now(link, letter):
-                return np.inf
-            if v * v / (2 * p.comfort_decel_mps2) > dist:
-                return np.inf  # too late to stop there: go on
-            to_clear_m = gw.exit_s_m - s_front_m + self._ego_length_m
-            within_s = clear_time_s(to_clear_m, v, p.max_accel_mps2) + MARGIN_S
-            actors = obs.snapshot.actors
-            if priority_traffic_comes(self._context.roadmap, gw, actors, near, within_s):
-                return max(dist - p.stop_line_margin_m, 0.0)
+        # Past a waiting point the ego is committed: only the next one ahead matters.
+        gw = next(
+            (g for g in self._give_ways if s_front_m <= g.wait_s_m + p.stop_line_margin_m), None
+        )
+        if gw is None:
             return np.inf
+        s_line, link = self._route.links[gw.link_index]
+        letter = obs.snapshot.lights.letter(link.tls_id, link.link_index) if link.tls_id else ""
+        if s_line - s_front_m > p.look_ahead_m or not gives_way_now(link, letter):
+            return np.inf
+        v = float(obs.ego.speed_mps)
+        dist = gw.wait_s_m - s_front_m
+        if v * v / (2 * p.comfort_decel_mps2) > dist:
+            return np.inf  # too late to stop there: go on
+        to_clear_m = gw.exit_s_m - s_front_m + self._ego_length_m
+        within_s = clear_time_s(to_clear_m, v, p.max_accel_mps2) + MARGIN_S
+        actors = obs.snapshot.actors
+        if priority_traffic_comes(self._context.roadmap, gw, actors, near, within_s):
+            return max(dist - p.stop_line_margin_m, 0.0)
         return np.inf
 
     # ---- lane changes into a gap ----------------------------------------------------
@@ -455,7 +455,7 @@ class IdmAgent:
         others = [c for c in self._lane_changes if c is not held.change]
         return [*others, held.as_lane_change()] if held.released else others
 
-    def _wait_for_gap_gap(self, s_m: float) -> float:
+    def _lane_change_wait_gap(self, s_m: float) -> float:
         """Gap from the ego's front to where it waits for a gap in the target lane (inf
         unless a change is held)."""
         held = self._held
@@ -542,7 +542,7 @@ class IdmAgent:
             self._stop_line_gap(observation, s_front),
             self._crosswalk_gap(observation, s_front),
             self._blocked_junction_gap(s_front, float(ego.speed_mps), lead_gap, lead_v),
-            self._wait_for_gap_gap(s),
+            self._lane_change_wait_gap(s),
             self._give_way_gap(observation, near, s_front),
         )
         if lead_gap <= line_gap:

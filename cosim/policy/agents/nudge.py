@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.policy.agents.path import offset_slope
 from cosim.world.geometry import box_corners
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
@@ -78,9 +79,7 @@ class LateralPlan:
         return self.offset_m * np.minimum(rise, fall)
 
     def slope_at(self, s_m: np.ndarray | float) -> np.ndarray:
-        """d offset / d s (for the waypoints' headings), by central differences."""
-        s = np.asarray(s_m, dtype=float)
-        return (self.offset_at(s + 0.25) - self.offset_at(s - 0.25)) / 0.5
+        return offset_slope(self.offset_at, s_m)
 
 
 def _raised_cosine(u: np.ndarray) -> np.ndarray:

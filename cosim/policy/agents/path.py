@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import Protocol
 
 import numpy as np
@@ -21,6 +22,14 @@ class OffsetPlan(Protocol):
     def offset_at(self, s_m: np.ndarray | float) -> np.ndarray: ...
 
     def slope_at(self, s_m: np.ndarray | float) -> np.ndarray: ...
+
+
+def offset_slope(
+    offset_at: Callable[[np.ndarray], np.ndarray], s_m: np.ndarray | float
+) -> np.ndarray:
+    """d offset / d s of an offset plan (for the waypoints' headings), by central differences."""
+    s = np.asarray(s_m, dtype=float)
+    return (offset_at(s + 0.25) - offset_at(s - 0.25)) / 0.5
 
 
 def trajectory_along_route(
