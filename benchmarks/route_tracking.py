@@ -21,6 +21,7 @@ import numpy as np
 from controllers import bicycle
 from controllers.tracker import TrajectoryTracker
 from controllers.vehicle import VehicleParams, VehicleState
+from cosim.metrics.offroad import route_box_outside_m
 from cosim.policy.agents.idm import IdmAgent
 from cosim.policy.api import Observation, ScenarioContext
 from cosim.scenario.variations import load_scenarios
@@ -31,19 +32,6 @@ from cosim.world.state import TICK_S, Actors, EgoState, LightStates, Snapshot, S
 
 MAX_TICKS = 3000
 END_MARGIN_M = 3.0
-
-
-def path_off_road_m(roadmap: RoadMap, route, vehicle: VehicleParams) -> float:
-    """Largest distance off the drivable area of the car placed on the route path (every
-    0.5 m): what the drivable area leaves for a car on its route."""
-    s = np.arange(3.0, route.length_m - 3.0, 0.5)
-    xy = np.array([route.point_at(x) for x in s])
-    heading = np.array([route.heading_at(x) for x in s])
-    size = (np.full(len(s), vehicle.length_m), np.full(len(s), vehicle.width_m))
-    corners = box_corners(xy, heading, *size)
-    inside = roadmap.is_drivable_xy(corners.reshape(-1, 2)).reshape(-1, 4).all(axis=1)
-    return max([roadmap.distance_outside_drivable_m(corners[i]) for i in np.flatnonzero(~inside)]
-               or [0.0])  # fmt: skip
 
 
 def drive(roadmap: RoadMap, edges: list[str], depart_pos_m: float, depart_speed_mps: float):
@@ -77,7 +65,12 @@ def drive(roadmap: RoadMap, edges: list[str], depart_pos_m: float, depart_speed_
         traj = agent.act(Observation(snap, ego, None))
         command = tracker.command(state, traj.xy_m, traj.heading_rad, traj.speed_mps, traj.dt_s)
         state = bicycle.step(state, command, vehicle, TICK_S)
-    return worst_lat_m, worst_out_m, tick * TICK_S, path_off_road_m(roadmap, route, vehicle)
+    return (
+        worst_lat_m,
+        worst_out_m,
+        tick * TICK_S,
+        route_box_outside_m(roadmap, route, vehicle.length_m, vehicle.width_m),
+    )
 
 
 def main() -> None:

@@ -523,6 +523,29 @@ def test_weights_are_checked_at_validation(write, tmp_path, capsys):
     refused(argv, capsys, "no w.json beside the weights")
 
 
+def test_a_scenario_names_weights_as_the_command_line_does(write, tmp_path, capsys):
+    """`agent = "chauffeurnet:WEIGHTS"` in a scenario is the --agent form, the path relative to
+    the scenario file; with a `weights` key beside it the weights are named twice."""
+    pytest.importorskip("torch")
+    from cosim.policy.agents import scenario_agent
+
+    folder = tmp_path / "suite"
+    folder.mkdir()
+    pt = _weights(folder)
+    text = STOP.replace('agent = "idm"', 'agent = "chauffeurnet:w.pt"')
+    path = write(text, "suite/s.toml")
+    (variation,) = load_scenarios(path)
+    spec = scenario_agent(variation)
+    assert (spec.name, spec.weights) == ("chauffeurnet", str(pt))
+    code, err = cli(run_args(path, tmp_path, "--check"), capsys)
+    assert code == 0, err
+
+    pt.write_bytes(b"PK\x03\x04 truncated" * 50)
+    refused(run_args(path, tmp_path), capsys, "w.pt: not a readable torch weights file")
+    twice = write(text.replace("[[scenario]]", '[[scenario]]\nweights = "w.pt"'), "suite/t.toml")
+    refused(run_args(twice, tmp_path), capsys, "weights: given twice", out=tmp_path / "out")
+
+
 def _results(tmp_path: Path, record: dict) -> Path:
     base = {"name": "a", "agent": "idm", "outcome": "passes", "expectations_met": True}
     doc = {"schema": "cosim.results/1", "results": [{**base, **record}]}
@@ -680,11 +703,15 @@ def test_the_metric_names_are_the_ones_evaluate_returns(tmp_path):
     from conftest import run_one
 
     from cosim.metrics import evaluate
-    from cosim.metrics.names import METRIC_NAMES
+    from cosim.metrics.names import METRIC_NAMES, metric_range
 
     text = STOP.replace("traffic = ", "# ").replace("perception = ", "# ")
     episode = run_one(text, "idm", tmp_path)
-    assert sorted(evaluate(episode.log).metrics) == sorted(METRIC_NAMES)
+    metrics = evaluate(episode.log).metrics
+    assert sorted(metrics) == sorted(METRIC_NAMES)
+    for name, value in metrics.items():  # an expect bound outside these is refused
+        lo, hi = metric_range(name)
+        assert value is None or lo <= value <= hi, (name, value)
 
 
 def test_config_error_is_what_load_scenarios_raises(write):

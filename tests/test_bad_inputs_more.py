@@ -173,6 +173,19 @@ SCENARIO_CASES = [
         "expect.metrics.collisions: min 5 is above max 1: no run can meet it",
     ),
     (
+        "bound_below_every_value",
+        STOP,
+        ("collisions = { max = 0 }", "collisions = { max = -1 }"),
+        "expect.metrics.collisions: max -1 is outside the values collisions takes (>= 0)",
+    ),
+    (
+        "share_bound_above_one",
+        STOP,
+        ("collisions = { max = 0 }", "route_completion = { min = 1.5 }"),
+        "expect.metrics.route_completion: min 1.5 is outside the values route_completion takes "
+        "([0, 1])",
+    ),
+    (
         "ablation_twice",
         STOP,
         ("stuck_after_s = 10.0", 'stuck_after_s = 10.0\nablation = ["vehicles", "vehicles"]'),

@@ -71,6 +71,26 @@ def test_a_held_change_keeps_the_ego_on_its_lane_then_moves_it_over(bs3d):
     assert held.release_at(held.wait_s_m + 2.0, 0.0) is None
 
 
+def test_the_clearance_to_a_car_in_the_target_lane_closes_as_the_ego_moves_over(bs3d):
+    # What decides whether a change under way may still stop for a closed gap: the side
+    # clearance between the ego on its plan and a car centred in the target lane, the lanes'
+    # 3.3 m apart less one car width on the arrival lane, -1 width once over.
+    rm, route, held = bs3d
+    s_r = held.change.start_s_m + 20.0
+    moving = held.release_at(s_r, 5.0)
+    assert moving is not None
+    apart_m = 3.3 - EGO_W
+    assert moving.clearance_to_target_m(s_r, EGO_W) == pytest.approx(apart_m, abs=0.15)
+    assert moving.clearance_to_target_m(s_r + moving.span_m, EGO_W) == pytest.approx(
+        -EGO_W, abs=0.15
+    )
+    half = moving.clearance_to_target_m(s_r + 0.5 * moving.span_m, EGO_W)
+    assert half == pytest.approx(0.5 * (apart_m - EGO_W), abs=0.2)
+    along = np.linspace(s_r, s_r + moving.span_m, 20)
+    clear = [moving.clearance_to_target_m(float(x), EGO_W) for x in along]
+    assert np.all(np.diff(clear) <= 1e-9)  # it only closes
+
+
 def test_the_gap_is_judged_by_the_braking_it_asks_for(bs3d):
     rm, _, held = bs3d
     agent = IdmAgent()
@@ -158,7 +178,11 @@ traffic = { random = { period_s = 3, seed = 103005, end_s = 260 } }
 def test_a_wait_for_a_gap_beside_moving_traffic_is_no_stuck(tmp_path):
     """Generated route ingolstadt_signals_103_005: on 28639688#2 the route moves one lane
     over, where cars pass at 11-15 m/s; idm waits at its waiting point for 10 s, then moves
-    over and completes the route. The judge once called the wait `stuck`."""
+    over and completes the route. The judge once called the wait `stuck`. Since a standing
+    ego lets SUMO's cars go (Session.move_ego), a car crawling behind the ego in the target
+    lane drives on just after the change is released, and one at 11 m/s follows it: idm once
+    went on moving over behind the first and was hit by the second. A change under way now
+    stops for a gap that closes while the ego can still stand short of the target lane."""
     log = idm_passes_without_collision(WAIT_ROUTE, tmp_path)
     speeds = np.array([t.ego.speed_mps for t in log.ticks])
     standing = np.flatnonzero(speeds < 0.5)

@@ -454,6 +454,22 @@ def test_waiting_behind_a_leader_is_not_stuck(cross):
     assert res.outcome == "timeout"
 
 
+def test_waiting_before_a_junction_a_standing_car_blocks_is_not_stuck(cross):
+    # The ego stands 1 m before the line at a green, 15 s, while a car stands inside the
+    # junction in its path, 23 m ahead: beyond the leader range, but a driver does not enter
+    # a junction it cannot clear. Without that car the same stand is stuck.
+    rm, route = cross
+    (line_s, _), *_ = route.junction_spans_m()
+    s = np.full(75, line_s - 1.0 - HALF_L)
+    blocker = car_on_route(route, "blocker", line_s + 24.0)
+    green = {"light_at": lambda i: light("G")}
+    res = evaluate(make_log(rm, route, s, 0.0, actors_at=lambda i: actors(blocker), **green))
+    assert res.metrics["stuck_s"] == 0.0
+    assert res.outcome == "timeout"
+    alone = evaluate(make_log(rm, route, s, 0.0, **green))
+    assert alone.outcome == "stuck"
+
+
 def test_progress_and_completion(cross):
     rm, route = cross
     s = drive(20.0, 10.0, 51)  # 100 m in 10 s

@@ -12,9 +12,10 @@ import shapely
 
 from cosim.cli import main
 from cosim.loop.start_zone import start_zone
+from cosim.metrics.offroad import route_box_outside_m
 from cosim.scenario.variations import load_scenarios
 from cosim.sumo.home import sumo_home
-from cosim.world.geometry import box_corners, polyline_curvature_1pm
+from cosim.world.geometry import polyline_curvature_1pm
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
 
@@ -29,11 +30,7 @@ def drt() -> RoadMap:
 
 def _route_boxes_outside_m(rm: RoadMap, route, step_m: float = 0.5) -> float:
     """Max distance off the drivable area of a 4.5 x 1.8 m car placed on the route path."""
-    s = np.arange(3.0, route.length_m - 3.0, step_m)
-    xy = np.array([route.point_at(x) for x in s])
-    heading = np.array([route.heading_at(x) for x in s])
-    corners = box_corners(xy, heading, np.full(len(s), 4.5), np.full(len(s), 1.8))
-    return max(rm.distance_outside_drivable_m(c) for c in corners)
+    return route_box_outside_m(rm, route, 4.5, 1.8, step_m=step_m)
 
 
 @pytest.mark.slow
@@ -66,12 +63,7 @@ def test_sharp_lane_corner_becomes_a_drivable_curve(drt):
 
 def _shifted_boxes_outside_m(rm: RoadMap, route, shift_m: float) -> float:
     """Max distance off the drivable area of the car moved shift_m sideways from the path."""
-    s = np.arange(3.0, route.length_m - 3.0, 0.25)
-    heading = np.array([route.heading_at(x) for x in s])
-    left = np.stack([-np.sin(heading), np.cos(heading)], axis=1)
-    xy = np.array([route.point_at(x) for x in s]) + shift_m * left
-    corners = box_corners(xy, heading, np.full(len(s), 4.5), np.full(len(s), 1.8))
-    return max(rm.distance_outside_drivable_m(c) for c in corners)
+    return route_box_outside_m(rm, route, 4.5, 1.8, shift_m, step_m=0.25)
 
 
 def test_two_junctions_a_few_metres_apart_are_one_smoothed_passage(drt):
@@ -82,6 +74,19 @@ def test_two_junctions_a_few_metres_apart_are_one_smoothed_passage(drt):
     assert drt.lanes["143308542#13_1"].length_m < 1.0
     for shift_m in (0.0, -0.5, 0.5):
         assert _shifted_boxes_outside_m(drt, route, shift_m) <= 0.01
+
+
+def test_a_chain_of_junctions_a_few_metres_apart_is_one_smoothed_passage():
+    # A10KW: four junctions joined by edges of 1.9, 2.7 and 2.3 m, the route changing lanes on
+    # the last of them. Smoothed as the route is over all four, the passage holds the car on
+    # its path and beside it; smoothed a junction or two at a time, the car on the path was
+    # 0.07 m off the area, and 0.37 m when 0.3 m to its left.
+    rm = RoadMap.load(A10KW)
+    route = resolve_route(rm, edges=["253109038", "253109040", "4935289", "253109041", "4935299#0"])
+    assert all(rm.lanes[f"{e}_0"].length_m < 3.0 for e in ("253109040", "4935289", "253109041"))
+    assert len({lane for lane in route.lane_ids if lane.startswith("253109041_")}) == 2
+    for shift_m in (0.0, -0.3, 0.3):
+        assert _shifted_boxes_outside_m(rm, route, shift_m) <= 0.01
 
 
 def test_route_never_ends_on_a_bus_lane():

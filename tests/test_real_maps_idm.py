@@ -324,16 +324,50 @@ traffic = {{ random = {{ period_s = 3, seed = 53001, end_s = 280 }} }}
 """  # noqa: E501
 
 
-def test_waiting_before_a_junction_a_standing_car_blocks_is_no_stuck(tmp_path):
-    """Generated route ingolstadt_signals_53_001: at the green, a car stands in the ego's path
-    inside junction gneJ21, 29 m ahead; idm waits before the line for 23 s (it does not enter
-    a junction it cannot clear) and then completes the route. The judge once called the wait
-    `stuck`: its leader range is 15 m. A standing car inside the junction, or just past it,
-    now explains a stop before the line."""
+def test_idm_waits_before_a_junction_a_standing_car_blocks(tmp_path):
+    """Generated route ingolstadt_signals_53_001: at the green, a car of SUMO's stands in the
+    ego's path inside junction gneJ21, 29 m ahead, and idm waits before the line (it does not
+    enter a junction it cannot clear), then completes the route. The wait was 23 s while
+    SUMO's car waited for the standing ego too; since a standing ego asks SUMO for no passage
+    (Session.move_ego) it is a few seconds. The judge explains the wait, however long
+    (tests/test_metrics.py has one of 15 s)."""
     from cosim.metrics.stuck import blocked_junction_ticks
     from cosim.metrics.view import EpisodeView
 
     log = idm_passes_without_collision(BLOCKED_ROUTE, tmp_path)
     view = EpisodeView(log)
     waited = blocked_junction_ticks(view) & (view.ego_speed_mps < 0.5)
-    assert waited.sum() * 0.2 > 10.0  # longer than the 10 s a stuck run takes
+    assert waited.sum() * log.tick_s >= 1.0
+
+
+STANDING_ROUTE = f"""
+[[scenario]]
+name = "rilsa1_signals_103_003"
+net = "sumo://{RILSA1}"
+warmup_s = 30
+seed = 103
+duration_s = 230
+ego = {{ edges = ["sm", "mn"], depart_pos_m = 40, depart_speed_mps = 5 }}
+traffic = {{ random = {{ period_s = 3, seed = 103003, end_s = 320 }} }}
+"""
+
+
+def test_a_car_that_waits_for_the_standing_ego_inside_the_junction_goes_on(tmp_path):
+    """Generated route rilsa1_signals_103_003: a left turner of SUMO's (em -> ms) stops at its
+    waiting point inside junction 0 with its box across the ego's path, as the ego stops at
+    the red. At the green it waited for the ego, which stood for it, until the run's end. A
+    standing ego asks SUMO for no passage now, so the car turns and the ego follows."""
+    log = idm_passes_without_collision(STANDING_ROUTE, tmp_path)
+    # The situation happened: the ego stopped before the line while a standing car's box lay
+    # across its path inside the junction.
+    s_line = log.route.links[0][0]
+    blocked = 0
+    for tick in log.ticks:
+        s, _, _ = log.route.project(tick.ego.xy_m)
+        standing = tick.actors.select(tick.actors.speed_mps < 0.1)
+        if tick.ego.speed_mps > 1.0 or not len(standing) or not s_line - 6.0 < s < s_line:
+            continue
+        for fp in footprints(standing, log.route, s):
+            in_junction = s_line < fp.s_min_m < s_line + 20.0
+            blocked += in_junction and fp.lat_min_m < EGO_W / 2 and fp.lat_max_m > -EGO_W / 2
+    assert blocked > 0

@@ -36,3 +36,14 @@ METRIC_NAMES: tuple[str, ...] = (
     "sumo_emergency_braking",
     "sumo_teleports",
 )
+
+# The values every metric can take (counts, times, distances, magnitudes): an `expect` bound
+# outside its range is one no run can meet. Unlisted metrics are in [0, inf).
+METRIC_RANGES: dict[str, tuple[float, float]] = {
+    "route_completion": (0.0, 1.0),
+    "route_complete": (0.0, 1.0),
+}
+
+
+def metric_range(name: str) -> tuple[float, float]:
+    return METRIC_RANGES.get(name, (0.0, float("inf")))

@@ -267,7 +267,8 @@ class ExpectConfig:
                     "outcome",
                     f"unknown outcome {o!r} (expected one of {', '.join(ALL_OUTCOMES)})",
                 )
-        from cosim.metrics.names import METRIC_NAMES  # the metrics package is heavy to import
+        # the metrics package is heavy to import
+        from cosim.metrics.names import METRIC_NAMES, metric_range
 
         for name, bounds in self.metrics.items():
             key = f"metrics.{name}"
@@ -281,6 +282,14 @@ class ExpectConfig:
                 return key, "bounds must be finite numbers"
             if "min" in bounds and "max" in bounds and bounds["min"] > bounds["max"]:
                 return key, f"min {bounds['min']} is above max {bounds['max']}: no run can meet it"
+            lo, hi = metric_range(name)
+            if bounds.get("max", lo) < lo or bounds.get("min", hi) > hi:
+                side = "max" if bounds.get("max", lo) < lo else "min"
+                span = f"[{lo:g}, {hi:g}]" if hi < float("inf") else f">= {lo:g}"
+                return key, (
+                    f"{side} {bounds[side]} is outside the values {name} takes ({span}): "
+                    "no run can meet it"
+                )
         return None
 
 

@@ -21,6 +21,7 @@ from cosim.policy.agents import (
     check_known,
     declares_options,
     make_policy,
+    weights_given_twice,
 )
 from cosim.policy.agents import options_type as agent_options_type
 from cosim.policy.plugins import USER_CODE_ERRORS
@@ -152,7 +153,11 @@ def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str
     options_type = agent_options_type(spec)
     if options_type is not None:
         _check_declared_options(options_type, options, spec, source, where)
-    elif options and spec.name == variation.scenario.agent and not declares_options(spec):
+    elif (
+        options
+        and spec.name == AgentSpec.parse(variation.scenario.agent).name
+        and not declares_options(spec)
+    ):
         raise ConfigError(
             f"{where}: agent_options: unknown key {sorted(options)[0]!r} "
             f"(agent {spec.name!r} takes no options)"
@@ -278,6 +283,11 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
                 raise ConfigError(
                     f"{where}: lights.only: unknown traffic light {tls!r} (the net has: {known})"
                 )
+    if weights_given_twice(scenario.agent, scenario.weights):
+        raise ConfigError(
+            f"{where}: weights: given twice, in agent {scenario.agent!r} and in weights "
+            f"{scenario.weights!r}: keep one"
+        )
     for spec in agents:
         _check_agent(spec, variation, source, where)
 

@@ -26,7 +26,7 @@ from cosim.world.geometry import project_to_polyline, wrap_angle
 from cosim.world.roadmap import Lane, RoadMap
 
 # Junctions joined by an edge shorter than this are one place (the drivable area smooths
-# passages over lanes this short too: cosim.world.roadmap._passage_chains).
+# passages over lanes this short too: cosim.world.roadmap._passage_paths).
 JOIN_EDGE_M = 32.0
 # Two lanes of one junction that cross within this of its outline cross at grade.
 NEAR_JUNCTION_M = 10.0

@@ -25,6 +25,7 @@ from cosim.world.geometry import (
     heading_at_s,
     point_at_s,
     project_to_polyline,
+    smoothstep,
     wrap_angle,
 )
 
@@ -48,6 +49,10 @@ PATH_TIGHT_SMOOTHING_M = (3.5, 5.0)
 PATH_MIN_RADIUS_M = 5.0
 # How much of the lanes before and after a junction passage is smoothed with it.
 _PASSAGE_MARGIN_M = 3.0 * max(PATH_TIGHT_SMOOTHING_M) + 1.0
+# Junctions a passage reaches through before and after its own (short edges between them), and
+# the most ways in (and out) kept per link: bounds the work on clusters of tiny OSM edges.
+_PASSAGE_DEPTH = 4
+_PASSAGE_WAYS = 12
 
 
 @dataclass(frozen=True, eq=False)
@@ -389,47 +394,114 @@ def _lane_part(lane: Lane, from_s: float, to_s: float) -> np.ndarray:
     return dedupe_polyline(np.concatenate([ends[:1], inner, ends[1:]]))
 
 
-def _passage_chains(lanes: dict[str, Lane], links: list[Link]) -> list[tuple[Link, ...]]:
-    """Each vehicle link, and each pair of links joined by a lane too short to smooth on its
-    own (OSM puts junctions a few metres apart): a route through both is smoothed over both
-    turns at once, and its path must lie inside a passage of its own."""
+def blend_lanes(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """A path that starts on polyline a and ends on polyline b (one edge, parallel lanes): the
+    route's change of lane on an edge it arrives on in one lane and leaves from another."""
+    la, lb = arc_length_m(a), arc_length_m(b)
+    n = max(len(a), len(b), int(np.ceil(max(la[-1], lb[-1]) / 1.0)) + 1)
+    u = np.linspace(0.0, 1.0, n)
+    pa, pb = point_at_s(a, la, u * la[-1]), point_at_s(b, lb, u * lb[-1])
+    w = smoothstep(u)[:, None]
+    return (1.0 - w) * pa + w * pb
+
+
+@dataclass(frozen=True)
+class _RouteWays:
+    """The ways a route can take through the net's junctions, read from its vehicle links."""
+
+    lanes: dict[str, Lane]
+    edge_lanes: dict[str, tuple[str, ...]]
+    into: dict[str, list[Link]]  # lane id -> the links that end on it
+    out_of: dict[str, list[Link]]  # lane id -> the links that start from it
+
+    def _siblings(self, lane: Lane) -> list[Lane]:
+        """The lanes of lane's edge a route can arrive on or leave from: a short edge is
+        changed across (the route blends over it), a long one is not here."""
+        if lane.is_internal or lane.s_m[-1] >= _PASSAGE_MARGIN_M:
+            return [lane]
+        ids = self.edge_lanes.get(lane.edge_id, (lane.id,))
+        return [self.lanes[i] for i in ids if self.lanes[i].allows_vehicles]
+
+    def _via_m(self, link: Link) -> float:
+        return sum(float(self.lanes[v].s_m[-1]) for v in link.via_lane_ids)
+
+    def along(self, lane: Lane, need_m: float, depth: int, onward: bool) -> list[list[np.ndarray]]:
+        """Each way of need_m metres from lane's start on (onward) or up to its end, as pieces
+        in travel order, and the way of a route that ends (starts) on lane."""
+        length = float(lane.s_m[-1])
+        own = _lane_part(lane, 0.0, need_m) if onward else _lane_part(lane, length - need_m, length)
+        if length >= need_m or depth == 0:
+            return [[own]]
+        found: list[list[np.ndarray]] = [[own]]
+        for other in self._siblings(lane):
+            here = lane.centerline_m
+            if other is not lane:  # changing lanes on this short edge
+                pair = (lane, other) if onward else (other, lane)
+                here = blend_lanes(pair[0].centerline_m, pair[1].centerline_m)
+            for lk in (self.out_of if onward else self.into).get(other.id, []):
+                vias = [self.lanes[v].centerline_m for v in lk.via_lane_ids]
+                rest = max(need_m - length - self._via_m(lk), 0.0)
+                beyond = self.lanes[lk.to_lane if onward else lk.from_lane]
+                for far in self.along(beyond, rest, depth - 1, onward):
+                    found.append([here, *vias, *far] if onward else [*far, *vias, here])
+        return found
+
+
+def _passage_paths(
+    lanes: dict[str, Lane], edge_lanes: dict[str, tuple[str, ...]], links: list[Link]
+) -> list[tuple[np.ndarray, float]]:
+    """Each vehicle link with each way a route takes _PASSAGE_MARGIN_M into and out of it
+    (OSM puts junctions a few metres apart: a route through several is smoothed over all their
+    turns at once, a change of lane on a short edge between them included), as (path points,
+    the narrowest lane's width)."""
     veh_links = [lk for lk in links if lk.allows_vehicles]
-    onward: dict[str, list[Link]] = {}
+    into: dict[str, list[Link]] = {}
+    out_of: dict[str, list[Link]] = {}
     for lk in veh_links:
-        onward.setdefault(lk.from_lane, []).append(lk)
-    chains: list[tuple[Link, ...]] = [(lk,) for lk in veh_links]
+        into.setdefault(lk.to_lane, []).append(lk)
+        out_of.setdefault(lk.from_lane, []).append(lk)
+    route_ways = _RouteWays(lanes, edge_lanes, into, out_of)
+    paths: list[tuple[np.ndarray, float]] = []
     for lk in veh_links:
-        if lanes[lk.to_lane].s_m[-1] < 2.0 * _PASSAGE_MARGIN_M:
-            chains += [(lk, nxt) for nxt in onward.get(lk.to_lane, [])]
-    return chains
+        a, b = lanes[lk.from_lane], lanes[lk.to_lane]
+        vias = [lanes[v].centerline_m for v in lk.via_lane_ids]
+        width = min(ln.width_m for ln in (a, b, *(lanes[v] for v in lk.via_lane_ids)))
+        reach = (_PASSAGE_MARGIN_M, _PASSAGE_DEPTH)
+        befores = route_ways.along(a, *reach, onward=False)[:_PASSAGE_WAYS]
+        afters = route_ways.along(b, *reach, onward=True)[:_PASSAGE_WAYS]
+        for way_in in befores:
+            for way_out in afters:
+                pts = dedupe_polyline(np.concatenate([*way_in, *vias, *way_out]))
+                paths.append((pts, width))
+        if b.s_m[-1] < 2.0 * _PASSAGE_MARGIN_M:  # both junctions' turns in one smoothing window
+            for nxt in out_of.get(b.id, []):
+                c = lanes[nxt.to_lane]
+                chain = [_lane_part(a, a.s_m[-1] - _PASSAGE_MARGIN_M, a.s_m[-1]), *vias]
+                chain += [b.centerline_m, *(lanes[v].centerline_m for v in nxt.via_lane_ids)]
+                chain.append(_lane_part(c, 0.0, _PASSAGE_MARGIN_M))
+                used = (c, *(lanes[v] for v in nxt.via_lane_ids))
+                paths.append(
+                    (
+                        dedupe_polyline(np.concatenate(chain)),
+                        min(width, *(ln.width_m for ln in used)),
+                    )
+                )
+    return paths
 
 
 def _smoothed_passages(
-    lanes: dict[str, Lane], links: list[Link], veh: list[Lane]
+    lanes: dict[str, Lane],
+    edge_lanes: dict[str, tuple[str, ...]],
+    links: list[Link],
+    veh: list[Lane],
 ) -> list[BaseGeometry]:
-    """Each vehicle lane, and each junction passage (one link, or two joined by a short lane)
-    with the lane ends around it, smoothed as the route is (smooth_lane_path) and buffered to
-    lane width where that moves it."""
-    paths: list[np.ndarray] = []
-    widths: list[float] = []
-    for ln in veh:
-        paths.append(ln.centerline_m)
-        widths.append(ln.width_m)
-    for seq in _passage_chains(lanes, links):
-        a, b = lanes[seq[0].from_lane], lanes[seq[-1].to_lane]
-        chain = [_lane_part(a, a.s_m[-1] - _PASSAGE_MARGIN_M, a.s_m[-1])]
-        used = [a, b]
-        for k, lk in enumerate(seq):
-            chain += [lanes[v].centerline_m for v in lk.via_lane_ids]
-            used += [lanes[v] for v in lk.via_lane_ids]
-            if k + 1 < len(seq):  # the short lane between two junctions, whole
-                chain.append(lanes[lk.to_lane].centerline_m)
-                used.append(lanes[lk.to_lane])
-        chain.append(_lane_part(b, 0.0, _PASSAGE_MARGIN_M))
-        paths.append(dedupe_polyline(np.concatenate(chain)))
-        widths.append(min(ln.width_m for ln in used))
+    """Each vehicle lane, and each junction passage with the ways into and out of it,
+    smoothed as the route is (smooth_lane_path) and buffered to lane width where that moves
+    it."""
+    paths = [(ln.centerline_m, ln.width_m) for ln in veh]
+    paths += _passage_paths(lanes, edge_lanes, links)
     out: list[BaseGeometry] = []
-    for pts, width in zip(paths, widths, strict=True):
+    for pts, width in paths:
         if len(pts) < 3:
             continue
         smooth = smooth_lane_path(pts)
@@ -441,6 +513,7 @@ def _smoothed_passages(
 def _drivable_pieces(
     net: sumolib.net.Net,
     lanes: dict[str, Lane],
+    edge_lanes: dict[str, tuple[str, ...]],
     links: list[Link],
     junctions: dict[str, BaseGeometry],
     walk_polys: dict[str, list[BaseGeometry]],
@@ -454,7 +527,7 @@ def _drivable_pieces(
             cap_style="flat",
         )
     )
-    pieces += _smoothed_passages(lanes, links, veh)
+    pieces += _smoothed_passages(lanes, edge_lanes, links, veh)
     veh_edges = [net.getEdge(ln.edge_id) for ln in veh if not ln.is_internal]
     veh_nodes = {n.getID() for e in veh_edges for n in (e.getFromNode(), e.getToNode())}
     for nid in sorted(veh_nodes & junctions.keys()):
@@ -478,7 +551,7 @@ def _build(path: Path) -> RoadMap:
     junctions = {k: v for k, v in junctions.items() if v.area > 1e-3}  # skip degenerate outlines
     links = _read_links(net, lanes, junction_type)
     crosswalks, walk_polys = _read_pedestrian_areas(net)
-    pieces = _drivable_pieces(net, lanes, links, junctions, walk_polys)
+    pieces = _drivable_pieces(net, lanes, edge_lanes, links, junctions, walk_polys)
     drivable = fill_small_holes(shapely.union_all(pieces), _SLIVER_M2)
     shapely.prepare(drivable)
     lane_ids = np.array(list(lanes), dtype=object)

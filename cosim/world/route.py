@@ -24,7 +24,7 @@ from cosim.world.geometry import (
     project_to_polyline,
     smoothstep,
 )
-from cosim.world.roadmap import Link, RoadMap, smooth_lane_path
+from cosim.world.roadmap import Link, RoadMap, blend_lanes, smooth_lane_path
 
 # Path points are at most this far apart (vertices of the lane shapes are all kept).
 MAX_SPACING_M = 1.0
@@ -236,16 +236,6 @@ def _densify(
     return np.concatenate(out), np.concatenate(own)
 
 
-def _blend(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """A path that starts on polyline a and ends on polyline b (same edge, parallel lanes)."""
-    la, lb = arc_length_m(a), arc_length_m(b)
-    n = max(len(a), len(b), int(np.ceil(max(la[-1], lb[-1]) / 1.0)) + 1)
-    u = np.linspace(0.0, 1.0, n)
-    pa, pb = point_at_s(a, la, u * la[-1]), point_at_s(b, lb, u * lb[-1])
-    w = smoothstep(u)[:, None]
-    return (1.0 - w) * pa + w * pb
-
-
 def _assemble(rm: RoadMap, edges: list[str], first: str, chosen: list[Link]) -> EgoRoute:
     # pieces: (lane id, points, is the stop line of chosen[k] at this piece's end)
     pieces: list[tuple[str, np.ndarray, int]] = []
@@ -256,7 +246,7 @@ def _assemble(rm: RoadMap, edges: list[str], first: str, chosen: list[Link]) -> 
         if depart == start:
             pieces.append((start, a, i if i < len(chosen) else -1))
         else:
-            path = _blend(a, rm.lanes[depart].centerline_m)
+            path = blend_lanes(a, rm.lanes[depart].centerline_m)
             half = len(path) // 2
             pieces.append((start, path[: half + 1], -1))
             pieces.append((depart, path[half:], i if i < len(chosen) else -1))

@@ -139,14 +139,20 @@ class AgentSpec:
 
 
 def scenario_agent(variation: Variation) -> AgentSpec:
-    """The agent a variation names (`agent`, `weights`), its files relative to the scenario
-    file as its other paths are."""
+    """The agent a variation names (`agent`, `weights`, or `agent = "NAME:WEIGHTS"` as on the
+    command line), its files relative to the scenario file as its other paths are."""
     scenario = variation.scenario
     spec = AgentSpec.parse(scenario.agent)
-    weights = str(variation.resolve(scenario.weights)) if scenario.weights else None
+    named = scenario.weights or spec.weights
+    weights = str(variation.resolve(named)) if named else None
     if spec.is_reference:  # its weights go to its factory, which refuses them if it takes none
-        return AgentSpec(spec.resolved(variation.base_dir).name, weights or spec.weights)
-    return AgentSpec(scenario.agent, weights)
+        return AgentSpec(spec.resolved(variation.base_dir).name, weights)
+    return AgentSpec(spec.name, weights)
+
+
+def weights_given_twice(agent: str, weights: str | None) -> bool:
+    """A scenario's `agent = "NAME:WEIGHTS"` and its `weights` key both name weights."""
+    return bool(weights) and AgentSpec.parse(agent).weights is not None
 
 
 def factory_for(spec: AgentSpec) -> AgentFactory:

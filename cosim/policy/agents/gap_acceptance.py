@@ -195,6 +195,12 @@ class HeldChange:
     def slope_at(self, s_m: np.ndarray | float) -> np.ndarray:
         return offset_slope(self.offset_at, s_m)
 
+    def clearance_to_target_m(self, s_m: float, ego_width_m: float) -> float:
+        """Side clearance at s between the ego's box on this plan and a car of its width
+        centred in the target lane (negative: they overlap)."""
+        apart = abs(float(self.offset_at(s_m)) - float(np.interp(s_m, self.s_m, self.to_target_m)))
+        return apart - ego_width_m
+
     def as_lane_change(self) -> LaneChange:
         """The change as the ego now makes it (for cosim.policy.agents.lane_change)."""
         return LaneChange(

@@ -32,7 +32,7 @@ from cosim.policy.agents.give_way import (
     priority_traffic_comes,
 )
 from cosim.policy.agents.junction_paths import Relation, route_junctions
-from cosim.policy.agents.lane_change import LaneChange, lane_changes, merge_leader
+from cosim.policy.agents.lane_change import SIDE_MARGIN_M, LaneChange, lane_changes, merge_leader
 from cosim.policy.agents.nudge import STANDING_MPS, Footprint, NudgePlanner, footprints
 from cosim.policy.agents.path import (
     LATERAL_RECOVERY_S,
@@ -42,7 +42,7 @@ from cosim.policy.agents.path import (
 )
 from cosim.policy.agents.queue_bypass import queue_bypass
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
-from cosim.world.geometry import wrap_angle
+from cosim.world.geometry import project_to_polyline, wrap_angle
 from cosim.world.levels import HEADING_MATCH_RAD, apart_from_lanes
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
@@ -55,6 +55,7 @@ WALKING_MPS = 0.3  # slower, a pedestrian beside a crosswalk is standing there
 QUEUE_MPS = 2.0  # a leader slower than this beyond a junction may not leave room to clear it
 KERB_WAIT_S = 4.0  # a pedestrian who stands at the kerb this long is waiting, not crossing
 STOP_LETTERS = frozenset("ru")  # red, red+amber
+PAUSE_DECEL_MPS2 = 3.0  # a lane change under way stops for a closed gap at most this hard
 YIELD_STOP_LETTERS = frozenset(
     "sO"
 )  # right-on-red "stop then go", signal off: treat as a stop sign
@@ -195,6 +196,7 @@ class IdmAgent:
         # checked its lanes itself.
         self._changes_to_hold = [c for c in self._lane_changes if c is not bypass]
         self._held: HeldChange | None = None
+        self._change_paused = False  # the held change, under way, waits for its gap again
         self._junctions = [(j.s_line_m, j.s_exit_m) for j in self._route_junctions]
         self._give_ways = give_ways(roadmap, route)
 
@@ -405,16 +407,33 @@ class IdmAgent:
         self, obs: Observation, near: np.ndarray, s_m: float
     ) -> HeldChange | None:
         """The route lane change held back or being made now (agents.gap_acceptance), if
-        any: it is released where the target lane has a gap."""
+        any: it is released where the target lane has a gap, and paused (the ego stands)
+        while under way wherever that gap has closed and the ego can still stop short."""
         held = self._held
+        self._change_paused = False
         if held is not None and s_m > held.change.end_s_m:
             self._held = held = None
         if held is None:
             held = self._next_change_to_hold(s_m, float(obs.ego.speed_mps))
-        if held is None or held.released or s_m < held.change.start_s_m - 1.0:
+        if held is None or s_m < held.change.start_s_m - 1.0:
             return held
         ego = obs.ego
-        if gap_accepted(
+        if held.released:
+            # SUMO's cars make no room for a change they do not see (the ego is in their
+            # lane for them only once its centre is): while the ego can still stop short of
+            # the target lane, it waits where it is whenever the gap closes.
+            can_pause = self._can_pause(held, s_m, ego.xy_m, float(ego.speed_mps))
+            self._change_paused = can_pause and not self._gap_now(obs, near, held, s_m)
+            return held
+        if self._gap_now(obs, near, held, s_m):
+            released = held.release_at(max(s_m, held.change.start_s_m), float(ego.speed_mps))
+            if released is not None:
+                self._held = held = released
+        return held
+
+    def _gap_now(self, obs: Observation, near: np.ndarray, held: HeldChange, s_m: float) -> bool:
+        ego = obs.ego
+        return gap_accepted(
             self._context.roadmap,
             list(held.frames),
             obs.snapshot.actors,
@@ -424,11 +443,17 @@ class IdmAgent:
             self._desired_speed(s_m),
             self._ego_length_m,
             lambda v, v0, gap, v_lead: self._idm_accel(v, v0, gap, v_lead, self.params.min_gap_m),
-        ):
-            released = held.release_at(max(s_m, held.change.start_s_m), float(ego.speed_mps))
-            if released is not None:
-                self._held = held = released
-        return held
+        )
+
+    def _can_pause(self, held: HeldChange, s_m: float, xy_m: np.ndarray, v_mps: float) -> bool:
+        """Whether the ego, braking now at PAUSE_DECEL_MPS2, stands before its box comes
+        within SIDE_MARGIN_M of a car centred in the target lane (on its plan, and where it
+        is: the tracker may run ahead of the plan)."""
+        target = self._context.roadmap.lanes[held.change.target_lane]
+        _, lateral_m, _ = project_to_polyline(target.centerline_m, target.s_m, xy_m)
+        s_stop = s_m + v_mps * v_mps / (2.0 * PAUSE_DECEL_MPS2)
+        planned_m = held.clearance_to_target_m(s_stop, self._ego_width_m)
+        return min(planned_m, abs(lateral_m) - self._ego_width_m) > SIDE_MARGIN_M
 
     def _next_change_to_hold(self, s_m: float, v_mps: float) -> HeldChange | None:
         """Begin to hold the next route lane change within reach, where its edge has room
@@ -459,6 +484,8 @@ class IdmAgent:
         """Gap from the ego's front to where it waits for a gap in the target lane (inf
         unless a change is held)."""
         held = self._held
+        if held is not None and self._change_paused:
+            return 0.0
         if held is None or held.released:
             return np.inf
         return max(held.wait_s_m - s_m, 0.0)

@@ -44,6 +44,8 @@ from cosim.world.state import (
 _LOST = (
     -1e9
 )  # libsumo answers -1073741824 for an unknown vehicle's getters: anything below is "lost"
+# An ego slower than this is standing: SUMO is told it stays (Session.move_ego).
+STANDING_MPS = 0.1
 
 
 @dataclass(frozen=True)
@@ -249,6 +251,11 @@ class Session:
             keep_route,
         )
         libsumo.vehicle.setPreviousSpeed(EGO_ID, float(ego.speed_mps))
+        # A moved ego still asks SUMO's junctions for its way, standing or not, and SUMO's cars
+        # with a lower priority wait for it: one that waits inside the junction, in the path of
+        # an ego that stands for it, waits for good. A standing ego asks for nothing until it
+        # moves (speed 0 commanded: SUMO plans no passage), as a driver waves a car on.
+        libsumo.vehicle.setSpeed(EGO_ID, 0.0 if ego.speed_mps < STANDING_MPS else -1.0)
 
     def restore_ego_route(self) -> None:
         """After a move SUMO may cut the ego's route to one edge: give back the remaining route."""
