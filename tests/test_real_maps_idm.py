@@ -133,16 +133,21 @@ def test_a_car_beyond_the_route_end_is_judged_on_the_road_straight_on(rilsa):
     assert 5.5 < fp.lat_min_m < fp.lat_max_m < 10.5
 
 
-RILSA_ROUTE = f"""
+def _rilsa_route(name: str, edges: list[str], seed: int, traffic_seed: int) -> str:
+    """A generated RiLSA1 route as `cosim generate` writes it."""
+    return f"""
 [[scenario]]
-name = "rilsa1_left_turner"
+name = "{name}"
 net = "sumo://{RILSA1}"
 warmup_s = 30
-seed = 11
+seed = {seed}
 duration_s = 230
-ego = {{ edges = ["wm", "me"], depart_pos_m = 40, depart_speed_mps = 5 }}
-traffic = {{ random = {{ period_s = 3, seed = 11001, end_s = 320 }} }}
-"""
+ego = {{ edges = {edges!r}, depart_pos_m = 40, depart_speed_mps = 5 }}
+traffic = {{ random = {{ period_s = 3, seed = {traffic_seed}, end_s = 320 }} }}
+""".replace("'", '"')
+
+
+RILSA_ROUTE = _rilsa_route("rilsa1_left_turner", ["wm", "me"], 11, 11001)
 
 
 def test_idm_passes_a_turning_car_that_waits_for_it_in_sumo(tmp_path):
@@ -340,16 +345,7 @@ def test_idm_waits_before_a_junction_a_standing_car_blocks(tmp_path):
     assert waited.sum() * log.tick_s >= 1.0
 
 
-STANDING_ROUTE = f"""
-[[scenario]]
-name = "rilsa1_signals_103_003"
-net = "sumo://{RILSA1}"
-warmup_s = 30
-seed = 103
-duration_s = 230
-ego = {{ edges = ["sm", "mn"], depart_pos_m = 40, depart_speed_mps = 5 }}
-traffic = {{ random = {{ period_s = 3, seed = 103003, end_s = 320 }} }}
-"""
+STANDING_ROUTE = _rilsa_route("rilsa1_signals_103_003", ["sm", "mn"], 103, 103003)
 
 
 def test_a_car_that_waits_for_the_standing_ego_inside_the_junction_goes_on(tmp_path):
