@@ -168,6 +168,17 @@ def point_at_s(pts: np.ndarray, s_m: np.ndarray, s: float | np.ndarray) -> np.nd
     return np.stack([x, y], axis=-1)
 
 
+def blend_lanes(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """A path that starts on polyline a and ends on polyline b (one edge, parallel lanes): the
+    route's change of lane on an edge it arrives on in one lane and leaves from another."""
+    la, lb = arc_length_m(a), arc_length_m(b)
+    n = max(len(a), len(b), int(np.ceil(max(la[-1], lb[-1]) / 1.0)) + 1)
+    u = np.linspace(0.0, 1.0, n)
+    pa, pb = point_at_s(a, la, u * la[-1]), point_at_s(b, lb, u * lb[-1])
+    w = smoothstep(u)[:, None]
+    return (1.0 - w) * pa + w * pb
+
+
 def heading_at_s(pts: np.ndarray, s_m: np.ndarray, s: float | np.ndarray) -> float | np.ndarray:
     """Heading of the segment containing s (piecewise constant)."""
     i = _segment_at(s_m, np.asarray(s, dtype=float))

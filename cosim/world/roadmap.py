@@ -18,6 +18,7 @@ from shapely.geometry.base import BaseGeometry
 
 from cosim.world.geometry import (
     arc_length_m,
+    blend_lanes,
     buffer_polyline,
     dedupe_polyline,
     drivable_path,
@@ -25,7 +26,6 @@ from cosim.world.geometry import (
     heading_at_s,
     point_at_s,
     project_to_polyline,
-    smoothstep,
     wrap_angle,
 )
 
@@ -392,17 +392,6 @@ def _lane_part(lane: Lane, from_s: float, to_s: float) -> np.ndarray:
         lane.centerline_m, lane.s_m, np.array([max(from_s, 0.0), min(to_s, lane.s_m[-1])])
     )
     return dedupe_polyline(np.concatenate([ends[:1], inner, ends[1:]]))
-
-
-def blend_lanes(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """A path that starts on polyline a and ends on polyline b (one edge, parallel lanes): the
-    route's change of lane on an edge it arrives on in one lane and leaves from another."""
-    la, lb = arc_length_m(a), arc_length_m(b)
-    n = max(len(a), len(b), int(np.ceil(max(la[-1], lb[-1]) / 1.0)) + 1)
-    u = np.linspace(0.0, 1.0, n)
-    pa, pb = point_at_s(a, la, u * la[-1]), point_at_s(b, lb, u * lb[-1])
-    w = smoothstep(u)[:, None]
-    return (1.0 - w) * pa + w * pb
 
 
 @dataclass(frozen=True)

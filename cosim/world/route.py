@@ -19,12 +19,13 @@ import numpy as np
 
 from cosim.world.geometry import (
     arc_length_m,
+    blend_lanes,
     heading_at_s,
     point_at_s,
     project_to_polyline,
     smoothstep,
 )
-from cosim.world.roadmap import Link, RoadMap, blend_lanes, smooth_lane_path
+from cosim.world.roadmap import Link, RoadMap, smooth_lane_path
 
 # Path points are at most this far apart (vertices of the lane shapes are all kept).
 MAX_SPACING_M = 1.0
