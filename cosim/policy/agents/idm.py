@@ -8,10 +8,11 @@ route changes lanes it keeps its lane until the target lane has a gap
 nearest constraint ahead: a leader in the band it sweeps (a slow or stopping car, an obstacle
 it cannot pass), a car in the lane its route changes into that it would meet over the lane
 line (cosim.policy.agents.lane_change), the point where it waits for such a gap, the point
-where it waits for traffic with priority (cosim.policy.agents.give_way), a pedestrian on its
-path, a red light (or an amber it can stop for comfortably), or a stop sign it has not
-yet served (full stop, then go when the junction is clear). It decides from the perceived
-actors and the map only.
+where it waits for traffic with priority (cosim.policy.agents.give_way), the edge of a
+junction's conflict zone with a car that crosses its path there and would reach it first
+(cosim.policy.agents.crossing), a pedestrian on its path, a red light (or an amber it can
+stop for comfortably), or a stop sign it has not yet served (full stop, then go when the
+junction is clear). It decides from the perceived actors and the map only.
 """
 
 from __future__ import annotations
@@ -23,6 +24,7 @@ import numpy as np
 import shapely
 from shapely.geometry import LineString, Point, Polygon
 
+from cosim.policy.agents.crossing import crossing_paths, crossing_yield_gap_m
 from cosim.policy.agents.gap_acceptance import MIN_CHANGE_M, WAIT_MARGIN_M, HeldChange, gap_accepted
 from cosim.policy.agents.give_way import (
     MARGIN_S,
@@ -199,6 +201,7 @@ class IdmAgent:
         self._change_paused = False  # the held change, under way, waits for its gap again
         self._junctions = [(j.s_line_m, j.s_exit_m) for j in self._route_junctions]
         self._give_ways = give_ways(roadmap, route)
+        self._crossing_paths = crossing_paths(roadmap, route, self._ego_width_m)
 
     # ---- constraints ahead ----------------------------------------------------------
     def _desired_speed(self, s_m: float) -> float:
@@ -402,6 +405,32 @@ class IdmAgent:
             return max(dist - p.stop_line_margin_m, 0.0)
         return np.inf
 
+    def _crossing_gap(self, obs: Observation, near: np.ndarray, s_front_m: float) -> float:
+        """Gap to where the ego stands for a car crossing its path inside a junction ahead
+        (or the one it is in), once that car is past its own waiting point
+        (agents.crossing); inf if none."""
+        p = self.params
+        best = np.inf
+        for (s_line, _), (_, s_exit), paths in zip(
+            self._route.links, self._junctions, self._crossing_paths, strict=True
+        ):
+            if s_line - s_front_m > p.look_ahead_m:
+                break
+            if s_exit + self._ego_length_m < s_front_m or not paths:
+                continue  # cleared, or nothing crosses there
+            gap = crossing_yield_gap_m(
+                paths,
+                obs.snapshot.actors,
+                near,
+                s_front_m,
+                float(obs.ego.speed_mps),
+                self._ego_length_m,
+                p.max_accel_mps2,
+                p.comfort_decel_mps2,
+            )
+            best = min(best, gap)
+        return best
+
     # ---- lane changes into a gap ----------------------------------------------------
     def _hold_lane_change(
         self, obs: Observation, near: np.ndarray, s_m: float
@@ -571,6 +600,7 @@ class IdmAgent:
             self._blocked_junction_gap(s_front, float(ego.speed_mps), lead_gap, lead_v),
             self._lane_change_wait_gap(s),
             self._give_way_gap(observation, near, s_front),
+            self._crossing_gap(observation, near, s_front),
         )
         if lead_gap <= line_gap:
             gap, v_lead, min_gap = lead_gap, lead_v, self.params.min_gap_m
