@@ -393,6 +393,9 @@ class ChauffeurNetPolicy:
         self._graph_key: str | None = None
         # Seconds spent in the last act(): render, infer, decode (for `cosim bench model`).
         self.last_times_s: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        # The input frame of the last act(), (C, H, W) uint8, as the model saw it (for
+        # `cosim render`); the rasterizer may draw the next one into the same buffer.
+        self.last_frame: np.ndarray | None = None
 
     @property
     def lateral_law(self) -> str:
@@ -454,6 +457,7 @@ class ChauffeurNetPolicy:
         frame = self._rasterizer.render(
             history, past_dropout=not self.options.past_motion
         )  # (C, H, W) uint8
+        self.last_frame = frame
         t1 = time.perf_counter()
         if self._onnx is not None:
             wp, heading, speed = self._onnx(frame)

@@ -5,6 +5,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
+import agent.policy as policy_module
 from cosim.cli.command_line import build_parser
 from cosim.observe.history import History
 from cosim.paths import NETS_DIR
@@ -54,6 +55,28 @@ def test_render_command_writes_npy_and_png(tmp_path: Path) -> None:
         "sig_render_tick0006.npy",
         "sig_render_tick0006.png",
     ]
+
+
+def test_render_writes_the_frame_a_chauffeurnet_policy_drew(tmp_path: Path, monkeypatch) -> None:
+    """With the learned driver, the frames written are the ones its model was given: at its
+    weights' size and scale, with its options, byte for byte."""
+    drawn: list[np.ndarray] = []
+    plain = policy_module.Rasterizer.render
+
+    def render(self, *args, **kwargs):
+        frame = plain(self, *args, **kwargs)
+        drawn.append(np.array(frame))
+        return frame
+
+    monkeypatch.setattr(policy_module.Rasterizer, "render", render)
+    out = tmp_path / "cn"
+    argv = ["render", str(_toml(tmp_path)), "--only", "sig_render", "--tick", "6"]
+    args = build_parser().parse_args([*argv, "--agent", "chauffeurnet", "--out", str(out)])
+    assert render_command(args) == 0
+    frame = np.load(out / "sig_render_tick0006.npy")
+    assert frame.shape == (17, 200, 200)  # the shipped weights' frame, not the paper's 400
+    assert len(drawn) == 7 and np.array_equal(frame, drawn[6])  # ticks 0-6, all the policy's
+    assert cv2.imread(str(out / "sig_render_tick0006.png")) is not None
 
 
 def test_render_every_n_ticks(tmp_path: Path) -> None:

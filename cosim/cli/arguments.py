@@ -69,9 +69,20 @@ def render(p: argparse.ArgumentParser) -> None:
     add_agent(p, many=False, help="the agent overriding the file's")
     add_seed(p, help="override every variation's seed")
     px = arg_types.int_in(MIN_PX, MAX_PX)
-    p.add_argument("--px", type=px, default=400, help="raster size in pixels (square)")
+    p.add_argument(
+        "--px",
+        type=px,
+        default=None,
+        help="draw the frame at this size in pixels (square; default: the policy's own "
+        "frame where it draws one, else 400)",
+    )
     m_per_px = arg_types.float_in(0.0, 10.0)
-    p.add_argument("--m-per-px", type=m_per_px, default=0.2, help="ground sampling (m/px)")
+    p.add_argument(
+        "--m-per-px",
+        type=m_per_px,
+        default=None,
+        help="... and this ground sampling (default: the policy's, else 0.2 m/px)",
+    )
 
 
 def bench(p: argparse.ArgumentParser) -> None:

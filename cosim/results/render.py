@@ -1,9 +1,15 @@
 """`cosim render SCENARIOS.toml --only GLOB [--only GLOB...] [--tick K | --every N] --out DIR`.
 
 Runs each variation whose name matches a pattern (`--only` as in `cosim run`) in closed loop with
-its agent and writes, for each chosen tick, the input frame the policy would see (after the
+its agent and writes, for each chosen tick, the input frame the policy sees (after the
 scenario's perception model and ablations) as DIR/NAME_tick####.npy ((C, H, W) uint8) and a
 labelled montage DIR/NAME_tick####.png.
+
+A policy that draws its own frames (ChauffeurNet: `last_frame`, `raster`) is shown the frame it
+drew, at its weights' size and scale and with its options (past poses, stop-sign state), on
+every tick it acted; the last tick of an episode, where no policy acts, has none. For any
+other agent, or with `--px` / `--m-per-px`, the frame is drawn from the same observation at
+that size (default: the paper's 400 x 400 px at 0.2 m/px).
 """
 
 from __future__ import annotations
@@ -28,6 +34,8 @@ from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.state import TICK_S
 
+PAPER_PX, PAPER_M_PER_PX = 400, 0.2  # the paper's frame, drawn where the policy draws none
+
 
 def _config(px: int, m_per_px: float) -> RasterConfig:
     scale = px / 400.0
@@ -36,9 +44,17 @@ def _config(px: int, m_per_px: float) -> RasterConfig:
     )
 
 
+def _own_frames(policy: object) -> bool:
+    """Whether the policy draws its own input frames and keeps the last one."""
+    return isinstance(getattr(policy, "raster", None), RasterConfig) and hasattr(
+        policy, "last_frame"
+    )
+
+
 class FrameWriter:
-    """Loop callback: the chosen ticks' input frames, drawn from the policy's own observation
-    (the Simulation's history, after perception and ablation)."""
+    """Loop callback: the chosen ticks' input frames. The policy's own frame where it draws
+    one (config None); else drawn from the policy's observation (the Simulation's history,
+    after perception and ablation) at config."""
 
     def __init__(
         self,
@@ -46,13 +62,15 @@ class FrameWriter:
         out_dir: Path,
         ticks: set[int] | None,
         every: int | None,
-        config: RasterConfig,
+        config: RasterConfig | None,
+        policy: object | None = None,
     ) -> None:
         self.variation = variation
         self.out_dir = out_dir
         self.ticks = ticks
         self.every = every
-        self.config = config
+        self.policy = policy if config is None and _own_frames(policy) else None
+        self.config = self.policy.raster if self.policy is not None else config or RasterConfig()
         self.rasterizer: Rasterizer | None = None
         self.written: list[Path] = []
 
@@ -65,8 +83,13 @@ class FrameWriter:
         wanted = k in self.ticks if self.ticks else (self.every is not None and k % self.every == 0)
         if not wanted or self.rasterizer is None:
             return
-        scenario = self.variation.scenario
-        frame = self.rasterizer.render(tick.observation.history, ablation=scenario.ablation)
+        if self.policy is not None:
+            if tick.final or self.policy.last_frame is None:
+                return  # the policy did not act on this tick: it drew nothing
+            frame = np.array(self.policy.last_frame)  # its buffer is drawn over next tick
+        else:
+            scenario = self.variation.scenario
+            frame = self.rasterizer.render(tick.observation.history, ablation=scenario.ablation)
         # Variation names hold dots ("speed-8.0"): never derive paths with with_suffix.
         stem = f"{self.variation.name}_tick{k:04d}"
         np.save(self.out_dir / f"{stem}.npy", frame)
@@ -88,25 +111,27 @@ def render_variation(
     seed: int | None = None,
     config: RasterConfig | None = None,
 ) -> list[Path]:
-    """Run the variation and write the chosen ticks; returns the .npy paths written."""
-    config = config or RasterConfig()
+    """Run the variation and write the chosen ticks; returns the .npy paths written. config
+    None: the policy's own frames where it draws them, else the paper's frame."""
     scenario = variation.scenario
     if ticks:
         # Stop the run just after the last tick asked for.
         scenario = replace(scenario, duration_s=min(scenario.duration_s, (max(ticks) + 1) * TICK_S))
         variation = replace(variation, scenario=scenario)
     out_dir.mkdir(parents=True, exist_ok=True)
-    frames = FrameWriter(variation, out_dir, ticks, every, config)
     spec = agent or scenario_agent(variation)
+    policy = make_policy(spec)
+    frames = FrameWriter(variation, out_dir, ticks, every, config, policy)
     with tempfile.TemporaryDirectory() as tmp:
         loop = ClosedLoop(
             variation,
-            make_policy(spec),
+            policy,
             Path(tmp),
             seed=seed,
             callbacks=[frames],
             label=spec.label,
-            history_config=config,
+            # As `cosim run` keeps it where the policy draws its own frames.
+            history_config=None if frames.policy is not None else frames.config,
         )
         loop.run()
     return frames.written
@@ -143,7 +168,9 @@ def render_command(args: argparse.Namespace) -> int:
             stem = f"{variation.name}_tick{k:04d}"
             frames += [args.out.resolve() / f"{stem}.npy", args.out.resolve() / f"{stem}.png"]
     check_outputs(args.out, "--out", frames)
-    config = _config(args.px, args.m_per_px)
+    config = None  # the policy's own frames where it draws them
+    if args.px is not None or args.m_per_px is not None:
+        config = _config(args.px or PAPER_PX, args.m_per_px or PAPER_M_PER_PX)
     written: list[Path] = []
     for variation, agent in chosen:
         written += render_variation(variation, args.out, ticks, every, agent, args.seed, config)
