@@ -3,7 +3,9 @@ values: each class is refused before any work with exit 2, one message naming th
 key or line (for the command line, the option) and what is expected, no traceback, nothing
 written.
 
-The classes: an empty weights path taken as "none"; route-file departures SUMO checks only
+The classes: an empty weights path taken as "none", and empty net, route-file and replay paths
+taken as the scenario file's folder; a scenario's `agent = "NAME:"` (refused on the command
+line, run with the default weights from a file); route-file departures SUMO checks only
 when the vehicle departs (mid-run); results records whose agent names no folder; data folders
 whose episode files do not load; outputs whose place holds something of the other kind (a
 folder where a file goes, a file where a folder goes); `cosim generate` and `cosim net from-osm`
@@ -66,6 +68,31 @@ def test_an_agent_with_nothing_after_its_colon_is_refused(write, tmp_path, capsy
     argv = run_args(write(STOP), tmp_path, "--agent", agent)
     refused(argv, capsys, f"--agent {agent}: 'chauffeurnet:' names no weights file after ':'")
     assert not (tmp_path / "out").exists()
+
+
+@pytest.mark.parametrize("agent", ["chauffeurnet:", "idm: "])
+def test_a_scenario_agent_with_nothing_after_its_colon_is_refused(write, tmp_path, capsys, agent):
+    """As on the command line: the file's `agent = "NAME:"` once ran NAME's default weights."""
+    path = write(STOP.replace('agent = "idm"', f'agent = "{agent}"'))
+    err = refused(run_args(path, tmp_path, "--check"), capsys, "names no weights file after ':'")
+    assert f"{path}:" in err and "agent:" in err
+
+
+# An empty path resolves to the scenario file's own folder: each is refused as empty.
+EMPTY_PATH_CASES = [
+    (r'net = "[^"]*"', 'net = ""', "net: expected the path of a SUMO network (.net.xml)"),
+    (r"traffic = \{.*\}", 'traffic = { route_files = [""] }', "route_files: expected paths"),
+    (r"traffic = \{.*\}", 'traffic = { replay = "" }', "replay: expected the path of an FCD"),
+]
+
+
+@pytest.mark.parametrize(
+    ("line", "empty", "expected"), EMPTY_PATH_CASES, ids=["net", "routes", "replay"]
+)
+def test_an_empty_path_is_refused_as_empty(write, tmp_path, capsys, line, empty, expected):
+    path = write(re.sub(line, empty, STOP, count=1))
+    err = refused(run_args(path, tmp_path, "--check"), capsys, expected)
+    assert f"{path}:" in err and "is a folder" not in err
 
 
 # ---- route-file departures SUMO checks only when the vehicle departs --------------------

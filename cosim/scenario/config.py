@@ -93,6 +93,11 @@ class TrafficConfig:
     replay: str | None = None  # an FCD log replayed on its poses, non-reactive (cosim.sumo.replay)
 
     def check(self) -> tuple[str, str] | None:
+        # An empty path would resolve to the scenario file's own folder.
+        if any(not f.strip() for f in self.route_files):
+            return "route_files", "expected paths of SUMO route files, got an empty one"
+        if self.replay is not None and not self.replay.strip():
+            return "replay", "expected the path of an FCD log (or leave replay out)"
         if self.replay is not None and (self.route_files or self.random is not None):
             return "replay", "a replayed log is the whole traffic: drop route_files and random"
         return None
@@ -325,6 +330,13 @@ class ScenarioConfig:
         problem = name_problem(self.name)
         if problem:
             return "name", problem
+        if not self.net.strip():  # it would resolve to the scenario file's own folder
+            return "net", "expected the path of a SUMO network (.net.xml), got an empty one"
+        if self.agent.strip().endswith(":"):  # as on the command line (cosim.suite.run)
+            return "agent", (
+                f"{self.agent!r} names no weights file after ':' (give NAME:WEIGHTS, or NAME "
+                "alone for its default weights)"
+            )
         if self.weights is not None and not self.weights.strip():  # else the default's used
             return "weights", "expected the path of a weights file (or leave weights out)"
         ids = [a.id for a in self.actor if a.id is not None]
