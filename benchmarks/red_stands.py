@@ -1,0 +1,118 @@
+"""How long a driver stands at a red light, and how each stand ends: from the run traces of
+`cosim run` folders, or from the `train` episodes of a `cosim datagen` folder (the expert).
+
+A stand is a run of ticks at under 0.05 m/s with the next signal of the route red and its stop
+line less than 20 m ahead. It ends when the car moves or the light changes. A stand that ends
+with the light still red is a move-off at red: up a queue, or, where the car's front then
+comes within 1 m of the line before the light changes, up to the line and on.
+
+    .venv/bin/python benchmarks/red_stands.py OUT [OUT ...]   # OUT/runs/*/*/trace.npz
+    .venv/bin/python benchmarks/red_stands.py --data DATA     # an expert data folder
+
+docs/training.md ("How long the learned driver stands at a red") gives the figures.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections.abc import Iterator
+from pathlib import Path
+
+import numpy as np
+
+from cosim.results.trace import TRACE_FILE
+from cosim.world.episode_io import load_episode
+from cosim.world.state import TICK_S
+
+STANDING_MPS = 0.05
+LINE_AHEAD_M = 20.0
+LINE_REACHED_M = 1.0
+BINS_S = [0, 5, 10, 15, 20, 30, 45, 60, 1e9]
+
+
+def stands(
+    speed_mps: np.ndarray, letter: np.ndarray, distance_m: np.ndarray
+) -> Iterator[tuple[float, str]]:
+    """(duration s, how it ended: "light" (the light changed), "queue" (a move-off at red
+    that stays short of the line), "line" (one that reaches it) or "end" (the run ended))
+    of every stand at a red."""
+    at_red = (speed_mps < STANDING_MPS) & (letter == "r") & (distance_m < LINE_AHEAD_M)
+    n = 0
+    for k, standing in enumerate(at_red):
+        if standing:
+            n += 1
+            continue
+        if n:
+            yield n * TICK_S, _ending(letter, distance_m, k)
+        n = 0
+    if n:
+        yield n * TICK_S, "end"
+
+
+def _ending(letter: np.ndarray, distance_m: np.ndarray, k: int) -> str:
+    if letter[k] != "r":
+        return "light"
+    j = k
+    while j < len(letter) and letter[j] == "r" and distance_m[j] <= distance_m[k] + 1e-6:
+        if distance_m[j] < LINE_REACHED_M:
+            return "line"
+        j += 1
+    return "queue"
+
+
+def from_runs(folders: list[Path]) -> Iterator[tuple[float, str]]:
+    for folder in folders:
+        for trace in sorted(folder.glob(f"runs/*/*/{TRACE_FILE}")):
+            z = np.load(trace)
+            yield from stands(z["ego_speed_mps"], z["light_letter"], z["light_distance_m"])
+
+
+def from_data(folder: Path) -> Iterator[tuple[float, str]]:
+    for line in (folder / "index.jsonl").read_text().splitlines():
+        row = json.loads(line) if line.strip() else None
+        if row is None or row["split"] != "train":
+            continue
+        log = load_episode(folder / row["file"])
+        signals = [(s, link) for s, link in log.route.links if link.tls_id]
+        if not signals:
+            continue
+        speed, letter, distance = [], [], []
+        s_hint = None
+        for tick in log.ticks:
+            s_m, _, _ = log.route.project(np.asarray(tick.ego.xy_m), s_hint)
+            s_hint = s_m
+            ahead = [(s - s_m, link) for s, link in signals if s - s_m >= 0.0]
+            d, link = min(ahead, key=lambda a: a[0]) if ahead else (np.inf, None)
+            speed.append(tick.ego.speed_mps)
+            letter.append(tick.lights.letter(link.tls_id, link.link_index) if link else "")
+            distance.append(d)
+        yield from stands(np.array(speed), np.array(letter), np.array(distance))
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("folders", nargs="*", type=Path, help="`cosim run --out` folders")
+    parser.add_argument("--data", type=Path, help="a `cosim datagen` folder instead")
+    args = parser.parse_args()
+    found = list(from_data(args.data) if args.data else from_runs(args.folders))
+    if not found:
+        raise SystemExit("no stand at a red light found")
+    durations = np.array([d for d, _ in found])
+    print(f"stands at a red: {len(found)}")
+    print(
+        f"  duration s: median {np.median(durations):.1f}, p90 "
+        f"{np.percentile(durations, 90):.1f}, max {durations.max():.1f}"
+    )
+    counts = np.histogram(durations, bins=BINS_S)[0]
+    edges = zip(BINS_S[:-1], BINS_S[1:], strict=True)
+    bins = [f"{lo:g}-{hi:g}" if hi < 1e9 else f">={lo:g}" for lo, hi in edges]
+    print("  per bin (s): " + ", ".join(f"{b}: {n}" for b, n in zip(bins, counts, strict=True)))
+    for ending in ("light", "queue", "line", "end"):
+        ended = sorted(round(d, 1) for d, e in found if e == ending)
+        shown = f", after {ended} s" if ending in ("queue", "line") and ended else ""
+        print(f"  ended by {ending}: {len(ended)}{shown}")
+
+
+if __name__ == "__main__":
+    main()
