@@ -4,7 +4,8 @@
 A stand is a run of ticks at under 0.05 m/s with the next signal of the route red and its stop
 line less than 20 m ahead. It ends when the car moves or the light changes. A stand that ends
 with the light still red is a move-off at red: up a queue, or, where the car's front then
-comes within 1 m of the line before the light changes, up to the line and on.
+comes within 1 m of the line before the light changes, up to the line and on. For a stand the
+light ended, the time from the change to the first tick over 0.5 m/s is its drive-off delay.
 
     .venv/bin/python benchmarks/red_stands.py OUT [OUT ...]   # OUT/runs/*/*/trace.npz
     .venv/bin/python benchmarks/red_stands.py --data DATA     # an expert data folder
@@ -28,14 +29,16 @@ from cosim.world.state import TICK_S
 STANDING_MPS = 0.05
 LINE_AHEAD_M = 20.0
 LINE_REACHED_M = 1.0
+DRIVE_OFF_MPS = 0.5
 BINS_S = [0, 5, 10, 15, 20, 30, 45, 60, 1e9]
 
 
 def stands(
     speed_mps: np.ndarray, letter: np.ndarray, distance_m: np.ndarray
-) -> Iterator[tuple[float, str]]:
+) -> Iterator[tuple[float, str, float | None]]:
     """(duration s, how it ended: "light" (the light changed), "queue" (a move-off at red
-    that stays short of the line), "line" (one that reaches it) or "end" (the run ended))
+    that stays short of the line), "line" (one that reaches it) or "end" (the run ended),
+    drive-off delay s after a change of the light (None: none, or no drive-off in the run))
     of every stand at a red."""
     at_red = (speed_mps < STANDING_MPS) & (letter == "r") & (distance_m < LINE_AHEAD_M)
     n = 0
@@ -44,10 +47,13 @@ def stands(
             n += 1
             continue
         if n:
-            yield n * TICK_S, _ending(letter, distance_m, k)
+            ending = _ending(letter, distance_m, k)
+            moving = np.flatnonzero(speed_mps[k:] > DRIVE_OFF_MPS)
+            delay = float(moving[0]) * TICK_S if ending == "light" and len(moving) else None
+            yield n * TICK_S, ending, delay
         n = 0
     if n:
-        yield n * TICK_S, "end"
+        yield n * TICK_S, "end", None
 
 
 def _ending(letter: np.ndarray, distance_m: np.ndarray, k: int) -> str:
@@ -61,14 +67,14 @@ def _ending(letter: np.ndarray, distance_m: np.ndarray, k: int) -> str:
     return "queue"
 
 
-def from_runs(folders: list[Path]) -> Iterator[tuple[float, str]]:
+def from_runs(folders: list[Path]) -> Iterator[tuple[float, str, float | None]]:
     for folder in folders:
         for trace in sorted(folder.glob(f"runs/*/*/{TRACE_FILE}")):
             z = np.load(trace)
             yield from stands(z["ego_speed_mps"], z["light_letter"], z["light_distance_m"])
 
 
-def from_data(folder: Path) -> Iterator[tuple[float, str]]:
+def from_data(folder: Path) -> Iterator[tuple[float, str, float | None]]:
     for line in (folder / "index.jsonl").read_text().splitlines():
         row = json.loads(line) if line.strip() else None
         if row is None or row["split"] != "train":
@@ -98,7 +104,7 @@ def main() -> None:
     found = list(from_data(args.data) if args.data else from_runs(args.folders))
     if not found:
         raise SystemExit("no stand at a red light found")
-    durations = np.array([d for d, _ in found])
+    durations = np.array([d for d, _, _ in found])
     print(f"stands at a red: {len(found)}")
     print(
         f"  duration s: median {np.median(durations):.1f}, p90 "
@@ -109,9 +115,15 @@ def main() -> None:
     bins = [f"{lo:g}-{hi:g}" if hi < 1e9 else f">={lo:g}" for lo, hi in edges]
     print("  per bin (s): " + ", ".join(f"{b}: {n}" for b, n in zip(bins, counts, strict=True)))
     for ending in ("light", "queue", "line", "end"):
-        ended = sorted(round(d, 1) for d, e in found if e == ending)
+        ended = sorted(round(d, 1) for d, e, _ in found if e == ending)
         shown = f", after {ended} s" if ending in ("queue", "line") and ended else ""
         print(f"  ended by {ending}: {len(ended)}{shown}")
+    delays = np.array([g for _, e, g in found if e == "light" and g is not None])
+    if len(delays):
+        print(
+            f"  drive-off after the light changed, s: median {np.median(delays):.1f}, "
+            f"min {delays.min():.1f}, max {delays.max():.1f} ({len(delays)} stands)"
+        )
 
 
 if __name__ == "__main__":
