@@ -10,7 +10,7 @@ from cosim.cli.command_line import build_parser
 from cosim.observe.history import History
 from cosim.paths import NETS_DIR
 from cosim.raster.config import ChannelIndex, RasterConfig
-from cosim.raster.montage import composite, montage
+from cosim.raster.montage import PLAN_BGR, composite, montage
 from cosim.results.render import render_command
 from cosim.results.video import VideoWriter
 from cosim.world.roadmap import RoadMap
@@ -76,7 +76,11 @@ def test_render_writes_the_frame_a_chauffeurnet_policy_drew(tmp_path: Path, monk
     frame = np.load(out / "sig_render_tick0006.npy")
     assert frame.shape == (17, 200, 200)  # the shipped weights' frame, not the paper's 400
     assert len(drawn) == 7 and np.array_equal(frame, drawn[6])  # ticks 0-6, all the policy's
-    assert cv2.imread(str(out / "sig_render_tick0006.png")) is not None
+    png = cv2.imread(str(out / "sig_render_tick0006.png"))
+    # The plan of that tick is drawn on the composite (the bottom-right panel) in green.
+    panel = png[-frame.shape[1] :, -frame.shape[2] :].astype(int)
+    plan = np.abs(panel - np.array(PLAN_BGR)).max(axis=2) <= 40  # lights' green is (60, 200, 60)
+    assert plan.sum() >= 10
 
 
 def test_render_every_n_ticks(tmp_path: Path) -> None:

@@ -8,6 +8,7 @@ import numpy as np
 
 from cosim.raster import config as cfg
 from cosim.raster.config import ChannelIndex, RasterConfig
+from cosim.raster.transform import SHIFT_BITS, to_fixed
 
 TITLE_PX = 30
 _FONT = cv2.FONT_HERSHEY_SIMPLEX
@@ -73,6 +74,15 @@ def composite(frame: np.ndarray, config: RasterConfig) -> np.ndarray:
     return out
 
 
+PLAN_BGR = (0, 255, 0)  # the policy's planned waypoints
+
+
+def draw_plan(img: np.ndarray, plan_px: np.ndarray) -> None:
+    """The planned waypoints ((K, 2) raster pixels) as dots on a BGR image."""
+    for u, v in to_fixed(np.asarray(plan_px, dtype=float).reshape(-1, 2)):
+        cv2.circle(img, (int(u), int(v)), 2 << SHIFT_BITS, PLAN_BGR, -1, cv2.LINE_AA, SHIFT_BITS)
+
+
 def _grey(plane: np.ndarray) -> np.ndarray:
     return cv2.cvtColor(plane, cv2.COLOR_GRAY2BGR)
 
@@ -115,8 +125,20 @@ def _lights_history_panel(frame: np.ndarray, ix: ChannelIndex, config: RasterCon
     return out
 
 
-def montage(frame: np.ndarray, config: RasterConfig, heading: str = "") -> np.ndarray:
-    """A labelled 3 x 3 grid of the input groups plus the composite, as one BGR image."""
+def _composite_with(
+    frame: np.ndarray, config: RasterConfig, plan_px: np.ndarray | None
+) -> np.ndarray:
+    img = composite(frame, config)
+    if plan_px is not None:
+        draw_plan(img, plan_px)
+    return img
+
+
+def montage(
+    frame: np.ndarray, config: RasterConfig, heading: str = "", plan_px: np.ndarray | None = None
+) -> np.ndarray:
+    """A labelled 3 x 3 grid of the input groups plus the composite, as one BGR image; plan_px
+    ((K, 2) raster pixels): the policy's planned waypoints, drawn on the composite."""
     ix = ChannelIndex.of(config)
     offsets = config.scene_offsets_s()
     span = f"{offsets[0]:+.1f}..{offsets[-1]:+.1f} s"
@@ -136,7 +158,10 @@ def montage(frame: np.ndarray, config: RasterConfig, heading: str = "") -> np.nd
         _titled(
             _lights_history_panel(frame, ix, config), f"(b) traffic lights over T_scene, {span}"
         ),
-        _titled(composite(frame, config), "composite"),
+        _titled(
+            _composite_with(frame, config, plan_px),
+            "composite" if plan_px is None else "composite, the plan (green)",
+        ),
     ]
     rows = [np.concatenate(panels[r * 3 : r * 3 + 3], axis=1) for r in range(3)]
     grid = np.concatenate(rows, axis=0)

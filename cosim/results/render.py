@@ -29,6 +29,7 @@ from cosim.policy.agents import AgentSpec, make_policy, scenario_agent
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import montage
 from cosim.raster.rasterizer import Rasterizer
+from cosim.raster.transform import apply
 from cosim.scenario.tomlschema import ConfigError, resolved
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
@@ -98,7 +99,12 @@ class FrameWriter:
             f"{self.variation.name}  tick {k}  t={tick.snapshot.time_s:.1f} s  "
             f"ego {ego.speed_mps:.1f} m/s"
         )
-        cv2.imwrite(str(self.out_dir / f"{stem}.png"), montage(frame, self.config, title))
+        plan_px = None
+        if tick.trajectory is not None:  # what the policy planned from this frame
+            to_raster = self.rasterizer.raster_from_world(tick.observation.history.ego)
+            plan_px = apply(to_raster, np.asarray(tick.trajectory.xy_m, dtype=float))
+        png = montage(frame, self.config, title, plan_px)
+        cv2.imwrite(str(self.out_dir / f"{stem}.png"), png)
         self.written.append(self.out_dir / f"{stem}.npy")
 
 

@@ -11,14 +11,14 @@ import numpy as np
 
 from cosim.observe.history import History
 from cosim.raster.config import RasterConfig
-from cosim.raster.montage import composite
+from cosim.raster.montage import composite, draw_plan
 from cosim.raster.rasterizer import Rasterizer
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
 
 FPS = 5.0
-_TRAJ, _PATH = (0, 255, 0), (255, 255, 0)  # BGR
+_PATH = (255, 255, 0)  # BGR
 
 
 class VideoWriter:
@@ -57,10 +57,7 @@ class VideoWriter:
             pts = to_fixed(apply(m, np.asarray(controller_path_xy_m, dtype=float)))
             cv2.polylines(img, [pts], False, _PATH, 1, cv2.LINE_AA, SHIFT_BITS)
         if trajectory_xy_m is not None:
-            for u, v in to_fixed(apply(m, np.asarray(trajectory_xy_m, dtype=float).reshape(-1, 2))):
-                cv2.circle(
-                    img, (int(u), int(v)), 2 << SHIFT_BITS, _TRAJ, -1, cv2.LINE_AA, SHIFT_BITS
-                )
+            draw_plan(img, apply(m, np.asarray(trajectory_xy_m, dtype=float).reshape(-1, 2)))
         cv2.putText(
             img,
             f"t={history.time_s:6.1f} s",
