@@ -114,6 +114,15 @@ def train(p: argparse.ArgumentParser) -> None:
         "over around a parked car) this many times as often",
     )
     p.add_argument(
+        "--keep-stopped-s",
+        type=cli_types.float_in(0.0, 600.0, lo_open=False),
+        default=3.0,  # agent.dataset.KEEP_STOPPED_S (not imported here: it would load torch)
+        metavar="S",
+        help="of a stop longer than this, the ticks past its first S seconds are left out, "
+        "but for those whose 2 s future moves again (default: %(default)s; past 8 s of "
+        "standing the past-poses trail is the current pose alone)",
+    )
+    p.add_argument(
         "--steady-lights",
         type=cli_types.float_in(0.0, 1.0, lo_open=False),
         default=0.0,

@@ -38,7 +38,9 @@ MAX_ROTATION_RAD = math.radians(25.0)
 PERTURB_FRACTION = 0.5  # of examples, for presets that use perturbations
 PERTURB_HALF_SPAN = 10  # ticks before and after the perturbed (current) pose: 2 s each way
 UNIFORM = DrawEmphasis()  # the default draw: every usable tick of an episode alike
-KEEP_STOPPED_S = 3.0  # of a long stop, the first seconds are kept (waiting at a red matters)
+# Of a long stop, the first seconds are kept (waiting at a red matters): `cosim train
+# --keep-stopped-s`. Past T_pose (8 s) the past-poses trail is the current pose alone.
+KEEP_STOPPED_S = 3.0
 
 
 def lights_the_expert_saw(log: EpisodeLog) -> EpisodeLog:
@@ -82,14 +84,16 @@ def lateral_law_of(entries: list[dict[str, Any]]) -> str | None:
     return laws.most_common(1)[0][0] if laws else None
 
 
-def usable_ticks(log: EpisodeLog, n_future: int) -> np.ndarray:
-    """Ticks with a full future; of a long stop only its first KEEP_STOPPED_S and the ticks
+def usable_ticks(
+    log: EpisodeLog, n_future: int, keep_stopped_s: float = KEEP_STOPPED_S
+) -> np.ndarray:
+    """Ticks with a full future; of a long stop only its first keep_stopped_s and the ticks
     whose future holds the start again are kept (the latter teach when to go on green)."""
     speed = np.array([t.ego.speed_mps for t in log.ticks])
     keep = np.zeros(len(speed), dtype=bool)
     keep[: max(len(speed) - n_future, 0)] = True
     stopped_for = 0
-    keep_n = int(round(KEEP_STOPPED_S / log.tick_s))
+    keep_n = int(round(keep_stopped_s / log.tick_s))
     for i, v in enumerate(speed):
         stopped_for = stopped_for + 1 if v < STOPPED_MPS else 0
         if stopped_for > keep_n and not np.any(speed[i + 1 : i + 1 + n_future] >= STOPPED_MPS):
@@ -105,9 +109,16 @@ def expert_faulted(entry: dict[str, Any]) -> bool:
 class EpisodeStore:
     """The episodes of one split of a datagen folder, loaded lazily and cached per process."""
 
-    def __init__(self, data_dir: Path, split: str, raster: RasterConfig) -> None:
+    def __init__(
+        self,
+        data_dir: Path,
+        split: str,
+        raster: RasterConfig,
+        keep_stopped_s: float = KEEP_STOPPED_S,
+    ) -> None:
         self.data_dir = Path(data_dir)
         self.raster = raster
+        self.keep_stopped_s = keep_stopped_s
         entries = [e for e in read_index(self.data_dir) if e["split"] == split]
         # An expert that collided (its fault), left the road or ran a light is no example.
         self.skipped_faulty = [e["episode"] for e in entries if expert_faulted(e)]
@@ -124,7 +135,8 @@ class EpisodeStore:
         log = load_episode(self.data_dir / entry["file"])
         if expert_moves_with_sumo(entry):
             log = lights_the_expert_saw(log)
-        return log, rasterizer_for_log(log, self.raster), usable_ticks(log, self.raster.n_waypoints)
+        ticks = usable_ticks(log, self.raster.n_waypoints, self.keep_stopped_s)
+        return log, rasterizer_for_log(log, self.raster), ticks
 
     def episode(self, i: int) -> tuple[EpisodeLog, Rasterizer, np.ndarray]:
         return self._load(i)

@@ -21,7 +21,13 @@ from torch.utils.data import DataLoader, Dataset
 
 from agent.checkpoint import load_state, raster_config_for, save_checkpoint
 from agent.config import LossConfig, ModelConfig, train_preset
-from agent.dataset import ChauffeurDataset, EpisodeStore, collate, lateral_law_of
+from agent.dataset import (
+    KEEP_STOPPED_S,
+    ChauffeurDataset,
+    EpisodeStore,
+    collate,
+    lateral_law_of,
+)
 from agent.emphasis import DrawEmphasis
 from agent.keep_plans import load_reference, loss_keep_plans, reference_logits
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS, total_loss
@@ -125,7 +131,7 @@ def train(args: argparse.Namespace) -> Path:
         step = int(state["step"])
     elif args.init is not None:
         model.load_state_dict(load_state(args.init)["model"])  # fine-tune: a fresh schedule
-    store = EpisodeStore(args.data, "train", raster)
+    store = EpisodeStore(args.data, "train", raster, args.keep_stopped_s)
     dataset = ChauffeurDataset(
         store,
         loss_cfg,
@@ -152,6 +158,7 @@ def train(args: argparse.Namespace) -> Path:
         "fast_emphasis": args.fast_emphasis,
         "passing_emphasis": args.passing_emphasis,
         "steady_lights": args.steady_lights,
+        "keep_stopped_s": args.keep_stopped_s,
         "min_box_m": raster.min_box_m,
         "trail_dwell_step": raster.trail_dwell_step,
         "signal_stop_lines": raster.signal_stop_lines,
@@ -238,6 +245,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--passing-emphasis {args.passing_emphasis}")
     if args.steady_lights:
         parts.append(f"--steady-lights {args.steady_lights}")
+    if args.keep_stopped_s != KEEP_STOPPED_S:
+        parts.append(f"--keep-stopped-s {args.keep_stopped_s}")
     if args.min_box_m is not None:
         parts.append(f"--min-box-m {args.min_box_m}")
     if args.trail_dwell_step is not None:

@@ -15,6 +15,7 @@ from agent.checkpoint import load_model, raster_config_for
 from agent.config import ModelConfig, train_preset
 from agent.datagen import datagen_command, read_index
 from agent.dataset import (
+    KEEP_STOPPED_S,
     MAX_ROTATION_RAD,
     PERTURB_HALF_SPAN,
     ChauffeurDataset,
@@ -31,6 +32,7 @@ from agent.emphasis import (
     APPROACH_BEFORE_M,
     PASS_LATERAL_M,
     STOP_LETTERS,
+    STOPPED_MPS,
     DrawEmphasis,
     approaching_stop_line,
     route_front_s,
@@ -193,6 +195,30 @@ def test_start_emphasis_weights_driving_off_on_green_but_not_creeping_at_red(tmp
     assert speed[ticks[go]].min() < 0.1  # the standing tick under the first green is one
     weights = tick_weights(log, ticks, n, DrawEmphasis(start=4.0))
     assert (weights == np.where(go, 4.0, 1.0)).all()
+
+
+def test_a_long_stop_keeps_its_first_seconds_and_the_ticks_before_the_start(tmp_path):
+    """The paper leaves long stationary stretches out: of a stop, the first keep_stopped_s
+    (`cosim train --keep-stopped-s`) and the ticks whose future moves again stay."""
+    log = run_one(RED_THEN_GREEN, "expert", tmp_path).log
+    n = RASTER.n_waypoints
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    standing = np.flatnonzero(speed < STOPPED_MPS)
+    first, last = int(standing[0]), int(standing[-1])
+    assert last - first + 1 == len(standing) and len(standing) * log.tick_s > 20.0  # one stop
+    for keep_s in (3.0, 10.0):
+        kept = usable_ticks(log, n, keep_s).tolist()
+        keep_n = round(keep_s / log.tick_s)
+        in_stop = [k for k in kept if first <= k <= last]
+        assert in_stop == [*range(first, first + keep_n), *range(last - n + 1, last + 1)]
+        assert [k for k in kept if not first <= k <= last] == [
+            k for k in range(len(speed) - n) if not first <= k <= last
+        ]
+
+
+def test_the_command_lines_keep_stopped_default_is_the_datasets():
+    args = build_parser().parse_args(["train", "--data", "d", "--out", "o"])
+    assert args.keep_stopped_s == KEEP_STOPPED_S
 
 
 def test_augmentation_rates_follow_the_config(data_dir):
