@@ -1,6 +1,6 @@
 """Edited copies of one input frame, for asking what in it a learned driver answers to
 (benchmarks/green_channels.py, benchmarks/stand_at_line.py, benchmarks/stop_sign_dwell.py;
-benchmarks/nudge_plans.py, benchmarks/offroad_plans.py; docs/training.md), the move the model
+benchmarks/nudge_plans.py, benchmarks/offroad_plans.py; docs/training_stages.md), the move the model
 predicts for a frame, and one closed-loop drive of a `scenarios.toml` variation to take the
 frames (or the plans) from.
 

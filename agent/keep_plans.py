@@ -4,8 +4,8 @@
 each example adds L times the KL divergence from the reference model's waypoint distribution
 P_k to the trained model's, summed over the N iterations ("learning without forgetting").
 Both models read the same example with the same teacher forcing, so the term compares the
-two plans cell for cell. Why: every stage of docs/training.md that taught the shipped driver
-something new (passing a parked car, one-way streets) lost its drive-off at the green; this
+two plans cell for cell. Why: every stage of docs/training_stages.md that taught the shipped
+driver something new (passing a parked car, one-way streets) lost its drive-off at the green; this
 term holds the model near the reference on every example and leaves the imitation terms to
 move it where the expert's future says so. It is a training loss only: the driver at
 inference is the trained model alone.

@@ -2,8 +2,8 @@
 
 `cosim average-weights A.pt B.pt --mix 0.5,0.5 --out C.pt`. Weights fine-tuned from one start
 often stay close enough in parameter space that a weighted mean of them is itself a working
-model (the "model soup" of fine-tuning). Each stage of docs/training.md trades one family for
-another; the mean is a cheap way to try keeping what two stages learned, and the closed loop
+model (the "model soup" of fine-tuning). Each stage of docs/training_stages.md trades one family
+for another; the mean is a cheap way to try keeping what two stages learned, and the closed loop
 says whether it did. Every floating tensor, BatchNorm's running statistics included, is the
 weighted mean; the integer counters are the first file's."""
 

@@ -3,7 +3,7 @@ variation with a parked actor, per tick the parked car's distance ahead, the ego
 the route centre, the planned offsets at 1 s and 2 s (the model's arg-max waypoints as decoded,
 and as sent after the lateral smoothing), the planned 2 s travel, and the offsets the ego
 really had 1 s and 2 s later. At the end: how often the raw 2 s offset jumps by a cell or more
-from one tick to the next while the parked car is still far (docs/training.md).
+from one tick to the next while the parked car is still far (docs/training_stages.md).
 
     .venv/bin/python benchmarks/nudge_plans.py VARIATION WEIGHTS [--every N]
     e.g. nudge_parked_car_straight__pos_m-100.0__depart_speed_mps-8.0 agent/weights/default.pt

@@ -10,7 +10,7 @@ light ended, the time from the change to the first tick over 0.5 m/s is its driv
     .venv/bin/python benchmarks/red_stands.py OUT [OUT ...]   # OUT/runs/*/*/trace.npz
     .venv/bin/python benchmarks/red_stands.py --data DATA     # an expert data folder
 
-docs/training.md ("How long the shipped driver stands at a red") gives the figures.
+docs/training_stages.md ("How long the shipped driver stands at a red") gives the figures.
 """
 
 from __future__ import annotations

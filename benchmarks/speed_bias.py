@@ -1,6 +1,6 @@
 """Open-loop speed of learned drivers against the expert's, by the expert's speed now: the mean
-2 s move (the length of the predicted path) on held-out ticks, docs/training.md ("Faster driving
-and empty junctions").
+2 s move (the length of the predicted path) on held-out ticks, docs/training_stages.md
+("Faster driving and empty junctions").
 
     .venv/bin/python benchmarks/speed_bias.py DATA WEIGHTS [WEIGHTS ...]
 

@@ -1,5 +1,5 @@
-"""Why a learned driver stands at a stop line: the probes behind docs/training.md ("Two longer
-M4 stages", "What was measured on the way").
+"""Why a learned driver stands at a stop line: the probes behind docs/training_stages.md
+("Two longer M4 stages", "What was measured on the way").
 
     .venv/bin/python benchmarks/stand_at_line.py WEIGHTS --data DATA [--scenario NAME] \
         [--waits DATA2]

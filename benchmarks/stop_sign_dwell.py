@@ -2,7 +2,7 @@
 with a stop sign, weights trained with `--trail-dwell-step`: at the first tick of the ego's
 first stand (below 0.1 m/s), the move the model predicts within 2 s with the stand's dots
 redrawn as if it had stood k ticks (k = 1 .. all of T_pose), everything else as drawn; then
-the ticks of the stand as they came (docs/training.md).
+the ticks of the stand as they came (docs/training_stages.md).
 
     .venv/bin/python benchmarks/stop_sign_dwell.py VARIATION WEIGHTS
     e.g. stop_sign_straight__depart_pos_m-40.0__depart_speed_mps-8.0 runs/m4_dwell/model.pt

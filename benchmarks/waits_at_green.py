@@ -3,7 +3,7 @@ folder, the ticks where it stands with a signal of its route green, and the shar
 a pedestrian or a vehicle just ahead, and of those with a pedestrian, the share where every
 pedestrian there stands (waiting at the kerb, not walking); of the rest, the share where the ego
 stands past its next signal's stop line, inside the junction (a turn yielding to oncoming
-traffic), and where it is past every junction of its route (docs/training.md, "what holds the
+traffic), and where it is past every junction of its route (docs/training_stages.md, "what holds the
 drivers at the green").
 
     .venv/bin/python benchmarks/waits_at_green.py DATA NET
