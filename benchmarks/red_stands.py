@@ -22,7 +22,8 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.results.trace import TRACE_FILE
+from cosim.metrics.view import EpisodeView
+from cosim.results.trace import TRACE_FILE, signal_ahead
 from cosim.world.episode_io import load_episode
 from cosim.world.state import TICK_S
 
@@ -75,25 +76,15 @@ def from_runs(folders: list[Path]) -> Iterator[tuple[float, str, float | None]]:
 
 
 def from_data(folder: Path) -> Iterator[tuple[float, str, float | None]]:
+    """The stands of the expert's `train` episodes, with the signal ahead as a run's trace
+    has it (cosim.results.trace.signal_ahead: the ego's front to the next signal's line)."""
     for line in (folder / "index.jsonl").read_text().splitlines():
         row = json.loads(line) if line.strip() else None
         if row is None or row["split"] != "train":
             continue
-        log = load_episode(folder / row["file"])
-        signals = [(s, link) for s, link in log.route.links if link.tls_id]
-        if not signals:
-            continue
-        speed, letter, distance = [], [], []
-        s_hint = None
-        for tick in log.ticks:
-            s_m, _, _ = log.route.project(np.asarray(tick.ego.xy_m), s_hint)
-            s_hint = s_m
-            ahead = [(s - s_m, link) for s, link in signals if s - s_m >= 0.0]
-            d, link = min(ahead, key=lambda a: a[0]) if ahead else (np.inf, None)
-            speed.append(tick.ego.speed_mps)
-            letter.append(tick.lights.letter(link.tls_id, link.link_index) if link else "")
-            distance.append(d)
-        yield from stands(np.array(speed), np.array(letter), np.array(distance))
+        view = EpisodeView(load_episode(folder / row["file"]))
+        letter, distance = signal_ahead(view)
+        yield from stands(view.ego_speed_mps, letter, distance)
 
 
 def main() -> None:

@@ -61,7 +61,6 @@ def test_a_committed_left_turner_that_moves_off_stops_the_ego_before_the_zone(ku
         # connection's first internal lane, where the committed part begins.
         pos_m = float(kuehne.lanes[":B1_14_0"].s_m[-1]) - 0.5 * EGO_L
         car = vehicles_on_lanes(kuehne, [(":B1_14_0", pos_m, speed_mps)], length_m=EGO_L)
-        car.speed_mps[0] = speed_mps
         return crossing_yield_gap_m(
             [opposite], car, np.array([0]), s_front, ego_speed_mps, EGO_L, 1.5, 3.0
         )

@@ -66,7 +66,7 @@ class RunTrace:
         return [self.road_xy_m[o[i] : o[i + 1]] for i in range(len(o) - 1)]
 
 
-def _signal_ahead(view: EpisodeView) -> tuple[np.ndarray, np.ndarray]:
+def signal_ahead(view: EpisodeView) -> tuple[np.ndarray, np.ndarray]:
     """The letter of the next signal on the route ahead of the ego's front, and the distance."""
     letters = np.full(view.n_ticks, NO_LIGHT, dtype="<U1")
     distance = np.full(view.n_ticks, np.nan)
@@ -117,7 +117,7 @@ def _road_near(log: EpisodeLog, xy_m: np.ndarray) -> tuple[list[np.ndarray], lis
 
 def build_trace(log: EpisodeLog) -> RunTrace:
     view = EpisodeView(log)
-    letters, light_distance = _signal_ahead(view)
+    letters, light_distance = signal_ahead(view)
     gap, leader_speed = _leader(view)
     names: dict[str, int] = {}
     ids = np.array([names.setdefault(str(i), len(names)) for i in view.actor("ids")], np.int32)

@@ -410,26 +410,26 @@ class IdmAgent:
         (or the one it is in), once that car is past its own waiting point
         (agents.crossing); inf if none."""
         p = self.params
-        best = np.inf
-        for (s_line, _), (_, s_exit), paths in zip(
+        paths = []
+        for (s_line, _), (_, s_exit), junction_paths in zip(
             self._route.links, self._junctions, self._crossing_paths, strict=True
         ):
             if s_line - s_front_m > p.look_ahead_m:
                 break
-            if s_exit + self._ego_length_m < s_front_m or not paths:
-                continue  # cleared, or nothing crosses there
-            gap = crossing_yield_gap_m(
-                paths,
-                obs.snapshot.actors,
-                near,
-                s_front_m,
-                float(obs.ego.speed_mps),
-                self._ego_length_m,
-                p.max_accel_mps2,
-                p.comfort_decel_mps2,
-            )
-            best = min(best, gap)
-        return best
+            if s_exit + self._ego_length_m >= s_front_m:  # not cleared yet
+                paths.extend(junction_paths)
+        if not paths:
+            return np.inf
+        return crossing_yield_gap_m(
+            paths,
+            obs.snapshot.actors,
+            near,
+            s_front_m,
+            float(obs.ego.speed_mps),
+            self._ego_length_m,
+            p.max_accel_mps2,
+            p.comfort_decel_mps2,
+        )
 
     # ---- lane changes into a gap ----------------------------------------------------
     def _hold_lane_change(
