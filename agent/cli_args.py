@@ -228,3 +228,10 @@ def datagen(p: argparse.ArgumentParser) -> None:
         default=0.0,
         help="the share of episodes with no background traffic (their situations stay)",
     )
+    p.add_argument(
+        "--amber-share",
+        type=cli_types.float_in(0.0, 1.0, lo_open=False),
+        default=0.0,
+        help="the share of episodes whose signals on the route turn amber when the ego is a "
+        "drawn 1-6 s from their line (the light stress's dilemma switch)",
+    )

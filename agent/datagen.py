@@ -6,9 +6,11 @@ randomized situations on the route (agent.situations: parked cars, slow and stop
 crossing pedestrians), runs the expert, and writes one .npz chunk (cosim.world.episode_io) plus a
 line in `index.jsonl`. The expert is the `idm` reference planner driven by the harness as in
 closed loop (`--expert idm`, the default: it nudges past parked cars), or SUMO's own driver
-(`--expert sumo`, the `expert` agent: it never leaves its lane). Episodes are split into
-train/val by network (`--holdout-nets`) and by seed (every VAL_EVERY-th seed). Re-running
-resumes: episodes already in the index are skipped. No torch here.
+(`--expert sumo`, the `expert` agent: it never leaves its lane, so its episodes get no parked
+cars). `--amber-share` turns the route's signals amber as the ego nears them in a share of the
+episodes. Episodes are split into train/val by network (`--holdout-nets`) and by seed (every
+VAL_EVERY-th seed). Re-running resumes: episodes already in the index are skipped. No torch
+here.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ from typing import TYPE_CHECKING
 
 from agent.gentle_start import GentleStart
 from agent.reaction import ReactionDelay
-from agent.situations import draw_situations
+from agent.situations import SUMO_EXPERT_ODDS, draw_situations
 from cosim.paths import NETS_DIR
 from cosim.scenario.tomlschema import ConfigError
 
@@ -49,6 +51,11 @@ EXPERT_FAULTS = (
 )
 EXPERTS = {"idm": "idm", "sumo": "expert"}  # --expert value -> agent name
 VAL_EVERY = 10
+# An amber episode's signals turn amber when the ego's time to their line (at its speed) falls
+# to a time drawn here: from a go the expert must take (it cannot stop comfortably) to a stop
+# with room to spare. Without it an amber onset while the ego drives within 40 m of the line
+# comes in about one episode of forty (expert_v2p).
+AMBER_TIME_TO_LINE_S = (1.0, 6.0)
 
 
 @dataclass(frozen=True)
@@ -64,6 +71,7 @@ class EpisodeSpec:
     quiet_share: float = 0.0  # the chance that the episode has no background traffic
     # each drive-off's acceleration drawn in this range (agent.gentle_start); None: the planner's
     start_accel_mps2: tuple[float, float] | None = None
+    amber_share: float = 0.0  # the chance that the route's signals turn amber as the ego nears
 
     @property
     def episode_id(self) -> str:
@@ -122,7 +130,7 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     from cosim.loop.closed_loop import ClosedLoop
     from cosim.metrics import evaluate
     from cosim.policy.agents import AgentSpec, make_policy
-    from cosim.scenario.config import EgoConfig, ScenarioConfig
+    from cosim.scenario.config import DilemmaConfig, EgoConfig, LightsConfig, ScenarioConfig
     from cosim.scenario.variations import Variation
     from cosim.world.episode_io import save_episode
     from cosim.world.roadmap import RoadMap
@@ -139,7 +147,11 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
     few_edges = len(roadmap.edge_lanes) <= 2
     # Its own stream, so that datasets made without quiet episodes keep their draws.
     quiet = random.Random(f"{spec.seed}:quiet").random() < spec.quiet_share
-    actors = draw_situations(roadmap, resolve_route(roadmap, edges=route), depart_pos_m, rng)
+    amber_rng = random.Random(f"{spec.seed}:amber")
+    amber = amber_rng.random() < spec.amber_share
+    amber_s = amber_rng.uniform(*AMBER_TIME_TO_LINE_S) if amber else None
+    odds = SUMO_EXPERT_ODDS if spec.expert == EXPERTS["sumo"] else None
+    actors = draw_situations(roadmap, resolve_route(roadmap, edges=route), depart_pos_m, rng, odds)
     scenario = ScenarioConfig(
         name=spec.episode_id,
         net=str(net_path),
@@ -154,6 +166,7 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         agent=spec.expert,
         actor=actors,
         traffic=_background(demand, few_edges, quiet, spec, rng),
+        lights=None if amber_s is None else LightsConfig(dilemma=DilemmaConfig(amber_s, "y")),
     )
     variation = Variation(spec.episode_id, scenario, {}, NETS_DIR)
     work = spec.out_dir / "work" / spec.episode_id
@@ -182,6 +195,7 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         "max_reaction_s": spec.max_reaction_s,
         "start_accel_mps2": spec.start_accel_mps2,
         "quiet": quiet,
+        "amber_time_to_line_s": amber_s,
         "actors": [a.kind for a in actors],
         "outcome": judged.outcome,
         "faults": {k: judged.metrics.get(k) for k in EXPERT_FAULTS},
@@ -199,6 +213,7 @@ def plan(
     max_reaction_s: float = 0.0,
     quiet_share: float = 0.0,
     start_accel_mps2: tuple[float, float] | None = None,
+    amber_share: float = 0.0,
 ) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
@@ -217,6 +232,7 @@ def plan(
                 max_reaction_s,
                 quiet_share,
                 start_accel_mps2,
+                amber_share,
             )
         )
     return specs
@@ -258,6 +274,7 @@ def datagen_command(args: argparse.Namespace) -> int:
             args.max_reaction_s,
             args.quiet_share,
             args.start_accel_mps2,
+            args.amber_share,
         )
         if s.episode_id not in done
     ]

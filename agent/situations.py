@@ -31,6 +31,11 @@ class SituationOdds:
     crossing_pedestrian: float = 0.2
 
 
+# SUMO's own driver keeps to its lane: before a parked car it can only stand behind it, which
+# teaches standing where the paper's driver nudges, so its episodes get no parked cars.
+SUMO_EXPERT_ODDS = SituationOdds(parked_cars=0.0)
+
+
 def _rightmost_vehicle_lane(roadmap: RoadMap, edge: str) -> int | None:
     lanes = [roadmap.lanes[lane] for lane in roadmap.edge_lanes[edge]]
     indices = [lane.index for lane in lanes if lane.allows_vehicles]

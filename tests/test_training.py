@@ -454,6 +454,60 @@ def test_situations_are_drawn_on_the_route_ahead_and_away_from_junctions():
     assert kinds == {"parked", "slow_vehicle", "crossing_pedestrian"}
 
 
+def test_sumo_expert_episodes_get_no_parked_cars(tmp_path):
+    """SUMO's driver cannot leave its lane, so a parked car would only teach standing behind
+    it: its episodes draw the other situations and no parked car."""
+    import random
+
+    from agent.situations import SUMO_EXPERT_ODDS, draw_situations
+    from cosim.world.roadmap import RoadMap
+    from cosim.world.route import resolve_route
+
+    roadmap = RoadMap.load(net("town_a"))
+    route = resolve_route(roadmap, edges=["W0_J00", "J00_J10", "J10_J20", "J20_J30"])
+    kinds = {
+        a.kind
+        for seed in range(40)
+        for a in draw_situations(roadmap, route, 10.0, random.Random(seed), SUMO_EXPERT_ODDS)
+    }
+    assert kinds == {"slow_vehicle", "crossing_pedestrian"}
+    # datagen gives SUMO's driver those odds: the same seeds, each expert, 1 s episodes
+    actors = {}
+    for expert in ("idm", "sumo"):
+        args = _datagen_args(tmp_path / expert)
+        args.expert, args.nets, args.episodes, args.duration_s = expert, "town_a", 4, 1.0
+        assert datagen_command(args) == 0
+        actors[expert] = [kind for row in read_index(tmp_path / expert) for kind in row["actors"]]
+    assert "parked" in actors["idm"] and "parked" not in actors["sumo"]
+
+
+def test_amber_episodes_turn_the_light_ahead_amber_at_the_drawn_time_to_line(tmp_path):
+    """--amber-share 1: the route's next signal turns amber in the tick the ego's time to its
+    line, at its speed, falls to the drawn time (the light stress's dilemma switch)."""
+    from cosim.metrics.view import EpisodeView
+    from cosim.results.trace import signal_ahead
+
+    args = _datagen_args(tmp_path)
+    args.expert, args.nets, args.episodes, args.duration_s = (
+        "idm",
+        "signalized_intersection",
+        1,
+        10.0,
+    )
+    args.seed, args.amber_share = 1, 1.0  # seed 1: the ego reaches its signal at a green
+    assert datagen_command(args) == 0
+    (row,) = read_index(tmp_path)
+    drawn_s = row["amber_time_to_line_s"]
+    assert 1.0 <= drawn_s <= 6.0
+    view = EpisodeView(load_episode(tmp_path / row["file"]))
+    letters, distance_m = signal_ahead(view)
+    onsets = [i for i in range(1, len(letters)) if letters[i] == "y" != letters[i - 1]]
+    assert len(onsets) == 1 and letters[onsets[0] - 1] in "gG"
+    before = onsets[0] - 1  # the switch is made after this tick's observation
+    speed_mps = view.log.ticks[before].ego.speed_mps
+    assert drawn_s - 0.5 < distance_m[before] / speed_mps <= drawn_s
+
+
 def test_slow_leaders_are_slower_than_their_lane_allows():
     """On the 30 m curve (7.74 m/s) a leader drawn at up to 8 m/s would be refused by SUMO
     mid-episode: the draw stays below 0.8 of its lane's limit (room for SUMO's speed factor)."""
