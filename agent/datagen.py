@@ -249,7 +249,14 @@ def datagen_command(args: argparse.Namespace) -> int:
     from rich.progress import Progress
 
     out_dir: Path = args.out
-    nets = [n.strip() for n in args.nets.split(",")] if args.nets else list(DEFAULT_NETS)
+    if args.nets is None:
+        nets = list(DEFAULT_NETS)
+    else:
+        nets = [n.strip() for n in args.nets.split(",")]
+        if not any(nets):  # an empty list is not "the default ones"
+            raise ConfigError("--nets: expected a comma list of network names, got none")
+        if not all(nets):
+            raise ConfigError(f"--nets {args.nets}: an empty name in the list")
     holdout = {n.strip() for n in (args.holdout_nets or "").split(",") if n.strip()}
     for option, names in (("--nets", nets), ("--holdout-nets", sorted(holdout))):
         for n in names:

@@ -230,6 +230,18 @@ FILE_CASES = [
         "lights.dilemma.time_to_line_s: expected a number, got 'soon'",
     ),
     (
+        "dilemma_without_a_program",
+        LIGHTS,
+        ("offset_s = 50.0, random_switch_period_s = 5.0, ", 'mode = "blinking", '),
+        "lights.dilemma: applies to mode = 'program' only (the lights are 'blinking')",
+    ),
+    (
+        "program_offset_with_lights_off",
+        LIGHTS,
+        ("random_switch_period_s = 5.0, dilemma = { time_to_line_s = 3.0 }", 'mode = "off"'),
+        "lights.offset_s: applies to mode = 'program' only (the lights are 'off')",
+    ),
+    (
         "lights_negative_scale",
         LIGHTS,
         ("offset_s = 50.0", "duration_scale = -2.0"),
@@ -750,6 +762,9 @@ def test_the_learning_commands_check_their_inputs_first(tmp_path, capsys):
         (["--seed", "-1"], "--seed"),
         (["--workers", "0"], "--workers"),
         (["--nets", "nowhere"], "--nets nowhere: unknown network"),
+        (["--nets", ""], "--nets: expected a comma list of network names, got none"),
+        (["--nets", "curves,,town_a"], "--nets curves,,town_a: an empty name in the list"),
+        (["--amber-share", "1.5"], "--amber-share"),
         (["--holdout-nets", "nowhere"], "--holdout-nets nowhere: unknown network"),
     ],
 )

@@ -217,7 +217,24 @@ class LightsConfig:
             return "duration_scale", "expected a factor > 0"
         if self.amber_s is not None and self.amber_s < 0:
             return "amber_s", "expected a duration >= 0 s"
+        if self.mode != "program":
+            # The other settings change a running program: with none running they would be
+            # ignored without a word.
+            for key, unset in PROGRAM_ONLY_LIGHT_KEYS.items():
+                if getattr(self, key) != unset:
+                    return key, f"applies to mode = 'program' only (the lights are {self.mode!r})"
         return None
+
+
+# LightsConfig's settings of a running program, each with its value when not set.
+PROGRAM_ONLY_LIGHT_KEYS: dict[str, Any] = {
+    "duration_scale": 1.0,
+    "offset_s": 0.0,
+    "amber_s": None,
+    "all_red_s": None,
+    "random_switch_period_s": None,
+    "dilemma": None,
+}
 
 
 @dataclass(frozen=True)
