@@ -53,8 +53,8 @@ EXPERTS = {"idm": "idm", "sumo": "expert"}  # --expert value -> agent name
 VAL_EVERY = 10
 # An amber episode's signals turn amber when the ego's time to their line (at its speed) falls
 # to a time drawn here: from a go the expert must take (it cannot stop comfortably) to a stop
-# with room to spare. Without it an amber onset while the ego drives within 40 m of the line
-# comes in about one episode of forty (expert_v2p).
+# with room to spare. Without it the 640 episodes of expert_v2p hold 12 amber onsets while the
+# ego drives within 40 m of the line (benchmarks/amber_onsets.py).
 AMBER_TIME_TO_LINE_S = (1.0, 6.0)
 
 

@@ -22,7 +22,7 @@ from cosim.world.episode_io import load_episode
 NEAR_M = 40.0
 MOVING_MPS = 2.0
 STOPPED_MPS = 0.1
-ROOM_DECEL_MPS2 = 2.0  # an onset "with room to stop" could be stopped for at this rate
+ROOM_DECEL_MPS2 = 2.0  # as benchmarks/red_runs.py: an onset it could stop for at this rate
 AMBER = "yY"
 
 
@@ -46,7 +46,7 @@ def main() -> None:
     for row in rows:
         view = EpisodeView(load_episode(folder / row["file"]))
         letters, distance_m = signal_ahead(view)
-        speed_mps = np.array([t.ego.speed_mps for t in view.log.ticks])
+        speed_mps = view.ego_speed_mps
         for i in range(1, len(letters)):
             if letters[i] not in AMBER or not distance_m[i] < NEAR_M:
                 continue

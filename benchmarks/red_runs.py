@@ -31,6 +31,11 @@ ROOM_DECEL_MPS2 = 2.0
 RED, AMBER = "rR", "yY"
 
 
+def room_to_stop(speed_mps: float, distance_m: float) -> bool:
+    """Whether a car at this speed can stop within this distance at ROOM_DECEL_MPS2."""
+    return speed_mps**2 / (2 * ROOM_DECEL_MPS2) <= distance_m
+
+
 def classify(
     time_s: np.ndarray,
     letters: np.ndarray,
@@ -48,14 +53,13 @@ def classify(
     while amber_from > 0 and letters[amber_from - 1] in AMBER:
         amber_from -= 1
     standing = speed_mps[amber_from : crossing + 1] < STANDING_MPS
-    onset = amber_from if amber_from < red_from else red_from
+    onset = amber_from  # where the light left green: the amber's first tick, or the red's
     d_m, v_mps = float(distance_m[onset]), float(speed_mps[onset])
     at = f"{letters[onset]} from {d_m:.0f} m ahead at {v_mps:.1f} m/s"
     if standing.any():
         return "stand", f"{at}; stood {standing.sum() * TICK_S:.1f} s"
     if amber_from < red_from and d_m <= AMBER_NEAR_M:
-        room = v_mps**2 / (2 * ROOM_DECEL_MPS2) <= d_m
-        return "amber", f"{at}; {'room' if room else 'no room'} to stop"
+        return "amber", f"{at}; {'room' if room_to_stop(v_mps, d_m) else 'no room'} to stop"
     return "far", at
 
 

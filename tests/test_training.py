@@ -488,13 +488,9 @@ def test_amber_episodes_turn_the_light_ahead_amber_at_the_drawn_time_to_line(tmp
     from cosim.results.trace import signal_ahead
 
     args = _datagen_args(tmp_path)
-    args.expert, args.nets, args.episodes, args.duration_s = (
-        "idm",
-        "signalized_intersection",
-        1,
-        10.0,
-    )
-    args.seed, args.amber_share = 1, 1.0  # seed 1: the ego reaches its signal at a green
+    args.expert, args.nets, args.episodes = "idm", "signalized_intersection", 1
+    args.duration_s, args.amber_share = 10.0, 1.0
+    args.seed = 1  # the ego reaches its signal at a green
     assert datagen_command(args) == 0
     (row,) = read_index(tmp_path)
     drawn_s = row["amber_time_to_line_s"]

@@ -220,21 +220,22 @@ class LightsConfig:
         if self.mode != "program":
             # The other settings change a running program: with none running they would be
             # ignored without a word.
-            for key, unset in PROGRAM_ONLY_LIGHT_KEYS.items():
-                if getattr(self, key) != unset:
+            unset = LightsConfig()
+            for key in PROGRAM_ONLY_LIGHT_KEYS:
+                if getattr(self, key) != getattr(unset, key):
                     return key, f"applies to mode = 'program' only (the lights are {self.mode!r})"
         return None
 
 
-# LightsConfig's settings of a running program, each with its value when not set.
-PROGRAM_ONLY_LIGHT_KEYS: dict[str, Any] = {
-    "duration_scale": 1.0,
-    "offset_s": 0.0,
-    "amber_s": None,
-    "all_red_s": None,
-    "random_switch_period_s": None,
-    "dilemma": None,
-}
+# LightsConfig's settings of a running program (set: other than LightsConfig's default).
+PROGRAM_ONLY_LIGHT_KEYS = (
+    "duration_scale",
+    "offset_s",
+    "amber_s",
+    "all_red_s",
+    "random_switch_period_s",
+    "dilemma",
+)
 
 
 @dataclass(frozen=True)
