@@ -131,6 +131,15 @@ def train(p: argparse.ArgumentParser) -> None:
         "held its state for all of T_scene; agent.dataset.hold_lights)",
     )
     p.add_argument(
+        "--lag-perturbation",
+        type=cli_types.float_in(0.0, 1.0, lo_open=False),
+        default=0.0,
+        metavar="P",
+        help="a share P of the examples places the ego up to 1 s behind or ahead of the expert "
+        "on its own path, with a future that catches up with the logged one at the horizon "
+        "(agent.lag; examples shifted under 0.3 m or over 2 m stay as logged)",
+    )
+    p.add_argument(
         "--min-box-m",
         type=cli_types.float_in(0.0, 5.0),
         default=None,

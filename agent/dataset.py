@@ -26,6 +26,7 @@ from torch.utils.data import Dataset
 from agent.config import LossConfig
 from agent.datagen import read_index
 from agent.emphasis import STOPPED_MPS, DrawEmphasis, tick_weights
+from agent.lag import draw_lag_ticks, lag_poses
 from agent.losses import Targets
 from agent.perturb import perturb
 from cosim.raster.config import ChannelIndex, RasterConfig
@@ -172,6 +173,30 @@ def perturbed_log(log: EpisodeLog, tick: int, rng: np.random.Generator) -> Episo
     return dataclasses.replace(log, ticks=ticks)
 
 
+def lagged_log(
+    log: EpisodeLog, tick: int, horizon: int, rng: np.random.Generator
+) -> EpisodeLog | None:
+    """A shallow copy of the log whose ego at `tick` and before lags (or leads) the logged one
+    along its path, with a future that catches up by tick + horizon (agent.lag), or None where
+    the drawn lag shows no shift or asks for no drivable catch-up."""
+    xy = np.array([t.ego.xy_m for t in log.ticks])
+    heading = np.array([t.ego.heading_rad for t in log.ticks])
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    lag = lag_poses(xy, heading, speed, tick, draw_lag_ticks(rng), horizon, log.tick_s)
+    if lag is None:
+        return None
+    ticks: list[TickRecord] = list(log.ticks)
+    for k in range(len(lag.xy_m)):
+        ego = dataclasses.replace(
+            ticks[k].ego,
+            xy_m=lag.xy_m[k].copy(),
+            heading_rad=float(lag.heading_rad[k]),
+            speed_mps=float(lag.speed_mps[k]),
+        )
+        ticks[k] = dataclasses.replace(ticks[k], ego=ego)
+    return dataclasses.replace(log, ticks=ticks)
+
+
 @dataclass(frozen=True)
 class ExampleRecipe:
     episode: int
@@ -180,6 +205,7 @@ class ExampleRecipe:
     past_dropout: bool
     perturbed: bool
     steady_lights: bool = False
+    lagged: bool = False
 
 
 def make_example(
@@ -192,6 +218,9 @@ def make_example(
         changed = perturbed_log(log, recipe.tick, rng)
         if changed is not None:
             log, weight, perturbed = changed, loss.perturbed_weight, True
+    if recipe.lagged and not perturbed:
+        # Full weight: the path is the expert's own, only its timing is synthesized.
+        log = lagged_log(log, recipe.tick, store.raster.n_waypoints, rng) or log
     frame = rasterizer.render_from_log(log, recipe.tick, recipe.rotation_rad, recipe.past_dropout)
     if recipe.steady_lights:
         hold_lights(frame, ChannelIndex.of(rasterizer.config).lights)
@@ -237,10 +266,14 @@ class ChauffeurDataset(Dataset):
         perturb_fraction: float | None = None,
         emphasis: DrawEmphasis = UNIFORM,
         steady_lights_p: float = 0.0,
+        lag_p: float = 0.0,
     ) -> None:
         if not 0.0 <= steady_lights_p <= 1.0:
             raise ValueError(f"steady_lights_p must lie in [0, 1], got {steady_lights_p}")
+        if not 0.0 <= lag_p <= 1.0:
+            raise ValueError(f"lag_p must lie in [0, 1], got {lag_p}")
         self.steady_lights_p = steady_lights_p
+        self.lag_p = lag_p
         self.store = store
         self.emphasis = emphasis  # tick_weights' factors; all 1: ticks drawn uniformly
         self._tick_probs: dict[int, np.ndarray] = {}
@@ -264,7 +297,10 @@ class ChauffeurDataset(Dataset):
         perturbed = bool(rng.random() < self.perturb_fraction)
         # drawn only when asked for, so that runs without it keep their draws
         steady = self.augment and self.steady_lights_p > 0 and rng.random() < self.steady_lights_p
-        return ExampleRecipe(episode, tick, rotation, dropout, perturbed, bool(steady))
+        lagged = self.augment and self.lag_p > 0 and rng.random() < self.lag_p
+        return ExampleRecipe(
+            episode, tick, rotation, dropout, perturbed, bool(steady), bool(lagged)
+        )
 
     def _draw_tick(self, episode: int, rng: np.random.Generator) -> int:
         log, _, ticks = self.store.episode(episode)

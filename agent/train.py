@@ -139,6 +139,7 @@ def train(args: argparse.Namespace) -> Path:
         length=args.batch * STEPS_PER_EPOCH,
         emphasis=draw_emphasis(args),
         steady_lights_p=args.steady_lights,
+        lag_p=args.lag_perturbation,
     )
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
@@ -158,6 +159,7 @@ def train(args: argparse.Namespace) -> Path:
         "fast_emphasis": args.fast_emphasis,
         "passing_emphasis": args.passing_emphasis,
         "steady_lights": args.steady_lights,
+        "lag_perturbation": args.lag_perturbation,
         "keep_stopped_s": args.keep_stopped_s,
         "min_box_m": raster.min_box_m,
         "trail_dwell_step": raster.trail_dwell_step,
@@ -245,6 +247,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--passing-emphasis {args.passing_emphasis}")
     if args.steady_lights:
         parts.append(f"--steady-lights {args.steady_lights}")
+    if args.lag_perturbation:
+        parts.append(f"--lag-perturbation {args.lag_perturbation}")
     if args.keep_stopped_s != KEEP_STOPPED_S:
         parts.append(f"--keep-stopped-s {args.keep_stopped_s}")
     if args.min_box_m is not None:

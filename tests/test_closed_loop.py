@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -199,6 +200,35 @@ def test_an_episode_survives_a_round_trip_to_disk(tmp_path):
         assert np.allclose(a.actors.xy_m, b.actors.xy_m, atol=1e-4)
         assert a.lights.states == b.lights.states
     assert evaluate(back).outcome == evaluate(episode.log).outcome
+
+
+def test_an_episode_made_in_another_checkout_reads_its_net_from_this_ones(tmp_path):
+    import json
+
+    from cosim.paths import NETS_DIR
+    from cosim.world.episode_io import episode_file_problem, load_episode, save_episode
+
+    episode = run_one(PEDESTRIAN, "idm", tmp_path)
+    save_episode(episode.log, tmp_path / "ep.npz", {"seed": 1})
+    net = Path(json.loads(str(np.load(tmp_path / "ep.npz")["meta"]))["net"])
+    assert net.is_relative_to(NETS_DIR)
+
+    def with_net(name: str, stored: str) -> Path:
+        with np.load(tmp_path / "ep.npz", allow_pickle=False) as z:
+            arrays = {k: z[k] for k in z.files}
+        meta = json.loads(str(arrays["meta"]))
+        arrays["meta"] = np.array(json.dumps({**meta, "net": stored}))
+        np.savez_compressed(tmp_path / name, **arrays)
+        return tmp_path / name
+
+    elsewhere = "/gone/checkout/sumo_nets/" + net.relative_to(NETS_DIR).as_posix()
+    moved = with_net("moved.npz", elsewhere)
+    assert episode_file_problem(moved) is None
+    assert len(load_episode(moved).ticks) == len(episode.log.ticks)
+    # a net outside any sumo_nets/, or one this checkout lacks, is still reported as missing
+    for stored in ("/gone/elsewhere/x.net.xml", "/gone/checkout/sumo_nets/none.net.xml"):
+        problem = episode_file_problem(with_net("lost.npz", stored))
+        assert problem is not None and "is not a file here" in problem and stored in problem
 
 
 def crosswalk_scenario(walker_depart_s: float) -> str:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import math
 
@@ -20,8 +21,10 @@ from agent.dataset import (
     PERTURB_HALF_SPAN,
     ChauffeurDataset,
     EpisodeStore,
+    ExampleRecipe,
     collate,
     hold_lights,
+    lagged_log,
     lights_the_expert_saw,
     make_example,
     perturbed_log,
@@ -250,20 +253,22 @@ def test_steady_lights_show_the_current_state_over_the_whole_history(tmp_path):
     assert (frame[not_lights] == others).all()
 
 
-def test_steady_lights_are_drawn_at_their_share_and_leave_other_draws_alone(data_dir):
+@pytest.mark.parametrize(
+    ("share", "field"), [("steady_lights_p", "steady_lights"), ("lag_p", "lagged")]
+)
+def test_an_example_option_is_drawn_at_its_share_and_leaves_other_draws_alone(
+    data_dir, share, field
+):
     store = EpisodeStore(data_dir, "train", RASTER)
     plain = ChauffeurDataset(store, train_preset("M4"), seed=1, length=400)
-    half = ChauffeurDataset(store, train_preset("M4"), seed=1, length=400, steady_lights_p=0.5)
+    half = ChauffeurDataset(store, train_preset("M4"), seed=1, length=400, **{share: 0.5})
     without = [plain.recipe(i, np.random.default_rng([1, 0, i])) for i in range(400)]
-    steady = [half.recipe(i, np.random.default_rng([1, 0, i])) for i in range(400)]
-    assert not any(r.steady_lights for r in without)
-    assert 0.42 < np.mean([r.steady_lights for r in steady]) < 0.58
-    keys = [(r.episode, r.tick, r.rotation_rad, r.past_dropout, r.perturbed) for r in steady]
-    assert keys == [
-        (r.episode, r.tick, r.rotation_rad, r.past_dropout, r.perturbed) for r in without
-    ]
-    with pytest.raises(ValueError, match="steady_lights_p"):
-        ChauffeurDataset(store, train_preset("M4"), seed=1, length=1, steady_lights_p=1.5)
+    drawn = [half.recipe(i, np.random.default_rng([1, 0, i])) for i in range(400)]
+    assert not any(getattr(r, field) for r in without)
+    assert 0.42 < np.mean([getattr(r, field) for r in drawn]) < 0.58
+    assert [dataclasses.replace(r, **{field: False}) for r in drawn] == without
+    with pytest.raises(ValueError, match=share):
+        ChauffeurDataset(store, train_preset("M4"), seed=1, length=1, **{share: 1.5})
 
 
 def test_a_perturbed_example_keeps_the_span_ends_and_weighs_a_tenth(data_dir):
@@ -286,6 +291,35 @@ def test_a_perturbed_example_keeps_the_span_ends_and_weighs_a_tenth(data_dir):
     )(0, int(tick), 0.0, False, True)
     example = make_example(store, recipe, train_preset("M1"), np.random.default_rng(seed))
     assert example["perturbed"] and math.isclose(example["weight"], 0.1, rel_tol=1e-6)
+
+
+def test_a_lagged_example_shifts_only_the_ego_and_rejoins_the_log(data_dir):
+    store = EpisodeStore(data_dir, "train", RASTER)
+    log, _, ticks = store.episode(0)
+    speed = np.array([t.ego.speed_mps for t in log.ticks])
+    tick = int(next(t for t in ticks if 1.5 < speed[t] < 10.0 and 5 < t < len(speed) - 21))
+    changed = next(
+        c for seed in range(40) if (c := lagged_log(log, tick, 10, np.random.default_rng(seed)))
+    )
+    assert not np.allclose(changed.ticks[tick].ego.xy_m, log.ticks[tick].ego.xy_m)
+    assert changed.ticks[tick].actors is log.ticks[tick].actors  # the world is untouched
+    assert changed.ticks[tick].lights is log.ticks[tick].lights
+    rejoin = tick + 20
+    assert np.allclose(changed.ticks[rejoin].ego.xy_m, log.ticks[rejoin].ego.xy_m)
+    assert changed.ticks[rejoin + 1] is log.ticks[rejoin + 1]
+    recipe = ExampleRecipe(0, tick, 0.0, False, False, lagged=True)
+    rng0 = np.random.default_rng(0)
+    for seed in range(40):
+        example = make_example(store, recipe, train_preset("M4"), np.random.default_rng(seed))
+        as_logged = make_example(
+            store, dataclasses.replace(recipe, lagged=False), train_preset("M4"), rng0
+        )
+        if not np.allclose(example["waypoints_px"], as_logged["waypoints_px"]):
+            break
+    else:
+        raise AssertionError("no draw of 40 lagged the example")
+    assert math.isclose(example["weight"], 1.0) and not example["perturbed"]
+    assert not (example["inputs"] == as_logged["inputs"]).all()  # the ego and its trail moved
 
 
 def test_train_logs_every_term_checkpoints_resumes_and_loads_safely(data_dir, tmp_path):

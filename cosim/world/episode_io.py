@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from cosim.paths import NETS_DIR
 from cosim.world.episode import EgoDimensions, EpisodeLog, TickRecord
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
@@ -144,12 +145,24 @@ def episode_file_problem(path: Path, net_root: Path | None = None) -> str | None
         value = meta.get(key)
         if isinstance(value, bool) or not isinstance(value, kinds):
             return f"{path}: meta {key}: expected {expected}, got {value!r:.40}"
-    net = Path(meta["net"])
-    if not net.is_absolute() and net_root is not None:
-        net = net_root / net
+    net = stored_net_path(meta["net"], net_root)
     if not net.is_file():
         return f"{path}: its network {meta['net']!r:.200} is not a file here"
     return None
+
+
+def stored_net_path(stored: str, net_root: Path | None = None) -> Path:
+    """The network an episode's meta names: a relative name under net_root; a path into the
+    `sumo_nets/` of another checkout that is not there (a data folder made in that checkout,
+    since moved or deleted) read from this checkout's `sumo_nets/`, where it has that file."""
+    net = Path(stored)
+    if not net.is_absolute() and net_root is not None:
+        net = net_root / net
+    if net.is_file() or NETS_DIR.name not in net.parts:
+        return net
+    last = len(net.parts) - 1 - net.parts[::-1].index(NETS_DIR.name)
+    here = NETS_DIR.joinpath(*net.parts[last + 1 :])
+    return here if here.is_file() else net
 
 
 def load_meta(path: Path) -> dict[str, Any]:
@@ -164,10 +177,7 @@ def load_episode(path: Path, net_root: Path | None = None) -> EpisodeLog:
         if meta.get("format") != FORMAT:
             raise ValueError(f"{path}: not a cosim episode file")
         data = {k: z[k] for k in z.files if k != "meta"}
-    net = Path(meta["net"])
-    if not net.is_absolute() and net_root is not None:
-        net = net_root / net
-    roadmap = RoadMap.load(net)
+    roadmap = RoadMap.load(stored_net_path(meta["net"], net_root))
     route = resolve_route(roadmap, edges=meta["route_edges"])
     log = EpisodeLog(
         meta["scenario"],
