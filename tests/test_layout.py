@@ -81,9 +81,12 @@ def test_no_import_circle_between_cosim_modules():
 
 def test_world_and_observe_import_nothing_downstream():
     # The world is pure data and geometry; the observation step reads the world and the
-    # scenario's perception settings, never the raster, the policy or the loop.
+    # scenario's perception settings, never the raster, the policy or the loop. The world may
+    # read where the checkout keeps its networks (cosim.paths: constants, itself importing
+    # nothing of cosim; episode files made in another checkout name its sumo_nets/).
+    assert not {d for d in GRAPH["cosim.paths"] if d == "cosim" or d.startswith("cosim.")}
     allowed = {
-        "cosim.world": ("cosim.world",),
+        "cosim.world": ("cosim.world", "cosim.paths"),
         "cosim.observe": ("cosim.world", "cosim.scenario.config", "cosim.observe"),
     }
     for package, prefixes in allowed.items():
