@@ -136,7 +136,7 @@ def train(p: argparse.ArgumentParser) -> None:
         default=0.0,
         metavar="P",
         help="a share P of the examples places the ego up to 1 s behind or ahead of the expert "
-        "on its own path, with a future that catches up with the logged one at the horizon "
+        "on its own path, with a future that catches up with the logged one 4 s later "
         "(agent.lag; examples shifted under 0.3 m or over 2 m stay as logged)",
     )
     p.add_argument(

@@ -177,8 +177,8 @@ def lagged_log(
     log: EpisodeLog, tick: int, horizon: int, rng: np.random.Generator
 ) -> EpisodeLog | None:
     """A shallow copy of the log whose ego at `tick` and before lags (or leads) the logged one
-    along its path, with a future that catches up by tick + horizon (agent.lag), or None where
-    the drawn lag shows no shift or asks for no drivable catch-up."""
+    along its path, with a future that catches up with the log two horizons later (agent.lag),
+    or None where the drawn lag shows no shift or asks for no drivable catch-up."""
     xy = np.array([t.ego.xy_m for t in log.ticks])
     heading = np.array([t.ego.heading_rad for t in log.ticks])
     speed = np.array([t.ego.speed_mps for t in log.ticks])

@@ -4,8 +4,8 @@ path, with a future that rejoins the logged one later on. numpy only.
 Why: the paper's perturbations move the ego sideways and teach it to come back to the path;
 nothing teaches it to make up lost time. A plan a little shorter than the expert's at a
 drive-off gives a slower car, whose trail may then ask for a shorter plan again (open loop,
-the stages that stand at the green plan 10-35 % short of the expert at the switch and 3 s
-after it: benchmarks/drive_off_open_loop.py). An example whose ego lags the expert by up to a
+the stages that stand at the green plan a third short of the expert at the switch and a fifth
+3 s after it: benchmarks/drive_off_open_loop.py). An example whose ego lags the expert by up to a
 second, world unchanged, with a future that catches up with the logged pose and speed later
 on, shows what being behind asks for; one that leads, what being ahead asks for (easing off,
 towards the same stop). Measured: one stage with `cosim train --lag-perturbation 0.5` stood at
@@ -85,6 +85,7 @@ def lag_poses(
     at = current + clock
     xy_future = np.stack([np.interp(at, ticks, xy_m[:, 0]), np.interp(at, ticks, xy_m[:, 1])], 1)
     heading_future = np.interp(at, ticks, np.unwrap(heading_rad))
+    heading_future = (heading_future + np.pi) % (2 * np.pi) - np.pi  # as logged: in [-pi, pi)
     speed_future = np.interp(at, ticks, speed_mps) * rate
     speed = np.concatenate([speed_mps[past], speed_future])
     if np.abs(np.diff(speed[current:])).max() / dt_s > MAX_ACCEL_MPS2:

@@ -104,3 +104,14 @@ def test_on_a_curve_the_future_keeps_to_the_logged_arc_and_its_headings():
     tangent = np.arctan2(out.xy_m[:, 0], radius - out.xy_m[:, 1])  # the angle along the arc
     assert out.heading_rad[15:] == pytest.approx(tangent[15:], abs=math.radians(1.0))
     assert arc_length_m(out.xy_m)[-1] == pytest.approx(s[15 + REJOIN_HORIZONS * HORIZON], abs=0.05)
+
+
+def test_headings_across_the_wrap_at_pi_stay_as_logged_in_minus_pi_to_pi():
+    xy, _, speed = straight(drive_off())
+    xy = -xy  # westwards
+    heading = np.where(np.arange(len(xy)) % 2 == 0, math.pi - 0.01, -math.pi + 0.01)
+    out = lag_poses(xy, heading, speed, 30, 4, HORIZON, DT_S)
+    assert out is not None
+    assert np.all((-math.pi <= out.heading_rad) & (out.heading_rad < math.pi))
+    off_west = np.angle(np.exp(1j * (out.heading_rad - math.pi)))
+    assert np.abs(off_west).max() <= 0.01 + 1e-9
