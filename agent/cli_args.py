@@ -25,6 +25,17 @@ def _accel_range(text: str) -> tuple[float, float]:
     return (low, high)
 
 
+def _seconds_range(text: str) -> tuple[float, float]:
+    """LOW,HIGH: two times in [0, 3600] s, LOW <= HIGH."""
+    parts = text.split(",")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"expected LOW,HIGH (two numbers), got {text!r}")
+    low, high = (cli_types.float_in(0.0, 3600.0, lo_open=False)(part.strip()) for part in parts)
+    if low > high:
+        raise argparse.ArgumentTypeError(f"expected LOW <= HIGH, got {low} > {high}")
+    return (low, high)
+
+
 _emphasis = cli_types.float_in(0.0, 1000.0)
 
 
@@ -236,6 +247,23 @@ def datagen(p: argparse.ArgumentParser) -> None:
         type=cli_types.float_in(0.0, 1.0, lo_open=False),
         default=0.0,
         help="the share of episodes with no background traffic (their situations stay)",
+    )
+    p.add_argument(
+        "--learner",
+        type=cli_types.path,
+        default=None,
+        metavar="WEIGHTS",
+        help="a learned driver (chauffeurnet weights) drives each episode until a drawn "
+        "handover, then the expert takes over; only the ticks from the handover on are "
+        "examples (agent.handover)",
+    )
+    p.add_argument(
+        "--handover-s",
+        type=_seconds_range,
+        default=(5.0, 40.0),
+        metavar="LOW,HIGH",
+        help="the learner's time at the wheel, drawn per episode in [LOW, HIGH] s "
+        "(default: 5,40; only with --learner)",
     )
     p.add_argument(
         "--amber-share",

@@ -25,10 +25,12 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from agent.gentle_start import GentleStart
+from agent.handover import Handover
 from agent.reaction import ReactionDelay
 from agent.situations import SUMO_EXPERT_ODDS, draw_situations
 from cosim.paths import NETS_DIR
 from cosim.scenario.tomlschema import ConfigError
+from cosim.world.state import TICK_S
 
 if TYPE_CHECKING:
     from cosim.scenario.config import TrafficConfig
@@ -72,6 +74,8 @@ class EpisodeSpec:
     # each drive-off's acceleration drawn in this range (agent.gentle_start); None: the planner's
     start_accel_mps2: tuple[float, float] | None = None
     amber_share: float = 0.0  # the chance that the route's signals turn amber as the ego nears
+    learner: str | None = None  # weights of a learned driver that drives until the handover
+    handover_s: tuple[float, float] = (0.0, 0.0)  # its time at the wheel, drawn in this range
 
     @property
     def episode_id(self) -> str:
@@ -175,6 +179,12 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         policy = ReactionDelay(policy, spec.max_reaction_s)
     if spec.start_accel_mps2 is not None and not policy.drives_itself:
         policy = GentleStart(policy, spec.start_accel_mps2)  # outside: it paces the start
+    handover_tick = None
+    if spec.learner is not None:
+        handover_s = random.Random(f"{spec.seed}:handover").uniform(*spec.handover_s)
+        handover_tick = int(round(handover_s / TICK_S))
+        learner = make_policy(AgentSpec("chauffeurnet", spec.learner))
+        policy = Handover(learner, policy, handover_tick)
     episode = ClosedLoop(variation, policy, work).run()
     rel = Path("episodes") / f"{spec.episode_id}.npz"
     meta = {"seed": spec.seed, "split": spec.split, "agent": spec.expert}
@@ -196,6 +206,8 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         "start_accel_mps2": spec.start_accel_mps2,
         "quiet": quiet,
         "amber_time_to_line_s": amber_s,
+        "learner": spec.learner,
+        "handover_tick": handover_tick,  # ticks before it are the learner's, no examples
         "actors": [a.kind for a in actors],
         "outcome": judged.outcome,
         "faults": {k: judged.metrics.get(k) for k in EXPERT_FAULTS},
@@ -214,6 +226,8 @@ def plan(
     quiet_share: float = 0.0,
     start_accel_mps2: tuple[float, float] | None = None,
     amber_share: float = 0.0,
+    learner: str | None = None,
+    handover_s: tuple[float, float] = (0.0, 0.0),
 ) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
@@ -233,6 +247,8 @@ def plan(
                 quiet_share,
                 start_accel_mps2,
                 amber_share,
+                learner,
+                handover_s,
             )
         )
     return specs
@@ -243,6 +259,22 @@ def read_index(out_dir: Path) -> list[dict]:
     if not path.is_file():
         return []
     return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+
+
+def _checked_learner(args: argparse.Namespace) -> str | None:
+    """The learner's weights as a path string, loaded once here so that a bad file is an error
+    before any episode runs; None without --learner."""
+    if args.learner is None:
+        return None
+    if EXPERTS[args.expert] != EXPERTS["idm"]:
+        raise ConfigError("--learner: the expert that takes over must be idm (--expert idm)")
+    from agent.checkpoint import WeightsError, load_model
+
+    try:
+        load_model(args.learner)
+    except (OSError, WeightsError) as exc:
+        raise ConfigError(f"--learner {args.learner}: {exc}") from None
+    return str(args.learner.resolve())
 
 
 def datagen_command(args: argparse.Namespace) -> int:
@@ -264,6 +296,7 @@ def datagen_command(args: argparse.Namespace) -> int:
                 shipped = (f.name.removesuffix(".net.xml") for f in NETS_DIR.glob("*.net.xml"))
                 known = ", ".join(sorted(shipped))
                 raise ConfigError(f"{option} {n}: unknown network (expected one of: {known})")
+    learner = _checked_learner(args)
     if out_dir.exists() and not out_dir.is_dir():
         raise ConfigError(f"--out {out_dir}: is a file, expected a folder")
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -282,6 +315,8 @@ def datagen_command(args: argparse.Namespace) -> int:
             args.quiet_share,
             args.start_accel_mps2,
             args.amber_share,
+            learner,
+            args.handover_s,
         )
         if s.episode_id not in done
     ]

@@ -137,6 +137,7 @@ class EpisodeStore:
         if expert_moves_with_sumo(entry):
             log = lights_the_expert_saw(log)
         ticks = usable_ticks(log, self.raster.n_waypoints, self.keep_stopped_s)
+        ticks = ticks[ticks >= (entry.get("handover_tick") or 0)]  # before it a learner drove
         return log, rasterizer_for_log(log, self.raster), ticks
 
     def episode(self, i: int) -> tuple[EpisodeLog, Rasterizer, np.ndarray]:

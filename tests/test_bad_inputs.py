@@ -766,6 +766,13 @@ def test_the_learning_commands_check_their_inputs_first(tmp_path, capsys):
         (["--nets", "curves,,town_a"], "--nets curves,,town_a: an empty name in the list"),
         (["--amber-share", "1.5"], "--amber-share"),
         (["--holdout-nets", "nowhere"], "--holdout-nets nowhere: unknown network"),
+        (["--learner", "nowhere.pt"], "--learner nowhere.pt: "),
+        (
+            ["--learner", str(WEIGHTS), "--expert", "sumo"],
+            "--learner: the expert that takes over must be idm",
+        ),
+        (["--handover-s", "5"], "argument --handover-s: expected LOW,HIGH"),
+        (["--handover-s", "9,3"], "argument --handover-s: expected LOW <= HIGH"),
     ],
 )
 def test_datagen_refuses_bad_arguments_before_running(tmp_path, capsys, argv, expected):

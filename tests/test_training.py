@@ -45,11 +45,13 @@ from agent.emphasis import (
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
 from cosim.cli import main
 from cosim.cli.command_line import build_parser
+from cosim.paths import REPO_ROOT
 from cosim.raster.config import LIGHT_LEVELS, MARK_STOP_SIGN, ChannelIndex
 from cosim.raster.rasterizer import history_from_log, rasterizer_for_log
 from cosim.world.episode_io import load_episode
 
 RASTER = raster_config_for(ModelConfig.default())
+WEIGHTS = REPO_ROOT / "agent" / "weights" / "default.pt"
 pytestmark = pytest.mark.slow  # expert episodes for the data, then torch training steps
 
 
@@ -536,6 +538,41 @@ def test_amber_episodes_turn_the_light_ahead_amber_at_the_drawn_time_to_line(tmp
     before = onsets[0] - 1  # the switch is made after this tick's observation
     speed_mps = view.log.ticks[before].ego.speed_mps
     assert drawn_s - 0.5 < distance_m[before] / speed_mps <= drawn_s
+
+
+def test_a_learner_drives_until_the_handover_and_only_the_experts_ticks_are_examples(tmp_path):
+    """--learner: the shipped driver drives the first 4 s, idm the rest; the index records
+    the handover tick, and the dataset draws no tick before it."""
+    runs = {}
+    for name, learner, at_s in (
+        ("idm", None, 4.0),
+        ("handover", WEIGHTS, 4.0),
+        ("at0", WEIGHTS, 0.0),
+    ):
+        args = _datagen_args(tmp_path / name)
+        args.expert, args.nets, args.episodes = "idm", "signalized_intersection", 1
+        args.duration_s, args.seed = 10.0, 1
+        args.learner, args.handover_s = learner, (at_s, at_s)
+        assert datagen_command(args) == 0
+        (row,) = read_index(tmp_path / name)
+        runs[name] = (row, load_episode(tmp_path / name / row["file"]))
+    (plain_row, plain), (row, handed) = runs["idm"], runs["handover"]
+    assert plain_row["learner"] is None and plain_row["handover_tick"] is None
+    assert row["learner"] == str(WEIGHTS.resolve()) and row["handover_tick"] == 20
+    assert row["lateral_law"] == plain_row["lateral_law"]  # the expert's law drove both
+    first = range(1, 21)  # the learner's ticks
+    assert not all(np.allclose(handed.ticks[i].ego.xy_m, plain.ticks[i].ego.xy_m) for i in first)
+    # handed over at once, the episode is the expert's own, tick for tick
+    _, at_once = runs["at0"]
+    assert len(at_once.ticks) == len(plain.ticks)
+    assert all(
+        np.allclose(a.ego.xy_m, b.ego.xy_m) for a, b in zip(at_once.ticks, plain.ticks, strict=True)
+    )
+    store = EpisodeStore(tmp_path / "handover", "train", RASTER)
+    _, _, ticks = store.episode(0)
+    assert len(ticks) and ticks.min() >= 20
+    plain_store = EpisodeStore(tmp_path / "idm", "train", RASTER)
+    assert plain_store.episode(0)[2].min() < 20
 
 
 def test_slow_leaders_are_slower_than_their_lane_allows():
