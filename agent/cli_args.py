@@ -4,6 +4,7 @@ free of torch so the command line starts fast; `cosim.cli.command_line.COMMANDS`
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
 from pathlib import Path
 
 from cosim.cli import arg_types as cli_types
@@ -14,26 +15,23 @@ _threads = cli_types.int_in(1, 256)
 _accel_mps2 = cli_types.float_in(0.0, 5.0)
 
 
-def _accel_range(text: str) -> tuple[float, float]:
-    """LOW,HIGH: two accelerations in (0, 5] m/s^2, LOW <= HIGH."""
-    parts = text.split(",")
-    if len(parts) != 2:
-        raise argparse.ArgumentTypeError(f"expected LOW,HIGH (two numbers), got {text!r}")
-    low, high = (_accel_mps2(part.strip()) for part in parts)
-    if low > high:
-        raise argparse.ArgumentTypeError(f"expected LOW <= HIGH, got {low} > {high}")
-    return (low, high)
+def _range_of(parse_one: Callable[[str], float], what: str) -> Callable[[str], tuple[float, float]]:
+    """A LOW,HIGH parser: two values each read by parse_one, LOW <= HIGH."""
+
+    def parse(text: str) -> tuple[float, float]:
+        parts = text.split(",")
+        if len(parts) != 2:
+            raise argparse.ArgumentTypeError(f"expected LOW,HIGH (two {what}), got {text!r}")
+        low, high = (parse_one(part.strip()) for part in parts)
+        if low > high:
+            raise argparse.ArgumentTypeError(f"expected LOW <= HIGH, got {low} > {high}")
+        return (low, high)
+
+    return parse
 
 
-def _seconds_range(text: str) -> tuple[float, float]:
-    """LOW,HIGH: two times in [0, 3600] s, LOW <= HIGH."""
-    parts = text.split(",")
-    if len(parts) != 2:
-        raise argparse.ArgumentTypeError(f"expected LOW,HIGH (two numbers), got {text!r}")
-    low, high = (cli_types.float_in(0.0, 3600.0, lo_open=False)(part.strip()) for part in parts)
-    if low > high:
-        raise argparse.ArgumentTypeError(f"expected LOW <= HIGH, got {low} > {high}")
-    return (low, high)
+_accel_range = _range_of(_accel_mps2, "accelerations in (0, 5] m/s^2")
+_seconds_range = _range_of(cli_types.float_in(0.0, 3600.0, lo_open=False), "times in [0, 3600] s")
 
 
 _emphasis = cli_types.float_in(0.0, 1000.0)

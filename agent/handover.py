@@ -16,9 +16,9 @@ from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
 
 class Handover:
     """The learner's trajectory for the first handover_tick ticks, the expert's from then on.
-    Both see every observation, so the expert's waits and timers and the learner's history are
-    those of the car as it was driven; the tracker's lateral law is the expert's, the law the
-    examples are learned for."""
+    The expert sees every observation, so its waits and timers are those of the car as it was
+    driven; the learner is not asked once it has handed over. The tracker's lateral law is the
+    expert's, the law the examples are learned for."""
 
     def __init__(self, learner: Policy, expert: Policy, handover_tick: int) -> None:
         if expert.drives_itself or learner.drives_itself:
@@ -41,6 +41,5 @@ class Handover:
 
     def act(self, observation: Observation) -> Trajectory:
         planned = self.expert.act(observation)
-        driven = self.learner.act(observation)
         self._tick += 1
-        return driven if self._tick <= self.handover_tick else planned
+        return self.learner.act(observation) if self._tick <= self.handover_tick else planned
