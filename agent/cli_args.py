@@ -264,6 +264,15 @@ def datagen(p: argparse.ArgumentParser) -> None:
         "(default: 5,40; only with --learner)",
     )
     p.add_argument(
+        "--intervene-m",
+        type=cli_types.float_in(0.0, 50.0),
+        default=None,
+        metavar="M",
+        help="the expert also takes the wheel before the drawn handover once the learner's "
+        "plan and its own put the car more than M metres apart at the plans' end for 1 s "
+        "(agent.handover; default: off; only with --learner)",
+    )
+    p.add_argument(
         "--amber-share",
         type=cli_types.float_in(0.0, 1.0, lo_open=False),
         default=0.0,

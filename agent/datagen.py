@@ -76,6 +76,7 @@ class EpisodeSpec:
     amber_share: float = 0.0  # the chance that the route's signals turn amber as the ego nears
     learner: str | None = None  # weights of a learned driver that drives until the handover
     handover_s: tuple[float, float] = (0.0, 0.0)  # its time at the wheel, drawn in this range
+    intervene_gap_m: float | None = None  # metres the plans may part before the expert takes over
 
     @property
     def episode_id(self) -> str:
@@ -184,8 +185,11 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         handover_s = random.Random(f"{spec.seed}:handover").uniform(*spec.handover_s)
         handover_tick = int(round(handover_s / TICK_S))
         learner = make_policy(AgentSpec("chauffeurnet", spec.learner))
-        policy = Handover(learner, policy, handover_tick)
+        policy = Handover(learner, policy, handover_tick, spec.intervene_gap_m)
     episode = ClosedLoop(variation, policy, work).run()
+    intervened = None
+    if isinstance(policy, Handover):
+        handover_tick, intervened = policy.handover_tick, policy.intervened
     rel = Path("episodes") / f"{spec.episode_id}.npz"
     meta = {"seed": spec.seed, "split": spec.split, "agent": spec.expert}
     save_episode(episode.log, spec.out_dir / rel, meta)
@@ -208,6 +212,8 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         "amber_time_to_line_s": amber_s,
         "learner": spec.learner,
         "handover_tick": handover_tick,  # ticks before it are the learner's, no examples
+        "intervene_gap_m": spec.intervene_gap_m,
+        "intervened": intervened,  # the plans parted before the drawn handover
         "actors": [a.kind for a in actors],
         "outcome": judged.outcome,
         "faults": {k: judged.metrics.get(k) for k in EXPERT_FAULTS},
@@ -228,6 +234,7 @@ def plan(
     amber_share: float = 0.0,
     learner: str | None = None,
     handover_s: tuple[float, float] = (0.0, 0.0),
+    intervene_gap_m: float | None = None,
 ) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
@@ -249,6 +256,7 @@ def plan(
                 amber_share,
                 learner,
                 handover_s,
+                intervene_gap_m,
             )
         )
     return specs
@@ -265,6 +273,8 @@ def _checked_learner(args: argparse.Namespace) -> str | None:
     """The learner's weights as a path string, loaded once here so that a bad file is an error
     before any episode runs; None without --learner."""
     if args.learner is None:
+        if args.intervene_m is not None:
+            raise ConfigError("--intervene-m: needs a learner to take the wheel from (--learner)")
         return None
     if EXPERTS[args.expert] != EXPERTS["idm"]:
         raise ConfigError("--learner: the expert that takes over must be idm (--expert idm)")
@@ -317,6 +327,7 @@ def datagen_command(args: argparse.Namespace) -> int:
             args.amber_share,
             learner,
             args.handover_s,
+            args.intervene_m,
         )
         if s.episode_id not in done
     ]

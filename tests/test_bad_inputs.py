@@ -773,6 +773,8 @@ def test_the_learning_commands_check_their_inputs_first(tmp_path, capsys):
         ),
         (["--handover-s", "5"], "argument --handover-s: expected LOW,HIGH"),
         (["--handover-s", "9,3"], "argument --handover-s: expected LOW <= HIGH"),
+        (["--intervene-m", "2"], "--intervene-m: needs a learner to take the wheel from"),
+        (["--learner", str(WEIGHTS), "--intervene-m", "0"], "argument --intervene-m: expected"),
     ],
 )
 def test_datagen_refuses_bad_arguments_before_running(tmp_path, capsys, argv, expected):

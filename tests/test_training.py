@@ -42,6 +42,7 @@ from agent.emphasis import (
     starting_on_go,
     tick_weights,
 )
+from agent.handover import INTERVENE_AFTER_TICKS
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
 from cosim.cli import main
 from cosim.cli.command_line import build_parser
@@ -542,17 +543,19 @@ def test_amber_episodes_turn_the_light_ahead_amber_at_the_drawn_time_to_line(tmp
 
 def test_a_learner_drives_until_the_handover_and_only_the_experts_ticks_are_examples(tmp_path):
     """--learner: the shipped driver drives the first 4 s, idm the rest; the index records
-    the handover tick, and the dataset draws no tick before it."""
+    the handover tick, and the dataset draws no tick before it. With an intervention gap no
+    two plans stay within, the expert takes over after the first second."""
     runs = {}
-    for name, learner, at_s in (
-        ("idm", None, 4.0),
-        ("handover", WEIGHTS, 4.0),
-        ("at0", WEIGHTS, 0.0),
+    for name, learner, at_s, gap_m in (
+        ("idm", None, 4.0, None),
+        ("handover", WEIGHTS, 4.0, None),
+        ("at0", WEIGHTS, 0.0, None),
+        ("intervened", WEIGHTS, 8.0, 1e-6),
     ):
         args = _datagen_args(tmp_path / name)
         args.expert, args.nets, args.episodes = "idm", "signalized_intersection", 1
         args.duration_s, args.seed = 10.0, 1
-        args.learner, args.handover_s = learner, (at_s, at_s)
+        args.learner, args.handover_s, args.intervene_m = learner, (at_s, at_s), gap_m
         assert datagen_command(args) == 0
         (row,) = read_index(tmp_path / name)
         runs[name] = (row, load_episode(tmp_path / name / row["file"]))
@@ -573,6 +576,10 @@ def test_a_learner_drives_until_the_handover_and_only_the_experts_ticks_are_exam
     assert len(ticks) and ticks.min() >= 20
     plain_store = EpisodeStore(tmp_path / "idm", "train", RASTER)
     assert plain_store.episode(0)[2].min() < 20
+    assert row["intervened"] is False and plain_row["intervened"] is None
+    early, _ = runs["intervened"]
+    assert early["intervened"] is True and early["intervene_gap_m"] == 1e-6
+    assert early["handover_tick"] == INTERVENE_AFTER_TICKS - 1  # not the drawn 40
 
 
 def test_slow_leaders_are_slower_than_their_lane_allows():
