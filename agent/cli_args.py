@@ -273,6 +273,14 @@ def datagen(p: argparse.ArgumentParser) -> None:
         "(agent.handover; default: off; only with --learner)",
     )
     p.add_argument(
+        "--intervene-share",
+        type=cli_types.float_in(0.0, 10.0, lo_open=False),
+        default=0.0,
+        metavar="S",
+        help="with --intervene-m: the plans part only where they are also more than S times "
+        "the expert's own planned move apart (default: 0, the gap alone)",
+    )
+    p.add_argument(
         "--amber-share",
         type=cli_types.float_in(0.0, 1.0, lo_open=False),
         default=0.0,

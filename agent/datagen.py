@@ -77,6 +77,7 @@ class EpisodeSpec:
     learner: str | None = None  # weights of a learned driver that drives until the handover
     handover_s: tuple[float, float] = (0.0, 0.0)  # its time at the wheel, drawn in this range
     intervene_gap_m: float | None = None  # metres the plans may part before the expert takes over
+    intervene_share: float = 0.0  # ... and the share of the expert's planned move they may part
 
     @property
     def episode_id(self) -> str:
@@ -185,7 +186,9 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         handover_s = random.Random(f"{spec.seed}:handover").uniform(*spec.handover_s)
         handover_tick = int(round(handover_s / TICK_S))
         learner = make_policy(AgentSpec("chauffeurnet", spec.learner))
-        policy = Handover(learner, policy, handover_tick, spec.intervene_gap_m)
+        policy = Handover(
+            learner, policy, handover_tick, spec.intervene_gap_m, spec.intervene_share
+        )
     episode = ClosedLoop(variation, policy, work).run()
     intervened = None
     if isinstance(policy, Handover):
@@ -213,6 +216,7 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         "learner": spec.learner,
         "handover_tick": handover_tick,  # ticks before it are the learner's, no examples
         "intervene_gap_m": spec.intervene_gap_m,
+        "intervene_share": spec.intervene_share,
         "intervened": intervened,  # the plans parted before the drawn handover
         "actors": [a.kind for a in actors],
         "outcome": judged.outcome,
@@ -235,6 +239,7 @@ def plan(
     learner: str | None = None,
     handover_s: tuple[float, float] = (0.0, 0.0),
     intervene_gap_m: float | None = None,
+    intervene_share: float = 0.0,
 ) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
@@ -257,6 +262,7 @@ def plan(
                 learner,
                 handover_s,
                 intervene_gap_m,
+                intervene_share,
             )
         )
     return specs
@@ -276,6 +282,8 @@ def _checked_learner(args: argparse.Namespace) -> str | None:
         if args.intervene_m is not None:
             raise ConfigError("--intervene-m: needs a learner to take the wheel from (--learner)")
         return None
+    if args.intervene_share > 0.0 and args.intervene_m is None:
+        raise ConfigError("--intervene-share: needs the gap it adds to (--intervene-m)")
     if EXPERTS[args.expert] != EXPERTS["idm"]:
         raise ConfigError("--learner: the expert that takes over must be idm (--expert idm)")
     from agent.checkpoint import WeightsError, load_model
@@ -328,6 +336,7 @@ def datagen_command(args: argparse.Namespace) -> int:
             learner,
             args.handover_s,
             args.intervene_m,
+            args.intervene_share,
         )
         if s.episode_id not in done
     ]

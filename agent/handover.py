@@ -10,9 +10,11 @@ those ticks are examples: agent.dataset.EpisodeStore reads the index line's `han
 
 The handover comes at a drawn tick or, with an intervention gap, earlier: once the learner's
 plan and the expert's have parted by more than the gap for a second, as a safety driver takes
-the wheel. Why: the states where the learner starts to go wrong (a stand under a green, a car
-kept at speed towards a red, a parked car held in the lane) are the ones its examples lack, and
-a drawn handover lands on them by chance only.
+the wheel; with a share too, only where the gap is also more than that share of the expert's
+own planned move (a pace 1 m/s off at 10 m/s is not a stand under a green). Why: the states
+where the learner starts to go wrong (a stand under a green, a car kept at speed towards a red,
+a parked car held in the lane) are the ones its examples lack, and a drawn handover lands on
+them by chance only.
 """
 
 from __future__ import annotations
@@ -24,12 +26,22 @@ from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
 INTERVENE_AFTER_TICKS = 5  # 1 s of parted plans: a safety driver's reaction, not noise
 
 
+def _ends(a: Trajectory, b: Trajectory) -> tuple[int, int]:
+    """Each plan's waypoint at the later end of the horizon both cover."""
+    horizon_s = min(len(a) * a.dt_s, len(b) * b.dt_s)
+    return max(0, int(round(horizon_s / a.dt_s)) - 1), max(0, int(round(horizon_s / b.dt_s)) - 1)
+
+
 def plan_gap_m(a: Trajectory, b: Trajectory) -> float:
     """How far apart two plans put the car at the later end of the horizon both cover."""
-    horizon_s = min(len(a) * a.dt_s, len(b) * b.dt_s)
-    ia = max(0, int(round(horizon_s / a.dt_s)) - 1)
-    ib = max(0, int(round(horizon_s / b.dt_s)) - 1)
+    ia, ib = _ends(a, b)
     return float(np.linalg.norm(a.xy_m[ia] - b.xy_m[ib]))
+
+
+def planned_move_m(plan: Trajectory, other: Trajectory, start_xy_m: np.ndarray) -> float:
+    """How far `plan` moves the car from start_xy_m over the horizon both plans cover."""
+    i, _ = _ends(plan, other)
+    return float(np.linalg.norm(plan.xy_m[i] - start_xy_m))
 
 
 class Handover:
@@ -45,15 +57,19 @@ class Handover:
         expert: Policy,
         handover_tick: int,
         intervene_gap_m: float | None = None,
+        intervene_share: float = 0.0,
     ) -> None:
         if expert.drives_itself or learner.drives_itself:
             raise ValueError("a handover needs two policies the harness drives")
         if intervene_gap_m is not None and intervene_gap_m <= 0.0:
             raise ValueError("the intervention gap must be positive metres")
+        if intervene_share < 0.0:
+            raise ValueError("the intervention share must not be negative")
         self.learner = learner
         self.expert = expert
         self.drawn_tick = handover_tick
         self.intervene_gap_m = intervene_gap_m
+        self.intervene_share = intervene_share
         self.name = expert.name
         self.drives_itself = False
         self._reset_counters()
@@ -81,7 +97,9 @@ class Handover:
             return planned
         learned = self.learner.act(observation)
         if self.intervene_gap_m is not None:
-            parted = plan_gap_m(learned, planned) > self.intervene_gap_m
+            gap_m = plan_gap_m(learned, planned)
+            move_m = planned_move_m(planned, learned, observation.ego.xy_m)
+            parted = gap_m > max(self.intervene_gap_m, self.intervene_share * move_m)
             self._parted_ticks = self._parted_ticks + 1 if parted else 0
             if self._parted_ticks >= INTERVENE_AFTER_TICKS:
                 self.handover_tick, self.intervened = tick, True

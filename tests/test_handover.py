@@ -1,11 +1,16 @@
 """The safety driver's intervention of agent.handover: the expert takes the wheel early once
 the learner's plan and its own have parted by more than the gap for a second, and only then."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 
-from agent.handover import INTERVENE_AFTER_TICKS, Handover, plan_gap_m
+from agent.handover import INTERVENE_AFTER_TICKS, Handover, plan_gap_m, planned_move_m
 from cosim.policy.api import Trajectory
+from cosim.world.state import EgoState
+
+AT_ORIGIN = SimpleNamespace(ego=EgoState(np.zeros(2), 0.0, 0.0))  # all the rule reads of a tick
 
 
 def _straight(speed_mps: float, n: int = 10, dt_s: float = 0.2) -> Trajectory:
@@ -40,11 +45,17 @@ def test_the_gap_is_measured_at_the_end_both_plans_cover():
     assert plan_gap_m(fine, _straight(4.0)) == pytest.approx(0.0)
 
 
-def _drive(learner_mps: list[float], expert_mps: list[float], gap_m: float | None, drawn: int):
+def _drive(
+    learner_mps: list[float],
+    expert_mps: list[float],
+    gap_m: float | None,
+    drawn: int,
+    share: float = 0.0,
+):
     learner, expert = _Scripted("learner", learner_mps), _Scripted("idm", expert_mps)
-    handover = Handover(learner, expert, drawn, gap_m)
+    handover = Handover(learner, expert, drawn, gap_m, share)
     handover.reset(None)
-    speeds = [float(handover.act(None).speed_mps[0]) for _ in learner_mps]
+    speeds = [float(handover.act(AT_ORIGIN).speed_mps[0]) for _ in learner_mps]
     return handover, learner, speeds
 
 
@@ -75,3 +86,18 @@ def test_within_the_gap_or_without_one_the_drawn_handover_stands():
         assert learner.asked == 12
     with pytest.raises(ValueError, match="positive"):
         Handover(_Scripted("a", []), _Scripted("b", []), 3, 0.0)
+    with pytest.raises(ValueError, match="negative"):
+        Handover(_Scripted("a", []), _Scripted("b", []), 3, 1.0, -0.5)
+
+
+def test_with_a_share_a_pace_off_at_speed_is_no_intervention_and_a_stand_is():
+    n = 20
+    # 9 m/s against the expert's 10: 2 m apart at 2 s, a tenth of the expert's 20 m move
+    assert planned_move_m(_straight(10.0), _straight(9.0), np.zeros(2)) == pytest.approx(20.0)
+    gap_alone, _, _ = _drive([9.0] * n, [10.0] * n, gap_m=1.5, drawn=15)
+    assert gap_alone.intervened
+    with_share, _, _ = _drive([9.0] * n, [10.0] * n, gap_m=1.5, drawn=15, share=0.5)
+    assert not with_share.intervened and with_share.handover_tick == 15
+    # standing where the expert would go at 2 m/s: 4 m apart, all of the expert's 4 m move
+    stand, _, _ = _drive([0.0] * n, [2.0] * n, gap_m=1.5, drawn=15, share=0.5)
+    assert stand.intervened and stand.handover_tick == INTERVENE_AFTER_TICKS - 1
