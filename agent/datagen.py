@@ -278,12 +278,12 @@ def read_index(out_dir: Path) -> list[dict]:
 def _checked_learner(args: argparse.Namespace) -> str | None:
     """The learner's weights as a path string, loaded once here so that a bad file is an error
     before any episode runs; None without --learner."""
+    if args.intervene_share > 0.0 and args.intervene_m is None:
+        raise ConfigError("--intervene-share: needs the gap it adds to (--intervene-m)")
     if args.learner is None:
         if args.intervene_m is not None:
             raise ConfigError("--intervene-m: needs a learner to take the wheel from (--learner)")
         return None
-    if args.intervene_share > 0.0 and args.intervene_m is None:
-        raise ConfigError("--intervene-share: needs the gap it adds to (--intervene-m)")
     if EXPERTS[args.expert] != EXPERTS["idm"]:
         raise ConfigError("--learner: the expert that takes over must be idm (--expert idm)")
     from agent.checkpoint import WeightsError, load_model

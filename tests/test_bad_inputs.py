@@ -775,10 +775,7 @@ def test_the_learning_commands_check_their_inputs_first(tmp_path, capsys):
         (["--handover-s", "9,3"], "argument --handover-s: expected LOW <= HIGH"),
         (["--intervene-m", "2"], "--intervene-m: needs a learner to take the wheel from"),
         (["--learner", str(WEIGHTS), "--intervene-m", "0"], "argument --intervene-m: expected"),
-        (
-            ["--learner", str(WEIGHTS), "--intervene-share", "0.5"],
-            "--intervene-share: needs the gap it adds to (--intervene-m)",
-        ),
+        (["--intervene-share", "0.5"], "--intervene-share: needs the gap it adds to"),
     ],
 )
 def test_datagen_refuses_bad_arguments_before_running(tmp_path, capsys, argv, expected):
