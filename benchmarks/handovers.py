@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from agent.datagen import EXPERT_FAULTS
+from agent.dataset import expert_faulted
 from cosim.metrics.view import EpisodeView
 from cosim.results.trace import signal_ahead
 from cosim.world.episode_io import load_episode
@@ -46,8 +47,8 @@ def early_handover_kind(data: Path, row: dict) -> str:
 
 def summary(rows: list[dict]) -> dict:
     handover_s = np.array([(r["handover_tick"] or 0) * TICK_S for r in rows])
-    faulty = [r for r in rows if any(r["faults"].get(k) for k in EXPERT_FAULTS)]
-    kept = [r for r in rows if r not in faulty]
+    faulty = [r for r in rows if expert_faulted(r)]  # the episodes training skips
+    kept = [r for r in rows if not expert_faulted(r)]
     return {
         "episodes": len(rows),
         "intervened": sum(1 for r in rows if r.get("intervened")),
