@@ -60,6 +60,11 @@ def train(p: argparse.ArgumentParser) -> None:
         help="processes rendering examples",
     )
     p.add_argument("--checkpoint-every", type=_count, default=100)
+    p.add_argument(
+        "--keep-checkpoints",
+        action="store_true",
+        help="keep each checkpoint's weights as OUT/checkpoints/step_NNNNNN.pt (drivable)",
+    )
     p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
     p.add_argument(
         "--init",

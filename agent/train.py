@@ -2,8 +2,10 @@
 
 Every loss term is logged per step to OUT/train_log.csv; OUT/last.pt (with the optimizer) is
 written every --checkpoint-every steps and at the end, so `--resume` continues a killed run;
-OUT/model.pt (weights only) and OUT/model.json are the result. Seeded: the same command gives
-the same weights on the same machine and thread count.
+OUT/model.pt (weights only) and OUT/model.json are the result. With --keep-checkpoints each
+checkpoint's weights also stay, as OUT/checkpoints/step_NNNNNN.pt, drivable as model.pt is (a
+fine-tune's closed-loop behaviour can change from one checkpoint to the next). Seeded: the
+same command gives the same weights on the same machine and thread count.
 """
 
 from __future__ import annotations
@@ -48,6 +50,7 @@ LOG_COLUMNS = (
 )
 
 
+CHECKPOINTS_DIR = "checkpoints"  # under OUT: the weights kept at each checkpoint
 STEPS_PER_EPOCH = 50  # a fresh, reproducible draw of examples every this many steps
 # The policy options recorded with trained weights: the paper's inputs and outputs, no aid.
 DRIVEN_WITH = {k: v for k, v in PolicyOptions().to_dict().items() if k != "threads"}
@@ -141,6 +144,10 @@ def train(args: argparse.Namespace) -> Path:
         steady_lights_p=args.steady_lights,
         lag_p=args.lag_perturbation,
     )
+    # Driven with the lateral law the expert data were driven with (the default where SUMO
+    # drove every expert episode).
+    law = lateral_law_of(store.entries) or DRIVEN_WITH["lateral_law"]
+    driven_with = {**DRIVEN_WITH, "lateral_law": law}
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
     new_log = not (args.resume and log_path.is_file())
@@ -208,15 +215,14 @@ def train(args: argparse.Namespace) -> Path:
                 )
             if step % args.checkpoint_every == 0:
                 save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
+                if args.keep_checkpoints:
+                    kept = out / CHECKPOINTS_DIR / f"step_{step:06d}.pt"
+                    save_checkpoint(kept, model, raster, loss_cfg, info, step, policy=driven_with)
             if step >= args.steps or (args.minutes is not None and wall > args.minutes * 60):
                 break
     info["steps"] = step
     info["train_wall_s"] = round(time.perf_counter() - t_start, 1)
     save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
-    # Driven with the lateral law the expert data were driven with (the default where SUMO
-    # drove every expert episode).
-    law = lateral_law_of(store.entries) or DRIVEN_WITH["lateral_law"]
-    driven_with = {**DRIVEN_WITH, "lateral_law": law}
     save_checkpoint(out / "model.pt", model, raster, loss_cfg, info, step, policy=driven_with)
     print(json.dumps({"weights": str(out / "model.pt"), **info}))
     return out / "model.pt"
@@ -249,6 +255,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--steady-lights {args.steady_lights}")
     if args.lag_perturbation:
         parts.append(f"--lag-perturbation {args.lag_perturbation}")
+    if args.keep_checkpoints:
+        parts.append("--keep-checkpoints")
     if args.keep_stopped_s != KEEP_STOPPED_S:
         parts.append(f"--keep-stopped-s {args.keep_stopped_s}")
     if args.min_box_m is not None:

@@ -6,11 +6,14 @@ import csv
 import dataclasses
 import json
 import math
+import re
+import subprocess
+import sys
 
 import numpy as np
 import pytest
 import torch
-from conftest import RED_THEN_GREEN, net, run_one, stop_sign_px_near
+from conftest import REAL_SUITE, RED_THEN_GREEN, net, run_one, stop_sign_px_near
 
 from agent.checkpoint import load_model, raster_config_for
 from agent.config import ModelConfig, train_preset
@@ -341,6 +344,50 @@ def test_train_logs_every_term_checkpoints_resumes_and_loads_safely(data_dir, tm
     assert meta["policy"]["lateral_law"] == "preview"  # the default: SUMO drove the data
     state = torch.load(out / "last.pt", weights_only=True)
     assert "optimizer" in state and state["step"] == 3
+
+
+def test_train_keep_checkpoints_leaves_each_checkpoints_weights_drivable(data_dir, tmp_path):
+    from agent.policy import ChauffeurNetPolicy
+
+    out = tmp_path / "run"
+    argv = [*_train_argv("m4", data_dir, out), "--checkpoint-every", "2", "--keep-checkpoints"]
+    assert main([*argv, "--steps", "4"]) == 0
+    kept = sorted(p.name for p in (out / "checkpoints").glob("*.pt"))
+    assert kept == ["step_000002.pt", "step_000004.pt"]
+    second, _, meta = load_model(out / "checkpoints" / "step_000002.pt")
+    fourth, _, _ = load_model(out / "checkpoints" / "step_000004.pt")
+    final, _, final_meta = load_model(out / "model.pt")
+    assert meta["step"] == 2 and "--keep-checkpoints" in meta["info"]["command"]
+    assert meta["policy"] == final_meta["policy"]  # driven with the options model.pt is
+    state = torch.load(out / "checkpoints" / "step_000002.pt", weights_only=True)
+    assert "optimizer" not in state  # weights only: --resume reads last.pt
+
+    def same(a, b) -> bool:
+        pairs = zip(a.state_dict().values(), b.state_dict().values(), strict=True)
+        return all(torch.equal(x, y) for x, y in pairs)
+
+    assert same(fourth, final) and not same(second, final)  # each checkpoint its own weights
+    ChauffeurNetPolicy.from_weights(out / "checkpoints" / "step_000002.pt")
+    assert main([*_train_argv("m4", data_dir, tmp_path / "plain"), "--steps", "2"]) == 0
+    assert not (tmp_path / "plain" / "checkpoints").exists()  # off by default
+
+    # benchmarks/checkpoint_sweep.py drives each kept checkpoint (here every 4th step) and
+    # model.pt through the same variation, each in its own folder, and runs none twice.
+    suite = tmp_path / "suite.toml"
+    suite.write_text(REAL_SUITE)
+    sweep = [sys.executable, str(REPO_ROOT / "benchmarks" / "checkpoint_sweep.py"), str(out)]
+    sweep += [str(suite), "--only", "stop", "--out", str(tmp_path / "sweep")]
+    sweep += ["--every", "4", "--workers", "1"]
+    first = subprocess.run(sweep, capture_output=True, text=True, cwd=REPO_ROOT, check=True)
+    lines = first.stdout.splitlines()
+    assert [line.split(":")[0] for line in lines] == ["step_000004.pt", "model.pt"]
+    assert all(re.search(r": [01] of 1 met; stop_sign 1 [a-z_]+$", line) for line in lines), lines
+    results = tmp_path / "sweep" / "step_000004" / "results.json"
+    agents = {r["agent"] for r in json.loads(results.read_text())["results"]}
+    assert agents == {f"chauffeurnet:{out / 'checkpoints' / 'step_000004.pt'}"}
+    written = results.stat().st_mtime_ns
+    again = subprocess.run(sweep, capture_output=True, text=True, cwd=REPO_ROOT, check=True)
+    assert again.stdout == first.stdout and results.stat().st_mtime_ns == written
 
 
 def test_train_min_box_m_is_recorded_and_the_policy_draws_with_it(data_dir, tmp_path):
