@@ -53,14 +53,23 @@ def drive(weights: Path, scenarios: Path, out: Path, only: list[str], workers: i
                  f"{done.stderr[-2000:]}")  # fmt: skip
 
 
+def _positive(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got {text}")
+    return value
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("run", type=Path, help="a `cosim train --keep-checkpoints` folder")
     p.add_argument("scenarios", type=Path, help="a scenario file")
     p.add_argument("--out", type=Path, required=True, help="one `cosim run` folder per weights")
     p.add_argument("--only", action="append", default=[], help="as `cosim run --only`")
-    p.add_argument("--every", type=int, default=1, help="only checkpoints at multiples of K steps")
-    p.add_argument("--workers", type=int, default=2)
+    p.add_argument(
+        "--every", type=_positive, default=1, help="only checkpoints at multiples of K steps"
+    )
+    p.add_argument("--workers", type=_positive, default=2)
     args = p.parse_args()
     weights = weights_of(args.run, args.every)
     if not weights:
