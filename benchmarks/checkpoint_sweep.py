@@ -3,7 +3,8 @@ file `cosim train --keep-checkpoints` kept (and the run's model.pt) drives the s
 of a scenario file, one `cosim run` each into OUT/<weights name>; then, per weights, the
 outcomes of each family and the expectations met (docs/training_stages.md, "One recipe, one
 data folder, two runs"). A weights file whose OUT folder already holds results.json is not run
-again, so a killed sweep continues where it stopped.
+again, and one killed part-way resumes its `cosim run` (`--resume`), so a killed sweep
+continues where it stopped.
 
     .venv/bin/python benchmarks/checkpoint_sweep.py RUN SCENARIOS --out OUT \
         [--only PATTERN ...] [--every K] [--workers N]
@@ -45,7 +46,7 @@ def drive(weights: Path, scenarios: Path, out: Path, only: list[str], workers: i
     command = [sys.executable, "-m", "cosim.cli", "run", str(scenarios)]
     command += [arg for pattern in only for arg in ("--only", pattern)]
     command += ["--agent", f"chauffeurnet:{weights}", "--workers", str(workers)]
-    command += ["--out", str(out), "--no-report"]
+    command += ["--out", str(out), "--no-report", "--resume"]  # a killed run's records stay
     # `cosim run` exits 1 where expectations fail: that is a figure here, not an error.
     done = subprocess.run(command, capture_output=True, text=True)
     if not (out / RESULTS_FILE).is_file():
