@@ -13,15 +13,14 @@ continues where it stopped.
 from __future__ import annotations
 
 import argparse
-import json
 import subprocess
 import sys
 from collections import Counter
 from pathlib import Path
 
 from agent.train import CHECKPOINTS_DIR
-
-RESULTS_FILE = "results.json"
+from cosim.cli.arg_types import MAX_WORKERS, int_in
+from cosim.results.results_file import RESULTS_FILE, load_results
 
 
 def weights_of(run: Path, every: int) -> list[Path]:
@@ -34,7 +33,7 @@ def weights_of(run: Path, every: int) -> list[Path]:
 
 def tally(results_file: Path) -> tuple[int, int, dict[str, Counter]]:
     """(expectations met, variations, family -> outcome counts) of one `cosim run`."""
-    results = json.loads(results_file.read_text())["results"]
+    results = load_results(results_file)["results"]
     families: dict[str, Counter] = {}
     for r in results:
         families.setdefault(r["family"], Counter())[r["outcome"]] += 1
@@ -54,13 +53,6 @@ def drive(weights: Path, scenarios: Path, out: Path, only: list[str], workers: i
                  f"{done.stderr[-2000:]}")  # fmt: skip
 
 
-def _positive(text: str) -> int:
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected a whole number of at least 1, got {text}")
-    return value
-
-
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("run", type=Path, help="a `cosim train --keep-checkpoints` folder")
@@ -68,9 +60,9 @@ def main() -> None:
     p.add_argument("--out", type=Path, required=True, help="one `cosim run` folder per weights")
     p.add_argument("--only", action="append", default=[], help="as `cosim run --only`")
     p.add_argument(
-        "--every", type=_positive, default=1, help="only checkpoints at multiples of K steps"
+        "--every", type=int_in(1, 10**9), default=1, help="only checkpoints at multiples of K steps"
     )
-    p.add_argument("--workers", type=_positive, default=2)
+    p.add_argument("--workers", type=int_in(1, MAX_WORKERS), default=2)
     args = p.parse_args()
     weights = weights_of(args.run, args.every)
     if not weights:
