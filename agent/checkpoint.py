@@ -77,13 +77,17 @@ def save_checkpoint(
     step: int = 0,
     optimizer: torch.optim.Optimizer | None = None,
     policy: dict[str, Any] | None = None,
+    extra: dict[str, Any] | None = None,
 ) -> None:
     """Weights (and the optimizer, to resume) in path, their description in path's .json
-    sidecar; `policy` records the options the weights are to be driven with."""
+    sidecar; `policy` records the options the weights are to be driven with, `extra` more
+    training state (tensors and plain containers) for a resumed run."""
     path.parent.mkdir(parents=True, exist_ok=True)
     state: dict[str, Any] = {"model": model.state_dict(), "step": step}
     if optimizer is not None:
         state["optimizer"] = optimizer.state_dict()
+    if extra is not None:
+        state.update(extra)
     tmp = path.with_name(path.name + ".tmp")
     torch.save(state, tmp)
     tmp.replace(path)

@@ -65,6 +65,15 @@ def train(p: argparse.ArgumentParser) -> None:
         action="store_true",
         help="keep each checkpoint's weights as OUT/checkpoints/step_NNNNNN.pt (drivable)",
     )
+    p.add_argument(
+        "--ema-decay",
+        type=cli_types.float_in(0.0, 0.9999),
+        default=None,
+        metavar="D",
+        help="model.pt (and each kept checkpoint, under OUT/checkpoints/ema/) holds the moving "
+        "average of the weights, W_ema <- D W_ema + (1 - D) W after every step "
+        "(agent.weight_ema; off by default)",
+    )
     p.add_argument("--resume", action="store_true", help="continue from OUT/last.pt")
     p.add_argument(
         "--init",

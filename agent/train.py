@@ -4,8 +4,10 @@ Every loss term is logged per step to OUT/train_log.csv; OUT/last.pt (with the o
 written every --checkpoint-every steps and at the end, so `--resume` continues a killed run;
 OUT/model.pt (weights only) and OUT/model.json are the result. With --keep-checkpoints each
 checkpoint's weights also stay, as OUT/checkpoints/step_NNNNNN.pt, drivable as model.pt is (a
-fine-tune's closed-loop behaviour can change from one checkpoint to the next). Seeded: the
-same command gives the same weights on the same machine and thread count.
+fine-tune's closed-loop behaviour can change from one checkpoint to the next). With
+--ema-decay D, model.pt holds the moving average of the weights (agent.weight_ema) and the
+kept checkpoints hold it too, under OUT/checkpoints/ema/. Seeded: the same command gives the
+same weights on the same machine and thread count, with or without the average.
 """
 
 from __future__ import annotations
@@ -35,6 +37,8 @@ from agent.keep_plans import load_reference, loss_keep_plans, reference_logits
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS, total_loss
 from agent.model import ChauffeurNet
 from agent.policy import PolicyOptions
+from agent.weight_ema import EMA_DIR, EMA_STATE_KEY, WeightEMA
+from cosim.raster.config import RasterConfig
 
 LOG_COLUMNS = (
     "step",
@@ -127,6 +131,7 @@ def train(args: argparse.Namespace) -> Path:
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)
     step = 0
+    state = None
     if args.resume and (out / "last.pt").is_file():
         state = load_state(out / "last.pt")
         model.load_state_dict(state["model"])
@@ -134,6 +139,11 @@ def train(args: argparse.Namespace) -> Path:
         step = int(state["step"])
     elif args.init is not None:
         model.load_state_dict(load_state(args.init)["model"])  # fine-tune: a fresh schedule
+    ema = None
+    if args.ema_decay is not None:
+        ema = WeightEMA(model, args.ema_decay)
+        if state is not None:  # the command line checked that last.pt holds the average
+            ema.load_state_dict(state[EMA_STATE_KEY])
     store = EpisodeStore(args.data, "train", raster, args.keep_stopped_s)
     dataset = ChauffeurDataset(
         store,
@@ -168,6 +178,7 @@ def train(args: argparse.Namespace) -> Path:
         "steady_lights": args.steady_lights,
         "lag_perturbation": args.lag_perturbation,
         "keep_stopped_s": args.keep_stopped_s,
+        "ema_decay": args.ema_decay,
         "min_box_m": raster.min_box_m,
         "trail_dwell_step": raster.trail_dwell_step,
         "signal_stop_lines": raster.signal_stop_lines,
@@ -199,6 +210,8 @@ def train(args: argparse.Namespace) -> Path:
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.parameters(), 5.0)
             optimizer.step()
+            if ema is not None:
+                ema.update(model)
             step += 1
             lr = cosine_lr(step, args.steps, args.lr)
             for group in optimizer.param_groups:
@@ -214,18 +227,40 @@ def train(args: argparse.Namespace) -> Path:
                     flush=True,
                 )
             if step % args.checkpoint_every == 0:
-                save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
+                save_resumable(out / "last.pt", model, ema, raster, loss_cfg, info, step, optimizer)
                 if args.keep_checkpoints:
-                    kept = out / CHECKPOINTS_DIR / f"step_{step:06d}.pt"
+                    name = f"step_{step:06d}.pt"
+                    kept = out / CHECKPOINTS_DIR / name
                     save_checkpoint(kept, model, raster, loss_cfg, info, step, policy=driven_with)
+                    if ema is not None:
+                        kept = out / CHECKPOINTS_DIR / EMA_DIR / name
+                        save_checkpoint(
+                            kept, ema.model, raster, loss_cfg, info, step, policy=driven_with
+                        )
             if step >= args.steps or (args.minutes is not None and wall > args.minutes * 60):
                 break
     info["steps"] = step
     info["train_wall_s"] = round(time.perf_counter() - t_start, 1)
-    save_checkpoint(out / "last.pt", model, raster, loss_cfg, info, step, optimizer)
-    save_checkpoint(out / "model.pt", model, raster, loss_cfg, info, step, policy=driven_with)
+    save_resumable(out / "last.pt", model, ema, raster, loss_cfg, info, step, optimizer)
+    result = model if ema is None else ema.model  # the run's weights: the average, if kept
+    save_checkpoint(out / "model.pt", result, raster, loss_cfg, info, step, policy=driven_with)
     print(json.dumps({"weights": str(out / "model.pt"), **info}))
     return out / "model.pt"
+
+
+def save_resumable(
+    path: Path,
+    model: ChauffeurNet,
+    ema: WeightEMA | None,
+    raster: RasterConfig,
+    loss_cfg: LossConfig,
+    info: dict[str, object],
+    step: int,
+    optimizer: torch.optim.Optimizer,
+) -> None:
+    """last.pt: the weights of this step with the optimizer, and the moving average if kept."""
+    extra = None if ema is None else {EMA_STATE_KEY: ema.state_dict()}
+    save_checkpoint(path, model, raster, loss_cfg, info, step, optimizer, extra=extra)
 
 
 def _argv(args: argparse.Namespace) -> list[str]:
@@ -257,6 +292,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--lag-perturbation {args.lag_perturbation}")
     if args.keep_checkpoints:
         parts.append("--keep-checkpoints")
+    if args.ema_decay is not None:
+        parts.append(f"--ema-decay {args.ema_decay}")
     if args.keep_stopped_s != KEEP_STOPPED_S:
         parts.append(f"--keep-stopped-s {args.keep_stopped_s}")
     if args.min_box_m is not None:

@@ -4,10 +4,11 @@ of a scenario file, one `cosim run` each into OUT/<weights name>; then, per weig
 outcomes of each family and the expectations met (docs/training_stages.md, "One recipe, one
 data folder, two runs"). A weights file whose OUT folder already holds results.json is not run
 again, and one killed part-way resumes its `cosim run` (`--resume`), so a killed sweep
-continues where it stopped.
+continues where it stopped. `--ema` drives the moving averages a run with `--ema-decay` kept
+(RUN/checkpoints/ema/) instead, into OUT/ema/<weights name>.
 
     .venv/bin/python benchmarks/checkpoint_sweep.py RUN SCENARIOS --out OUT \
-        [--only PATTERN ...] [--every K] [--workers N]
+        [--only PATTERN ...] [--every K] [--workers N] [--ema]
 """
 
 from __future__ import annotations
@@ -19,13 +20,16 @@ from collections import Counter
 from pathlib import Path
 
 from agent.train import CHECKPOINTS_DIR
+from agent.weight_ema import EMA_DIR
 from cosim.cli.arg_types import MAX_WORKERS, int_in
 from cosim.results.results_file import RESULTS_FILE, load_results
 
 
-def weights_of(run: Path, every: int) -> list[Path]:
-    """The run's kept checkpoints whose step is a multiple of `every`, by step, then model.pt."""
-    kept = sorted((run / CHECKPOINTS_DIR).glob("step_*.pt"))
+def weights_of(run: Path, every: int, ema: bool = False) -> list[Path]:
+    """The run's kept checkpoints (their moving averages with `ema`) whose step is a multiple
+    of `every`, by step, then model.pt."""
+    folder = run / CHECKPOINTS_DIR / EMA_DIR if ema else run / CHECKPOINTS_DIR
+    kept = sorted(folder.glob("step_*.pt"))
     chosen = [w for w in kept if int(w.stem.removeprefix("step_")) % every == 0]
     final = run / "model.pt"
     return [*chosen, final] if final.is_file() else chosen
@@ -63,12 +67,16 @@ def main() -> None:
         "--every", type=int_in(1, 10**9), default=1, help="only checkpoints at multiples of K steps"
     )
     p.add_argument("--workers", type=int_in(1, MAX_WORKERS), default=2)
+    p.add_argument(
+        "--ema", action="store_true", help=f"the moving averages in {CHECKPOINTS_DIR}/{EMA_DIR}/"
+    )
     args = p.parse_args()
-    weights = weights_of(args.run, args.every)
+    weights = weights_of(args.run, args.every, args.ema)
+    kept = f"{CHECKPOINTS_DIR}/{EMA_DIR}" if args.ema else CHECKPOINTS_DIR
     if not weights:
-        sys.exit(f"{args.run}: no {CHECKPOINTS_DIR}/step_*.pt and no model.pt")
+        sys.exit(f"{args.run}: no {kept}/step_*.pt and no model.pt")
     for w in weights:
-        out = args.out / w.stem
+        out = args.out / EMA_DIR / w.stem if args.ema else args.out / w.stem
         if not (out / RESULTS_FILE).is_file():
             drive(w, args.scenarios, out, args.only, args.workers)
         met, total, families = tally(out / RESULTS_FILE)

@@ -47,6 +47,7 @@ from agent.emphasis import (
 )
 from agent.handover import INTERVENE_AFTER_TICKS
 from agent.losses import ENVIRONMENT_TERMS, IMITATION_TERMS
+from benchmarks.checkpoint_sweep import weights_of
 from cosim.cli import main
 from cosim.cli.command_line import build_parser
 from cosim.paths import REPO_ROOT
@@ -388,6 +389,54 @@ def test_train_keep_checkpoints_leaves_each_checkpoints_weights_drivable(data_di
     written = results.stat().st_mtime_ns
     again = subprocess.run(sweep, capture_output=True, text=True, cwd=REPO_ROOT, check=True)
     assert again.stdout == first.stdout and results.stat().st_mtime_ns == written
+
+
+def test_train_ema_decay_keeps_the_moving_average_and_resumes_it(data_dir, tmp_path, capsys):
+    def floats(path):  # the tensors the average moves (BatchNorm's step count is an integer)
+        state = torch.load(path, weights_only=True)["model"]
+        return {k: v for k, v in state.items() if v.is_floating_point()}
+
+    every_step = ["--steps", "3", "--checkpoint-every", "1", "--keep-checkpoints"]
+    averaged = tmp_path / "averaged"
+    ema = ["--ema-decay", "0.5"]
+    assert main([*_train_argv("m4", data_dir, averaged), *every_step, *ema]) == 0
+    raw = [floats(averaged / "checkpoints" / f"step_00000{k}.pt") for k in (1, 2, 3)]
+    # W_ema starts at the first step's weights, then W_ema <- 0.5 W_ema + 0.5 W
+    second = {k: 0.5 * raw[0][k] + 0.5 * raw[1][k] for k in raw[0]}
+    third = {k: 0.5 * second[k] + 0.5 * raw[2][k] for k in raw[0]}
+    for kept, expected in ((averaged / "checkpoints" / "ema" / "step_000002.pt", second),
+                           (averaged / "model.pt", third)):  # fmt: skip
+        got = floats(kept)
+        assert all(torch.allclose(got[k], expected[k], atol=1e-6) for k in expected), kept
+    assert not all(torch.equal(floats(averaged / "model.pt")[k], raw[2][k]) for k in raw[2])
+    meta = json.loads((averaged / "model.json").read_text())
+    assert meta["info"]["ema_decay"] == 0.5 and "--ema-decay 0.5" in meta["info"]["command"]
+    swept = [w.relative_to(averaged).as_posix() for w in weights_of(averaged, 2, ema=True)]
+    assert swept == ["checkpoints/ema/step_000002.pt", "model.pt"]  # what `--ema` sweeps
+
+    # The average does not move the optimizer's path: the same run without it ends on the
+    # raw weights of the third step.
+    plain = tmp_path / "plain"
+    assert main([*_train_argv("m4", data_dir, plain), "--steps", "3"]) == 0
+    assert all(torch.equal(floats(plain / "model.pt")[k], raw[2][k]) for k in raw[2])
+
+    # Killed after the first step (--minutes 1e-5 ends the run there) and resumed: the average
+    # goes on from last.pt (begun afresh, it would be 0.5 W2 + 0.5 W3).
+    resumed = tmp_path / "resumed"
+    argv = [*_train_argv("m4", data_dir, resumed), *every_step, *ema]
+    assert main([*argv, "--minutes", "1e-5"]) == 0
+    assert torch.load(resumed / "last.pt", weights_only=True)["step"] == 1
+    assert main([*_train_argv("m4", data_dir, resumed), *every_step, "--resume"]) == 2
+    assert "the run was started with --ema-decay; resume it with the option" in (
+        capsys.readouterr().err
+    )
+    assert main([*argv, "--resume"]) == 0
+    raw = [floats(resumed / "checkpoints" / f"step_00000{k}.pt") for k in (1, 2, 3)]
+    expected = {k: 0.25 * raw[0][k] + 0.25 * raw[1][k] + 0.5 * raw[2][k] for k in raw[0]}
+    got = floats(resumed / "model.pt")
+    assert all(torch.allclose(got[k], expected[k], atol=1e-6) for k in expected)
+    assert main([*_train_argv("m4", data_dir, plain), "--steps", "4", "--resume", *ema]) == 2
+    assert "started without --ema-decay" in capsys.readouterr().err
 
 
 def test_train_min_box_m_is_recorded_and_the_policy_draws_with_it(data_dir, tmp_path):

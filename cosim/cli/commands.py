@@ -182,18 +182,20 @@ def train(args: argparse.Namespace) -> int:
     if args.keep_plans_of is not None:
         _check_reference(args)
     if args.resume and (args.out / "last.pt").is_file():
-        _check_resumed(args.out / "last.pt", args.model)
+        _check_resumed(args.out / "last.pt", args.model, args.ema_decay is not None)
     return train_command(args)
 
 
-def _check_resumed(last: Path, model: str) -> None:
+def _check_resumed(last: Path, model: str, ema: bool) -> None:
     """--resume: OUT/last.pt a training checkpoint (tensors only, the model's state with its
-    optimizer's and step) of the architecture being trained, before any step."""
+    optimizer's and step) of the architecture being trained, with a moving average of the
+    weights where --ema-decay asks to go on with one, before any step."""
     import torch
 
     from agent.checkpoint import WeightsError, load_state
     from agent.config import ModelConfig
     from agent.model import ChauffeurNet
+    from agent.weight_ema import EMA_STATE_KEY
     from cosim.scenario.tomlschema import ConfigError
 
     try:
@@ -205,6 +207,12 @@ def _check_resumed(last: Path, model: str) -> None:
         raise ConfigError(
             f"--resume: {last}: not a training checkpoint (no {' or '.join(missing) or 'step'}"
             "; weights alone, e.g. a model.pt, go to --init)"
+        )
+    if ema != (EMA_STATE_KEY in state):  # model.pt would silently be the other kind of weights
+        started = "with" if EMA_STATE_KEY in state else "without"
+        raise ConfigError(
+            f"--resume: {last}: the run was started {started} --ema-decay; resume it {started} "
+            "the option"
         )
     net = ChauffeurNet(ModelConfig.default() if model == "default" else ModelConfig.paper())
     try:
