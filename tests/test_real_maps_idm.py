@@ -367,3 +367,45 @@ def test_a_car_that_waits_for_the_standing_ego_inside_the_junction_goes_on(tmp_p
             in_junction = s_line < fp.s_min_m < s_line + 20.0
             blocked += in_junction and fp.lat_min_m < EGO_W / 2 and fp.lat_max_m > -EGO_W / 2
     assert blocked > 0
+
+
+DRT = "tools/game/DRT/osm.net.xml"
+DRT_EDGES = ["142575693#1", "142575693#2", "142575693#3", "142575693#4", "142575693#5",
+             "143308546#13", "143308546#14", "143308546#15", "670062902#2", "670062902#3",
+             "143308587#0", "24214694#3", "24214694#4", "24214694#5", "190083618#0",
+             "326994261#0"]  # fmt: skip
+SQUEEZE_ROUTE = f"""
+[[scenario]]
+name = "drt_signals_139_007"
+net = "sumo://{DRT}"
+warmup_s = 30
+seed = 139
+duration_s = 160
+ego = {{ edges = {DRT_EDGES!r}, depart_pos_m = 30.8, depart_speed_mps = 5 }}
+traffic = {{ random = {{ period_s = 3, seed = 139007, end_s = 540 }} }}
+""".replace("'", '"')
+
+
+def test_idm_edges_past_a_car_that_waits_for_it_close_beside_its_path(tmp_path):
+    """Generated route drt_signals_139_007: inside a junction a car of SUMO's stands at its
+    waiting point for the ego (the table gives the ego the right of way), its box 1.06 m from
+    the path's centre, 0.04 m inside idm's waiting clearance. idm stood for it and it for idm,
+    119 s, until SUMO took the car away, twice: the route took 353 s. idm now edges past
+    where the boxes it sweeps keep 0.1 m clear (agents.squeeze), well within 160 s."""
+    from cosim.policy.agents.squeeze import SQUEEZE_SPEED_MPS
+
+    log = idm_passes_without_collision(SQUEEZE_ROUTE, tmp_path)
+    # The situation happened: the ego passed at a crawl a standing car whose box lay inside
+    # the waiting clearance beside its path.
+    near = EGO_W / 2 + IdmParams().waiting_clearance_m
+    passed = 0
+    for tick in log.ticks:
+        s, _, _ = log.route.project(tick.ego.xy_m)
+        standing = tick.actors.select(tick.actors.speed_mps < 0.1)
+        if not 0.1 < tick.ego.speed_mps <= SQUEEZE_SPEED_MPS + 0.2 or not len(standing):
+            continue
+        for fp in footprints(standing, log.route, s):
+            beside = fp.s_min_m - EGO_L < s < fp.s_max_m + EGO_L
+            close = EGO_W / 2 < min(abs(fp.lat_min_m), abs(fp.lat_max_m)) < near
+            passed += beside and close and fp.lat_min_m * fp.lat_max_m > 0
+    assert passed > 0

@@ -43,8 +43,9 @@ from cosim.policy.agents.path import (
     trajectory_along_route,
 )
 from cosim.policy.agents.queue_bypass import queue_bypass
+from cosim.policy.agents.squeeze import SqueezeZone, squeeze_zone
 from cosim.policy.api import Observation, ScenarioContext, Trajectory
-from cosim.world.geometry import project_to_polyline, wrap_angle
+from cosim.world.geometry import box_corners, project_to_polyline, wrap_angle
 from cosim.world.levels import HEADING_MATCH_RAD, apart_from_lanes
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute
@@ -173,6 +174,7 @@ class IdmAgent:
         self._ego_width_m = float(context.ego_dims.width_m)
         self._follow_route(context.route)
         self._kerb_waited: set[int] = set()  # crosswalks where standing pedestrians were waited for
+        self._squeeze_zones: list[SqueezeZone] = []  # where the ego crawls past a waiting car
         self._left_lanes: set[str] = set()  # lanes left for a queue (agents.queue_bypass)
         self._s_hint = None
         self._lateral_anchor: tuple[float, float] | None = None  # (time, planned offset error)
@@ -205,8 +207,12 @@ class IdmAgent:
 
     # ---- constraints ahead ----------------------------------------------------------
     def _desired_speed(self, s_m: float) -> float:
-        """The route's speed profile: limits lowered for curvature, braking into curves."""
-        return float(np.interp(s_m, self._profile_s_m, self._profile_mps))
+        """The route's speed profile: limits lowered for curvature, braking into curves, and
+        the crawl past a car that waits for the ego close beside the path (agents.squeeze)."""
+        limit = float(np.interp(s_m, self._profile_s_m, self._profile_mps))
+        for zone in self._squeeze_zones:
+            limit = min(limit, zone.speed_cap_mps(s_m, self.params.comfort_decel_mps2))
+        return limit
 
     def _leader_gap(
         self,
@@ -230,12 +236,23 @@ class IdmAgent:
             else:
                 offsets = plan.offset_at([fp.s_min_m, fp.s_max_m]) if plan else np.zeros(2)
                 half = half_band
-                if self._waits_beside_path(actors, i, fp):
+                waits = self._waits_beside_path(actors, i, fp)
+                if waits:
                     half = 0.5 * self._ego_width_m + self.params.waiting_clearance_m
                 if fp.lat_max_m < offsets.min() - half or fp.lat_min_m > offsets.max() + half:
                     continue
                 if self._over_or_under(actors, i, fp):
                     continue
+                if waits:  # it waits for the ego: edge past it where the boxes keep clear
+                    corners = box_corners(
+                        actors.xy_m[i], actors.heading_rad[i], actors.length_m[i], actors.width_m[i]
+                    )[0]
+                    zone = squeeze_zone(
+                        route, plan, fp, corners, self._ego_length_m, self._ego_width_m
+                    )
+                    if zone is not None:
+                        self._squeeze_zones.append(zone)
+                        continue
             gap = fp.s_min_m - s_front_m
             if -actors.length_m[i] < gap < best.gap_m:
                 path_heading = route.heading_at(float(np.clip(fp.s_min_m, 0.0, route.length_m)))
@@ -534,6 +551,7 @@ class IdmAgent:
     def act(self, observation: Observation) -> Trajectory:
         assert self._context is not None, "reset() first"
         self._time_s = observation.snapshot.time_s
+        self._squeeze_zones = []  # found again each tick by _leader_gap
         ego = observation.ego
         route = self._route
         s, lateral, _ = route.project(ego.xy_m, s_hint=self._s_hint)
