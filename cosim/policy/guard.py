@@ -1,7 +1,7 @@
-"""The harness calls a policy only through here. What it raises, and a trajectory the harness
-cannot drive (not a Trajectory, arrays of the wrong shape or type, non-finite values, a dt_s
-that is not a positive number), become a PolicyError naming the policy: the run ends as an
-`error` record and the suite goes on.
+"""The harness calls a policy only through here. What it raises (a `sys.exit()` too), and a
+trajectory the harness cannot drive (not a Trajectory, arrays of the wrong shape or type,
+non-finite values, a dt_s that is not a positive number), become a PolicyError naming the
+policy: the run ends as an `error` record and the suite goes on.
 """
 
 from __future__ import annotations
@@ -14,6 +14,7 @@ import numpy as np
 
 from controllers.tracker import DEFAULT_LATERAL_LAW, lateral_weights
 from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
+from cosim.policy.plugins import USER_CODE_ERRORS
 
 
 class PolicyError(RuntimeError):
@@ -56,14 +57,19 @@ def reset_policy(policy: Policy, label: str, context: ScenarioContext) -> None:
         return
     try:
         reset(context)
-    except Exception as exc:  # noqa: BLE001 - any failure of the policy is the policy's
+    except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
         raise PolicyError(f"agent {label!r} raised in reset: {type(exc).__name__}: {exc}") from exc
 
 
 def lateral_law(policy: Policy, label: str) -> str:
     """The tracker's lateral law the policy asks for (its `lateral_law`, read after reset: a
     scenario's options may change it), else the default."""
-    law = getattr(policy, "lateral_law", None)
+    try:  # a property of the policy's own: its code
+        law = getattr(policy, "lateral_law", None)
+    except USER_CODE_ERRORS as exc:
+        raise PolicyError(
+            f"agent {label!r} raised reading lateral_law: {type(exc).__name__}: {exc}"
+        ) from exc
     if law is None:
         return DEFAULT_LATERAL_LAW
     try:
@@ -77,7 +83,7 @@ def act(policy: Policy, label: str, observation: Observation, drives_itself: boo
     """The policy's trajectory (None allowed only for a policy that lets SUMO drive)."""
     try:
         trajectory = policy.act(observation)
-    except Exception as exc:  # noqa: BLE001 - any failure of the policy is the policy's
+    except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
         raise PolicyError(f"agent {label!r} raised in act: {type(exc).__name__}: {exc}") from exc
     if drives_itself:
         return trajectory
