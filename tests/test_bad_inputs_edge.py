@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 from conftest import net
-from test_bad_inputs import cli
+from test_bad_inputs import cli, refused
 
 ROAD = f"""
 [[scenario]]
@@ -78,3 +78,23 @@ def test_a_policy_that_exits_at_run_time_ends_only_its_own_run(tmp_path, capsys,
     assert records[agent]["outcome"] == "error"
     assert f"agent '{agent}' {reason}" in records[agent]["error"], records[agent]["error"]
     assert records["idm"]["outcome"] != "error"
+
+
+@pytest.mark.parametrize(
+    ("junit", "expected"),
+    [
+        ("out", "names a folder the run makes"),
+        ("out/runs", "names a folder the run makes"),
+        ("out/records/idm", "names a folder the run makes"),
+        ("out/results.json/junit.xml", "results.json is a file the run writes, not a folder"),
+        ("out/runs/idm/road/junit.xml", "inside the run folder "),
+    ],
+)
+def test_a_junit_file_in_the_place_of_the_runs_own_tree(tmp_path, capsys, junit, expected):
+    """The JUnit file is written after every run: where the run has made a folder in its place
+    (or a file where its folder goes) it failed with a traceback, the runs done."""
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    out = tmp_path / "out"
+    argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--agent", "idm"]
+    refused([*argv, "--junit", str(tmp_path / junit)], capsys, expected, out)

@@ -272,7 +272,33 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
                 f"--junit {shown_path(junit, 100)}: {shown_path(clash, 100)} is a file the run "
                 "reads or writes: name another file"
             )
+        problem = output_tree_problem(junit, args.out, outputs, [job.run_dir for job in jobs])
+        if problem:
+            raise ConfigError(f"--junit {shown_path(junit, 100)}: {problem}: name another file")
     return source, jobs
+
+
+def output_tree_problem(
+    junit: Path, out: Path, outputs: list[Path], run_dirs: list[Path]
+) -> str | None:
+    """Why the JUnit file, written after every run, would meet the run's own tree under OUT: a
+    folder the run makes (OUT itself, its runs and records folders), a name inside a run
+    folder (the run's own files), or a name below a file the run writes; or None."""
+    mine = Path(os.path.realpath(junit))  # realpath: never raises, a symlink loop included
+    root = Path(os.path.realpath(out))
+    folders = {root}
+    for path in outputs:
+        real = Path(os.path.realpath(path))
+        if real in mine.parents:
+            return f"{shown_path(path, 100)} is a file the run writes, not a folder"
+        folders.update(p for p in real.parents if p == root or root in p.parents)
+    if mine in folders:
+        return "names a folder the run makes"
+    for run_dir in run_dirs:
+        real = Path(os.path.realpath(run_dir))
+        if mine == real or real in mine.parents:
+            return f"inside the run folder {shown_path(run_dir, 100)}, which holds the run's files"
+    return None
 
 
 def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) -> int:
