@@ -98,3 +98,59 @@ def test_a_junit_file_in_the_place_of_the_runs_own_tree(tmp_path, capsys, junit,
     out = tmp_path / "out"
     argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--agent", "idm"]
     refused([*argv, "--junit", str(tmp_path / junit)], capsys, expected, out)
+
+
+# Plans whose numbers are finite but so far from the ego that the tracker's squares overflow.
+FAR_POLICIES = """
+import numpy as np
+
+from cosim import TICK_S, Trajectory
+
+
+class Far:
+    name = "far"
+    offset_m = 0.0
+
+    def reset(self, context):
+        pass
+
+    def act(self, obs):
+        ahead = np.stack([np.arange(1, 11), np.zeros(10)], axis=1)
+        xy = obs.ego.xy_m + ahead + self.offset_m
+        return Trajectory(xy, np.zeros(10), np.full(10, 5.0), dt_s=TICK_S)
+
+
+class Overflowing(Far):
+    offset_m = 1e160
+
+
+class Astronomical(Far):
+    offset_m = 1e300
+
+
+class IntegerOverflowing(Far):
+    def act(self, obs):
+        xy = np.full((10, 2), 2**62, dtype=np.int64)
+        return Trajectory(xy, np.zeros(10), np.zeros(10), dt_s=TICK_S)
+"""
+
+
+@pytest.mark.parametrize("attr", ["Overflowing", "Astronomical", "IntegerOverflowing"])
+def test_a_plan_too_far_from_the_ego_is_the_policys_error(tmp_path, capsys, attr):
+    """A waypoint 1e160 m away is a finite number, and it ended the run with the tracker's
+    ZeroDivisionError (at path.py), not naming the policy nor why."""
+    policies = tmp_path / "far.py"
+    policies.write_text(FAR_POLICIES)
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    out = tmp_path / "out"
+    agent = f"{policies}:{attr}"
+    argv = ["run", str(scenario), "--out", str(out), "--no-report", "--workers", "0"]
+    code, err = cli([*argv, "--agent", f"{agent},{policies}:Far"], capsys)
+    assert code == 1, err
+    records = _records(out)
+    assert records[agent]["outcome"] == "error"
+    expected = f"agent '{agent}' returned a bad trajectory: a waypoint "
+    assert expected in records[agent]["error"], records[agent]["error"]
+    assert "m from the ego, expected at most 100000 m" in records[agent]["error"]
+    assert records[f"{policies}:Far"]["outcome"] != "error"  # a plan near the ego is driven

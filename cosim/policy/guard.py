@@ -16,6 +16,10 @@ from controllers.tracker import DEFAULT_LATERAL_LAW, lateral_weights
 from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
 from cosim.policy.plugins import USER_CODE_ERRORS
 
+# The farthest a waypoint may lie from the ego (a route's length at most: an ego departs at most
+# 100 km along its route): beyond it no plan is meant, and the tracker's squares overflow.
+MAX_WAYPOINT_DISTANCE_M = 100_000.0
+
 
 class PolicyError(RuntimeError):
     """A policy failed; the message names it and says how."""
@@ -33,8 +37,9 @@ def _array_problem(name: str, value: Any, shape: tuple[int, ...]) -> str | None:
     return None
 
 
-def trajectory_problem(value: Any) -> str | None:
-    """Why the harness cannot drive `value` as a trajectory, or None."""
+def trajectory_problem(value: Any, ego_xy_m: np.ndarray | None = None) -> str | None:
+    """Why the harness cannot drive `value` as a trajectory (with `ego_xy_m`, waypoints that
+    far from the ego too), or None."""
     if not isinstance(value, Trajectory):
         return f"returned a {type(value).__name__}, expected a cosim.Trajectory"
     xy = value.xy_m
@@ -48,6 +53,13 @@ def trajectory_problem(value: Any) -> str | None:
     dt = value.dt_s
     if isinstance(dt, bool) or not isinstance(dt, numbers.Real) or not math.isfinite(dt) or dt <= 0:
         return f"returned a bad trajectory: dt_s is {dt!r}, expected a positive number of seconds"
+    if ego_xy_m is not None:
+        distance_m = np.hypot(*(xy.astype(np.float64) - ego_xy_m).T).max()
+        if not distance_m <= MAX_WAYPOINT_DISTANCE_M:  # an overflow to inf too
+            return (
+                f"returned a bad trajectory: a waypoint {distance_m:.3g} m from the ego, "
+                f"expected at most {MAX_WAYPOINT_DISTANCE_M:g} m (world coordinates, metres)"
+            )
     return None
 
 
@@ -89,7 +101,7 @@ def act(policy: Policy, label: str, observation: Observation, drives_itself: boo
         return trajectory
     if trajectory is None:
         raise PolicyError(f"agent {label!r} returned no trajectory")
-    problem = trajectory_problem(trajectory)
+    problem = trajectory_problem(trajectory, observation.ego.xy_m)
     if problem:
         raise PolicyError(f"agent {label!r} {problem}")
     return trajectory
