@@ -154,3 +154,50 @@ def test_a_plan_too_far_from_the_ego_is_the_policys_error(tmp_path, capsys, attr
     assert expected in records[agent]["error"], records[agent]["error"]
     assert "m from the ego, expected at most 100000 m" in records[agent]["error"]
     assert records[f"{policies}:Far"]["outcome"] != "error"  # a plan near the ego is driven
+
+
+# A user's policy whose failure says more than one line, and a control character.
+CHATTY_POLICIES = """
+class Chatty:
+    def __init__(self):
+        raise RuntimeError("no licence\\nfor this host\\n\\x1b[31msee the log\\x1b[0m")
+
+    def act(self, obs):
+        pass
+"""
+
+
+def _one_line_refusal(argv: list[str], capsys, expected: str) -> str:
+    code, err = cli(argv, capsys)
+    assert code == 2, err
+    assert err.count("\n") == 1 and err.startswith("cosim: error: "), repr(err)
+    assert expected in err, err
+    return err
+
+
+@pytest.mark.parametrize("command", ["run", "bench"])
+def test_a_failure_quoted_over_several_lines_is_shown_on_one(tmp_path, capsys, command):
+    """What a user's code raises went into the message as it was: three lines, and an
+    escape sequence the terminal would obey."""
+    policies = tmp_path / "chatty.py"
+    policies.write_text(CHATTY_POLICIES)
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    agent = ["--agent", f"{policies}:Chatty"]
+    out = tmp_path / "out"
+    argv = ["run", str(scenario), "--out", str(out), "--check", *agent]
+    argv = argv if command == "run" else ["bench", "loop", "--ticks", "1", *agent]
+    err = _one_line_refusal(argv, capsys, "RuntimeError: no licence | for this host | ")
+    assert "\\x1b[31msee the log" in err
+    assert not out.exists()
+
+
+def test_net_import_shows_what_netconvert_said_on_one_line(tmp_path, capsys):
+    """netconvert's error and its 'Quitting (on error).' came on lines of their own."""
+    osm = tmp_path / "empty.osm"
+    osm.write_text('<osm version="0.6"></osm>\n')
+    out = tmp_path / "nets" / "empty.net.xml"
+    argv = ["net", "from-osm", str(osm), "--out", str(out)]
+    err = _one_line_refusal(argv, capsys, "netconvert could not build a network: No nodes loaded.")
+    assert "Quitting" not in err
+    assert not out.parent.exists()

@@ -118,13 +118,13 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
-    from cosim.scenario.tomlschema import ConfigError
+    from cosim.scenario.tomlschema import ConfigError, one_line
 
     handler = next(c.handler for c in COMMANDS if c.name == args.command)
     try:
         return _function(handler)(args)
     except ConfigError as exc:
-        print(f"cosim: error: {exc}", file=sys.stderr)
+        print(f"cosim: error: {one_line(str(exc))}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("cosim: interrupted", file=sys.stderr)

@@ -66,6 +66,14 @@ def shown_path(path: Path | str, limit: int = 400) -> str:
     return text if len(text) <= limit else f"{text[: limit // 2]}...{text[-limit // 2 :]}"
 
 
+def one_line(message: str) -> str:
+    """A message as the command line prints it: one line, whatever it quotes (a user's
+    exception, a tool's output over several lines), its lines joined with " | " and any other
+    control character escaped."""
+    text = " | ".join(line.strip() for line in message.splitlines() if line.strip())
+    return "".join(c if c.isprintable() else ascii(c)[1:-1] for c in text)
+
+
 def path_name_problem(path: Path | str) -> str | None:
     """Why no file can have this name (empty, a NUL, a part or the whole too long), or None."""
     text = str(path)

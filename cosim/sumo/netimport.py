@@ -166,8 +166,10 @@ def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
         env = {**os.environ, "SUMO_HOME": str(sumo_home())}
         done = subprocess.run(cmd, capture_output=True, text=True, env=env, check=False)
         if done.returncode != 0 or tmp.stat().st_size == 0:
-            message = (done.stderr or done.stdout).strip() or f"exit status {done.returncode}"
-            raise ConfigError(f"{osm_path}: netconvert could not build a network:\n{message}")
+            said = (done.stderr or done.stdout).splitlines()
+            errors = [ln.removeprefix("Error:").strip() for ln in said if ln.startswith("Error:")]
+            message = "; ".join(errors or said[-5:]).strip() or f"exit status {done.returncode}"
+            raise ConfigError(f"{osm_path}: netconvert could not build a network: {message}")
         summary = summarize(tmp)
         if summary.passenger_edges == 0:
             raise ConfigError(f"{osm_path}: the network netconvert built has no road for cars")
