@@ -201,3 +201,39 @@ def test_net_import_shows_what_netconvert_said_on_one_line(tmp_path, capsys):
     err = _one_line_refusal(argv, capsys, "netconvert could not build a network: No nodes loaded.")
     assert "Quitting" not in err
     assert not out.parent.exists()
+
+
+TWO_ROADS = ROAD + ROAD.replace('name = "road"', 'name = "road2"')
+
+
+@pytest.mark.parametrize(
+    ("attr", "reason"),
+    [
+        ("ExitsInAct", "raised in act: SystemExit: 3"),
+        ("Overflowing", "returned a bad trajectory: a waypoint "),
+    ],
+)
+def test_render_keeps_the_frames_of_the_variations_that_ran(tmp_path, capsys, attr, reason):
+    """A policy failing at run time ended `cosim render` with a traceback, the variations after
+    it not rendered: now each failure is one line on stderr (exit 1) and every other frame is
+    written."""
+    (tmp_path / "exiting.py").write_text(EXITING_POLICIES)
+    (tmp_path / "far.py").write_text(FAR_POLICIES)
+    policies = tmp_path / ("exiting.py" if attr.startswith("Exits") else "far.py")
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(
+        TWO_ROADS.replace('name = "road"\n', f'name = "road"\nagent = "{policies}:{attr}"\n', 1)
+    )
+    out = tmp_path / "frames"
+    code, err = cli(
+        ["render", str(scenario), "--only", "road*", "--every", "1", "--out", str(out)], capsys
+    )
+    assert code == 1, err
+    assert "Traceback" not in err
+    failures = [line for line in err.splitlines() if line.startswith("cosim render: failed: ")]
+    assert len(failures) == 1 and failures[0].startswith("cosim render: failed: road: "), err
+    assert reason in failures[0], err
+    assert sorted(p.name for p in out.glob("road2_tick*.npy"))[:2] == [
+        "road2_tick0000.npy",
+        "road2_tick0001.npy",
+    ]

@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import math
 import numbers
+import traceback
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -23,6 +25,15 @@ MAX_WAYPOINT_DISTANCE_M = 100_000.0
 
 class PolicyError(RuntimeError):
     """A policy failed; the message names it and says how."""
+
+
+def failure_cause(exc: Exception) -> str:
+    """What one run's failure says: its type, message and where it was raised; a policy's
+    failure is placed where the policy raised, not where the harness called it."""
+    cause = exc.__cause__ if isinstance(exc, PolicyError) and exc.__cause__ else exc
+    last = traceback.extract_tb(cause.__traceback__)[-1] if cause.__traceback__ else None
+    where = f" (at {Path(last.filename).name}:{last.lineno})" if last else ""
+    return f"{type(exc).__name__}: {exc}{where}"
 
 
 def _array_problem(name: str, value: Any, shape: tuple[int, ...]) -> str | None:

@@ -15,6 +15,7 @@ that size (default: the paper's 400 x 400 px at 0.2 m/px).
 from __future__ import annotations
 
 import argparse
+import sys
 import tempfile
 from dataclasses import replace
 from pathlib import Path
@@ -26,11 +27,12 @@ from cosim.loop.callbacks import Tick
 from cosim.loop.closed_loop import ClosedLoop
 from cosim.loop.simulation import Simulation
 from cosim.policy.agents import AgentSpec, make_policy, scenario_agent
+from cosim.policy.guard import failure_cause
 from cosim.raster.config import RasterConfig
 from cosim.raster.montage import montage
 from cosim.raster.rasterizer import Rasterizer
 from cosim.raster.transform import apply
-from cosim.scenario.tomlschema import ConfigError, resolved
+from cosim.scenario.tomlschema import ConfigError, one_line, resolved
 from cosim.scenario.validate import check_outputs, validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.state import TICK_S
@@ -108,6 +110,15 @@ class FrameWriter:
         self.written.append(self.out_dir / f"{stem}.npy")
 
 
+class RenderError(RuntimeError):
+    """A variation's episode failed while it was rendered (its policy, SUMO): the message says
+    how; `written` holds the frames drawn before, kept."""
+
+    def __init__(self, message: str, written: list[Path]) -> None:
+        super().__init__(message)
+        self.written = written
+
+
 def render_variation(
     variation: Variation,
     out_dir: Path,
@@ -139,7 +150,10 @@ def render_variation(
             # As `cosim run` keeps it where the policy draws its own frames.
             history_config=None if frames.policy is not None else frames.config,
         )
-        loop.run()
+        try:
+            loop.run()
+        except Exception as exc:  # noqa: BLE001 - one variation's failure is its own, as in run
+            raise RenderError(f"{variation.name}: {failure_cause(exc)}", frames.written) from exc
     return frames.written
 
 
@@ -178,10 +192,19 @@ def render_command(args: argparse.Namespace) -> int:
     if args.px is not None or args.m_per_px is not None:
         config = _config(args.px or PAPER_PX, args.m_per_px or PAPER_M_PER_PX)
     written: list[Path] = []
-    for variation, agent in chosen:
-        written += render_variation(variation, args.out, ticks, every, agent, args.seed, config)
+    failures: list[str] = []
+    for variation, agent in chosen:  # one that fails keeps its frames; the others still run
+        try:
+            written += render_variation(variation, args.out, ticks, every, agent, args.seed, config)
+        except RenderError as failure:
+            written += failure.written
+            failures.append(str(failure))
     for path in written:
         print(f"{path}  {path.with_suffix('.png')}")
+    for failure in failures:
+        print(f"cosim render: failed: {one_line(failure)}", file=sys.stderr)
+    if failures:
+        return 1
     if not written:
         print("cosim render: no tick was rendered (the episodes ended earlier?)")
         return 1

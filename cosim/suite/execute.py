@@ -8,7 +8,6 @@ from __future__ import annotations
 
 import dataclasses
 import time
-import traceback
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -18,7 +17,7 @@ from cosim.loop.simulation import Episode
 from cosim.metrics import check_expectations, evaluate
 from cosim.metrics.registry import clean
 from cosim.policy.agents import AgentSpec, make_policy
-from cosim.policy.guard import PolicyError
+from cosim.policy.guard import failure_cause
 from cosim.results.record import RunRecord, agent_folder_name
 from cosim.results.trace import TRACE_FILE, build_trace, save_trace
 from cosim.scenario.families import family_of, family_outcome
@@ -183,8 +182,4 @@ def run_job(job: Job) -> RunRecord:
     except KeyboardInterrupt:
         raise
     except Exception as exc:  # noqa: BLE001 - any failure of one run is that run's error
-        # a policy's failure is placed where the policy raised, not where it was called
-        cause = exc.__cause__ if isinstance(exc, PolicyError) and exc.__cause__ else exc
-        last = traceback.extract_tb(cause.__traceback__)[-1] if cause.__traceback__ else None
-        where = f" (at {Path(last.filename).name}:{last.lineno})" if last else ""
-        return error_record(job, f"{type(exc).__name__}: {exc}{where}", time.perf_counter() - t0)
+        return error_record(job, failure_cause(exc), time.perf_counter() - t0)
