@@ -237,3 +237,56 @@ def test_render_keeps_the_frames_of_the_variations_that_ran(tmp_path, capsys, at
         "road2_tick0000.npy",
         "road2_tick0001.npy",
     ]
+
+
+# Policies as the README allows them (a class with reset and act, nothing more) and ones that
+# fail once the bench's loop runs.
+BENCH_POLICIES = """
+import numpy as np
+
+from cosim import TICK_S, Trajectory
+
+
+class Duck:
+    def reset(self, context):
+        self.route = context.route
+
+    def act(self, obs):
+        s, _, _ = self.route.project(obs.ego.xy_m)
+        ahead = s + 5.0 * TICK_S * np.arange(1, 11)
+        xy = np.array([self.route.point_at(a) for a in ahead])
+        heading = np.array([self.route.heading_at(a) for a in ahead])
+        return Trajectory(xy, heading, np.full(10, 5.0), dt_s=TICK_S)
+
+
+class RaisesLater(Duck):
+    def act(self, obs):
+        raise RuntimeError("boom")
+
+
+class UnknownLaw(Duck):
+    lateral_law = "telepathy"
+"""
+
+
+@pytest.mark.parametrize(
+    ("attr", "reason"),
+    [
+        (None, ""),  # no name, drives_itself: it ended with an AttributeError traceback
+        ("RaisesLater", "raised in act: RuntimeError: boom (at bench_policies.py:"),
+        ("UnknownLaw", "asks for an unknown lateral law"),  # was driven with another law
+    ],
+)
+def test_bench_loop_drives_a_policy_as_run_does(tmp_path, capsys, attr, reason):
+    policies = tmp_path / "bench_policies.py"
+    policies.write_text(BENCH_POLICIES)
+    agent = f"{policies}:{attr or 'Duck'}"
+    code, err = cli(["bench", "loop", "--ticks", "3", "--json", "--agent", agent], capsys)
+    assert "Traceback" not in err
+    if attr is None:
+        assert code == 0, err
+        return
+    assert code == 1, err
+    failures = [line for line in err.splitlines() if line.startswith("cosim bench: failed: ")]
+    assert len(failures) == 1, err
+    assert f"agent '{agent}' " in failures[0] and reason in failures[0], err

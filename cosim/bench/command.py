@@ -12,8 +12,9 @@ from cosim.bench.loop import bench_loop
 from cosim.paths import DENSE_JUNCTION_SCENE
 from cosim.policy.agents import UnknownAgentError, make_policy
 from cosim.policy.api import Policy
+from cosim.policy.guard import PolicyError, failure_cause
 from cosim.policy.plugins import USER_CODE_ERRORS
-from cosim.scenario.tomlschema import ConfigError, shown_path
+from cosim.scenario.tomlschema import ConfigError, one_line, shown_path
 
 
 def _print_human(result: dict) -> None:
@@ -52,7 +53,13 @@ def bench_command(args: argparse.Namespace) -> int:
         return 2
     if args.what == "loop":
         policy = _bench_policy(args.agent)  # refused as `cosim run` refuses it, before SUMO runs
-        result = bench_loop(args.ticks, args.actors, args.agent, policy)
+        try:
+            result = bench_loop(args.ticks, args.actors, args.agent, policy)
+        except (
+            PolicyError
+        ) as exc:  # at run time: the policy's failure, said as a run record says it
+            print(f"cosim bench: failed: {one_line(failure_cause(exc))}", file=sys.stderr)
+            return 1
     elif args.what == "raster":
         from cosim.bench.raster import bench_raster
 

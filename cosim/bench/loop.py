@@ -97,16 +97,25 @@ def run_scene(
 
 class TimedPolicy:
     """A policy whose every act is timed in this thread's CPU time (which a busy machine's
-    other processes do not add to, unlike wall time)."""
+    other processes do not add to, unlike wall time). A user's duck-typed policy may lack
+    `name`, `drives_itself` and `reset`, as `cosim run` allows; what else the loop reads of it
+    (`lateral_law`) is the policy's own."""
 
-    def __init__(self, policy: Policy) -> None:
+    def __init__(self, policy: Policy, label: str) -> None:
         self.policy = policy
-        self.name = policy.name
-        self.drives_itself = policy.drives_itself
+        self.name = label  # the agent as the command line names it, in a failure's message
+        self.drives_itself = bool(getattr(policy, "drives_itself", False))
         self.act_cpu_s: list[float] = []
 
+    def __getattr__(self, name: str) -> object:
+        if name == "policy":  # not set yet (a copy in the making): never recurse
+            raise AttributeError(name)
+        return getattr(self.policy, name)
+
     def reset(self, context: ScenarioContext) -> None:
-        self.policy.reset(context)
+        reset = getattr(self.policy, "reset", None)
+        if reset is not None:
+            reset(context)
 
     def act(self, observation: Observation) -> Trajectory | None:
         c0 = time.thread_time()
@@ -170,7 +179,7 @@ def bench_loop(
     """Closed loop on the dense grid: time per tick of each stage, the harness's cost, the
     real-time factor and the peak memory. `policy`: the agent's, when already made."""
     spec = AgentSpec.parse(agent)
-    timed = TimedPolicy(policy or make_policy(spec))
+    timed = TimedPolicy(policy or make_policy(spec), spec.label)
     clock = TickClock()
     with tempfile.TemporaryDirectory() as tmp:
         variation = scene_variation(DENSE_GRID_SCENE, ticks * TICK_S, actors, Path(tmp))
