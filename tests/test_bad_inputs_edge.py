@@ -290,3 +290,75 @@ def test_bench_loop_drives_a_policy_as_run_does(tmp_path, capsys, attr, reason):
     failures = [line for line in err.splitlines() if line.startswith("cosim bench: failed: ")]
     assert len(failures) == 1, err
     assert f"agent '{agent}' " in failures[0] and reason in failures[0], err
+
+
+def _replayed(tmp_path: Path, times_s: list[float]) -> Path:
+    """A scenario replaying a log of one car seen at `times_s` (log.fcd.xml beside it)."""
+    steps = "".join(
+        f'<timestep time="{t}"><vehicle id="v" x="{100.0 + i}" y="-1.6" angle="90" speed="1" '
+        'type="DEFAULT_VEHTYPE"/></timestep>\n'
+        for i, t in enumerate(times_s)
+    )
+    (tmp_path / "log.fcd.xml").write_text(f"<fcd-export>\n{steps}</fcd-export>\n")
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(
+        f'[[scenario]]\nname = "rp"\nnet = "{net("two_way_stop_straight")}"\nduration_s = 1.0\n'
+        'ego = { edges = ["main0", "main1"], depart_pos_m = 10.0 }\n'
+        'traffic = { replay = "log.fcd.xml" }\n'
+    )
+    return scenario
+
+
+@pytest.mark.parametrize(
+    ("times_s", "lights", "expected"),
+    [
+        (  # the ticks from the first timestep to the last: 36 TiB of them
+            [0.0, 0.2, 0.4, 1e12],
+            None,
+            "log.fcd.xml:5: timestep 1e+12 s is 1e+12 s after the first (0 s): a log spans at "
+            "most 86400 s",
+        ),
+        (
+            [0.0, 0.2],
+            '<tlsStates>\n<tlsState time="inf" id="J" state="r"/>\n</tlsStates>\n',
+            "log.tls.xml:2: <tlsState> needs a time (a finite number), an id and a state",
+        ),
+        (
+            [0.0, 0.2],
+            '<tlsStates>\n<tlsState time="1e400" id="J" state="r"/>\n</tlsStates>\n',
+            "log.tls.xml:2: <tlsState> needs a time (a finite number)",
+        ),
+    ],
+    ids=["fcd_span", "tls_inf", "tls_overflow"],
+)
+def test_a_replayed_log_whose_times_run_off(tmp_path, capsys, times_s, lights, expected):
+    """Each ended the check with a traceback (a MemoryError, an OverflowError)."""
+    scenario = _replayed(tmp_path, times_s)
+    if lights is not None:
+        (tmp_path / "log.tls.xml").write_text(lights)
+    out = tmp_path / "out"
+    argv = ["run", str(scenario), "--out", str(out), "--no-report", "--workers", "0"]
+    err = refused(argv, capsys, expected, out)
+    assert f"{scenario}: scenario 'rp': traffic.replay: " in err
+
+
+def test_a_replayed_actor_absent_for_hours_costs_no_ticks_between(tmp_path):
+    """Within the day a log may span, an actor seen at its start and again near its end was
+    put on every tick between (430,000 of them, in several arrays) before the gap dropped
+    them: now the ticks are those of its runs of samples alone."""
+    import tracemalloc
+
+    from cosim.sumo.replay import load_replay
+    from cosim.world.state import TICK_S
+
+    log = _replayed(tmp_path, [0.0, 0.2, 0.4, 86_000.0, 86_000.2]).parent / "log.fcd.xml"
+    tracemalloc.start()
+    try:
+        replay = load_replay(log)
+        peak_bytes = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    # the log's own per-tick index is 2 x 3.4 MB (its 430,000 ticks); the actor's were 18 MB more
+    assert peak_bytes < 16_000_000, peak_bytes
+    seen = [k for k in range(replay.n_ticks) if len(replay.actors_at((k + 1) * TICK_S).ids)]
+    assert seen == [0, 1, 2, 430_000, 430_001]

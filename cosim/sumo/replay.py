@@ -39,6 +39,9 @@ import numpy as np
 from cosim.world.state import CYCLIST_VCLASSES, EGO_ID, TICK_S, ActorKind, Actors
 
 MAX_GAP_S = 1.0  # the coarsest sampling interpolated onto the tick; a longer gap is an absence
+# The longest a log may span, first timestep to last (a day, as traffic.random's end_s): its
+# ticks are indexed from the first, so a timestep a year on would make arrays of a year's ticks.
+MAX_LOG_SPAN_S = 86_400.0
 FCD_SUFFIX = ".fcd.xml"
 VTYPES_SUFFIX = ".vtypes.xml"
 LIGHTS_SUFFIX = ".tls.xml"
@@ -122,9 +125,10 @@ def _read_lights(path: Path, first_time_s: float) -> dict[str, LoggedLight]:
         try:
             tick = round((float(attrs["time"]) - first_time_s) / TICK_S)
             tls_id, state = attrs["id"], attrs["state"]
-        except (KeyError, ValueError):
+        except (KeyError, ValueError, OverflowError):  # OverflowError: a time of inf
             raise ReplayError(
-                f"{path}:{parser.CurrentLineNumber}: <tlsState> needs a time, an id and a state"
+                f"{path}:{parser.CurrentLineNumber}: <tlsState> needs a time (a finite number), "
+                "an id and a state"
             ) from None
         ticks, states = changes.setdefault(tls_id, ([], []))
         if not states or states[-1] != state:
@@ -225,6 +229,11 @@ class _FcdReader:
             t = self._number(attrs, "time", "timestep")
             if self.step_times and t <= self.step_times[-1]:
                 raise self.error(f"timestep {t} s after {self.step_times[-1]} s: times must rise")
+            if self.step_times and t - self.step_times[0] > MAX_LOG_SPAN_S:
+                raise self.error(
+                    f"timestep {t:g} s is {t - self.step_times[0]:g} s after the first "
+                    f"({self.step_times[0]:g} s): a log spans at most {MAX_LOG_SPAN_S:g} s"
+                )
             self.step_times.append(t)
             self.time_s = t
             self.seen_now = set()
@@ -320,8 +329,13 @@ def _on_ticks(
     if np.isnan(speed).any():  # the log gives no speed: from the motion
         speed = np.hypot(*np.gradient(xy, t, axis=0).T) if len(t) > 1 else np.zeros(len(t))
     heading = np.unwrap(heading)
-    first, last = math.ceil(t[0] / TICK_S - _ON_GRID), math.floor(t[-1] / TICK_S + _ON_GRID)
-    ticks = np.arange(first, last + 1)
+    # Ticks only within each run of samples at most MAX_GAP_S apart (the others are absences):
+    # an actor seen at the start and again hours on costs no ticks for the hours between.
+    runs = np.split(t, np.flatnonzero(np.diff(t) > MAX_GAP_S + _ON_GRID) + 1)
+    spans = [
+        (math.ceil(r[0] / TICK_S - _ON_GRID), math.floor(r[-1] / TICK_S + _ON_GRID)) for r in runs
+    ]
+    ticks = np.concatenate([np.zeros(0, np.int64), *(np.arange(a, b + 1) for a, b in spans)])
     g = ticks * TICK_S
     right = np.clip(np.searchsorted(t, g - _ON_GRID), 0, len(t) - 1)  # first sample >= g
     left = np.maximum(right - 1, 0)
