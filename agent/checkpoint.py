@@ -110,7 +110,7 @@ def load_meta(path: Path) -> dict[str, Any]:
         raise WeightsError(f"{path}: no {meta_path.name} beside the weights")
     try:
         meta = json.loads(meta_path.read_text())
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:
         raise WeightsError(f"{meta_path}: not readable JSON ({exc})") from exc
     if not isinstance(meta, dict) or meta.get("format") != FORMAT:
         raise WeightsError(f"{meta_path}: not a ChauffeurNet weights description")

@@ -6,11 +6,15 @@ only show at run time, ending its own run as an `error` record while the other r
 from __future__ import annotations
 
 import json
+import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 from conftest import net
 from test_bad_inputs import cli, refused
+
+from cosim.cli import main
 
 ROAD = f"""
 [[scenario]]
@@ -362,3 +366,92 @@ def test_a_replayed_actor_absent_for_hours_costs_no_ticks_between(tmp_path):
     assert peak_bytes < 16_000_000, peak_bytes
     seen = [k for k in range(replay.n_ticks) if len(replay.actors_at((k + 1) * TICK_S).ids)]
     assert seen == [0, 1, 2, 430_000, 430_001]
+
+
+NESTED_JSON = "[" * 100_000 + "]" * 100_000  # valid JSON, deeper than Python's reader goes
+SHIPPED_WEIGHTS = Path(__file__).resolve().parents[1] / "agent" / "weights" / "default.pt"
+
+
+@pytest.fixture(scope="module")
+def road_run(tmp_path_factory) -> Path:
+    """One finished `cosim run` of ROAD with idm (its report left out)."""
+    folder = tmp_path_factory.mktemp("road_run")
+    scenario = folder / "s.toml"
+    scenario.write_text(ROAD)
+    out = folder / "out"
+    argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--no-report"]
+    code = main(argv)
+    assert code == 0
+    return folder
+
+
+def _copied_run(road_run: Path, tmp_path: Path) -> tuple[Path, Path]:
+    shutil.copytree(road_run, tmp_path / "run")
+    return tmp_path / "run" / "s.toml", tmp_path / "run" / "out"
+
+
+def test_resume_runs_again_a_record_nested_past_the_reader(road_run, tmp_path, capsys):
+    scenario, out = _copied_run(road_run, tmp_path)
+    (out / "records" / "idm" / "road.json").write_text(NESTED_JSON)
+    argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--no-report"]
+    code, err = cli([*argv, "--resume"], capsys)
+    assert code == 0 and "Traceback" not in err, err
+    assert _records(out)["idm"]["outcome"] != "error"
+    assert json.loads((out / "records" / "idm" / "road.json").read_text())["record"]
+
+
+def test_a_report_leaves_out_a_trace_nested_past_the_reader(road_run, tmp_path, capsys):
+    _, out = _copied_run(road_run, tmp_path)
+    trace = out / "runs" / "idm" / "road" / "trace.npz"
+    with np.load(trace, allow_pickle=False) as z:
+        arrays = {name: z[name] for name in z.files}
+    np.savez(trace, **{**arrays, "meta": np.array(NESTED_JSON)})
+    code, err = cli(["report", str(out)], capsys)
+    assert code == 0 and "Traceback" not in err, err
+    assert "not a readable cosim trace" in (out / "report.html").read_text()
+
+
+def test_ablation_labels_weights_whose_sidecar_is_nested_past_the_reader(
+    road_run, tmp_path, capsys
+):
+    _, out = _copied_run(road_run, tmp_path)
+    weights = tmp_path / "nested.pt"
+    weights.write_bytes(b"")
+    weights.with_suffix(".json").write_text(NESTED_JSON)
+    doc = json.loads((out / "results.json").read_text())
+    for record in doc["results"]:
+        record.update(agent=f"chauffeurnet:{weights}", name="nudge_parked_car_1")
+        record["family"] = "nudge_parked_car"
+    (out / "results.json").write_text(json.dumps(doc))
+    code, err = cli(["ablation", str(out)], capsys)
+    assert code == 0 and "Traceback" not in err, err
+    assert "chauffeurnet:nested.pt" in (out / "ablation.html").read_text()
+
+
+@pytest.mark.parametrize("command", ["run", "eval-open-loop"])
+def test_a_weights_sidecar_nested_past_the_reader(tmp_path, capsys, command):
+    weights = tmp_path / "nested.pt"
+    shutil.copyfile(SHIPPED_WEIGHTS, weights)
+    weights.with_suffix(".json").write_text(NESTED_JSON)
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    out = tmp_path / "out"
+    argv = ["eval-open-loop", "--weights", str(weights), "--data", str(tmp_path), "--out", str(out)]
+    if command == "run":
+        argv = ["run", str(scenario), "--out", str(out), "--agent", f"chauffeurnet:{weights}"]
+    refused(
+        argv, capsys, f"{weights.with_suffix('.json')}: not readable JSON (maximum recursion", out
+    )
+
+
+def test_an_episode_whose_meta_is_nested_past_the_reader(tmp_path, capsys):
+    data = tmp_path / "data"
+    (data / "episodes").mkdir(parents=True)
+    entry = {"episode": "e1", "file": "episodes/e1.npz", "split": "val", "ticks": 100}
+    (data / "index.jsonl").write_text(json.dumps(entry) + "\n")
+    episode = data / "episodes" / "e1.npz"
+    np.savez(episode, meta=np.array(NESTED_JSON), ego=np.zeros(3))
+    out = tmp_path / "out"
+    argv = ["eval-open-loop", "--weights", str(SHIPPED_WEIGHTS), "--data", str(data)]
+    expected = f"--data {data}: episode 'e1': {episode}: not a cosim episode file"
+    refused([*argv, "--out", str(out)], capsys, expected, out)

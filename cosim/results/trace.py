@@ -252,7 +252,7 @@ def load_trace(path: Path) -> RunTrace:
             arrays = {f.name: z[f.name] for f in fields(RunTrace) if f.name in z.files}
     except OSError as exc:
         raise ValueError(f"{path}: not a readable cosim trace ({exc.strerror or exc})") from exc
-    except (KeyError, ValueError, EOFError, zipfile.BadZipFile) as exc:
+    except (KeyError, ValueError, EOFError, RecursionError, zipfile.BadZipFile) as exc:
         # numpy's own words would suggest unpickling it; an empty or cut file is no zip
         raise ValueError(f"{path}: not a readable cosim trace (no {FORMAT} arrays)") from exc
     found = meta.get("format") if isinstance(meta, dict) else type(meta).__name__

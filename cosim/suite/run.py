@@ -160,7 +160,7 @@ def reusable_record(job: Job, key: str) -> RunRecord | None:
     """The stored record of this exact job if it completed (error records are run again)."""
     try:
         doc = json.loads(record_path(job).read_text())
-    except (OSError, ValueError):
+    except (OSError, ValueError, RecursionError):  # RecursionError: nested past the parser
         return None
     if not isinstance(doc, dict) or doc.get("schema") != RECORD_SCHEMA:
         return None

@@ -133,7 +133,8 @@ def episode_file_problem(path: Path, net_root: Path | None = None) -> str | None
             meta = json.loads(str(z["meta"])) if "meta" in members else None
     except OSError as exc:
         return f"{path}: cannot be read ({exc.strerror or exc})"
-    except (ValueError, EOFError, zipfile.BadZipFile):  # numpy would suggest unpickling it
+    # numpy would suggest unpickling it; RecursionError: a meta nested past the JSON parser
+    except (ValueError, EOFError, RecursionError, zipfile.BadZipFile):
         return f"{path}: not a cosim episode file (no {FORMAT} arrays)"
     if not isinstance(meta, dict) or meta.get("format") != FORMAT:
         found = meta.get("format") if isinstance(meta, dict) else meta

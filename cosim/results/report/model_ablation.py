@@ -120,7 +120,7 @@ def preset_label(agent: str) -> str:
     sidecar = weights.with_name(weights.name.removesuffix(".pt") + ".json")
     try:
         name = json.loads(sidecar.read_text()).get("loss", {}).get("name")
-    except (OSError, ValueError, AttributeError):
+    except (OSError, ValueError, AttributeError, RecursionError):  # nested past the parser
         name = None
     return str(name) if isinstance(name, str) and name else f"{spec.name}:{weights.name}"
 
