@@ -455,3 +455,22 @@ def test_an_episode_whose_meta_is_nested_past_the_reader(tmp_path, capsys):
     argv = ["eval-open-loop", "--weights", str(SHIPPED_WEIGHTS), "--data", str(data)]
     expected = f"--data {data}: episode 'e1': {episode}: not a cosim episode file"
     refused([*argv, "--out", str(out)], capsys, expected, out)
+
+
+@pytest.mark.parametrize(("first", "second"), [("c/d.py", "c_d.py"), ("c d.py", "c_d.py")])
+def test_two_agents_whose_runs_would_share_one_folder(tmp_path, capsys, first, second):
+    """Both ran into runs/_..._c_d.py_Duck/road: the second's record, trace and picture
+    replaced the first's (and with workers both SUMOs wrote there at once)."""
+    for name in (first, second):
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text(BENCH_POLICIES)
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    out = tmp_path / "out"
+    agents = f"{tmp_path / first}:Duck,{tmp_path / second}:Duck"
+    argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--agent", agents]
+    expected = (
+        f"{scenario}: agents '{tmp_path / first}:Duck' and '{tmp_path / second}:Duck' would "
+        "share the run folder, record and picture of 'road'"
+    )
+    refused(argv, capsys, expected, out)

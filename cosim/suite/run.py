@@ -80,6 +80,18 @@ def plan_jobs(
     return jobs
 
 
+def shared_run_folder(jobs: list[Job]) -> tuple[Job, Job] | None:
+    """Two jobs of different agents whose runs would write one run folder (the second's
+    record, trace and picture replacing the first's; with workers, both SUMOs in it at once),
+    or None."""
+    seen: dict[Path, Job] = {}
+    for job in jobs:
+        first = seen.setdefault(job.run_dir, job)
+        if first.agent.label != job.agent.label:
+            return first, job
+    return None
+
+
 def run_sequential(jobs: list[Job], on_record: Callable[[RunRecord], None]) -> None:
     for job in jobs:
         on_record(run_job(job))
@@ -253,6 +265,16 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
         raise ConfigError(f"{source}: no variation matches --only {' '.join(args.only)}")
     record = getattr(args, "record_traffic", False)
     jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video, record)
+    shared = shared_run_folder(jobs)
+    if shared is not None:
+        first, second = shared
+        raise ConfigError(
+            f"{source}: agents {first.agent.label!r} and {second.agent.label!r} would share the "
+            f"run folder, record and picture of {first.variation.name!r} "
+            f"({shown_path(first.run_dir, 100)}): their names differ only where a folder name "
+            "cannot hold them (each run of characters other than letters, digits, '_', '-' and "
+            "'.' becomes '_'): rename one of their files"
+        )
     for job in jobs:  # everything is checked before anything is simulated
         validate_variation(job.variation, [job.agent], source)
     check_baseline(getattr(args, "baseline", None))
