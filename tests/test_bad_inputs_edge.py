@@ -6,7 +6,10 @@ only show at run time, ending its own run as an `error` record while the other r
 from __future__ import annotations
 
 import json
+import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -15,6 +18,7 @@ from conftest import net
 from test_bad_inputs import cli, refused
 
 from cosim.cli import main
+from cosim.paths import REPO_ROOT
 
 ROAD = f"""
 [[scenario]]
@@ -474,3 +478,16 @@ def test_two_agents_whose_runs_would_share_one_folder(tmp_path, capsys, first, s
         "share the run folder, record and picture of 'road'"
     )
     refused(argv, capsys, expected, out)
+
+
+def test_generate_stops_when_the_net_holds_no_more_routes(tmp_path):
+    """signalized_intersection holds 12 routes through its signal; 10,000 asked for made 400
+    tries for each (about half an hour here) before it said so."""
+    out = tmp_path / "many.toml"
+    argv = [sys.executable, "-m", "cosim.cli", "generate", net("signalized_intersection")]
+    argv += ["--count", "10000", "--no-expert-check", "--out", str(out)]
+    env = {**os.environ, "PYTHONPATH": str(REPO_ROOT)}  # this checkout's cosim
+    done = subprocess.run(argv, capture_output=True, text=True, env=env, timeout=60, check=False)
+    assert done.returncode == 2, done.stderr
+    assert "found 12 of 10000 routes through signals" in done.stderr
+    assert "Traceback" not in done.stderr and not out.exists()

@@ -37,6 +37,9 @@ START_FRACTION = 0.5  # ... and at most this share of it (SUMO inserts its cars 
 START_SPEED_MPS = 5.0  # or the first lane's limit where that is lower
 MIN_FIRST_EDGE_M = 20.0  # room on the first edge for the ego and a gap behind it
 TRIES_PER_ROUTE = 400
+# Tries in a row that find no new route before the net is taken to hold no more: a small net
+# holds a few distinct routes, and 400 tries for each of 10,000 asked for ran for hours.
+DRY_TRIES = 10 * TRIES_PER_ROUTE
 EXPERT_TRIES_PER_ROUTE = 4  # candidates run with the expert per route wanted, at most
 # Time allowed per route: driving at a modest average speed, plus a full signal cycle per
 # signal passed (SUMO programs of real nets run cycles of 60-120 s).
@@ -179,7 +182,11 @@ def candidate_routes(
     seen: set[tuple[str, ...]] = set()
     if len(edges) < 2:
         return
+    dry = 0  # tries since the last route found
     for _ in range(TRIES_PER_ROUTE * opts.count):
+        if dry == DRY_TRIES:
+            return
+        dry += 1
         path = roadmap.shortest_edge_path(rng.choice(edges), rng.choice(edges))
         if len(path) < 2:
             continue
@@ -195,6 +202,7 @@ def candidate_routes(
         seen.add(tuple(cut))
         route = resolve_route(roadmap, edges=cut)
         if _acceptable(route):
+            dry = 0
             yield cut, route
 
 
