@@ -491,3 +491,39 @@ def test_generate_stops_when_the_net_holds_no_more_routes(tmp_path):
     assert done.returncode == 2, done.stderr
     assert "found 12 of 10000 routes through signals" in done.stderr
     assert "Traceback" not in done.stderr and not out.exists()
+
+
+def _broken_link(tmp_path: Path, kind: str) -> Path:
+    """A symbolic link where an output folder goes: a loop of two links, or one to nothing."""
+    link = tmp_path / "outlink"
+    if kind == "loop":
+        (tmp_path / "other").symlink_to(link)
+        link.symlink_to(tmp_path / "other")
+    else:
+        link.symlink_to(tmp_path / "gone" / "away")
+    return link
+
+
+@pytest.mark.parametrize("kind", ["loop", "to_nothing"])
+@pytest.mark.parametrize("command", ["run", "render", "junit", "generate", "datagen"])
+def test_an_output_through_a_broken_symbolic_link(tmp_path, capsys, command, kind):
+    """A loop ended run, render and generate with a RuntimeError traceback; either kind
+    ended datagen with a FileExistsError, and a --junit below one failed after the runs."""
+    link = _broken_link(tmp_path, kind)
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    out = link / "sub" if kind == "loop" and command == "run" else link
+    argv = {
+        "run": ["run", str(scenario), "--out", str(out), "--check"],
+        "render": ["render", str(scenario), "--only", "road", "--tick", "1", "--out", str(out)],
+        "junit": ["run", str(scenario), "--out", str(tmp_path / "o"), "--junit", str(out / "j")],
+        "generate": ["generate", net("signalized_intersection"), "--count", "1"],
+        "datagen": ["datagen", "--out", str(out), "--episodes", "1"],
+    }[command]
+    if command == "generate":
+        argv += ["--out", str(out / "g.toml")]
+    if command == "junit":
+        argv += ["--check"]
+    expected = {"loop": "loop", "to_nothing": "a symbolic link to nothing"}[kind]
+    refused(argv, capsys, expected)
+    assert not (tmp_path / "o").exists() and not (tmp_path / "gone").exists()

@@ -182,11 +182,12 @@ def render_command(args: argparse.Namespace) -> int:
             )
         chosen.append((variation, agent))
     frames = []  # every frame file the episodes can write: none taken by a folder
+    out = resolved(args.out, "--out")
     for variation, _ in chosen:
         last_tick = int(round(variation.scenario.duration_s / TICK_S))
         for k in sorted(ticks) if ticks else range(0, last_tick + 1, every or 1):
             stem = f"{variation.name}_tick{k:04d}"
-            frames += [args.out.resolve() / f"{stem}.npy", args.out.resolve() / f"{stem}.png"]
+            frames += [out / f"{stem}.npy", out / f"{stem}.png"]
     check_outputs(args.out, "--out", frames)
     config = None  # the policy's own frames where it draws them
     if args.px is not None or args.m_per_px is not None:

@@ -9,6 +9,7 @@ them (cosim.scenario.traffic_checks), agents, their options and weights.
 from __future__ import annotations
 
 import dataclasses
+import errno
 import os
 import tempfile
 from collections.abc import Iterable
@@ -292,6 +293,21 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
         _check_agent(spec, variation, source, where)
 
 
+def broken_link_problem(path: Path) -> str | None:
+    """Why no folder or file can be made at `path` for a symbolic link on the way to it (a
+    loop, or a link to nothing: making a folder does not follow it), or None."""
+    for part in (path, *path.parents):
+        if os.path.islink(part) and not os.path.exists(part):
+            try:
+                os.stat(part)
+            except OSError as exc:
+                if exc.errno == errno.ELOOP:
+                    return f"{shown_path(part)}: a loop of symbolic links"
+            target = shown_path(os.readlink(part))
+            return f"{shown_path(part)}: a symbolic link to nothing (to {target})"
+    return None
+
+
 def _writable_problem(folder: Path) -> str | None:
     """Why files cannot be made in `folder` (made if missing), or None: tried, not guessed
     from permission bits (root, read-only mounts), and nothing is left behind."""
@@ -328,7 +344,7 @@ def output_file_problem(path: Path) -> str | None:
     path = Path(os.path.abspath(path))
     if path.is_dir():
         return f"{shown_path(path)} is a folder, expected a file name"
-    return _writable_problem(path.parent)
+    return broken_link_problem(path.parent) or _writable_problem(path.parent)
 
 
 def _taken_problem(path: Path) -> str | None:
@@ -360,7 +376,7 @@ def check_outputs(
         raise ConfigError(f"{option}: is a file, expected a folder")
     if "," in str(out):
         raise ConfigError(f"{option}: SUMO reads file lists split at commas: rename it")
-    problem = _writable_problem(out)
+    problem = broken_link_problem(out) or _writable_problem(out)
     if problem:
         raise ConfigError(f"{option}: {problem}")
     for path in paths:

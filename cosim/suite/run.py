@@ -264,7 +264,8 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
     if not variations:
         raise ConfigError(f"{source}: no variation matches --only {' '.join(args.only)}")
     record = getattr(args, "record_traffic", False)
-    jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video, record)
+    out_root = resolved(args.out, "--out")
+    jobs = plan_jobs(variations, agents, out_root, args.seed, args.video, record)
     shared = shared_run_folder(jobs)
     if shared is not None:
         first, second = shared
