@@ -527,3 +527,25 @@ def test_an_output_through_a_broken_symbolic_link(tmp_path, capsys, command, kin
     expected = {"loop": "loop", "to_nothing": "a symbolic link to nothing"}[kind]
     refused(argv, capsys, expected)
     assert not (tmp_path / "o").exists() and not (tmp_path / "gone").exists()
+
+
+def _closed_port() -> int:
+    """A local TCP port nothing listens on (bound, then let go)."""
+    import socket
+
+    with socket.socket() as probe:
+        probe.bind(("127.0.0.1", 0))
+        return probe.getsockname()[1]
+
+
+@pytest.mark.parametrize("scheme", ["", "ray://"])
+def test_a_ray_address_where_no_cluster_answers(tmp_path, capsys, scheme):
+    """Ray's client waited minutes for the cluster (and results.json was written first) before
+    it failed with a ConnectionError traceback."""
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    out = tmp_path / "out"
+    address = f"{scheme}127.0.0.1:{_closed_port()}"
+    argv = ["run", str(scenario), "--out", str(out), "--workers", "1", "--ray", address]
+    expected = f"--ray {address}: no Ray cluster there: nothing accepts a connection at 127.0.0.1:"
+    refused(argv, capsys, expected, out)

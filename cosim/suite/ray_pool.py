@@ -10,6 +10,8 @@ keeps libsumo's one-simulation-per-process rule. Ray is an optional extra, impor
 from __future__ import annotations
 
 import math
+import re
+import socket
 import time
 from collections import deque
 from typing import Any
@@ -27,6 +29,25 @@ from cosim.suite.local_pool import (
 )
 
 INSTALL_HINT = "pip install 'cosim[ray]' (or: pip install 'ray[default]')"
+# How long the address's port may take to accept a connection: Ray's own client waits minutes
+# for a cluster that is not there before it fails.
+CONNECT_TIMEOUT_S = 5.0
+_HOST_PORT = re.compile(r"(?:rays?://)?\[?(?P<host>[^\[\]]+?)\]?:(?P<port>\d+)")
+
+
+def unreachable_problem(address: str) -> str | None:
+    """Why no Ray cluster can answer at HOST:PORT or ray://HOST:PORT (nothing accepts a
+    connection there within CONNECT_TIMEOUT_S), or None; `auto` and `local` are not probed."""
+    match = _HOST_PORT.fullmatch(address)
+    if match is None:
+        return None
+    host, port = match["host"], int(match["port"])
+    try:
+        with socket.create_connection((host, port), timeout=CONNECT_TIMEOUT_S):
+            return None
+    except OSError as exc:  # refused, unknown host, unreachable, timed out
+        why = exc.strerror or str(exc) or type(exc).__name__
+        return f"nothing accepts a connection at {host}:{port} ({why})"
 
 
 def import_ray() -> Any:

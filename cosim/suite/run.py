@@ -258,6 +258,15 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
             f"--ray {shown_path(address)}: expected HOST:PORT (PORT in 1..65535), "
             "ray://HOST:PORT, auto or local (or no address: a local Ray instance)"
         )
+    if address:
+        from cosim.suite.ray_pool import unreachable_problem
+
+        problem = unreachable_problem(address)
+        if problem:
+            raise ConfigError(
+                f"--ray {shown_path(address)}: no Ray cluster there: {problem} (start one with "
+                "`ray start --head`, or give --ray no address for a local instance)"
+            )
     source = resolved(args.scenarios, "scenario file")
     agents = parse_agents(args.agent)
     variations = load_scenarios(source, only=args.only)
