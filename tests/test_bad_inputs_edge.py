@@ -1,6 +1,12 @@
 """Edge cases of bad input: each refused before anything runs (exit 2, one message naming the
 file, the line or key and what is expected, no traceback, nothing written), or, where it can
-only show at run time, ending its own run as an `error` record while the other runs go on.
+only show at run time, ending its own run as an `error` record (in `cosim render` and `cosim
+bench`, one line on stderr, exit 1) while the other runs go on and what they made is kept.
+
+One test per kind: a user's code that exits or plans absurdly far, messages quoting several
+lines, outputs in the place of the run's own tree or behind broken symbolic links, two agents
+in one run folder, replay logs whose times run off, JSON nested past the reader, a net asked
+for more routes than it holds, a Ray address where nothing answers.
 """
 
 from __future__ import annotations
