@@ -1,23 +1,39 @@
-"""The harness calls a policy only through here. What it raises, and a trajectory the harness
-cannot drive (not a Trajectory, arrays of the wrong shape or type, non-finite values, a dt_s
-that is not a positive number), become a PolicyError naming the policy: the run ends as an
-`error` record and the suite goes on.
+"""The harness calls a policy only through here. What it raises (a `sys.exit()` too), and a
+trajectory the harness cannot drive (not a Trajectory, arrays of the wrong shape or type,
+non-finite values, a dt_s that is not a positive number), become a PolicyError naming the
+policy: the run ends as an `error` record and the suite goes on.
 """
 
 from __future__ import annotations
 
 import math
 import numbers
+import traceback
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
 from controllers.tracker import DEFAULT_LATERAL_LAW, lateral_weights
 from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
+from cosim.policy.plugins import USER_CODE_ERRORS
+
+# The farthest a waypoint may lie from the ego (a route's length at most: an ego departs at most
+# 100 km along its route): beyond it no plan is meant, and the tracker's squares overflow.
+MAX_WAYPOINT_DISTANCE_M = 100_000.0
 
 
 class PolicyError(RuntimeError):
     """A policy failed; the message names it and says how."""
+
+
+def failure_cause(exc: Exception) -> str:
+    """What one run's failure says: its type, message and where it was raised; a policy's
+    failure is placed where the policy raised, not where the harness called it."""
+    cause = exc.__cause__ if isinstance(exc, PolicyError) and exc.__cause__ else exc
+    last = traceback.extract_tb(cause.__traceback__)[-1] if cause.__traceback__ else None
+    where = f" (at {Path(last.filename).name}:{last.lineno})" if last else ""
+    return f"{type(exc).__name__}: {exc}{where}"
 
 
 def _array_problem(name: str, value: Any, shape: tuple[int, ...]) -> str | None:
@@ -32,8 +48,9 @@ def _array_problem(name: str, value: Any, shape: tuple[int, ...]) -> str | None:
     return None
 
 
-def trajectory_problem(value: Any) -> str | None:
-    """Why the harness cannot drive `value` as a trajectory, or None."""
+def trajectory_problem(value: Any, ego_xy_m: np.ndarray | None = None) -> str | None:
+    """Why the harness cannot drive `value` as a trajectory (with `ego_xy_m`, waypoints that
+    far from the ego too), or None."""
     if not isinstance(value, Trajectory):
         return f"returned a {type(value).__name__}, expected a cosim.Trajectory"
     xy = value.xy_m
@@ -47,6 +64,13 @@ def trajectory_problem(value: Any) -> str | None:
     dt = value.dt_s
     if isinstance(dt, bool) or not isinstance(dt, numbers.Real) or not math.isfinite(dt) or dt <= 0:
         return f"returned a bad trajectory: dt_s is {dt!r}, expected a positive number of seconds"
+    if ego_xy_m is not None:
+        distance_m = np.hypot(*(xy.astype(np.float64) - ego_xy_m).T).max()
+        if not distance_m <= MAX_WAYPOINT_DISTANCE_M:  # an overflow to inf too
+            return (
+                f"returned a bad trajectory: a waypoint {distance_m:.3g} m from the ego, "
+                f"expected at most {MAX_WAYPOINT_DISTANCE_M:g} m (world coordinates, metres)"
+            )
     return None
 
 
@@ -56,14 +80,19 @@ def reset_policy(policy: Policy, label: str, context: ScenarioContext) -> None:
         return
     try:
         reset(context)
-    except Exception as exc:  # noqa: BLE001 - any failure of the policy is the policy's
+    except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
         raise PolicyError(f"agent {label!r} raised in reset: {type(exc).__name__}: {exc}") from exc
 
 
 def lateral_law(policy: Policy, label: str) -> str:
     """The tracker's lateral law the policy asks for (its `lateral_law`, read after reset: a
     scenario's options may change it), else the default."""
-    law = getattr(policy, "lateral_law", None)
+    try:  # a property of the policy's own: its code
+        law = getattr(policy, "lateral_law", None)
+    except USER_CODE_ERRORS as exc:
+        raise PolicyError(
+            f"agent {label!r} raised reading lateral_law: {type(exc).__name__}: {exc}"
+        ) from exc
     if law is None:
         return DEFAULT_LATERAL_LAW
     try:
@@ -77,13 +106,13 @@ def act(policy: Policy, label: str, observation: Observation, drives_itself: boo
     """The policy's trajectory (None allowed only for a policy that lets SUMO drive)."""
     try:
         trajectory = policy.act(observation)
-    except Exception as exc:  # noqa: BLE001 - any failure of the policy is the policy's
+    except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
         raise PolicyError(f"agent {label!r} raised in act: {type(exc).__name__}: {exc}") from exc
     if drives_itself:
         return trajectory
     if trajectory is None:
         raise PolicyError(f"agent {label!r} returned no trajectory")
-    problem = trajectory_problem(trajectory)
+    problem = trajectory_problem(trajectory, observation.ego.xy_m)
     if problem:
         raise PolicyError(f"agent {label!r} {problem}")
     return trajectory

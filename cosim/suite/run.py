@@ -80,6 +80,18 @@ def plan_jobs(
     return jobs
 
 
+def shared_run_folder(jobs: list[Job]) -> tuple[Job, Job] | None:
+    """Two jobs of different agents whose runs would write one run folder (the second's
+    record, trace and picture replacing the first's; with workers, both SUMOs in it at once),
+    or None."""
+    seen: dict[Path, Job] = {}
+    for job in jobs:
+        first = seen.setdefault(job.run_dir, job)
+        if first.agent.label != job.agent.label:
+            return first, job
+    return None
+
+
 def run_sequential(jobs: list[Job], on_record: Callable[[RunRecord], None]) -> None:
     for job in jobs:
         on_record(run_job(job))
@@ -160,7 +172,7 @@ def reusable_record(job: Job, key: str) -> RunRecord | None:
     """The stored record of this exact job if it completed (error records are run again)."""
     try:
         doc = json.loads(record_path(job).read_text())
-    except (OSError, ValueError):
+    except (OSError, ValueError, RecursionError):  # RecursionError: nested past the parser
         return None
     if not isinstance(doc, dict) or doc.get("schema") != RECORD_SCHEMA:
         return None
@@ -246,13 +258,33 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
             f"--ray {shown_path(address)}: expected HOST:PORT (PORT in 1..65535), "
             "ray://HOST:PORT, auto or local (or no address: a local Ray instance)"
         )
+    if address:
+        from cosim.suite.ray_pool import unreachable_problem
+
+        problem = unreachable_problem(address)
+        if problem:
+            raise ConfigError(
+                f"--ray {shown_path(address)}: no Ray cluster there: {problem} (start one with "
+                "`ray start --head`, or give --ray no address for a local instance)"
+            )
     source = resolved(args.scenarios, "scenario file")
     agents = parse_agents(args.agent)
     variations = load_scenarios(source, only=args.only)
     if not variations:
         raise ConfigError(f"{source}: no variation matches --only {' '.join(args.only)}")
     record = getattr(args, "record_traffic", False)
-    jobs = plan_jobs(variations, agents, args.out.resolve(), args.seed, args.video, record)
+    out_root = resolved(args.out, "--out")
+    jobs = plan_jobs(variations, agents, out_root, args.seed, args.video, record)
+    shared = shared_run_folder(jobs)
+    if shared is not None:
+        first, second = shared
+        raise ConfigError(
+            f"{source}: agents {first.agent.label!r} and {second.agent.label!r} would share the "
+            f"run folder, record and picture of {first.variation.name!r} "
+            f"({shown_path(first.run_dir, 100)}): their names differ only where a folder name "
+            "cannot hold them (each run of characters other than letters, digits, '_', '-' and "
+            "'.' becomes '_'): rename one of their files"
+        )
     for job in jobs:  # everything is checked before anything is simulated
         validate_variation(job.variation, [job.agent], source)
     check_baseline(getattr(args, "baseline", None))
@@ -272,7 +304,33 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
                 f"--junit {shown_path(junit, 100)}: {shown_path(clash, 100)} is a file the run "
                 "reads or writes: name another file"
             )
+        problem = output_tree_problem(junit, args.out, outputs, [job.run_dir for job in jobs])
+        if problem:
+            raise ConfigError(f"--junit {shown_path(junit, 100)}: {problem}: name another file")
     return source, jobs
+
+
+def output_tree_problem(
+    junit: Path, out: Path, outputs: list[Path], run_dirs: list[Path]
+) -> str | None:
+    """Why the JUnit file, written after every run, would meet the run's own tree under OUT: a
+    folder the run makes (OUT itself, its runs and records folders), a name inside a run
+    folder (the run's own files), or a name below a file the run writes; or None."""
+    mine = Path(os.path.realpath(junit))  # realpath: never raises, a symlink loop included
+    root = Path(os.path.realpath(out))
+    folders = {root}
+    for path in outputs:
+        real = Path(os.path.realpath(path))
+        if real in mine.parents:
+            return f"{shown_path(path, 100)} is a file the run writes, not a folder"
+        folders.update(p for p in real.parents if p == root or root in p.parents)
+    if mine in folders:
+        return "names a folder the run makes"
+    for run_dir in run_dirs:
+        real = Path(os.path.realpath(run_dir))
+        if mine == real or real in mine.parents:
+            return f"inside the run folder {shown_path(run_dir, 100)}, which holds the run's files"
+    return None
 
 
 def run_suite_command(args: argparse.Namespace, runner: Runner | None = None) -> int:
