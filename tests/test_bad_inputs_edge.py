@@ -34,6 +34,20 @@ ego = {{ edges = ["road"], depart_pos_m = 10.0, depart_speed_mps = 8.0 }}
 duration_s = 1.0
 """
 
+
+def _run_beside(tmp_path, capsys, policies: Path, source: str, agent: str, other: str) -> dict:
+    """The records of a run of ROAD, in this process, by `agent` (a policy of `source`,
+    written to `policies`) and then `other`; the suite runs to its end (exit 1: a failure)."""
+    policies.write_text(source)
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    out = tmp_path / "out"
+    argv = ["run", str(scenario), "--out", str(out), "--no-report", "--workers", "0"]
+    code, err = cli([*argv, "--agent", f"{agent},{other}"], capsys)
+    assert code == 1, err
+    return _records(out)
+
+
 # A user's policies that leave by the way a script leaves: sys.exit() in their own code.
 EXITING_POLICIES = """
 import sys
@@ -80,15 +94,8 @@ def test_a_policy_that_exits_at_run_time_ends_only_its_own_run(tmp_path, capsys,
     """In this process (--workers 0) a policy's sys.exit() would end the whole suite with
     nothing written: it is the policy's error, and the next agent's run is kept."""
     policies = tmp_path / "exiting.py"
-    policies.write_text(EXITING_POLICIES)
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
-    out = tmp_path / "out"
     agent = f"{policies}:{attr}"
-    argv = ["run", str(scenario), "--out", str(out), "--no-report", "--workers", "0"]
-    code, err = cli([*argv, "--agent", f"{agent},idm"], capsys)
-    assert code == 1, err  # the suite ran to its end
-    records = _records(out)
+    records = _run_beside(tmp_path, capsys, policies, EXITING_POLICIES, agent, "idm")
     assert records[agent]["outcome"] == "error"
     assert f"agent '{agent}' {reason}" in records[agent]["error"], records[agent]["error"]
     assert records["idm"]["outcome"] != "error"
@@ -154,15 +161,8 @@ def test_a_plan_too_far_from_the_ego_is_the_policys_error(tmp_path, capsys, attr
     """A waypoint 1e160 m away is a finite number, and it ended the run with the tracker's
     ZeroDivisionError (at path.py), not naming the policy nor why."""
     policies = tmp_path / "far.py"
-    policies.write_text(FAR_POLICIES)
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
-    out = tmp_path / "out"
     agent = f"{policies}:{attr}"
-    argv = ["run", str(scenario), "--out", str(out), "--no-report", "--workers", "0"]
-    code, err = cli([*argv, "--agent", f"{agent},{policies}:Far"], capsys)
-    assert code == 1, err
-    records = _records(out)
+    records = _run_beside(tmp_path, capsys, policies, FAR_POLICIES, agent, f"{policies}:Far")
     assert records[agent]["outcome"] == "error"
     expected = f"agent '{agent}' returned a bad trajectory: a waypoint "
     assert expected in records[agent]["error"], records[agent]["error"]
