@@ -18,6 +18,7 @@ import torch
 from agent.config import LossConfig, ModelConfig
 from agent.model import ChauffeurNet
 from cosim.raster.config import RasterConfig
+from cosim.scenario.tomlschema import FILE_NOT_FOUND, file_problem
 
 FORMAT = "cosim.chauffeurnet/1"
 
@@ -110,8 +111,11 @@ class WeightsError(ValueError):
 
 def load_meta(path: Path) -> dict[str, Any]:
     meta_path = sidecar(path)
-    if not meta_path.is_file():
+    problem = file_problem(meta_path)
+    if problem is not None and problem.startswith(FILE_NOT_FOUND):
         raise WeightsError(f"{path}: no {meta_path.name} beside the weights")
+    if problem is not None:  # a folder, a loop of links: there, but not the description
+        raise WeightsError(f"{path}: {meta_path.name} beside the weights is no file ({problem})")
     try:
         meta = json.loads(meta_path.read_text())
     except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as exc:

@@ -454,6 +454,26 @@ def test_a_weights_sidecar_nested_past_the_reader(tmp_path, capsys, command):
     )
 
 
+@pytest.mark.parametrize(
+    ("kind", "expected"), [("folder", "is a folder"), ("loop", "a loop of symbolic links")]
+)
+def test_a_weights_sidecar_that_is_there_but_no_file(tmp_path, capsys, kind, expected):
+    """A sidecar that is a folder, or a link to itself, was reported as missing."""
+    weights = tmp_path / "w.pt"
+    shutil.copyfile(SHIPPED_WEIGHTS, weights)
+    meta = weights.with_suffix(".json")
+    if kind == "folder":
+        meta.mkdir()
+    else:
+        meta.symlink_to(meta.name)
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    out = tmp_path / "out"
+    argv = ["run", str(scenario), "--out", str(out), "--agent", f"chauffeurnet:{weights}"]
+    err = refused(argv, capsys, f"{weights}: w.json beside the weights is no file (", out)
+    assert expected in err, err
+
+
 def test_an_episode_whose_meta_is_nested_past_the_reader(tmp_path, capsys):
     data = tmp_path / "data"
     (data / "episodes").mkdir(parents=True)
