@@ -11,6 +11,7 @@ for more routes than it holds, a Ray address where nothing answers.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import shutil
@@ -575,3 +576,60 @@ def test_a_ray_address_where_no_cluster_answers(tmp_path, capsys, scheme):
     argv = ["run", str(scenario), "--out", str(out), "--workers", "1", "--ray", address]
     expected = f"--ray {address}: no Ray cluster there: nothing accepts a connection at 127.0.0.1:"
     refused(argv, capsys, expected, out)
+
+
+@contextlib.contextmanager
+def _listening(answer: bytes | None):
+    """A local TCP port that accepts connections and answers each with `answer` once the
+    client has spoken (None: never answers); yields the port."""
+    import socket
+    import threading
+
+    server = socket.socket()
+    server.bind(("127.0.0.1", 0))
+    server.listen(4)
+    held: list[socket.socket] = []
+
+    def serve() -> None:
+        while True:
+            try:
+                connection, _ = server.accept()
+            except OSError:  # the server closed
+                return
+            held.append(connection)  # kept open: a service that says nothing
+            if answer is not None:
+                connection.recv(64)
+                connection.sendall(answer)
+
+    threading.Thread(target=serve, daemon=True).start()
+    try:
+        yield server.getsockname()[1]
+    finally:
+        server.close()
+        for connection in held:
+            connection.close()
+
+
+def test_a_ray_address_where_another_service_listens(tmp_path, capsys):
+    """A port that accepts connections but is no Ray cluster: Ray's client retried for minutes,
+    results.json already written, then a ConnectionError traceback."""
+    scenario = tmp_path / "s.toml"
+    scenario.write_text(ROAD)
+    out = tmp_path / "out"
+    with _listening(None) as port:
+        address = f"127.0.0.1:{port}"
+        argv = ["run", str(scenario), "--out", str(out), "--workers", "1", "--ray", address]
+        expected = f"--ray {address}: no Ray cluster there: {address} accepts a connection but "
+        refused([*argv, "--check"], capsys, expected + "gives no gRPC answer within 5 s", out)
+
+
+def test_a_grpc_answer_is_taken_for_a_cluster():
+    """What a gRPC server (Ray's GCS among them) says first: an HTTP/2 SETTINGS frame."""
+    from cosim.suite.ray_pool import unreachable_problem
+
+    settings = bytes([0, 0, 0, 0x04, 0, 0, 0, 0, 0])
+    with _listening(settings) as port:
+        assert unreachable_problem(f"127.0.0.1:{port}") is None
+        assert unreachable_problem(f"ray://127.0.0.1:{port}") is None
+    with _listening(b"HTTP/1.1 400 Bad Request\r\n\r\n") as port:
+        assert "gives no gRPC answer" in unreachable_problem(f"127.0.0.1:{port}")

@@ -35,19 +35,41 @@ CONNECT_TIMEOUT_S = 5.0
 _HOST_PORT = re.compile(r"(?:rays?://)?\[?(?P<host>[^\[\]]+?)\]?:(?P<port>\d+)")
 
 
+# Ray's cluster (its GCS) and its client server speak gRPC, over HTTP/2: to a client's
+# connection preface an HTTP/2 server answers with a SETTINGS frame (RFC 9113, 3.4).
+HTTP2_SETTINGS = 0x04  # the frame type
+HTTP2_FRAME_HEADER_BYTES = 9  # length (3 bytes), type, flags, stream id (4 bytes)
+# The client's preface: the magic line, then an empty SETTINGS frame.
+HTTP2_PREFACE = b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n" + bytes(
+    [0, 0, 0, HTTP2_SETTINGS, 0, 0, 0, 0, 0]
+)
+
+
 def unreachable_problem(address: str) -> str | None:
     """Why no Ray cluster can answer at HOST:PORT or ray://HOST:PORT (nothing accepts a
-    connection there within CONNECT_TIMEOUT_S), or None; `auto` and `local` are not probed."""
+    connection there, or what does gives no gRPC answer, within CONNECT_TIMEOUT_S each), or
+    None; `auto` and `local` are not probed."""
     match = _HOST_PORT.fullmatch(address)
     if match is None:
         return None
     host, port = match["host"], int(match["port"])
     try:
-        with socket.create_connection((host, port), timeout=CONNECT_TIMEOUT_S):
-            return None
+        connection = socket.create_connection((host, port), timeout=CONNECT_TIMEOUT_S)
     except OSError as exc:  # refused, unknown host, unreachable, timed out
         why = exc.strerror or str(exc) or type(exc).__name__
         return f"nothing accepts a connection at {host}:{port} ({why})"
+    with connection:
+        try:
+            connection.sendall(HTTP2_PREFACE)
+            answer = connection.recv(HTTP2_FRAME_HEADER_BYTES)
+        except OSError:  # timed out, reset
+            answer = b""
+    if len(answer) < 4 or answer[3] != HTTP2_SETTINGS:
+        return (
+            f"{host}:{port} accepts a connection but gives no gRPC answer within "
+            f"{CONNECT_TIMEOUT_S:g} s (Ray's cluster speaks gRPC: another service listens there)"
+        )
+    return None
 
 
 def import_ray() -> Any:
