@@ -114,7 +114,7 @@ def load_meta(path: Path) -> dict[str, Any]:
     problem = file_problem(meta_path)
     if problem is not None and problem.startswith(FILE_NOT_FOUND):
         raise WeightsError(f"{path}: no {meta_path.name} beside the weights")
-    if problem is not None:  # a folder, a loop of links: there, but not the description
+    if problem is not None:  # there, but no file: a folder, a loop of links
         raise WeightsError(f"{path}: {meta_path.name} beside the weights is no file ({problem})")
     try:
         meta = json.loads(meta_path.read_text())

@@ -55,9 +55,7 @@ def bench_command(args: argparse.Namespace) -> int:
         policy = _bench_policy(args.agent)  # refused as `cosim run` refuses it, before SUMO runs
         try:
             result = bench_loop(args.ticks, args.actors, args.agent, policy)
-        except (
-            PolicyError
-        ) as exc:  # at run time: the policy's failure, said as a run record says it
+        except PolicyError as exc:  # at run time: said as a run record says it
             print(f"cosim bench: failed: {one_line(failure_cause(exc))}", file=sys.stderr)
             return 1
     elif args.what == "raster":
