@@ -154,6 +154,14 @@ def train(p: argparse.ArgumentParser) -> None:
         "held its state for all of T_scene; agent.dataset.hold_lights)",
     )
     p.add_argument(
+        "--mirror",
+        type=cli_types.float_in(0.0, 1.0, lo_open=False),
+        default=0.0,
+        metavar="P",
+        help="a share P of the examples is flipped left to right about the ego's axis, scene "
+        "and future together: right-hand traffic seen as left-hand (agent.mirror)",
+    )
+    p.add_argument(
         "--lag-perturbation",
         type=cli_types.float_in(0.0, 1.0, lo_open=False),
         default=0.0,

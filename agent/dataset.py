@@ -28,6 +28,7 @@ from agent.datagen import read_index
 from agent.emphasis import STOPPED_MPS, DrawEmphasis, tick_weights
 from agent.lag import draw_lag_ticks, lag_poses
 from agent.losses import Targets
+from agent.mirror import mirror_example
 from agent.perturb import perturb
 from cosim.raster.config import ChannelIndex, RasterConfig
 from cosim.raster.rasterizer import Rasterizer, rasterizer_for_log
@@ -207,6 +208,7 @@ class ExampleRecipe:
     perturbed: bool
     steady_lights: bool = False
     lagged: bool = False
+    mirrored: bool = False
 
 
 def make_example(
@@ -226,7 +228,7 @@ def make_example(
     if recipe.steady_lights:
         hold_lights(frame, ChannelIndex.of(rasterizer.config).lights)
     t = targets_from_log(rasterizer, log, recipe.tick, recipe.rotation_rad)
-    return {
+    example = {
         "inputs": frame,
         "waypoints_px": t.waypoints_px.astype(np.float32),
         "heading_rad": t.heading_rad.astype(np.float32),
@@ -239,6 +241,9 @@ def make_example(
         "weight": np.float32(weight),
         "perturbed": perturbed,
     }
+    if recipe.mirrored:
+        example = mirror_example(example, rasterizer.config.ego_px[0])
+    return example
 
 
 def hold_lights(frame: np.ndarray, lights: slice) -> None:
@@ -268,11 +273,15 @@ class ChauffeurDataset(Dataset):
         emphasis: DrawEmphasis = UNIFORM,
         steady_lights_p: float = 0.0,
         lag_p: float = 0.0,
+        mirror_p: float = 0.0,
     ) -> None:
         if not 0.0 <= steady_lights_p <= 1.0:
             raise ValueError(f"steady_lights_p must lie in [0, 1], got {steady_lights_p}")
         if not 0.0 <= lag_p <= 1.0:
             raise ValueError(f"lag_p must lie in [0, 1], got {lag_p}")
+        if not 0.0 <= mirror_p <= 1.0:
+            raise ValueError(f"mirror_p must lie in [0, 1], got {mirror_p}")
+        self.mirror_p = mirror_p
         self.steady_lights_p = steady_lights_p
         self.lag_p = lag_p
         self.store = store
@@ -299,8 +308,9 @@ class ChauffeurDataset(Dataset):
         # drawn only when asked for, so that runs without it keep their draws
         steady = self.augment and self.steady_lights_p > 0 and rng.random() < self.steady_lights_p
         lagged = self.augment and self.lag_p > 0 and rng.random() < self.lag_p
+        mirrored = self.augment and self.mirror_p > 0 and rng.random() < self.mirror_p
         return ExampleRecipe(
-            episode, tick, rotation, dropout, perturbed, bool(steady), bool(lagged)
+            episode, tick, rotation, dropout, perturbed, bool(steady), bool(lagged), bool(mirrored)
         )
 
     def _draw_tick(self, episode: int, rng: np.random.Generator) -> int:

@@ -153,6 +153,7 @@ def train(args: argparse.Namespace) -> Path:
         emphasis=draw_emphasis(args),
         steady_lights_p=args.steady_lights,
         lag_p=args.lag_perturbation,
+        mirror_p=args.mirror,
     )
     # Driven with the lateral law the expert data were driven with (the default where SUMO
     # drove every expert episode).
@@ -177,6 +178,7 @@ def train(args: argparse.Namespace) -> Path:
         "passing_emphasis": args.passing_emphasis,
         "steady_lights": args.steady_lights,
         "lag_perturbation": args.lag_perturbation,
+        "mirror": args.mirror,
         "keep_stopped_s": args.keep_stopped_s,
         "ema_decay": args.ema_decay,
         "min_box_m": raster.min_box_m,
@@ -290,6 +292,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--steady-lights {args.steady_lights}")
     if args.lag_perturbation:
         parts.append(f"--lag-perturbation {args.lag_perturbation}")
+    if args.mirror:
+        parts.append(f"--mirror {args.mirror}")
     if args.keep_checkpoints:
         parts.append("--keep-checkpoints")
     if args.ema_decay is not None:

@@ -261,7 +261,8 @@ def test_steady_lights_show_the_current_state_over_the_whole_history(tmp_path):
 
 
 @pytest.mark.parametrize(
-    ("share", "field"), [("steady_lights_p", "steady_lights"), ("lag_p", "lagged")]
+    ("share", "field"),
+    [("steady_lights_p", "steady_lights"), ("lag_p", "lagged"), ("mirror_p", "mirrored")],
 )
 def test_an_example_option_is_drawn_at_its_share_and_leaves_other_draws_alone(
     data_dir, share, field
@@ -276,6 +277,62 @@ def test_an_example_option_is_drawn_at_its_share_and_leaves_other_draws_alone(
     assert [dataclasses.replace(r, **{field: False}) for r in drawn] == without
     with pytest.raises(ValueError, match=share):
         ChauffeurDataset(store, train_preset("M4"), seed=1, length=1, **{share: 1.5})
+
+
+def test_a_mirrored_example_is_the_scene_and_its_future_flipped_about_the_egos_axis(data_dir):
+    """Right-hand traffic seen as left-hand (`cosim train --mirror`): the flip keeps every
+    plane in register with the waypoints and headings, and the ego where it was."""
+    store = EpisodeStore(data_dir, "train", RASTER)
+    u0 = RASTER.ego_px[0]
+    n = RASTER.n_waypoints
+    # A tick of the curves net where the 2 s future bends well off the ego's axis.
+    for episode in range(len(store)):
+        log, rasterizer, ticks = store.episode(episode)
+        found = None
+        for tick in ticks:
+            recipe = ExampleRecipe(episode, int(tick), 0.0, False, False)
+            plain = make_example(store, recipe, train_preset("M0"), np.random.default_rng(0))
+            if abs(plain["waypoints_px"][-1, 0] - u0) > 6.0:
+                found = recipe, plain
+                break
+        if found:
+            break
+    assert found is not None
+    recipe, plain = found
+    mirrored = make_example(
+        store,
+        dataclasses.replace(recipe, mirrored=True),
+        train_preset("M0"),
+        np.random.default_rng(0),
+    )
+    assert np.allclose(mirrored["waypoints_px"][:, 0], 2 * u0 - plain["waypoints_px"][:, 0])
+    assert np.allclose(mirrored["waypoints_px"][:, 1], plain["waypoints_px"][:, 1])
+    assert np.allclose(mirrored["heading_rad"], -plain["heading_rad"])
+    assert np.array_equal(mirrored["speed_mps"], plain["speed_mps"])
+    # The bend goes the other way, and the heading turns with it (u grows to the ego's right,
+    # headings count counter-clockwise): a bend to the left has u falling and heading rising.
+    for ex in (plain, mirrored):
+        assert np.sign(ex["heading_rad"][-1]) == -np.sign(ex["waypoints_px"][-1, 0] - u0)
+    # Each future ego box is centred on its waypoint in both, to a tenth of a pixel alike:
+    # a flip about the wrong column would put the mirrored boxes a pixel off.
+    for ex in (plain, mirrored):
+        for k in range(n):
+            vs, us = np.nonzero(ex["ego_box_future"][k])
+            assert abs(us.mean() - ex["waypoints_px"][k, 0]) < 0.6
+    offsets = [
+        np.nonzero(ex["ego_box_future"][k])[1].mean() - ex["waypoints_px"][k, 0]
+        for ex in (plain, mirrored)
+        for k in (n - 1,)
+    ]
+    assert abs(offsets[0] + offsets[1]) < 0.1
+    # The ego's current box stays on its column; the other planes are the plain ones flipped.
+    ego_now = np.nonzero(mirrored["inputs"][ChannelIndex.of(RASTER).ego_box])[1]
+    assert abs(ego_now.mean() - u0) < 0.6
+    src = int(2 * u0) - np.arange(RASTER.width_px)
+    inside = (src >= 0) & (src < RASTER.width_px)
+    for key in ("inputs", "road_mask", "geom_mask", "objects_now"):
+        assert np.array_equal(mirrored[key][..., inside], plain[key][..., src[inside]])
+        assert not mirrored[key][..., ~inside].any()
 
 
 def test_a_perturbed_example_keeps_the_span_ends_and_weighs_a_tenth(data_dir):
