@@ -4,8 +4,8 @@ lights, route, other traffic and the expert's future all flip together, so the e
 true). `cosim train --mirror P` draws a share P of the examples so (off by default).
 
 The flip is about the ego's column u0 (pixel centres are integers, so u -> 2 u0 - u): the ego
-stays where the model expects it. Column 2 u0 - i has no source for the columns past the
-frame's far edge; they are left empty.
+stays where the model expects it. Columns whose mirror image falls outside the frame (one, for
+a frame of 2 u0 columns) are left empty.
 """
 
 from __future__ import annotations
