@@ -5,6 +5,7 @@ route and idm's driving all come from the network, so they mirror with it."""
 from __future__ import annotations
 
 import os
+import shutil
 import subprocess
 from pathlib import Path
 
@@ -13,6 +14,7 @@ import pytest
 
 from cosim.policy.agents.junction_paths import Relation, relation
 from cosim.sumo.home import sumo_binary, sumo_home
+from cosim.sumo.netbuild import ARGS_FILE, build_net
 from cosim.world.roadmap import RoadMap
 from tests.conftest import idm_passes_without_collision
 
@@ -22,23 +24,20 @@ RILSA1 = "tools/sumolib/scenario/scenarios/RiLSA1/rilsa1.net.xml"
 @pytest.fixture(scope="module")
 def left_hand_net(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("left_hand")
-    plain = out / "rilsa1"
-    netconvert = str(sumo_binary("netconvert"))
-    # Nodes and edges only: loaded connections and programs would keep right-hand lane use.
+    plain = out / "rilsa1"  # netconvert's plain output, beside the source folder
     subprocess.run(
-        [netconvert, "-s", str(sumo_home() / RILSA1), "--plain-output-prefix", str(plain)]
-        + ["-o", os.devnull],
+        [str(sumo_binary("netconvert")), "-s", str(sumo_home() / RILSA1)]
+        + ["--plain-output-prefix", str(plain), "-o", os.devnull],
         check=True,
         capture_output=True,
     )
-    net = out / "rilsa1_left.net.xml"
-    subprocess.run(
-        [netconvert, "-n", f"{plain}.nod.xml", "-e", f"{plain}.edg.xml", "--lefthand"]
-        + ["-o", str(net)],
-        check=True,
-        capture_output=True,
-    )
-    return net
+    # Nodes and edges only: RiLSA1's connections and programs would keep right-hand lane use.
+    src = out / "rilsa1_left"
+    src.mkdir()
+    for suffix in ("nod.xml", "edg.xml"):
+        shutil.copy(f"{plain}.{suffix}", src / f"rilsa1_left.{suffix}")
+    (src / ARGS_FILE).write_text("--lefthand\n")
+    return build_net(src, out / "rilsa1_left.net.xml")
 
 
 def test_lanes_and_right_of_way_mirror_on_a_left_hand_network(left_hand_net):
