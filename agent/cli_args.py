@@ -233,6 +233,7 @@ def average_weights(p: argparse.ArgumentParser) -> None:
 
 def datagen(p: argparse.ArgumentParser) -> None:
     from agent.datagen import DEFAULT_NETS, EXPERTS  # no torch there either
+    from controllers.tracker import LATERAL_LAWS
 
     add_out(p, required=True, help="the data folder (re-running resumes it)")
     p.add_argument("--episodes", type=cli_types.int_in(1, 1_000_000), default=60)
@@ -246,6 +247,13 @@ def datagen(p: argparse.ArgumentParser) -> None:
         choices=sorted(EXPERTS),
         default="idm",
         help="idm: the reference planner, driven as in closed loop (nudges); sumo: SUMO's driver",
+    )
+    p.add_argument(
+        "--lateral-law",
+        choices=sorted(LATERAL_LAWS),
+        default=None,
+        help="the tracker's lateral law the idm expert is driven with, for a driver that is to "
+        "be driven with it (agent.lateral_law; default: the tracker's, preview)",
     )
     p.add_argument(
         "--max-reaction-s",

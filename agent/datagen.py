@@ -7,10 +7,11 @@ crossing pedestrians), runs the expert, and writes one .npz chunk (cosim.world.e
 line in `index.jsonl`. The expert is the `idm` reference planner driven by the harness as in
 closed loop (`--expert idm`, the default: it nudges past parked cars), or SUMO's own driver
 (`--expert sumo`, the `expert` agent: it never leaves its lane, so its episodes get no parked
-cars). `--amber-share` turns the route's signals amber as the ego nears them in a share of the
-episodes. Episodes are split into train/val by network (`--holdout-nets`) and by seed (every
-VAL_EVERY-th seed). Re-running resumes: episodes already in the index are skipped. No torch
-here.
+cars). `--lateral-law` names the tracker's law the idm expert is driven with (agent.lateral_law;
+default: the tracker's). `--amber-share` turns the route's signals amber as the ego nears them
+in a share of the episodes. Episodes are split into train/val by network (`--holdout-nets`) and
+by seed (every VAL_EVERY-th seed). Re-running resumes: episodes already in the index are
+skipped (with the same lateral law only). No torch here.
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ from typing import TYPE_CHECKING
 
 from agent.gentle_start import GentleStart
 from agent.handover import Handover
+from agent.lateral_law import DrivenWithLaw
 from agent.reaction import ReactionDelay
 from agent.situations import SUMO_EXPERT_ODDS, draw_situations
 from cosim.paths import NETS_DIR
@@ -78,6 +80,7 @@ class EpisodeSpec:
     handover_s: tuple[float, float] = (0.0, 0.0)  # its time at the wheel, drawn in this range
     intervene_gap_m: float | None = None  # metres the plans may part before the expert takes over
     intervene_share: float = 0.0  # ... and the share of the expert's planned move they may part
+    lateral_law: str | None = None  # the tracker's law for the whole episode; None: its default
 
     @property
     def episode_id(self) -> str:
@@ -189,6 +192,8 @@ def run_episode_spec(spec: EpisodeSpec) -> dict:
         policy = Handover(
             learner, policy, handover_tick, spec.intervene_gap_m, spec.intervene_share
         )
+    if spec.lateral_law is not None:
+        policy = DrivenWithLaw(policy, spec.lateral_law)  # outermost: the loop reads it there
     episode = ClosedLoop(variation, policy, work).run()
     intervened = None
     if isinstance(policy, Handover):
@@ -240,6 +245,7 @@ def plan(
     handover_s: tuple[float, float] = (0.0, 0.0),
     intervene_gap_m: float | None = None,
     intervene_share: float = 0.0,
+    lateral_law: str | None = None,
 ) -> list[EpisodeSpec]:
     specs = []
     for i in range(episodes):
@@ -263,6 +269,7 @@ def plan(
                 handover_s,
                 intervene_gap_m,
                 intervene_share,
+                lateral_law,
             )
         )
     return specs
@@ -295,6 +302,19 @@ def _checked_learner(args: argparse.Namespace) -> str | None:
     return str(args.learner.resolve())
 
 
+def _check_same_law(made: list[dict], law: str | None, out_dir: Path) -> None:
+    """A folder resumed with another lateral law would mix two motions in one driver's data."""
+    from controllers.tracker import DEFAULT_LATERAL_LAW
+
+    wanted = law or DEFAULT_LATERAL_LAW
+    other = {r["lateral_law"] for r in made if r.get("lateral_law")} - {wanted}
+    if other:
+        raise ConfigError(
+            f"--lateral-law {wanted}: {out_dir} holds episodes driven with "
+            f"{', '.join(sorted(other))}; resume it with that law or use another --out"
+        )
+
+
 def datagen_command(args: argparse.Namespace) -> int:
     from rich.progress import Progress
 
@@ -315,10 +335,14 @@ def datagen_command(args: argparse.Namespace) -> int:
                 known = ", ".join(sorted(shipped))
                 raise ConfigError(f"{option} {n}: unknown network (expected one of: {known})")
     learner = _checked_learner(args)
+    if args.lateral_law is not None and EXPERTS[args.expert] != EXPERTS["idm"]:
+        raise ConfigError("--lateral-law: SUMO's driver moves the ego itself (use --expert idm)")
     if out_dir.exists() and not out_dir.is_dir():
         raise ConfigError(f"--out {out_dir}: is a file, expected a folder")
     out_dir.mkdir(parents=True, exist_ok=True)
-    done = {r["episode"] for r in read_index(out_dir)}
+    made = read_index(out_dir)
+    _check_same_law(made, args.lateral_law, out_dir)
+    done = {r["episode"] for r in made}
     todo = [
         s
         for s in plan(
@@ -337,6 +361,7 @@ def datagen_command(args: argparse.Namespace) -> int:
             args.handover_s,
             args.intervene_m,
             args.intervene_share,
+            args.lateral_law,
         )
         if s.episode_id not in done
     ]

@@ -53,6 +53,7 @@ from cosim.cli.command_line import build_parser
 from cosim.paths import REPO_ROOT
 from cosim.raster.config import LIGHT_LEVELS, MARK_STOP_SIGN, ChannelIndex
 from cosim.raster.rasterizer import history_from_log, rasterizer_for_log
+from cosim.scenario.tomlschema import ConfigError
 from cosim.world.episode_io import load_episode
 
 RASTER = raster_config_for(ModelConfig.default())
@@ -780,6 +781,33 @@ def test_idm_expert_episodes_pass_the_parked_cars_they_meet(tmp_path):
                 assert max(beside) > 0.4
                 passed += 1
     assert passed > 0
+
+
+def test_lateral_law_drives_the_idm_expert_with_it_and_a_resume_keeps_it(tmp_path):
+    """--lateral-law reactive: the index names the law, the same seed's ego moves otherwise
+    than with the default law on the same curves, and the folder refuses the other law."""
+    args = _datagen_args(tmp_path / "reactive")
+    args.expert, args.nets, args.episodes, args.duration_s = "idm", "curves", 1, 12.0
+    args.lateral_law = "reactive"
+    assert datagen_command(args) == 0
+    (reactive,) = read_index(tmp_path / "reactive")
+    assert reactive["lateral_law"] == "reactive"
+    args.out, args.lateral_law = tmp_path / "default", None
+    assert datagen_command(args) == 0
+    (preview,) = read_index(tmp_path / "default")
+    assert preview["lateral_law"] == "preview" and preview["route_edges"] == reactive["route_edges"]
+    paths = [
+        np.array([t.ego.xy_m for t in load_episode(tmp_path / d / r["file"]).ticks])
+        for d, r in (("reactive", reactive), ("default", preview))
+    ]
+    n = min(len(p) for p in paths)
+    assert np.abs(paths[0][:n] - paths[1][:n]).max() > 0.05  # the law steered (0.17 m)
+    with pytest.raises(ConfigError, match="driven with preview"):
+        args.lateral_law = "reactive"
+        datagen_command(args)  # the default-law folder, resumed with the other law
+    args.expert = "sumo"
+    with pytest.raises(ConfigError, match="--lateral-law"):
+        datagen_command(args)
 
 
 def test_quiet_episodes_have_no_background_traffic_but_keep_their_situations(tmp_path):
