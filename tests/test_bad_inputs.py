@@ -327,6 +327,13 @@ FILE_CASES = [
         ":3: scenario[0].ego.depart_speed_mps: expected a number, got 'fast'",
     ),
     (
+        "vary_value_twice",
+        STOP,
+        ('name = "follow"', 'name = "follow"\nvary = { "ego.depart_speed_mps" = [1.0, 2.0, 1] }'),
+        # 1 and 1.0 would name two variations of one scenario, run twice
+        ":9: scenario[0].ego.depart_speed_mps: the value 1 is in the list twice",
+    ),
+    (
         "vary_into_a_number",
         STOP,
         ('name = "follow"', 'name = "follow"\nvary = { "duration_s.x" = [1] }'),
@@ -431,6 +438,12 @@ FILE_CASES = [
         LIGHTS,
         ("offset_s = 50.0", 'only = ["Q"]'),
         "lights.only: unknown traffic light 'Q'",
+    ),
+    (
+        "lights_only_twice",
+        LIGHTS,
+        ("offset_s = 50.0", 'only = ["C", "C"]'),
+        "lights.only: traffic light 'C' named twice (each id at most once)",
     ),
 ]
 

@@ -36,12 +36,18 @@ duration_s = 1.0
 """
 
 
+def _road_file(folder: Path) -> Path:
+    """ROAD written as folder/s.toml."""
+    scenario = folder / "s.toml"
+    scenario.write_text(ROAD)
+    return scenario
+
+
 def _run_beside(tmp_path, capsys, policies: Path, source: str, agent: str, other: str) -> dict:
     """The records of a run of ROAD, in this process, by `agent` (a policy of `source`,
     written to `policies`) and then `other`; the suite runs to its end (exit 1: a failure)."""
     policies.write_text(source)
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(tmp_path)
     out = tmp_path / "out"
     argv = ["run", str(scenario), "--out", str(out), "--no-report", "--workers", "0"]
     code, err = cli([*argv, "--agent", f"{agent},{other}"], capsys)
@@ -115,8 +121,7 @@ def test_a_policy_that_exits_at_run_time_ends_only_its_own_run(tmp_path, capsys,
 def test_a_junit_file_in_the_place_of_the_runs_own_tree(tmp_path, capsys, junit, expected):
     """The JUnit file is written after every run: where the run has made a folder in its place
     (or a file where its folder goes) it failed with a traceback, the runs done."""
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(tmp_path)
     out = tmp_path / "out"
     argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--agent", "idm"]
     refused([*argv, "--junit", str(tmp_path / junit)], capsys, expected, out)
@@ -196,8 +201,7 @@ def test_a_failure_quoted_over_several_lines_is_shown_on_one(tmp_path, capsys, c
     escape sequence the terminal would obey."""
     policies = tmp_path / "chatty.py"
     policies.write_text(CHATTY_POLICIES)
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(tmp_path)
     agent = ["--agent", f"{policies}:Chatty"]
     out = tmp_path / "out"
     argv = ["run", str(scenario), "--out", str(out), "--check", *agent]
@@ -387,8 +391,7 @@ SHIPPED_WEIGHTS = Path(__file__).resolve().parents[1] / "agent" / "weights" / "d
 def road_run(tmp_path_factory) -> Path:
     """One finished `cosim run` of ROAD with idm (its report left out)."""
     folder = tmp_path_factory.mktemp("road_run")
-    scenario = folder / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(folder)
     out = folder / "out"
     argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--no-report"]
     code = main(argv)
@@ -444,8 +447,7 @@ def test_a_weights_sidecar_nested_past_the_reader(tmp_path, capsys, command):
     weights = tmp_path / "nested.pt"
     shutil.copyfile(SHIPPED_WEIGHTS, weights)
     weights.with_suffix(".json").write_text(NESTED_JSON)
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(tmp_path)
     out = tmp_path / "out"
     argv = ["eval-open-loop", "--weights", str(weights), "--data", str(tmp_path), "--out", str(out)]
     if command == "run":
@@ -467,8 +469,7 @@ def test_a_weights_sidecar_that_is_there_but_no_file(tmp_path, capsys, kind, exp
         meta.mkdir()
     else:
         meta.symlink_to(meta.name)
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(tmp_path)
     out = tmp_path / "out"
     argv = ["run", str(scenario), "--out", str(out), "--agent", f"chauffeurnet:{weights}"]
     err = refused(argv, capsys, f"{weights}: w.json beside the weights is no file (", out)
@@ -495,8 +496,7 @@ def test_two_agents_whose_runs_would_share_one_folder(tmp_path, capsys, first, s
     for name in (first, second):
         (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
         (tmp_path / name).write_text(BENCH_POLICIES)
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(tmp_path)
     out = tmp_path / "out"
     agents = f"{tmp_path / first}:Duck,{tmp_path / second}:Duck"
     argv = ["run", str(scenario), "--out", str(out), "--workers", "0", "--agent", agents]
@@ -537,8 +537,7 @@ def test_an_output_through_a_broken_symbolic_link(tmp_path, capsys, command, kin
     """A loop ended run, render and generate with a RuntimeError traceback; either kind
     ended datagen with a FileExistsError, and a --junit below one failed after the runs."""
     link = _broken_link(tmp_path, kind)
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(tmp_path)
     out = link / "sub" if kind == "loop" and command == "run" else link
     argv = {
         "run": ["run", str(scenario), "--out", str(out), "--check"],
@@ -569,8 +568,7 @@ def _closed_port() -> int:
 def test_a_ray_address_where_no_cluster_answers(tmp_path, capsys, scheme):
     """Ray's client waited minutes for the cluster (and results.json was written first) before
     it failed with a ConnectionError traceback."""
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(tmp_path)
     out = tmp_path / "out"
     address = f"{scheme}127.0.0.1:{_closed_port()}"
     argv = ["run", str(scenario), "--out", str(out), "--workers", "1", "--ray", address]
@@ -613,8 +611,7 @@ def _listening(answer: bytes | None):
 def test_a_ray_address_where_another_service_listens(tmp_path, capsys):
     """A port that accepts connections but is no Ray cluster: Ray's client retried for minutes,
     results.json already written, then a ConnectionError traceback."""
-    scenario = tmp_path / "s.toml"
-    scenario.write_text(ROAD)
+    scenario = _road_file(tmp_path)
     out = tmp_path / "out"
     with _listening(None) as port:
         address = f"127.0.0.1:{port}"

@@ -217,6 +217,9 @@ class LightsConfig:
             return "duration_scale", "expected a factor > 0"
         if self.amber_s is not None and self.amber_s < 0:
             return "amber_s", "expected a duration >= 0 s"
+        repeated = sorted({t for t in self.only if self.only.count(t) > 1})
+        if repeated:
+            return "only", f"traffic light {repeated[0]!r} named twice (each id at most once)"
         if self.mode != "program":
             # The other settings change a running program: with none running they would be
             # ignored without a word.
@@ -368,7 +371,24 @@ class ScenarioConfig:
         for key, values in self.vary.items():
             if not isinstance(values, list) or not values:
                 return key, "each vary entry must be a non-empty list of values"
+            seen: set[Any] = set()
+            for value in values:
+                # 1 and 1.0 name two variations that would run the same scenario twice
+                if _value_key(value) in seen:
+                    return key, f"the value {value!r} is in the list twice (each value once)"
+                seen.add(_value_key(value))
         return None
+
+
+def _value_key(value: Any) -> Any:
+    """A TOML value as a scenario reads it, hashable: 1 and 1.0 alike, true apart from 1."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, list, dict)):
+        return (type(value).__name__, value)
+    if isinstance(value, (int, float)):
+        return ("number", _as_float(value))
+    if isinstance(value, list):
+        return ("list", tuple(_value_key(v) for v in value))
+    return ("table", tuple(sorted((k, _value_key(v)) for k, v in value.items())))
 
 
 def _as_float(value: int | float) -> float:
