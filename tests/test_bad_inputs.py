@@ -331,7 +331,14 @@ FILE_CASES = [
         STOP,
         ('name = "follow"', 'name = "follow"\nvary = { "ego.depart_speed_mps" = [1.0, 2.0, 1] }'),
         # 1 and 1.0 would name two variations of one scenario, run twice
-        ":9: scenario[0].ego.depart_speed_mps: the value 1 is in the list twice",
+        ":9: scenario[0].ego.depart_speed_mps: the value 1 is in the vary list twice",
+    ),
+    (
+        "vary_value_twice_in_the_defaults",
+        STOP,
+        ("[defaults]\n", '[defaults]\nvary = { "seed" = [1, true, 1.0] }\n'),
+        # true is not 1 here: the repeat is 1.0, on the line of the defaults' vary entry
+        ":3: scenario[0].seed: the value 1.0 is in the vary list twice",
     ),
     (
         "vary_into_a_number",

@@ -371,24 +371,7 @@ class ScenarioConfig:
         for key, values in self.vary.items():
             if not isinstance(values, list) or not values:
                 return key, "each vary entry must be a non-empty list of values"
-            seen: set[Any] = set()
-            for value in values:
-                # 1 and 1.0 name two variations that would run the same scenario twice
-                if _value_key(value) in seen:
-                    return key, f"the value {value!r} is in the list twice (each value once)"
-                seen.add(_value_key(value))
         return None
-
-
-def _value_key(value: Any) -> Any:
-    """A TOML value as a scenario reads it, hashable: 1 and 1.0 alike, true apart from 1."""
-    if isinstance(value, bool) or not isinstance(value, (int, float, list, dict)):
-        return (type(value).__name__, value)
-    if isinstance(value, (int, float)):
-        return ("number", _as_float(value))
-    if isinstance(value, list):
-        return ("list", tuple(_value_key(v) for v in value))
-    return ("table", tuple(sorted((k, _value_key(v)) for k, v in value.items())))
 
 
 def _as_float(value: int | float) -> float:

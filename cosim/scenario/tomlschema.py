@@ -212,7 +212,7 @@ def _type_name(tp: Any) -> str:
     }.get(tp, getattr(tp, "__name__", str(tp)))
 
 
-def _shown(value: Any, limit: int = 60) -> str:
+def shown_value(value: Any, limit: int = 60) -> str:
     """repr of a value, cut short: a message stays one readable line."""
     text = repr(value)
     return text if len(text) <= limit else text[: limit - 3] + "..."
@@ -237,7 +237,8 @@ def _check_limit(cls: type, name: str, value: Any, where: Where) -> None:
     if limit is None or value is None or isinstance(value, bool):
         return
     if isinstance(value, (int, float)) and not limit.holds(value):
-        raise where.error(name, f"expected a number in {limit.describe()}, got {_shown(value)}")
+        shown = shown_value(value)
+        raise where.error(name, f"expected a number in {limit.describe()}, got {shown}")
 
 
 def _coerce(value: Any, tp: Any, where: Where, key: str) -> Any:
@@ -254,50 +255,50 @@ def _coerce(value: Any, tp: Any, where: Where, key: str) -> Any:
                 return _coerce(value, option, where, key)
             except ConfigError:
                 continue
-        raise where.error(key, f"expected {_type_name(tp)}, got {_shown(value)}")
+        raise where.error(key, f"expected {_type_name(tp)}, got {shown_value(value)}")
     if origin in (list, tuple):
         if not isinstance(value, list):
-            raise where.error(key, f"expected {_type_name(tp)}, got {_shown(value)}")
+            raise where.error(key, f"expected {_type_name(tp)}, got {shown_value(value)}")
         (item_tp, *_) = get_args(tp) or (Any,)
         if dataclasses.is_dataclass(item_tp):
             items = []
             for i, v in enumerate(value):
                 if not isinstance(v, dict):
-                    raise where.error(key, f"item {i}: expected a table, got {_shown(v)}")
+                    raise where.error(key, f"item {i}: expected a table, got {shown_value(v)}")
                 items.append(from_table(item_tp, v, where.item(key, i)))
             return tuple(items)
         return tuple(_coerce(v, item_tp, where, key) for v in value)
     if origin is dict or tp is dict:
         if not isinstance(value, dict):
-            raise where.error(key, f"expected a table, got {_shown(value)}")
+            raise where.error(key, f"expected a table, got {shown_value(value)}")
         return dict(value)
     if dataclasses.is_dataclass(tp):
         if not isinstance(value, dict):
-            raise where.error(key, f"expected a table, got {_shown(value)}")
+            raise where.error(key, f"expected a table, got {shown_value(value)}")
         return from_table(tp, value, where.child(key))
     if tp is Any:
         return value
     if tp is float:
         if isinstance(value, bool) or not isinstance(value, (int, float)):
-            raise where.error(key, f"expected a number, got {_shown(value)}")
+            raise where.error(key, f"expected a number, got {shown_value(value)}")
         try:
             number = float(value)  # an integer of 400 digits is valid TOML to tomllib
         except OverflowError:
             number = math.inf
         if not math.isfinite(number):
-            raise where.error(key, f"expected a finite number, got {_shown(value)}")
+            raise where.error(key, f"expected a finite number, got {shown_value(value)}")
         return number
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):
-            raise where.error(key, f"expected an integer, got {_shown(value)}")
+            raise where.error(key, f"expected an integer, got {shown_value(value)}")
         return value
     if tp is bool:
         if not isinstance(value, bool):
-            raise where.error(key, f"expected true or false, got {_shown(value)}")
+            raise where.error(key, f"expected true or false, got {shown_value(value)}")
         return value
     if tp is str:
         if not isinstance(value, str):
-            raise where.error(key, f"expected a string, got {_shown(value)}")
+            raise where.error(key, f"expected a string, got {shown_value(value)}")
         return value
     raise TypeError(f"unsupported field type {tp!r}")
 

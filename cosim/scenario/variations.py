@@ -26,6 +26,7 @@ from cosim.scenario.tomlschema import (
     check_partial,
     from_table,
     named_file_problem,
+    shown_value,
 )
 
 MAX_VARIATIONS = 10_000  # per file, counted before anything is expanded
@@ -215,6 +216,15 @@ def _variation_names(base: ScenarioConfig, where: Where) -> Iterator[tuple[str, 
         yield base.name, {}
         return
     keys = sorted(base.vary)
+    for key in keys:
+        repeated = _repeated_value(base.vary[key])
+        if repeated is not None:  # 1 and 1.0: two names for one scenario, run twice
+            line = _vary_entry_line(where, key) or where.header_line
+            shown = shown_value(repeated)
+            raise ConfigError(
+                f"{where.path}:{line}: {where.child(key).key_path}: the value {shown} is in the "
+                "vary list twice (each value once)"
+            )
     for values in itertools.product(*(base.vary[k] for k in keys)):
         params = dict(zip(keys, values, strict=True))
         label = "__".join(f"{k.split('.')[-1]}-{_value_label(v)}" for k, v in params.items())
@@ -223,6 +233,28 @@ def _variation_names(base: ScenarioConfig, where: Where) -> Iterator[tuple[str, 
         if problem:
             raise where.error("vary", f"variation name {name[:60]!r}...: {problem}")
         yield name, params
+
+
+def _repeated_value(values: list[Any]) -> Any:
+    """The first value of a vary list equal to an earlier one, else None."""
+    seen: set[Any] = set()
+    for value in values:
+        key = _value_key(value)
+        if key in seen:
+            return value
+        seen.add(key)
+    return None
+
+
+def _value_key(value: Any) -> Any:
+    """A TOML value as a scenario reads it, hashable: 1 and 1.0 alike, true apart from 1."""
+    if isinstance(value, bool) or not isinstance(value, (int, float, list, dict)):
+        return (type(value).__name__, value)
+    if isinstance(value, (int, float)):
+        return ("number", float(value) if abs(value) < 1e300 else value)
+    if isinstance(value, list):
+        return ("list", tuple(_value_key(v) for v in value))
+    return ("table", tuple(sorted((k, _value_key(v)) for k, v in value.items())))
 
 
 def _variation(
