@@ -796,6 +796,8 @@ def test_the_learning_commands_check_their_inputs_first(tmp_path, capsys):
         (["--intervene-m", "2"], "--intervene-m: needs a learner to take the wheel from"),
         (["--learner", str(WEIGHTS), "--intervene-m", "0"], "argument --intervene-m: expected"),
         (["--intervene-share", "0.5"], "--intervene-share: needs the gap it adds to"),
+        (["--lateral-law", "pid"], "argument --lateral-law: invalid choice: 'pid'"),
+        (["--lateral-law", "reactive", "--expert", "sumo"], "--lateral-law: SUMO's driver"),
     ],
 )
 def test_datagen_refuses_bad_arguments_before_running(tmp_path, capsys, argv, expected):
