@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 import re
+from collections import Counter
 from dataclasses import dataclass, field
 from typing import Any, ClassVar
 
@@ -217,7 +218,7 @@ class LightsConfig:
             return "duration_scale", "expected a factor > 0"
         if self.amber_s is not None and self.amber_s < 0:
             return "amber_s", "expected a duration >= 0 s"
-        repeated = sorted({t for t in self.only if self.only.count(t) > 1})
+        repeated = sorted(t for t, n in Counter(self.only).items() if n > 1)
         if repeated:
             return "only", f"traffic light {repeated[0]!r} named twice (each id at most once)"
         if self.mode != "program":
