@@ -13,6 +13,12 @@ from cosim.cli.options import add_out, add_seed, add_workers
 _count = cli_types.int_in(1, 10**9)
 _threads = cli_types.int_in(1, 256)
 _accel_mps2 = cli_types.float_in(0.0, 5.0)
+_share = cli_types.float_in(0.0, 1.0, lo_open=False)
+
+
+def _add_example_share(p: argparse.ArgumentParser, flag: str, help_text: str) -> None:
+    """An example option of `cosim train` drawn for a share P of the examples (off: 0)."""
+    p.add_argument(flag, type=_share, default=0.0, metavar="P", help=help_text)
 
 
 def _range_of(parse_one: Callable[[str], float], what: str) -> Callable[[str], tuple[float, float]]:
@@ -145,28 +151,22 @@ def train(p: argparse.ArgumentParser) -> None:
         "but for those whose 2 s future moves again (default: %(default)s; past 8 s of "
         "standing the past-poses trail is the current pose alone)",
     )
-    p.add_argument(
+    _add_example_share(
+        p,
         "--steady-lights",
-        type=cli_types.float_in(0.0, 1.0, lo_open=False),
-        default=0.0,
-        metavar="P",
-        help="a share P of the examples shows every lights frame as the current one (the light "
+        "a share P of the examples shows every lights frame as the current one (the light "
         "held its state for all of T_scene; agent.dataset.hold_lights)",
     )
-    p.add_argument(
+    _add_example_share(
+        p,
         "--mirror",
-        type=cli_types.float_in(0.0, 1.0, lo_open=False),
-        default=0.0,
-        metavar="P",
-        help="a share P of the examples is flipped left to right about the ego's axis, scene "
+        "a share P of the examples is flipped left to right about the ego's axis, scene "
         "and future together: right-hand traffic seen as left-hand (agent.mirror)",
     )
-    p.add_argument(
+    _add_example_share(
+        p,
         "--lag-perturbation",
-        type=cli_types.float_in(0.0, 1.0, lo_open=False),
-        default=0.0,
-        metavar="P",
-        help="a share P of the examples places the ego up to 1 s behind or ahead of the expert "
+        "a share P of the examples places the ego up to 1 s behind or ahead of the expert "
         "on its own path, with a future that catches up with the logged one 4 s later "
         "(agent.lag; examples shifted under 0.3 m or over 2 m stay as logged)",
     )
@@ -272,7 +272,7 @@ def datagen(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--quiet-share",
-        type=cli_types.float_in(0.0, 1.0, lo_open=False),
+        type=_share,
         default=0.0,
         help="the share of episodes with no background traffic (their situations stay)",
     )
@@ -312,7 +312,7 @@ def datagen(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--amber-share",
-        type=cli_types.float_in(0.0, 1.0, lo_open=False),
+        type=_share,
         default=0.0,
         help="the share of episodes whose signals on the route turn amber when the ego is a "
         "drawn 1-6 s from their line (the light stress's dilemma switch)",

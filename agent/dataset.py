@@ -275,12 +275,10 @@ class ChauffeurDataset(Dataset):
         lag_p: float = 0.0,
         mirror_p: float = 0.0,
     ) -> None:
-        if not 0.0 <= steady_lights_p <= 1.0:
-            raise ValueError(f"steady_lights_p must lie in [0, 1], got {steady_lights_p}")
-        if not 0.0 <= lag_p <= 1.0:
-            raise ValueError(f"lag_p must lie in [0, 1], got {lag_p}")
-        if not 0.0 <= mirror_p <= 1.0:
-            raise ValueError(f"mirror_p must lie in [0, 1], got {mirror_p}")
+        shares = {"steady_lights_p": steady_lights_p, "lag_p": lag_p, "mirror_p": mirror_p}
+        for name, share in shares.items():
+            if not 0.0 <= share <= 1.0:
+                raise ValueError(f"{name} must lie in [0, 1], got {share}")
         self.mirror_p = mirror_p
         self.steady_lights_p = steady_lights_p
         self.lag_p = lag_p

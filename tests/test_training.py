@@ -321,9 +321,8 @@ def test_a_mirrored_example_is_the_scene_and_its_future_flipped_about_the_egos_a
             vs, us = np.nonzero(ex["ego_box_future"][k])
             assert abs(us.mean() - ex["waypoints_px"][k, 0]) < 0.6
     offsets = [
-        np.nonzero(ex["ego_box_future"][k])[1].mean() - ex["waypoints_px"][k, 0]
+        np.nonzero(ex["ego_box_future"][n - 1])[1].mean() - ex["waypoints_px"][n - 1, 0]
         for ex in (plain, mirrored)
-        for k in (n - 1,)
     ]
     assert abs(offsets[0] + offsets[1]) < 0.1
     # The ego's current box stays on its column; the other planes are the plain ones flipped.
@@ -802,9 +801,9 @@ def test_lateral_law_drives_the_idm_expert_with_it_and_a_resume_keeps_it(tmp_pat
     ]
     n = min(len(p) for p in paths)
     assert np.abs(paths[0][:n] - paths[1][:n]).max() > 0.05  # the law steered (0.17 m)
+    args.lateral_law = "reactive"  # the default-law folder, resumed with the other law
     with pytest.raises(ConfigError, match="driven with preview"):
-        args.lateral_law = "reactive"
-        datagen_command(args)  # the default-law folder, resumed with the other law
+        datagen_command(args)
     args.expert = "sumo"
     with pytest.raises(ConfigError, match="--lateral-law"):
         datagen_command(args)
