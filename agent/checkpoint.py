@@ -186,5 +186,13 @@ def load_model(path: Path) -> tuple[ChauffeurNet, RasterConfig, dict[str, Any]]:
             f"{path}: the tensors do not fit the model {sidecar(path).name} describes "
             f"({(lines[1:2] or lines)[0][:240]})"
         ) from exc
+    not_finite = [name for name, t in model.state_dict().items()
+                  if t.is_floating_point() and not bool(t.isfinite().all())]  # fmt: skip
+    if not_finite:  # a diverged run's weights: every plan would be NaN, every run a failure
+        shown = ", ".join(not_finite[:3]) + (" ..." if len(not_finite) > 3 else "")
+        raise WeightsError(
+            f"{path}: {len(not_finite)} tensor(s) hold NaN or infinite values ({shown}); "
+            "expected finite weights (a training run that diverged?)"
+        )
     model.eval()
     return model, raster, meta

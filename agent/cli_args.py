@@ -143,6 +143,15 @@ def train(p: argparse.ArgumentParser) -> None:
         "over around a parked car) this many times as often",
     )
     p.add_argument(
+        "--nudge-emphasis",
+        type=_emphasis,
+        default=1.0,
+        help="draw the ticks of --passing-emphasis that have a standing vehicle from 15 m "
+        "behind to 40 m ahead, within 3.5 m of the ego's axis, this many times as often (the "
+        "move around a parked car with the car in view; not the expert's line through turns "
+        "and lane changes)",
+    )
+    p.add_argument(
         "--keep-stopped-s",
         type=cli_types.float_in(0.0, 600.0, lo_open=False),
         default=3.0,  # agent.dataset.KEEP_STOPPED_S (not imported here: it would load torch)

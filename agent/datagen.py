@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing as mp
+import os
 import random
 from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -282,6 +283,17 @@ def read_index(out_dir: Path) -> list[dict]:
     return [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
 
 
+def _end_last_line(path: Path) -> None:
+    """End an index's last line (a file edited by hand, or cut short by a full disk after its
+    last whole line): the next line appended would run on into it, and both be lost."""
+    if not path.is_file() or path.stat().st_size == 0:
+        return
+    with path.open("rb+") as f:
+        f.seek(-1, os.SEEK_END)
+        if f.read(1) != b"\n":
+            f.write(b"\n")
+
+
 def _checked_learner(args: argparse.Namespace) -> str | None:
     """The learner's weights as a path string, loaded once here so that a bad file is an error
     before any episode runs; None without --learner."""
@@ -366,6 +378,7 @@ def datagen_command(args: argparse.Namespace) -> int:
         if s.episode_id not in done
     ]
     failed = 0
+    _end_last_line(out_dir / "index.jsonl")
     with Progress() as progress, (out_dir / "index.jsonl").open("a") as index:
         task = progress.add_task(f"{args.expert} expert episodes", total=len(todo))
         ctx = mp.get_context("spawn")

@@ -29,6 +29,14 @@ INTERACTION_LATERAL_M = 0.3
 # A future this far off the route centre is a pass (see passing): the nudges of a parked
 # car that narrows the lane by a metre or more.
 PASS_LATERAL_M = 0.6
+# A pass with its reason in view (see nudging): a vehicle standing (below STANDING_MPS) from
+# NUDGE_BEHIND_M behind the ego (beside it, just passed) to NUDGE_AHEAD_M ahead, within
+# NUDGE_HALF_WIDTH_M of the ego's axis (a car parked up to 1.8 m right of a lane centre, the
+# ego moved over by as much).
+STANDING_MPS = 0.5
+NUDGE_AHEAD_M = 40.0
+NUDGE_BEHIND_M = 15.0
+NUDGE_HALF_WIDTH_M = 3.5
 # An ego that stood and drives off within the horizon (see starting_on_go).
 DRIVE_OFF_MPS = 2.0
 FAST_MPS = 9.0  # above the 30 km/h limit most town streets have
@@ -117,6 +125,38 @@ def passing(off_centre_m: np.ndarray) -> np.ndarray:
     return off_centre_m > PASS_LATERAL_M
 
 
+def standing_vehicle_near(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
+    """(len(ticks),) bool: a vehicle stands (below STANDING_MPS) in the zone of nudging: from
+    NUDGE_BEHIND_M behind to NUDGE_AHEAD_M ahead of the ego, within NUDGE_HALF_WIDTH_M of its
+    axis. Read from the boxes the driver sees (position, speed), not from a scenario's list."""
+    out = np.zeros(len(ticks), dtype=bool)
+    for j, tick in enumerate(ticks):
+        rec = log.ticks[tick]
+        actors = rec.actors
+        if not len(actors):
+            continue
+        standing = (actors.kind != ActorKind.PEDESTRIAN) & (actors.speed_mps < STANDING_MPS)
+        rel = actors.xy_m[standing] - np.asarray(rec.ego.xy_m)
+        c, s = np.cos(rec.ego.heading_rad), np.sin(rec.ego.heading_rad)
+        ahead, side = rel @ np.array([c, s]), rel @ np.array([-s, c])
+        zone = (ahead > -NUDGE_BEHIND_M) & (ahead < NUDGE_AHEAD_M)
+        out[j] = bool(np.any(zone & (np.abs(side) < NUDGE_HALF_WIDTH_M)))
+    return out
+
+
+def nudging(log: EpisodeLog, ticks: np.ndarray, off_centre_m: np.ndarray) -> np.ndarray:
+    """(len(ticks),) bool: a pass (passing) with a standing vehicle near (standing_vehicle_near).
+
+    Measured on the train split of data/expert_v2r, 57 % of the passing ticks have no standing
+    vehicle near: the expert's own line through junction turns and lane changes. Drawn more
+    often, those teach moving over with nothing to move around (a driver that leaves the
+    centre of an empty lane); these keep the move and its reason in the same examples."""
+    out = passing(off_centre_m)
+    candidates = np.flatnonzero(out)
+    out[candidates] = standing_vehicle_near(log, ticks[candidates])
+    return out
+
+
 def interacting(log: EpisodeLog, ticks: np.ndarray, off_centre_m: np.ndarray) -> np.ndarray:
     """(len(ticks),) bool: a vehicle is within INTERACTION_AHEAD_M ahead of the ego and within
     INTERACTION_HALF_WIDTH_M of its axis (a leader, a slow or parked car), or the ego's future
@@ -149,7 +189,7 @@ class DrawEmphasis:
     ahead or a future off the route centre (interacting); fast: the future averages FAST_MPS
     or more (roads of 40-50 km/h, fewer than the town streets of 30: without it the driver
     settles near the common speed); passing: the future leaves the route centre by more than
-    PASS_LATERAL_M (passing).
+    PASS_LATERAL_M (passing); nudging: such a future with a standing vehicle near (nudging).
     """
 
     change: float = 1.0
@@ -158,6 +198,7 @@ class DrawEmphasis:
     interaction: float = 1.0
     fast: float = 1.0
     passing: float = 1.0
+    nudging: float = 1.0
 
     def is_uniform(self) -> bool:
         return all(getattr(self, kind) == 1.0 for kind in KINDS)
@@ -177,7 +218,7 @@ def tick_kinds(
     off_centre_m: future_off_centre_m of these ticks, when the caller has it already."""
     speed = np.array([t.ego.speed_mps for t in log.ticks])
     end = np.minimum(ticks + n_future, len(speed) - 1)
-    if off_centre_m is None and {"interaction", "passing"} & set(kinds):
+    if off_centre_m is None and {"interaction", "passing", "nudging"} & set(kinds):
         off_centre_m = future_off_centre_m(log, ticks, n_future)
     out: dict[str, np.ndarray] = {}
     for kind in kinds:
@@ -197,6 +238,8 @@ def tick_kinds(
             out[kind] = np.array(mean_mps) >= FAST_MPS
         elif kind == "passing":
             out[kind] = passing(off_centre_m)
+        elif kind == "nudging":
+            out[kind] = nudging(log, ticks, off_centre_m)
         else:
             raise ValueError(f"unknown kind of tick {kind!r} (known: {', '.join(KINDS)})")
     return out

@@ -95,6 +95,7 @@ def draw_emphasis(args: argparse.Namespace) -> DrawEmphasis:
         interaction=args.interaction_emphasis,
         fast=args.fast_emphasis,
         passing=args.passing_emphasis,
+        nudging=args.nudge_emphasis,
     )
 
 
@@ -176,6 +177,7 @@ def train(args: argparse.Namespace) -> Path:
         "interaction_emphasis": args.interaction_emphasis,
         "fast_emphasis": args.fast_emphasis,
         "passing_emphasis": args.passing_emphasis,
+        "nudge_emphasis": args.nudge_emphasis,
         "steady_lights": args.steady_lights,
         "lag_perturbation": args.lag_perturbation,
         "mirror": args.mirror,
@@ -288,6 +290,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--fast-emphasis {args.fast_emphasis}")
     if args.passing_emphasis != 1.0:
         parts.append(f"--passing-emphasis {args.passing_emphasis}")
+    if args.nudge_emphasis != 1.0:
+        parts.append(f"--nudge-emphasis {args.nudge_emphasis}")
     if args.steady_lights:
         parts.append(f"--steady-lights {args.steady_lights}")
     if args.lag_perturbation:

@@ -4,7 +4,7 @@ factors (docs/training.md, section 2). Every factor reweighs ticks within an epi
 raising one lowers the others' shares; this shows by how much.
 
     .venv/bin/python benchmarks/draw_shares.py DATA [--every 8] [--change 3 --junction 3
-        --start 20 --interaction 2 --fast 4 --passing 6]
+        --start 20 --interaction 2 --fast 4 --passing 6 --nudging 6]
 """
 
 from __future__ import annotations

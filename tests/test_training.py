@@ -867,6 +867,31 @@ def test_passing_emphasis_weights_the_ticks_that_move_over_around_a_parked_car(t
     assert (weights[ego_x < parked_x - 60.0] == 1.0).all()  # cruising far before it: no pass
 
 
+def test_nudge_emphasis_weights_a_pass_only_with_the_standing_car_in_view(tmp_path):
+    import dataclasses
+
+    log = run_one(PASS_PARKED_CAR, "idm", tmp_path).log
+    n = RASTER.n_waypoints
+    ticks = usable_ticks(log, n)
+    passing_w = tick_weights(log, ticks, n, DrawEmphasis(passing=4.0))
+    nudging_w = tick_weights(log, ticks, n, DrawEmphasis(nudging=4.0))
+    # Every tick of this pass sees the parked car within the zone (15 m behind to 40 m
+    # ahead): the nudging ticks are the passing ones, bar those whose car is still far ahead.
+    assert (nudging_w == 4.0).sum() >= 0.8 * (passing_w == 4.0).sum() > 0
+    assert not np.any((nudging_w == 4.0) & (passing_w == 1.0))
+    # The same moves with the car driving at 5 m/s, or with no car at all: the expert's line
+    # is there but not its reason, so nothing is drawn more often.
+    for actors_of in (
+        lambda a: dataclasses.replace(a, speed_mps=np.full(len(a), 5.0)),
+        lambda a: a.select(np.zeros(len(a), dtype=bool)),
+    ):
+        other = dataclasses.replace(
+            log, ticks=[dataclasses.replace(t, actors=actors_of(t.actors)) for t in log.ticks]
+        )
+        assert np.array_equal(tick_weights(other, ticks, n, DrawEmphasis(passing=4.0)), passing_w)
+        assert (tick_weights(other, ticks, n, DrawEmphasis(nudging=4.0)) == 1.0).all()
+
+
 def test_one_loader_for_the_run_draws_what_each_epoch_drew(data_dir):
     """TrainingDraws serves a whole run (resumed at any step) with the examples the
     per-epoch datasets drew: step s holds epoch s // STEPS_PER_EPOCH's."""

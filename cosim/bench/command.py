@@ -42,6 +42,8 @@ def _bench_policy(text: str) -> Policy:
         return make_policy(spec)
     except UnknownAgentError as exc:
         raise ConfigError(f"--agent {shown_path(text)}: {exc}") from exc
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
     except USER_CODE_ERRORS as exc:  # a weights file that does not load, a factory that raises
         said = f"{spec.label} failed: {type(exc).__name__}: {exc}" if spec.is_reference else exc
         raise ConfigError(f"--agent {shown_path(text)}: {said}") from exc

@@ -20,6 +20,8 @@ INDEX_FIELDS: dict[str, tuple[type, str]] = {
     "split": (str, "a string"),
     "ticks": (int, "an integer"),
 }
+# An index is read whole: a line is some 700 bytes, a million episodes (datagen's most) 700 MiB.
+MAX_INDEX_BYTES = 1024 * 2**20
 MAX_EMPHASIS = 1000.0  # agent.cli_args' bound on the other --*-emphasis options
 # The files each learning command writes in its --out folder (agent.train, agent.eval_open_loop):
 # checked free before the work, so that no folder in their place fails it half-way.
@@ -83,9 +85,12 @@ def diff(args: argparse.Namespace) -> int:
 def _index_problem(folder: Path, episode_files: bool) -> str | None:
     """Why FOLDER/index.jsonl is not a `cosim datagen` index (every line a JSON object with the
     fields the training reads, and with `episode_files` its episode file there), or None."""
-    from cosim.scenario.tomlschema import file_problem
+    from cosim.scenario.tomlschema import file_problem, whole_read_problem
 
     path = folder / INDEX_FILE
+    problem = whole_read_problem(path, MAX_INDEX_BYTES)
+    if problem:
+        return f"{path}: cannot be read ({problem})"
     try:
         lines = path.read_text().splitlines()
     except (OSError, UnicodeDecodeError) as exc:
@@ -177,12 +182,14 @@ def train(args: argparse.Namespace) -> int:
             f"--interaction-emphasis {emphasis}: expected a finite number in "
             f"(0, {MAX_EMPHASIS:g}], as the other emphases"
         )
+    if args.resume and (args.out / "last.pt").is_file():  # before the data: it reads it all
+        _check_resumed(args.out / "last.pt", args.model, args.ema_decay is not None)
     init = [args.init] if args.init is not None else []
     _check_learning_inputs(args, init, full=False, split="train", outputs=TRAIN_OUTPUTS)
+    if args.init is not None:
+        _check_init(args.init, args.model)
     if args.keep_plans_of is not None:
         _check_reference(args)
-    if args.resume and (args.out / "last.pt").is_file():
-        _check_resumed(args.out / "last.pt", args.model, args.ema_decay is not None)
     return train_command(args)
 
 
@@ -223,6 +230,35 @@ def _check_resumed(last: Path, model: str, ema: bool) -> None:
         raise ConfigError(
             f"--resume: {last}: does not fit the --model {model} being trained ({said})"
         ) from exc
+
+
+def _check_init(init: Path, model: str) -> None:
+    """--init: tensors of the architecture being trained, all finite, before any step (the
+    training loads them into a fresh model of --model, which fails on another's)."""
+    import torch
+
+    from agent.checkpoint import load_state
+    from agent.config import ModelConfig
+    from agent.model import ChauffeurNet
+    from cosim.scenario.tomlschema import ConfigError
+
+    tensors = load_state(init)["model"]  # checked readable by _check_learning_inputs
+    net = ChauffeurNet(ModelConfig.default() if model == "default" else ModelConfig.paper())
+    try:
+        net.load_state_dict(tensors)
+    except (RuntimeError, ValueError, TypeError) as exc:
+        lines = [" ".join(ln.split()) for ln in str(exc).splitlines() if ln.strip()]
+        raise ConfigError(
+            f"--init {init}: does not fit the --model {model} being trained "
+            f"({(lines[1:2] or lines)[0][:240]}; expected weights of that architecture)"
+        ) from exc
+    bad = [k for k, t in tensors.items() if isinstance(t, torch.Tensor)
+           and t.is_floating_point() and not bool(t.isfinite().all())]  # fmt: skip
+    if bad:  # a diverged run's weights: every step would train on NaN
+        raise ConfigError(
+            f"--init {init}: {len(bad)} tensor(s) hold NaN or infinite values ({bad[0]}, ...): "
+            "expected finite weights"
+        )
 
 
 def _check_reference(args: argparse.Namespace) -> None:

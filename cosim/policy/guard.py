@@ -80,6 +80,8 @@ def reset_policy(policy: Policy, label: str, context: ScenarioContext) -> None:
         return
     try:
         reset(context)
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
     except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
         raise PolicyError(f"agent {label!r} raised in reset: {type(exc).__name__}: {exc}") from exc
 
@@ -89,6 +91,8 @@ def lateral_law(policy: Policy, label: str) -> str:
     scenario's options may change it), else the default."""
     try:  # a property of the policy's own: its code
         law = getattr(policy, "lateral_law", None)
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
     except USER_CODE_ERRORS as exc:
         raise PolicyError(
             f"agent {label!r} raised reading lateral_law: {type(exc).__name__}: {exc}"
@@ -106,6 +110,8 @@ def act(policy: Policy, label: str, observation: Observation, drives_itself: boo
     """The policy's trajectory (None allowed only for a policy that lets SUMO drive)."""
     try:
         trajectory = policy.act(observation)
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
     except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
         raise PolicyError(f"agent {label!r} raised in act: {type(exc).__name__}: {exc}") from exc
     if drives_itself:

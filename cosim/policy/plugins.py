@@ -41,10 +41,12 @@ class PluginError(ValueError):
     """A reference or entry point that does not give a policy (the message says why)."""
 
 
-# What a user's code may raise while it is imported or makes its policy: SystemExit too (a
-# module that parses its own command line at import, a `sys.exit()` left in), never the user's
-# own Ctrl-C (KeyboardInterrupt).
-USER_CODE_ERRORS = (Exception, SystemExit)
+# What a user's code may raise while it is imported, makes its policy or drives: anything,
+# SystemExit too (a module that parses its own command line at import, a `sys.exit()` left in),
+# GeneratorExit and the user's own BaseException subclasses, which would otherwise end the
+# command with a traceback; never the user's own Ctrl-C: each `except USER_CODE_ERRORS` comes
+# after an `except KeyboardInterrupt: raise`.
+USER_CODE_ERRORS = (BaseException,)
 
 
 def absolute_path(path: Path) -> Path:
@@ -96,6 +98,8 @@ def _module_from_file(path: Path) -> ModuleType:
     sys.modules[name] = module  # dataclasses and pickling look their module up here
     try:
         spec.loader.exec_module(module)
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
     except USER_CODE_ERRORS as exc:
         del sys.modules[name]
         raise PluginError(f"importing {path} failed: {type(exc).__name__}: {exc}") from exc
@@ -118,14 +122,21 @@ def load_reference(text: str) -> Callable[[], Any] | AgentFactory:
     else:
         try:
             module = importlib.import_module(target)
+        except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+            raise
         except USER_CODE_ERRORS as exc:
             raise PluginError(
                 f"cannot import module {target!r} ({type(exc).__name__}: {exc})"
             ) from exc
         where = f"module {target!r}"
-    if not hasattr(module, attr):
-        raise PluginError(f"{where} defines no {attr!r}")
-    obj = getattr(module, attr)
+    try:
+        obj = getattr(module, attr)
+    except AttributeError:
+        raise PluginError(f"{where} defines no {attr!r}") from None
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
+    except USER_CODE_ERRORS as exc:  # a module __getattr__ of the user's that raises
+        raise PluginError(f"{where}: reading {attr!r} raised {type(exc).__name__}: {exc}") from exc
     if not callable(obj) and not isinstance(obj, AgentFactory):
         raise PluginError(
             f"{attr!r} in {where} is a {type(obj).__name__}, not a class, factory or AgentFactory"
@@ -198,6 +209,8 @@ def load_entry_point(name: str) -> AgentFactory:
         obj = importlib.import_module(module)
         for part in attr.split(".") if attr else ():
             obj = getattr(obj, part)
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
     except USER_CODE_ERRORS as exc:
         raise PluginError(
             f"entry point {name} = {value!r} ({ENTRY_POINT_GROUP}) does not load "

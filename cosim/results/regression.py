@@ -27,10 +27,14 @@ from cosim.scenario.tomlschema import (
     ConfigError,
     path_name_problem,
     shown_path,
+    whole_read_problem,
 )
 from cosim.world.state import TICK_S
 
 Key = tuple[str, str]  # (variation name, agent label)
+# A results file is read whole: one of 10,000 variations (a file's most) with their events
+# holds some tens of MiB; more is no results file, and would be held in memory several times.
+MAX_RESULTS_BYTES = 256 * 2**20
 Verdict = Literal["worse", "better", "changed"]
 
 
@@ -100,6 +104,9 @@ def load_checked(path: Path) -> dict[str, Any]:
     problem = path_name_problem(path)
     if problem:
         raise ConfigError(f"results file: {problem}")
+    problem = whole_read_problem(path, MAX_RESULTS_BYTES)
+    if problem:
+        raise ConfigError(f"{path}: cannot read results file ({problem})")
     try:
         doc = json.loads(path.read_text(), parse_constant=_refuse_constant)
     except OSError as exc:
@@ -195,6 +202,10 @@ def record_problem(record: Any) -> str | None:
             shown = repr(record[key])
             shown = shown if len(shown) <= 40 else shown[:37] + "..."
             return f".{key}: expected {expected}, got {shown}"
+    if record["outcome"] not in OUTCOMES:  # the report's pies and the diff's ranks know these
+        shown = repr(record["outcome"])
+        shown = shown if len(shown) <= 40 else shown[:37] + "..."
+        return f".outcome: expected one of {', '.join(OUTCOMES)}, got {shown}"
     problem = name_problem(record["name"])  # it names the run's folder and picture files
     if problem:
         return f".name: {shown_path(record['name'], 60)}: {problem}"

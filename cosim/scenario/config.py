@@ -18,6 +18,24 @@ from cosim.world.state import TICK_S
 
 # A path starting so names a file inside the installed SUMO package (SUMO_HOME).
 SUMO_PREFIX = "sumo://"
+
+
+def sumo_path_problem(text: str) -> str | None:
+    """What is wrong with a `sumo://REL` path (None for one that is fine or not of that kind):
+    REL names a file inside the installed SUMO package, so it is relative, not empty, and
+    does not climb out of the package with '..'."""
+    if not text.startswith(SUMO_PREFIX):
+        return None
+    rel = text[len(SUMO_PREFIX) :]
+    parts = rel.replace("\\", "/").split("/")
+    if not rel.strip() or rel.startswith(("/", "\\")) or ".." in parts:
+        return (
+            f"{text!r}: expected sumo://REL with REL a path inside the SUMO package "
+            "(e.g. sumo://tools/game/...), not empty, absolute or climbing out with '..'"
+        )
+    return None
+
+
 ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian", "crossing_pedestrian")
 # Variation names become file and folder names (records, run folders, videos, frames) with up
 # to ~30 characters added: 200 keeps every one under the 255 bytes a file name may have.
@@ -99,6 +117,11 @@ class TrafficConfig:
             return "route_files", "expected paths of SUMO route files, got an empty one"
         if self.replay is not None and not self.replay.strip():
             return "replay", "expected the path of an FCD log (or leave replay out)"
+        for f in self.route_files:
+            if problem := sumo_path_problem(f):
+                return "route_files", problem
+        if self.replay is not None and (problem := sumo_path_problem(self.replay)):
+            return "replay", problem
         if self.replay is not None and (self.route_files or self.random is not None):
             return "replay", "a replayed log is the whole traffic: drop route_files and random"
         return None
@@ -354,6 +377,8 @@ class ScenarioConfig:
             return "name", problem
         if not self.net.strip():  # it would resolve to the scenario file's own folder
             return "net", "expected the path of a SUMO network (.net.xml), got an empty one"
+        if problem := sumo_path_problem(self.net):
+            return "net", problem
         if self.agent.strip().endswith(":"):  # as on the command line (cosim.suite.run)
             return "agent", (
                 f"{self.agent!r} names no weights file after ':' (give NAME:WEIGHTS, or NAME "
@@ -361,6 +386,8 @@ class ScenarioConfig:
             )
         if self.weights is not None and not self.weights.strip():  # else the default's used
             return "weights", "expected the path of a weights file (or leave weights out)"
+        if self.weights is not None and (problem := sumo_path_problem(self.weights)):
+            return "weights", problem
         ids = [a.id for a in self.actor if a.id is not None]
         if len(set(ids)) < len(ids):
             return "actor", "actor ids must differ from one another"

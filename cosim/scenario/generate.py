@@ -23,11 +23,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from controllers.vehicle import VehicleParams
-from cosim.scenario.config import SUMO_PREFIX, name_problem
+from cosim.scenario.config import SUMO_PREFIX, name_problem, sumo_path_problem
 from cosim.scenario.tomlschema import ConfigError, named_file_problem, shown_path
 from cosim.scenario.validate import net_file_problem, output_file_problem
 from cosim.scenario.variations import MAX_VARIATIONS, load_scenarios
 from cosim.sumo.home import sumo_home
+from cosim.world.netfile import net_failure
 from cosim.world.roadmap import Link, RoadMap
 from cosim.world.route import EgoRoute, RouteError, resolve_route
 
@@ -310,9 +311,7 @@ def generate(opts: GenerateOptions) -> tuple[Path, int, int]:
     try:
         roadmap = RoadMap.load(opts.net)
     except Exception as exc:  # noqa: BLE001 - sumolib raises many kinds for a bad file
-        raise ConfigError(
-            f"{opts.net}: not a readable SUMO network ({type(exc).__name__}: {exc})"
-        ) from exc
+        raise ConfigError(f"{opts.net}: not a readable SUMO network ({net_failure(exc)})") from exc
     stem = opts.stem
     header = _header(opts, stem)
     blocks: list[str] = []
@@ -365,6 +364,8 @@ def generate(opts: GenerateOptions) -> tuple[Path, int, int]:
 
 def generate_command(args: argparse.Namespace) -> int:
     net = str(args.net)
+    if problem := sumo_path_problem(net):
+        raise ConfigError(f"net: {problem}")
     if net.startswith(SUMO_PREFIX):
         net = str(sumo_home() / net[len(SUMO_PREFIX) :])
     opts = GenerateOptions(

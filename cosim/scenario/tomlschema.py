@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import errno
+import functools
 import math
 import os
 import re
@@ -111,6 +112,23 @@ def file_problem(path: Path) -> str | None:
         return f"{shown_path(path)} is a folder, expected a file"
     if not stat.S_ISREG(mode):
         return f"{shown_path(path)} is not a regular file (a device or pipe?)"
+    return None
+
+
+def whole_read_problem(path: Path, limit_bytes: int) -> str | None:
+    """Why a file that is read whole must not be (a pipe or device: the read never ends, or
+    reads forever from /dev/zero; more than `limit_bytes`: memory), or None. A missing file or
+    a folder is None: the read itself says so."""
+    try:
+        st = path.stat()
+    except (OSError, ValueError):
+        return None
+    if stat.S_ISDIR(st.st_mode):
+        return None
+    if not stat.S_ISREG(st.st_mode):
+        return "a device or pipe, not a regular file"
+    if st.st_size > limit_bytes:
+        return f"{st.st_size / 2**20:.0f} MiB, larger than the {limit_bytes // 2**20} MiB read"
     return None
 
 
@@ -303,9 +321,16 @@ def _coerce(value: Any, tp: Any, where: Where, key: str) -> Any:
     raise TypeError(f"unsupported field type {tp!r}")
 
 
+@functools.cache
+def _type_hints(cls: type) -> dict[str, Any]:
+    """typing.get_type_hints of a dataclass, once: it evaluates every annotation each call, the
+    most of reading a file of many scenarios."""
+    return typing.get_type_hints(cls)
+
+
 def check_partial(cls: type, table: dict[str, Any], where: Where) -> None:
     """Check the keys and types of a partial table (e.g. [defaults]) against `cls`."""
-    hints = typing.get_type_hints(cls)
+    hints = _type_hints(cls)
     names = {f.name for f in dataclasses.fields(cls)}
     unknown = sorted(set(table) - names)
     if unknown:
@@ -321,7 +346,7 @@ def check_partial(cls: type, table: dict[str, Any], where: Where) -> None:
 
 def from_table(cls: type, table: dict[str, Any], where: Where) -> Any:
     """Build dataclass `cls` from a TOML table, strictly."""
-    hints = typing.get_type_hints(cls)
+    hints = _type_hints(cls)
     fields = {f.name: f for f in dataclasses.fields(cls)}
     unknown = sorted(set(table) - set(fields))
     if unknown:

@@ -8,8 +8,10 @@ from __future__ import annotations
 
 import dataclasses
 import gzip
+import math
 import os
 import re
+import signal
 import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
@@ -21,6 +23,7 @@ from cosim.scenario.config import RandomTrafficConfig
 from cosim.scenario.placement import actor_id_of
 from cosim.scenario.tomlschema import ConfigError, file_problem, shown_path
 from cosim.scenario.variations import Variation
+from cosim.sumo.replay import size_problem
 from cosim.world.roadmap import RoadMap
 from cosim.world.state import (
     EGO_ID,
@@ -97,6 +100,80 @@ def _route_elements(path: Path) -> Iterator[tuple[str, ET.Element, int]]:
             parser.close()
     except (ET.ParseError, OSError, EOFError) as exc:
         raise ValueError(f"{shown_path(path)} is not XML ({exc})") from exc
+
+
+# What one scenario's route files may put into SUMO before its run ends: SUMO holds every
+# departure it has loaded (a flow of number="100000000" over 10 s is 10^8 vehicles at once, GBs
+# and minutes before the first step, and as many again in the check below).
+MAX_DEPARTURES = 100_000
+FLOW_DEFAULT_SPAN_S = 86400.0  # SUMO's flow end when none is given: its begin plus a day
+
+
+def _flow_departures(el: ET.Element, run_end_s: float) -> float:
+    """How many members of a flow depart before `run_end_s` (an upper bound; 0 where its
+    attributes are no plain numbers: SUMO names those itself)."""
+    begin = _number(el.get("begin")) or 0.0
+    end = _number(el.get("end"))
+    span_end = min(end if end is not None else begin + FLOW_DEFAULT_SPAN_S, run_end_s)
+    if begin > run_end_s:
+        return 0.0
+    number = _number(el.get("number"))
+    rates = []  # members per second
+    period_text = (el.get("period") or "").strip()
+    if period_text.startswith("exp(") and period_text.endswith(")"):  # a Poisson rate
+        rates.append(_number(period_text[4:-1]) or 0.0)
+    elif _number(period_text):
+        rates.append(1.0 / float(period_text))
+    per_hour = _number(el.get("vehsPerHour") or el.get("personsPerHour"))
+    if per_hour:
+        rates.append(per_hour / 3600.0)
+    if rates:
+        count = max(rates) * max(span_end - begin, 0.0) + 1.0
+        return min(count, number) if number is not None else count
+    if number is not None:  # spread evenly over [begin, end]: the share before the run ends
+        if end is None or end <= begin:
+            return number
+        return number * min(max((span_end - begin) / (end - begin), 0.0), 1.0)
+    return 0.0
+
+
+def route_file_load_problem(path: Path, run_end_s: float) -> str | None:
+    """What would stop SUMO itself as it loads a route file, before it is asked to: an
+    <include> (SUMO follows it without limit, an include of itself crashes it; the harness
+    checks only the files route_files lists), or more departures before the run ends than
+    MAX_DEPARTURES. A file that is no XML is left to SUMO's own message."""
+    total = 0.0
+    try:
+        for event, el, line in _route_elements(path):
+            if event != "start":
+                continue
+            where = f"{shown_path(path)}:{line}"
+            if el.tag == "include":
+                return (
+                    f"{where}: <include href={el.get('href', '')!r}>: included files are not "
+                    "supported (the harness checks only the files it is given): list the file "
+                    "in traffic.route_files instead"
+                )
+            if el.tag in FLOW_ELEMENTS:
+                count = _flow_departures(el, run_end_s)
+            elif el.tag in TRAFFIC_ELEMENTS:
+                depart = _number(el.get("depart"))
+                count = 1.0 if depart is None or depart <= run_end_s else 0.0
+            else:
+                continue
+            total += count
+            if total > MAX_DEPARTURES:
+                what = f"<{el.tag}> {el.get('id')!r}" + (
+                    f" ({count:.3g} members)" if el.tag in FLOW_ELEMENTS else ""
+                )
+                return (
+                    f"{where}: {what}: more than {MAX_DEPARTURES} departures before the run "
+                    f"ends at {run_end_s:g} s (SUMO would hold every one of them in memory): "
+                    "expected fewer vehicles (a lower number, a longer period)"
+                )
+    except ValueError:
+        return None  # not XML: SUMO says where
+    return None
 
 
 # SUMO's own vType, what a vehicle without `type` gets: a passenger car of 200 km/h at most.
@@ -199,6 +276,97 @@ def _departure_problem(
     return None
 
 
+# Attributes that hold names, not numbers: an edge may be called "inf"; every other attribute
+# a route file gives as a number SUMO reads as one, and takes "nan" and "inf" for some of them
+# (a vType's minGap or decel, a departPos) without a word: positions and boxes of nothing real.
+NAME_ATTRIBUTES = frozenset(
+    [
+        "id",
+        "type",
+        "route",
+        "edges",
+        "from",
+        "to",
+        "via",
+        "fromJunction",
+        "toJunction",
+        "fromTaz",
+        "toTaz",
+        "color",
+        "line",
+        "lines",
+        "lane",
+        "edge",
+        "busStop",
+        "containerStop",
+        "parkingArea",
+        "chargingStation",
+        "trainStop",
+        "vClass",
+        "name",
+        "key",
+        "value",
+        "href",
+        "group",
+        "modes",
+        "vTypes",
+        "emissionClass",
+        "guiShape",
+        "imgFile",
+        "carFollowModel",
+        "laneChangeModel",
+        "permitted",
+    ]
+)
+
+
+def _attribute_problem(el: ET.Element) -> str | None:
+    """A numeric attribute that is not a finite number, or a vType of no real size."""
+    for key, text in el.attrib.items():
+        value = _number(text)
+        if key not in NAME_ATTRIBUTES and value is not None and not math.isfinite(value):
+            ident = f" {el.get('id')!r}" if el.get("id") is not None else ""
+            return f"<{el.tag}>{ident}: {key}={text!r}: expected a finite number"
+    if el.tag == "vType":
+        length, width = _number(el.get("length")), _number(el.get("width"))
+        problem = size_problem(length or 5.0, width or 1.8)  # SUMO's passenger car's size
+        if problem:  # zero and below SUMO refuses itself; above, boxes of nothing real
+            return f"<vType> {el.get('id')!r}: {problem}"
+    return None
+
+
+def _reachable(roadmap: RoadMap, edge: str, cache: dict[str, set[str]]) -> set[str]:
+    """The edges a vehicle of some class can reach from `edge` (itself included)."""
+    if edge not in cache:
+        seen, todo = {edge}, [roadmap.net.getEdge(edge)]
+        while todo:
+            for nxt in todo.pop().getOutgoing():
+                if nxt.getID() not in seen:
+                    seen.add(nxt.getID())
+                    todo.append(nxt)
+        cache[edge] = seen
+    return cache[edge]
+
+
+def _trip_problem(el: ET.Element, roadmap: RoadMap, cache: dict[str, set[str]]) -> str | None:
+    """A trip or flow routed from `from` over `via` to `to` with no path between two of them:
+    SUMO finds no route when it departs and stops the run (at 0 s it says so when it loads)."""
+    if el.tag not in ("trip", "flow") or el.find("route") is not None or el.get("route"):
+        return None
+    if el.get("from") is None or el.get("to") is None:
+        return None
+    stops = [el.get("from") or "", *(el.get("via") or "").split(), el.get("to") or ""]
+    for a, b in zip(stops, stops[1:], strict=False):
+        if not (roadmap.net.hasEdge(a) and roadmap.net.hasEdge(b)):
+            continue  # unknown edges: SUMO names them when it loads the file
+        if b not in _reachable(roadmap, a, cache):
+            return (
+                f"<{el.tag}> {el.get('id')!r}: no route leads from edge {a!r} to edge {b!r} "
+                "on this net: SUMO would stop the run when it departs"
+            )
+    return None
+
+
 def route_file_content_problem(
     path: Path, roadmap: RoadMap, taken: dict[tuple[str, str], str], background: bool
 ) -> str | None:
@@ -212,15 +380,21 @@ def route_file_content_problem(
     vtypes = {DEFAULT_VTYPE: (PASSENGER_MAX_SPEED_MPS, True)}
     route_edges: dict[str, list[str]] = {}
     starts: dict[int, int] = {}  # an element's first line, by id(element)
+    reach: dict[str, set[str]] = {}  # the edges reachable from an edge, asked once each
     for event, el, line in _route_elements(path):
         if event == "end":
             if el.tag in TRAFFIC_ELEMENTS or el.tag in FLOW_ELEMENTS:
-                problem = _departure_problem(el, roadmap, vtypes, route_edges)
+                problem = _departure_problem(el, roadmap, vtypes, route_edges) or _trip_problem(
+                    el, roadmap, reach
+                )
                 if problem:
                     return f"{shown_path(path)}:{starts.get(id(el), line)}: {problem}"
             continue
         starts[id(el)] = line
         where = f"{shown_path(path)}:{line}"
+        problem = _attribute_problem(el)
+        if problem:
+            return f"{where}: {problem}"
         ident = el.get("id")
         if el.tag == "vType" and ident is not None:
             vclass = el.get("vClass", "passenger")
@@ -315,7 +489,9 @@ def sumo_load_problem(net: Path, route_files: list[Path]) -> str | None:
     if done.returncode != 0:
         lines = (done.stderr + done.stdout).splitlines()
         first = next((i for i, ln in enumerate(lines) if ln.startswith("Error:")), None)
-        if first is None:
+        if first is None and done.returncode < 0:  # a signal: SUMO crashed on the files
+            said = f"SUMO crashed ({_signal_name(-done.returncode)}) loading them"
+        elif first is None:
             said = f"exit status {done.returncode}"
         else:  # an error goes on over indented lines until the next message
             rest = []
@@ -327,6 +503,13 @@ def sumo_load_problem(net: Path, route_files: list[Path]) -> str | None:
         problem = f"SUMO refuses the files: {said[:500]}"
     _sumo_loads[key] = problem
     return problem
+
+
+def _signal_name(number: int) -> str:
+    try:
+        return signal.Signals(number).name
+    except ValueError:
+        return f"signal {number}"
 
 
 # (net and its state, the settings that decide whether trips can be drawn) -> problem or None

@@ -41,6 +41,7 @@ from cosim.scenario.traffic_checks import (
     file_state,
     random_traffic_problem,
     route_file_content_problem,
+    route_file_load_problem,
     route_file_problem,
     sumo_load_problem,
     sumo_xml_problem,
@@ -48,12 +49,16 @@ from cosim.scenario.traffic_checks import (
 )
 from cosim.scenario.variations import Variation
 from cosim.sumo.replay import ReplayError, lights_path_for, load_replay
+from cosim.world.netfile import net_failure
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import RouteError, resolve_route
 
 # Agents already checked in this process (by name, weights and the weight files' state), with
 # the problem found or None: each weights file is loaded once however many jobs use it.
 _agents_checked: dict[tuple, str | None] = {}
+# How far outside the network's bounds a replayed actor may be logged (a car park or a field
+# beside the mapped roads); farther, the log is of another network or projection.
+REPLAY_MARGIN_M = 10_000.0
 
 
 def net_file_problem(path: Path) -> str | None:
@@ -71,8 +76,7 @@ def _net(variation: Variation, source: Path) -> RoadMap:
         return RoadMap.load(path)
     except Exception as exc:  # noqa: BLE001 - sumolib raises many kinds for a bad file
         raise ConfigError(
-            f"{where}: {shown_path(path)} is not a readable SUMO "
-            f"network ({type(exc).__name__}: {exc})"
+            f"{where}: {shown_path(path)} is not a readable SUMO network ({net_failure(exc)})"
         ) from exc
 
 
@@ -134,6 +138,8 @@ def _check_declared_options(
         from_table(options_type, options, Where(source, text, "agent_options"))
     except ConfigError:
         raise
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
     except USER_CODE_ERRORS as exc:  # the user's type itself, not the scenario's values
         raise ConfigError(
             f"{where}: agent_options: agent {spec.label!r}: its options_type {name} cannot "
@@ -172,6 +178,8 @@ def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str
             _agents_checked[key] = None
         except UnknownAgentError as exc:
             _agents_checked[key] = str(exc)
+        except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+            raise
         except USER_CODE_ERRORS as exc:  # whatever stops the agent from being made
             problem = f"{type(exc).__name__}: {exc}" if not str(exc) else str(exc)
             if spec.is_reference:  # a user's policy: name it and say what it raised
@@ -193,6 +201,16 @@ def _check_replay(variation: Variation, roadmap: RoadMap, where: str) -> None:
         replay = load_replay(path)
     except ReplayError as exc:
         raise ConfigError(f"{where}: traffic.replay: {exc}") from exc
+    outside = replay.pose_outside(roadmap.bounds_m, REPLAY_MARGIN_M)
+    if outside:  # a log of another network, or coordinates of another projection
+        actor_id, time_s, x, y = outside
+        xmin, ymin, xmax, ymax = roadmap.bounds_m
+        raise ConfigError(
+            f"{where}: traffic.replay: {replay.path}: {actor_id!r} at x={x:.6g}, y={y:.6g} "
+            f"(log time {time_s:g} s) is more than {REPLAY_MARGIN_M:g} m outside the network "
+            f"{variation.net_path} (x {xmin:g}..{xmax:g}, y {ymin:g}..{ymax:g}): a log of "
+            "another network?"
+        )
     links = {t.getID(): max(t.getLinks(), default=-1) + 1 for t in roadmap.net.getTrafficLights()}
     for tls_id, light in replay.lights.items():
         lengths = {len(s) for s in light.states} - {links.get(tls_id)}
@@ -236,6 +254,11 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
     route_files = [variation.resolve(f) for f in scenario.traffic.route_files]
     for f in route_files:
         problem = route_file_problem(f)
+        if problem:
+            raise ConfigError(f"{where}: traffic.route_files: {problem}")
+    run_end_s = scenario.warmup_s + scenario.duration_s
+    for f in route_files:  # what would stop SUMO in the load below: asked of it only after
+        problem = route_file_load_problem(f, run_end_s)
         if problem:
             raise ConfigError(f"{where}: traffic.route_files: {problem}")
     problem = sumo_load_problem(variation.net_path, route_files)

@@ -150,6 +150,11 @@ def read_toml(path: Path) -> tuple[dict[str, Any], str]:
     try:
         doc = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
+        if "\r" in text and "\n" not in text:  # old Mac line ends: TOML knows LF and CRLF only
+            raise ConfigError(
+                f"{path}: not valid TOML: its lines end in a bare CR (carriage return); "
+                "expected LF or CRLF line ends"
+            ) from exc
         raise ConfigError(f"{path}: not valid TOML: {exc}") from exc
     except RecursionError as exc:
         raise ConfigError(f"{path}: not valid TOML: nested too deeply") from exc
@@ -181,6 +186,11 @@ def load_scenarios(path: str | Path, only: Iterable[str] = ()) -> list[Variation
     scenarios = doc.get("scenario", [])
     if not isinstance(scenarios, list) or not scenarios:
         raise top.error("scenario", "expected at least one [[scenario]] table")
+    if len(scenarios) > MAX_VARIATIONS:  # each is one variation at least: refused unread
+        raise ConfigError(
+            f"{path}: {len(scenarios)} [[scenario]] tables, each at least one variation; "
+            f"at most {MAX_VARIATIONS} variations per file"
+        )
     headers = _header_lines(text)
     bases: list[tuple[ScenarioConfig, dict, Where]] = []
     for i, raw in enumerate(scenarios):

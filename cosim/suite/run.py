@@ -170,6 +170,8 @@ def write_record(job: Job, key: str, record: RunRecord) -> None:
 
 def reusable_record(job: Job, key: str) -> RunRecord | None:
     """The stored record of this exact job if it completed (error records are run again)."""
+    if not record_path(job).is_file():  # nothing there, or a pipe whose read never ends
+        return None
     try:
         doc = json.loads(record_path(job).read_text())
     except (OSError, ValueError, RecursionError):  # RecursionError: nested past the parser

@@ -56,6 +56,9 @@ _ON_GRID = 1e-6  # s: a sample this close to a tick is that tick's pose
 # The sizes an actor of a log may have (a long train; a wide load): a negative, zero or absurd
 # size would judge collisions and draw boxes of nothing real.
 MAX_LENGTH_M, MAX_WIDTH_M = 1000.0, 100.0
+# The largest coordinate a log may hold: beyond any projected position on Earth (UTM northings
+# reach 1e7 m), and small enough that the harness's squares of distances do not overflow.
+MAX_COORDINATE_M = 1e8
 
 
 def size_problem(length_m: float, width_m: float) -> str | None:
@@ -258,6 +261,11 @@ class _FcdReader:
         self.seen_now.add(actor_id)
         x = self._number(attrs, "x", element)
         y = self._number(attrs, "y", element)
+        if max(abs(x), abs(y)) > MAX_COORDINATE_M:
+            raise self.error(
+                f"{element} {actor_id!r} at x={x:g}, y={y:g}: expected coordinates of at most "
+                f"{MAX_COORDINATE_M:g} m (the network's x/y, metres)"
+            )
         angle_deg = self._number(attrs, "angle", element)
         speed = self._number(attrs, "speed", element) if "speed" in attrs else math.nan
         i = self.index.get(actor_id)
@@ -359,6 +367,7 @@ class ReplayTraffic:
         self, path: Path, samples: _Samples, lights: dict[str, LoggedLight] | None = None
     ) -> None:
         self.path = path
+        self.first_time_s = samples.first_time_s
         self.actor_ids = tuple(samples.actor_ids)
         self.lights = lights or {}  # the recording's light states, when logged beside it
         ticks, actor, xy, heading, speed = [], [], [], [], []
@@ -393,6 +402,23 @@ class ReplayTraffic:
         for a in (self._ids, self._kind, self._xy, self._heading, self._speed, self._length,
                   self._width, self._parked):  # fmt: skip
             a.setflags(write=False)  # every tick's Actors are views of these
+
+    def pose_outside(
+        self, bounds_m: tuple[float, float, float, float], margin_m: float
+    ) -> tuple[str, float, float, float] | None:
+        """The first logged pose more than `margin_m` outside `bounds_m` (xmin, ymin, xmax,
+        ymax) as (actor id, log time s, x, y), or None."""
+        xmin, ymin, xmax, ymax = bounds_m
+        x, y = self._xy[:, 0], self._xy[:, 1]
+        dx = np.maximum(np.maximum(xmin - x, x - xmax), 0.0)
+        dy = np.maximum(np.maximum(ymin - y, y - ymax), 0.0)
+        far = np.flatnonzero(np.hypot(dx, dy) > margin_m)
+        if not len(far):
+            return None
+        row = int(far[0])  # rows are by tick: the first tick with a pose that far
+        tick = int(np.searchsorted(self._bounds, row, side="right")) - 1
+        time_s = self.first_time_s + tick * TICK_S
+        return str(self._ids[row]), time_s, float(x[row]), float(y[row])
 
     @property
     def duration_s(self) -> float:

@@ -149,6 +149,119 @@ def episode_file_problem(path: Path, net_root: Path | None = None) -> str | None
     net = stored_net_path(meta["net"], net_root)
     if not net.is_file():
         return f"{path}: its network {meta['net']!r:.200} is not a file here"
+    problem = _meta_value_problem(meta) or _arrays_problem(path, meta)
+    if problem:
+        return f"{path}: {problem}"
+    problem = _route_problem(net, meta["route_edges"])
+    return f"{path}: meta route_edges: {problem}" if problem else None
+
+
+# Each array's dtype kinds ("f" float, "iu" integer, ...) and shape, in the episode's ticks T,
+# its actor rows N (actor_offsets[-1]) and its light columns L (the sum of meta.tls_lengths).
+_ARRAY_LAYOUT: dict[str, tuple[str, tuple[str | int, ...]]] = {
+    "ego": ("f", ("T", 6)),
+    "actor_offsets": ("iu", ("T+1",)),
+    "actor_ids": ("iu", ("N",)),
+    "actor_names": ("US", ("M",)),
+    "actor_kind": ("iu", ("N",)),
+    "actor_xy": ("f", ("N", 2)),
+    "actor_heading": ("f", ("N",)),
+    "actor_speed": ("f", ("N",)),
+    "actor_length": ("f", ("N",)),
+    "actor_width": ("f", ("N",)),
+    "actor_parked": ("b", ("N",)),
+    "lights": ("u", ("T", "L")),
+}
+
+
+def _meta_value_problem(meta: dict[str, Any]) -> str | None:
+    """Meta values the log cannot be rebuilt from: a tick of no time (the training divides by
+    it), an ego of no size, light lengths that do not fit their ids."""
+    for key in ("tick_s", "ego_length_m", "ego_width_m"):
+        try:
+            value = float(meta[key])
+        except OverflowError:  # an integer of hundreds of digits
+            value = float("inf")
+        if not (np.isfinite(value) and value > 0.0):
+            return f"meta {key}: expected a finite number > 0, got {meta[key]!r:.40}"
+    lengths, ids = meta["tls_lengths"], meta["tls_ids"]
+    if len(lengths) != len(ids) or not all(
+        isinstance(n, int) and not isinstance(n, bool) and n >= 0 for n in lengths
+    ):
+        return "meta tls_lengths: expected one integer >= 0 per tls_ids entry"
+    if not meta["route_edges"] or not all(isinstance(e, str) for e in meta["route_edges"]):
+        return "meta route_edges: expected a list of edge ids"
+    return None
+
+
+def _array_headers(path: Path) -> dict[str, tuple[tuple[int, ...], np.dtype]]:
+    """Each member's (shape, dtype), read from its .npy header alone (nothing decompressed
+    past it)."""
+    headers = {}
+    with zipfile.ZipFile(path) as zf:
+        for info in zf.infolist():
+            with zf.open(info) as f:
+                version = np.lib.format.read_magic(f)
+                read = (
+                    np.lib.format.read_array_header_1_0
+                    if version == (1, 0)
+                    else np.lib.format.read_array_header_2_0
+                )
+                shape, _fortran, dtype = read(f)
+            headers[info.filename.removesuffix(".npy")] = (shape, dtype)
+    return headers
+
+
+def _arrays_problem(path: Path, meta: dict[str, Any]) -> str | None:
+    """Arrays of another kind or shape than load_episode reads, ego poses that are not finite,
+    actor offsets or ids that point past their arrays: the training would stop on them
+    mid-run (or learn from NaN). Only the small arrays are read in full."""
+    try:
+        headers = _array_headers(path)
+        with np.load(path, allow_pickle=False) as z:
+            sizes = {"T": headers["ego"][0][0] if headers["ego"][0] else -1}
+            sizes["T+1"] = sizes["T"] + 1
+            sizes["L"] = int(sum(meta["tls_lengths"]))
+            sizes["M"] = headers["actor_names"][0][0] if headers["actor_names"][0] else -1
+            sizes["N"] = headers["actor_ids"][0][0] if headers["actor_ids"][0] else -1
+            for name, (kinds, layout) in _ARRAY_LAYOUT.items():
+                shape, dtype = headers[name]
+                wanted = tuple(sizes[d] if isinstance(d, str) else d for d in layout)
+                if dtype.kind not in kinds or shape != wanted:
+                    shown = ", ".join(str(d) for d in layout)
+                    return (
+                        f"array {name}: {dtype} of shape {shape}, expected {_KIND_NAMES[kinds]} "
+                        f"of shape {wanted} ({shown}; T: ego's ticks, N: actor_ids' rows, "
+                        "M: actor_names', L: the sum of meta tls_lengths)"
+                    )
+            offsets = z["actor_offsets"]
+            if offsets[0] != 0 or offsets[-1] != sizes["N"] or bool((np.diff(offsets) < 0).any()):
+                return (
+                    "array actor_offsets: expected counts that start at 0, never decrease and "
+                    f"end at the {sizes['N']} actor rows"
+                )
+            ids = z["actor_ids"]
+            if len(ids) and (int(ids.min()) < 0 or int(ids.max()) >= sizes["M"]):
+                return f"array actor_ids: expected indices into actor_names (0..{sizes['M'] - 1})"
+            if not bool(np.isfinite(z["ego"]).all()):
+                return "array ego: holds NaN or infinite values, expected finite poses"
+    except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as exc:
+        return f"not a cosim episode file (its arrays do not read: {exc})"
+    return None
+
+
+_KIND_NAMES = {"f": "floats", "iu": "integers", "US": "strings", "b": "booleans", "u": "bytes"}
+
+
+def _route_problem(net: Path, edges: list[str]) -> str | None:
+    """Why the ego's route cannot be rebuilt on the net (an edge it lacks, edges that do not
+    connect), or None; the net is read once per process (RoadMap.load caches it)."""
+    from cosim.world.route import RouteError
+
+    try:
+        resolve_route(RoadMap.load(net), edges=edges)
+    except RouteError as exc:
+        return str(exc)
     return None
 
 

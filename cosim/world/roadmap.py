@@ -28,6 +28,7 @@ from cosim.world.geometry import (
     project_to_polyline,
     wrap_angle,
 )
+from cosim.world.netfile import NetFileError, read_net
 
 VEHICLE_CLASS = "passenger"
 # The longest lane shape read: the map samples lanes every few centimetres, and no road of a
@@ -289,7 +290,9 @@ def _lane_problem(lane_id: str, pts: np.ndarray, width_m: float, speed_mps: floa
     return None
 
 
-def _read_lanes(net: sumolib.net.Net) -> tuple[dict[str, Lane], dict[str, tuple[str, ...]]]:
+def _read_lanes(
+    net: sumolib.net.Net, lane_lines: dict[str, int]
+) -> tuple[dict[str, Lane], dict[str, tuple[str, ...]]]:
     lanes: dict[str, Lane] = {}
     edge_lanes: dict[str, tuple[str, ...]] = {}
     for edge in net.getEdges():
@@ -298,8 +301,8 @@ def _read_lanes(net: sumolib.net.Net) -> tuple[dict[str, Lane], dict[str, tuple[
         for ln in edge.getLanes():
             pts = dedupe_polyline(np.asarray(ln.getShape(), dtype=float))
             problem = _lane_problem(ln.getID(), pts, float(ln.getWidth()), float(ln.getSpeed()))
-            if problem:
-                raise ValueError(problem)
+            if problem:  # named with its line in the file
+                raise NetFileError(f"line {lane_lines.get(ln.getID(), 0)}: {problem}")
             lanes[ln.getID()] = Lane(
                 id=ln.getID(),
                 edge_id=edge.getID(),
@@ -529,8 +532,8 @@ def _drivable_pieces(
 
 
 def _build(path: Path) -> RoadMap:
-    net = sumolib.net.readNet(str(path), withInternal=True, withPedestrianConnections=True)
-    lanes, edge_lanes = _read_lanes(net)
+    net, lane_lines = read_net(path, withInternal=True, withPedestrianConnections=True)
+    lanes, edge_lanes = _read_lanes(net, lane_lines)
     junction_type = {nd.getID(): nd.getType() for nd in net.getNodes()}
     junctions = {
         nd.getID(): Polygon(nd.getShape()).buffer(0)
