@@ -346,6 +346,11 @@ def datagen_command(args: argparse.Namespace) -> int:
                 shipped = (f.name.removesuffix(".net.xml") for f in NETS_DIR.glob("*.net.xml"))
                 known = ", ".join(sorted(shipped))
                 raise ConfigError(f"{option} {n}: unknown network (expected one of: {known})")
+    if missing := sorted(holdout - set(nets)):  # held out of what? no episode would be made
+        raise ConfigError(
+            f"--holdout-nets {','.join(missing)}: not among the networks made (--nets "
+            f"{','.join(nets)}): a held-out network is one of --nets whose episodes go to 'val'"
+        )
     learner = _checked_learner(args)
     if args.lateral_law is not None and EXPERTS[args.expert] != EXPERTS["idm"]:
         raise ConfigError("--lateral-law: SUMO's driver moves the ego itself (use --expert idm)")

@@ -786,6 +786,10 @@ def test_the_learning_commands_check_their_inputs_first(tmp_path, capsys):
         (["--nets", "curves,,town_a"], "--nets curves,,town_a: an empty name in the list"),
         (["--amber-share", "1.5"], "--amber-share"),
         (["--holdout-nets", "nowhere"], "--holdout-nets nowhere: unknown network"),
+        (
+            ["--nets", "curves", "--holdout-nets", "town_a"],
+            "--holdout-nets town_a: not among the networks made (--nets curves)",
+        ),
         (["--learner", "nowhere.pt"], "--learner nowhere.pt: "),
         (
             ["--learner", str(WEIGHTS), "--expert", "sumo"],
