@@ -25,6 +25,7 @@ import numpy as np
 import pytest
 from conftest import net
 from test_bad_inputs import ROUTES, STOP, WEIGHTS, cli, refused, run_args
+from test_bad_inputs_corpus import _meta
 
 NET = net("two_way_stop_straight")  # main0 -> main1 -> main2, one lane each; no way back
 
@@ -203,22 +204,11 @@ T = 3  # ticks; one actor in each
 
 
 def _episode(**changes) -> dict[str, np.ndarray]:
-    meta = {
-        "format": "cosim.episode/1",
-        "scenario": "s",
-        "net": NET,
-        "route_edges": ["main0", "main1"],
-        "tick_s": 0.2,
-        "ego_length_m": 4.5,
-        "ego_width_m": 1.8,
-        "tls_ids": [],
-        "tls_lengths": [],
-    }
-    meta.update(changes.pop("meta", {}))
+    meta = _meta(**changes.pop("meta", {}))  # the corpus's episode meta, on this net
     ego = np.zeros((T, 6))
     ego[:, 0] = [10.0, 11.0, 12.0]
     arrays = {
-        "meta": np.array(json.dumps(meta)),
+        "meta": meta,
         "ego": ego,
         "actor_offsets": np.arange(T + 1, dtype=np.int64),
         "actor_ids": np.zeros(T, dtype=np.int32),

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 import numbers
 import traceback
+from dataclasses import fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +22,9 @@ from cosim.policy.plugins import USER_CODE_ERRORS
 # The farthest a waypoint may lie from the ego (a route's length at most: an ego departs at most
 # 100 km along its route): beyond it no plan is meant, and the tracker's squares overflow.
 MAX_WAYPOINT_DISTANCE_M = 100_000.0
+# The most waypoints a trajectory may hold (2000 s at the 0.2 s tick): the tracker walks them
+# all each tick, and 10^7 of them stalled a 5-tick run for a minute past any timeout's notice.
+MAX_WAYPOINTS = 10_000
 
 
 class PolicyError(RuntimeError):
@@ -54,9 +58,16 @@ def trajectory_problem(value: Any, ego_xy_m: np.ndarray | None = None) -> str | 
     if not isinstance(value, Trajectory):
         return f"returned a {type(value).__name__}, expected a cosim.Trajectory"
     xy = value.xy_m
-    k = len(xy) if isinstance(xy, np.ndarray) and xy.ndim >= 1 else 0
+    if not isinstance(xy, np.ndarray):  # a list or generator is not "without waypoints"
+        return (
+            f"returned a bad trajectory: xy_m is a {type(xy).__name__}, "
+            "expected a numpy array of shape (K, 2)"
+        )
+    k = xy.shape[0] if xy.ndim >= 1 else 0
     if k == 0:
         return "returned a trajectory without waypoints (xy_m must be (K, 2), K >= 1)"
+    if k > MAX_WAYPOINTS:
+        return f"returned a trajectory of {k} waypoints, expected at most {MAX_WAYPOINTS}"
     for name, shape in (("xy_m", (k, 2)), ("heading_rad", (k,)), ("speed_mps", (k,))):
         problem = _array_problem(name, getattr(value, name), shape)
         if problem:
@@ -109,7 +120,7 @@ def lateral_law(policy: Policy, label: str) -> str:
 def act(policy: Policy, label: str, observation: Observation, drives_itself: bool) -> Any:
     """The policy's trajectory (None allowed only for a policy that lets SUMO drive)."""
     try:
-        trajectory = policy.act(observation)
+        trajectory = policy.act(read_only(observation))
     except KeyboardInterrupt:  # the user's Ctrl-C ends the command
         raise
     except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
@@ -118,7 +129,52 @@ def act(policy: Policy, label: str, observation: Observation, drives_itself: boo
         return trajectory
     if trajectory is None:
         raise PolicyError(f"agent {label!r} returned no trajectory")
-    problem = trajectory_problem(trajectory, observation.ego.xy_m)
+    try:  # an ndarray subclass or Trajectory subclass of the policy's runs its code here
+        problem = trajectory_problem(trajectory, observation.ego.xy_m)
+        if not problem:
+            trajectory = _owned(trajectory)
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
+    except USER_CODE_ERRORS as exc:
+        raise PolicyError(
+            f"agent {label!r} returned a trajectory that cannot be read: "
+            f"{type(exc).__name__}: {exc}"
+        ) from exc
     if problem:
         raise PolicyError(f"agent {label!r} {problem}")
     return trajectory
+
+
+def _owned(trajectory: Trajectory) -> Trajectory:
+    """The plan as plain float arrays of the harness's own: a policy that hands back the same
+    arrays each tick and writes them later does not rewrite what was recorded."""
+    return Trajectory(
+        np.array(trajectory.xy_m, dtype=np.float64, subok=False),
+        np.array(trajectory.heading_rad, dtype=np.float64, subok=False),
+        np.array(trajectory.speed_mps, dtype=np.float64, subok=False),
+        float(trajectory.dt_s),
+    )
+
+
+def _frozen(array: np.ndarray) -> np.ndarray:
+    copy = np.array(array)
+    copy.setflags(write=False)
+    return copy
+
+
+def read_only(observation: Observation) -> Observation:
+    """What the policy is shown: copies of the harness's arrays that cannot be written, so that
+    a policy writing into its observation fails in its own code (named) instead of moving the
+    ego or the actors the metrics are computed on."""
+    snap = observation.snapshot
+    actors = snap.actors
+    frozen = {f.name: _frozen(getattr(actors, f.name)) for f in fields(actors)}
+    sumo_ego = snap.sumo_ego
+    snapshot = replace(
+        snap,
+        actors=replace(actors, **frozen),
+        lights=replace(snap.lights, states=dict(snap.lights.states)),
+        sumo_ego=sumo_ego and replace(sumo_ego, xy_m=_frozen(sumo_ego.xy_m)),
+    )
+    ego = replace(observation.ego, xy_m=_frozen(observation.ego.xy_m))
+    return replace(observation, snapshot=snapshot, ego=ego)

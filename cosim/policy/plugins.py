@@ -27,6 +27,7 @@ from pathlib import Path
 from types import ModuleType
 from typing import Any
 
+import numpy as np
 import tomllib
 
 from cosim.paths import REPO_ROOT
@@ -175,6 +176,20 @@ def checked_policy(policy: Any, label: str) -> Policy:
     reset = getattr(policy, "reset", None)
     if reset is not None and not callable(reset):
         raise PluginError(f"{label}: its reset is not a method")
+    try:  # a property of the policy's own: its code
+        drives = getattr(policy, "drives_itself", False)
+    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
+        raise
+    except USER_CODE_ERRORS as exc:
+        raise PluginError(
+            f"{label}: reading its drives_itself raised {type(exc).__name__}: {exc}"
+        ) from exc
+    # Any truthy value (the string "no") made SUMO drive the ego and the policy's plans unused.
+    if not isinstance(drives, (bool, np.bool_)):
+        raise PluginError(
+            f"{label}: its drives_itself is {drives!r}, expected True or False "
+            "(True: SUMO drives the ego and act's plans are not used)"
+        )
     return policy
 
 

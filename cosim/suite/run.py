@@ -252,6 +252,13 @@ def check_suite(args: argparse.Namespace) -> tuple[Path, list[Job]]:
     """Everything checked before anything is simulated or written: the scenario file and
     every variation, agents and their weights, the baseline, every output path."""
     address = getattr(args, "ray", None)
+    limit_s = getattr(args, "variation_timeout", None)
+    if limit_s and address is None and getattr(args, "workers", None) == 0:
+        # In this process a policy that hangs cannot be stopped: the limit was silently ignored.
+        raise ConfigError(
+            f"--variation-timeout {limit_s:g}: needs worker processes (--workers 1 or more); "
+            "with --workers 0 the runs are in this process and cannot be stopped"
+        )
     port = re.search(r":(\d+)$", address or "")
     if address and (
         not RAY_ADDRESS.fullmatch(address) or (port is not None and not 0 < int(port[1]) < 65536)
