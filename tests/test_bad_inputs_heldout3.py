@@ -67,6 +67,16 @@ class TooMany(Good):
         return Trajectory(ahead(obs, k), np.zeros(k), np.full(k, 5.0))
 
 
+class TinySteps(Good):
+    def act(self, obs):
+        return Trajectory(ahead(obs), np.zeros(10), np.full(10, 5.0), dt_s=1e-300)
+
+
+class Warp(Good):
+    def act(self, obs):
+        return Trajectory(ahead(obs), np.zeros(10), np.full(10, 1e200))
+
+
 class WritesItsObservation(Good):
     def act(self, obs):
         obs.ego.xy_m[:] = 0.0  # the harness's own ego, were it not a read-only copy
@@ -115,6 +125,8 @@ def _argv(scenario: Path, tmp_path: Path, agents: str, *extra: str) -> list[str]
         ("UnsizedArray", "returned a trajectory that cannot be read: ValueError: no length today"),
         ("TooMany", "returned a trajectory of 100000 waypoints, expected at most 10000"),
         ("WritesItsObservation", "raised in act: ValueError: assignment destination is read-only"),
+        ("TinySteps", "returned a bad trajectory: dt_s is 1e-300 s, expected 0.01 to 10 s"),
+        ("Warp", "returned a bad trajectory: a speed of 1e+200 m/s, expected at most 100 m/s"),
     ],
 )
 def test_a_plan_the_harness_cannot_drive_ends_only_its_run(tmp_path, capsys, attr, reason):

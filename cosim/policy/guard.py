@@ -25,6 +25,10 @@ MAX_WAYPOINT_DISTANCE_M = 100_000.0
 # The most waypoints a trajectory may hold (2000 s at the 0.2 s tick): the tracker walks them
 # all each tick, and 10^7 of them stalled a 5-tick run for a minute past any timeout's notice.
 MAX_WAYPOINTS = 10_000
+# A plan's waypoint spacing and speeds the tracker can mean something by: from 10 ms to 10 s
+# apart (the harness ticks every 0.2 s), at most 100 m/s either way (360 km/h).
+DT_RANGE_S = (0.01, 10.0)
+MAX_PLAN_SPEED_MPS = 100.0
 
 
 class PolicyError(RuntimeError):
@@ -75,6 +79,17 @@ def trajectory_problem(value: Any, ego_xy_m: np.ndarray | None = None) -> str | 
     dt = value.dt_s
     if isinstance(dt, bool) or not isinstance(dt, numbers.Real) or not math.isfinite(dt) or dt <= 0:
         return f"returned a bad trajectory: dt_s is {dt!r}, expected a positive number of seconds"
+    if not DT_RANGE_S[0] <= dt <= DT_RANGE_S[1]:
+        return (
+            f"returned a bad trajectory: dt_s is {dt:g} s, expected {DT_RANGE_S[0]:g} to "
+            f"{DT_RANGE_S[1]:g} s between waypoints"
+        )
+    fastest_mps = float(np.abs(value.speed_mps).max())
+    if fastest_mps > MAX_PLAN_SPEED_MPS:
+        return (
+            f"returned a bad trajectory: a speed of {fastest_mps:.3g} m/s, expected at most "
+            f"{MAX_PLAN_SPEED_MPS:g} m/s either way"
+        )
     if ego_xy_m is not None:
         distance_m = np.hypot(*(xy.astype(np.float64) - ego_xy_m).T).max()
         if not distance_m <= MAX_WAYPOINT_DISTANCE_M:  # an overflow to inf too
