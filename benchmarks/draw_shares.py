@@ -1,7 +1,7 @@
-"""What training draws: for each kind of tick of agent.emphasis (and passes of 0.9 m), its share
-of the usable ticks of a datagen folder and its share of the draws under given emphasis
-factors (docs/training.md, section 2). Every factor reweighs ticks within an episode, so
-raising one lowers the others' shares; this shows by how much.
+"""What training draws: for each kind of tick of agent.emphasis (and passes of 0.9 m), its
+count and share of the usable ticks of a datagen folder and its share of the draws under given
+emphasis factors (docs/training.md, section 2). Every factor reweighs ticks within an episode,
+so raising one lowers the others' shares; this shows by how much.
 
     .venv/bin/python benchmarks/draw_shares.py DATA [--every 8] [--change 3 --junction 3
         --start 20 --interaction 2 --fast 4 --passing 6 --nudging 6]
@@ -50,6 +50,7 @@ def main() -> None:
         ticks_total += len(ticks)
         episodes += 1
     report = {"episodes": episodes, "usable_ticks": ticks_total}
+    report["tick_count"] = {k: int(v) for k, v in tick_count.items()}
     report["tick_share"] = {k: round(v / ticks_total, 4) for k, v in tick_count.items()}
     report["draw_share"] = {k: round(v / episodes, 4) for k, v in draw_share.items()}
     print(json.dumps(report))
