@@ -79,7 +79,31 @@ class Warp(Good):
 
 class WritesItsObservation(Good):
     def act(self, obs):
-        obs.ego.xy_m[:] = 0.0  # the harness's own ego, were it not a read-only copy
+        obs.ego.xy_m[:] = 0.0  # the harness's own ego, were it not read-only
+        return super().act(obs)
+
+
+class WritesTheActors(Good):
+    def act(self, obs):
+        obs.snapshot.actors.speed_mps[:] = 0.0  # what the judge computes collisions on
+        return super().act(obs)
+
+
+class WritesTheBoxes(Good):
+    def act(self, obs):
+        obs.snapshot.actors.boxes_table[:] = 0.0  # the table the raster draws from
+        return super().act(obs)
+
+
+class WritesTheLights(Good):
+    def act(self, obs):
+        obs.snapshot.lights.states["any"] = "G"  # the letters the red-light rule reads
+        return super().act(obs)
+
+
+class WritesItsHistory(Good):
+    def act(self, obs):
+        obs.history.ego.xy_m[0] = 0.0  # the pose the next frame's trail is drawn from
         return super().act(obs)
 
 
@@ -125,6 +149,13 @@ def _argv(scenario: Path, tmp_path: Path, agents: str, *extra: str) -> list[str]
         ("UnsizedArray", "returned a trajectory that cannot be read: ValueError: no length today"),
         ("TooMany", "returned a trajectory of 100000 waypoints, expected at most 10000"),
         ("WritesItsObservation", "raised in act: ValueError: assignment destination is read-only"),
+        ("WritesTheActors", "raised in act: ValueError: assignment destination is read-only"),
+        ("WritesTheBoxes", "raised in act: ValueError: assignment destination is read-only"),
+        (
+            "WritesTheLights",
+            "raised in act: TypeError: 'mappingproxy' object does not support item assignment",
+        ),
+        ("WritesItsHistory", "raised in act: ValueError: assignment destination is read-only"),
         ("TinySteps", "returned a bad trajectory: dt_s is 1e-300 s, expected 0.01 to 10 s"),
         ("Warp", "returned a bad trajectory: a speed of 1e+200 m/s, expected at most 100 m/s"),
     ],
@@ -165,3 +196,30 @@ def test_a_variation_timeout_in_this_process_is_refused(tmp_path, capsys):
     err = refused([*argv, "--variation-timeout", "3"], capsys, "--variation-timeout 3: needs ")
     assert "worker processes (--workers 1 or more)" in err
     assert not (tmp_path / "out").exists()
+
+
+def test_the_world_state_is_read_only_from_construction_and_still_pickles():
+    """The policy is shown the harness's own objects (no per-tick copies): their arrays and
+    the light letters cannot be written, while a snapshot still crosses to a worker process."""
+    import copy
+    import pickle
+
+    import numpy as np
+
+    from cosim.world.state import Actors, EgoState, LightStates
+
+    xy = np.array([[1.0, 2.0]])
+    actors = Actors(
+        np.array(["a"], dtype=object), np.array([1], np.int8), xy, np.zeros(1), np.ones(1),
+        np.full(1, 4.5), np.full(1, 1.8), np.zeros(1, bool),
+    )  # fmt: skip
+    assert not xy.flags.writeable and not actors.boxes_table.flags.writeable
+    assert not EgoState(np.zeros(2), 0.0, 1.0).xy_m.flags.writeable
+    given = {"j": "Gr"}
+    lights = LightStates(given)
+    given["j"] = "rr"  # the caller's dict is not the snapshot's
+    assert lights.letter("j", 0) == "G"
+    for clone in (pickle.loads(pickle.dumps(lights)), copy.deepcopy(lights)):
+        assert clone == lights and clone.letter("j", 1) == "r"
+    with pytest.raises(TypeError):
+        lights.states["j"] = "GG"  # type: ignore[index]

@@ -5,6 +5,7 @@ from pathlib import Path
 
 import pytest
 
+from cosim.bench import loop as bench_loop_module
 from cosim.bench import traffic as bench_traffic
 from cosim.bench.loop import bench_loop
 from cosim.cli import arguments
@@ -49,10 +50,14 @@ def test_bad_agents_and_misplaced_options_are_refused(capsys) -> None:
         "--agent chauffeurnet:/no/such.pt: ChauffeurNet weights not found",
     )
     refused(["bench", "raster", "--actors", "5"], capsys, "apply to `cosim bench loop`")
+    # the loop's own default named anyway is not taken for a setting of the model bench
+    refused(["bench", "model", "--agent", "idm"], capsys, "--agent: apply to `cosim bench loop`")
+    refused(["bench", "raster", "--ticks", "300"], capsys, "--ticks: apply to `cosim bench loop`")
 
 
 def test_the_command_line_bound_is_the_generator_s() -> None:
     assert arguments.MAX_BENCH_ACTORS == bench_traffic.MAX_ACTORS
+    assert arguments.BENCH_LOOP_TICKS == bench_loop_module.BENCH_LOOP_TICKS
     with pytest.raises(ValueError, match="expected 1 to 2000"):
         bench_traffic.write_background(RoadMap.load(GRID), 2001, Path("/nonexistent"), 100.0, 1)
 

@@ -75,6 +75,15 @@ def _run_cli(path, tmp_path) -> int:
         (('"main1"]', '"nope"]'), "unknown edge 'nope'"),
         (('"main1"]', '"main2"]'), "does not connect"),
         (("[10, 20, 30]", "[10, 5000]"), "beyond the route's length"),
+        (
+            ("speed_mps = 5 }", 'speed_mps = 5 }\nexpect = { outcome = "ran_red_light" }'),
+            "expect.outcome: 'ran_red_light' can never happen: the ego's route crosses no "
+            "traffic light's stop line after its start",
+        ),
+        (
+            ("speed_mps = 5 }", "speed_mps = 5 }\nexpect.metrics.amber_entries = { min = 1 }"),
+            "expect.metrics.amber_entries: min 1 can never be met",
+        ),
     ],
 )
 def test_bad_inputs_exit_2_with_one_message_and_nothing_written(
@@ -86,6 +95,19 @@ def test_bad_inputs_exit_2_with_one_message_and_nothing_written(
     assert expected in err and "Traceback" not in err
     assert str(path) in err
     assert not (tmp_path / "out").exists()  # nothing simulated, nothing half-written
+
+
+@pytest.mark.parametrize(
+    "expect",
+    [
+        'outcome = "ran_stop_sign"',  # the route's own junction has the stop sign
+        'outcome = ["passes", "ran_red_light"]',  # one of them can happen
+        "metrics = { red_light_violations = { max = 0 } }",
+    ],
+)
+def test_an_expectation_the_route_can_meet_is_accepted(write_toml, tmp_path, capsys, expect):
+    path = write_toml(GOOD.replace("speed_mps = 5 }", f"speed_mps = 5 }}\nexpect = {{ {expect} }}"))
+    assert main(["run", str(path), "--check"]) == 0, capsys.readouterr().err
 
 
 def test_a_truncated_network_is_a_clear_error(write_toml, tmp_path, capsys):

@@ -98,6 +98,10 @@ def test_bad_inputs_exit_2_with_the_file_and_nothing_written(tmp_path, capsys):
     (tmp_path / "junk.json").write_text(json.dumps(json.loads((tmp_path / "a.json").read_text())))
     assert main(["average-weights", str(a), str(json_only), "--out", str(out)]) == 2
     assert "junk.pt: not a readable torch weights file" in capsys.readouterr().err
+    # a value with a leading minus reaches the option's own check (argparse said "expected
+    # one argument" of --mix itself)
+    assert main(["average-weights", str(a), str(a), "--mix", "-1,2", "--out", str(out)]) == 2
+    assert "--mix -1,2: every share must be a number in [0, 1]" in capsys.readouterr().err
     assert not out.exists() and not (tmp_path / "mix.json").exists()
 
 

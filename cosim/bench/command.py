@@ -8,7 +8,7 @@ import argparse
 import json
 import sys
 
-from cosim.bench.loop import bench_loop
+from cosim.bench.loop import BENCH_LOOP_TICKS, bench_loop
 from cosim.paths import DENSE_JUNCTION_SCENE
 from cosim.policy.agents import UnknownAgentError, make_policy
 from cosim.policy.api import Policy
@@ -50,13 +50,20 @@ def _bench_policy(text: str) -> Policy:
 
 
 def bench_command(args: argparse.Namespace) -> int:
-    if args.what != "loop" and (args.actors is not None or args.agent != "idm"):
-        print("cosim: error: --actors and --agent apply to `cosim bench loop`", file=sys.stderr)
+    loop_only = {"--actors": args.actors, "--agent": args.agent, "--ticks": args.ticks}
+    given = [flag for flag, value in loop_only.items() if value is not None]
+    if args.what != "loop" and given:  # a value given and then ignored would mislead
+        print(
+            f"cosim: error: {', '.join(given)}: apply to `cosim bench loop` only, "
+            f"not to `cosim bench {args.what}`",
+            file=sys.stderr,
+        )
         return 2
     if args.what == "loop":
-        policy = _bench_policy(args.agent)  # refused as `cosim run` refuses it, before SUMO runs
+        agent = args.agent or "idm"
+        policy = _bench_policy(agent)  # refused as `cosim run` refuses it, before SUMO runs
         try:
-            result = bench_loop(args.ticks, args.actors, args.agent, policy)
+            result = bench_loop(args.ticks or BENCH_LOOP_TICKS, args.actors, agent, policy)
         except PolicyError as exc:  # at run time: said as a run record says it
             print(f"cosim bench: failed: {one_line(failure_cause(exc))}", file=sys.stderr)
             return 1

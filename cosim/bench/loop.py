@@ -33,6 +33,7 @@ from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.state import TICK_S, EgoState, Snapshot
 
+BENCH_LOOP_TICKS = 300  # a minute of simulated time: enough ticks for stable medians
 ACTORS_WARMUP_S = 20.0  # with --actors: SUMO inserts the cars and gets them going first
 WALK_SPEED_MPS = 14.0  # the grid's limit: background walks are long enough at this speed
 HARNESS_STAGES = ("sumo_step", "snapshot", "controller", "metrics")  # all but the agent
@@ -174,7 +175,10 @@ def peak_memory_mb() -> float:
 
 
 def bench_loop(
-    ticks: int = 300, actors: int | None = None, agent: str = "idm", policy: Policy | None = None
+    ticks: int = BENCH_LOOP_TICKS,
+    actors: int | None = None,
+    agent: str = "idm",
+    policy: Policy | None = None,
 ) -> dict:
     """Closed loop on the dense grid: time per tick of each stage, the harness's cost, the
     real-time factor and the peak memory. `policy`: the agent's, when already made."""

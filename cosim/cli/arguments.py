@@ -11,6 +11,7 @@ from cosim.cli import arg_types
 from cosim.cli.options import add_agent, add_only, add_out, add_scenarios, add_seed, add_workers
 
 MAX_BENCH_ACTORS = 2000  # cosim.bench.traffic.MAX_ACTORS: the grid holds about 3,500 cars
+BENCH_LOOP_TICKS = 300  # cosim.bench.loop.BENCH_LOOP_TICKS (not imported: it loads SUMO)
 MIN_PX, MAX_PX = 32, 4096  # `cosim render --px`
 THROUGH_KINDS = ("signals", "stop_signs", "turns", "any")  # cosim.scenario.generate's
 MAX_ROUTE_M = 100_000.0  # an ego's depart_pos_m is at most this too
@@ -88,7 +89,12 @@ def render(p: argparse.ArgumentParser) -> None:
 def bench(p: argparse.ArgumentParser) -> None:
     p.add_argument("what", choices=["loop", "raster", "model"])
     p.add_argument("--json", action="store_true", help="end with one JSON line")
-    p.add_argument("--ticks", type=arg_types.int_in(1, 10**6), default=300)
+    p.add_argument(
+        "--ticks",
+        type=arg_types.int_in(1, 10**6),
+        default=None,
+        help=f"loop: ticks driven (default: {BENCH_LOOP_TICKS})",
+    )
     p.add_argument(
         "--actors",
         type=arg_types.int_in(1, MAX_BENCH_ACTORS),
@@ -98,7 +104,6 @@ def bench(p: argparse.ArgumentParser) -> None:
     )
     add_agent(
         p,
-        default="idm",
         many=False,
         help="loop: the agent driving the ego (default: idm; chauffeurnet: the shipped driver)",
     )

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import importlib
+import re
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -107,11 +108,18 @@ def _function(reference: str) -> Callable[..., Any]:
     return getattr(importlib.import_module(module), name)
 
 
+# A value that begins with a dash and a digit or a point ("-1,2", "-1e3", "-.5"): argparse takes
+# only plain negative numbers for values and would say "expected one argument" of the option
+# instead of letting the option's own check name what is wrong. No cosim option looks like one.
+_NEGATIVE_VALUE = re.compile(r"^-\.?\d")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="cosim", description="closed-loop driving evaluation")
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
     for command in COMMANDS:
         p = sub.add_parser(command.name, help=command.help, description=command.help)
+        p._negative_number_matcher = _NEGATIVE_VALUE  # argparse's own hook (3.10-3.13)
         _function(command.arguments)(p)
     return parser
 

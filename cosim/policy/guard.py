@@ -9,7 +9,6 @@ from __future__ import annotations
 import math
 import numbers
 import traceback
-from dataclasses import fields, replace
 from pathlib import Path
 from typing import Any
 
@@ -135,7 +134,7 @@ def lateral_law(policy: Policy, label: str) -> str:
 def act(policy: Policy, label: str, observation: Observation, drives_itself: bool) -> Any:
     """The policy's trajectory (None allowed only for a policy that lets SUMO drive)."""
     try:
-        trajectory = policy.act(read_only(observation))
+        trajectory = policy.act(observation)  # its arrays are read-only (world.state)
     except KeyboardInterrupt:  # the user's Ctrl-C ends the command
         raise
     except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
@@ -169,27 +168,3 @@ def _owned(trajectory: Trajectory) -> Trajectory:
         np.array(trajectory.speed_mps, dtype=np.float64, subok=False),
         float(trajectory.dt_s),
     )
-
-
-def _frozen(array: np.ndarray) -> np.ndarray:
-    copy = np.array(array)
-    copy.setflags(write=False)
-    return copy
-
-
-def read_only(observation: Observation) -> Observation:
-    """What the policy is shown: copies of the harness's arrays that cannot be written, so that
-    a policy writing into its observation fails in its own code (named) instead of moving the
-    ego or the actors the metrics are computed on."""
-    snap = observation.snapshot
-    actors = snap.actors
-    frozen = {f.name: _frozen(getattr(actors, f.name)) for f in fields(actors)}
-    sumo_ego = snap.sumo_ego
-    snapshot = replace(
-        snap,
-        actors=replace(actors, **frozen),
-        lights=replace(snap.lights, states=dict(snap.lights.states)),
-        sumo_ego=sumo_ego and replace(sumo_ego, xy_m=_frozen(sumo_ego.xy_m)),
-    )
-    ego = replace(observation.ego, xy_m=_frozen(observation.ego.xy_m))
-    return replace(observation, snapshot=snapshot, ego=ego)

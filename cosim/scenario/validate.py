@@ -26,7 +26,7 @@ from cosim.policy.agents import (
 )
 from cosim.policy.agents import options_type as agent_options_type
 from cosim.policy.plugins import USER_CODE_ERRORS
-from cosim.scenario.config import ActorConfig
+from cosim.scenario.config import ActorConfig, ExpectConfig
 from cosim.scenario.placement import actor_id_of, parked_on_ego_start, route_for
 from cosim.scenario.tomlschema import (
     FILE_NOT_FOUND,
@@ -51,7 +51,7 @@ from cosim.scenario.variations import Variation
 from cosim.sumo.replay import ReplayError, lights_path_for, load_replay
 from cosim.world.netfile import net_failure
 from cosim.world.roadmap import RoadMap
-from cosim.world.route import RouteError, resolve_route
+from cosim.world.route import EgoRoute, RouteError, resolve_route
 
 # Agents already checked in this process (by name, weights and the weight files' state), with
 # the problem found or None: each weights file is loaded once however many jobs use it.
@@ -230,6 +230,36 @@ def _check_replay(variation: Variation, roadmap: RoadMap, where: str) -> None:
             )
 
 
+# What a run can be judged for only where its route crosses a signal's or a stop sign's line.
+_NEEDS_SIGNAL = ("ran_red_light", "red_light_violations", "amber_entries")
+_NEEDS_STOP_SIGN = ("ran_stop_sign", "stop_sign_violations")
+
+
+def _unreachable_expectation(
+    expect: ExpectConfig, route: EgoRoute, depart_pos_m: float
+) -> tuple[str, str] | None:
+    """(key, why) where every outcome the scenario expects is a red light or stop sign run,
+    or it asks for a count of them above 0, on a route that crosses no such line ahead of the
+    ego's start: the judge could never find one, and the expectation would fail for nothing."""
+    ahead = [link for line_s, link in route.links if line_s > depart_pos_m]
+    missing: dict[str, str] = {}  # an outcome or metric that cannot happen -> why
+    for names, has, what in (
+        (_NEEDS_SIGNAL, any(link.tls_id for link in ahead), "traffic light's"),
+        (_NEEDS_STOP_SIGN, any(link.is_stop_sign for link in ahead), "stop sign's"),
+    ):
+        if not has:
+            why = f"the ego's route crosses no {what} stop line after its start"
+            missing |= dict.fromkeys(names, why)
+    outcomes = expect.outcomes()
+    if outcomes and all(o in missing for o in outcomes):
+        return "outcome", f"{outcomes[0]!r} can never happen: {missing[outcomes[0]]}"
+    for name, bounds in expect.metrics.items():
+        low = bounds.get("min", 0)
+        if name in missing and low > 0:
+            return f"metrics.{name}", f"min {low} can never be met: {missing[name]} (it stays 0)"
+    return None
+
+
 def validate_variation(variation: Variation, agents: list[AgentSpec], source: Path) -> None:
     where = f"{source}: scenario {variation.name!r}"
     scenario = variation.scenario
@@ -244,6 +274,9 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
             f"{where}: ego.depart_pos_m: {ego.depart_pos_m} m "
             f"is beyond the route's length ({route.length_m:.1f} m)"
         )
+    problem = _unreachable_expectation(scenario.expect, route, ego.depart_pos_m)
+    if problem:
+        raise ConfigError(f"{where}: expect.{problem[0]}: {problem[1]}")
     first_lane = roadmap.lanes[route.lane_ids[0]]
     if ego.depart_lane is not None and ego.depart_lane != first_lane.index:
         raise ConfigError(

@@ -9,9 +9,11 @@ Conventions (used everywhere in cosim):
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from collections.abc import Mapping
+from dataclasses import dataclass, field, fields
 from enum import IntEnum
 from functools import cached_property
+from types import MappingProxyType
 
 import numpy as np
 
@@ -28,6 +30,15 @@ EGO_LENGTH_M = VehicleParams().length_m
 EGO_WIDTH_M = VehicleParams().width_m
 
 CYCLIST_VCLASSES = frozenset({"bicycle", "moped", "motorcycle"})  # SUMO vClasses drawn as cyclists
+
+
+def _freeze(*arrays: object) -> None:
+    """Make the arrays read-only where they are built: the policy is shown the harness's own
+    objects, and a write into one fails in the writer's code instead of moving what the
+    metrics are computed on."""
+    for a in arrays:
+        if isinstance(a, np.ndarray):
+            a.flags.writeable = False
 
 
 def actor_type_id(actor_id: str) -> str:
@@ -54,7 +65,8 @@ class Actors:
 
     ids: (N,) str; kind: (N,) int8 ActorKind values; xy_m: (N, 2) box centres;
     heading_rad: (N,); speed_mps: (N,); length_m, width_m: (N,) box sizes;
-    parked: (N,) bool, True for scripted stationary obstacles.
+    parked: (N,) bool, True for scripted stationary obstacles. The arrays are made read-only
+    when the Actors are built (the policy reads these very arrays).
     """
 
     ids: np.ndarray
@@ -65,6 +77,9 @@ class Actors:
     length_m: np.ndarray
     width_m: np.ndarray
     parked: np.ndarray
+
+    def __post_init__(self) -> None:
+        _freeze(*(getattr(self, f.name) for f in fields(self)))
 
     @staticmethod
     def empty() -> Actors:
@@ -92,6 +107,7 @@ class Actors:
         out[:, 3] = self.length_m
         out[:, 4] = self.width_m
         out[:, 5] = self.kind
+        out.flags.writeable = False
         return out
 
     def concat(self, other: Actors) -> Actors:
@@ -147,15 +163,25 @@ class EgoState:
     steer_rad: float = 0.0
     yaw_rate_radps: float = 0.0
 
+    def __post_init__(self) -> None:
+        _freeze(self.xy_m)
+
 
 @dataclass(frozen=True)
 class LightStates:
     """Signal state of every traffic-light controlled link at one tick.
 
-    states maps a tls id to its SUMO state string (one letter per link index).
+    states maps a tls id to its SUMO state string (one letter per link index); it is a
+    read-only copy of the mapping given.
     """
 
-    states: dict[str, str] = field(default_factory=dict)
+    states: Mapping[str, str] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "states", MappingProxyType(dict(self.states)))
+
+    def __reduce__(self) -> tuple[type, tuple[dict[str, str]]]:
+        return LightStates, (dict(self.states),)  # a mapping proxy does not pickle
 
     def letter(self, tls_id: str, link_index: int) -> str:
         s = self.states.get(tls_id, "")
@@ -170,6 +196,9 @@ class SumoEgoView:
     xy_m: np.ndarray  # (2,) box centre as SUMO places it
     lane_id: str
     speed_mps: float
+
+    def __post_init__(self) -> None:
+        _freeze(self.xy_m)
 
 
 @dataclass(frozen=True)
