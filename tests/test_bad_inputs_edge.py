@@ -285,6 +285,15 @@ class RaisesLater(Duck):
 
 class UnknownLaw(Duck):
     lateral_law = "telepathy"
+
+
+class Chatty(Duck):
+    def act(self, obs):
+        import os
+
+        print("tick", obs.snapshot.tick)  # through Python's stdout
+        os.write(1, b"raw\\n")  # straight to file descriptor 1, as C code writes
+        return super().act(obs)
 """
 
 
@@ -309,6 +318,16 @@ def test_bench_loop_drives_a_policy_as_run_does(tmp_path, capsys, attr, reason):
     failures = [line for line in err.splitlines() if line.startswith("cosim bench: failed: ")]
     assert len(failures) == 1, err
     assert f"agent '{agent}' " in failures[0] and reason in failures[0], err
+
+
+def test_bench_json_is_the_only_thing_on_stdout_whatever_the_policy_prints(tmp_path, capfd):
+    policies = tmp_path / "bench_policies.py"
+    policies.write_text(BENCH_POLICIES)
+    argv = ["bench", "loop", "--ticks", "3", "--json", "--agent", f"{policies}:Chatty"]
+    assert main(argv) == 0
+    out, err = capfd.readouterr()
+    assert json.loads(out)["bench"] == "loop"  # one document, nothing before or after it
+    assert "tick 0" in err and "raw" in err  # the policy's words are kept, on stderr
 
 
 def _replayed(tmp_path: Path, times_s: list[float]) -> Path:

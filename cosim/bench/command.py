@@ -5,8 +5,11 @@ document on stdout and nothing else, so that it pipes into jq).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import os
 import sys
+from collections.abc import Iterator
 
 from cosim.bench.loop import BENCH_LOOP_TICKS, bench_loop
 from cosim.paths import DENSE_JUNCTION_SCENE
@@ -59,24 +62,48 @@ def bench_command(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return 2
-    if args.what == "loop":
-        agent = args.agent or "idm"
-        policy = _bench_policy(agent)  # refused as `cosim run` refuses it, before SUMO runs
-        try:
-            result = bench_loop(args.ticks or BENCH_LOOP_TICKS, args.actors, agent, policy)
-        except PolicyError as exc:  # at run time: said as a run record says it
-            print(f"cosim bench: failed: {one_line(failure_cause(exc))}", file=sys.stderr)
-            return 1
-    elif args.what == "raster":
-        from cosim.bench.raster import bench_raster
-
-        result = bench_raster(DENSE_JUNCTION_SCENE)
-    else:
-        from agent.bench import bench_model_command
-
-        result = bench_model_command()
+    # With --json, whatever else writes to stdout while the bench runs (a policy's prints,
+    # a library's, SUMO's own at the C level) goes to stderr: stdout holds the document only.
+    with _stdout_to_stderr() if args.json else contextlib.nullcontext():
+        result = _bench(args)
+    if result is None:
+        return 1
     if args.json:
         print(json.dumps(result, sort_keys=True))
     else:
         _print_human(result)
     return 0
+
+
+def _bench(args: argparse.Namespace) -> dict | None:
+    """The bench's figures, or None where the policy it drives failed (said on stderr)."""
+    if args.what == "loop":
+        agent = args.agent or "idm"
+        policy = _bench_policy(agent)  # refused as `cosim run` refuses it, before SUMO runs
+        try:
+            return bench_loop(args.ticks or BENCH_LOOP_TICKS, args.actors, agent, policy)
+        except PolicyError as exc:  # at run time: said as a run record says it
+            print(f"cosim bench: failed: {one_line(failure_cause(exc))}", file=sys.stderr)
+            return None
+    if args.what == "raster":
+        from cosim.bench.raster import bench_raster
+
+        return bench_raster(DENSE_JUNCTION_SCENE)
+    from agent.bench import bench_model_command
+
+    return bench_model_command()
+
+
+@contextlib.contextmanager
+def _stdout_to_stderr() -> Iterator[None]:
+    """Python's stdout and file descriptor 1 both point at stderr for the duration."""
+    sys.stdout.flush()
+    saved_fd = os.dup(1)
+    os.dup2(2, 1)
+    try:
+        with contextlib.redirect_stdout(sys.stderr):
+            yield
+    finally:
+        sys.stderr.flush()
+        os.dup2(saved_fd, 1)
+        os.close(saved_fd)
