@@ -13,6 +13,7 @@ from cosim.cli.options import add_agent, add_only, add_out, add_scenarios, add_s
 MAX_BENCH_ACTORS = 2000  # cosim.bench.traffic.MAX_ACTORS: the grid holds about 3,500 cars
 BENCH_LOOP_TICKS = 300  # cosim.bench.loop.BENCH_LOOP_TICKS (not imported: it loads SUMO)
 MIN_PX, MAX_PX = 32, 4096  # `cosim render --px`
+MIN_M_PER_PX = 1e-3  # `cosim render --m-per-px`: a 4096 px frame then spans 4 m
 THROUGH_KINDS = ("signals", "stop_signs", "turns", "any")  # cosim.scenario.generate's
 MAX_ROUTE_M = 100_000.0  # an ego's depart_pos_m is at most this too
 
@@ -77,7 +78,8 @@ def render(p: argparse.ArgumentParser) -> None:
         help="draw the frame at this size in pixels (square; default: the policy's own "
         "frame where it draws one, else 400)",
     )
-    m_per_px = arg_types.float_in(0.0, 10.0)
+    # finer than a millimetre a pixel the frame's transform overflows (1e-320: NaN pixels)
+    m_per_px = arg_types.float_in(MIN_M_PER_PX, 10.0, lo_open=False)
     p.add_argument(
         "--m-per-px",
         type=m_per_px,

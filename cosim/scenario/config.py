@@ -9,10 +9,11 @@ from __future__ import annotations
 import math
 import re
 from collections import Counter
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from typing import Any, ClassVar
 
-from cosim.scenario.outcomes import ALL_OUTCOMES
+from controllers.vehicle import VehicleParams
+from cosim.scenario.outcomes import ALL_OUTCOMES, FAMILY_OF_OUTCOME
 from cosim.scenario.tomlschema import Limit
 from cosim.world.state import TICK_S
 
@@ -37,12 +38,26 @@ def sumo_path_problem(text: str) -> str | None:
 
 
 ACTOR_KINDS = ("parked", "slow_vehicle", "pedestrian", "crossing_pedestrian")
+# The keys each kind of actor is placed by (cosim.sumo.actors); `kind` and `id` are every
+# kind's. Another key set on it would be ignored without a word.
+ACTOR_KEYS = {
+    "parked": ("edge", "edges", "lane", "pos_m", "lateral_m", "length_m", "width_m"),
+    "slow_vehicle": ("edge", "edges", "lane", "pos_m", "speed_mps", "stop_after_m", "stop_s"),
+    "pedestrian": ("from_edge", "to_edge", "pos_m", "depart_s", "speed_mps"),
+    "crossing_pedestrian": (
+        "edge", "edges", "lane", "pos_m", "lateral_m", "to_lateral_m", "depart_s", "speed_mps",
+    ),
+}  # fmt: skip
 # Variation names become file and folder names (records, run folders, videos, frames) with up
 # to ~30 characters added: 200 keeps every one under the 255 bytes a file name may have.
 MAX_NAME_CHARS = 200
 NAME_PATTERN = r"[A-Za-z0-9_][A-Za-z0-9_.-]*"  # no leading '.' or '-': never '..' nor an option
 SEED = Limit(0, 2**31 - 1)  # SUMO's --seed and randomTrips' take a signed 32-bit integer
 LATERAL = Limit(-20.0, 20.0, unit="m")
+# Where the ego's box centre starts unless told: the car wholly on its first edge, as SUMO's
+# own default departure ('base'); at 0 m its rear would hang past a road that begins at a dead
+# end, and the run would open off the road.
+DEFAULT_DEPART_POS_M = VehicleParams().length_m / 2
 SPEED = Limit(0.0, 70.0, unit="m/s")
 
 
@@ -51,7 +66,7 @@ class EgoConfig:
     from_edge: str | None = None
     to_edge: str | None = None
     edges: tuple[str, ...] | None = None
-    depart_pos_m: float = 0.0
+    depart_pos_m: float = DEFAULT_DEPART_POS_M  # of the box centre along the route
     depart_speed_mps: float = 0.0
     depart_lane: int | None = None  # the route picks the lane; if given, it must be that one
     lateral_offset_m: float = 0.0  # left of the lane centre; starts the ego off the centreline
@@ -189,6 +204,17 @@ class ActorConfig:
             return "stop_after_m", "expected a distance > 0, on a slow_vehicle only"
         if not self.stop_s > 0:
             return "stop_s", "expected a duration > 0"
+        unset = ActorConfig(self.kind)
+        for key in (f.name for f in fields(self)):
+            if key in ("kind", "id") or key in ACTOR_KEYS[self.kind]:
+                continue
+            if getattr(self, key) != getattr(unset, key):
+                takers = [k for k, keys in ACTOR_KEYS.items() if key in keys]
+                named = ", ".join(takers[:-1]) + " and " * (len(takers) > 1) + takers[-1]
+                return key, (
+                    f"applies to {named} actors only (this one is a "
+                    f"{self.kind!r}, which would ignore it)"
+                )
         if self.id is not None and not re.fullmatch(NAME_PATTERN, self.id):
             return "id", "expected letters, digits, '_', '-' or '.' (not first)"
         if self.id is not None and (self.id == "ego" or len(self.id) > MAX_NAME_CHARS):
@@ -399,7 +425,25 @@ class ScenarioConfig:
         for key, values in self.vary.items():
             if not isinstance(values, list) or not values:
                 return key, "each vary entry must be a non-empty list of values"
-        return None
+        return self._family_outcome_problem()
+
+    def _family_outcome_problem(self) -> tuple[str, str] | None:
+        """Where every outcome expected is a family outcome (slows_down, recovers) that the
+        scenario's family never gives: the expectation would fail in every run."""
+        outcomes = self.expect.outcomes()
+        if not outcomes or not all(o in FAMILY_OF_OUTCOME for o in outcomes):
+            return None
+        from cosim.scenario.families import family_of  # imports the metrics: heavy
+
+        family = family_of(self.name, self.family)
+        if any(FAMILY_OF_OUTCOME[o] == family for o in outcomes):
+            return None
+        first = outcomes[0]
+        return "expect.outcome", (
+            f"{first!r} can never happen: only family {FAMILY_OF_OUTCOME[first]!r} gives it, and "
+            f"this scenario's family is {family!r} (set family = "
+            f"{FAMILY_OF_OUTCOME[first]!r}, name it so, or expect a harness outcome)"
+        )
 
 
 def _as_float(value: int | float) -> float:

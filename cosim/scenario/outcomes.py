@@ -8,4 +8,6 @@ HARNESS_OUTCOMES = (
     "error", "collides", "off_road", "ran_red_light", "ran_stop_sign", "stuck", "timeout", "passes",
 )  # fmt: skip
 FAMILY_OUTCOMES = ("slows_down", "recovers")
+# The one family whose rule gives each family outcome (cosim.scenario.families.FAMILY_RULES).
+FAMILY_OF_OUTCOME = {"slows_down": "slow_car", "recovers": "recover_perturbation"}
 ALL_OUTCOMES = (*HARNESS_OUTCOMES[:-1], *FAMILY_OUTCOMES, "passes")

@@ -69,3 +69,13 @@ def parked_on_ego_start(
         if boxes_overlap(ego_box, box)[0]:
             return i
     return None
+
+
+def ego_start_off_road_m(
+    variation: Variation, roadmap: RoadMap, route: EgoRoute, vehicle: VehicleParams
+) -> float:
+    """How far the ego's box at its start reaches outside the drivable area (0 when it is on
+    it), as the off-road metric measures a tick."""
+    start = initial_ego(route, variation)
+    corners = box_corners(start.xy_m, start.heading_rad, vehicle.length_m, vehicle.width_m)[0]
+    return roadmap.distance_outside_drivable_m(corners)

@@ -14,6 +14,7 @@ import math
 import os
 import re
 import stat
+import sys
 import types
 import typing
 from pathlib import Path
@@ -305,6 +306,13 @@ def _coerce(value: Any, tp: Any, where: Where, key: str) -> Any:
             number = math.inf
         if not math.isfinite(number):
             raise where.error(key, f"expected a finite number, got {shown_value(value)}")
+        if number != 0.0 and abs(number) < sys.float_info.min:
+            # a subnormal number: SUMO refuses it mid-run ("Invalid departSpeed '1e-310'")
+            raise where.error(
+                key,
+                f"expected 0 or a number of at least {sys.float_info.min:.4g} in size, got "
+                f"{shown_value(value)} (write 0)",
+            )
         return number
     if tp is int:
         if isinstance(value, bool) or not isinstance(value, int):

@@ -27,7 +27,12 @@ from cosim.policy.agents import (
 from cosim.policy.agents import options_type as agent_options_type
 from cosim.policy.plugins import USER_CODE_ERRORS
 from cosim.scenario.config import ActorConfig, ExpectConfig
-from cosim.scenario.placement import actor_id_of, parked_on_ego_start, route_for
+from cosim.scenario.placement import (
+    actor_id_of,
+    ego_start_off_road_m,
+    parked_on_ego_start,
+    route_for,
+)
 from cosim.scenario.tomlschema import (
     FILE_NOT_FOUND,
     ConfigError,
@@ -59,6 +64,8 @@ _agents_checked: dict[tuple, str | None] = {}
 # How far outside the network's bounds a replayed actor may be logged (a car park or a field
 # beside the mapped roads); farther, the log is of another network or projection.
 REPLAY_MARGIN_M = 10_000.0
+# How much of a parked car's box must overlap its lane, at the least (SUMO's own limit is 0).
+PARKED_LANE_OVERLAP_M = 0.05
 
 
 def net_file_problem(path: Path) -> str | None:
@@ -113,6 +120,18 @@ def _actor_problem(actor: ActorConfig, roadmap: RoadMap) -> tuple[str, str] | No
             resolve_route(roadmap, edges=list(actor.edges))
         except RouteError as exc:
             return "edges", str(exc)
+    if actor.kind == "parked":
+        # SUMO keeps a car placed by its pose on its lane only while its box touches the lane;
+        # wholly off it, the car leaves the network after the first step (its pose invalid)
+        reach_m = 0.5 * (lane.width_m + actor.width_m) - PARKED_LANE_OVERLAP_M
+        if abs(actor.lateral_m) > reach_m:
+            return "lateral_m", (
+                f"{actor.lateral_m} m puts the car wholly off lane {lane_index} of edge "
+                f"{edge!r} (|lateral_m| at most {reach_m:.2f} m: half of the lane's width "
+                f"{lane.width_m:.2f} m and the car's {actor.width_m:.2f} m, less "
+                f"{PARKED_LANE_OVERLAP_M} m): SUMO would take it off the network and it would "
+                "vanish from the run"
+            )
     # parked and crossing actors are placed on the lane's drawn shape, the others by SUMO
     placed_on_shape = actor.kind in ("parked", "crossing_pedestrian")
     length_m = float(lane.s_m[-1]) if placed_on_shape else lane.length_m
@@ -260,6 +279,30 @@ def _unreachable_expectation(
     return None
 
 
+def _check_ego_start_on_road(
+    variation: Variation, roadmap: RoadMap, route: EgoRoute, where: str
+) -> None:
+    """The ego's box at its start on the drivable area: off it, the off-road judge would fail
+    the run at its first tick, whatever the policy does (a start at 0 m of a road that begins
+    at a dead end, an offset past the road's edge)."""
+    from cosim.metrics.offroad import OFF_ROAD_TOLERANCE_M  # the metrics are heavy to import
+
+    off_m = ego_start_off_road_m(variation, roadmap, route, VehicleParams())
+    if off_m <= OFF_ROAD_TOLERANCE_M:
+        return
+    ego = variation.scenario.ego
+    key = next(
+        (k for k in ("lateral_offset_m", "heading_offset_rad") if getattr(ego, k) != 0.0),
+        "depart_pos_m",
+    )
+    raise ConfigError(
+        f"{where}: ego.{key}: the ego's box at its start (depart_pos_m {ego.depart_pos_m} m, "
+        f"lateral_offset_m {ego.lateral_offset_m} m, heading_offset_rad "
+        f"{ego.heading_offset_rad} rad) reaches {off_m:.2f} m off the drivable area: the run "
+        "would open off the road; start the ego further along its route or nearer its lane"
+    )
+
+
 def validate_variation(variation: Variation, agents: list[AgentSpec], source: Path) -> None:
     where = f"{source}: scenario {variation.name!r}"
     scenario = variation.scenario
@@ -318,6 +361,7 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
         problem = _actor_problem(actor, roadmap)
         if problem:
             raise ConfigError(f"{where}: actor[{i}].{problem[0]}: {problem[1]}")
+    _check_ego_start_on_road(variation, roadmap, route, where)
     on_start = parked_on_ego_start(variation, roadmap, route, VehicleParams())
     if on_start is not None:
         actor = scenario.actor[on_start]

@@ -84,6 +84,11 @@ def check_osm_file(path: Path) -> None:
     problem = named_file_problem(path, "OSM file")
     if problem:
         raise ConfigError(problem)
+    if "," in str(path.resolve()):  # netconvert splits --osm-files at commas: "cannot open a"
+        raise ConfigError(
+            f"{shown_path(path)}: netconvert reads its file options as comma-separated lists: "
+            "an OSM file whose path holds a comma cannot be read; rename it"
+        )
     try:
         with _open_text(path) as f:
             _, root = next(ET.iterparse(f, events=("start",)))

@@ -31,6 +31,13 @@ _NOT_A_NUMBER = re.compile(
 )
 
 
+def shown_attr(text: str, limit: int = 60) -> str:
+    """An attribute's value as a message quotes it: cut short (a shape holds thousands of
+    points)."""
+    shown = repr(text)
+    return shown if len(shown) <= limit else shown[: limit - 4] + "...'"
+
+
 def _element(name: str, attrs: Any) -> str:
     element_id = attrs.get("id")
     return f"<{name} id={element_id!r}>" if element_id is not None else f"<{name}>"
@@ -58,6 +65,20 @@ def _cause(exc: BaseException, attrs: Any) -> str:
     return f"cannot be read ({type(exc).__name__}: {exc})"
 
 
+# Coordinates a net may hold (as a replayed log's): farther is no map of the Earth's roads,
+# and float arithmetic on the map's geometry loses its centimetres.
+MAX_COORDINATE_M = 1e8
+# Numbers of the net that sumolib keeps or parses without a check and SUMO takes as they are
+# ("nan" included), by element: (attribute, what the number is, its least value or None).
+_NUMBERS: dict[str, tuple[tuple[str, str, float | None], ...]] = {
+    "junction": (("x", "coordinate", None), ("y", "coordinate", None), ("z", "coordinate", None)),
+    "tlLogic": (("offset", "time", None),),
+    "phase": (("duration", "duration", 0.0), ("minDur", "duration", 0.0),
+              ("maxDur", "duration", 0.0)),
+}  # fmt: skip
+_SHAPES = {"junction": ("shape", "customShape"), "edge": ("shape",)}
+
+
 def _integer(text: str | None) -> int | None:
     try:
         return int(text) if text is not None else None
@@ -76,6 +97,10 @@ class _LocatedReader(xml.sax.handler.ContentHandler):
         self.edge: tuple[str, str, int] | None = None  # (id, function, line) of the open edge
         self.edge_lanes = 0
         self.located = False
+        self.junctions: set[str] = set()
+        # (line, edge id, 'from' or 'to', junction id) of each normal edge's ends: a junction
+        # never declared leaves sumolib a node without a shape, and the map a TypeError
+        self.edge_ends: list[tuple[int, str, str, str]] = []
 
     def setDocumentLocator(self, locator: Any) -> None:  # noqa: N802 - SAX's name
         self.locator = locator
@@ -102,6 +127,37 @@ class _LocatedReader(xml.sax.handler.ContentHandler):
                     "apart by commas"
                 )  # fmt: skip
         self.located = True
+
+    def _check_numbers(self, name: str, attrs: Any) -> None:
+        """The element's numbers finite (coordinates within MAX_COORDINATE_M, durations not
+        below 0) and its shapes points of two such numbers."""
+        for key, what, least in _NUMBERS.get(name, ()):
+            text = attrs.get(key)
+            if text is None:
+                continue
+            try:
+                value = float(text)
+            except ValueError:
+                continue  # sumolib names a number it cannot read
+            bound = MAX_COORDINATE_M if what == "coordinate" else math.inf
+            if not (math.isfinite(value) and abs(value) <= bound):
+                within = f" of at most {bound:g} m in size" if what == "coordinate" else ""
+                raise self._fail(name, attrs, f"{key}={text!r}: expected a finite {what}{within}")
+            if least is not None and value < least:
+                raise self._fail(name, attrs, f"{key}={text!r}: expected a {what} >= {least:g}")
+        for key in _SHAPES.get(name, ()):
+            text = attrs.get(key)
+            if not text:
+                continue
+            try:
+                values = [float(v) for point in text.split() for v in point.split(",")]
+            except ValueError:
+                continue  # sumolib names a number it cannot read
+            if not all(math.isfinite(v) and abs(v) <= MAX_COORDINATE_M for v in values):
+                raise self._fail(
+                    name, attrs, f"{key}={shown_attr(text)}: expected points of finite "
+                    f"coordinates of at most {MAX_COORDINATE_M:g} m in size"
+                )  # fmt: skip
 
     def _check_lane(self, attrs: Any) -> None:
         """What sumolib reads of a lane but does not check, and the map needs."""
@@ -130,13 +186,24 @@ class _LocatedReader(xml.sax.handler.ContentHandler):
 
     def startElement(self, name: str, attrs: Any) -> None:  # noqa: N802 - SAX's name
         try:
+            self._check_numbers(name, attrs)
             if name == "location":
                 self._check_location(attrs)
             elif name == "edge":
                 self.edge = (attrs.get("id"), attrs.get("function", ""), self.line())
                 self.edge_lanes = 0
+                if self.edge[1] == "":
+                    for end in ("from", "to"):
+                        if attrs.get(end) is not None:
+                            self.edge_ends.append((self.line(), attrs["id"], end, attrs[end]))
             elif name == "lane":
                 self._check_lane(attrs)
+            elif name == "junction":
+                self.junctions.add(attrs.get("id"))
+            elif name == "connection" and attrs.get("via") is not None:
+                via = attrs.get("via")
+                if via not in self.lane_lines:  # sumolib looks it up only when asked, by edge
+                    raise self._fail(name, attrs, f"via={via!r} names no lane declared before it")
             self.reader.startElement(name, attrs)
         except NetFileError:
             raise
@@ -177,6 +244,12 @@ def read_net(path: Path, **options: Any) -> tuple[sumolib.net.Net, dict[str, int
         raise NetFileError(
             "line 1: no <location> element (SUMO writes one with netOffset and convBoundary)"
         )
+    for line, edge_id, end, junction in handler.edge_ends:
+        if junction not in handler.junctions:
+            raise NetFileError(
+                f"line {line}: <edge id={edge_id!r}>: {end}={junction!r} names no <junction> "
+                "of the net"
+            )
     net = handler.reader.getNet()
     net.initRoutingCache(1000)  # as sumolib.net.readNet does
     return net, handler.lane_lines
