@@ -6,7 +6,11 @@ Its route and start pose are pure functions of the scenario and the map
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from typing import TYPE_CHECKING
+
+import numpy as np
 
 from controllers.vehicle import VehicleParams
 from cosim.loop.start_zone import StartZone, start_zone
@@ -54,19 +58,24 @@ class EgoStart:
             self._settle_start(zone)
         return self._insert_ego()
 
-    def _insert_ego(self) -> EgoState:
+    def _insert_ego(self, behind_m: float = 0.0) -> EgoState:
+        """Insert (or, when SUMO holds it already, place) the ego at its start, or `behind_m`
+        behind it along its heading."""
         v = self.variation
         ego = initial_ego(self.route, v)
+        pose = ego
+        if behind_m > 0.0:
+            back = behind_m * np.array([math.cos(ego.heading_rad), math.sin(ego.heading_rad)])
+            pose = dataclasses.replace(ego, xy_m=ego.xy_m - back)
         first_lane = self.roadmap.lanes[self.route.lane_ids[0]]
+        front_m = v.scenario.ego.depart_pos_m + self.vehicle.length_m / 2
         self.session.insert_ego(
             self.route.edges,
-            depart_pos_m=min(
-                v.scenario.ego.depart_pos_m + self.vehicle.length_m / 2, first_lane.length_m - 0.1
-            ),
+            depart_pos_m=min(max(front_m - behind_m, 0.0), first_lane.length_m - 0.1),
             depart_lane=first_lane.index,
             # SUMO refuses a departure above the lane's limit x speed factor.
             depart_speed_mps=min(ego.speed_mps, first_lane.speed_limit_mps * self.speed_factor),
-            pose=None if self.sumo_drives else ego,
+            pose=None if self.sumo_drives else pose,
             sumo_drives=self.sumo_drives,
             lateral_m=v.scenario.ego.lateral_offset_m,  # initial_ego's offset from the route
         )
@@ -99,12 +108,18 @@ class EgoStart:
         """Put the ego into SUMO one step ahead and keep it only if the start is still free
         after that step. SUMO inserts its own cars without seeing an ego added in the same
         step (one may appear on top of it at its edge's start); once the ego is there, SUMO's
-        insertion keeps its gaps to it. Bounded like _await_free_start."""
+        insertion keeps its gaps to it. Bounded like _await_free_start.
+
+        The ego is put in one tick's travel behind its start, so that SUMO, which reckons a
+        moved car's speed from how far it moved in a step, sees it arrive at its start at its
+        departure speed: put in at the start itself it stood still for SUMO in the first tick
+        (an emergency stop from that speed, which cars behind it braked for)."""
         deadline = int(EXPERT_INSERT_WAIT_S / TICK_S)
+        behind_m = self.variation.scenario.ego.depart_speed_mps * TICK_S
         steps = 0
         while steps < deadline:
             self._await_free_start(zone)
-            self._insert_ego()
+            self._insert_ego(behind_m)
             self.session.step()
             steps += 1
             if not self._zone_taken(zone):
