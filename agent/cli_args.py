@@ -152,6 +152,14 @@ def train(p: argparse.ArgumentParser) -> None:
         "and lane changes)",
     )
     p.add_argument(
+        "--minor-green-emphasis",
+        type=cli_types.float_in(0.01, 1000.0, lo_open=False),
+        default=1.0,
+        help="draw ticks from 40 m before to 25 m past a signal's line whose link of the "
+        "route shows a minor green 'g' (a turn that gives way) this many times as often; "
+        "below 1, less often",
+    )
+    p.add_argument(
         "--keep-stopped-s",
         type=cli_types.float_in(0.0, 600.0, lo_open=False),
         default=3.0,  # agent.dataset.KEEP_STOPPED_S (not imported here: it would load torch)

@@ -41,6 +41,8 @@ NUDGE_HALF_WIDTH_M = 3.5
 DRIVE_OFF_MPS = 2.0
 FAST_MPS = 9.0  # above the 30 km/h limit most town streets have
 STOP_LETTERS = frozenset("rRyYu")  # SUMO signal letters that hold traffic at the line
+GIVE_WAY_LETTER = "g"  # a signal's minor green: go, giving way to traffic with priority
+GIVE_WAY_AFTER_M = 25.0  # past the line: through the junction to its far side
 
 
 def route_front_s(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
@@ -99,6 +101,25 @@ def starting_on_go(log: EpisodeLog, ticks: np.ndarray, n_future: int) -> np.ndar
             if n
         ):
             out[i] = False
+    return out
+
+
+def at_minor_green(log: EpisodeLog, ticks: np.ndarray) -> np.ndarray:
+    """(len(ticks),) bool: a signalized link of the route whose line the ego's front is within
+    APPROACH_BEFORE_M before or GIVE_WAY_AFTER_M past shows a minor green now. There the
+    expert may wait inside the junction for oncoming cars or people crossing, under the same
+    green that elsewhere means drive on."""
+    signals = [(s, link) for s, link in log.route.links if link.tls_id]
+    if not signals:
+        return np.zeros(len(ticks), dtype=bool)
+    out = np.zeros(len(ticks), dtype=bool)
+    for i, front_s in enumerate(route_front_s(log, ticks)):
+        lights = log.ticks[ticks[i]].lights
+        out[i] = any(
+            -GIVE_WAY_AFTER_M < line_s - front_s < APPROACH_BEFORE_M
+            and lights.letter(link.tls_id, link.link_index) == GIVE_WAY_LETTER
+            for line_s, link in signals
+        )
     return out
 
 
@@ -189,7 +210,9 @@ class DrawEmphasis:
     ahead or a future off the route centre (interacting); fast: the future averages FAST_MPS
     or more (roads of 40-50 km/h, fewer than the town streets of 30: without it the driver
     settles near the common speed); passing: the future leaves the route centre by more than
-    PASS_LATERAL_M (passing); nudging: such a future with a standing vehicle near (nudging).
+    PASS_LATERAL_M (passing); nudging: such a future with a standing vehicle near (nudging);
+    minor_green: the ego at or in a junction whose link of its route shows a minor green
+    (at_minor_green; below 1 draws those ticks less often).
     """
 
     change: float = 1.0
@@ -199,6 +222,7 @@ class DrawEmphasis:
     fast: float = 1.0
     passing: float = 1.0
     nudging: float = 1.0
+    minor_green: float = 1.0
 
     def is_uniform(self) -> bool:
         return all(getattr(self, kind) == 1.0 for kind in KINDS)
@@ -240,6 +264,8 @@ def tick_kinds(
             out[kind] = passing(off_centre_m)
         elif kind == "nudging":
             out[kind] = nudging(log, ticks, off_centre_m)
+        elif kind == "minor_green":
+            out[kind] = at_minor_green(log, ticks)
         else:
             raise ValueError(f"unknown kind of tick {kind!r} (known: {', '.join(KINDS)})")
     return out

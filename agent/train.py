@@ -96,6 +96,7 @@ def draw_emphasis(args: argparse.Namespace) -> DrawEmphasis:
         fast=args.fast_emphasis,
         passing=args.passing_emphasis,
         nudging=args.nudge_emphasis,
+        minor_green=args.minor_green_emphasis,
     )
 
 
@@ -178,6 +179,7 @@ def train(args: argparse.Namespace) -> Path:
         "fast_emphasis": args.fast_emphasis,
         "passing_emphasis": args.passing_emphasis,
         "nudge_emphasis": args.nudge_emphasis,
+        "minor_green_emphasis": args.minor_green_emphasis,
         "steady_lights": args.steady_lights,
         "lag_perturbation": args.lag_perturbation,
         "mirror": args.mirror,
@@ -292,6 +294,8 @@ def _argv(args: argparse.Namespace) -> list[str]:
         parts.append(f"--passing-emphasis {args.passing_emphasis}")
     if args.nudge_emphasis != 1.0:
         parts.append(f"--nudge-emphasis {args.nudge_emphasis}")
+    if args.minor_green_emphasis != 1.0:
+        parts.append(f"--minor-green-emphasis {args.minor_green_emphasis}")
     if args.steady_lights:
         parts.append(f"--steady-lights {args.steady_lights}")
     if args.lag_perturbation:

@@ -892,6 +892,45 @@ def test_nudge_emphasis_weights_a_pass_only_with_the_standing_car_in_view(tmp_pa
         assert (tick_weights(other, ticks, n, DrawEmphasis(nudging=4.0)) == 1.0).all()
 
 
+def _at_signal_c(to_edge: str) -> str:
+    """A drive from 120 m along w_in to the signal of junction C; the signal program shifted so
+    that its red ends 4 s into the run (then a minor green for the left turn to n_out, a
+    priority green for the through links to e_out)."""
+    return f"""
+[[scenario]]
+name = "to_{to_edge}"
+net = "{net("signalized_intersection")}"
+ego = {{ from_edge = "w_in", to_edge = "{to_edge}", depart_pos_m = 120.0, depart_speed_mps = 8.0 }}
+duration_s = 20.0
+lights = {{ offset_s = 40.0 }}
+"""
+
+
+def test_minor_green_emphasis_weights_the_approach_and_junction_of_a_turn_that_gives_way(
+    tmp_path,
+):
+    n = RASTER.n_waypoints
+    left = run_one(_at_signal_c("n_out"), "idm", tmp_path / "left").log
+    ticks = usable_ticks(left, n)
+    weights = tick_weights(left, ticks, n, DrawEmphasis(minor_green=0.1))
+    assert set(np.unique(weights)) == {0.1, 1.0}
+    # Read from the log, independent of the route's arc length: link 15 (w_in lane 3 to n_out)
+    # letter, and the ego's front while it still heads east before the line at x = 236.4.
+    letter = np.array([left.ticks[t].lights.letter("C", 15) for t in ticks])
+    front_x = np.array([left.ticks[t].ego.xy_m[0] + 2.25 for t in ticks])
+    heading_east = np.array([abs(left.ticks[t].ego.heading_rad) < 0.1 for t in ticks])
+    assert (weights[letter != "g"] == 1.0).all()  # the red of the first 4 s: drawn as any tick
+    approach = (letter == "g") & heading_east & (front_x > 236.4 - 39.5) & (front_x < 236.4)
+    assert approach.sum() >= 5
+    assert (weights[approach] == 0.1).all()
+    assert (weights[(letter == "g") & (front_x < 236.4 - 40.5) & heading_east] == 1.0).all()
+    # The same light's priority green for the through links: no tick is a minor green's.
+    through = run_one(_at_signal_c("e_out"), "idm", tmp_path / "through").log
+    through_ticks = usable_ticks(through, n)
+    assert {through.ticks[t].lights.letter("C", 13) for t in through_ticks} >= {"G"}
+    assert (tick_weights(through, through_ticks, n, DrawEmphasis(minor_green=0.1)) == 1.0).all()
+
+
 def test_one_loader_for_the_run_draws_what_each_epoch_drew(data_dir):
     """TrainingDraws serves a whole run (resumed at any step) with the examples the
     per-epoch datasets drew: step s holds epoch s // STEPS_PER_EPOCH's."""
