@@ -186,6 +186,7 @@ _RECORD_FIELDS: dict[str, tuple[str, Any]] = {
     "scenario": ("a string", lambda v: isinstance(v, str)),
     "error": ("a string", lambda v: isinstance(v, str)),
     "duration_s": ("a number or null", _is_number),
+    "traffic": ("a table", lambda v: isinstance(v, dict)),  # the report reads its replay
 }
 
 

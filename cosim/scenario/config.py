@@ -59,6 +59,10 @@ LATERAL = Limit(-20.0, 20.0, unit="m")
 # end, and the run would open off the road.
 DEFAULT_DEPART_POS_M = VehicleParams().length_m / 2
 SPEED = Limit(0.0, 70.0, unit="m/s")
+# randomTrips draws and routes every trip of [begin_s, end_s] before the run starts, whatever the
+# run's length: 864,000 (a day at period 0.1 s) took 2 minutes for a 5 s run. As many as route
+# files may put into SUMO (cosim.scenario.traffic_checks.MAX_DEPARTURES).
+MAX_RANDOM_TRIPS = 100_000
 
 
 @dataclass(frozen=True)
@@ -117,6 +121,13 @@ class RandomTrafficConfig:
             return "period_s", "expected a period > 0 s"
         if self.end_s <= self.begin_s:
             return "end_s", "expected end_s > begin_s"
+        trips = (self.end_s - self.begin_s) / self.period_s
+        if trips > MAX_RANDOM_TRIPS:
+            return "end_s", (
+                f"(end_s - begin_s) / period_s is {trips:.0f} trips, at most {MAX_RANDOM_TRIPS} "
+                "(all are drawn and routed before the run starts): shorten the window or "
+                "raise period_s"
+            )
         return None
 
 

@@ -57,6 +57,7 @@ from cosim.sumo.replay import ReplayError, lights_path_for, load_replay
 from cosim.world.netfile import net_failure
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import EgoRoute, RouteError, resolve_route
+from cosim.world.state import TICK_S
 
 # Agents already checked in this process (by name, weights and the weight files' state), with
 # the problem found or None: each weights file is loaded once however many jobs use it.
@@ -220,6 +221,16 @@ def _check_replay(variation: Variation, roadmap: RoadMap, where: str) -> None:
         replay = load_replay(path)
     except ReplayError as exc:
         raise ConfigError(f"{where}: traffic.replay: {exc}") from exc
+    # The log's first timestep plays one tick after SUMO's start, so its last one plays at
+    # span + one tick: before the ego's insertion at warmup_s, it meets none of the log.
+    warmup_s = variation.scenario.warmup_s
+    if replay.span_s + TICK_S < warmup_s - 1e-6:
+        raise ConfigError(
+            f"{where}: traffic.replay: {replay.path}: the log ends {replay.span_s:g} s after its "
+            f"first timestep, so its traffic is gone by SUMO time {replay.span_s + TICK_S:g} s, "
+            f"before the ego starts (warmup_s {warmup_s:g} s): the run would meet none of it; "
+            "set warmup_s within the log"
+        )
     outside = replay.pose_outside(roadmap.bounds_m, REPLAY_MARGIN_M)
     if outside:  # a log of another network, or coordinates of another projection
         actor_id, time_s, x, y = outside
@@ -341,8 +352,14 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
     if problem:
         what = "traffic.route_files" if route_files else "net"
         raise ConfigError(f"{where}: {what}: {problem}")
-    if scenario.traffic.random is not None:
-        problem = random_traffic_problem(variation.net_path, scenario.traffic.random)
+    random = scenario.traffic.random
+    if random is not None and random.begin_s >= run_end_s:  # SUMO would depart none of it
+        raise ConfigError(
+            f"{where}: traffic.random.begin_s: {random.begin_s:g} s is not before the run's end "
+            f"(warmup_s + duration_s = {run_end_s:g} s): no random trip would depart in the run"
+        )
+    if random is not None:
+        problem = random_traffic_problem(variation.net_path, random)
         if problem:
             raise ConfigError(f"{where}: traffic.random: {problem}")
     taken = taken_ids(variation, where)

@@ -59,6 +59,9 @@ MAX_LENGTH_M, MAX_WIDTH_M = 1000.0, 100.0
 # The largest coordinate a log may hold: beyond any projected position on Earth (UTM northings
 # reach 1e7 m), and small enough that the harness's squares of distances do not overflow.
 MAX_COORDINATE_M = 1e8
+# The letters of a light's state SUMO shows (cosim.sumo.session.signals.SIGNAL_LETTERS, which
+# validation may not import: it loads libsumo); another letter stopped the run at its first tick.
+LIGHT_LETTERS = "rygGsuoO"
 
 
 def size_problem(length_m: float, width_m: float) -> str | None:
@@ -110,6 +113,7 @@ class LoggedLight:
 def _read_lights(path: Path, first_time_s: float) -> dict[str, LoggedLight]:
     """SUMO's SaveTLSStates output (`<tlsState time id state>`), kept where a state changes."""
     changes: dict[str, tuple[list[int], list[str]]] = {}
+    last_time_s: dict[str, float] = {}  # each light's latest logged time
     if not path.is_file():
         return {}
     parser = xml.parsers.expat.ParserCreate()
@@ -126,13 +130,26 @@ def _read_lights(path: Path, first_time_s: float) -> dict[str, LoggedLight]:
         if name != "tlsState":
             return
         try:
-            tick = round((float(attrs["time"]) - first_time_s) / TICK_S)
+            time_s = float(attrs["time"])
+            tick = round((time_s - first_time_s) / TICK_S)
             tls_id, state = attrs["id"], attrs["state"]
         except (KeyError, ValueError, OverflowError):  # OverflowError: a time of inf
             raise ReplayError(
                 f"{path}:{parser.CurrentLineNumber}: <tlsState> needs a time (a finite number), "
                 "an id and a state"
             ) from None
+        if not state or set(state) - set(LIGHT_LETTERS):  # SUMO shows no other state
+            raise ReplayError(
+                f"{path}:{parser.CurrentLineNumber}: <tlsState> of light {tls_id!r}: state "
+                f"{state!r}, expected letters of {LIGHT_LETTERS} only"
+            )
+        if tls_id in last_time_s and time_s <= last_time_s[tls_id]:
+            # out of order, the light's states would be looked up in a list that is not sorted
+            raise ReplayError(
+                f"{path}:{parser.CurrentLineNumber}: <tlsState> of light {tls_id!r} at "
+                f"{time_s:g} s after one at {last_time_s[tls_id]:g} s: each light's times must rise"
+            )
+        last_time_s[tls_id] = time_s
         ticks, states = changes.setdefault(tls_id, ([], []))
         if not states or states[-1] != state:
             ticks.append(tick)
@@ -152,6 +169,7 @@ class _Samples:
     """Every logged pose, one row per (timestep, actor), in file order."""
 
     first_time_s: float  # the log's first timestep: log time 0
+    span_s: float  # from the first timestep to the last
     actor_ids: list[str]  # index -> id
     kinds: list[int]  # index -> ActorKind
     sizes: list[tuple[float, float]]  # index -> (length_m, width_m)
@@ -169,16 +187,16 @@ def _read_vtypes(path: Path) -> dict[str, tuple[float, float, str]]:
 
     def start(name: str, attrs: dict[str, str]) -> None:
         if name == "vType" and "id" in attrs:
-            types[attrs["id"]] = (
-                float(attrs.get("length", 5.0)),
-                float(attrs.get("width", 1.8)),
-                attrs.get("vClass", "passenger"),
-            )
-            problem = size_problem(*types[attrs["id"]][:2])
+            where = f"line {parser.CurrentLineNumber}: vType {attrs['id']!r}"
+            try:
+                length, width = float(attrs.get("length", 5.0)), float(attrs.get("width", 1.8))
+            except ValueError:  # float's own message names no line
+                shown = " ".join(f"{k}={attrs[k]!r}" for k in ("length", "width") if k in attrs)
+                raise ValueError(f"{where}: {shown}: expected numbers of metres") from None
+            types[attrs["id"]] = (length, width, attrs.get("vClass", "passenger"))
+            problem = size_problem(length, width)
             if problem:
-                raise ValueError(
-                    f"line {parser.CurrentLineNumber}: vType {attrs['id']!r}: {problem}"
-                )
+                raise ValueError(f"{where}: {problem}")
 
     parser = xml.parsers.expat.ParserCreate()
     parser.StartElementHandler = start
@@ -319,6 +337,7 @@ class _FcdReader:
         rows = np.array(self.rows, dtype=float).reshape(-1, 6)
         return _Samples(
             self.step_times[0],
+            self.step_times[-1] - self.step_times[0],
             self.ids,
             self.kinds,
             self.sizes,
@@ -368,6 +387,7 @@ class ReplayTraffic:
     ) -> None:
         self.path = path
         self.first_time_s = samples.first_time_s
+        self.span_s = samples.span_s  # first timestep to last, whether or not actors are logged
         self.actor_ids = tuple(samples.actor_ids)
         self.lights = lights or {}  # the recording's light states, when logged beside it
         ticks, actor, xy, heading, speed = [], [], [], [], []
