@@ -99,7 +99,7 @@ def train(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--keep-plans-weight",
         type=cli_types.float_in(0.0, 100.0),
-        default=1.0,
+        default=None,  # None: not given (1 with --keep-plans-of)
         metavar="L",
         help="the weight of --keep-plans-of's term (default 1)",
     )
@@ -305,7 +305,7 @@ def datagen(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--handover-s",
         type=_seconds_range,
-        default=(5.0, 40.0),
+        default=None,  # None: not given (agent.datagen.DEFAULT_HANDOVER_S)
         metavar="LOW,HIGH",
         help="the learner's time at the wheel, drawn per episode in [LOW, HIGH] s "
         "(default: 5,40; only with --learner)",

@@ -55,6 +55,7 @@ EXPERT_FAULTS = (
     "stop_sign_violations",
 )
 EXPERTS = {"idm": "idm", "sumo": "expert"}  # --expert value -> agent name
+DEFAULT_HANDOVER_S = (5.0, 40.0)  # --learner's time at the wheel, drawn in this range
 VAL_EVERY = 10
 # An amber episode's signals turn amber when the ego's time to their line (at its speed) falls
 # to a time drawn here: from a go the expert must take (it cannot stop comfortably) to a stop
@@ -314,6 +315,24 @@ def _checked_learner(args: argparse.Namespace) -> str | None:
     return str(args.learner.resolve())
 
 
+def check_planner_options(args: argparse.Namespace) -> None:
+    """Options that shape what the idm planner or the learner does, refused where there is
+    none: SUMO's driver drives itself (the delay and the drive-off rate were never applied,
+    yet recorded on every index line as if they were), --handover-s without --learner."""
+    if EXPERTS[args.expert] != EXPERTS["idm"]:
+        for option, given in (
+            ("--max-reaction-s", args.max_reaction_s > 0.0),
+            ("--start-accel-mps2", args.start_accel_mps2 is not None),
+        ):
+            if given:
+                raise ConfigError(
+                    f"{option}: SUMO's driver moves the ego itself, the planner's option does "
+                    "not apply (use --expert idm)"
+                )
+    if args.handover_s is not None and args.learner is None:
+        raise ConfigError("--handover-s: needs a learner to hand over from (--learner)")
+
+
 def _check_same_law(made: list[dict], law: str | None, out_dir: Path) -> None:
     """A folder resumed with another lateral law would mix two motions in one driver's data."""
     from controllers.tracker import DEFAULT_LATERAL_LAW
@@ -375,7 +394,7 @@ def datagen_command(args: argparse.Namespace) -> int:
             args.start_accel_mps2,
             args.amber_share,
             learner,
-            args.handover_s,
+            args.handover_s or DEFAULT_HANDOVER_S,
             args.intervene_m,
             args.intervene_share,
             args.lateral_law,

@@ -108,6 +108,13 @@ def expert_faulted(entry: dict[str, Any]) -> bool:
     return any(v for v in (entry.get("faults") or {}).values())
 
 
+def expert_ticks(entry: dict[str, Any]) -> int:
+    """An index line's ticks from the handover on (all of them without a learner). A handover
+    drawn past the episode's end left it the learner's alone: kept, its draws fell back on
+    tick 0, the learner's driving taught as the expert's."""
+    return entry["ticks"] - max(entry.get("handover_tick") or 0, 0)
+
+
 class EpisodeStore:
     """The episodes of one split of a datagen folder, loaded lazily and cached per process."""
 
@@ -125,7 +132,7 @@ class EpisodeStore:
         # An expert that collided (its fault), left the road or ran a light is no example.
         self.skipped_faulty = [e["episode"] for e in entries if expert_faulted(e)]
         self.entries = [
-            e for e in entries if e["ticks"] > raster.n_waypoints + 1 and not expert_faulted(e)
+            e for e in entries if expert_ticks(e) > raster.n_waypoints + 1 and not expert_faulted(e)
         ]
         if not self.entries:
             raise ValueError(f"{data_dir}: no usable '{split}' episodes in index.jsonl")

@@ -22,6 +22,7 @@ from agent.config import train_preset
 from agent.dataset import ChauffeurDataset, EpisodeStore, collate
 
 BATCH = 16
+UNKNOWN = "unknown preset"  # the label of weights whose sidecar names no loss preset
 
 PAPER_M_PER_PX = 0.2  # the paper's rasters: 400 px at 0.2 m
 # The paper's "Open loop evaluation results" figure (mean L2 per waypoint w0..w9, its pixels):
@@ -81,9 +82,13 @@ def evaluate_open_loop(
         model, raster, meta = load_model(path)
         store = EpisodeStore(data, split, raster)
         to_paper_px = raster.m_per_px / PAPER_M_PER_PX
+        # Sidecars without the optional loss or step (load_model reads them, `cosim run`
+        # drives them): the table's label says so instead of a KeyError after the load.
+        loss = meta.get("loss")
+        step = meta.get("step")
         entry: dict[str, Any] = {
-            "preset": meta["loss"]["name"],
-            "step": meta["step"],
+            "preset": loss.get("name", UNKNOWN) if isinstance(loss, dict) else UNKNOWN,
+            "step": step if isinstance(step, int) and not isinstance(step, bool) else None,
             "m_per_px": raster.m_per_px,
         }
         for name, perturbed in (("unperturbed", False), ("perturbed", True)):

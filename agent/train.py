@@ -54,6 +54,7 @@ LOG_COLUMNS = (
 )
 
 
+KEEP_PLANS_WEIGHT = 1.0  # --keep-plans-weight's default, with --keep-plans-of
 CHECKPOINTS_DIR = "checkpoints"  # under OUT: the weights kept at each checkpoint
 STEPS_PER_EPOCH = 50  # a fresh, reproducible draw of examples every this many steps
 # The policy options recorded with trained weights: the paper's inputs and outputs, no aid.
@@ -129,6 +130,8 @@ def train(args: argparse.Namespace) -> Path:
     reference = None
     if args.keep_plans_of is not None:  # a driver whose plans the fine-tune holds on to
         reference = load_reference(args.keep_plans_of, model_cfg)
+        if args.keep_plans_weight is None:  # not given: the term at its default weight
+            args.keep_plans_weight = KEEP_PLANS_WEIGHT
     optimizer = torch.optim.Adam(model.parameters(), lr=args.lr)
     out: Path = args.out
     out.mkdir(parents=True, exist_ok=True)

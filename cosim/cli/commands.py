@@ -7,6 +7,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -82,6 +83,56 @@ def diff(args: argparse.Namespace) -> int:
     return 1 if comparison.regressed else 0
 
 
+def _index_entry_problem(entry: dict[str, Any]) -> str | None:
+    """Why an index line's optional fields, which the training and a resumed datagen read, are
+    not what agent.datagen writes (each may be absent or null), or None. A wrong one stopped
+    the training mid-run (a handover_tick "abc", a lateral_law list), skipped the episode (a
+    fault "no") or went into the trained weights' sidecar (a lateral_law no tracker has)."""
+    from agent.datagen import EXPERTS
+    from controllers.tracker import LATERAL_LAWS
+
+    file = Path(entry["file"])
+    if file.is_absolute() or ".." in file.parts:  # a folder moved would read another's files
+        return (
+            f"file: expected a path inside the data folder (as datagen writes, "
+            f"episodes/NAME.npz), got {entry['file']!r:.80}"
+        )
+    tick = entry.get("handover_tick")
+    if tick is not None and (isinstance(tick, bool) or not isinstance(tick, int) or tick < 0):
+        return f"handover_tick: expected null or an integer >= 0, got {tick!r:.40}"
+    law = entry.get("lateral_law")
+    if law is not None and (not isinstance(law, str) or law not in LATERAL_LAWS):
+        known = ", ".join(sorted(LATERAL_LAWS))
+        return f"lateral_law: expected null or one of {known}, got {law!r:.40}"
+    expert = entry.get("expert", EXPERTS["sumo"])  # lines made before it was recorded: SUMO's
+    if not isinstance(expert, str) or expert not in EXPERTS.values():
+        known = ", ".join(sorted(EXPERTS.values()))
+        return f"expert: expected one of {known}, got {expert!r:.40}"
+    faults = entry.get("faults") or {}
+    if not isinstance(faults, dict) or not all(
+        v is None or (isinstance(v, int | float) and not isinstance(v, bool))
+        for v in faults.values()
+    ):
+        return f"faults: expected a table of numbers (or nulls), got {faults!r:.60}"
+    return None
+
+
+def _repeated_problem(
+    entry: dict[str, Any], number: int, seen: dict[str, dict[str, int]]
+) -> str | None:
+    """An episode, or an episode file, on two lines of one index (two datagen runs into one
+    folder, indexes pasted together): the training would draw it twice as often, unsaid."""
+    keys = {"episode": entry["episode"], "file": os.path.normpath(entry["file"])}
+    for key, value in keys.items():
+        first = seen[key].setdefault(value, number)
+        if first != number:
+            return (
+                f"{key} {value!r:.80}: already on line {first}; expected each episode and "
+                "its file on one line only"
+            )
+    return None
+
+
 def _index_problem(folder: Path, episode_files: bool) -> str | None:
     """Why FOLDER/index.jsonl is not a `cosim datagen` index (every line a JSON object with the
     fields the training reads, and with `episode_files` its episode file there), or None."""
@@ -95,6 +146,7 @@ def _index_problem(folder: Path, episode_files: bool) -> str | None:
         lines = path.read_text().splitlines()
     except (OSError, UnicodeDecodeError) as exc:
         return f"{path}: cannot be read ({exc})"
+    seen: dict[str, dict[str, int]] = {"episode": {}, "file": {}}  # value -> its first line
     for number, line in enumerate(lines, start=1):
         if not line.strip():
             continue
@@ -108,11 +160,49 @@ def _index_problem(folder: Path, episode_files: bool) -> str | None:
             value = entry.get(key)
             if not isinstance(value, kind) or isinstance(value, bool):
                 return f"{path}:{number}: {key}: expected {expected}, got {value!r:.40}"
-        if not isinstance(entry.get("faults") or {}, dict):
-            return f"{path}:{number}: faults: expected a table of numbers"
+        problem = _index_entry_problem(entry) or _repeated_problem(entry, number, seen)
+        if problem:
+            return f"{path}:{number}: {problem}"
         problem = file_problem(folder / entry["file"]) if episode_files else None
         if problem:
             return f"{path}:{number}: episode {entry['episode']!r}: {problem}"
+    return None
+
+
+ACTOR_FLOATS = ("actor_xy", "actor_heading", "actor_speed", "actor_length", "actor_width")
+
+
+def _episode_values_problem(path: Path, ticks: int) -> str | None:
+    """Why an episode file that load_episode reads would give wrong examples, or None: ticks
+    other than its index line's (the index says which ticks have a future: drawn past the
+    file's end, their future was made up), actors of no finite place or size or of no kind the
+    raster draws (trained on as if absent), signal codes that are no SUMO letter (the first
+    such example stopped the training on a UnicodeDecodeError)."""
+    import numpy as np
+
+    from cosim.raster.config import LIGHT_LEVELS
+    from cosim.world.state import ActorKind
+
+    with np.load(path, allow_pickle=False) as z:  # checked readable by episode_file_problem
+        if len(z["ego"]) != ticks:
+            return f"{path}: holds {len(z['ego'])} ticks (ego's rows), its index line says {ticks}"
+        for name in ACTOR_FLOATS:
+            values = z[name]
+            if not bool(np.isfinite(values).all()):
+                return f"{path}: array {name}: holds NaN or infinite values, expected finite ones"
+            if name in ("actor_length", "actor_width") and bool((values < 0).any()):
+                return f"{path}: array {name}: holds sizes below 0, expected metres >= 0"
+        kinds = sorted(int(k) for k in ActorKind)
+        other = z["actor_kind"][~np.isin(z["actor_kind"], kinds)]
+        if len(other):
+            return f"{path}: array actor_kind: holds {other[0]}, expected ActorKind codes {kinds}"
+        letters = "".join(sorted(LIGHT_LEVELS))
+        other = z["lights"][~np.isin(z["lights"], np.frombuffer(letters.encode(), np.uint8))]
+        if len(other):
+            return (
+                f"{path}: array lights: holds byte {other[0]}, expected the codes of SUMO's "
+                f"signal letters ({letters})"
+            )
     return None
 
 
@@ -140,6 +230,19 @@ def _check_data(data: Path, split: str) -> None:
         ) from exc
     for entry in store.entries:  # loaded only when drawn: a bad one would stop the work late
         problem = episode_file_problem(data / entry["file"])
+        if problem:
+            raise ConfigError(f"--data {data}: episode {entry['episode']!r}: {problem}")
+
+
+def _check_episode_values(data: Path, split: str) -> None:
+    """--data's episodes of `split` (their files checked by _check_data): values the examples
+    would be drawn wrong from. Last of the checks: it reads every episode's arrays in full."""
+    from agent.dataset import EpisodeStore
+    from cosim.raster.config import RasterConfig
+    from cosim.scenario.tomlschema import ConfigError
+
+    for entry in EpisodeStore(data, split, RasterConfig()).entries:
+        problem = _episode_values_problem(data / entry["file"], entry["ticks"])
         if problem:
             raise ConfigError(f"--data {data}: episode {entry['episode']!r}: {problem}")
 
@@ -182,6 +285,10 @@ def train(args: argparse.Namespace) -> int:
             f"--interaction-emphasis {emphasis}: expected a finite number in "
             f"(0, {MAX_EMPHASIS:g}], as the other emphases"
         )
+    if args.keep_plans_weight is not None and args.keep_plans_of is None:  # it weighs nothing
+        raise ConfigError(
+            "--keep-plans-weight: needs the weights whose plans it keeps (--keep-plans-of)"
+        )
     if args.resume and (args.out / "last.pt").is_file():  # before the data: it reads it all
         _check_resumed(args.out / "last.pt", args.model, args.ema_decay is not None)
     init = [args.init] if args.init is not None else []
@@ -190,6 +297,7 @@ def train(args: argparse.Namespace) -> int:
         _check_init(args.init, args.model)
     if args.keep_plans_of is not None:
         _check_reference(args)
+    _check_episode_values(args.data, "train")
     return train_command(args)
 
 
@@ -280,6 +388,7 @@ def eval_open_loop(args: argparse.Namespace) -> int:
     _check_learning_inputs(
         args, list(args.weights), full=True, split=args.split, outputs=EVAL_OUTPUTS
     )
+    _check_episode_values(args.data, args.split)
     return eval_command(args)
 
 
@@ -310,10 +419,11 @@ def average_weights(args: argparse.Namespace) -> int:
 def datagen(args: argparse.Namespace) -> int:
     """`cosim datagen`: --out a folder that can be written and, when it holds an index already
     (a resumed run), an index that reads, before any episode runs."""
-    from agent.datagen import datagen_command
+    from agent.datagen import check_planner_options, datagen_command
     from cosim.scenario.tomlschema import ConfigError
     from cosim.scenario.validate import check_outputs
 
+    check_planner_options(args)  # options that would be ignored: before the folder is made
     check_outputs(args.out, "--out")
     if (args.out / INDEX_FILE).exists():
         problem = _index_problem(args.out, episode_files=False)
