@@ -274,7 +274,7 @@ def datagen(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--max-reaction-s",
-        type=cli_types.float_in(0.0, 5.0),
+        type=cli_types.float_in(0.0, 5.0, lo_open=False),  # 0: none, as the default
         default=0.0,
         help="the planner waits a delay drawn in [0, this] before it drives off from a stand "
         "(agent.reaction; 0: none)",

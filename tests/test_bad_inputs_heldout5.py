@@ -16,7 +16,9 @@ and its draws fell back on tick 0, the learner's driving); options that were sil
 (`datagen --max-reaction-s` or `--start-accel-mps2` with `--expert sumo`, recorded on every
 index line as applied; `--handover-s` without `--learner`; `train --keep-plans-weight` without
 `--keep-plans-of`); and `eval-open-loop` of weights whose sidecar lacks the optional loss or
-step (a KeyError after the weights were loaded; `cosim run` drives them).
+step (a KeyError after the weights were loaded; `cosim run` drives them); `eval-open-loop` of
+one weights file twice (the two merged into one row); `datagen --max-reaction-s 0`, the
+default and "none" by its help (refused as out of (0, 5]).
 """
 
 from __future__ import annotations
@@ -232,6 +234,31 @@ def test_datagen_options_that_would_be_ignored(tmp_path, capsys, argv, expected)
     out = tmp_path / "data"
     base = ["datagen", "--out", str(out), "--episodes", "1", "--workers", "1"]
     refused([*base, "--nets", "straight_road", "--duration-s", "1", *argv], capsys, expected, out)
+
+
+def test_datagen_takes_no_reaction_time_as_its_help_says(tmp_path, capsys):
+    """`--max-reaction-s 0` is the default and means none; it was refused as out of (0, 5]."""
+    out = tmp_path / "data"
+    base = ["datagen", "--out", str(out), "--episodes", "1", "--workers", "1"]
+    refused(
+        [*base, "--nets", "straight_road", "--max-reaction-s", "-1"],
+        capsys,
+        "argument --max-reaction-s: expected a finite number in [0, 5]",
+        out,
+    )
+
+
+def test_eval_open_loop_of_one_weights_file_twice(tmp_path, capsys):
+    """Its results are kept per file: the second --weights merged into the first's bars."""
+    data = _data(tmp_path, [_line("e1")])
+    out = tmp_path / "eval"
+    argv = ["eval-open-loop", "--weights", str(WEIGHTS), "--weights", str(WEIGHTS)]
+    refused(
+        [*argv, "--data", str(data), "--split", "train", "--out", str(out)],
+        capsys,
+        f"--weights {WEIGHTS}: given twice; expected each weights file once",
+        out,
+    )
 
 
 def test_train_keep_plans_weight_without_the_weights_it_weighs(tmp_path, capsys):

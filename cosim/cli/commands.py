@@ -384,7 +384,13 @@ def _check_reference(args: argparse.Namespace) -> None:
 
 def eval_open_loop(args: argparse.Namespace) -> int:
     from agent.eval_open_loop import eval_command  # imports torch
+    from cosim.scenario.tomlschema import ConfigError
 
+    seen: set[Path] = set()
+    for path in args.weights:  # results are kept per file: a second one would merge into it
+        if path.resolve() in seen:
+            raise ConfigError(f"--weights {path}: given twice; expected each weights file once")
+        seen.add(path.resolve())
     _check_learning_inputs(
         args, list(args.weights), full=True, split=args.split, outputs=EVAL_OUTPUTS
     )
