@@ -264,6 +264,31 @@ def _meta(**changes) -> np.ndarray:
     return np.array(json.dumps({**meta, **changes}))
 
 
+def episode_arrays(
+    ego: np.ndarray, kind: int, actor_xy_m: tuple[float, float], **changes: np.ndarray
+) -> dict[str, np.ndarray]:
+    """An episode file's arrays: the ego's rows as given, one standing actor of this kind at
+    this place in every tick, no lights; `changes` replace any of them (`meta` included)."""
+    ticks = len(ego)
+    arrays = {
+        "meta": _meta(),
+        "ego": ego,
+        "actor_offsets": np.arange(ticks + 1, dtype=np.int64),
+        "actor_ids": np.zeros(ticks, dtype=np.int32),
+        "actor_names": np.array(["car"]),
+        "actor_kind": np.full(ticks, kind, dtype=np.int8),
+        "actor_xy": np.tile(np.array([actor_xy_m], dtype=np.float32), (ticks, 1)),
+        "actor_heading": np.zeros(ticks, dtype=np.float32),
+        "actor_speed": np.zeros(ticks, dtype=np.float32),
+        "actor_length": np.full(ticks, 4.5, dtype=np.float32),
+        "actor_width": np.full(ticks, 1.8, dtype=np.float32),
+        "actor_parked": np.zeros(ticks, dtype=bool),
+        "lights": np.zeros((ticks, 0), dtype=np.uint8),
+    }
+    arrays.update(changes)
+    return arrays
+
+
 _ARRAYS = {name: np.zeros(3) for name in EPISODE_ARRAYS}
 EPISODE_CASES = [
     ("empty", b"", "not a cosim episode file (no cosim.episode/1 arrays)"),

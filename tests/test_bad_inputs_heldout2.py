@@ -25,7 +25,7 @@ import numpy as np
 import pytest
 from conftest import net
 from test_bad_inputs import ROUTES, STOP, WEIGHTS, cli, refused, run_args
-from test_bad_inputs_corpus import _meta
+from test_bad_inputs_corpus import _meta, episode_arrays
 
 NET = net("two_way_stop_straight")  # main0 -> main1 -> main2, one lane each; no way back
 
@@ -207,23 +207,7 @@ def _episode(**changes) -> dict[str, np.ndarray]:
     meta = _meta(**changes.pop("meta", {}))  # the corpus's episode meta, on this net
     ego = np.zeros((T, 6))
     ego[:, 0] = [10.0, 11.0, 12.0]
-    arrays = {
-        "meta": meta,
-        "ego": ego,
-        "actor_offsets": np.arange(T + 1, dtype=np.int64),
-        "actor_ids": np.zeros(T, dtype=np.int32),
-        "actor_names": np.array(["car"]),
-        "actor_kind": np.zeros(T, dtype=np.int8),
-        "actor_xy": np.full((T, 2), 30.0, dtype=np.float32),
-        "actor_heading": np.zeros(T, dtype=np.float32),
-        "actor_speed": np.zeros(T, dtype=np.float32),
-        "actor_length": np.full(T, 4.5, dtype=np.float32),
-        "actor_width": np.full(T, 1.8, dtype=np.float32),
-        "actor_parked": np.zeros(T, dtype=bool),
-        "lights": np.zeros((T, 0), dtype=np.uint8),
-    }
-    arrays.update(changes)
-    return arrays
+    return episode_arrays(changes.pop("ego", ego), 0, (30.0, 30.0), meta=meta, **changes)
 
 
 def _nan_ego() -> np.ndarray:

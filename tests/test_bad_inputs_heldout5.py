@@ -31,7 +31,7 @@ from typing import Any
 import numpy as np
 import pytest
 from test_bad_inputs import WEIGHTS, cli, refused
-from test_bad_inputs_corpus import _meta
+from test_bad_inputs_corpus import _meta, episode_arrays
 
 T = 20  # ticks of each episode: more than the default model's 10 waypoints + 1
 
@@ -41,23 +41,8 @@ def _arrays(ticks: int = T, **changes: Any) -> dict[str, np.ndarray]:
     ego = np.zeros((ticks, 6))
     ego[:, 0] = 20.0 + 2.0 * np.arange(ticks)
     ego[:, 1], ego[:, 3] = 148.4, 10.0
-    arrays = {
-        "meta": _meta(),
-        "ego": ego,
-        "actor_offsets": np.arange(ticks + 1, dtype=np.int64),
-        "actor_ids": np.zeros(ticks, dtype=np.int32),
-        "actor_names": np.array(["car"]),
-        "actor_kind": np.ones(ticks, dtype=np.int8),  # ActorKind.VEHICLE
-        "actor_xy": np.tile(np.array([[90.0, 148.4]], dtype=np.float32), (ticks, 1)),
-        "actor_heading": np.zeros(ticks, dtype=np.float32),
-        "actor_speed": np.zeros(ticks, dtype=np.float32),
-        "actor_length": np.full(ticks, 4.5, dtype=np.float32),
-        "actor_width": np.full(ticks, 1.8, dtype=np.float32),
-        "actor_parked": np.zeros(ticks, dtype=bool),
-        "lights": np.zeros((ticks, 0), dtype=np.uint8),
-    }
-    arrays.update(changes)
-    return arrays
+    # kind 1: ActorKind.VEHICLE
+    return episode_arrays(changes.pop("ego", ego), 1, (90.0, 148.4), **changes)
 
 
 def _line(name: str, split: str = "train", **extra: Any) -> dict[str, Any]:
