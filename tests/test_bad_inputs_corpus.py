@@ -146,7 +146,7 @@ def _routes(tmp_path: Path, body: str) -> Path:
 def _scenario_with_routes(routes: Path, net_path: Path = NET, ego: str = "") -> str:
     ego = ego or 'ego = { edges = ["main0", "main1"], depart_pos_m = 10.0 }'
     return (
-        f'[[scenario]]\nname = "r"\nnet = "{net_path}"\nduration_s = 1.0\n{ego}\n'
+        f'[[scenario]]\nname = "r"\nnet = "{net_path}"\nduration_s = 5.0\n{ego}\n'
         f'traffic = {{ route_files = ["{routes}"] }}\n'
     )
 

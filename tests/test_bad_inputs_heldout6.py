@@ -10,7 +10,8 @@ replayed log that ends before the ego is inserted (`warmup_s` past it: the run m
 traffic, silently); `traffic.random` whose window begins at or after the run's end (no random
 trip departed, silently) or holds more than 100,000 trips (all drawn and routed first: 2
 minutes for a 5 s run); a results record whose `traffic` is not a table (`cosim report` ended
-in a traceback).
+in a traceback); a route file none of whose vehicles, persons or flows departs before the run
+ends (the run met none of its traffic, silently).
 """
 
 from __future__ import annotations
@@ -20,7 +21,7 @@ from pathlib import Path
 
 import pytest
 from conftest import net
-from test_bad_inputs import STOP, cli, refused, run_args
+from test_bad_inputs import ROUTES, STOP, cli, refused, run_args
 
 NET = Path(net("two_way_stop_straight"))  # main0 -> main1 -> main2, one lane each
 SIGNALS = Path(net("signalized_intersection"))  # light C: 20 links
@@ -168,6 +169,42 @@ def test_random_traffic_of_more_trips_than_a_run_takes(write, tmp_path, capsys):
     refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
     path = write(STOP.replace(RANDOM, "random = { period_s = 0.1, end_s = 10000.0 }"))
     assert _check(write, tmp_path, capsys, path)[0] == 0
+
+
+# ---- route files whose traffic comes after the run ------------------------------------------
+
+LATE = """<routes>
+  <vType id="car" length="4.5"/>
+  <route id="r" edges="main0 main1"/>
+  <vehicle id="v" type="car" route="r" depart="{depart}"/>
+  <flow id="f" type="car" route="r" begin="{depart}" end="{end}" period="5"/>
+</routes>
+"""
+
+
+def _routes(tmp_path: Path, text: str) -> str:
+    routes = tmp_path / "late.rou.xml"
+    routes.write_text(text)
+    return STOP.replace(str(ROUTES), str(routes))
+
+
+def test_a_route_file_whose_traffic_departs_after_the_run_ends(write, tmp_path, capsys):
+    """Times of another clock, a warm-up forgotten: the run met none of it, silently."""
+    path = write(_routes(tmp_path, LATE.format(depart=3600, end=3700)))
+    expected = (
+        "late.rou.xml: none of its 2 vehicles, persons or flows departs before the run ends at "
+        "5 s (warmup_s + duration_s; the first at 3600 s)"
+    )
+    refused(run_args(path, tmp_path), capsys, expected, out=tmp_path / "out")
+
+
+def test_route_files_of_departures_within_the_run_or_of_definitions_only_stay_valid(
+    write, tmp_path, capsys
+):
+    only_types = '<routes>\n  <vType id="car" length="4.5"/>\n</routes>\n'
+    for text in (LATE.format(depart=3, end=9), only_types):
+        code, err = _check(write, tmp_path, capsys, write(_routes(tmp_path, text)))
+        assert code == 0, err
 
 
 # ---- a results record whose traffic is not a table ------------------------------------------

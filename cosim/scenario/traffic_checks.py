@@ -137,6 +137,24 @@ def _flow_departures(el: ET.Element, run_end_s: float) -> float:
     return 0.0
 
 
+def _departures(path: Path, run_end_s: float) -> Iterator[tuple[str, ET.Element, float, float]]:
+    """(where, element, departures before run_end_s, its first departure s) of each vehicle,
+    person, trip and flow of a route file, and (where, element, 0, inf) of each <include>.
+    Raises ValueError for a file that is no XML."""
+    for event, el, line in _route_elements(path):
+        if event != "start":
+            continue
+        where = f"{shown_path(path)}:{line}"
+        if el.tag == "include":
+            yield where, el, 0.0, math.inf
+        elif el.tag in FLOW_ELEMENTS:
+            yield where, el, _flow_departures(el, run_end_s), _number(el.get("begin")) or 0.0
+        elif el.tag in TRAFFIC_ELEMENTS:
+            depart = _number(el.get("depart"))  # None: "triggered" and the like, any time
+            before_end = depart is None or depart <= run_end_s
+            yield where, el, float(before_end), depart if depart is not None else 0.0
+
+
 def route_file_load_problem(path: Path, run_end_s: float) -> str | None:
     """What would stop SUMO itself as it loads a route file, before it is asked to: an
     <include> (SUMO follows it without limit, an include of itself crashes it; the harness
@@ -144,23 +162,13 @@ def route_file_load_problem(path: Path, run_end_s: float) -> str | None:
     MAX_DEPARTURES. A file that is no XML is left to SUMO's own message."""
     total = 0.0
     try:
-        for event, el, line in _route_elements(path):
-            if event != "start":
-                continue
-            where = f"{shown_path(path)}:{line}"
+        for where, el, count, _ in _departures(path, run_end_s):
             if el.tag == "include":
                 return (
                     f"{where}: <include href={el.get('href', '')!r}>: included files are not "
                     "supported (the harness checks only the files it is given): list the file "
                     "in traffic.route_files instead"
                 )
-            if el.tag in FLOW_ELEMENTS:
-                count = _flow_departures(el, run_end_s)
-            elif el.tag in TRAFFIC_ELEMENTS:
-                depart = _number(el.get("depart"))
-                count = 1.0 if depart is None or depart <= run_end_s else 0.0
-            else:
-                continue
             total += count
             if total > MAX_DEPARTURES:
                 what = f"<{el.tag}> {el.get('id')!r}" + (
@@ -174,6 +182,24 @@ def route_file_load_problem(path: Path, run_end_s: float) -> str | None:
     except ValueError:
         return None  # not XML: SUMO says where
     return None
+
+
+def route_file_timing_problem(path: Path, run_end_s: float) -> str | None:
+    """Traffic none of which departs before the run ends (times of another clock, a warm-up
+    forgotten): the run would meet none of it, unsaid. A file of vTypes and routes only holds
+    no traffic and is fine. Asked after the file's contents were checked."""
+    try:
+        rows = [(count, first_s) for _, el, count, first_s in _departures(path, run_end_s)]
+    except ValueError:
+        return None  # not XML: SUMO has said where
+    if not rows or sum(count for count, _ in rows) > 0.0:
+        return None
+    return (
+        f"{shown_path(path)}: none of its {len(rows)} vehicles, persons or flows departs "
+        f"before the run ends at {run_end_s:g} s (warmup_s + duration_s; the first at "
+        f"{min(first for _, first in rows):g} s): the run would meet none of them; expected "
+        "departures within it"
+    )
 
 
 # SUMO's own vType, what a vehicle without `type` gets: a passenger car of 200 km/h at most.

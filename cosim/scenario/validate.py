@@ -48,6 +48,7 @@ from cosim.scenario.traffic_checks import (
     route_file_content_problem,
     route_file_load_problem,
     route_file_problem,
+    route_file_timing_problem,
     sumo_load_problem,
     sumo_xml_problem,
     taken_ids,
@@ -370,6 +371,7 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
             )
         except ValueError as exc:
             problem = str(exc)
+        problem = problem or route_file_timing_problem(f, run_end_s)
         if problem:
             raise ConfigError(f"{where}: traffic.route_files: {problem}")
     if scenario.traffic.replay is not None:
