@@ -266,6 +266,9 @@ def hold_lights(frame: np.ndarray, lights: slice) -> None:
     frame[lights] = frame[lights.stop - 1]
 
 
+MAX_EPISODE_DRAWS = 1000  # ChauffeurDataset's tries for an episode with a usable tick
+
+
 class ChauffeurDataset(Dataset):
     """`length` examples per epoch, drawn reproducibly from (seed, epoch, index)."""
 
@@ -305,7 +308,7 @@ class ChauffeurDataset(Dataset):
         return self.length
 
     def recipe(self, index: int, rng: np.random.Generator) -> ExampleRecipe:
-        episode = int(rng.integers(len(self.store)))
+        episode = self._draw_episode(rng)
         tick = self._draw_tick(episode, rng)
         rotation = float(rng.uniform(-MAX_ROTATION_RAD, MAX_ROTATION_RAD)) if self.augment else 0.0
         dropout = bool(rng.random() < self.loss.past_dropout_p) if self.augment else False
@@ -318,10 +321,20 @@ class ChauffeurDataset(Dataset):
             episode, tick, rotation, dropout, perturbed, bool(steady), bool(lagged), bool(mirrored)
         )
 
+    def _draw_episode(self, rng: np.random.Generator) -> int:
+        """An episode with a usable tick. One without (an ego that stood throughout under a
+        short --keep-stopped-s) is drawn again: its tick 0 taught a stand the data left out."""
+        for _ in range(MAX_EPISODE_DRAWS):
+            episode = int(rng.integers(len(self.store)))
+            if len(self.store.episode(episode)[2]):
+                return episode
+        raise ValueError(
+            f"{self.store.data_dir}: no usable tick in {MAX_EPISODE_DRAWS} episodes drawn "
+            "(do the egos stand throughout? --keep-stopped-s leaves long stands out)"
+        )
+
     def _draw_tick(self, episode: int, rng: np.random.Generator) -> int:
         log, _, ticks = self.store.episode(episode)
-        if not len(ticks):
-            return 0
         if self.emphasis.is_uniform():
             return int(ticks[rng.integers(len(ticks))])
         if episode not in self._tick_probs:

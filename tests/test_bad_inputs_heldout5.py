@@ -18,7 +18,8 @@ index line as applied; `--handover-s` without `--learner`; `train --keep-plans-w
 `--keep-plans-of`); and `eval-open-loop` of weights whose sidecar lacks the optional loss or
 step (a KeyError after the weights were loaded; `cosim run` drives them); `eval-open-loop` of
 one weights file twice (the two merged into one row); `datagen --max-reaction-s 0`, the
-default and "none" by its help (refused as out of (0, 5]).
+default and "none" by its help (refused as out of (0, 5]); an episode without a usable tick (drawn
+as often as any, from its tick 0).
 """
 
 from __future__ import annotations
@@ -195,6 +196,27 @@ def test_a_handover_past_the_episodes_end_leaves_it_no_examples(tmp_path, capsys
     (data / "index.jsonl").write_text(json.dumps(_line("e1", handover_tick=500)) + "\n")
     out = tmp_path / "out"
     refused(_train(data, out), capsys, "no usable 'train' episodes in index.jsonl", out)
+
+
+def test_an_episode_without_a_usable_tick_is_never_drawn(tmp_path):
+    """Under --keep-stopped-s 0 an ego that stood throughout has no usable tick; its draws
+    fell back on tick 0, a stand the data left out, as often as any other episode's."""
+    pytest.importorskip("torch")
+    from agent.config import train_preset
+    from agent.dataset import ChauffeurDataset, EpisodeStore
+    from cosim.raster.config import RasterConfig
+
+    data = _data(tmp_path, [_line("moving"), _line("standing")])
+    standing = _arrays()["ego"].copy()
+    standing[:, 0], standing[:, 3] = 20.0, 0.0  # at x = 20 m, 0 m/s at every tick
+    np.savez(data / "episodes" / "standing.npz", **_arrays(ego=standing))
+    store = EpisodeStore(data, "train", RasterConfig(), keep_stopped_s=0.0)
+    names = [e["episode"] for e in store.entries]
+    assert len(store.episode(names.index("standing"))[2]) == 0
+    dataset = ChauffeurDataset(store, train_preset("M4"), seed=1, length=60)
+    rng = np.random.default_rng(0)
+    drawn = {names[dataset.recipe(i, rng).episode] for i in range(60)}
+    assert drawn == {"moving"}
 
 
 # ---- options that were silently ignored ------------------------------------------------------
