@@ -23,7 +23,13 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from controllers.vehicle import VehicleParams
-from cosim.scenario.config import SUMO_PREFIX, name_problem, sumo_path_problem
+from cosim.scenario.config import (
+    SEED,
+    SUMO_PREFIX,
+    ScenarioConfig,
+    name_problem,
+    sumo_path_problem,
+)
 from cosim.scenario.tomlschema import ConfigError, named_file_problem, shown_path
 from cosim.scenario.validate import net_file_problem, output_file_problem
 from cosim.scenario.variations import MAX_VARIATIONS, load_scenarios
@@ -47,6 +53,10 @@ EXPERT_TRIES_PER_ROUTE = 4  # candidates run with the expert per route wanted, a
 PLANNED_SPEED_MPS = 4.0
 WAIT_PER_SIGNAL_S = 90.0
 WARMUP_S = 30.0
+# What the written file may hold: a longer route's duration_s, or a larger traffic seed, was
+# refused only by the check of the finished file, after every route was tried.
+MAX_DURATION_S = ScenarioConfig.LIMITS["duration_s"].hi
+MAX_MIN_LENGTH_M = MAX_DURATION_S * PLANNED_SPEED_MPS  # a route just this long fills it
 
 
 @dataclass(frozen=True)
@@ -73,6 +83,12 @@ class GenerateOptions:
             raise ConfigError(
                 f"--min-length-m/--max-length-m: expected 0 < min < max, "
                 f"got {self.min_length_m} and {self.max_length_m}"
+            )
+        if self.min_length_m > MAX_MIN_LENGTH_M:
+            raise ConfigError(
+                f"--min-length-m: expected at most {MAX_MIN_LENGTH_M:g} m, got "
+                f"{self.min_length_m:g}: a scenario runs {MAX_DURATION_S:g} s at most, and a "
+                f"route is given {PLANNED_SPEED_MPS:g} m/s to drive"
             )
         if self.traffic_period_s <= 0:
             raise ConfigError(f"--traffic-period-s: expected > 0, got {self.traffic_period_s}")
@@ -132,6 +148,17 @@ def _start_speed_mps(route: EgoRoute) -> float:
     return round(min(START_SPEED_MPS, float(route.lane_speed_mps[0])), 1)
 
 
+def _duration_s(to_drive_m: float, n_signals: int) -> float:
+    """The scenario's duration_s: driving at a modest speed plus a signal cycle per signal."""
+    planned = to_drive_m / PLANNED_SPEED_MPS + WAIT_PER_SIGNAL_S * n_signals
+    return math.ceil(planned / 10.0) * 10.0
+
+
+def _traffic_seed(opts: GenerateOptions, i: int) -> int:
+    """Route i's traffic seed: distinct per route, within what SUMO takes for any --seed."""
+    return (opts.seed * 1000 + i) % (int(SEED.hi) + 1)
+
+
 def _cut_to_window(
     roadmap: RoadMap, route: EgoRoute, opts: GenerateOptions, rng: random.Random
 ) -> list[str] | None:
@@ -155,6 +182,9 @@ def _cut_to_window(
         depart = _start_pos_m(roadmap, edges[i])
         for j in range(len(edges) - 1, k, -1):
             length = starts[j + 1] - starts[i] - depart
+            signals = len({link.tls_id for _, link in route.links[i:j] if link.tls_id})
+            if _duration_s(length, signals) > MAX_DURATION_S:
+                continue  # longer than a scenario may run
             if opts.min_length_m <= length <= opts.max_length_m:
                 return edges[i : j + 1]
     return None
@@ -263,10 +293,7 @@ def _scenario_block(
 ) -> list[str]:
     depart = _start_pos_m(roadmap, edges[0])
     to_drive = route.length_m - depart
-    duration = (
-        math.ceil((to_drive / PLANNED_SPEED_MPS + WAIT_PER_SIGNAL_S * _n_signals(route)) / 10.0)
-        * 10.0
-    )
+    duration = _duration_s(to_drive, _n_signals(route))
     edge_list = ", ".join(_toml_str(e) for e in edges)
     return [
         "[[scenario]]",
@@ -277,7 +304,7 @@ def _scenario_block(
         f"ego = {{ edges = [{edge_list}], depart_pos_m = {depart:g}, "
         f"depart_speed_mps = {_start_speed_mps(route):g} }}",
         f"traffic = {{ random = {{ period_s = {opts.traffic_period_s:g}, "
-        f"seed = {opts.seed * 1000 + i}, end_s = {WARMUP_S + duration + 60:g} }} }}",
+        f"seed = {_traffic_seed(opts, i)}, end_s = {WARMUP_S + duration + 60:g} }} }}",
         'expect = { outcome = "passes", metrics = { red_light_violations = { max = 0 }, '
         "stop_sign_violations = { max = 0 }, collisions = { max = 0 } } }",
         "",

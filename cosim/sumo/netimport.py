@@ -28,8 +28,10 @@ import os
 import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
+import zlib
 from dataclasses import dataclass
 from pathlib import Path
+from typing import IO
 
 from cosim.scenario.tomlschema import ConfigError, named_file_problem, shown_path
 from cosim.sumo.home import sumo_binary, sumo_home
@@ -75,7 +77,8 @@ class NetSummary:
         )
 
 
-def _open_text(path: Path):
+def _open_text(path: Path) -> IO[bytes]:
+    """The file's bytes, decompressed where its name ends .gz."""
     return gzip.open(path, "rb") if path.suffix == ".gz" else path.open("rb")
 
 
@@ -92,7 +95,8 @@ def check_osm_file(path: Path) -> None:
     try:
         with _open_text(path) as f:
             _, root = next(ET.iterparse(f, events=("start",)))
-    except (ET.ParseError, StopIteration, OSError, EOFError) as exc:
+    # zlib.error: a .gz file whose compressed data is corrupt (it is no OSError)
+    except (ET.ParseError, StopIteration, OSError, EOFError, zlib.error) as exc:
         raise ConfigError(f"{path}: not an OSM XML file ({exc})") from exc
     if root.tag != "osm":
         raise ConfigError(
@@ -115,9 +119,14 @@ def netconvert_command(osm_path: Path, out_path: Path) -> list[str]:
 
 
 def summarize(net_path: Path) -> NetSummary:
-    """Counts from the net XML (streamed: city nets are tens of MB)."""
+    """Counts from the net XML (streamed: city nets are tens of MB; gzip'd where .gz)."""
+    with _open_text(net_path) as f:
+        return _summarize(f)
+
+
+def _summarize(f: IO[bytes]) -> NetSummary:
     edges = passenger = crossings = sidewalks = tls = 0
-    for _, el in ET.iterparse(net_path, events=("end",)):
+    for _, el in ET.iterparse(f, events=("end",)):
         if el.tag == "tlLogic":
             tls += 1
         elif el.tag == "edge":
@@ -163,7 +172,10 @@ def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
     existing = Path(os.path.abspath(out_path)).parent
     while not existing.exists():
         existing = existing.parent
-    fd, tmp_name = tempfile.mkstemp(dir=existing, prefix=".cosim_osm.", suffix=".tmp.net.xml")
+    # netconvert gzips what it writes to a name ending .gz: so the temporary file's name does
+    # where --out's does (a plain net under a .gz name was refused by every other command).
+    suffix = ".tmp.net.xml" + (".gz" if out_path.suffix == ".gz" else "")
+    fd, tmp_name = tempfile.mkstemp(dir=existing, prefix=".cosim_osm.", suffix=suffix)
     os.close(fd)
     tmp = Path(tmp_name)
     try:
