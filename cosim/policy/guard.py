@@ -16,7 +16,7 @@ import numpy as np
 
 from controllers.tracker import DEFAULT_LATERAL_LAW, lateral_weights
 from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
-from cosim.policy.plugins import USER_CODE_ERRORS
+from cosim.policy.plugins import UserCode
 
 # The farthest a waypoint may lie from the ego (a route's length at most: an ego departs at most
 # 100 km along its route): beyond it no plan is meant, and the tracker's squares overflow.
@@ -103,25 +103,15 @@ def reset_policy(policy: Policy, label: str, context: ScenarioContext) -> None:
     reset = getattr(policy, "reset", None)
     if reset is None:
         return
-    try:
-        reset(context)
-    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
-        raise
-    except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
-        raise PolicyError(f"agent {label!r} raised in reset: {type(exc).__name__}: {exc}") from exc
+    with UserCode(PolicyError, "agent {!r} raised in reset: {raised}", label):
+        reset(context)  # a sys.exit() too: it would end the whole suite
 
 
 def lateral_law(policy: Policy, label: str) -> str:
     """The tracker's lateral law the policy asks for (its `lateral_law`, read after reset: a
     scenario's options may change it), else the default."""
-    try:  # a property of the policy's own: its code
-        law = getattr(policy, "lateral_law", None)
-    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
-        raise
-    except USER_CODE_ERRORS as exc:
-        raise PolicyError(
-            f"agent {label!r} raised reading lateral_law: {type(exc).__name__}: {exc}"
-        ) from exc
+    with UserCode(PolicyError, "agent {!r} raised reading lateral_law: {raised}", label):
+        law = getattr(policy, "lateral_law", None)  # a property of the policy's: its code
     if law is None:
         return DEFAULT_LATERAL_LAW
     try:
@@ -133,27 +123,17 @@ def lateral_law(policy: Policy, label: str) -> str:
 
 def act(policy: Policy, label: str, observation: Observation, drives_itself: bool) -> Any:
     """The policy's trajectory (None allowed only for a policy that lets SUMO drive)."""
-    try:
+    with UserCode(PolicyError, "agent {!r} raised in act: {raised}", label):
         trajectory = policy.act(observation)  # its arrays are read-only (world.state)
-    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
-        raise
-    except USER_CODE_ERRORS as exc:  # a sys.exit() too: it would end the whole suite
-        raise PolicyError(f"agent {label!r} raised in act: {type(exc).__name__}: {exc}") from exc
     if drives_itself:
         return trajectory
     if trajectory is None:
         raise PolicyError(f"agent {label!r} returned no trajectory")
-    try:  # an ndarray subclass or Trajectory subclass of the policy's runs its code here
+    unreadable = "agent {!r} returned a trajectory that cannot be read: {raised}"
+    with UserCode(PolicyError, unreadable, label):  # an ndarray or Trajectory subclass's code
         problem = trajectory_problem(trajectory, observation.ego.xy_m)
         if not problem:
             trajectory = _owned(trajectory)
-    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
-        raise
-    except USER_CODE_ERRORS as exc:
-        raise PolicyError(
-            f"agent {label!r} returned a trajectory that cannot be read: "
-            f"{type(exc).__name__}: {exc}"
-        ) from exc
     if problem:
         raise PolicyError(f"agent {label!r} {problem}")
     return trajectory

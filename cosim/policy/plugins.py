@@ -46,8 +46,32 @@ class PluginError(ValueError):
 # SystemExit too (a module that parses its own command line at import, a `sys.exit()` left in),
 # GeneratorExit and the user's own BaseException subclasses, which would otherwise end the
 # command with a traceback; never the user's own Ctrl-C: each `except USER_CODE_ERRORS` comes
-# after an `except KeyboardInterrupt: raise`.
+# after an `except KeyboardInterrupt: raise`, as in UserCode.
 USER_CODE_ERRORS = (BaseException,)
+
+
+class UserCode:
+    """`with UserCode(Error, "agent {!r} raised in act: {raised}", label):` around a user's
+    own code: the user's Ctrl-C ends the command; anything else the code raises (sys.exit()
+    too) becomes Error, its message the template with the args and `raised` filled in (the
+    exception's type and text). A class, not a generator: it wraps the policy every tick, and
+    the message is formatted only when something was raised."""
+
+    __slots__ = ("error", "template", "args")
+
+    def __init__(self, error: Callable[[str], Exception], template: str, *args: Any) -> None:
+        self.error, self.template, self.args = error, template, args
+
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(
+        self, kind: type[BaseException] | None, exc: BaseException | None, _tb: Any
+    ) -> bool:
+        if exc is None or isinstance(exc, KeyboardInterrupt):
+            return False  # nothing raised, or the user's Ctrl-C: it goes on up
+        raised = f"{type(exc).__name__}: {exc}"  # USER_CODE_ERRORS: any other exception
+        raise self.error(self.template.format(*self.args, raised=raised)) from exc
 
 
 def absolute_path(path: Path) -> Path:
@@ -121,14 +145,8 @@ def load_reference(text: str) -> Callable[[], Any] | AgentFactory:
             raise PluginError(f"file not found: {path}")
         module, where = _module_from_file(path), str(path)
     else:
-        try:
+        with UserCode(PluginError, "cannot import module {!r} ({raised})", target):
             module = importlib.import_module(target)
-        except KeyboardInterrupt:  # the user's Ctrl-C ends the command
-            raise
-        except USER_CODE_ERRORS as exc:
-            raise PluginError(
-                f"cannot import module {target!r} ({type(exc).__name__}: {exc})"
-            ) from exc
         where = f"module {target!r}"
     try:
         obj = getattr(module, attr)
@@ -176,14 +194,8 @@ def checked_policy(policy: Any, label: str) -> Policy:
     reset = getattr(policy, "reset", None)
     if reset is not None and not callable(reset):
         raise PluginError(f"{label}: its reset is not a method")
-    try:  # a property of the policy's own: its code
-        drives = getattr(policy, "drives_itself", False)
-    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
-        raise
-    except USER_CODE_ERRORS as exc:
-        raise PluginError(
-            f"{label}: reading its drives_itself raised {type(exc).__name__}: {exc}"
-        ) from exc
+    with UserCode(PluginError, "{}: reading its drives_itself raised {raised}", label):
+        drives = getattr(policy, "drives_itself", False)  # a property of the policy's: its code
     # Any truthy value (the string "no") made SUMO drive the ego and the policy's plans unused.
     if not isinstance(drives, (bool, np.bool_)):
         raise PluginError(
@@ -220,15 +232,9 @@ def entry_points() -> dict[str, str]:
 def load_entry_point(name: str) -> AgentFactory:
     value = entry_points()[name]
     module, _, attr = value.partition(":")
-    try:
+    failed = "entry point {} = {!r} ({}) does not load ({raised})"
+    with UserCode(PluginError, failed, name, value, ENTRY_POINT_GROUP):
         obj = importlib.import_module(module)
         for part in attr.split(".") if attr else ():
             obj = getattr(obj, part)
-    except KeyboardInterrupt:  # the user's Ctrl-C ends the command
-        raise
-    except USER_CODE_ERRORS as exc:
-        raise PluginError(
-            f"entry point {name} = {value!r} ({ENTRY_POINT_GROUP}) does not load "
-            f"({type(exc).__name__}: {exc})"
-        ) from exc
     return as_factory(obj)
