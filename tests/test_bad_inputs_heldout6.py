@@ -64,13 +64,6 @@ def _check(write, tmp_path, capsys, path: Path) -> tuple[int, str]:
 # ---- a lights log SUMO cannot show, or whose times go back ---------------------------------
 
 
-def test_the_signal_letters_are_the_sessions_own():
-    from cosim.sumo.replay import LIGHT_LETTERS
-    from cosim.sumo.session.signals import SIGNAL_LETTERS
-
-    assert LIGHT_LETTERS == SIGNAL_LETTERS
-
-
 def test_a_logged_light_state_sumo_does_not_show(write, tmp_path, capsys):
     """It ran, and ended as an `error` record at the first tick (SessionError: light C)."""
     path = _replayed(write, tmp_path)

@@ -169,43 +169,6 @@ def _index_problem(folder: Path, episode_files: bool) -> str | None:
     return None
 
 
-ACTOR_FLOATS = ("actor_xy", "actor_heading", "actor_speed", "actor_length", "actor_width")
-
-
-def _episode_values_problem(path: Path, ticks: int) -> str | None:
-    """Why an episode file that load_episode reads would give wrong examples, or None: ticks
-    other than its index line's (the index says which ticks have a future: drawn past the
-    file's end, their future was made up), actors of no finite place or size or of no kind the
-    raster draws (trained on as if absent), signal codes that are no SUMO letter (the first
-    such example stopped the training on a UnicodeDecodeError)."""
-    import numpy as np
-
-    from cosim.raster.config import LIGHT_LEVELS
-    from cosim.world.state import ActorKind
-
-    with np.load(path, allow_pickle=False) as z:  # checked readable by episode_file_problem
-        if len(z["ego"]) != ticks:
-            return f"{path}: holds {len(z['ego'])} ticks (ego's rows), its index line says {ticks}"
-        for name in ACTOR_FLOATS:
-            values = z[name]
-            if not bool(np.isfinite(values).all()):
-                return f"{path}: array {name}: holds NaN or infinite values, expected finite ones"
-            if name in ("actor_length", "actor_width") and bool((values < 0).any()):
-                return f"{path}: array {name}: holds sizes below 0, expected metres >= 0"
-        kinds = sorted(int(k) for k in ActorKind)
-        other = z["actor_kind"][~np.isin(z["actor_kind"], kinds)]
-        if len(other):
-            return f"{path}: array actor_kind: holds {other[0]}, expected ActorKind codes {kinds}"
-        letters = "".join(sorted(LIGHT_LEVELS))
-        other = z["lights"][~np.isin(z["lights"], np.frombuffer(letters.encode(), np.uint8))]
-        if len(other):
-            return (
-                f"{path}: array lights: holds byte {other[0]}, expected the codes of SUMO's "
-                f"signal letters ({letters})"
-            )
-    return None
-
-
 def _check_data(data: Path, split: str) -> None:
     """--data (a folder): a `cosim datagen` one, its index read and holding usable episodes of
     `split`, each file of them one load_episode reads (not cut short, of this format)."""
@@ -240,9 +203,10 @@ def _check_episode_values(data: Path, split: str) -> None:
     from agent.dataset import EpisodeStore
     from cosim.raster.config import RasterConfig
     from cosim.scenario.tomlschema import ConfigError
+    from cosim.world.episode_io import episode_values_problem
 
     for entry in EpisodeStore(data, split, RasterConfig()).entries:
-        problem = _episode_values_problem(data / entry["file"], entry["ticks"])
+        problem = episode_values_problem(data / entry["file"], entry["ticks"])
         if problem:
             raise ConfigError(f"--data {data}: episode {entry['episode']!r}: {problem}")
 

@@ -36,7 +36,7 @@ from typing import IO
 
 import numpy as np
 
-from cosim.world.state import CYCLIST_VCLASSES, EGO_ID, TICK_S, ActorKind, Actors
+from cosim.world.state import CYCLIST_VCLASSES, EGO_ID, SIGNAL_LETTERS, TICK_S, ActorKind, Actors
 
 MAX_GAP_S = 1.0  # the coarsest sampling interpolated onto the tick; a longer gap is an absence
 # The longest a log may span, first timestep to last (a day, as traffic.random's end_s): its
@@ -59,9 +59,6 @@ MAX_LENGTH_M, MAX_WIDTH_M = 1000.0, 100.0
 # The largest coordinate a log may hold: beyond any projected position on Earth (UTM northings
 # reach 1e7 m), and small enough that the harness's squares of distances do not overflow.
 MAX_COORDINATE_M = 1e8
-# The letters of a light's state SUMO shows (cosim.sumo.session.signals.SIGNAL_LETTERS, which
-# validation may not import: it loads libsumo); another letter stopped the run at its first tick.
-LIGHT_LETTERS = "rygGsuoO"
 
 
 def size_problem(length_m: float, width_m: float) -> str | None:
@@ -138,10 +135,11 @@ def _read_lights(path: Path, first_time_s: float) -> dict[str, LoggedLight]:
                 f"{path}:{parser.CurrentLineNumber}: <tlsState> needs a time (a finite number), "
                 "an id and a state"
             ) from None
-        if not state or set(state) - set(LIGHT_LETTERS):  # SUMO shows no other state
+        # another letter stopped the run at its first tick: SUMO shows no other state
+        if not state or set(state) - set(SIGNAL_LETTERS):
             raise ReplayError(
                 f"{path}:{parser.CurrentLineNumber}: <tlsState> of light {tls_id!r}: state "
-                f"{state!r}, expected letters of {LIGHT_LETTERS} only"
+                f"{state!r}, expected letters of {SIGNAL_LETTERS} only"
             )
         if tls_id in last_time_s and time_s <= last_time_s[tls_id]:
             # out of order, the light's states would be looked up in a list that is not sorted

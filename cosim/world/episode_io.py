@@ -19,7 +19,15 @@ from cosim.paths import NETS_DIR
 from cosim.world.episode import EgoDimensions, EpisodeLog, TickRecord
 from cosim.world.roadmap import RoadMap
 from cosim.world.route import resolve_route
-from cosim.world.state import Actors, EgoState, LightStates, SumoEgoView
+from cosim.world.state import (
+    SIGNAL_LETTERS,
+    UNKNOWN_LIGHT,
+    ActorKind,
+    Actors,
+    EgoState,
+    LightStates,
+    SumoEgoView,
+)
 
 FORMAT = "cosim.episode/1"
 
@@ -154,6 +162,40 @@ def episode_file_problem(path: Path, net_root: Path | None = None) -> str | None
         return f"{path}: {problem}"
     problem = _route_problem(net, meta["route_edges"])
     return f"{path}: meta route_edges: {problem}" if problem else None
+
+
+_ACTOR_FLOATS = ("actor_xy", "actor_heading", "actor_speed", "actor_length", "actor_width")
+# The codes a lights array may hold: SUMO's letters, and the one perception writes unread.
+_LIGHT_CODES = np.frombuffer((SIGNAL_LETTERS + UNKNOWN_LIGHT).encode("ascii"), dtype=np.uint8)
+
+
+def episode_values_problem(path: Path, ticks: int) -> str | None:
+    """Why an episode file that episode_file_problem passed would give wrong examples, or
+    None: ticks other than its index line's (the index says which ticks have a future: drawn
+    past the file's end, their future was made up), actors of no finite place or size or of
+    no kind the raster draws (trained on as if absent), signal codes that are no SUMO letter
+    (the first such example stopped the training on a UnicodeDecodeError). It reads the
+    arrays in full."""
+    with np.load(path, allow_pickle=False) as z:
+        if len(z["ego"]) != ticks:
+            return f"{path}: holds {len(z['ego'])} ticks (ego's rows), its index line says {ticks}"
+        for name in _ACTOR_FLOATS:
+            values = z[name]
+            if not bool(np.isfinite(values).all()):
+                return f"{path}: array {name}: holds NaN or infinite values, expected finite ones"
+            if name in ("actor_length", "actor_width") and bool((values < 0).any()):
+                return f"{path}: array {name}: holds sizes below 0, expected metres >= 0"
+        kinds = sorted(int(k) for k in ActorKind)
+        other = z["actor_kind"][~np.isin(z["actor_kind"], kinds)]
+        if len(other):
+            return f"{path}: array actor_kind: holds {other[0]}, expected ActorKind codes {kinds}"
+        other = z["lights"][~np.isin(z["lights"], _LIGHT_CODES)]
+        if len(other):
+            return (
+                f"{path}: array lights: holds byte {other[0]}, expected the codes of SUMO's "
+                f"signal letters ({SIGNAL_LETTERS + UNKNOWN_LIGHT})"
+            )
+    return None
 
 
 # Each array's dtype kinds ("f" float, "iu" integer, ...) and shape, in the episode's ticks T,

@@ -25,6 +25,7 @@ EGO_TYPE_ID = "cosim_ego"  # its vType and route in SUMO (route files must not t
 EGO_ROUTE_ID = "cosim_ego_route"
 
 UNKNOWN_LIGHT = "?"  # a signal letter the perception model could not read
+SIGNAL_LETTERS = "rygGsuoO"  # the letters of a light's state SUMO shows
 # The ego's size unless a scenario says otherwise: the vehicle model's passenger car.
 EGO_LENGTH_M = VehicleParams().length_m
 EGO_WIDTH_M = VehicleParams().width_m

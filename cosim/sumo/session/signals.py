@@ -5,8 +5,7 @@ from __future__ import annotations
 import libsumo
 
 from cosim.sumo.session.errors import SessionError
-
-SIGNAL_LETTERS = "rygGsuoO"
+from cosim.world.state import SIGNAL_LETTERS
 
 
 class SignalControl:
