@@ -11,6 +11,7 @@ from conftest import net, run_one, variations_from
 from controllers.vehicle import Command
 from cosim.bench.scene_record import record_scene
 from cosim.loop.simulation import Simulation
+from cosim.metrics.outcome import evaluate
 from cosim.policy.agents.constant_velocity import ConstantVelocityAgent
 from cosim.policy.guard import PolicyError
 
@@ -190,3 +191,23 @@ def test_a_constant_speed_car_departs_at_its_lane_limit_whatever_the_seed(tmp_pa
             session.step()
             assert libsumo.vehicle.getSpeedFactor("lead") == 1.0
             assert libsumo.vehicle.getSpeed("lead") == pytest.approx(limit_mps, abs=0.01)
+
+
+def test_an_ego_driven_past_its_routes_end_arrives_in_sumo(tmp_path) -> None:
+    """Moved past a dead end, SUMO held the ego at the lane's end: a stop from 10 m/s in one
+    step in its log (decel 35 m/s^2). Past its route's end the ego arrives, as SUMO's own
+    driver does, and the run is complete with SUMO's ego seen to the last tick."""
+    text = f"""
+[[scenario]]
+name = "moving_end"
+net = "{net("straight_road")}"
+duration_s = 6.0
+ego = {{ edges = ["road"], depart_pos_m = 960.0, depart_speed_mps = 10.0 }}
+"""
+    episode = run_one(text, "idm", tmp_path)
+    assert episode.ended_by == "route_complete"
+    result = evaluate(episode.log)
+    assert result.outcome == "passes"
+    assert result.metrics["sumo_ego_lost_ticks"] == 0.0
+    log_lines = episode.sumo_log.read_text().splitlines()
+    assert not [ln for ln in log_lines if "emergency braking" in ln and "'ego'" in ln]

@@ -286,9 +286,15 @@ class Simulation:
         else:
             raise TypeError(f"expected a Trajectory or a Command, got {type(action).__name__}")
         s, lateral, _ = self.route.project(ego.xy_m, s_hint=self._s_m)
+        self.ego = ego
+        if s + self.dims.length_m / 2 >= self.route.length_m:
+            # past the route's end: arrived, as SUMO's own driver arrives (judged complete by
+            # the tick before, as that driver's last tick is)
+            self.session.ego_arrives()
+            self._end("route_complete")
+            return
         edge = self.route.edge_at(s)
         self.session.move_ego(ego, "" if edge.startswith(":") else edge, lateral)
-        self.ego = ego
 
     def _end(self, ended_by: str) -> None:
         self.done, self.ended_by = True, ended_by

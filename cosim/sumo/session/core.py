@@ -229,6 +229,13 @@ class Session:
         if self._ego_exists():
             libsumo.vehicle.remove(EGO_ID)
 
+    def ego_arrives(self) -> None:
+        """The ego has driven past its route's end: out of SUMO as an arrived car. Moved
+        there, SUMO would hold it at the lane's end instead (a stop from speed in one step,
+        logged as the ego's emergency braking, with its followers braking for it)."""
+        if self._ego_exists():
+            libsumo.vehicle.remove(EGO_ID, libsumo.constants.REMOVE_ARRIVED)
+
     def move_ego(self, ego: EgoState, edge_hint: str, lateral_m: float) -> None:
         """Put SUMO's ego exactly at the harness's pose for the next step.
 
