@@ -113,7 +113,12 @@ class _LocatedReader(xml.sax.handler.ContentHandler):
 
     def _check_location(self, attrs: Any) -> None:
         """The numbers sumolib keeps as text and the map reads later (its bounds, offset)."""
-        for key, count in (("netOffset", 2), ("convBoundary", 4)):
+        # A net shifted in height (netconvert --offset.z) has an offset of x, y and z; the map
+        # reads its x and y.
+        for key, counts, also in (
+            ("netOffset", (2, 3), " (3 with a height)"),
+            ("convBoundary", (4,), ""),
+        ):
             text = attrs.get(key)
             if text is None:
                 continue  # sumolib names the missing attribute
@@ -121,10 +126,10 @@ class _LocatedReader(xml.sax.handler.ContentHandler):
                 numbers = [float(v) for v in text.split(",")]
             except ValueError:
                 numbers = []
-            if len(numbers) != count or not all(math.isfinite(v) for v in numbers):
+            if len(numbers) not in counts or not all(math.isfinite(v) for v in numbers):
                 raise self._fail(
-                    "location", attrs, f"{key}={text!r}: expected {count} finite numbers "
-                    "apart by commas"
+                    "location", attrs, f"{key}={text!r}: expected {counts[0]} finite numbers "
+                    f"apart by commas{also}"
                 )  # fmt: skip
         self.located = True
 

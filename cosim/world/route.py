@@ -223,18 +223,20 @@ def _choose_links(
 
 def _densify(
     pts: np.ndarray, owner: np.ndarray, max_step_m: float
-) -> tuple[np.ndarray, np.ndarray]:
-    """Insert points on long segments so that no two neighbours are over max_step_m apart."""
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Insert points on long segments so that no two neighbours are over max_step_m apart;
+    also where each input point is in the output."""
     seg = np.linalg.norm(np.diff(pts, axis=0), axis=1)
     extra = np.maximum(np.ceil(seg / max_step_m).astype(int) - 1, 0)
+    at = np.arange(len(pts)) + np.concatenate([[0], np.cumsum(extra)])
     if not extra.any():
-        return pts, owner
+        return pts, owner, at
     out, own = [pts[:1]], [owner[:1]]
     for k, n in enumerate(extra):
         u = np.arange(1, n + 2)[:, None] / (n + 1)
         out.append(pts[k] + u * (pts[k + 1] - pts[k]))
         own.append(np.full(n + 1, owner[k + 1]))
-    return np.concatenate(out), np.concatenate(own)
+    return np.concatenate(out), np.concatenate(own), at
 
 
 def _assemble(rm: RoadMap, edges: list[str], first: str, chosen: list[Link]) -> EgoRoute:
@@ -258,8 +260,9 @@ def _assemble(rm: RoadMap, edges: list[str], first: str, chosen: list[Link]) -> 
     pts = np.concatenate([p for _, p, _ in pieces])
     owner = np.concatenate([np.full(len(p), k) for k, (_, p, _) in enumerate(pieces)])
     keep = np.concatenate([[True], np.linalg.norm(np.diff(pts, axis=0), axis=1) > 1e-3])
+    first_raw = np.cumsum([0] + [len(p) for _, p, _ in pieces[:-1]])  # each piece's first point
     # 1 % below the bound: the smoothing below stretches a path by far less than that.
-    pts, owner = _densify(pts[keep], owner[keep], 0.99 * MAX_SPACING_M)
+    pts, owner, at = _densify(pts[keep], owner[keep], 0.99 * MAX_SPACING_M)
     # A path a car can follow: no corner of the lane shapes or of their joints survives.
     pts = smooth_lane_path(pts)
     s = arc_length_m(pts)
@@ -267,6 +270,12 @@ def _assemble(rm: RoadMap, edges: list[str], first: str, chosen: list[Link]) -> 
     # Pieces are contiguous: each starts where the previous one ends (its shared first point
     # was dropped as a duplicate).
     starts = np.concatenate([[0.0], s[np.maximum(last_idx[:-1], 0)]])
+    # A piece that does not begin where the one before ends begins at its own first point:
+    # a net built without internal lanes leaves the whole junction between a link's two
+    # lanes (SUMO's cars jump it), and the path across it is the junction's, not the
+    # to-lane's (junction_spans_m: a junction the ego takes no time to cross gives way to no one).
+    gap = keep[first_raw[1:]]
+    starts[1:][gap] = s[at[np.cumsum(keep)[first_raw[1:][gap]] - 1]]
     links = tuple(
         (float(s[last_idx[k]]), chosen[link_k])
         for k, (_, _, link_k) in enumerate(pieces)
