@@ -494,6 +494,28 @@ def test_min_ttc_closing_on_slower_lead(cross):
     assert evaluate(log).metrics["min_ttc_s"] == pytest.approx(gap_last / 5.0, abs=1e-3)
 
 
+@pytest.mark.parametrize(("lateral_m", "ttc_capped"), [(2.1, True), (1.5, False)])
+def test_min_ttc_counts_a_parked_car_passed_beside_only_if_the_ego_would_hit_it(
+    cross, lateral_m, ttc_capped
+):
+    """A car 2.1 m beside the ego's line leaves 0.3 m between the boxes: inside the path's
+    0.5 m margin (a leader for the stuck rule), passed at 10 m/s, not run into; it read
+    0 s. At 1.5 m the boxes overlap across the route and the ego closes on it."""
+    rm, route = cross
+    ego = drive(20.0, 10.0, 10)
+    h = route.heading_at(50.0)
+    beside = route.point_at(50.0) + lateral_m * np.array([-np.sin(h), np.cos(h)])
+    parked = {"id": "parked", "xy": beside, "heading": h, "speed": 0.0}
+    log = make_log(rm, route, ego, 10.0, actors_at=lambda i: actors(parked))
+    res = evaluate(log)
+    assert res.metrics["collisions"] == 0.0
+    if ttc_capped:
+        assert res.metrics["min_ttc_s"] == 10.0
+    else:
+        gap_last = (50.0 - HALF_L) - (ego[-1] + HALF_L)
+        assert res.metrics["min_ttc_s"] == pytest.approx(gap_last / 10.0, abs=1e-3)
+
+
 # ------------------------------------------------------------------ speeding and comfort
 
 

@@ -38,6 +38,9 @@ class ActorsInPath:
     tick: np.ndarray  # (K,) int
     gap_m: np.ndarray  # (K,)
     along_speed_mps: np.ndarray  # (K,)
+    # free space across the route between the actor's box and the ego's own width at its
+    # offset (m): <= 0 where the box overlaps the strip the ego sweeps, > 0 inside the margin
+    clearance_m: np.ndarray  # (K,)
 
 
 def route_vertices(route: EgoRoute) -> tuple[np.ndarray, np.ndarray]:
@@ -239,11 +242,12 @@ class EpisodeView:
         half_l, half_w = 0.5 * self.actor("length")[rows], 0.5 * self.actor("width")[rows]
         along_ext = np.abs(half_l * np.cos(dh)) + np.abs(half_w * np.sin(dh))
         across_ext = np.abs(half_l * np.sin(dh)) + np.abs(half_w * np.cos(dh))
-        corridor = 0.5 * self.log.ego_dims.width_m + PATH_MARGIN_M
+        half_width = 0.5 * self.log.ego_dims.width_m
         rear_s = s - along_ext
         # The corridor follows the ego's own offset from the route (nudges, lane changes).
         offset = np.abs(lat - self.ego_lateral_m[t])
-        in_path = (offset - across_ext <= corridor) & (s + along_ext > s_ego)
+        clearance = offset - across_ext - half_width
+        in_path = (clearance <= PATH_MARGIN_M) & (s + along_ext > s_ego)
         # Off the ends of the route the projection is clamped: nothing there is "in the path".
         in_path &= (s > s_m[0] + 1e-6) & (s < s_m[-1] - 1e-6)
         keep = np.nonzero(in_path)[0]
@@ -253,4 +257,5 @@ class EpisodeView:
             tick=t[keep],
             gap_m=np.maximum(rear_s[keep] - self.ego_front_s_m[t[keep]], 0.0),
             along_speed_mps=(self.actor("speed")[rows] * np.cos(dh))[keep],
+            clearance_m=clearance[keep],
         )
