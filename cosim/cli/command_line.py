@@ -10,9 +10,12 @@ torch. Options that several commands share come from `cosim.cli.options`.
 from __future__ import annotations
 
 import argparse
+import atexit
 import importlib
+import os
 import re
 import sys
+import threading
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -125,6 +128,33 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    code = _run(argv)
+    if argv is None:  # the `cosim` command itself (a caller passing argv goes on running)
+        _end_without_waiting_for_threads(code)
+    return code
+
+
+def _end_without_waiting_for_threads(code: int) -> None:
+    """Exit now when threads a policy started are still running: Python would wait for them
+    at exit, and a policy's worker thread that never ends made a finished `cosim run
+    --workers 0` (or `render`, `bench loop`) hang with its results written."""
+    left = [t for t in threading.enumerate() if t.is_alive() and not t.daemon]
+    left = [t for t in left if t is not threading.main_thread()]
+    if not left:
+        return
+    names = ", ".join(t.name for t in left[:3]) + (", ..." if len(left) > 3 else "")
+    print(
+        f"cosim: {len(left)} thread(s) started by the policy still running ({names}): "
+        "not waiting for them",
+        file=sys.stderr,
+    )
+    atexit._run_exitfuncs()  # what exit would run, then leave without joining the threads
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
+
+
+def _run(argv: Sequence[str] | None) -> int:
     args = build_parser().parse_args(argv)
     from cosim.scenario.tomlschema import ConfigError, one_line
 

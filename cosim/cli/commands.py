@@ -57,6 +57,13 @@ def report(args: argparse.Namespace) -> int:
         return [out / REPORT_FILE, *pictures]
 
     source, doc = _checked_results(args.dir, "report folder", outputs)
+    if not doc["results"]:  # the page would show nothing, and say nothing of why
+        from cosim.scenario.tomlschema import ConfigError
+
+        raise ConfigError(
+            f"{source}: holds no records (a run stopped before its first job ended?): "
+            "nothing to report"
+        )
     print(f"report: {write_report(source.parent, doc)}")
     return 0
 

@@ -1,7 +1,7 @@
 """The harness calls a policy only through here. What it raises (a `sys.exit()` too), and a
 trajectory the harness cannot drive (not a Trajectory, arrays of the wrong shape or type,
-non-finite values, a dt_s that is not a positive number), become a PolicyError naming the
-policy: the run ends as an `error` record and the suite goes on.
+non-finite values, a dt_s that is not a positive number, waypoints in another frame or unit),
+become a PolicyError naming the policy: the run ends as an `error` record and the suite goes on.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import numpy as np
 
 from controllers.tracker import DEFAULT_LATERAL_LAW, lateral_weights
 from cosim.policy.api import Observation, Policy, ScenarioContext, Trajectory
-from cosim.policy.plugins import UserCode
+from cosim.policy.plugins import UserCode, raised_at
 
 # The farthest a waypoint may lie from the ego (a route's length at most: an ego departs at most
 # 100 km along its route): beyond it no plan is meant, and the tracker's squares overflow.
@@ -28,17 +28,21 @@ MAX_WAYPOINTS = 10_000
 # apart (the harness ticks every 0.2 s), at most 100 m/s either way (360 km/h).
 DT_RANGE_S = (0.01, 10.0)
 MAX_PLAN_SPEED_MPS = 100.0
+# How much farther than that speed reaches a waypoint may lie: a plan drawn from another point
+# of the car than its box centre (its front, its rear axle).
+PLAN_REACH_SLACK_M = 10.0
 
 
 class PolicyError(RuntimeError):
     """A policy failed; the message names it and says how."""
 
 
-def failure_cause(exc: Exception) -> str:
+def failure_cause(exc: BaseException) -> str:
     """What one run's failure says: its type, message and where it was raised; a policy's
     failure is placed where the policy raised, not where the harness called it."""
-    cause = exc.__cause__ if isinstance(exc, PolicyError) and exc.__cause__ else exc
-    last = traceback.extract_tb(cause.__traceback__)[-1] if cause.__traceback__ else None
+    if isinstance(exc, PolicyError):  # where the policy's own code raised, if it did
+        return f"{type(exc).__name__}: {exc}{raised_at(exc.__cause__) if exc.__cause__ else ''}"
+    last = traceback.extract_tb(exc.__traceback__)[-1] if exc.__traceback__ else None
     where = f" (at {Path(last.filename).name}:{last.lineno})" if last else ""
     return f"{type(exc).__name__}: {exc}{where}"
 
@@ -69,6 +73,8 @@ def trajectory_problem(value: Any, ego_xy_m: np.ndarray | None = None) -> str | 
     k = xy.shape[0] if xy.ndim >= 1 else 0
     if k == 0:
         return "returned a trajectory without waypoints (xy_m must be (K, 2), K >= 1)"
+    if xy.ndim != 2 or xy.shape[1] != 2:  # else K is read off a (2, K) array: "expected (2, 2)"
+        return f"returned a bad trajectory: xy_m has shape {xy.shape}, expected (K, 2)"
     if k > MAX_WAYPOINTS:
         return f"returned a trajectory of {k} waypoints, expected at most {MAX_WAYPOINTS}"
     for name, shape in (("xy_m", (k, 2)), ("heading_rad", (k,)), ("speed_mps", (k,))):
@@ -90,13 +96,31 @@ def trajectory_problem(value: Any, ego_xy_m: np.ndarray | None = None) -> str | 
             f"{MAX_PLAN_SPEED_MPS:g} m/s either way"
         )
     if ego_xy_m is not None:
-        distance_m = np.hypot(*(xy.astype(np.float64) - ego_xy_m).T).max()
+        distances_m = np.hypot(*(xy.astype(np.float64) - ego_xy_m).T)
+        distance_m = distances_m.max()
         if not distance_m <= MAX_WAYPOINT_DISTANCE_M:  # an overflow to inf too
             return (
                 f"returned a bad trajectory: a waypoint {distance_m:.3g} m from the ego, "
                 f"expected at most {MAX_WAYPOINT_DISTANCE_M:g} m (world coordinates, metres)"
             )
+        # Waypoint i is (i + 1) dt_s ahead. A plan none of whose waypoints the fastest plan
+        # reaches by its time is in another frame or unit (the ego's frame, centimetres,
+        # degrees), which the tracker drove off the road as if the policy had meant it; a
+        # learned model's stray waypoint among near ones is driven, as before.
+        reach_m = MAX_PLAN_SPEED_MPS * dt * np.arange(1, k + 1) + PLAN_REACH_SLACK_M
+        if np.all(distances_m > reach_m):
+            return (
+                f"returned a bad trajectory: waypoint 0 ({dt:g} s ahead) lies "
+                f"{distances_m[0]:.4g} m from the ego at {_xy_text(ego_xy_m)}, and no waypoint "
+                f"is within what {MAX_PLAN_SPEED_MPS:g} m/s reaches by its time (with "
+                f"{PLAN_REACH_SLACK_M:g} m to spare): waypoints are world coordinates in metres, "
+                "not the ego's frame"
+            )
     return None
+
+
+def _xy_text(xy_m: np.ndarray) -> str:
+    return f"({float(xy_m[0]):.1f}, {float(xy_m[1]):.1f})"
 
 
 def reset_policy(policy: Policy, label: str, context: ScenarioContext) -> None:

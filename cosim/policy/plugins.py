@@ -13,19 +13,22 @@ pyproject.toml is read when the installed metadata lacks the name.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import importlib
 import importlib.metadata
 import importlib.util
 import inspect
+import os
 import re
 import sys
-from collections.abc import Callable
+import traceback
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 from types import ModuleType
-from typing import Any
+from typing import Any, NoReturn
 
 import numpy as np
 import tomllib
@@ -50,28 +53,83 @@ class PluginError(ValueError):
 USER_CODE_ERRORS = (BaseException,)
 
 
+class _KeptProcess:
+    """What a user's code must not change of the harness's process while it runs there: the
+    working folder (a policy's os.chdir() moved every relative path the harness writes after
+    it: results.json went to another folder, `cosim render`'s frames failed) is set back when
+    the code returns; its os._exit() raises SystemExit instead (in this process it ended the
+    whole command with status 0 and nothing written), except in a child the code forked."""
+
+    __slots__ = ("cwd", "exit", "pid")
+
+    def __init__(self) -> None:
+        try:
+            self.cwd: str | None = os.getcwd()
+        except OSError:  # a working folder removed under the harness: nothing to set back
+            self.cwd = None
+        self.exit, self.pid = os._exit, os.getpid()
+        os._exit = self._exit_raises  # type: ignore[assignment]
+
+    def _exit_raises(self, code: int) -> NoReturn:
+        if os.getpid() != self.pid:  # a child process the user's code forked: its own exit
+            self.exit(code)
+        raise SystemExit(f"os._exit({code})")
+
+    def restore(self) -> None:
+        os._exit = self.exit
+        if self.cwd is not None:
+            with contextlib.suppress(OSError):  # the harness's folder removed meanwhile
+                os.chdir(self.cwd)
+
+
+@contextlib.contextmanager
+def kept_process() -> Iterator[None]:
+    """_KeptProcess around a user's code that is not called through UserCode (its import,
+    its factory)."""
+    kept = _KeptProcess()
+    try:
+        yield
+    finally:
+        kept.restore()
+
+
 class UserCode:
     """`with UserCode(Error, "agent {!r} raised in act: {raised}", label):` around a user's
     own code: the user's Ctrl-C ends the command; anything else the code raises (sys.exit()
-    too) becomes Error, its message the template with the args and `raised` filled in (the
-    exception's type and text). A class, not a generator: it wraps the policy every tick, and
+    and os._exit() too) becomes Error, its message the template with the args and `raised`
+    filled in (the exception's type and text); the working folder is the harness's again
+    after it (_KeptProcess). A class, not a generator: it wraps the policy every tick, and
     the message is formatted only when something was raised."""
 
-    __slots__ = ("error", "template", "args")
+    __slots__ = ("error", "template", "args", "kept")
 
     def __init__(self, error: Callable[[str], Exception], template: str, *args: Any) -> None:
         self.error, self.template, self.args = error, template, args
 
     def __enter__(self) -> None:
-        return None
+        self.kept = _KeptProcess()
 
     def __exit__(
         self, kind: type[BaseException] | None, exc: BaseException | None, _tb: Any
     ) -> bool:
+        self.kept.restore()
         if exc is None or isinstance(exc, KeyboardInterrupt):
             return False  # nothing raised, or the user's Ctrl-C: it goes on up
         raised = f"{type(exc).__name__}: {exc}"  # USER_CODE_ERRORS: any other exception
         raise self.error(self.template.format(*self.args, raised=raised)) from exc
+
+
+# The harness's own code: a user's failure is placed at its last line outside of it.
+_HARNESS_DIR = str(Path(__file__).resolve().parents[1]) + os.sep
+
+
+def raised_at(exc: BaseException) -> str:
+    """' (at FILE:LINE)': the last line outside the harness that `exc` passed through (the
+    user's own, not the harness's call of it nor its stand-in for os._exit), or ''."""
+    frames = traceback.extract_tb(exc.__traceback__)
+    mine = [f for f in frames if not f.filename.startswith("<")]  # not <frozen importlib...>
+    mine = [f for f in mine if not str(Path(f.filename).resolve()).startswith(_HARNESS_DIR)]
+    return f" (at {Path(mine[-1].filename).name}:{mine[-1].lineno})" if mine else ""
 
 
 def absolute_path(path: Path) -> Path:
@@ -122,12 +180,17 @@ def _module_from_file(path: Path) -> ModuleType:
     module = importlib.util.module_from_spec(spec)
     sys.modules[name] = module  # dataclasses and pickling look their module up here
     try:
-        spec.loader.exec_module(module)
+        with kept_process():
+            spec.loader.exec_module(module)
     except KeyboardInterrupt:  # the user's Ctrl-C ends the command
         raise
     except USER_CODE_ERRORS as exc:
         del sys.modules[name]
-        raise PluginError(f"importing {path} failed: {type(exc).__name__}: {exc}") from exc
+        # the file's own line that raised (a SyntaxError's message names its line itself)
+        frames = traceback.extract_tb(exc.__traceback__)
+        lines = [f.lineno for f in frames if f.filename == str(path)]
+        at = f" (at {path.name}:{lines[-1]})" if lines and not isinstance(exc, SyntaxError) else ""
+        raise PluginError(f"importing {path} failed: {type(exc).__name__}: {exc}{at}") from exc
     return module
 
 
@@ -142,6 +205,12 @@ def load_reference(text: str) -> Callable[[], Any] | AgentFactory:
         except (OSError, ValueError):  # a name too long, a NUL
             found = False
         if not found:
+            try:
+                folder = path.is_dir()
+            except (OSError, ValueError):
+                folder = False
+            if folder:
+                raise PluginError(f"{path} is a folder, expected a Python file (FILE.py:ATTR)")
             raise PluginError(f"file not found: {path}")
         module, where = _module_from_file(path), str(path)
     else:

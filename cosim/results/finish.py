@@ -12,14 +12,14 @@ from typing import Any
 
 from rich.console import Console
 
-from cosim.results.regression import compare_records, load_checked, print_comparison
+from cosim.results.regression import compare_records, load_baseline, print_comparison
 from cosim.results.results_file import RESULTS_FILE, load_results, results_document
 
 
 def check_baseline(baseline: Path | None) -> None:
     """Raise ConfigError now for a baseline that finish_run would reject later."""
     if baseline is not None:
-        load_checked(baseline)
+        load_baseline(baseline)
 
 
 def _document(out_dir: Path, records: list[dict[str, Any]]) -> dict[str, Any]:
@@ -59,7 +59,7 @@ def finish_run(
         console.print(f"report: {write_report(out_dir, _document(out_dir, records))}")
     if baseline is None:
         return 0
-    old = load_checked(baseline)
+    old = load_baseline(baseline)
     comparison = compare_records(old["results"], records)
     print_comparison(comparison, console, str(baseline))
     return 1 if comparison.regressed else 0

@@ -297,8 +297,20 @@ def compare_records(
     )
 
 
+def load_baseline(path: Path) -> dict[str, Any]:
+    """A results document to compare with: checked, and holding records. One without (a run
+    stopped before its first job ended) made every comparison "no regression", exit 0."""
+    doc = load_checked(path)
+    if not doc["results"]:
+        raise ConfigError(
+            f"{path}: holds no records (a run stopped before its first job ended?): nothing to "
+            "compare with; give a results file of a run that finished jobs"
+        )
+    return doc
+
+
 def compare_files(old_path: Path, new_path: Path) -> Comparison:
-    return compare_records(load_checked(old_path)["results"], load_checked(new_path)["results"])
+    return compare_records(load_baseline(old_path)["results"], load_checked(new_path)["results"])
 
 
 def _fmt(value: Any) -> str:

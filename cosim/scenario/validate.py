@@ -25,7 +25,7 @@ from cosim.policy.agents import (
     weights_given_twice,
 )
 from cosim.policy.agents import options_type as agent_options_type
-from cosim.policy.plugins import USER_CODE_ERRORS
+from cosim.policy.plugins import USER_CODE_ERRORS, raised_at
 from cosim.scenario.config import ActorConfig, ExpectConfig
 from cosim.scenario.placement import (
     actor_id_of,
@@ -203,8 +203,8 @@ def _check_agent(spec: AgentSpec, variation: Variation, source: Path, where: str
             raise
         except USER_CODE_ERRORS as exc:  # whatever stops the agent from being made
             problem = f"{type(exc).__name__}: {exc}" if not str(exc) else str(exc)
-            if spec.is_reference:  # a user's policy: name it and say what it raised
-                problem = f"{spec.label} failed: {type(exc).__name__}: {exc}"
+            if spec.is_reference:  # a user's policy: name it, say what it raised and where
+                problem = f"{spec.label} failed: {type(exc).__name__}: {exc}{raised_at(exc)}"
             _agents_checked[key] = problem
     problem = _agents_checked[key]
     if problem is not None:

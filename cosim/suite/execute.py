@@ -7,6 +7,7 @@ already computed by other runs is lost.
 from __future__ import annotations
 
 import dataclasses
+import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -163,6 +164,18 @@ def error_record(job: Job, cause: str, wall_time_s: float) -> RunRecord:
 
 
 def run_job(job: Job) -> RunRecord:
+    environment = dict(os.environ)
+    try:
+        return _run_job(job)
+    finally:
+        # A policy's os.environ changes end with its run: the next run in this process (all
+        # of them with --workers 0, a worker's next job) must not depend on the order.
+        if os.environ != environment:
+            os.environ.clear()
+            os.environ.update(environment)
+
+
+def _run_job(job: Job) -> RunRecord:
     t0 = time.perf_counter()
     try:
         policy = make_policy(job.agent)

@@ -27,6 +27,7 @@ from cosim.policy.plugins import (
     checked_policy,
     entry_points,
     is_reference,
+    kept_process,
     load_entry_point,
     load_reference,
     resolve_reference,
@@ -166,6 +167,11 @@ def factory_for(spec: AgentSpec) -> AgentFactory:
             return as_factory(load_reference(spec.name))
     except PluginError as exc:
         raise UnknownAgentError(f"agent {spec.name!r}: {exc}") from exc
+    if spec.name.endswith(".py"):  # a file with no ATTR, or one that is no Python name
+        raise UnknownAgentError(
+            f"agent {spec.name!r}: a policy file is named FILE.py:ATTR, ATTR the name of a "
+            "class or factory the file defines (letters, digits and _, not first a digit)"
+        )
     raise UnknownAgentError(f"unknown agent {spec.name!r} ({_expected()})")
 
 
@@ -189,7 +195,8 @@ def declares_options(spec: AgentSpec) -> bool:
 def make_policy(spec: AgentSpec) -> Policy:
     factory = factory_for(spec)
     try:
-        policy = factory.make(spec.weights)
+        with kept_process():  # the user's constructor runs in the harness's process
+            policy = factory.make(spec.weights)
     except PluginError as exc:
         raise UnknownAgentError(f"agent {spec.name!r}: {exc}") from exc
     if spec.name in AGENTS:
