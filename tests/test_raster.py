@@ -99,6 +99,34 @@ def test_small_config_renders(signal_map) -> None:
     assert frame[IX.route, 150, 100] == cfg.ROUTE_LEVEL
 
 
+def test_thin_lines_are_whole_at_any_angle_of_the_view(signal_map) -> None:
+    """At the shipped driver's 0.4 m/px the lines are one pixel wide. Cut out of the map's
+    north-up tiles by nearest sampling, a line at 20-35 degrees to the tile lost pixels every
+    few steps: dashes that an axis-aligned road never shows (two real maps: 7-14 % of the
+    line pixels, in 17-19 times as many pieces). Drawn in the view, the lines within 16 m of the ego
+    make as many pieces at any angle of the view as at none."""
+    rm, big = signal_map
+    c = RasterConfig(width_px=200, height_px=200, m_per_px=0.4, ego_px=(100.0, 160.0))
+    r = Rasterizer(rm, big.route, c)
+    assert c.px(c.line_width_m) == 1 and c.px(c.stop_line_width_m) == 1
+    disk = np.zeros((c.height_px, c.width_px), np.uint8)
+    cv2.circle(disk, (100, 160), 40, 1, -1)
+
+    def pieces(rotation_deg: float) -> list[int]:
+        h = History(c)
+        h.push(snapshot(0, Actors.empty(), lights_c(())), ego_at(228.0))  # 8 m before the line
+        f = r.render(h, rotation_rad=np.radians(rotation_deg))
+        drawn = [f[1] > 0, f[2] == cfg.MARK_SIGNAL_STOP]  # lane lines and curbs, stop lines
+        return [
+            cv2.connectedComponents(d.astype(np.uint8) & disk, connectivity=8)[0] - 1 for d in drawn
+        ]
+
+    axis_aligned = pieces(0.0)
+    assert min(axis_aligned) > 0
+    for angle in (12.0, 22.5, 30.0, 63.0):
+        assert pieces(angle) == axis_aligned, angle
+
+
 # ---------------------------------------------------------------- channels
 
 

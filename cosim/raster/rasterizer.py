@@ -63,8 +63,8 @@ class Rasterizer:
         self.static = static_layers(roadmap, self.config)
         self.signals = SignalLanes.of(roadmap)
         self._static_buf = np.zeros((self.config.height_px, self.config.width_px, 4), np.uint8)
-        # What _static_buf holds now: (raster_from_world, with_stop_signs), or None.
-        self._static_key: tuple[np.ndarray, bool] | None = None
+        # The raster_from_world whose view _static_buf holds now, or None.
+        self._static_key: np.ndarray | None = None
         self._s_hint: float | None = None
         self._route_ahead: tuple[tuple[bytes, float | None], np.ndarray] | None = None
         self.last_visible_actors = 0
@@ -120,19 +120,18 @@ class Rasterizer:
         self._route_ahead = (key, pts)  # the answer for this position and search hint
         return pts
 
-    def _static_view(self, raster_from_world: np.ndarray, with_stop_signs: bool) -> np.ndarray:
-        """The static layers of this view in _static_buf (H, W, 4); a view equal to the last
-        one (a car waiting at a light) is not cut out again."""
+    def _static_view(self, raster_from_world: np.ndarray) -> np.ndarray:
+        """The static areas of this view in _static_buf (H, W, 4), its lines plane empty; a
+        view equal to the last one (a car waiting at a light) is not cut out again."""
         key = self._static_key
-        same = key is not None and key[1] == with_stop_signs
-        if not (same and np.array_equal(key[0], raster_from_world)):
-            self.static.view(raster_from_world, self._static_buf, with_stop_signs=with_stop_signs)
-            self._static_key = (raster_from_world.copy(), with_stop_signs)
+        if not (key is not None and np.array_equal(key, raster_from_world)):
+            self.static.view(raster_from_world, self._static_buf)
+            self._static_key = raster_from_world.copy()
         return self._static_buf
 
     def road_mask(self, raster_from_world: np.ndarray) -> np.ndarray:
         """(H, W) uint8 0/1 drivable area in this view."""
-        self._static_view(raster_from_world, True)
+        self._static_view(raster_from_world)
         return (self._static_buf[..., 0] == cfg.ROAD_DRIVABLE).astype(np.uint8)
 
     # ------------------------------------------------------------ rendering
@@ -203,9 +202,10 @@ class Rasterizer:
         planes = self._planes
         key = ("static", m.tobytes(), with_stop_signs)
         if not all(planes.holds(k, key) for k in self._static_channels):
-            buf = self._static_view(m, with_stop_signs)
+            buf = self._static_view(m)
             # cv2.split into the planes is several times faster than mixChannels here.
             cv2.split(buf, [planes.frame[k] for k in self._static_channels])
+            self.static.draw_lines(m, planes.frame[1], planes.frame[2], with_stop_signs)
         for k in self._static_channels:
             planes.drawn(k, key)
 

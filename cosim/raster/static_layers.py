@@ -1,8 +1,14 @@
-"""Map layers that never change: roadmap (3 channels) and speed limit, pre-rendered once.
+"""Map layers that never change: roadmap (3 channels) and speed limit.
 
-The map is drawn at the raster resolution into world-aligned tiles (north up) that overlap by
-more than a view's diagonal, so any view, however rotated, lies inside one tile and is cut out
-with a single cv2.warpAffine. Tiles are drawn on first use and kept (least recently used out).
+The areas (road surface, crosswalks) and the speed-limit lane centres are drawn at the raster
+resolution into world-aligned tiles (north up) that overlap by more than a view's diagonal, so
+any view, however rotated, lies inside one tile and is cut out with a single cv2.warpAffine.
+Tiles are drawn on first use and kept (least recently used out). The thin lines (lane lines,
+curbs, stop lines) are drawn into each view itself: a line one pixel wide, cut out of a tile
+at an angle by nearest sampling, loses pixels wherever the two grids beat against each other
+(on two real OSM nets of the SUMO package, 7-14 % of its pixels, in 17-19 times as many
+pieces: benchmarks/thin_lines.py), so a road at 20-35 degrees to the map's axes would be drawn
+in dashes that an axis-aligned road never shows.
 """
 
 from __future__ import annotations
@@ -28,17 +34,38 @@ MAX_TILES = 24
 
 @dataclass(frozen=True)
 class _Lines:
-    """Polylines in world metres with one grey level each, and their bounding boxes (K, 4)."""
+    """Polylines in world metres with one grey level each, and their bounding boxes (K, 4);
+    also all their points end to end (P, 2), to transform a view's lines in one operation."""
 
     pts: tuple[np.ndarray, ...]
     level: np.ndarray
     bbox: np.ndarray
+    flat: np.ndarray
+    count: np.ndarray
+    ends: list[int]  # line k ends before point ends[k] of flat
+    levels: tuple[int, ...]  # the distinct levels, lowest first
 
     @staticmethod
     def of(items: list[tuple[np.ndarray, int]]) -> _Lines:
-        pts = tuple(np.asarray(p, dtype=float) for p, _ in items)
+        pts = tuple(np.asarray(p, dtype=float).reshape(-1, 2) for p, _ in items)
         bb = np.array([[*p.min(0), *p.max(0)] for p in pts]) if pts else np.zeros((0, 4))
-        return _Lines(pts, np.array([lv for _, lv in items], dtype=int), bb)
+        count = np.array([len(p) for p in pts], dtype=int)
+        flat = np.concatenate(pts) if pts else np.zeros((0, 2))
+        level = np.array([lv for _, lv in items], dtype=int)
+        levels = tuple(sorted({int(v) for v in level}))
+        return _Lines(pts, level, bb, flat, count, np.cumsum(count).tolist(), levels)
+
+    def fixed_px(self, sel: np.ndarray, to_px: np.ndarray) -> list[np.ndarray]:
+        """Lines sel through to_px (world -> pixels) as cv2's fixed-point polylines (a few
+        numpy operations in all, not per line: a view holds tens to hundreds of lines)."""
+        if len(sel) == len(self.count):  # every line (a small map): no gather
+            pts, ends = self.flat, self.ends
+        else:
+            pts = np.concatenate([self.pts[k] for k in sel.tolist()])
+            ends = np.cumsum(self.count[sel]).tolist()
+        scale = float(1 << SHIFT_BITS)
+        fixed = np.rint(pts @ (to_px[:2, :2].T * scale) + to_px[:2, 2] * scale).astype(np.int32)
+        return [fixed[a:b] for a, b in zip([0, *ends[:-1]], ends, strict=True)]
 
     def within(self, bounds: tuple[float, float, float, float]) -> np.ndarray:
         x0, y0, x1, y1 = bounds
@@ -110,7 +137,7 @@ class StaticLayers:
         x0, y1 = self.origin_m
         self.canvas_from_world = np.array([[r, 0.0, -x0 * r], [0.0, -r, y1 * r], [0.0, 0.0, 1.0]])
         self.world_from_canvas = np.linalg.inv(self.canvas_from_world)
-        self._tiles: OrderedDict[tuple[int, int, bool], np.ndarray] = OrderedDict()
+        self._tiles: OrderedDict[tuple[int, int], np.ndarray] = OrderedDict()
         veh = [
             ln for ln in roadmap.lanes.values() if ln.allows_vehicles and len(ln.centerline_m) >= 2
         ]
@@ -119,8 +146,9 @@ class StaticLayers:
             for ln in roadmap.lanes.values()
             if not ln.allows_vehicles and not ln.polygon.is_empty
         ]
-        self._curbs = _Lines.of([(ring, cfg.LINE_CURB) for ring in _rings(roadmap.drivable)])
-        self._lanes = _Lines.of(_lane_lines(roadmap))
+        # lane lines and curbs, one plane: drawn by level, the curbs (highest) last
+        curbs = [(ring, cfg.LINE_CURB) for ring in _rings(roadmap.drivable)]
+        self._lines = _Lines.of(_lane_lines(roadmap) + curbs)
         self._stops = {
             flag: _Lines.of(_stop_lines(roadmap, flag, config.signal_stop_lines))
             for flag in (True, False)
@@ -154,12 +182,13 @@ class StaticLayers:
             y1 - (v0 - 1) * m,
         )
 
-    def tile(self, i: int, j: int, with_stop_signs: bool = True) -> np.ndarray:
-        """(S, S, 4) uint8 tile whose pixel (0, 0) is canvas pixel (i, j) * stride."""
-        key = (i, j, with_stop_signs)
+    def tile(self, i: int, j: int) -> np.ndarray:
+        """(S, S, 4) uint8 tile whose pixel (0, 0) is canvas pixel (i, j) * stride: the areas
+        and the speed limit (the thin lines are the view's own, view())."""
+        key = (i, j)
         t = self._tiles.get(key)
         if t is None:
-            t = self._draw_tile(i, j, with_stop_signs)
+            t = self._draw_tile(i, j)
             self._tiles[key] = t
             while len(self._tiles) > MAX_TILES:
                 self._tiles.popitem(last=False)
@@ -167,7 +196,7 @@ class StaticLayers:
             self._tiles.move_to_end(key)
         return t
 
-    def _draw_tile(self, i: int, j: int, with_stop_signs: bool) -> np.ndarray:
+    def _draw_tile(self, i: int, j: int) -> np.ndarray:
         c = self.config
         size = self.tile_size_px
         tile_from_world = self.canvas_from_world.copy()
@@ -187,19 +216,9 @@ class StaticLayers:
             if rings:
                 cv2.fillPoly(plane, rings, level, cv2.LINE_8, SHIFT_BITS)
 
-        def lines(plane: np.ndarray, layer: _Lines, width_px: int) -> None:
-            idx = layer.within(bounds)
-            for level in np.unique(layer.level[idx]):
-                sel = idx[layer.level[idx] == level]
-                pts = [to_fixed(apply(tile_from_world, layer.pts[k])) for k in sel]
-                cv2.polylines(plane, pts, False, int(level), width_px, cv2.LINE_8, SHIFT_BITS)
-
         fill(planes[0], self._surface_other, cfg.ROAD_NON_VEHICLE)
         fill(planes[0], [self.roadmap.drivable], cfg.ROAD_DRIVABLE)
-        lines(planes[1], self._lanes, c.px(c.line_width_m))
-        lines(planes[1], self._curbs, c.px(c.line_width_m))
         fill(planes[2], self._crosswalks, cfg.MARK_CROSSWALK)
-        lines(planes[2], self._stops[with_stop_signs], c.px(c.stop_line_width_m))
         # Speed: draw in order so that normal lanes overwrite internal ones at their joins.
         idx = self._speed.within(bounds)
         width = c.px(c.lane_centre_width_m)
@@ -212,10 +231,9 @@ class StaticLayers:
 
     # ------------------------------------------------------------ views
 
-    def view(
-        self, raster_from_world: np.ndarray, out: np.ndarray, with_stop_signs: bool = True
-    ) -> None:
-        """Cut the view out of the right tile into out (H, W, 4) uint8."""
+    def view(self, raster_from_world: np.ndarray, out: np.ndarray) -> None:
+        """Cut the view's areas and speed limit out of the right tile into out (H, W, 4) uint8
+        (its lines plane left empty: draw_lines)."""
         c = self.config
         m = raster_from_world @ self.world_from_canvas  # raster_from_canvas
         # The view's corners in canvas pixels pick the tile; a 2x2 inverse in plain floats
@@ -231,13 +249,65 @@ class StaticLayers:
             ys.append((a * dv - cc * du) / det)
         i = int(math.floor((min(xs) - 2.0) / self.stride_px))
         j = int(math.floor((min(ys) - 2.0) / self.stride_px))
-        tile = self.tile(i, j, with_stop_signs)
+        tile = self.tile(i, j)
         m = m[:2].copy()  # raster_from_tile: the tile's pixel (0, 0) is canvas (i, j) * stride
         m[:, 2] += m[:, 0] * (i * self.stride_px) + m[:, 1] * (j * self.stride_px)
         flags = cv2.INTER_NEAREST if c.static_interp == "nearest" else cv2.INTER_LINEAR
         cv2.warpAffine(
             tile, m, (w, h), dst=out, flags=flags, borderMode=cv2.BORDER_CONSTANT, borderValue=0
         )
+
+    def draw_lines(
+        self,
+        raster_from_world: np.ndarray,
+        lines: np.ndarray,
+        markings: np.ndarray,
+        with_stop_signs: bool = True,
+    ) -> None:
+        """Draw the view's lane lines and curbs into lines (H, W) and its stop lines into
+        markings (H, W), over the crosswalks there; both contiguous uint8 planes."""
+        c = self.config
+        pad_px = c.px(max(c.line_width_m, c.stop_line_width_m)) + 2
+        bounds = _view_bounds_m(raster_from_world, c.width_px, c.height_px, pad_px)
+        _draw_lines(lines, self._lines, raster_from_world, bounds, c.px(c.line_width_m))
+        stops = self._stops[with_stop_signs]
+        _draw_lines(markings, stops, raster_from_world, bounds, c.px(c.stop_line_width_m))
+
+
+def _view_bounds_m(
+    raster_from_world: np.ndarray, w: int, h: int, pad_px: float
+) -> tuple[float, float, float, float]:
+    """World bounds (x0, y0, x1, y1) of a view of w x h pixels and pad_px around; the 2x2
+    inverse in plain floats (np.linalg.inv costs more than the rest)."""
+    a, b, tu = (float(v) for v in raster_from_world[0])
+    cc, d, tv = (float(v) for v in raster_from_world[1])
+    det = a * d - b * cc
+    xs, ys = [], []
+    for u, v in ((-pad_px, -pad_px), (w + pad_px, -pad_px), (w + pad_px, h + pad_px),
+                 (-pad_px, h + pad_px)):  # fmt: skip
+        du, dv = u - 0.5 - tu, v - 0.5 - tv
+        xs.append((d * du - b * dv) / det)
+        ys.append((a * dv - cc * du) / det)
+    return min(xs), min(ys), max(xs), max(ys)
+
+
+def _draw_lines(
+    plane: np.ndarray, layer: _Lines, to_px: np.ndarray, bounds: tuple, width_px: int
+) -> None:
+    """Draw the layer's lines within bounds (world metres) into plane through to_px (world ->
+    pixels), each at its level."""
+    idx = layer.within(bounds)
+    if len(idx) == 0:
+        return
+    pts = layer.fixed_px(idx, to_px)
+    if len(layer.levels) == 1:
+        cv2.polylines(plane, pts, False, layer.levels[0], width_px, cv2.LINE_8, SHIFT_BITS)
+        return
+    levels = layer.level[idx].tolist()
+    for level in layer.levels:  # the higher level over the lower
+        mine = [p for p, lv in zip(pts, levels, strict=True) if lv == level]
+        if mine:
+            cv2.polylines(plane, mine, False, level, width_px, cv2.LINE_8, SHIFT_BITS)
 
 
 _SHARED: weakref.WeakKeyDictionary[RoadMap, dict[RasterConfig, StaticLayers]] = (
