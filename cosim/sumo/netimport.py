@@ -23,8 +23,8 @@ pedestrians:
 from __future__ import annotations
 
 import argparse
-import gzip
 import os
+import re
 import subprocess
 import tempfile
 import xml.etree.ElementTree as ET
@@ -35,6 +35,8 @@ from typing import IO
 
 from cosim.scenario.tomlschema import ConfigError, named_file_problem, shown_path
 from cosim.sumo.home import sumo_binary, sumo_home
+from cosim.sumo.osm_scan import number_or_nan, open_maybe_gzip, scan_osm
+from cosim.world.roadmap import MAX_LANE_M
 
 TYPE_MAPS = ("osmNetconvert.typ.xml", "osmNetconvertUrbanDe.typ.xml",
              "osmNetconvertPedestrians.typ.xml")  # fmt: skip
@@ -68,6 +70,8 @@ class NetSummary:
     traffic_lights: int
     crossings: int
     sidewalk_lanes: int
+    longest_lane: str = ""
+    longest_lane_m: float = 0.0
 
     def line(self) -> str:
         return (
@@ -77,9 +81,27 @@ class NetSummary:
         )
 
 
-def _open_text(path: Path) -> IO[bytes]:
-    """The file's bytes, decompressed where its name ends .gz."""
-    return gzip.open(path, "rb") if path.suffix == ".gz" else path.open("rb")
+# Formats an extract comes in that netconvert does not read (it reads XML, plain or gzip'd, and
+# would report only a broken XML file): told by their first bytes, with the way to OSM XML.
+_OTHER_FORMATS: tuple[tuple[int, bytes, str], ...] = (
+    (0, b"BZh", "bzip2-compressed: decompress it first (bunzip2 -k FILE)"),
+    (0, b"\xfd7zXZ\x00", "xz-compressed: decompress it first (unxz -k FILE)"),
+    (0, b"\x28\xb5\x2f\xfd", "zstd-compressed: decompress it first (unzstd FILE)"),
+    (0, b"PK\x03\x04", "a zip archive: unpack the .osm file from it first"),
+    (4, b"\n\tOSMHeader", "OSM PBF (binary): convert it first (osmium cat FILE -o OUT)"),
+)
+
+
+def _other_format(path: Path) -> str | None:
+    with path.open("rb") as f:
+        head = f.read(16)
+    what = next((what for at, magic, what in _OTHER_FORMATS if head[at:].startswith(magic)), None)
+    if what is None:
+        return None
+    name = shown_path(path, 100)
+    return what.replace("FILE", name).replace(
+        "OUT", name.removesuffix(".pbf").removesuffix(".osm") + ".osm"
+    )
 
 
 def check_osm_file(path: Path) -> None:
@@ -92,8 +114,11 @@ def check_osm_file(path: Path) -> None:
             f"{shown_path(path)}: netconvert reads its file options as comma-separated lists: "
             "an OSM file whose path holds a comma cannot be read; rename it"
         )
+    other = _other_format(path)
+    if other:
+        raise ConfigError(f"{path}: not OSM XML, which netconvert reads: {other}")
     try:
-        with _open_text(path) as f:
+        with open_maybe_gzip(path) as f:
             _, root = next(ET.iterparse(f, events=("start",)))
     # zlib.error: a .gz file whose compressed data is corrupt (it is no OSError)
     except (ET.ParseError, StopIteration, OSError, EOFError, zlib.error) as exc:
@@ -120,14 +145,19 @@ def netconvert_command(osm_path: Path, out_path: Path) -> list[str]:
 
 def summarize(net_path: Path) -> NetSummary:
     """Counts from the net XML (streamed: city nets are tens of MB; gzip'd where .gz)."""
-    with _open_text(net_path) as f:
+    with open_maybe_gzip(net_path) as f:
         return _summarize(f)
 
 
 def _summarize(f: IO[bytes]) -> NetSummary:
     edges = passenger = crossings = sidewalks = tls = 0
+    longest, longest_m = "", 0.0
     for _, el in ET.iterparse(f, events=("end",)):
-        if el.tag == "tlLogic":
+        if el.tag == "lane":
+            length = number_or_nan(el.get("length", "0"))
+            if length > longest_m:
+                longest, longest_m = el.get("id", ""), length
+        elif el.tag == "tlLogic":
             tls += 1
         elif el.tag == "edge":
             function = el.get("function", "normal")
@@ -139,7 +169,7 @@ def _summarize(f: IO[bytes]) -> NetSummary:
                 passenger += any(_allows(lane, "passenger") for lane in lanes)
                 sidewalks += sum(lane.get("allow") == "pedestrian" for lane in lanes)
             el.clear()
-    return NetSummary(edges, passenger, tls, crossings, sidewalks)
+    return NetSummary(edges, passenger, tls, crossings, sidewalks, longest, longest_m)
 
 
 def _allows(lane: ET.Element, vclass: str) -> bool:
@@ -167,6 +197,7 @@ def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
             f"--out {shown_path(out_path, 100)}: SUMO reads its file options as "
             "comma-separated lists: a net named so cannot be run; rename it"
         )
+    scan = scan_osm(osm_path)  # after the cheap checks of --out: a bad name wastes no read
     # The temporary file lives in the nearest folder that exists: the missing ones are made
     # only for a network that was built, so a failed import leaves no folder behind.
     existing = Path(os.path.abspath(out_path)).parent
@@ -186,10 +217,22 @@ def import_osm(osm_path: Path, out_path: Path) -> NetSummary:
             said = (done.stderr or done.stdout).splitlines()
             errors = [ln.removeprefix("Error:").strip() for ln in said if ln.startswith("Error:")]
             message = "; ".join(errors or said[-5:]).strip() or f"exit status {done.returncode}"
+            # netconvert's "No nodes loaded." alone says nothing of why
+            reason = scan.no_road_reason() if errors == ["No nodes loaded."] else ""
+            message += f" ({reason})" if reason else ""
             raise ConfigError(f"{osm_path}: netconvert could not build a network: {message}")
         summary = summarize(tmp)
         if summary.passenger_edges == 0:
             raise ConfigError(f"{osm_path}: the network netconvert built has no road for cars")
+        if summary.longest_lane_m > MAX_LANE_M:  # the road map refuses it: generate, run
+            lane = summary.longest_lane
+            way = re.match(r"-?(\d+)", lane)  # netconvert names an edge after its OSM way
+            raise ConfigError(
+                f"{osm_path}: the network netconvert built cannot be driven: lane {lane!r}"
+                f"{f' (of OSM way {way.group(1)})' if way else ''} is "
+                f"{summary.longest_lane_m / 1000:.0f} km long, at most {MAX_LANE_M / 1000:g} km "
+                "(a node far from the rest of the extract?)"
+            )
         out_path.parent.mkdir(parents=True, exist_ok=True)
         tmp.replace(out_path)
         return summary
