@@ -10,6 +10,7 @@ from __future__ import annotations
 import dataclasses
 import json
 import pickle
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -125,6 +126,11 @@ def load_meta(path: Path) -> dict[str, Any]:
     for key in ("model", "raster"):
         if not isinstance(meta.get(key), dict):
             raise WeightsError(f"{meta_path}: '{key}' must be a table of settings")
+    for key in ("loss", "policy"):  # optional, but read as tables where they are there
+        if meta.get(key) is not None and not isinstance(meta[key], dict):
+            raise WeightsError(
+                f"{meta_path}: '{key}' must be a table of settings, got {meta[key]!r:.40}"
+            )
     return meta
 
 
@@ -142,7 +148,11 @@ def _unpickling_cause(exc: Exception) -> str:
 def load_state(path: Path) -> dict[str, Any]:
     """The state file, read as tensors and plain containers only (no pickled code runs)."""
     try:
-        state = torch.load(path, map_location="cpu", weights_only=True)
+        with warnings.catch_warnings():
+            # torch's notes on a file's pickle protocol would print above the one message
+            # that says what is wrong with it; a file that loads needs none of them either.
+            warnings.simplefilter("ignore")
+            state = torch.load(path, map_location="cpu", weights_only=True)
     except pickle.UnpicklingError as exc:
         if "GLOBAL" not in str(exc):  # not a pickle of objects: bytes that are no torch file
             raise WeightsError(
@@ -173,6 +183,13 @@ def load_model(path: Path) -> tuple[ChauffeurNet, RasterConfig, dict[str, Any]]:
     except (TypeError, ValueError, KeyError) as exc:
         raise WeightsError(f"{sidecar(path)}: bad model or raster settings ({exc})") from exc
     _raster_fits_model(path, model.cfg, raster)
+    if meta.get("policy") is not None:  # what `cosim run` drives the weights with
+        from agent.policy import PolicyOptions  # here: agent.policy imports this module
+
+        try:  # checked for every reader (a learner in datagen, an average's sidecar), not
+            PolicyOptions.from_dict(dict(meta["policy"]))  # only when a run starts to drive
+        except (TypeError, ValueError) as exc:
+            raise WeightsError(f"{sidecar(path)}: bad policy table ({exc})") from exc
     if "loss" in meta:  # what the weights were trained with: read by the evaluation's tables
         try:
             LossConfig.from_dict(meta["loss"])

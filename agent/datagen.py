@@ -277,6 +277,20 @@ def plan(
     return specs
 
 
+def _check_episode_outputs(out_dir: Path, todo: list[EpisodeSpec]) -> None:
+    """Every file the episodes to run write, free before the first runs: one taken by the other
+    kind (a folder named as an episode's file, a file where `episodes` or `work` goes) failed
+    every episode at its end, after its SUMO run, and left half-written files."""
+    from cosim.scenario.validate import check_outputs
+
+    written: list[Path] = []
+    for spec in todo:
+        episode = out_dir / "episodes" / f"{spec.episode_id}.npz"  # as run_episode_spec saves it
+        work = out_dir / "work" / spec.episode_id / "sumo.log"  # the episode's SUMO folder
+        written += [episode, episode.with_suffix(".tmp.npz"), work]  # save_episode's temporary
+    check_outputs(out_dir, "--out", written)
+
+
 def read_index(out_dir: Path) -> list[dict]:
     path = out_dir / "index.jsonl"
     if not path.is_file():
@@ -401,6 +415,7 @@ def datagen_command(args: argparse.Namespace) -> int:
         )
         if s.episode_id not in done
     ]
+    _check_episode_outputs(out_dir, todo)
     failed = 0
     _end_last_line(out_dir / "index.jsonl")
     with Progress() as progress, (out_dir / "index.jsonl").open("a") as index:

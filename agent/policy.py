@@ -49,7 +49,7 @@ import numpy as np
 import torch
 from torch import Tensor
 
-from agent.checkpoint import WeightsError, load_model, sidecar
+from agent.checkpoint import load_model
 from agent.model import ChauffeurNet, _gather_window, _k_plane, area_pool
 from agent.onnx_runtime import OnnxChauffeurNet
 from controllers.tracker import DEFAULT_LATERAL_LAW, LATERAL_LAWS
@@ -416,10 +416,8 @@ class ChauffeurNetPolicy:
                 )
             raise FileNotFoundError(f"ChauffeurNet weights not found: {weights}")
         model, raster, meta = load_model(weights)
-        try:
-            recorded = PolicyOptions.from_dict(dict(meta.get("policy") or {}))
-        except (TypeError, ValueError) as exc:  # the options the weights are driven with
-            raise WeightsError(f"{sidecar(weights)}: bad policy table ({exc})") from exc
+        # The options the weights are driven with (load_model checked the table).
+        recorded = PolicyOptions.from_dict(dict(meta.get("policy") or {}))
         return ChauffeurNetPolicy(model, raster, str(weights), recorded)
 
     def reset(self, context: ScenarioContext) -> None:

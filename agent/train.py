@@ -166,7 +166,9 @@ def train(args: argparse.Namespace) -> Path:
     driven_with = {**DRIVEN_WITH, "lateral_law": law}
     generator = torch.Generator().manual_seed(args.seed + step)
     log_path = out / "train_log.csv"
-    new_log = not (args.resume and log_path.is_file())
+    new_log = state is None or not log_path.is_file()  # no checkpoint: the run starts over
+    if not new_log:
+        _log_up_to(log_path, step)
     info = {
         "preset": loss_cfg.name,
         "data": str(args.data),
@@ -255,6 +257,22 @@ def train(args: argparse.Namespace) -> Path:
     save_checkpoint(out / "model.pt", result, raster, loss_cfg, info, step, policy=driven_with)
     print(json.dumps({"weights": str(out / "model.pt"), **info}))
     return out / "model.pt"
+
+
+def _log_up_to(path: Path, step: int) -> None:
+    """Cut a resumed run's log after the checkpoint's step: a killed run had logged the steps
+    past its last checkpoint too (and maybe half a row), and the resumed run logs them again."""
+    data = path.read_bytes()
+    lines = data.splitlines(keepends=True)
+    end = len(lines[0]) if lines else 0  # the header
+    for line in lines[1:]:
+        first = line.split(b",", 1)[0]
+        if not (line.endswith(b"\n") and first.isdigit() and int(first) <= step):
+            break
+        end += len(line)
+    if end < len(data):
+        with path.open("rb+") as f:
+            f.truncate(end)
 
 
 def save_resumable(

@@ -8,6 +8,7 @@ import argparse
 import json
 import math
 import os
+import re
 import sys
 from collections.abc import Callable
 from pathlib import Path
@@ -26,7 +27,13 @@ MAX_INDEX_BYTES = 1024 * 2**20
 MAX_EMPHASIS = 1000.0  # agent.cli_args' bound on the other --*-emphasis options
 # The files each learning command writes in its --out folder (agent.train, agent.eval_open_loop):
 # checked free before the work, so that no folder in their place fails it half-way.
-TRAIN_OUTPUTS = ("last.pt", "last.json", "model.pt", "model.json", "train_log.csv")
+# Weights go through NAME.pt.tmp (agent.checkpoint.save_checkpoint), so that name is one too.
+TRAIN_OUTPUTS = (
+    "last.pt", "last.pt.tmp", "last.json", "model.pt", "model.pt.tmp", "model.json",
+    "train_log.csv",
+)  # fmt: skip
+# The weights --keep-checkpoints keeps (agent.train): OUT/checkpoints[/ema]/step_NNNNNN.pt.
+KEPT_CHECKPOINT = re.compile(r"step_(\d{6,})\.(pt|pt\.tmp|json)")
 EVAL_OUTPUTS = ("open_loop.json", "open_loop.md", "open_loop.png")
 
 
@@ -261,9 +268,10 @@ def train(args: argparse.Namespace) -> int:
             "--keep-plans-weight: needs the weights whose plans it keeps (--keep-plans-of)"
         )
     if args.resume and (args.out / "last.pt").is_file():  # before the data: it reads it all
-        _check_resumed(args.out / "last.pt", args.model, args.ema_decay is not None)
+        _check_resumed(args.out / "last.pt", args.model, args.ema_decay is not None, args.steps)
     init = [args.init] if args.init is not None else []
-    _check_learning_inputs(args, init, full=False, split="train", outputs=TRAIN_OUTPUTS)
+    outputs = (*TRAIN_OUTPUTS, *_kept_checkpoints(args))
+    _check_learning_inputs(args, init, full=False, split="train", outputs=outputs)
     if args.init is not None:
         _check_init(args.init, args.model)
     if args.keep_plans_of is not None:
@@ -272,10 +280,33 @@ def train(args: argparse.Namespace) -> int:
     return train_command(args)
 
 
-def _check_resumed(last: Path, model: str, ema: bool) -> None:
+def _kept_checkpoints(args: argparse.Namespace) -> list[str]:
+    """The files under OUT that --keep-checkpoints writes and that something of the other
+    kind may already take: the first checkpoint's (its folders), and each folder there now
+    under the name of a checkpoint this run keeps. A kept file that cannot be written stopped
+    the training at that checkpoint with a traceback, without its model.pt."""
+    from agent.train import CHECKPOINTS_DIR
+    from agent.weight_ema import EMA_DIR
+
+    every = args.checkpoint_every
+    if not args.keep_checkpoints or every > args.steps:
+        return []
+    ema = [f"{CHECKPOINTS_DIR}/{EMA_DIR}"] if args.ema_decay is not None else []
+    folders = [CHECKPOINTS_DIR, *ema]
+    kept = [f"{folder}/step_{every:06d}.pt" for folder in folders]
+    for folder in folders:
+        there = args.out / folder
+        for entry in sorted(there.iterdir()) if there.is_dir() else ():  # what is there
+            match = KEPT_CHECKPOINT.fullmatch(entry.name)
+            if match and int(match[1]) % every == 0 and int(match[1]) <= args.steps:
+                kept.append(f"{folder}/{entry.name}")
+    return kept
+
+
+def _check_resumed(last: Path, model: str, ema: bool, steps: int) -> None:
     """--resume: OUT/last.pt a training checkpoint (tensors only, the model's state with its
-    optimizer's and step) of the architecture being trained, with a moving average of the
-    weights where --ema-decay asks to go on with one, before any step."""
+    optimizer's and step, at most --steps) of the architecture being trained, with a moving
+    average of the weights where --ema-decay asks to go on with one, before any step."""
     import torch
 
     from agent.checkpoint import WeightsError, load_state
@@ -293,6 +324,11 @@ def _check_resumed(last: Path, model: str, ema: bool) -> None:
         raise ConfigError(
             f"--resume: {last}: not a training checkpoint (no {' or '.join(missing) or 'step'}"
             "; weights alone, e.g. a model.pt, go to --init)"
+        )
+    if state["step"] > steps:  # no step would run, yet model.json would say --steps STEPS
+        raise ConfigError(
+            f"--resume: {last}: the checkpoint is at step {state['step']}, past --steps "
+            f"{steps}: expected --steps {state['step']} or more to go on"
         )
     if ema != (EMA_STATE_KEY in state):  # model.pt would silently be the other kind of weights
         started = "with" if EMA_STATE_KEY in state else "without"
@@ -383,7 +419,8 @@ def average_weights(args: argparse.Namespace) -> int:
     if args.out.suffix != ".pt":
         raise ConfigError(f"--out {args.out}: expected a .pt file (its .json goes beside it)")
     sidecar = args.out.with_suffix(".json")  # agent.checkpoint writes it beside the weights
-    check_outputs(args.out.parent, "--out's folder", [args.out, sidecar])
+    through = args.out.with_name(args.out.name + ".tmp")  # and the weights through this one
+    check_outputs(args.out.parent, "--out's folder", [args.out, through, sidecar])
     for path in args.weights:  # the average would replace a file it reads
         for mine in (args.out, sidecar):
             if same_file(mine, path) or same_file(mine, path.with_suffix(".json")):
