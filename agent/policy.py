@@ -158,6 +158,18 @@ class PolicyOptions:
                     f"agent_options.{name}: expected a number in {limit.describe()}, got {value!r}"
                 )
 
+    def check(self) -> tuple[str, str] | None:
+        """Options that cannot both hold (a scenario's are named with their line by
+        cosim.scenario.tomlschema, which calls this; from_dict raises for the others)."""
+        if self.creep and self.speed_from == "head":
+            # creep reshapes the speeds taken from the waypoints (waypoint_speeds), which
+            # speed_from = "head" replaces by the model's own: the aid would do nothing
+            return "creep", (
+                "the creep aid shapes the speeds taken from the waypoints, and speed_from = "
+                "'head' takes the model's speed output instead: it would do nothing (drop one)"
+            )
+        return None
+
     @staticmethod
     def from_dict(data: dict[str, Any], base: PolicyOptions | None = None) -> PolicyOptions:
         """base (default: the defaults) with the entries of data replaced."""
@@ -167,7 +179,11 @@ class PolicyOptions:
             raise ValueError(
                 f"chauffeurnet: unknown agent_options {unknown} (known: {', '.join(sorted(names))})"
             )
-        return dataclasses.replace(base or PolicyOptions(), **data)
+        options = dataclasses.replace(base or PolicyOptions(), **data)
+        problem = options.check()
+        if problem:
+            raise ValueError(f"agent_options.{problem[0]}: {problem[1]}")
+        return options
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)

@@ -21,13 +21,19 @@ light or completing the route terminates, the scenario's duration (or losing the
 metrics and the outcome so far. Seeded: reset(seed=s) runs SUMO and perception with seed s (the
 scenario's own seed when never seeded); two resets with one seed give identical observations.
 
-libsumo runs one simulation per process: resetting an env ends the episode of any other.
+libsumo runs one simulation per process: resetting an env ends the episode of any other, and
+an env whose simulation another start in the process replaced (a `cosim run` job, a
+Simulation) refuses to step. Misuse is refused with a ValueError, TypeError or RuntimeError
+naming what is expected: an action of another shape, not finite or outside the action space,
+reset options (there are none), a seed outside SUMO's range, pickling; a bad scenario file is
+a ConfigError naming the file, checked as `cosim run` checks it.
 """
 
 from __future__ import annotations
 
 import fnmatch
 import math
+import operator
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
@@ -51,6 +57,7 @@ from cosim.raster.config import RasterConfig
 from cosim.raster.montage import composite
 from cosim.raster.rasterizer import Rasterizer
 from cosim.scenario.placement import route_for
+from cosim.scenario.validate import validate_variation
 from cosim.scenario.variations import Variation, load_scenarios
 from cosim.world.geometry import wrap_angle
 from cosim.world.roadmap import RoadMap
@@ -80,7 +87,11 @@ class RewardWeights:
 
 def pick_variation(variations: list[Variation], which: int | str) -> Variation:
     """By index, exact name, or the first name matching a glob."""
-    if isinstance(which, int):
+    if not isinstance(which, str):
+        # an int or numpy integer; not a bool, nor a float that would be cut to one
+        if isinstance(which, bool) or not hasattr(which, "__index__"):
+            raise TypeError(f"variation {which!r}: expected an index (int) or a name (str)")
+        which = operator.index(which)
         if not 0 <= which < len(variations):
             raise ValueError(f"variation {which}: the file has variations 0..{len(variations) - 1}")
         return variations[which]
@@ -132,6 +143,9 @@ class CosimEnv(gymnasium.Env):
         if render_mode not in (None, *self.metadata["render_modes"]):
             raise ValueError(f"render_mode {render_mode!r}: expected None or 'rgb_array'")
         self.variation = pick_variation(load_scenarios(Path(scenario_file)), variation)
+        # what `cosim run` checks before it starts SUMO: a bad net, route or actor is a
+        # ConfigError naming the file here, not a SUMO failure (or a wrong episode) at reset
+        validate_variation(self.variation, [], Path(scenario_file))
         self.action_kind = action
         self.lateral_law = lateral_law
         self.raster_config = raster or RasterConfig()
@@ -159,6 +173,7 @@ class CosimEnv(gymnasium.Env):
             self.action_space = spaces.Box(low, high, dtype=np.float32)
         self._work = tempfile.TemporaryDirectory(prefix="cosim-gym-")
         self.sim: Simulation | None = None
+        self._no_episode = "no episode has started"  # why step() has no simulation
         self._raster: np.ndarray | None = None
         self._metrics: dict[str, float] = {}
         self._route_track: RouteTrack | None = None
@@ -179,18 +194,17 @@ class CosimEnv(gymnasium.Env):
     # ---------------------------------------------------------------- episodes
     def _run_seed(self, seed: int | None) -> int:
         if seed is not None:
-            if not 0 <= seed <= MAX_SEED:
-                raise ValueError(f"seed {seed}: SUMO takes seeds 0..{MAX_SEED}")
             return int(seed)
         if self._np_random is None:  # never seeded: the scenario's own seed
             return int(self.variation.scenario.seed)
         return int(self.np_random.integers(0, MAX_SEED))
 
-    def _end_simulation(self) -> None:
+    def _end_simulation(self, why: str = "the episode was ended") -> None:
         global _holder
         if self.sim is not None:
             self.sim.close()
             self.sim = None
+            self._no_episode = why
         if _holder is self:
             _holder = None
 
@@ -198,11 +212,20 @@ class CosimEnv(gymnasium.Env):
         self, *, seed: int | None = None, options: dict[str, Any] | None = None
     ) -> tuple[dict[str, np.ndarray], dict[str, Any]]:
         global _holder
+        # checked before gymnasium seeds np_random: a refused reset changes nothing
+        if isinstance(seed, int) and not isinstance(seed, bool) and not 0 <= seed <= MAX_SEED:
+            raise ValueError(f"seed {seed}: SUMO takes seeds 0..{MAX_SEED}")
+        if options is not None and (not isinstance(options, dict) or options):
+            # none are read: a key given would be ignored without a word
+            raise ValueError(f"options {options!r}: CosimEnv.reset takes none (None or {{}})")
         super().reset(seed=seed)
         run_seed = self._run_seed(seed)
         self._end_simulation()
         if _holder is not None:  # one libsumo simulation per process
-            _holder._end_simulation()
+            _holder._end_simulation(
+                "another CosimEnv's reset ended this env's episode (libsumo runs one "
+                "simulation per process)"
+            )
         sim = Simulation(
             self.variation,
             Path(self._work.name),
@@ -212,9 +235,13 @@ class CosimEnv(gymnasium.Env):
             roadmap=self.roadmap,
         )
         sim.use_lateral_law(self.lateral_law)
+        try:
+            sim.start()
+            sim.observe()
+        except BaseException:
+            sim.close()  # a failed start leaves no half-started episode to step
+            raise
         self.sim, _holder = sim, self
-        sim.start()
-        sim.observe()
         self._metrics, self._events_seen = {}, set()
         self._route_track = RouteTrack(sim.log.route)  # the judge projects each tick once
         _, info = self._judge()
@@ -225,10 +252,16 @@ class CosimEnv(gymnasium.Env):
     ) -> tuple[dict[str, np.ndarray], float, bool, bool, dict[str, Any]]:
         sim = self.sim
         if sim is None:
-            raise RuntimeError("reset() first (another env's reset ends this env's episode)")
+            raise RuntimeError(f"{self._no_episode}: reset() first")
         if sim.done:
             raise RuntimeError(f"the episode has ended ({sim.ended_by}): reset() first")
-        sim.propagate(self._command(np.asarray(action)))
+        if not sim.session.current:  # stepping would move the other simulation's ego
+            self._end_simulation()
+            raise RuntimeError(
+                "another SUMO simulation started in this process replaced this env's "
+                "(libsumo runs one at a time): reset() first"
+            )
+        sim.propagate(self._command(self._checked_action(action)))
         sim.observe()
         reward, info = self._judge()
         m = self._metrics
@@ -238,6 +271,38 @@ class CosimEnv(gymnasium.Env):
         terminated = bool(decided)
         truncated = bool(sim.done and not terminated)
         return self._observation(), reward, terminated, truncated, info
+
+    def _checked_action(self, action: Any) -> np.ndarray:
+        """The action as float64 of the space's shape, finite and within its bounds, else a
+        ValueError saying what is expected: another shape would be reshaped into other
+        waypoints, and a value outside the space would be driven without a word."""
+        space = self.action_space
+        if self.action_kind == "trajectory":
+            expected = f"{space.shape}: (forward, left) metres of each waypoint in the ego frame"
+        else:
+            expected = f"{space.shape}: acceleration m/s^2 and front-wheel steer rad"
+        try:
+            a = np.asarray(action)
+        except ValueError as exc:  # a ragged list
+            raise ValueError(f"action: expected numbers of shape {expected} ({exc})") from exc
+        if a.dtype.kind not in "iuf":
+            raise ValueError(f"action: expected numbers of shape {expected}, got dtype {a.dtype}")
+        if a.shape != space.shape:
+            raise ValueError(f"action: expected shape {expected}, got {a.shape}")
+        a = a.astype(np.float64)
+        if not np.isfinite(a).all():
+            at = tuple(int(i) for i in np.argwhere(~np.isfinite(a))[0])
+            raise ValueError(f"action{list(at)} is {a[at]}: expected finite numbers")
+        single = a.astype(np.float32)  # the space's own precision: its bounds are float32
+        outside = (single < space.low) | (single > space.high)
+        if outside.any():
+            at = tuple(int(i) for i in np.argwhere(outside)[0])
+            raise ValueError(
+                f"action{list(at)} = {a[at]:g} is outside the action space "
+                f"[{space.low[at]:g}, {space.high[at]:g}]: clip it first "
+                "(gymnasium.wrappers.ClipAction)"
+            )
+        return a
 
     def _command(self, action: np.ndarray) -> Trajectory | Command:
         if self.action_kind == "controls":
@@ -293,8 +358,17 @@ class CosimEnv(gymnasium.Env):
 
     def close(self) -> None:
         self._end_simulation()
+        self._no_episode = "the env was closed"
         self._work.cleanup()
         super().close()
+
+    def __getstate__(self) -> dict[str, Any]:
+        # a copy would share the one libsumo simulation and the work folder with this env
+        raise TypeError(
+            "a CosimEnv cannot be pickled or copied: it holds the process's SUMO simulation; "
+            "make one in each process from its arguments (gymnasium.make, a vector env's "
+            "env_fns)"
+        )
 
 
 def register() -> None:

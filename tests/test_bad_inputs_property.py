@@ -38,6 +38,7 @@ VALID: list[dict[str, Any]] = [
                 "traffic": {"route_files": [ROUTES], "random": {"period_s": 2.0, "seed": 3}},
                 "perception": {"position_noise_m": 0.1, "latency_ticks": 1, "miss_prob": 0.1},
                 "expect": {"outcome": "passes", "metrics": {"collisions": {"max": 0}}},
+                "ablation": ["stop_signs"],  # the net has stop signs: not a no-op
                 "actor": [
                     {"kind": "slow_vehicle", "edge": "main0", "pos_m": 80.0, "speed_mps": 3.0},
                     {"kind": "parked", "edge": "main1", "pos_m": 50.0, "lateral_m": -1.2},
@@ -61,7 +62,6 @@ VALID: list[dict[str, Any]] = [
                     "random_switch_period_s": 5.0,
                     "dilemma": {"time_to_line_s": 3.0, "state": "y"},
                 },
-                "ablation": ["stop_signs"],
                 "vary": {"lights.dilemma.time_to_line_s": [1.5, 3.0]},
             }
         ],

@@ -37,12 +37,25 @@ METRIC_NAMES: tuple[str, ...] = (
     "sumo_teleports",
 )
 
+# min_ttc_s is capped here, also its value when nothing closes in (cosim.metrics.ttc).
+TTC_CAP_S = 10.0
+
 # The values every metric can take (counts, times, distances, magnitudes): an `expect` bound
 # outside its range is one no run can meet. Unlisted metrics are in [0, inf).
 METRIC_RANGES: dict[str, tuple[float, float]] = {
     "route_completion": (0.0, 1.0),
     "route_complete": (0.0, 1.0),
+    "min_ttc_s": (0.0, TTC_CAP_S),
 }
+# Metrics that count time spent in the logged ticks (0 .. duration_s / tick, one tick each):
+# none exceeds duration_s + one tick (ScenarioConfig refuses a `min` above that).
+TIME_IN_RUN_METRICS = (
+    "completion_time_s",
+    "off_road_s",
+    "speeding_s",
+    "startup_delay_s",
+    "stuck_s",
+)
 
 
 def metric_range(name: str) -> tuple[float, float]:

@@ -8,10 +8,9 @@ path's margin beside it is passed, not run into (a parked car passed at 0.3 m re
 
 from __future__ import annotations
 
+from cosim.metrics.names import TTC_CAP_S
 from cosim.metrics.registry import MetricOutput, register
 from cosim.metrics.view import EpisodeView
-
-TTC_CAP_S = 10.0
 
 
 @register("ttc")

@@ -7,11 +7,24 @@ with its cause and SUMO's log tail instead. <system-out> holds the outcome and k
 
 from __future__ import annotations
 
+import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
 
 from cosim.results.results_file import atomic_write_text
+
+# What XML 1.0 cannot hold (control characters such as a message's ANSI colours, lone
+# surrogates): written raw they leave a file no JUnit reader parses.
+_NOT_XML = re.compile("[^\t\n\r\x20-\ud7ff\ue000-\ufffd\U00010000-\U0010ffff]")
+
+
+def _xml_text(text: str) -> str:
+    """text with each character XML cannot hold written as its Python escape."""
+    return _NOT_XML.sub(
+        lambda m: m.group().encode("unicode_escape", "backslashreplace").decode(), text
+    )
+
 
 KEY_METRICS = (
     "progress_m",
@@ -77,6 +90,10 @@ def junit_tree(records: list[dict[str, Any]], suite_name: str = "cosim") -> ET.E
     root = ET.Element("testsuites", name=suite_name, **counts)
     suite = ET.SubElement(root, "testsuite", name=suite_name, **counts)
     suite.extend(case for case, _ in cases)
+    for el in root.iter():  # names, causes and SUMO's log lines may hold any character
+        el.text = _xml_text(el.text) if el.text else el.text
+        for key, value in el.items():
+            el.set(key, _xml_text(value))
     ET.indent(root)
     return ET.ElementTree(root)
 

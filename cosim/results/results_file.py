@@ -25,7 +25,10 @@ def atomic_write_text(path: Path, text: str) -> None:
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
         os.chmod(tmp, 0o644)  # mkstemp makes 0600; results and reports are meant to be shared
-        with os.fdopen(fd, "w") as f:
+        # UTF-8 whatever the locale (the pages and the JUnit file declare it); a lone
+        # surrogate (a policy's message about an undecodable file name) written as \udcff
+        # rather than failing the write after the runs
+        with os.fdopen(fd, "w", encoding="utf-8", errors="backslashreplace") as f:
             f.write(text)
             f.flush()
             os.fsync(f.fileno())

@@ -436,7 +436,74 @@ class ScenarioConfig:
         for key, values in self.vary.items():
             if not isinstance(values, list) or not values:
                 return key, "each vary entry must be a non-empty list of values"
-        return self._family_outcome_problem()
+        for key in ("duration_s", "warmup_s"):
+            value, limit = getattr(self, key), self.LIMITS[key]
+            ticks = value / TICK_S
+            if limit.holds(value) and abs(ticks - round(ticks)) > 1e-6:
+                # the run steps in whole ticks: 0.1 s of warm-up would be none, 0.3 s of run 0.2
+                return key, (
+                    f"expected a whole number of {TICK_S:g} s ticks, got {value:g} s (it would "
+                    f"run {round(ticks) * TICK_S:g} s)"
+                )
+        return (
+            self._perception_problem()
+            or self._family_outcome_problem()
+            or self._beyond_the_run_problem()
+        )
+
+    def _beyond_the_run_problem(self) -> tuple[str, str] | None:
+        """Where an expectation needs more time than the run logs (ticks 0 .. duration_s /
+        tick): a time metric's `min` above it, or 'stuck' alone with stuck_after_s not below
+        it (outside the families whose own rule says 'stuck')."""
+        logged_s = (round(self.duration_s / TICK_S) + 1) * TICK_S
+        if not self.expect.metrics and self.expect.outcomes() != ("stuck",):
+            return None  # what follows imports the metrics package, which is heavy
+        from cosim.metrics.names import TIME_IN_RUN_METRICS
+        from cosim.scenario.families import FAMILY_RULES, family_of
+
+        for name, bounds in self.expect.metrics.items():
+            low = bounds.get("min", 0)
+            if name in TIME_IN_RUN_METRICS and low > logged_s + 1e-9:
+                return f"expect.metrics.{name}", (
+                    f"min {low} can never be met: the run logs {logged_s:g} s (duration_s "
+                    f"{self.duration_s:g} and its first tick), and {name} counts time within it"
+                )
+        if (
+            self.expect.outcomes() == ("stuck",)
+            and family_of(self.name, self.family) not in FAMILY_RULES
+            and self.stuck_after_s >= logged_s - 1e-9
+        ):
+            return "expect.outcome", (
+                f"'stuck' can never happen: it takes a stand longer than stuck_after_s "
+                f"{self.stuck_after_s:g} s, and the run logs {logged_s:g} s (duration_s "
+                f"{self.duration_s:g} and its first tick); lower stuck_after_s"
+            )
+        return None
+
+    def _perception_problem(self) -> tuple[str, str] | None:
+        """Perception settings the run could not show: a delay that leaves the policy the
+        first tick's world at every tick it acts, false positives the ablation removes."""
+        p = self.perception
+        acted = int(round(self.duration_s / TICK_S))  # the policy acts at ticks 0 .. acted - 1
+        # at tick t the policy sees tick max(0, t - delay): at most acted - 2 shows another
+        for key, delay in (
+            ("latency_ticks", p.latency_ticks),
+            ("light_lag_ticks", p.latency_ticks + p.light_lag_ticks),
+        ):
+            if getattr(p, key) > 0 and delay > acted - 2:
+                what = "world" if key == "latency_ticks" else "lights"
+                return f"perception.{key}", (
+                    f"a delay of {delay} ticks ({delay * TICK_S:g} s) in a run of {acted} ticks "
+                    f"(duration_s {self.duration_s:g}): the policy would see the first tick's "
+                    f"{what} at every tick; at most {max(acted - 2, 0)} ticks in all "
+                    "(latency_ticks + light_lag_ticks for the lights), or a longer duration_s"
+                )
+        if p.false_positives_per_tick > 0 and "vehicles" in self.ablation:
+            return "perception.false_positives_per_tick", (
+                "the false positives are vehicles, and ablation 'vehicles' removes every "
+                "vehicle from what the policy sees: they would never reach it (drop one)"
+            )
+        return None
 
     def _family_outcome_problem(self) -> tuple[str, str] | None:
         """Where every outcome expected is a family outcome (slows_down, recovers) that the

@@ -346,9 +346,14 @@ def check_partial(cls: type, table: dict[str, Any], where: Where) -> None:
     for name, value in table.items():
         tp = hints[name]
         nested = [a for a in (get_args(tp) or (tp,)) if dataclasses.is_dataclass(a)]
-        if nested and isinstance(value, dict):
+        if nested and get_origin(tp) in (list, tuple):
+            # an array of tables replaces the scenario's whole (never merged): each item whole
+            _coerce(value, tp, where, name)
+        elif nested and isinstance(value, dict):
             check_partial(nested[0], value, where.child(name))
-        elif not nested:
+        elif nested:  # else a scenario that gives its own table would hide it without a word
+            raise where.error(name, f"expected a table, got {shown_value(value)}")
+        else:
             _check_limit(cls, name, _coerce(value, tp, where, name), where)
 
 

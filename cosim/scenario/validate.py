@@ -315,6 +315,61 @@ def _check_ego_start_on_road(
     )
 
 
+def _check_nothing_to_change(
+    variation: Variation, roadmap: RoadMap, route: EgoRoute, where: str
+) -> None:
+    """Settings that would change nothing of the run on this net and route, ignored without a
+    word: an ablation of stop signs the net has none of, perception of lights it has none
+    of, a dilemma switch no light ahead of the ego takes, random switches after the run."""
+    scenario = variation.scenario
+    net = shown_path(variation.net_path)
+    if "stop_signs" in scenario.ablation and not roadmap.stop_sign_junctions:
+        raise ConfigError(
+            f"{where}: ablation: 'stop_signs': {net} has no stop signs to remove: the run "
+            "would be the same as without the ablation; drop it or use a net with stop signs"
+        )
+    traffic = scenario.traffic
+    vehicles = (
+        traffic.route_files
+        or traffic.random is not None
+        or traffic.replay is not None
+        or any(a.kind in ("parked", "slow_vehicle") for a in scenario.actor)
+    )
+    if "vehicles" in scenario.ablation and not vehicles:
+        raise ConfigError(
+            f"{where}: ablation: 'vehicles': the scenario has no vehicle to remove (no "
+            "traffic, no parked or slow_vehicle actor): the run would be the same as without "
+            "the ablation; drop it or add the traffic it is to hide"
+        )
+    signals = {t.getID() for t in roadmap.net.getTrafficLights()}
+    p = scenario.perception
+    for key in ("light_lag_ticks", "light_dropout_prob"):
+        if getattr(p, key) > 0 and not signals:
+            raise ConfigError(
+                f"{where}: perception.{key}: {net} has no traffic lights for the policy to "
+                "see late or miss: the setting would change nothing; drop it"
+            )
+    lights = scenario.lights
+    if lights is None or not signals:  # no signals: the lights check says so
+        return
+    stressed = set(lights.only) or signals
+    ahead = [lk.tls_id for s, lk in route.links if lk.tls_id and s > scenario.ego.depart_pos_m]
+    if lights.dilemma is not None and not stressed & set(ahead):
+        raise ConfigError(
+            f"{where}: lights.dilemma: the ego's route crosses no stop line of a stressed "
+            "traffic light after its start (lights.only, or every light of the net): the "
+            "switch would never happen"
+        )
+    period = lights.random_switch_period_s
+    if period is not None and max(round(period / TICK_S), 1) > round(scenario.duration_s / TICK_S):
+        # the lights switch at each whole period after the ego's start (cosim.sumo.lights)
+        raise ConfigError(
+            f"{where}: lights.random_switch_period_s: {period:g} s is longer than the run "
+            f"(duration_s {scenario.duration_s:g}): no light would switch; at most "
+            f"{scenario.duration_s:g} s"
+        )
+
+
 def validate_variation(variation: Variation, agents: list[AgentSpec], source: Path) -> None:
     where = f"{source}: scenario {variation.name!r}"
     scenario = variation.scenario
@@ -403,6 +458,7 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
                 raise ConfigError(
                     f"{where}: lights.only: unknown traffic light {tls!r} (the net has: {known})"
                 )
+    _check_nothing_to_change(variation, roadmap, route, where)
     if weights_given_twice(scenario.agent, scenario.weights):
         raise ConfigError(
             f"{where}: weights: given twice, in agent {scenario.agent!r} and in weights "

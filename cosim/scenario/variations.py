@@ -32,6 +32,8 @@ from cosim.scenario.tomlschema import (
 MAX_VARIATIONS = 10_000  # per file, counted before anything is expanded
 MAX_FILE_BYTES = 8 * 1024 * 1024
 MAX_NESTING = 32  # tables and lists inside one another
+# Keys a vary entry cannot set: the variation's own name and vary would replace the value.
+UNVARIED_KEYS = ("name", "vary")
 
 
 @dataclass(frozen=True)
@@ -227,6 +229,14 @@ def _variation_names(base: ScenarioConfig, where: Where) -> Iterator[tuple[str, 
         return
     keys = sorted(base.vary)
     for key in keys:
+        if key.split(".")[0] in UNVARIED_KEYS:  # each variation's name and vary are its own
+            line = _vary_entry_line(where, key) or where.header_line
+            raise ConfigError(
+                f"{where.path}:{line}: {where.child('vary').key_path}.{key}: {key!r} cannot be "
+                "varied: a variation is named from the scenario's name and its vary values and "
+                "has no vary of its own, so the values would be dropped and every variation "
+                "would run the same scenario"
+            )
         repeated = _repeated_value(base.vary[key])
         if repeated is not None:  # 1 and 1.0: two names for one scenario, run twice
             line = _vary_entry_line(where, key) or where.header_line

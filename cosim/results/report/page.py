@@ -216,7 +216,8 @@ def _variation(r: RunRecord, out_dir: Path, picture_problem: str | None = None) 
             "<p>traffic: non-reactive, replayed from "
             f"<code>{escape(str(traffic.get('replay')))}</code> (it does not yield to the ego)</p>"
         )
-    picture = picture_href(out_dir, r["agent"], r["name"])
+    # a failed run draws no picture: one on disk is of an earlier run of the same name
+    picture = None if r["outcome"] == "error" else picture_href(out_dir, r["agent"], r["name"])
     if picture:
         alt = f"{r['name']} @ {r['agent']}: bird's-eye view, speed, signal and gap over time"
         parts.append(

@@ -353,9 +353,13 @@ def write_pictures(out_dir: Path, records: list[RunRecord]) -> dict[tuple[str, s
     trace); returns the problems of traces that could not be read, by (name, agent)."""
     problems = {}
     for r in records:
+        if r["outcome"] == "error":  # a failed run saves no trace: one there is an older run's
+            continue
         trace_path = run_folder(out_dir, r["agent"], r["name"]) / TRACE_FILE
         target = picture_path(out_dir, r["agent"], r["name"])
         if not trace_path.is_file():
+            if not target.is_file():  # say why the run has no picture rather than omit it
+                problems[(r["name"], r["agent"])] = f"no trace at {trace_path}"
             continue
         if target.is_file() and target.stat().st_mtime_ns >= trace_path.stat().st_mtime_ns:
             continue

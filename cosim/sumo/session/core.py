@@ -80,6 +80,11 @@ def sumo_version() -> str:
     return ".".join(str(p) for p in libsumo.getVersion()[1:2]) or str(libsumo.getVersion())
 
 
+# How many sessions this process has started: libsumo runs the latest one only, so a session
+# started before it no longer owns the simulation (see Session.current).
+_starts = 0
+
+
 class Session:
     """A running SUMO simulation. Use as a context manager so it closes on every exit path."""
 
@@ -87,6 +92,7 @@ class Session:
         self.config = config
         self.command: list[str] = []
         self._running = False
+        self._start_number = 0  # which of this process's starts is this session's
         self._static: dict[str, tuple[float, float, int]] = {}  # id -> (length, width, kind)
         self._ego_route: tuple[str, ...] = ()
         self.actors = ScriptedActors()
@@ -139,15 +145,27 @@ class Session:
         self.config.out_dir.mkdir(parents=True, exist_ok=True)
         self._write_ego_type()
         self.command = self.build_command()
+        global _starts
+        _starts += 1  # counted before the start: even a failed one ends the earlier simulation
+        self._start_number = _starts
         try:
             libsumo.start(self.command)
         except libsumo.TraCIException as exc:
             raise SessionError(f"SUMO did not start: {exc}; {self.log_tail()}") from exc
         self._running = True
 
+    @property
+    def current(self) -> bool:
+        """Whether libsumo still runs this session's simulation: not closed, and no session
+        started after it in this process (libsumo holds one simulation at a time)."""
+        return self._running and self._start_number == _starts
+
     def close(self) -> None:
         if self._running:
+            current = self.current
             self._running = False
+            if not current:  # libsumo.close() would end the later session's simulation
+                return
             # Closing must never mask the error that brought us here.
             with contextlib.suppress(Exception):
                 libsumo.close()
