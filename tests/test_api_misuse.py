@@ -47,6 +47,11 @@ from cosim.policy.agents.idm import IdmAgent
 class Flip(IdmAgent):
     name = "flip"
 
+    def reset(self, context):
+        if os.environ.get("COSIM_TEST_BOOM_AT_RESET"):
+            raise RuntimeError("no reset today")
+        return super().reset(context)
+
     def act(self, obs):
         if os.environ.get("COSIM_TEST_BOOM"):
             raise RuntimeError("\\x1b[31mred\\x1b[0m \\udcff name")
@@ -204,11 +209,26 @@ def test_a_failed_run_shows_no_picture_of_an_earlier_run(tmp_path: Path, monkeyp
     monkeypatch.setenv("COSIM_TEST_BOOM", "1")
     assert _run(tmp_path, "--out", str(out)) == 1  # the same run, failing now
     assert load_results(out / "results.json")["results"][0]["outcome"] == "error"
-    # the first run's trace and picture are still there: the page must not show them as this
-    assert (run_folder(out, agent, "road") / "trace.npz").is_file()
+    # the first run's trace went when the run began (cosim.suite.execute), and the page, which
+    # would show a trace left there, shows none
+    assert not (run_folder(out, agent, "road") / "trace.npz").exists()
     assert 'img class="run"' not in (out / "report.html").read_text()  # the run's own page
     assert main(["report", str(out)]) == 0
     assert 'img class="run"' not in (out / "report.html").read_text()
+
+
+def test_a_run_failing_before_sumo_starts_shows_no_sumo_log_of_an_earlier_run(
+    tmp_path: Path, monkeypatch
+) -> None:
+    out = tmp_path / "out"
+    assert _run(tmp_path, "--out", str(out), "--no-report") == 0
+    log = run_folder(out, f"{tmp_path / 'flip.py'}:Flip", "road") / "sumo.log"
+    assert log.read_text().strip()  # the first run's SUMO messages
+    monkeypatch.setenv("COSIM_TEST_BOOM_AT_RESET", "1")
+    assert _run(tmp_path, "--out", str(out), "--no-report") == 1  # fails before SUMO starts
+    record = load_results(out / "results.json")["results"][0]
+    assert record["outcome"] == "error" and "no reset today" in record["error"]
+    assert record["sumo_log_tail"] == [] and not log.exists()
 
 
 def test_a_run_without_its_trace_says_so_on_the_page(tmp_path: Path) -> None:

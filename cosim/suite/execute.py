@@ -6,6 +6,7 @@ already computed by other runs is lost.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import os
 import time
@@ -26,6 +27,7 @@ from cosim.scenario.variations import Variation
 from cosim.sumo.session import sumo_version
 
 TRAFFIC_FILE = "traffic.fcd.xml"  # --record-traffic: each run's traffic, for replay
+SUMO_LOG_FILE = "sumo.log"  # cosim.sumo.session: SUMO's own messages, tailed in error records
 
 
 @dataclass(frozen=True)
@@ -80,7 +82,7 @@ def _base_record(job: Job) -> dict[str, Any]:
 
 def _sumo_log_tail(run_dir: Path, n_lines: int = 10) -> list[str]:
     try:
-        lines = (run_dir / "sumo.log").read_text(errors="replace").splitlines()
+        lines = (run_dir / SUMO_LOG_FILE).read_text(errors="replace").splitlines()
     except OSError:
         return []
     return [ln for ln in lines if ln.strip()][-n_lines:]
@@ -175,8 +177,21 @@ def run_job(job: Job) -> RunRecord:
             os.environ.update(environment)
 
 
+def _clear_earlier_outputs(job: Job) -> None:
+    """Take out what an earlier run of this job left in its place: a run that fails before it
+    writes its own would otherwise show the earlier run's picture, video and SUMO log tail as
+    its own (a run into the same --out after a change that made it fail)."""
+    earlier = [job.run_dir / TRACE_FILE, job.run_dir / SUMO_LOG_FILE, job.run_dir / TRAFFIC_FILE]
+    if job.video_path is not None:
+        earlier.append(job.video_path)
+    for path in earlier:
+        with contextlib.suppress(OSError):  # none there; one that cannot go is overwritten
+            path.unlink()
+
+
 def _run_job(job: Job) -> RunRecord:
     t0 = time.perf_counter()
+    _clear_earlier_outputs(job)
     try:
         policy = make_policy(job.agent)
         episode = ClosedLoop(
