@@ -6,12 +6,14 @@ raster's way, `StaticLayers.draw_lines`) against cut out of a north-up tile by n
 
 For views centred on random points of the net's car lanes, heading along them, it prints the
 line pixels the tile cut-out keeps (against those drawn in the view) and the pieces (8-connected
-components) each way. docs/raster.md, "Speed".
+components) each way, and the median time the raster takes to draw a view's lines.
+docs/raster.md, "Speed".
 """
 
 from __future__ import annotations
 
 import argparse
+import time
 
 import cv2
 import numpy as np
@@ -79,6 +81,7 @@ def main() -> None:
     ]
     rng = np.random.default_rng(args.seed)
     drawn_px = cut_px = drawn_pieces = cut_pieces = 0
+    draw_s: list[float] = []  # the raster's own drawing of a view's lines (and stop lines)
     for _ in range(args.views):
         lane = lanes[rng.integers(len(lanes))]
         k = int(rng.integers(len(lane.centerline_m) - 1))
@@ -86,7 +89,9 @@ def main() -> None:
         at = a + rng.random() * (b - a)
         to_view = raster_from_world(at, float(np.arctan2(*(b - a)[::-1])), config)
         drawn = np.zeros((side, side), np.uint8)
+        t0 = time.perf_counter()
         layers.draw_lines(to_view, drawn, np.zeros_like(drawn))
+        draw_s.append(time.perf_counter() - t0)
         cut = _cut_from_tile(layers, to_view, config)
         drawn_px += int((drawn > 0).sum())
         cut_px += int((cut > 0).sum())
@@ -98,7 +103,8 @@ def main() -> None:
         f"  line pixels: drawn in the view {drawn_px}, cut from a tile {cut_px} "
         f"({cut_px / max(drawn_px, 1):.3f} of them)\n"
         f"  pieces: drawn in the view {drawn_pieces}, cut from a tile {cut_pieces} "
-        f"({cut_pieces / max(drawn_pieces, 1):.1f} times as many)"
+        f"({cut_pieces / max(drawn_pieces, 1):.1f} times as many)\n"
+        f"  drawing a view's lines: median {1e3 * float(np.median(draw_s)):.3f} ms"
     )
 
 

@@ -28,7 +28,7 @@ from cosim.raster.config import RasterConfig
 from cosim.raster.transform import SHIFT_BITS, apply, to_fixed
 from cosim.world.roadmap import RoadMap
 
-N_STATIC = 4  # planes per tile: surface, lines, markings, speed limit
+N_STATIC = 4  # planes per tile: surface, lines (empty: draw_lines), crosswalks, speed limit
 MAX_TILES = 24
 
 
@@ -63,8 +63,7 @@ class _Lines:
         else:
             pts = np.concatenate([self.pts[k] for k in sel.tolist()])
             ends = np.cumsum(self.count[sel]).tolist()
-        scale = float(1 << SHIFT_BITS)
-        fixed = np.rint(pts @ (to_px[:2, :2].T * scale) + to_px[:2, 2] * scale).astype(np.int32)
+        fixed = to_fixed(apply(to_px, pts))
         return [fixed[a:b] for a, b in zip([0, *ends[:-1]], ends, strict=True)]
 
     def within(self, bounds: tuple[float, float, float, float]) -> np.ndarray:
@@ -236,19 +235,10 @@ class StaticLayers:
         (its lines plane left empty: draw_lines)."""
         c = self.config
         m = raster_from_world @ self.world_from_canvas  # raster_from_canvas
-        # The view's corners in canvas pixels pick the tile; a 2x2 inverse in plain floats
-        # (np.linalg.inv and friends cost more than the whole computation here).
-        a, b, tu = float(m[0, 0]), float(m[0, 1]), float(m[0, 2])
-        cc, d, tv = float(m[1, 0]), float(m[1, 1]), float(m[1, 2])
-        det = a * d - b * cc
         w, h = c.width_px, c.height_px
-        xs, ys = [], []
-        for u, v in ((-0.5, -0.5), (w - 0.5, -0.5), (w - 0.5, h - 0.5), (-0.5, h - 0.5)):
-            du, dv = u - tu, v - tv
-            xs.append((d * du - b * dv) / det)
-            ys.append((a * dv - cc * du) / det)
-        i = int(math.floor((min(xs) - 2.0) / self.stride_px))
-        j = int(math.floor((min(ys) - 2.0) / self.stride_px))
+        x0, y0, _, _ = _view_bounds(m, w, h, 0.0)  # in canvas pixels: they pick the tile
+        i = int(math.floor((x0 - 2.0) / self.stride_px))
+        j = int(math.floor((y0 - 2.0) / self.stride_px))
         tile = self.tile(i, j)
         m = m[:2].copy()  # raster_from_tile: the tile's pixel (0, 0) is canvas (i, j) * stride
         m[:, 2] += m[:, 0] * (i * self.stride_px) + m[:, 1] * (j * self.stride_px)
@@ -268,19 +258,20 @@ class StaticLayers:
         markings (H, W), over the crosswalks there; both contiguous uint8 planes."""
         c = self.config
         pad_px = c.px(max(c.line_width_m, c.stop_line_width_m)) + 2
-        bounds = _view_bounds_m(raster_from_world, c.width_px, c.height_px, pad_px)
+        bounds = _view_bounds(raster_from_world, c.width_px, c.height_px, pad_px)  # world m
         _draw_lines(lines, self._lines, raster_from_world, bounds, c.px(c.line_width_m))
         stops = self._stops[with_stop_signs]
         _draw_lines(markings, stops, raster_from_world, bounds, c.px(c.stop_line_width_m))
 
 
-def _view_bounds_m(
-    raster_from_world: np.ndarray, w: int, h: int, pad_px: float
+def _view_bounds(
+    raster_from: np.ndarray, w: int, h: int, pad_px: float
 ) -> tuple[float, float, float, float]:
-    """World bounds (x0, y0, x1, y1) of a view of w x h pixels and pad_px around; the 2x2
-    inverse in plain floats (np.linalg.inv costs more than the rest)."""
-    a, b, tu = (float(v) for v in raster_from_world[0])
-    cc, d, tv = (float(v) for v in raster_from_world[1])
+    """Bounds (x0, y0, x1, y1), in the frame raster_from maps to the view, of a view of w x h
+    pixels and pad_px around; the 2x2 inverse in plain floats (np.linalg.inv and friends cost
+    more than the whole computation here)."""
+    a, b, tu = (float(v) for v in raster_from[0])
+    cc, d, tv = (float(v) for v in raster_from[1])
     det = a * d - b * cc
     xs, ys = [], []
     for u, v in ((-pad_px, -pad_px), (w + pad_px, -pad_px), (w + pad_px, h + pad_px),

@@ -315,6 +315,10 @@ def _check_ego_start_on_road(
     )
 
 
+def _signal_ids(roadmap: RoadMap) -> set[str]:
+    return {t.getID() for t in roadmap.net.getTrafficLights()}
+
+
 def _check_nothing_to_change(
     variation: Variation, roadmap: RoadMap, route: EgoRoute, where: str
 ) -> None:
@@ -341,7 +345,7 @@ def _check_nothing_to_change(
             "traffic, no parked or slow_vehicle actor): the run would be the same as without "
             "the ablation; drop it or add the traffic it is to hide"
         )
-    signals = {t.getID() for t in roadmap.net.getTrafficLights()}
+    signals = _signal_ids(roadmap)
     p = scenario.perception
     for key in ("light_lag_ticks", "light_dropout_prob"):
         if getattr(p, key) > 0 and not signals:
@@ -446,7 +450,7 @@ def validate_variation(variation: Variation, agents: list[AgentSpec], source: Pa
             "move one of them"
         )
     if scenario.lights is not None:
-        signals = {t.getID() for t in roadmap.net.getTrafficLights()}
+        signals = _signal_ids(roadmap)
         if not signals:  # the stress would change nothing: the run would test nothing of it
             raise ConfigError(
                 f"{where}: lights: {shown_path(variation.net_path)} has no traffic lights "
